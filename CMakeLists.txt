@@ -1,0 +1,97 @@
+# growphase: closed forms, Galerkin spectra and a material-mesh time-stepper for
+# the growing active tissue model of Watwani, Kumar and Vasan.
+cmake_minimum_required(VERSION 3.18)
+project(growphase VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GP_WERROR "Treat warnings as errors" OFF)
+
+include(GNUInstallDirs)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
+pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
+pkg_check_modules(OPENBLAS REQUIRED IMPORTED_TARGET openblas)
+pkg_check_modules(ARPACK REQUIRED IMPORTED_TARGET arpack)
+pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
+pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
+
+add_compile_definitions(_XOPEN_SOURCE=700)
+add_compile_options(-Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes)
+if(GP_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(GP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The library: every module under src/ except the CLI.  Each module is a folder
+# with its sources and private headers; its public header is
+# include/growphase/gp_<module>.h.
+file(GLOB GP_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*/*.c)
+list(FILTER GP_LIB_SOURCES EXCLUDE REGEX "/src/cli/")
+file(GLOB GP_PUBLIC_HEADERS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/include/growphase/*.h)
+
+set(GP_DEPS PkgConfig::GSL PkgConfig::LAPACKE PkgConfig::OPENBLAS PkgConfig::ARPACK PkgConfig::INIH m)
+
+add_library(growphase_obj OBJECT ${GP_LIB_SOURCES})
+set_target_properties(growphase_obj PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(growphase_obj PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
+  PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(growphase_obj PUBLIC ${GP_DEPS})
+
+add_library(growphase SHARED $<TARGET_OBJECTS:growphase_obj>)
+add_library(growphase_static STATIC $<TARGET_OBJECTS:growphase_obj>)
+foreach(t growphase growphase_static)
+  target_include_directories(${t} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(${t} PUBLIC ${GP_DEPS})
+endforeach()
+set_target_properties(growphase PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+set_target_properties(growphase_static PROPERTIES OUTPUT_NAME growphase)
+add_library(growphase::growphase ALIAS growphase)
+
+# The command-line tool, linked statically to the library so that it runs
+# from the build tree without LD_LIBRARY_PATH.
+file(GLOB GP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.c)
+add_executable(growphase_cli ${GP_CLI_SOURCES})
+set_target_properties(growphase_cli PROPERTIES OUTPUT_NAME growphase)
+target_include_directories(growphase_cli PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(growphase_cli PRIVATE growphase_static PkgConfig::CJSON)
+target_compile_definitions(growphase_cli PRIVATE GP_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}/growphase"
+  GP_SOURCE_DATADIR="${CMAKE_SOURCE_DIR}/data")
+
+# Tests (ctest) and benchmarks (print figures, never assert timings).
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+add_subdirectory(bench)
+
+# Installation: headers, libraries, the CLI, data, pkg-config and CMake package files.
+install(TARGETS growphase growphase_static EXPORT growphaseTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS growphase_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${GP_PUBLIC_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/growphase)
+install(DIRECTORY data/scenes data/reference DESTINATION ${CMAKE_INSTALL_DATADIR}/growphase)
+install(EXPORT growphaseTargets NAMESPACE growphase:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/growphase)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/growphaseConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/growphaseConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/growphase)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/growphaseConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/growphaseConfig.cmake ${CMAKE_BINARY_DIR}/growphaseConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/growphase)
+configure_file(cmake/growphase.pc.in ${CMAKE_BINARY_DIR}/growphase.pc @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/growphase.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -1,0 +1,41 @@
+/* cli.h - shared pieces of the growphase command: output writers, atomic files, errors. */
+#ifndef GP_CLI_H
+#define GP_CLI_H
+
+#include <stdio.h>
+
+#include "growphase/gp_params.h"
+#include "growphase/gp_result.h"
+
+/* Print "growphase: error: <last library error>" on stderr; return the exit code for `status`. */
+int cli_fail(int status);
+/* Print a usage error (exit code 2). */
+int cli_usage_error(const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 1, 2)))
+#endif
+    ;
+
+/* Write a result as an aligned two-column table. */
+void cli_print_table(FILE *f, const gp_result *r);
+/* Write {"quantity", "inputs", "outputs", "method", ...} as JSON (cJSON). */
+int cli_print_json(FILE *f, const gp_result *r, const gp_params *p);
+/* Numbers formatted to round-trip (15 digits, 17 where needed). */
+void cli_num(char *buf, size_t n, double v);
+
+/* Files written whole or not at all: write to PATH.tmp.PID, fsync, rename. */
+typedef struct cli_atomic {
+  FILE *f;
+  char path[4096];
+  char tmp[4200];
+} cli_atomic;
+int cli_atomic_open(cli_atomic *a, const char *path);
+int cli_atomic_commit(cli_atomic *a);
+void cli_atomic_abort(cli_atomic *a);
+
+/* Subcommands. */
+int cmd_eval(int argc, char **argv);
+int cmd_profile(int argc, char **argv);
+int cmd_report(int argc, char **argv);
+
+#endif

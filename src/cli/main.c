@@ -1,0 +1,39 @@
+/* main.c - the growphase command: a table of subcommands. */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+
+typedef struct command {
+  const char *name;
+  int (*fn)(int argc, char **argv);
+  const char *summary;
+} command;
+
+static const command commands[] = {
+    {"report", cmd_report, "every reference scene: the paper's statement beside growphase's answer"},
+    {"eval", cmd_eval, "evaluate a closed form: eval QUANTITY name=value ... [--json] | eval --list"},
+    {"profile", cmd_profile, "a closed form on a grid as CSV: profile QUANTITY ... --points N [--out FILE.csv]"},
+};
+
+static void usage(FILE *f) {
+  fprintf(f, "usage: growphase COMMAND [arguments]\n\ncommands:\n");
+  for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+    fprintf(f, "  %-10s %s\n", commands[i].name, commands[i].summary);
+  fprintf(f, "\nWith no command, growphase runs `report`.\n");
+}
+
+int main(int argc, char **argv) {
+  if (argc < 2)
+    return cmd_report(1, argv);
+  if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "help") == 0) {
+    usage(stdout);
+    return 0;
+  }
+  for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+    if (strcmp(argv[1], commands[i].name) == 0)
+      return commands[i].fn(argc - 1, argv + 1);
+  fprintf(stderr, "growphase: error: unknown command '%s'\n", argv[1]);
+  usage(stderr);
+  return 2;
+}

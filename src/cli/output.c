@@ -1,0 +1,162 @@
+/* output.c - table and JSON writers, atomic files and error printing for the CLI. */
+#include <cjson/cJSON.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "growphase/gp_status.h"
+
+int cli_fail(int status) {
+  const char *msg = gp_last_error();
+  fprintf(stderr, "growphase: error: %s\n", msg && *msg ? msg : gp_status_desc(status));
+  return gp_status_exit_code(status);
+}
+
+int cli_usage_error(const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  fprintf(stderr, "growphase: error: ");
+  vfprintf(stderr, fmt, ap);
+  fprintf(stderr, "\n");
+  va_end(ap);
+  return 2;
+}
+
+void cli_num(char *buf, size_t n, double v) { gp_format_double(buf, n, v); }
+
+static void value_text(const gp_out *o, char *buf, size_t n) {
+  switch (o->kind) {
+  case GP_OUT_NUM:
+    cli_num(buf, n, o->num);
+    break;
+  case GP_OUT_WORD:
+    snprintf(buf, n, "%s", o->word);
+    break;
+  case GP_OUT_BOOL:
+    snprintf(buf, n, "%s", o->b ? "true" : "false");
+    break;
+  case GP_OUT_NULL:
+    snprintf(buf, n, "null");
+    break;
+  case GP_OUT_ARRAY: {
+    size_t off = (size_t)snprintf(buf, n, "[");
+    for (size_t i = 0; i < o->n && off + 30 < n; i++) {
+      char t[32];
+      cli_num(t, sizeof t, o->arr[i]);
+      off += (size_t)snprintf(buf + off, n - off, "%s%s", i ? ", " : "", t);
+    }
+    snprintf(buf + off, n - off, "]");
+    break;
+  }
+  }
+}
+
+void cli_print_table(FILE *f, const gp_result *r) {
+  int w = 8;
+  for (int i = 0; i < r->nout; i++) {
+    int l = (int)strlen(r->out[i].name);
+    if (l > w)
+      w = l;
+  }
+  fprintf(f, "%-*s  %s\n", w, "quantity", r->quantity);
+  for (int i = 0; i < r->nout; i++) {
+    char buf[8192];
+    value_text(&r->out[i], buf, sizeof buf);
+    fprintf(f, "%-*s  %s\n", w, r->out[i].name, buf);
+  }
+  if (r->method[0])
+    fprintf(f, "%-*s  %s\n", w, "method", r->method);
+  if (r->assumptions[0])
+    fprintf(f, "%-*s  %s\n", w, "assumes", r->assumptions);
+}
+
+static cJSON *out_json(const gp_out *o) {
+  switch (o->kind) {
+  case GP_OUT_NUM:
+    return cJSON_CreateNumber(o->num);
+  case GP_OUT_WORD:
+    return cJSON_CreateString(o->word);
+  case GP_OUT_BOOL:
+    return cJSON_CreateBool(o->b);
+  case GP_OUT_NULL:
+    return cJSON_CreateNull();
+  case GP_OUT_ARRAY:
+    return cJSON_CreateDoubleArray(o->arr, (int)o->n);
+  }
+  return cJSON_CreateNull();
+}
+
+int cli_print_json(FILE *f, const gp_result *r, const gp_params *p) {
+  cJSON *root = cJSON_CreateObject();
+  cJSON_AddStringToObject(root, "quantity", r->quantity);
+  cJSON *in = cJSON_AddObjectToObject(root, "inputs");
+  if (p)
+    for (int i = 0; i < GP_NPARAMS; i++) {
+      if (!p->used[i] || isnan(p->v[i]))
+        continue;
+      const gp_param_info *pi = gp_param_info_of(i);
+      if (pi->range == GP_R_ENUM)
+        cJSON_AddStringToObject(in, pi->name, gp_rho_bc_name((int)p->v[i]));
+      else
+        cJSON_AddNumberToObject(in, pi->name, p->v[i]);
+    }
+  cJSON *out = cJSON_AddObjectToObject(root, "outputs");
+  for (int i = 0; i < r->nout; i++)
+    cJSON_AddItemToObject(out, r->out[i].name, out_json(&r->out[i]));
+  if (r->method[0])
+    cJSON_AddStringToObject(root, "method", r->method);
+  if (r->reason[0])
+    cJSON_AddStringToObject(root, "reason", r->reason);
+  if (r->assumptions[0])
+    cJSON_AddStringToObject(root, "assumptions", r->assumptions);
+  if (!isnan(r->seconds))
+    cJSON_AddNumberToObject(root, "seconds", r->seconds);
+  char *s = cJSON_Print(root);
+  int ok = s != NULL;
+  if (s) {
+    fprintf(f, "%s\n", s);
+    free(s);
+  }
+  cJSON_Delete(root);
+  return ok ? GP_OK : gp_error(GP_ENOMEM, "JSON output failed");
+}
+
+int cli_atomic_open(cli_atomic *a, const char *path) {
+  memset(a, 0, sizeof *a);
+  if (strlen(path) >= sizeof a->path)
+    return gp_error(GP_EINVAL, "output path too long");
+  snprintf(a->path, sizeof a->path, "%s", path);
+  snprintf(a->tmp, sizeof a->tmp, "%s.tmp.%ld", path, (long)getpid());
+  a->f = fopen(a->tmp, "w");
+  if (!a->f)
+    return gp_error(GP_EIO, "cannot write %s: %s", a->tmp, strerror(errno));
+  return GP_OK;
+}
+
+int cli_atomic_commit(cli_atomic *a) {
+  int bad = fflush(a->f) != 0 || ferror(a->f);
+  if (!bad)
+    bad = fsync(fileno(a->f)) != 0;
+  if (fclose(a->f) != 0)
+    bad = 1;
+  a->f = NULL;
+  if (bad || rename(a->tmp, a->path) != 0) {
+    int e = errno;
+    unlink(a->tmp);
+    return gp_error(GP_EIO, "cannot write %s: %s", a->path, strerror(e));
+  }
+  return GP_OK;
+}
+
+void cli_atomic_abort(cli_atomic *a) {
+  if (a->f)
+    fclose(a->f);
+  a->f = NULL;
+  if (a->tmp[0])
+    unlink(a->tmp);
+}
