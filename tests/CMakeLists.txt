@@ -1,1 +1,3 @@
 add_subdirectory(closed)
+add_subdirectory(cli)
+add_subdirectory(install)

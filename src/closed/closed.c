@@ -126,7 +126,10 @@ int gp_closed_midpoint(const gp_part *pt, double s, double L, double L0, double 
   dd inv = dd_inv_ell(pt->eta, pt->gamma);
   *k = (s - pt->E) / pt->eta * sech_over_ell(0.5 * L, inv);
   double a = 0.25 * L0 / pt->ell;
-  *logsep = gp_neg_log_tanh(a);
+  /* -ln tanh(a) ~ 2 e^{-2a} for large a: form e^{-2a} in double-double. */
+  dd a2 = dd_mul(dd_from(0.5 * L0), inv);
+  double q2 = dd_exp((dd){-a2.hi, -a2.lo});
+  *logsep = q2 < 0.5 ? 2.0 * atanh(q2) : gp_neg_log_tanh(a);
   /* coth(a) = (1 + q)/(1 - q), q = e^{-2a} */
   *factor = (1.0 + exp(-2.0 * a)) / (-expm1(-2.0 * a));
   return GP_OK;
@@ -171,13 +174,33 @@ int gp_closed_two_part(const gp_part *pl, const gp_part *pr, double s, double Ll
    *   v_l = S_l v_I - T_l p_l/Z_l,   v_r = S_r v_I + T_r p_r/Z_r
    * which is the paper's matrix (checked by a direct solve in the tests)
    * with the 0/0 of L -> 0 removed. */
-  o->v_I = (Cl * pL - Cr * pR) / Dinv;
-  o->v_l = Sl * o->v_I - Tl * pL / Zl;
-  o->v_r = Sr * o->v_I + Tr * pR / Zr;
-  /* dL/dt = D [((1-S_l)(1+S_r) + Z_r/Z_l T_l T_r) p_l + ((1+S_l)(1-S_r) + Z_l/Z_r T_l T_r) p_r]  (S5) */
-  o->dLdt = ((Cl * (1.0 + Sr) + Zr / Zl * Tl * Tr) * pL + ((1.0 + Sl) * Cr + Zl / Zr * Tl * Tr) * pR) / Dinv;
+  /* The numerator of v_I has two exact forms,
+   *   (1 - S_l) p_l - (1 - S_r) p_r   (no 0/0 as L -> 0: S -> 1)
+   *   (E_r - E_l) + S_r p_r - S_l p_l (no cancellation of 1 - S ~ 1 as L -> inf);
+   * the rounding error of each is bounded by eps times the sum of the
+   * magnitudes of its terms: use the form whose bound is smaller. */
+  double dE = pr->E - pl->E;
+  double nA = Cl * pL - Cr * pR, bA = fabs(Cl * pL) + fabs(Cr * pR);
+  double nB = dE + (Sr * pR - Sl * pL), bB = fabs(dE) + fabs(Sr * pR) + fabs(Sl * pL);
+  o->v_I = (bA <= bB ? nA : nB) / Dinv;
   o->w_l = pL / Zl;
   o->w_r = pR / Zr;
+  o->v_l = Sl * o->v_I - Tl * o->w_l;
+  o->v_r = Sr * o->v_I + Tr * o->w_r;
+  /* dL/dt = v_r - v_l = (S_r - S_l) v_I + T_l w_l + T_r w_r, which equals the
+   * paper's D [((1-S_l)(1+S_r) + Z_r/Z_l T_l T_r) p_l + ((1+S_l)(1-S_r) +
+   * Z_l/Z_r T_l T_r) p_r] (S5; checked in the tests).  When both parts are
+   * long, T_l w_l + T_r w_r = (w_l + w_r) - (1 - T_l) w_l - (1 - T_r) w_r
+   * keeps the exact cancellation of opposite edge speeds (mixed regime). */
+  double Ul = 2.0 / (exp(2.0 * al) + 1.0), Ur = 2.0 / (exp(2.0 * ar) + 1.0); /* 1 - tanh */
+  double edge;
+  if (al > 1.0 && ar > 1.0)
+    edge = (o->w_l + o->w_r) - (Ul * o->w_l + Ur * o->w_r);
+  else
+    edge = Tl * o->w_l + Tr * o->w_r;
+  /* S_r - S_l, from whichever pair is small (no cancellation of numbers near 1). */
+  double dS = (Sl + Sr <= Cl + Cr) ? (Sr - Sl) : (Cl - Cr);
+  o->dLdt = dS * o->v_I + edge;
   o->Delta = (pr->E - pl->E) / (Zl + Zr);
   o->valid = s > pl->E && s > pr->E && -o->w_l < o->Delta && o->Delta < o->w_r;
   if (o->valid) {
@@ -233,7 +256,8 @@ int gp_closed_green(double eta, double gamma, double x, double y, double L, doub
   double t1 = (1.0 + Q) * (-expm1(-2.0 * px)); /* 2 e^{-(p+q)} cosh q sinh p * 2 */
   double t2 = (1.0 + P) * (-expm1(-2.0 * qx));
   double ell = 1.0 / inv.hi;
-  *integral = ell / Z * exp(px + qx - A) * (t1 + t2) / (2.0 * den);
+  (void)A;
+  *integral = ell / Z * (t1 + t2) / (2.0 * den); /* the factor e^{p_x + q_x - A} is exactly 1 */
   return GP_OK;
 }
 

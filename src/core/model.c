@@ -120,23 +120,28 @@ gp_regime gp_model_regime(const gp_model *m, double *thr_lo, double *thr_hi) {
     *thr_lo = lo;
   if (thr_hi)
     *thr_hi = hi;
-  if (m->s == lo || m->s == hi)
+  /* Compare s with d E exactly (fma), not with d E rounded. */
+  double glo = m->nparts == 1 ? fma((double)m->d, m->part[0].E, -m->s) : lo - m->s;
+  double ghi = m->nparts == 1 ? glo : hi - m->s;
+  if (glo == 0 || ghi == 0)
     return GP_REGIME_THRESHOLD;
-  if (m->s < lo)
+  if (glo > 0)
     return GP_REGIME_DETERMINATE;
-  if (m->s > hi)
+  if (ghi < 0)
     return GP_REGIME_INDETERMINATE;
   return GP_REGIME_MIXED;
 }
 
 int gp_model_steady_stretch(const gp_model *m, int a, double *lambda) {
-  double Ed = (m->nparts == 1 ? m->d : 1) * m->part[a].E;
-  if (!(m->s < Ed))
+  double dim = m->nparts == 1 ? m->d : 1;
+  double Ed = dim * m->part[a].E;
+  double gap = fma(dim, m->part[a].E, -m->s); /* d E - s with one rounding */
+  if (!(gap > 0))
     return gp_error(GP_EDOM,
                     "no steady state: the drive stress s = %.17g is not below %s%s = %.17g, so the tissue "
                     "grows perennially; ask for growth_rate or growing_length instead",
                     m->s, m->nparts == 1 && m->d > 1 ? "d*" : "", m->nparts == 2 ? (a ? "E_r" : "E_l") : "E", Ed);
-  /* lambda* = dE/(dE - s); dE - s is exact (Sterbenz) when s is near dE. */
-  *lambda = Ed / (Ed - m->s);
+  /* lambda* = dE/(dE - s), the gap formed exactly before rounding (fma). */
+  *lambda = Ed / gap;
   return GP_OK;
 }

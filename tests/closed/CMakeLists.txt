@@ -1,1 +1,10 @@
-
+add_executable(test_reference test_reference.c)
+target_link_libraries(test_reference PRIVATE growphase_static)
+foreach(q regime steady:steady steady_two_part:steady velocity growth_rate growing_length midpoint
+          two_part green relaxation regulation seth_hill)
+  string(REGEX REPLACE ":.*" "" f ${q})
+  add_test(NAME closed.reference.${f} COMMAND test_reference ${CMAKE_SOURCE_DIR}/data/reference ${q})
+endforeach()
+add_executable(test_two_part_direct test_two_part_direct.c)
+target_link_libraries(test_two_part_direct PRIVATE growphase_static)
+add_test(NAME closed.two_part_direct_solve COMMAND test_two_part_direct)

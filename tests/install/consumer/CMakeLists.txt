@@ -1,0 +1,10 @@
+# A downstream project: finds an installed growphase with find_package and with pkg-config.
+cmake_minimum_required(VERSION 3.18)
+project(gp_consumer C)
+find_package(growphase REQUIRED)
+add_executable(consumer_cmake main.c)
+target_link_libraries(consumer_cmake PRIVATE growphase::growphase)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GPPC REQUIRED IMPORTED_TARGET growphase)
+add_executable(consumer_pc main.c)
+target_link_libraries(consumer_pc PRIVATE PkgConfig::GPPC m)
