@@ -37,6 +37,11 @@ endif()
 # include/growphase/gp_<module>.h.
 file(GLOB GP_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*/*.c)
 list(FILTER GP_LIB_SOURCES EXCLUDE REGEX "/src/cli/")
+# Developer convenience: leave out sources matching a regex (a module under construction).
+set(GP_SKIP_REGEX "" CACHE STRING "Regex of library sources to leave out (development only)")
+if(GP_SKIP_REGEX)
+  list(FILTER GP_LIB_SOURCES EXCLUDE REGEX "${GP_SKIP_REGEX}")
+endif()
 file(GLOB GP_PUBLIC_HEADERS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/include/growphase/*.h)
 
 set(GP_DEPS PkgConfig::GSL PkgConfig::LAPACKE PkgConfig::OPENBLAS PkgConfig::ARPACK PkgConfig::INIH m)

@@ -42,6 +42,10 @@ static int report_scene(const gp_ref_scene *sc, row *rw) {
   const char *rg = gp_regime_name(g);
   snprintf(rw->method, sizeof rw->method, "closed form");
   switch (sc->claim) {
+  case GP_CLAIM_NONE:
+    snprintf(rw->answer, sizeof rw->answer, "%s", rg);
+    snprintf(rw->agree, sizeof rw->agree, "(no claim)");
+    break;
   case GP_CLAIM_STEADY_RATIO: {
     double lam;
     if ((st = gp_model_steady_stretch(&m, 0, &lam)))

@@ -49,6 +49,40 @@ const gp_ref_scene *gp_ref_scene_lookup(const char *name) {
   return NULL;
 }
 
+int gp_ref_scene_to_scene(const gp_ref_scene *s, gp_scene *sc) {
+  memset(sc, 0, sizeof *sc);
+  gp_params_init(&sc->params);
+  snprintf(sc->name, sizeof sc->name, "%s", s->name);
+  snprintf(sc->file, sizeof sc->file, "(built in)");
+  snprintf(sc->model, sizeof sc->model, "%s", strncmp(s->model, "active", 6) ? "imposed" : "active");
+  snprintf(sc->paper, sizeof sc->paper, "%s", s->paper);
+  sc->claim = s->claim;
+  sc->value = s->value;
+  sc->t_end = NAN;
+  sc->questions = GP_Q_TRAJECTORY;
+  switch (s->claim) {
+  case GP_CLAIM_STEADY_RATIO:
+    sc->questions |= GP_Q_STEADY_SIZE | GP_Q_RELAXATION_RATE;
+    break;
+  case GP_CLAIM_THRESHOLD:
+  case GP_CLAIM_GROWTH_RATE:
+    sc->questions |= GP_Q_GROWTH_RATE;
+    break;
+  case GP_CLAIM_FRACTION:
+    sc->questions |= GP_Q_FRACTIONS | GP_Q_GROWTH_RATE;
+    break;
+  case GP_CLAIM_MIXED:
+    sc->questions |= GP_Q_STEADY_SIZE | GP_Q_GROWTH_RATE;
+    break;
+  case GP_CLAIM_OSCILLATES:
+    sc->questions |= GP_Q_SPECTRUM;
+    break;
+  case GP_CLAIM_NONE:
+    break;
+  }
+  return gp_ref_scene_apply(s, &sc->params);
+}
+
 int gp_ref_scene_apply(const gp_ref_scene *s, gp_params *p) {
   char buf[512], *save = NULL;
   snprintf(buf, sizeof buf, "%s", s->params);
