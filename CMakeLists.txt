@@ -72,6 +72,10 @@ add_executable(growphase_cli ${GP_CLI_SOURCES})
 set_target_properties(growphase_cli PROPERTIES OUTPUT_NAME growphase)
 target_include_directories(growphase_cli PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(growphase_cli PRIVATE growphase_static PkgConfig::CJSON)
+find_package(OpenMP)
+if(OpenMP_C_FOUND)
+  target_link_libraries(growphase_cli PRIVATE OpenMP::OpenMP_C)
+endif()
 target_compile_definitions(growphase_cli PRIVATE GP_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}/growphase"
   GP_SOURCE_DATADIR="${CMAKE_SOURCE_DIR}/data")
 

@@ -179,6 +179,14 @@ def logu(rng, lo, hi):
     return 10.0 ** rng.uniform(math.log10(lo), math.log10(hi))
 
 
+def jitter(rng, e, half, lo, hi):
+    """e + uniform(-half, half), kept inside [lo, hi] (exact ends stay
+    exact)."""
+    if e <= lo or e >= hi:
+        return e
+    return min(hi, max(lo, e + rng.uniform(-half, half)))
+
+
 def decades(lo_exp, hi_exp, step=1):
     return [10.0 ** k for k in range(lo_exp, hi_exp + 1, step)]
 
@@ -389,7 +397,7 @@ def gen_steady():
     k = 0
     for e in range(-12, 1):
         for d in (1, 2, 3):
-            eps = 10.0 ** (e + rng.uniform(-0.5, 0.5)) if e < 0 else 1.0
+            eps = 10.0 ** jitter(rng, e, 0.5, -12, 0)
             E = round(logu(rng, 0.2, 5.0), 6) if k % 4 else None
             Ev = 1.0 if E is None else E
             r = {'E': E, 'd': d if (d != 1 or k % 2) else None,
@@ -455,7 +463,7 @@ def gen_steady_two_part():
     k = 0
     for e in range(-12, 1):
         for side in range(3):
-            eps = 10.0 ** (e + rng.uniform(-0.5, 0.5)) if e < 0 else 1.0
+            eps = 10.0 ** jitter(rng, e, 0.5, -12, 0)
             a, b = rng.uniform(0.5, 3.0), rng.uniform(0.5, 3.0)
             if side == 2:
                 b = a                                    # equal moduli
@@ -560,7 +568,8 @@ def gen_growth_rate():
         for j, delta in enumerate(deltas):
             base = one_part_rowbase(rng, i + j, j, 1.0, delta)
             ellf = math.sqrt(floatpar(base, 'eta') / floatpar(base, 'gamma'))
-            base['L'] = r * ellf * (10.0 ** rng.uniform(-0.3, 0.3) if j else 1.0)
+            base['L'] = (10.0 ** jitter(rng, math.log10(r), 0.3, -8, 6)
+                         if j else r) * ellf
             rows.append(base)
     rows.append({'sigma_b': 1.5, 'L': 10.0})              # scene
     rows.append({'zeta': 10.0, 'L': 20.0})               # S2
@@ -636,8 +645,8 @@ def gen_midpoint():
             base = one_part_rowbase(rng, i + j, j, 1.0, delta)
             ellf = math.sqrt(floatpar(base, 'eta') / floatpar(base, 'gamma'))
             base['L'] = r * ellf
-            r0 = r if j == 0 else R[(i + 3 * j) % len(R)] * \
-                10.0 ** rng.uniform(-0.5, 0.5)
+            r0 = r if j == 0 else 10.0 ** jitter(
+                rng, math.log10(R[(i + 3 * j) % len(R)]), 0.5, -8, 6)
             base['L0'] = r0 * ellf
             rows.append(base)
     rows.append({'sigma_b': 1.5, 'L': 10.0})             # scene, L0 default

@@ -78,7 +78,12 @@ typedef struct gp_quantity {
   const char *inputs;  /* human-readable list of the inputs */
   const char *outputs; /* human-readable list of the outputs */
   int (*eval)(gp_params *p, gp_result *r);
+  unsigned flags; /* GP_QUANTITY_* */
 } gp_quantity;
+
+/* The quantity calls a non-reentrant library (ARPACK keeps Fortran SAVE
+ * state): never evaluate it from two threads at once. */
+#define GP_QUANTITY_SERIAL 1u
 
 int gp_quantity_count(void);
 const gp_quantity *gp_quantity_at(int i);

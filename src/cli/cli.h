@@ -6,6 +6,7 @@
 
 #include "growphase/gp_params.h"
 #include "growphase/gp_result.h"
+#include "growphase/gp_scene.h"
 
 /* Print "growphase: error: <last library error>" on stderr; return the exit code for `status`. */
 int cli_fail(int status);
@@ -33,9 +34,16 @@ int cli_atomic_open(cli_atomic *a, const char *path);
 int cli_atomic_commit(cli_atomic *a);
 void cli_atomic_abort(cli_atomic *a);
 
+/* Scene by path (contains '/' or ends in .ini), by name in $GROWPHASE_DATA/scenes,
+ * the source tree's data/scenes, the installed data, or the built-in table. */
+int cli_load_scene(const char *name, gp_scene *sc);
+
 /* Subcommands. */
 int cmd_eval(int argc, char **argv);
 int cmd_profile(int argc, char **argv);
 int cmd_report(int argc, char **argv);
+int cmd_sweep(int argc, char **argv);
+int cmd_spectrum(int argc, char **argv);
+int cmd_simulate(int argc, char **argv);
 
 #endif

@@ -13,6 +13,9 @@ typedef struct command {
 static const command commands[] = {
     {"report", cmd_report, "every reference scene: the paper's statement beside growphase's answer"},
     {"eval", cmd_eval, "evaluate a closed form: eval QUANTITY name=value ... [--json] | eval --list"},
+    {"simulate", cmd_simulate, "integrate the full model in time: simulate name=value ... --t-end T [--json]"},
+    {"spectrum", cmd_spectrum, "growth rates about the steady state: spectrum name=value ... [--modes K] [--basis N] [--solver dense|arpack|exact|auto] [--json]"},
+    {"sweep", cmd_sweep, "a quantity over a grid of one or two parameters: sweep SCENE --vary NAME=FROM:TO:COUNT[:log] --quantity Q [--out FILE.csv] [--resume] [--jobs J]"},
     {"profile", cmd_profile, "a closed form on a grid as CSV: profile QUANTITY ... --points N [--out FILE.csv]"},
 };
 

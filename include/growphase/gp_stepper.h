@@ -1,0 +1,141 @@
+/*
+ * gp_stepper.h - the full nonlinear 1-D model integrated in time on a P1 mesh
+ * whose nodes are material points (an updated-Lagrangian scheme, Belytschko,
+ * Liu & Moran, "Nonlinear finite elements for continua and structures", ch. 4;
+ * paper Sec. S8).
+ *
+ * The model in the material coordinate X (MODEL.md, confirmed in
+ * src/stepper/stepper.c and by tests/stepper against an independent
+ * Chebyshev discretisation of the paper's Eulerian equations, Sec. S3):
+ *   lambda = dx/dX,  sigma = E (1 - 1/lambda) + (eta/lambda) d_X v - zeta f(rho),
+ *   d_X sigma = gamma lambda v,  sigma = sigma_b (imposed) or 0 (active) at both ends,
+ *   d_t (rho lambda) = lambda kappa rho (1 - rho/rho0) + D d_X((1/lambda) d_X rho).
+ *
+ * Life cycle: gp_stepper_alloc(max_nodes) -> gp_stepper_init(model, opts) ->
+ * gp_stepper_advance(t) ... (get length, fields) -> gp_stepper_free.  Or the
+ * whole run at once: gp_stepper_run, which fills a gp_stepper_traj and then
+ * gp_stepper_analyse classifies it.  Workspaces are sized from integers and
+ * never own each other; memory is O(max_nodes).  The caller frees what it
+ * allocates (gp_stepper_traj_free for a trajectory filled by gp_stepper_run).
+ */
+#ifndef GP_STEPPER_H
+#define GP_STEPPER_H
+
+#include <stddef.h>
+
+#include "growphase/gp_model.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum gp_scheme {
+  GP_SCHEME_PAPER = 0, /* forward Euler (diffusion backward Euler), periodic remeshing */
+  GP_SCHEME_ACCURATE   /* adaptive Dormand-Prince 8(5,3) in time, mesh refined until the L error meets tol */
+} gp_scheme;
+
+typedef struct gp_stepper_opts {
+  gp_scheme scheme;
+  double dt;          /* paper: time step; default (NAN) 1e-2 tau (smallest tau of the parts) */
+  double dx;          /* largest current element length; default (NAN) 5e-2 ell (paper) or from tol */
+  double tol;         /* accurate: target absolute error in L(t); default (NAN) 1e-6 L0 */
+  double t_end;       /* end time (> 0) */
+  double every;       /* output interval; default (NAN) t_end/1000 */
+  double lambda_init; /* initial uniform stretch; 1 (u = 0) is the paper's initial state */
+  int explicit_diffusion; /* paper scheme: forward Euler for diffusion too (limit D dt/dx^2 <= 1/2) */
+  int force;          /* run even beyond the forward-Euler stability limit */
+} gp_stepper_opts;
+
+/* Defaults: paper scheme, everything else NAN/0 except lambda_init = 1. */
+void gp_stepper_opts_init(gp_stepper_opts *o);
+
+typedef struct gp_stepper gp_stepper;
+
+/* Workspace for at most `max_nodes` nodes (>= 3).  NULL if out of memory. */
+gp_stepper *gp_stepper_alloc(int max_nodes);
+void gp_stepper_free(gp_stepper *s);
+/* Node capacity needed to run `m` to t_end at the options' dx (an upper
+ * estimate of the largest length reached, divided by the element length). */
+int gp_stepper_nodes_needed(const gp_model *m, const gp_stepper_opts *o, long *nodes);
+
+/* Mesh the initial state (x in (-L0/2, L0/2), u = 0 or lambda_init, rho = rho0,
+ * left part first) and resolve the defaults of `o`.  GP_EINVAL on bad options,
+ * GP_EUNSTABLE if dt is beyond the forward-Euler limit and !force. */
+int gp_stepper_init(gp_stepper *s, const gp_model *m, const gp_stepper_opts *o);
+/* Advance to time t (>= current time; the paper scheme stops on the step
+ * that reaches t, rounding to whole steps).  On blow-up (NaN, lambda <= 0,
+ * rho < 0) the state is the last good one and GP_EUNSTABLE names its time. */
+int gp_stepper_advance(gp_stepper *s, double t);
+
+/* Current time, total length, its rate, and the part lengths (L_l = L, L_r = 0 for one part). */
+typedef struct gp_stepper_state {
+  double t, L, dLdt, L_l, L_r;
+  double lambda_min, lambda_max, rho_min, rho_max;
+  double cells;        /* total cell number, sum of rho over the lumped dual cells */
+  int nodes;
+  long steps, remeshes, rhs_evals;
+} gp_stepper_state;
+int gp_stepper_get(gp_stepper *s, gp_stepper_state *st);
+/* Copy the nodal fields (each array of length >= nodes; NULL to skip):
+ * current position x, displacement u = x - X, velocity v, density rho. */
+int gp_stepper_fields(gp_stepper *s, double *x, double *u, double *v, double *rho, int *nodes);
+/* Resolved options (defaults filled in by gp_stepper_init). */
+const gp_stepper_opts *gp_stepper_options(const gp_stepper *s);
+/* Forward-Euler stability limit of the current state: the largest stable dt
+ * and which term sets it ("viscous relaxation", "diffusion", "turnover", "activity"). */
+double gp_stepper_dt_limit(gp_stepper *s, const char **which);
+
+/* ---- whole runs --------------------------------------------------------- */
+typedef struct gp_stepper_traj {
+  size_t n, cap;
+  double *t, *L, *dLdt, *L_l, *L_r;
+  double *L_err;       /* accurate scheme: estimated error of L (NAN for the paper scheme) */
+  long steps, remeshes, rhs_evals;
+  int nodes_final;
+  double dx_used, dt_used, tol;
+  int levels;          /* accurate: mesh levels run */
+  double seconds;
+  int failed;          /* 1 if the run stopped early (blow-up); t[n-1] is the last good time */
+  char message[256];
+} gp_stepper_traj;
+void gp_stepper_traj_init(gp_stepper_traj *tr);
+void gp_stepper_traj_free(gp_stepper_traj *tr);
+
+/* Called at every output time with the workspace (fields may be read). Nonzero stops the run. */
+typedef int (*gp_stepper_snapshot_fn)(gp_stepper *s, double t, void *user_data);
+
+/* Integrate `m` with options `o` from 0 to o->t_end, recording a row every
+ * o->every.  The accurate scheme repeats the run on meshes halved until the
+ * estimated error of L (|L_h - L_{h/2}|/3, Richardson for a second-order
+ * space discretisation) is below tol at every output time.  On blow-up the
+ * trajectory up to the last good time is kept, tr->failed is set and the
+ * status is GP_EUNSTABLE. */
+int gp_stepper_run(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj *tr,
+                   gp_stepper_snapshot_fn snap, void *user_data);
+
+/* ---- classifying a trajectory ------------------------------------------- */
+typedef enum gp_outcome {
+  GP_OUTCOME_REST = 0, /* "comes to rest" */
+  GP_OUTCOME_GROWS,    /* "grows without bound" */
+  GP_OUTCOME_OSCILLATES,
+  GP_OUTCOME_UNDECIDED /* "undecided by t_end" */
+} gp_outcome;
+const char *gp_outcome_name(gp_outcome o);
+
+typedef struct gp_stepper_summary {
+  gp_outcome regime;
+  double L_final, dLdt_final;
+  double relaxation_rate;    /* fitted decay rate of |dL/dt| (REST), else NAN */
+  double relaxation_window[2];
+  double growth_rate;        /* dL/dt at the end (GROWS), else NAN */
+  double growth_exponent;    /* fitted p of L - L0 ~ t^p over the second half (GROWS/UNDECIDED), else NAN */
+  double oscillation_period; /* from the zero crossings of dL/dt, NAN if fewer than 3 */
+  int oscillation_decays;    /* -1 unknown, 0 no, 1 yes */
+  int crossings;             /* sign changes of dL/dt */
+} gp_stepper_summary;
+int gp_stepper_analyse(const gp_stepper_traj *tr, gp_stepper_summary *sum);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* GP_STEPPER_H */

@@ -1,0 +1,31 @@
+/* cli_scene.c - find a scene by name or path: a file, the data directory, or the built-in table. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "growphase/gp_status.h"
+
+int cli_load_scene(const char *name, gp_scene *sc) {
+  if (strchr(name, '/') || (strlen(name) > 4 && strcmp(name + strlen(name) - 4, ".ini") == 0))
+    return gp_scene_load(name, sc);
+  const char *dirs[3] = {getenv("GROWPHASE_DATA"), GP_SOURCE_DATADIR, GP_DATADIR};
+  for (int i = 0; i < 3; i++) {
+    if (!dirs[i] || !dirs[i][0])
+      continue;
+    char path[4096];
+    snprintf(path, sizeof path, "%s/scenes/%s.ini", dirs[i], name);
+    if (access(path, R_OK) == 0)
+      return gp_scene_load(path, sc);
+  }
+  const gp_ref_scene *ref = gp_ref_scene_lookup(name);
+  if (ref)
+    return gp_ref_scene_to_scene(ref, sc);
+  char known[1024];
+  size_t off = 0;
+  known[0] = '\0';
+  for (int i = 0; i < gp_ref_scene_count() && off < sizeof known - 64; i++)
+    off += (size_t)snprintf(known + off, sizeof known - off, "%s%s", i ? ", " : "", gp_ref_scene_at(i)->name);
+  return gp_error(GP_EINVAL, "unknown scene '%s': give a path to a .ini file or one of %s", name, known);
+}

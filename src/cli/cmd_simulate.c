@@ -1,0 +1,336 @@
+/*
+ * cmd_simulate.c - `growphase simulate`: the full nonlinear model integrated in
+ * time on a material mesh (src/stepper/), rows of L(t) as CSV, field snapshots,
+ * and a summary (regime, fitted rates, cost) as a table or JSON.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "growphase/gp_closed.h"
+#include "growphase/gp_model.h"
+#include "growphase/gp_status.h"
+#include "growphase/gp_stepper.h"
+
+static const char usage_text[] =
+    "simulate name=value ... --t-end T [--scheme paper|accurate] [--dt DT] [--dx DX] [--tol TOL] "
+    "[--every DT_OUT] [--out FILE.csv|-] [--fields FILE.csv] [--json] [--force]";
+
+typedef struct fields_writer {
+  cli_atomic a;
+  int open;
+  int two;
+  double *x, *u, *v, *rho;
+  int cap;
+} fields_writer;
+
+static int write_fields_header(FILE *f) { return fprintf(f, "t,node,x,u,v,rho\n") < 0; }
+
+static int snapshot(gp_stepper *s, double t, void *ud) {
+  fields_writer *w = ud;
+  FILE *f = w->a.f;
+  if (!s) { /* a new mesh level of the accurate scheme: start the file again */
+    fflush(f);
+    if (ftruncate(fileno(f), 0) != 0)
+      return 1;
+    rewind(f);
+    return write_fields_header(f);
+  }
+  gp_stepper_state st;
+  if (gp_stepper_get(s, &st))
+    return 1;
+  if (st.nodes > w->cap) {
+    int cap = 2 * st.nodes;
+    double *p[4];
+    double **q[4] = {&w->x, &w->u, &w->v, &w->rho};
+    for (int k = 0; k < 4; k++) {
+      p[k] = realloc(*q[k], (size_t)cap * sizeof(double));
+      if (!p[k])
+        return 1;
+      *q[k] = p[k];
+    }
+    w->cap = cap;
+  }
+  int n;
+  if (gp_stepper_fields(s, w->x, w->u, w->v, w->rho, &n))
+    return 1;
+  char bt[32], b1[32], b2[32], b3[32], b4[32];
+  cli_num(bt, sizeof bt, t);
+  for (int i = 0; i < n; i++) {
+    cli_num(b1, sizeof b1, w->x[i]);
+    cli_num(b2, sizeof b2, w->u[i]);
+    cli_num(b3, sizeof b3, w->v[i]);
+    if (isnan(w->rho[i]))
+      snprintf(b4, sizeof b4, "%s", "");
+    else
+      cli_num(b4, sizeof b4, w->rho[i]);
+    if (fprintf(f, "%s,%d,%s,%s,%s,%s\n", bt, i, b1, b2, b3, b4) < 0)
+      return 1;
+  }
+  return 0;
+}
+
+static int write_rows(FILE *f, const gp_stepper_traj *tr, int two, int accurate) {
+  fprintf(f, "t,L,dLdt%s%s\n", two ? ",L_l,L_r" : "", accurate ? ",L_err" : "");
+  char b[5][32];
+  for (size_t i = 0; i < tr->n; i++) {
+    cli_num(b[0], 32, tr->t[i]);
+    cli_num(b[1], 32, tr->L[i]);
+    cli_num(b[2], 32, tr->dLdt[i]);
+    fprintf(f, "%s,%s,%s", b[0], b[1], b[2]);
+    if (two) {
+      cli_num(b[3], 32, tr->L_l[i]);
+      cli_num(b[4], 32, tr->L_r[i]);
+      fprintf(f, ",%s,%s", b[3], b[4]);
+    }
+    if (accurate) {
+      if (isnan(tr->L_err[i]))
+        fprintf(f, ",");
+      else {
+        cli_num(b[0], 32, tr->L_err[i]);
+        fprintf(f, ",%s", b[0]);
+      }
+    }
+    fprintf(f, "\n");
+  }
+  return ferror(f) ? gp_error(GP_EIO, "writing the rows failed") : GP_OK;
+}
+
+static int num_or_null(gp_result *r, const char *name, double v) {
+  return isfinite(v) ? gp_result_num(r, name, v) : gp_result_null(r, name);
+}
+
+static int parse_pos(const char *opt, const char *txt, double *v) {
+  char *end;
+  *v = strtod(txt, &end);
+  if (*end || !isfinite(*v) || !(*v > 0))
+    return cli_usage_error("simulate: %s %s must be a finite number > 0", opt, txt);
+  return 0;
+}
+
+int cmd_simulate(int argc, char **argv) {
+  gp_stepper_opts o;
+  gp_stepper_opts_init(&o);
+  const char *out = NULL, *fields = NULL;
+  int json = 0;
+  gp_params p;
+  gp_params_init(&p);
+  for (int i = 1; i < argc; i++) {
+    const char *a = argv[i];
+    int more = i + 1 < argc;
+    double val;
+    if (strcmp(a, "--t-end") == 0 && more) {
+      if (parse_pos(a, argv[++i], &val))
+        return 2;
+      o.t_end = val;
+    } else if (strcmp(a, "--dt") == 0 && more) {
+      if (parse_pos(a, argv[++i], &val))
+        return 2;
+      o.dt = val;
+    } else if (strcmp(a, "--dx") == 0 && more) {
+      if (parse_pos(a, argv[++i], &val))
+        return 2;
+      o.dx = val;
+    } else if (strcmp(a, "--tol") == 0 && more) {
+      if (parse_pos(a, argv[++i], &val))
+        return 2;
+      o.tol = val;
+    } else if (strcmp(a, "--every") == 0 && more) {
+      if (parse_pos(a, argv[++i], &val))
+        return 2;
+      o.every = val;
+    } else if (strcmp(a, "--scheme") == 0 && more) {
+      const char *sc = argv[++i];
+      if (strcmp(sc, "paper") == 0)
+        o.scheme = GP_SCHEME_PAPER;
+      else if (strcmp(sc, "accurate") == 0)
+        o.scheme = GP_SCHEME_ACCURATE;
+      else
+        return cli_usage_error("simulate: --scheme %s: one of paper, accurate", sc);
+    } else if (strcmp(a, "--out") == 0 && more)
+      out = argv[++i];
+    else if (strcmp(a, "--fields") == 0 && more)
+      fields = argv[++i];
+    else if (strcmp(a, "--json") == 0)
+      json = 1;
+    else if (strcmp(a, "--force") == 0)
+      o.force = 1;
+    else if (a[0] == '-' && a[1] == '-')
+      return cli_usage_error("simulate: unknown or incomplete option %s\nusage: growphase %s", a, usage_text);
+    else if (!strchr(a, '='))
+      return cli_usage_error("simulate: '%s': scene files are not read yet; give the scene's parameters as "
+                             "name=value (see MODEL.md)\nusage: growphase %s",
+                             a, usage_text);
+    else {
+      const char *eq = strchr(a, '=');
+      char name[64];
+      size_t len = (size_t)(eq - a);
+      if (len > 0 && len < sizeof name) {
+        memcpy(name, a, len);
+        name[len] = '\0';
+        int id = gp_param_lookup(name);
+        if (id >= 0 && p.given[id])
+          return cli_usage_error("simulate: parameter %s is given twice", name);
+      }
+      int st = gp_params_assign(&p, a);
+      if (st)
+        return cli_fail(st);
+    }
+  }
+  if (isnan(o.t_end))
+    return cli_usage_error("simulate: give --t-end T (the end time, > 0)\nusage: growphase %s", usage_text);
+  gp_model m;
+  int st = gp_model_from_params(&p, &m, 1, 0);
+  if (st)
+    return cli_fail(st);
+  if (m.d != 1)
+    return cli_usage_error("simulate: the time-stepper is one-dimensional; d = %d is not supported", m.d);
+  if (m.drive == GP_DRIVE_ACTIVE) {
+    (void)gp_par(&p, GP_P_KAPPA);
+    (void)gp_par(&p, GP_P_D);
+    if (m.D > 0)
+      (void)gp_par(&p, GP_P_RHO_BC);
+  }
+
+  fields_writer fw;
+  memset(&fw, 0, sizeof fw);
+  fw.two = m.nparts == 2;
+  if (fields) {
+    if ((st = cli_atomic_open(&fw.a, fields)))
+      return cli_fail(st);
+    fw.open = 1;
+    write_fields_header(fw.a.f);
+  }
+  gp_stepper_traj tr;
+  gp_stepper_traj_init(&tr);
+  st = gp_stepper_run(&m, &o, &tr, fields ? snapshot : NULL, &fw);
+  free(fw.x);
+  free(fw.u);
+  free(fw.v);
+  free(fw.rho);
+  if (st) {
+    if (fw.open)
+      cli_atomic_abort(&fw.a);
+    gp_stepper_traj_free(&tr);
+    int code = cli_fail(st);
+    if (st == GP_EUNSTABLE)
+      fprintf(stderr, "growphase: no output files were written\n");
+    return code;
+  }
+  gp_stepper_summary sum;
+  st = gp_stepper_analyse(&tr, &sum);
+  if (st) {
+    if (fw.open)
+      cli_atomic_abort(&fw.a);
+    gp_stepper_traj_free(&tr);
+    return cli_fail(st);
+  }
+  int accurate = o.scheme == GP_SCHEME_ACCURATE;
+  if (out) {
+    if (strcmp(out, "-") == 0)
+      st = write_rows(stdout, &tr, fw.two, accurate);
+    else {
+      cli_atomic a;
+      if (!(st = cli_atomic_open(&a, out))) {
+        st = write_rows(a.f, &tr, fw.two, accurate);
+        if (st)
+          cli_atomic_abort(&a);
+        else
+          st = cli_atomic_commit(&a);
+      }
+    }
+  }
+  if (!st && fw.open) {
+    st = cli_atomic_commit(&fw.a);
+    fw.open = 0;
+  }
+  if (st) {
+    if (fw.open)
+      cli_atomic_abort(&fw.a);
+    gp_stepper_traj_free(&tr);
+    return cli_fail(st);
+  }
+
+  gp_result r;
+  gp_result_init(&r, "simulate");
+  double emax = NAN;
+  if (accurate) {
+    emax = 0;
+    for (size_t i = 0; i < tr.n; i++)
+      if (!isnan(tr.L_err[i]))
+        emax = fmax(emax, tr.L_err[i]);
+  }
+  const gp_part *p0 = &m.part[0];
+  int e = 0;
+  e |= gp_result_word(&r, "regime", gp_outcome_name(sum.regime));
+  e |= gp_result_num(&r, "t_end", tr.t[tr.n - 1]);
+  e |= gp_result_num_err(&r, "L_final", sum.L_final, emax);
+  if (m.nparts == 2) {
+    e |= gp_result_num(&r, "L_l_final", tr.L_l[tr.n - 1]);
+    e |= gp_result_num(&r, "L_r_final", tr.L_r[tr.n - 1]);
+    e |= gp_result_num(&r, "fraction_l_final", tr.L_l[tr.n - 1] / sum.L_final);
+  }
+  e |= gp_result_num(&r, "dLdt_final", sum.dLdt_final);
+  e |= num_or_null(&r, "relaxation_rate", sum.relaxation_rate);
+  e |= num_or_null(&r, "growth_rate", sum.growth_rate);
+  e |= num_or_null(&r, "growth_exponent", sum.growth_exponent);
+  e |= num_or_null(&r, "oscillation_period", sum.oscillation_period);
+  if (sum.oscillation_decays < 0)
+    e |= gp_result_null(&r, "oscillation_decays");
+  else
+    e |= gp_result_bool(&r, "oscillation_decays", sum.oscillation_decays);
+  e |= gp_result_num(&r, "dLdt_sign_changes", sum.crossings);
+  /* the analytic values beside the numbers */
+  gp_regime reg = gp_model_regime(&m, NULL, NULL);
+  e |= gp_result_word(&r, "analytic_regime", gp_regime_name(reg));
+  if (m.nparts == 1 && reg == GP_REGIME_DETERMINATE) {
+    double lam;
+    if (!gp_model_steady_stretch(&m, 0, &lam))
+      e |= gp_result_num(&r, "L_star", lam * m.L0);
+    gp_relaxation rx;
+    if (!gp_closed_relaxation(p0, m.s, m.L0, 1, &rx))
+      e |= gp_result_num(&r, "relaxation_rate_S3", -rx.rate);
+  } else if (m.nparts == 1 && reg == GP_REGIME_INDETERMINATE) {
+    double dLdt, asym;
+    if (!gp_closed_growth_rate(p0, m.s, sum.L_final, &dLdt, &asym)) {
+      e |= gp_result_num(&r, "growth_rate_closed_form", dLdt);
+      e |= gp_result_num(&r, "growth_rate_asymptotic", asym);
+    }
+  }
+  e |= gp_result_num(&r, "steps", (double)tr.steps);
+  e |= gp_result_num(&r, "remeshes", (double)tr.remeshes);
+  e |= gp_result_num(&r, "velocity_solves", (double)tr.rhs_evals);
+  e |= gp_result_num(&r, "nodes_final", tr.nodes_final);
+  e |= gp_result_num(&r, "dx", tr.dx_used);
+  if (accurate) {
+    e |= gp_result_num(&r, "tol", tr.tol);
+    e |= gp_result_num(&r, "L_err_max", emax);
+    e |= gp_result_num(&r, "mesh_levels", tr.levels);
+  } else
+    e |= gp_result_num(&r, "dt", tr.dt_used);
+  e |= gp_result_num(&r, "seconds", tr.seconds);
+  r.seconds = tr.seconds;
+  snprintf(r.method, sizeof r.method, "%s",
+           accurate ? "time-stepper, accurate (rk8pd, P1 material mesh halved to tol)"
+                    : "time-stepper, paper (forward Euler, P1 material mesh, implicit diffusion)");
+  snprintf(r.assumptions, sizeof r.assumptions,
+           "1-D, initial u = 0, rho = rho0; regime read from the run up to t_end (see relaxation window)");
+  gp_stepper_traj_free(&tr);
+  if (e) {
+    gp_result_clear(&r);
+    return cli_fail(e);
+  }
+  for (int i = 0; i < GP_NPARAMS; i++)
+    if (p.given[i] && !p.used[i])
+      fprintf(stderr, "growphase: note: parameter %s was given but simulate does not use it\n",
+              gp_param_info_of(i)->name);
+  if (json)
+    st = cli_print_json(stdout, &r, &p);
+  else
+    cli_print_table(stdout, &r);
+  gp_result_clear(&r);
+  return st ? cli_fail(st) : 0;
+}

@@ -1,0 +1,412 @@
+/*
+ * cmd_sweep.c - `growphase sweep SCENE --vary name=FROM:TO:COUNT[:log] [--vary ...]
+ *               --quantity Q [name=value ...] [--out FILE.csv] [--resume] [--jobs J]`
+ *
+ * A grid over one or two parameters of any quantity of the `eval` table,
+ * evaluated in parallel with OpenMP and written as CSV with a header row, in
+ * grid order whatever the number of threads.  Rows are written whole (one
+ * write(2) each) and the file is fsync'ed after every chunk, so an
+ * interrupted sweep leaves only whole rows; --resume drops a partial last
+ * line, checks the header and continues after the last whole row.  A point
+ * that fails becomes a row with status "failed" and the message, never an
+ * invented value.  Quantities flagged GP_QUANTITY_SERIAL (ARPACK is not
+ * reentrant) are evaluated under one critical section.
+ */
+#include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "cli.h"
+#include "growphase/gp_closed.h"
+#include "growphase/gp_status.h"
+
+typedef struct axis {
+  int id;
+  double from, to;
+  long n;
+  int log;
+} axis;
+
+static volatile sig_atomic_t stop_signal;
+static void on_signal(int sig) { stop_signal = sig; }
+
+static double axis_value(const axis *a, long k) {
+  if (a->n == 1 || k == 0)
+    return a->from;
+  if (k == a->n - 1)
+    return a->to;
+  double f = (double)k / (double)(a->n - 1);
+  if (a->log)
+    return exp(log(a->from) + (log(a->to) - log(a->from)) * f);
+  /* weighted form: reproduces decimal grids (0.1, 0.2, ...) better than from + k h */
+  return (a->from * (double)(a->n - 1 - k) + a->to * (double)k) / (double)(a->n - 1);
+}
+
+static int parse_axis(const char *spec, axis *a) {
+  char name[64];
+  const char *eq = strchr(spec, '=');
+  size_t len = eq ? (size_t)(eq - spec) : 0;
+  if (!eq || len == 0 || len >= sizeof name)
+    return gp_error(GP_EINVAL, "--vary %s: expected NAME=FROM:TO:COUNT[:log]", spec);
+  memcpy(name, spec, len);
+  name[len] = '\0';
+  a->id = gp_param_lookup(name);
+  if (a->id < 0)
+    return gp_error(GP_EINVAL, "--vary: unknown parameter '%s'; known parameters: %s", name, gp_param_names());
+  char tail[16] = "";
+  int got = sscanf(eq + 1, "%lf:%lf:%ld:%15s", &a->from, &a->to, &a->n, tail);
+  if (got < 3 || !isfinite(a->from) || !isfinite(a->to) || a->n < 1 || a->n > 10000000)
+    return gp_error(GP_EINVAL, "--vary %s: expected NAME=FROM:TO:COUNT[:log] with finite FROM, TO and 1 <= COUNT <= 1e7",
+                    spec);
+  a->log = 0;
+  if (got == 4) {
+    if (strcmp(tail, "log"))
+      return gp_error(GP_EINVAL, "--vary %s: the optional fourth field must be 'log'", spec);
+    if (!(a->from > 0 && a->to > 0))
+      return gp_error(GP_EINVAL, "--vary %s: a log axis needs FROM > 0 and TO > 0", spec);
+    a->log = 1;
+  }
+  return GP_OK;
+}
+
+/* CSV field: quoted if it holds a comma, quote or newline. */
+static void csv_text(char *dst, size_t n, const char *s) {
+  if (!strpbrk(s, ",\"\n\r")) {
+    snprintf(dst, n, "%s", s);
+    return;
+  }
+  size_t o = 0;
+  if (o < n - 1)
+    dst[o++] = '"';
+  for (; *s && o + 3 < n; s++) {
+    char c = (*s == '\n' || *s == '\r') ? ' ' : *s;
+    if (c == '"')
+      dst[o++] = '"';
+    dst[o++] = c;
+  }
+  dst[o++] = '"';
+  dst[o] = '\0';
+}
+
+typedef struct sweep {
+  const gp_quantity *q;
+  gp_params base;
+  axis ax[2];
+  int nax;
+  long total;
+  char cols[GP_RESULT_MAX_OUT][GP_NAME_MAX]; /* output columns (numbers, words, bools) */
+  int ncols;
+} sweep;
+
+static void point_params(const sweep *sw, long i, gp_params *p, double vals[2]) {
+  *p = sw->base;
+  long k1 = sw->nax == 2 ? sw->ax[1].n : 1;
+  long idx[2] = {i / k1, i % k1};
+  for (int a = 0; a < sw->nax; a++) {
+    vals[a] = axis_value(&sw->ax[a], idx[a]);
+    gp_clear_error();
+  }
+}
+
+/* Evaluate point i into a freshly allocated CSV row (with newline). */
+static char *eval_row(const sweep *sw, long i) {
+  gp_params p;
+  double vals[2];
+  point_params(sw, i, &p, vals);
+  gp_result r;
+  gp_result_init(&r, sw->q->name);
+  int st = GP_OK;
+  for (int a = 0; a < sw->nax && !st; a++)
+    st = gp_params_set_value(&p, sw->ax[a].id, vals[a]);
+  if (!st) {
+    if (sw->q->flags & GP_QUANTITY_SERIAL) {
+#pragma omp critical(gp_serial_quantity)
+      st = sw->q->eval(&p, &r);
+    } else
+      st = sw->q->eval(&p, &r);
+  }
+  size_t cap = 256 + (size_t)sw->ncols * 40;
+  char *row = malloc(cap), buf[600];
+  if (!row)
+    return NULL;
+  size_t off = 0;
+  for (int a = 0; a < sw->nax; a++) {
+    cli_num(buf, sizeof buf, vals[a]);
+    off += (size_t)snprintf(row + off, cap - off, "%s,", buf);
+  }
+  off += (size_t)snprintf(row + off, cap - off, "%s", st ? "failed" : "ok");
+  for (int c = 0; c < sw->ncols; c++) {
+    const gp_out *o = st ? NULL : gp_result_get(&r, sw->cols[c]);
+    buf[0] = '\0';
+    if (o && o->kind == GP_OUT_NUM)
+      cli_num(buf, sizeof buf, o->num);
+    else if (o && o->kind == GP_OUT_WORD)
+      snprintf(buf, sizeof buf, "%s", o->word);
+    else if (o && o->kind == GP_OUT_BOOL)
+      snprintf(buf, sizeof buf, "%s", o->b ? "true" : "false");
+    off += (size_t)snprintf(row + off, cap - off, ",%s", buf);
+  }
+  char msg[700] = "";
+  if (st) {
+    char full[600];
+    snprintf(full, sizeof full, "%s: %s", gp_status_name(st), gp_last_error());
+    csv_text(msg, sizeof msg, full);
+  }
+  if (off + strlen(msg) + 3 > cap) {
+    char *bigger = realloc(row, off + strlen(msg) + 3);
+    if (!bigger) {
+      free(row);
+      gp_result_clear(&r);
+      return NULL;
+    }
+    row = bigger;
+    cap = off + strlen(msg) + 3;
+  }
+  snprintf(row + off, cap - off, ",%s\n", msg);
+  gp_result_clear(&r);
+  return row;
+}
+
+static int write_all(int fd, const char *s) {
+  size_t n = strlen(s);
+  while (n) {
+    ssize_t w = write(fd, s, n);
+    if (w < 0) {
+      if (errno == EINTR)
+        continue;
+      return -1;
+    }
+    s += w;
+    n -= (size_t)w;
+  }
+  return 0;
+}
+
+/* Read an existing sweep file: its header (empty if none) and the number of
+ * whole data rows; truncate a partial last line.  Returns -1 on error. */
+static long resume_scan(const char *path, char *header, size_t hsize) {
+  FILE *f = fopen(path, "r+");
+  if (!f)
+    return -1;
+  long rows = -1, good_end = 0;
+  char *line = NULL;
+  size_t cap = 0;
+  ssize_t n;
+  header[0] = '\0';
+  while ((n = getline(&line, &cap, f)) > 0) {
+    if (line[n - 1] != '\n')
+      break; /* a partial line: dropped */
+    if (rows < 0)
+      snprintf(header, hsize, "%s", line);
+    rows++;
+    good_end = ftell(f);
+  }
+  free(line);
+  fclose(f);
+  if (truncate(path, good_end) != 0)
+    return -1;
+  return rows < 0 ? 0 : rows;
+}
+
+int cmd_sweep(int argc, char **argv) {
+  const char *scene = NULL, *qname = NULL, *out = NULL;
+  int resume = 0, jobs = 1;
+  sweep sw;
+  memset(&sw, 0, sizeof sw);
+  char **assign = calloc((size_t)argc + 1, sizeof *assign);
+  int na = 0;
+  if (!assign)
+    return cli_usage_error("out of memory");
+  int st = GP_OK;
+  for (int i = 1; i < argc && !st; i++) {
+    if (!strcmp(argv[i], "--vary") && i + 1 < argc) {
+      if (sw.nax == 2)
+        st = gp_error(GP_EINVAL, "sweep: at most two --vary axes");
+      else
+        st = parse_axis(argv[++i], &sw.ax[sw.nax++]);
+    } else if (!strcmp(argv[i], "--quantity") && i + 1 < argc)
+      qname = argv[++i];
+    else if (!strcmp(argv[i], "--out") && i + 1 < argc)
+      out = argv[++i];
+    else if (!strcmp(argv[i], "--resume"))
+      resume = 1;
+    else if (!strcmp(argv[i], "--jobs") && i + 1 < argc) {
+      char *end;
+      long j = strtol(argv[++i], &end, 10);
+      if (*end || j < 1 || j > 1024)
+        st = gp_error(GP_EINVAL, "sweep: --jobs %s must be an integer from 1 to 1024", argv[i]);
+      jobs = (int)j;
+    } else if (argv[i][0] == '-' && argv[i][1] == '-')
+      st = gp_error(GP_EINVAL, "sweep: unknown or incomplete option %s (options: --vary NAME=FROM:TO:COUNT[:log], "
+                               "--quantity Q, --out FILE.csv, --resume, --jobs J)",
+                    argv[i]);
+    else if (!strchr(argv[i], '=') && !scene)
+      scene = argv[i];
+    else
+      assign[na++] = argv[i];
+  }
+  if (!st && !scene)
+    st = gp_error(GP_EINVAL, "sweep: name a scene (a file or a reference scene name)");
+  if (!st && sw.nax == 0)
+    st = gp_error(GP_EINVAL, "sweep: give at least one --vary NAME=FROM:TO:COUNT[:log]");
+  if (!st && !qname)
+    st = gp_error(GP_EINVAL, "sweep: give --quantity Q (one of %s)", gp_quantity_names());
+  if (!st && !(sw.q = gp_quantity_lookup(qname)))
+    st = gp_error(GP_EINVAL, "sweep: unknown quantity '%s'; known quantities: %s", qname, gp_quantity_names());
+  if (!st && resume && !out)
+    st = gp_error(GP_EINVAL, "sweep: --resume needs --out FILE.csv");
+  gp_scene sc;
+  if (!st)
+    st = cli_load_scene(scene, &sc);
+  if (!st) {
+    sw.base = sc.params;
+    for (int i = 0; i < na && !st; i++) {
+      const char *eq = strchr(assign[i], '=');
+      if (!eq) {
+        st = gp_error(GP_EINVAL, "sweep: unexpected argument '%s'", assign[i]);
+        break;
+      }
+      st = gp_params_assign(&sw.base, assign[i]);
+    }
+  }
+  free(assign);
+  if (!st && sw.nax == 2 && sw.ax[0].id == sw.ax[1].id)
+    st = gp_error(GP_EINVAL, "sweep: the two --vary axes name the same parameter");
+  if (st)
+    return cli_fail(st);
+  sw.total = sw.ax[0].n * (sw.nax == 2 ? sw.ax[1].n : 1);
+  if (sw.total > 100000000)
+    return cli_fail(gp_error(GP_EINVAL, "sweep: %ld points is more than the limit of 1e8", sw.total));
+
+  /* Output columns: from the first point that evaluates (the probe). */
+  for (long i = 0; i < sw.total && sw.ncols == 0; i++) {
+    gp_params p;
+    double vals[2];
+    point_params(&sw, i, &p, vals);
+    int ok = 1;
+    for (int a = 0; a < sw.nax && ok; a++)
+      ok = gp_params_set_value(&p, sw.ax[a].id, vals[a]) == GP_OK;
+    if (!ok)
+      continue;
+    gp_result r;
+    gp_result_init(&r, sw.q->name);
+    if (sw.q->eval(&p, &r) == GP_OK)
+      for (int k = 0; k < r.nout; k++)
+        if (r.out[k].kind != GP_OUT_ARRAY)
+          snprintf(sw.cols[sw.ncols++], GP_NAME_MAX, "%s", r.out[k].name);
+    gp_result_clear(&r);
+    if (i > 1000)
+      break;
+  }
+  char header[8192];
+  size_t off = 0;
+  for (int a = 0; a < sw.nax; a++)
+    off += (size_t)snprintf(header + off, sizeof header - off, "%s,", gp_param_info_of(sw.ax[a].id)->name);
+  off += (size_t)snprintf(header + off, sizeof header - off, "status");
+  for (int c = 0; c < sw.ncols; c++)
+    off += (size_t)snprintf(header + off, sizeof header - off, ",%s", sw.cols[c]);
+  snprintf(header + off, sizeof header - off, ",message\n");
+
+  int fd = STDOUT_FILENO;
+  long start = 0;
+  if (out) {
+    if (resume && access(out, F_OK) == 0) {
+      char old[8192];
+      long done = resume_scan(out, old, sizeof old);
+      if (done < 0)
+        return cli_fail(gp_error(GP_EIO, "sweep: cannot read %s to resume: %s", out, strerror(errno)));
+      if (old[0] && strcmp(old, header) != 0)
+        return cli_fail(gp_error(GP_EINVAL, "sweep: %s has a different header; it is not this sweep (remove it or "
+                                            "drop --resume)",
+                                 out));
+      start = done; /* whole data rows already written */
+      if (start > sw.total)
+        return cli_fail(gp_error(GP_EINVAL, "sweep: %s has %ld rows, more than this sweep's %ld points", out, start,
+                                 sw.total));
+      fd = open(out, O_WRONLY | O_APPEND);
+      if (fd >= 0 && !old[0] && write_all(fd, header) != 0)
+        fd = -1;
+    } else {
+      fd = open(out, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (fd >= 0 && write_all(fd, header) != 0)
+        fd = -1;
+    }
+    if (fd < 0)
+      return cli_fail(gp_error(GP_EIO, "sweep: cannot write %s: %s", out, strerror(errno)));
+  } else if (write_all(fd, header) != 0)
+    return cli_fail(gp_error(GP_EIO, "sweep: cannot write to stdout"));
+
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_signal;
+  sigaction(SIGINT, &sa, NULL);
+  sigaction(SIGTERM, &sa, NULL);
+#ifdef _OPENMP
+  omp_set_num_threads(jobs);
+#else
+  if (jobs > 1)
+    fprintf(stderr, "growphase: note: built without OpenMP; --jobs %d runs serially\n", jobs);
+#endif
+  int tty = isatty(STDERR_FILENO) && out;
+  long chunk = 8L * jobs;
+  char **rows = calloc((size_t)chunk, sizeof *rows);
+  if (!rows)
+    return cli_fail(gp_error(GP_ENOMEM, "sweep: out of memory"));
+  long failed = 0;
+  int io_error = 0;
+  for (long c0 = start; c0 < sw.total && !stop_signal && !io_error; c0 += chunk) {
+    long c1 = c0 + chunk < sw.total ? c0 + chunk : sw.total;
+#pragma omp parallel for schedule(dynamic, 1)
+    for (long i = c0; i < c1; i++)
+      rows[i - c0] = stop_signal ? NULL : eval_row(&sw, i);
+    for (long i = c0; i < c1; i++) {
+      char *rw = rows[i - c0];
+      rows[i - c0] = NULL;
+      if (!rw || stop_signal) {
+        free(rw);
+        if (!stop_signal)
+          io_error = 2;
+        continue;
+      }
+      if (strstr(rw, ",failed,"))
+        failed++;
+      if (!io_error && write_all(fd, rw) != 0)
+        io_error = 1;
+      free(rw);
+    }
+    if (out && fsync(fd) != 0)
+      io_error = 1;
+    if (tty) {
+      int w = 40, done = (int)(w * (double)c1 / (double)sw.total);
+      fprintf(stderr, "\r[%.*s%*s] %ld/%ld", done, "########################################", w - done, "", c1, sw.total);
+    }
+  }
+  if (tty)
+    fprintf(stderr, "\n");
+  free(rows);
+  if (out && close(fd) != 0)
+    io_error = 1;
+  if (io_error == 1)
+    return cli_fail(gp_error(GP_EIO, "sweep: write to %s failed: %s", out ? out : "stdout", strerror(errno)));
+  if (io_error == 2)
+    return cli_fail(gp_error(GP_ENOMEM, "sweep: out of memory"));
+  if (stop_signal) {
+    fprintf(stderr, "growphase: interrupted by signal %d: %s holds whole rows only; rerun with --resume to continue\n",
+            (int)stop_signal, out ? out : "the output");
+    return 128 + (int)stop_signal;
+  }
+  if (failed)
+    fprintf(stderr, "growphase: note: %ld of %ld points failed (rows with status failed name the reason)\n", failed,
+            sw.total);
+  return 0;
+}

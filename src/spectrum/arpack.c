@@ -1,0 +1,264 @@
+/*
+ * arpack.c - the K eigenvalues of the Galerkin pencil nearest a real shift
+ * sigma by ARPACK shift-invert (Lehoucq, Sorensen and Yang, ARPACK Users'
+ * Guide, SIAM 1998, Sec. 3.2 and 4.2).
+ *
+ * Symmetric-definite pencils: dsaupd/dseupd, bmat = 'G', mode 3,
+ * OP = (A - sigma B)^{-1} B in the B inner product; with the translation
+ * deflated and sigma >= 0, sigma B - A = K_E + sigma B is positive definite
+ * and factored once by Cholesky (dpotrf).  General pencils: dnaupd/dneupd,
+ * bmat = 'I', mode 1 on OP = (A - sigma B)^{-1} B (LU, dgetrf), whose
+ * eigenvalues theta give mu = sigma + 1/theta.  The factorisation is the
+ * O(n^3/3) "plan"; every Arnoldi step costs O(n^2).
+ *
+ * ARPACK's iparam/ipntr slots are named below; every info code is turned
+ * into the sentence of its documentation.  ARPACK is not reentrant.
+ */
+#include <arpack.h>
+#include <stdint.h>
+#include <cblas.h>
+#include <lapacke.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "growphase/gp_spectrum.h"
+#include "growphase/gp_status.h"
+#include "spectrum/spectrum_impl.h"
+
+enum { IP_ISHIFT = 0, IP_MAXITER = 2, IP_NCONV = 4, IP_MODE = 6, IP_NUMOP = 8 };
+enum { PT_X = 0, PT_Y = 1, PT_BX = 2 };
+
+void gp_spectrum_arpack_defaults(gp_spectrum_arpack_opts *o) {
+  memset(o, 0, sizeof *o);
+  o->maxiter = 3000;
+  o->tol = 0;
+  o->sigma = 0;
+}
+
+static const char *aupd_info(int info) {
+  switch (info) {
+  case 1:
+    return "the maximum number of restarts was taken; raise maxiter or ncv";
+  case 3:
+    return "no shifts could be applied during a restart cycle; raise ncv relative to nev";
+  case -1:
+    return "N must be positive";
+  case -2:
+    return "NEV must be positive";
+  case -3:
+    return "NCV must exceed NEV (by 2 for the non-symmetric solver) and be at most N";
+  case -4:
+    return "the maximum number of restarts must be positive";
+  case -7:
+    return "the private work array WORKL is too short";
+  case -8:
+    return "the eigenvalue calculation of the small projected matrix failed";
+  case -9:
+    return "the starting vector is zero";
+  case -9999:
+    return "an Arnoldi factorisation could not be built; raise ncv";
+  default:
+    return "an ARPACK input error";
+  }
+}
+
+static const char *eupd_info(int info) {
+  switch (info) {
+  case -14:
+    return "no Ritz value converged to the requested accuracy; raise maxiter or ncv, or loosen tol";
+  case -15:
+    return "howmny/select/nev are inconsistent with the factorisation";
+  case 1:
+    return "the Schur form could not be reordered (dtrsen); raise ncv";
+  default:
+    return "an ARPACK input error in the post-processing";
+  }
+}
+
+/* Deterministic starting vector (reproducible results). */
+static void start_vector(double *r, int n) {
+  uint64_t x = 0x9E3779B97F4A7C15ull;
+  for (int i = 0; i < n; i++) {
+    x ^= x << 13, x ^= x >> 7, x ^= x << 17;
+    r[i] = 0.5 + (double)(x >> 11) * 0x1p-53;
+  }
+}
+
+int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, gp_spectrum_arpack_opts *o, gp_spectrum_eig *out,
+                             int *nout) {
+  int n = s->dim;
+  size_t nn = (size_t)n * (size_t)n;
+  int extra = s->extra_neutral;
+  int nev = o->nev > 0 ? o->nev : (s->symmetric ? K : K + 1) + extra; /* +1: a complex pair is not split */
+  if (K < 1)
+    return gp_error(GP_EINVAL, "spectrum: number of modes K = %d must be >= 1", K);
+  int ncv = o->ncv > 0 ? o->ncv : (2 * nev + 1 > 20 ? 2 * nev + 1 : 20);
+  if (ncv > n)
+    ncv = n;
+  if (nev >= ncv - (s->symmetric ? 0 : 1))
+    return gp_error(GP_EINVAL,
+                    "spectrum: ARPACK needs %s nev = %d (pencil dimension %d); raise --basis or use --solver dense",
+                    s->symmetric ? "ncv > nev for" : "ncv >= nev + 2 for", nev, n);
+  double sigma = o->sigma;
+  o->nev = nev;
+  if (extra && sigma == 0) /* A is singular: shift off the neutral mode, which is then dropped */
+    sigma = -1e-6 * gp_spectrum_fnorm(s->A, n) / gp_spectrum_fnorm(s->B, n);
+  o->sigma = sigma;
+  if (s->symmetric && sigma < 0)
+    return gp_error(GP_EINVAL, "spectrum: ARPACK shift sigma = %g must be >= 0 for the symmetric pencil", sigma);
+
+  double nA = gp_spectrum_fnorm(s->A, n), nB = gp_spectrum_fnorm(s->B, n);
+  double *F = malloc(nn * sizeof *F);
+  lapack_int *piv = s->symmetric ? NULL : malloc((size_t)n * sizeof *piv);
+  int lworkl = s->symmetric ? ncv * (ncv + 8) : 3 * ncv * ncv + 6 * ncv;
+  double *resid = malloc((size_t)n * sizeof *resid), *v = malloc((size_t)n * ncv * sizeof *v),
+         *workd = malloc(3 * (size_t)n * sizeof *workd), *workl = malloc((size_t)lworkl * sizeof *workl),
+         *tmp = malloc(5 * (size_t)n * sizeof *tmp), *dr = malloc(2 * (size_t)(nev + 1) * sizeof *dr),
+         *z = malloc((size_t)n * (nev + 1) * sizeof *z), *workev = malloc(3 * (size_t)ncv * sizeof *workev);
+  a_int *select = calloc((size_t)ncv, sizeof *select);
+  int st = GP_OK;
+  if (!F || (!s->symmetric && !piv) || !resid || !v || !workd || !workl || !tmp || !dr || !z || !workev || !select) {
+    st = gp_error(GP_ENOMEM, "spectrum: no memory for ARPACK (dimension %d, ncv %d)", n, ncv);
+    goto done;
+  }
+  /* F = sigma B - A (symmetric: Cholesky) or A - sigma B (LU). */
+  for (size_t k = 0; k < nn; k++)
+    F[k] = s->symmetric ? sigma * s->B[k] - s->A[k] : s->A[k] - sigma * s->B[k];
+  lapack_int info = s->symmetric ? LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'U', n, F, n)
+                                 : LAPACKE_dgetrf(LAPACK_COL_MAJOR, n, n, F, n, piv);
+  if (info != 0) {
+    st = gp_error(GP_ELAPACK, "spectrum: %s of A - sigma B failed (info = %d): sigma = %g is an eigenvalue or the "
+                              "pencil is singular; choose another shift",
+                  s->symmetric ? "dpotrf" : "dgetrf", (int)info, sigma);
+    goto done;
+  }
+  a_int iparam[11] = {0}, ipntr[14] = {0};
+  iparam[IP_ISHIFT] = 1;
+  iparam[IP_MAXITER] = o->maxiter;
+  iparam[IP_MODE] = s->symmetric ? 3 : 1;
+  a_int ido = 0, ainfo = 1;
+  start_vector(resid, n);
+  const char *bmat = s->symmetric ? "G" : "I";
+  for (;;) {
+    if (s->symmetric)
+      dsaupd_c(&ido, bmat, n, "LM", nev, o->tol, resid, ncv, v, n, iparam, ipntr, workd, workl, lworkl, &ainfo);
+    else
+      dnaupd_c(&ido, bmat, n, "LM", nev, o->tol, resid, ncv, v, n, iparam, ipntr, workd, workl, lworkl, &ainfo);
+    if (ido == 99)
+      break;
+    double *x = workd + ipntr[PT_X] - 1, *y = workd + ipntr[PT_Y] - 1;
+    if (ido == 2) { /* y = B x */
+      cblas_dgemv(CblasColMajor, CblasNoTrans, n, n, 1.0, s->B, n, x, 1, 0.0, y, 1);
+    } else if (ido == -1 || ido == 1) { /* y = (A - sigma B)^{-1} B x */
+      const double *bx = x;
+      if (s->symmetric && ido == 1) {
+        bx = workd + ipntr[PT_BX] - 1;
+      } else {
+        cblas_dgemv(CblasColMajor, CblasNoTrans, n, n, 1.0, s->B, n, x, 1, 0.0, tmp, 1);
+        bx = tmp;
+      }
+      memmove(y, bx, (size_t)n * sizeof *y);
+      if (s->symmetric) {
+        LAPACKE_dpotrs(LAPACK_COL_MAJOR, 'U', n, 1, F, n, y, n);
+        cblas_dscal(n, -1.0, y, 1); /* (A - sigma B)^{-1} = -(sigma B - A)^{-1} */
+      } else {
+        LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', n, 1, F, n, piv, y, n);
+      }
+    } else {
+      st = gp_error(GP_EARPACK, "spectrum: ARPACK requested an unsupported operation (ido = %d)", (int)ido);
+      goto done;
+    }
+  }
+  o->iters = iparam[IP_MAXITER];
+  o->nconv = iparam[IP_NCONV];
+  if (ainfo < 0 || (ainfo == 1 && iparam[IP_NCONV] < nev)) {
+    st = gp_error(GP_EARPACK,
+                  "spectrum: ARPACK %s: info = %d: %s (%d of %d wanted Ritz values converged after %d restarts, "
+                  "ncv = %d)",
+                  s->symmetric ? "dsaupd" : "dnaupd", (int)ainfo, aupd_info(ainfo), (int)iparam[IP_NCONV], nev,
+                  (int)iparam[IP_MAXITER], ncv);
+    goto done;
+  }
+  a_int einfo = 0;
+  double *di = dr + nev + 1;
+  if (s->symmetric)
+    dseupd_c(1, "A", select, dr, z, n, sigma, bmat, n, "LM", nev, o->tol, resid, ncv, v, n, iparam, ipntr, workd,
+             workl, lworkl, &einfo);
+  else
+    dneupd_c(1, "A", select, dr, di, z, n, sigma, 0.0, workev, bmat, n, "LM", nev, o->tol, resid, ncv, v, n, iparam,
+             ipntr, workd, workl, lworkl, &einfo);
+  if (einfo != 0) {
+    st = gp_error(GP_EARPACK, "spectrum: ARPACK %s: info = %d: %s (%d of %d converged)",
+                  s->symmetric ? "dseupd" : "dneupd", (int)einfo, eupd_info(einfo), (int)iparam[IP_NCONV], nev);
+    goto done;
+  }
+  int nconv = iparam[IP_NCONV];
+  o->nconv = nconv;
+  if (nconv > nev + 1)
+    nconv = nev + 1;
+  /* Collect (mu, vector) pairs. */
+  gp_spectrum_eig *e = malloc((size_t)(nconv + 1) * sizeof *e);
+  int *col = malloc((size_t)(nconv + 1) * sizeof *col), *cj = malloc((size_t)(nconv + 1) * sizeof *cj);
+  if (!e || !col || !cj) {
+    free(e), free(col), free(cj);
+    st = gp_error(GP_ENOMEM, "spectrum: no memory for the Ritz pairs");
+    goto done;
+  }
+  int m = 0;
+  for (int j = 0; j < nconv; j++) {
+    double mr, mi;
+    if (s->symmetric) {
+      mr = dr[j], mi = 0; /* dseupd returns the eigenvalues of the pencil in mode 3 */
+    } else {
+      double tr = dr[j], ti = di[j], t2 = tr * tr + ti * ti; /* mu = sigma + 1/theta */
+      mr = sigma + tr / t2;
+      mi = ti == 0 ? 0.0 : -ti / t2;
+    }
+    e[m].re = mr, e[m].im = mi, e[m].drift = NAN, e[m].resolved = 0;
+    col[m] = j;
+    cj[m] = 0;
+    if (!s->symmetric && di[j] != 0) {
+      if (j + 1 >= nconv) /* an unpaired half of a complex pair: drop it */
+        break;
+      cj[m] = 1; /* z(:, j) + i z(:, j + 1) belongs to theta_j */
+      m++;
+      e[m] = e[m - 1];
+      e[m].im = -mi;
+      col[m] = j;
+      cj[m] = -1;
+      j++;
+    }
+    m++;
+  }
+  for (int j = 0; j < m; j++) {
+    const double *xr = z + (size_t)col[j] * n, *xi = NULL;
+    if (cj[j]) {
+      for (int r = 0; r < n; r++)
+        tmp[4 * (size_t)n + r] = cj[j] * z[(size_t)(col[j] + 1) * n + r];
+      xi = tmp + 4 * (size_t)n;
+    }
+    e[j].residual = gp_spectrum_residual(s->A, s->B, n, nA, nB, e[j].re, e[j].im, xr, xi, tmp);
+  }
+  if (extra && m > 0) { /* drop the exact neutral mode */
+    int jmin = 0;
+    for (int j = 1; j < m; j++)
+      if (hypot(e[j].re, e[j].im) < hypot(e[jmin].re, e[jmin].im))
+        jmin = j;
+    e[jmin] = e[--m];
+  }
+  gp_spectrum_sort(e, m);
+  int k = m < K ? m : K;
+  if (k < K && m < K) {
+    st = gp_error(GP_EARPACK, "spectrum: ARPACK returned %d of the %d modes asked for; raise ncv or use --solver "
+                              "dense",
+                  k, K);
+  }
+  memcpy(out, e, (size_t)k * sizeof *e);
+  *nout = k;
+  free(e), free(col), free(cj);
+done:
+  free(F), free(piv), free(resid), free(v), free(workd), free(workl), free(tmp), free(dr), free(z), free(workev),
+      free(select);
+  return st;
+}

@@ -1,0 +1,194 @@
+/*
+ * run.c - whole runs of the material-mesh stepper: output rows every DT_OUT,
+ * and for the accurate scheme the control of the spatial error.
+ *
+ * Accurate scheme: the time error is held far below tol by the embedded
+ * Dormand-Prince 8(5,3) pair (gsl_odeiv2_step_rk8pd; Hairer, Norsett & Wanner,
+ * "Solving ODEs I", II.5 and II.10).  The P1 space discretisation is second
+ * order, so L_h - L = C h^2 + O(h^4) and |L_h - L_{h/2}|/3 estimates the error
+ * of L_{h/2} (Richardson; Hairer-Norsett-Wanner II.9).  The run is repeated on
+ * meshes halved until that estimate is below tol at every output time; the
+ * rows of the finest run are returned, with the estimate in L_err.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "growphase/gp_status.h"
+#include "growphase/gp_stepper.h"
+
+void gp_stepper_traj_init(gp_stepper_traj *tr) {
+  memset(tr, 0, sizeof *tr);
+  tr->dx_used = tr->dt_used = tr->tol = NAN;
+}
+
+void gp_stepper_traj_free(gp_stepper_traj *tr) {
+  free(tr->t);
+  free(tr->L);
+  free(tr->dLdt);
+  free(tr->L_l);
+  free(tr->L_r);
+  free(tr->L_err);
+  gp_stepper_traj_init(tr);
+}
+
+static int traj_reserve(gp_stepper_traj *tr, size_t cap) {
+  double **a[] = {&tr->t, &tr->L, &tr->dLdt, &tr->L_l, &tr->L_r, &tr->L_err};
+  for (size_t k = 0; k < sizeof a / sizeof a[0]; k++) {
+    double *p = realloc(*a[k], cap * sizeof(double));
+    if (!p)
+      return gp_error(GP_ENOMEM, "no memory for %zu output rows", cap);
+    *a[k] = p;
+  }
+  tr->cap = cap;
+  return GP_OK;
+}
+
+static int traj_push(gp_stepper_traj *tr, const gp_stepper_state *st) {
+  if (tr->n == tr->cap) {
+    int e = traj_reserve(tr, tr->cap ? 2 * tr->cap : 1024);
+    if (e)
+      return e;
+  }
+  size_t i = tr->n++;
+  tr->t[i] = st->t;
+  tr->L[i] = st->L;
+  tr->dLdt[i] = st->dLdt;
+  tr->L_l[i] = st->L_l;
+  tr->L_r[i] = st->L_r;
+  tr->L_err[i] = NAN;
+  return GP_OK;
+}
+
+static double now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* One run at the options' dx (and dt); rows into tr (emptied first). */
+static int run_once(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj *tr, gp_stepper_snapshot_fn snap,
+                    void *ud) {
+  long cap;
+  int st = gp_stepper_nodes_needed(m, o, &cap);
+  if (st)
+    return st;
+  gp_stepper *s = gp_stepper_alloc((int)cap);
+  if (!s)
+    return gp_error(GP_ENOMEM, "no memory for a %ld-node stepper workspace", cap);
+  tr->n = 0;
+  tr->failed = 0;
+  tr->message[0] = '\0';
+  st = gp_stepper_init(s, m, o);
+  if (st) {
+    gp_stepper_free(s);
+    return st;
+  }
+  const gp_stepper_opts *ro = gp_stepper_options(s);
+  gp_stepper_state ss;
+  st = gp_stepper_get(s, &ss);
+  if (!st)
+    st = traj_push(tr, &ss);
+  if (!st && snap && snap(s, 0.0, ud))
+    st = gp_error(GP_EINTR, "stopped by the snapshot writer at t = 0");
+  long nout = (long)ceil(ro->t_end / ro->every - 1e-9);
+  for (long k = 1; k <= nout && !st; k++) {
+    double tk = k == nout ? ro->t_end : (double)k * ro->every;
+    st = gp_stepper_advance(s, tk);
+    int st2 = gp_stepper_get(s, &ss);
+    if (st == GP_EUNSTABLE) {
+      /* keep the last good state as the final row */
+      tr->failed = 1;
+      snprintf(tr->message, sizeof tr->message, "%s", gp_last_error());
+      if (!st2 && ss.t > tr->t[tr->n - 1])
+        traj_push(tr, &ss);
+      gp_error(GP_EUNSTABLE, "%s", tr->message);
+      break;
+    }
+    if (!st)
+      st = st2;
+    if (!st)
+      st = traj_push(tr, &ss);
+    if (!st && snap && snap(s, ss.t, ud))
+      st = gp_error(GP_EINTR, "stopped by the snapshot writer at t = %g", ss.t);
+  }
+  gp_stepper_get(s, &ss);
+  tr->steps += ss.steps;
+  tr->remeshes += ss.remeshes;
+  tr->rhs_evals += ss.rhs_evals;
+  tr->nodes_final = ss.nodes;
+  tr->dx_used = ro->dx;
+  tr->dt_used = ro->scheme == GP_SCHEME_PAPER ? ro->dt : NAN;
+  tr->tol = ro->tol;
+  gp_stepper_free(s);
+  return st;
+}
+
+int gp_stepper_run(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj *tr, gp_stepper_snapshot_fn snap,
+                   void *ud) {
+  double t0 = now();
+  gp_stepper_traj_free(tr);
+  int st;
+  if (o->scheme == GP_SCHEME_PAPER) {
+    st = run_once(m, o, tr, snap, ud);
+    tr->levels = 1;
+    tr->seconds = now() - t0;
+    return st;
+  }
+  /* accurate: mesh halving until the Richardson estimate meets tol */
+  gp_stepper_opts lo = *o;
+  double ell = m->part[0].ell;
+  if (m->nparts == 2 && m->part[1].ell < ell)
+    ell = m->part[1].ell;
+  if (isnan(lo.tol))
+    lo.tol = 1e-6 * m->L0;
+  if (isnan(lo.dx))
+    lo.dx = fmin(0.4 * ell, m->L0 / 8.0);
+  gp_stepper_traj prev;
+  gp_stepper_traj_init(&prev);
+  st = run_once(m, &lo, &prev, NULL, NULL);
+  tr->levels = 1;
+  long steps = prev.steps, rem = prev.remeshes, rhs = prev.rhs_evals;
+  for (int level = 1; !st && level < 14; level++) {
+    lo.dx *= 0.5;
+    if (snap && snap(NULL, -1.0, ud)) { /* a new level: the writer discards earlier snapshots */
+      st = gp_error(GP_EINTR, "stopped by the snapshot writer");
+      break;
+    }
+    gp_stepper_traj_free(tr);
+    st = run_once(m, &lo, tr, snap, ud);
+    tr->levels = level + 1;
+    steps += tr->steps;
+    rem += tr->remeshes;
+    rhs += tr->rhs_evals;
+    if (st && st != GP_EUNSTABLE)
+      break;
+    double emax = 0;
+    size_t nr = tr->n < prev.n ? tr->n : prev.n;
+    for (size_t i = 0; i < nr; i++) {
+      tr->L_err[i] = fabs(tr->L[i] - prev.L[i]) / 3.0;
+      if (tr->L_err[i] > emax)
+        emax = tr->L_err[i];
+    }
+    if (st)
+      break;
+    if (emax <= lo.tol)
+      break;
+    if (level == 13) {
+      st = gp_error(GP_ENOCONV, "the accurate scheme reached dx = %.3g with an estimated error %.3g in L above tol = %.3g",
+                    lo.dx, emax, lo.tol);
+      break;
+    }
+    gp_stepper_traj tmp = prev;
+    prev = *tr;
+    *tr = tmp;
+  }
+  gp_stepper_traj_free(&prev);
+  tr->steps = steps;
+  tr->remeshes = rem;
+  tr->rhs_evals = rhs;
+  tr->seconds = now() - t0;
+  return st;
+}

@@ -1,0 +1,751 @@
+/*
+ * stepper.c - the full 1-D model on a P1 mesh whose nodes are material points.
+ *
+ * Method: updated-Lagrangian P1 finite elements (Belytschko, Liu & Moran,
+ * "Nonlinear Finite Elements for Continua and Structures", Wiley 2000, ch. 4),
+ * as in the paper's Sec. S8, written in the material coordinate X.
+ *
+ * Derivation (confirms MODEL.md).  With x(X,t), lambda = d_X x and u = x - X,
+ * d_x u = 1 - 1/lambda and d_x v = d_t lambda/lambda, so the paper's stress
+ * sigma = E d_x u + eta d_x v - zeta f(rho) is
+ *   sigma = E (1 - 1/lambda) + (eta/lambda) d_X v - zeta f(rho),
+ * and d_x sigma = gamma v is d_X sigma = gamma lambda v.  Weak form with the
+ * stress condition sigma = sb at both ends (natural):
+ *   int (eta/lambda) v_X w_X + int gamma lambda v w
+ *     = sb (w(X_r) - w(X_l)) - int [E (1 - 1/lambda) - zeta f] w_X   for all w.
+ * With P1 v and lambda constant per element (nodes are material points, so
+ * lambda_e = (x_{e+1} - x_e)/(X_{e+1} - X_e) exactly) this is one symmetric
+ * positive-definite tridiagonal system per velocity evaluation (LAPACK dptsv).
+ * The friction term uses the consistent mass gamma lambda h [2 1; 1 2]/6, as
+ * FEniCS would; the active stress per element is the mean of nodal f.
+ * On the paper's moving mesh, u_i = x_i - X_i at every node, so its Eulerian
+ * P1 form on the current mesh is this same discrete system.
+ *
+ * Density: D_t rho = -rho d_x v + kappa rho (1 - rho/rho0) + D d_x^2 rho is,
+ * at fixed X, d_t(rho lambda) = lambda kappa rho (1 - rho/rho0) + D d_X((1/lambda) d_X rho).
+ * Discretised with a lumped (row-sum) mass: node i carries the cell content
+ * c_i = rho_i M_i of its dual cell M_i = (x_{i+1} - x_{i-1})/2, so dilution by
+ * the motion is exact (c_i is constant without turnover and diffusion: cell
+ * number is conserved to rounding, and rho stays positive), and diffusion is
+ * the P1 stiffness with flux D (rho_{e+1} - rho_e)/(x_{e+1} - x_e).  With D > 0
+ * and rho_bc = rho0 or zero the end nodes hold rho = rho_bc; with D = 0 the
+ * density needs no boundary condition and none is imposed.
+ *
+ * Paper scheme: forward Euler for the positions and the turnover, backward
+ * Euler for the diffusion (see gp_stepper_dt_limit for why it must be), and
+ * remeshing of each part to a uniform mesh (X and rho interpolated linearly,
+ * ends and interface kept) once an element exceeds dx.
+ */
+#include <float.h>
+#include <gsl/gsl_errno.h>
+#include <lapack.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "growphase/gp_status.h"
+#include "stepper/stepper_impl.h"
+
+/* Elements are built at dx/GP_BUILD_RATIO so that they stay below dx for a while. */
+#define GP_BUILD_RATIO 1.5
+
+void gp_stepper_opts_init(gp_stepper_opts *o) {
+  memset(o, 0, sizeof *o);
+  o->scheme = GP_SCHEME_PAPER;
+  o->dt = NAN;
+  o->dx = NAN;
+  o->tol = NAN;
+  o->t_end = NAN;
+  o->every = NAN;
+  o->lambda_init = 1.0;
+}
+
+gp_stepper *gp_stepper_alloc(int max_nodes) {
+  if (max_nodes < 3)
+    return NULL;
+  gp_stepper *s = calloc(1, sizeof *s);
+  if (!s)
+    return NULL;
+  size_t n = (size_t)max_nodes;
+  s->cap = max_nodes;
+  double **arr[] = {&s->X, &s->x, &s->c, &s->v, &s->rho, &s->fn, &s->M, &s->d,
+                    &s->e, &s->b, &s->xo, &s->co, &s->w1, &s->w2};
+  for (size_t k = 0; k < sizeof arr / sizeof arr[0]; k++) {
+    *arr[k] = malloc(n * sizeof(double));
+    if (!*arr[k]) {
+      gp_stepper_free(s);
+      return NULL;
+    }
+  }
+  s->y = malloc(2 * n * sizeof(double));
+  if (!s->y) {
+    gp_stepper_free(s);
+    return NULL;
+  }
+  return s;
+}
+
+static void ode_free(gp_stepper *s) {
+  if (s->ge)
+    gsl_odeiv2_evolve_free(s->ge);
+  if (s->gc)
+    gsl_odeiv2_control_free(s->gc);
+  if (s->gs)
+    gsl_odeiv2_step_free(s->gs);
+  s->ge = NULL;
+  s->gc = NULL;
+  s->gs = NULL;
+}
+
+void gp_stepper_free(gp_stepper *s) {
+  if (!s)
+    return;
+  ode_free(s);
+  free(s->X);
+  free(s->x);
+  free(s->c);
+  free(s->v);
+  free(s->rho);
+  free(s->fn);
+  free(s->M);
+  free(s->d);
+  free(s->e);
+  free(s->b);
+  free(s->xo);
+  free(s->co);
+  free(s->w1);
+  free(s->w2);
+  free(s->y);
+  free(s);
+}
+
+const gp_stepper_opts *gp_stepper_options(const gp_stepper *s) { return &s->o; }
+
+static double min_tau(const gp_model *m) {
+  double t = m->part[0].tau;
+  if (m->nparts == 2 && m->part[1].tau < t)
+    t = m->part[1].tau;
+  return t;
+}
+static double min_ell(const gp_model *m) {
+  double l = m->part[0].ell;
+  if (m->nparts == 2 && m->part[1].ell < l)
+    l = m->part[1].ell;
+  return l;
+}
+
+/* Dual-cell lengths M_i of the current positions. */
+static void dual_lengths(int n, const double *x, double *M) {
+  M[0] = 0.5 * (x[1] - x[0]);
+  for (int i = 1; i < n - 1; i++)
+    M[i] = 0.5 * (x[i + 1] - x[i - 1]);
+  M[n - 1] = 0.5 * (x[n - 1] - x[n - 2]);
+}
+
+/* Density and f at the nodes from the cell contents c and positions x. */
+static int nodal_density(gp_stepper *s, const double *x, const double *c) {
+  int n = s->n;
+  dual_lengths(n, x, s->M);
+  for (int i = 0; i < n; i++) {
+    double r = c[i] / s->M[i];
+    if (s->dirichlet && (i == 0 || i == n - 1))
+      r = s->rho_bc;
+    if (!isfinite(r))
+      return s->fault = 2;
+    if (r < 0)
+      return s->fault = 3;
+    s->rho[i] = r;
+    gp_regulation(r, s->m.rho_hat, s->m.rho_s, &s->fn[i], NULL);
+  }
+  return 0;
+}
+
+/* Velocity of the configuration (x, c) into v: one SPD tridiagonal solve.
+ * Returns 0, or a fault code (1 lambda <= 0, 2 not finite, 3 rho < 0, 4 LAPACK). */
+static int solve_velocity(gp_stepper *s, const double *x, const double *c, double *v) {
+  int n = s->n;
+  s->fault = 0;
+  if (s->active) {
+    int f = nodal_density(s, x, c);
+    if (f)
+      return f;
+  }
+  double *d = s->d, *e = s->e, *b = v;
+  const double zeta = s->m.zeta;
+  d[0] = 0.0;
+  b[0] = -s->sb;
+  for (int k = 0; k < n - 1; k++) {
+    const gp_part *p = &s->m.part[k < s->nel_l ? 0 : 1];
+    double h = s->X[k + 1] - s->X[k];
+    double dxe = x[k + 1] - x[k];
+    if (!(dxe > 0))
+      return s->fault = isfinite(dxe) ? 1 : 2;
+    double a = p->eta / dxe;          /* eta/(lambda h) */
+    double mm = p->gamma * dxe / 6.0; /* gamma lambda h / 6 */
+    double se = p->E * (dxe - h) / dxe;
+    if (s->active)
+      se -= zeta * 0.5 * (s->fn[k] + s->fn[k + 1]);
+    d[k] += a + 2.0 * mm;
+    d[k + 1] = a + 2.0 * mm;
+    e[k] = mm - a;
+    b[k] += se;
+    b[k + 1] = -se;
+  }
+  b[n - 1] += s->sb;
+  int nn = n, nrhs = 1, info = 0;
+  LAPACK_dptsv(&nn, &nrhs, d, e, b, &nn, &info);
+  s->rhs_evals++;
+  if (info != 0)
+    return s->fault = 4;
+  if (!isfinite(b[0]) || !isfinite(b[n - 1]))
+    return s->fault = 2;
+  return 0;
+}
+
+static const char *fault_text(int f) {
+  switch (f) {
+  case 1:
+    return "an element inverted (lambda <= 0)";
+  case 2:
+    return "a value became NaN or infinite";
+  case 3:
+    return "the density became negative";
+  case 4:
+    return "the velocity system was not positive definite (LAPACK dptsv info != 0)";
+  }
+  return "unknown fault";
+}
+
+/* Rate of the cell contents: turnover (and, when `with_diff`, diffusion) at (x, c)
+ * with velocity v and the nodal density already computed. */
+static void density_rate(gp_stepper *s, const double *x, const double *c, const double *v, double *dc,
+                         int with_diff) {
+  int n = s->n;
+  const double kap = s->m.kappa, r0 = s->m.rho0, D = s->m.D;
+  for (int i = 0; i < n; i++)
+    dc[i] = kap * c[i] * (1.0 - s->rho[i] / r0);
+  if (with_diff && D > 0) {
+    for (int k = 0; k < n - 1; k++) {
+      double F = D * (s->rho[k + 1] - s->rho[k]) / (x[k + 1] - x[k]);
+      dc[k] += F;
+      dc[k + 1] -= F;
+    }
+  }
+  if (s->dirichlet) { /* keep c = rho_bc M at the end nodes */
+    dc[0] = s->rho_bc * 0.5 * (v[1] - v[0]);
+    dc[n - 1] = s->rho_bc * 0.5 * (v[n - 1] - v[n - 2]);
+  }
+}
+
+/* Backward-Euler diffusion on the mesh x: given contents cs (after turnover),
+ * solve M rho + dt K rho = cs for rho (end nodes fixed if Dirichlet), set c = M rho. */
+static int implicit_diffusion(gp_stepper *s, const double *x, double *c, double dt) {
+  int n = s->n;
+  const double D = s->m.D;
+  dual_lengths(n, x, s->M);
+  if (!(D > 0)) {
+    return 0;
+  }
+  int lo = s->dirichlet ? 1 : 0, hi = s->dirichlet ? n - 2 : n - 1; /* unknown range */
+  int m = hi - lo + 1;
+  double *d = s->d, *e = s->e, *b = s->w1;
+  for (int i = lo; i <= hi; i++) {
+    double gl = i > 0 ? dt * D / (x[i] - x[i - 1]) : 0.0;
+    double gr = i < n - 1 ? dt * D / (x[i + 1] - x[i]) : 0.0;
+    d[i - lo] = s->M[i] + gl + gr;
+    if (i < hi)
+      e[i - lo] = -gr;
+    b[i - lo] = c[i];
+  }
+  if (s->dirichlet) {
+    b[0] += dt * D / (x[1] - x[0]) * s->rho_bc;
+    b[m - 1] += dt * D / (x[n - 1] - x[n - 2]) * s->rho_bc;
+  }
+  int nrhs = 1, info = 0;
+  LAPACK_dptsv(&m, &nrhs, d, e, b, &m, &info);
+  if (info != 0)
+    return s->fault = 4;
+  for (int i = lo; i <= hi; i++)
+    c[i] = s->M[i] * b[i - lo];
+  if (s->dirichlet) {
+    c[0] = s->rho_bc * s->M[0];
+    c[n - 1] = s->rho_bc * s->M[n - 1];
+  }
+  return 0;
+}
+
+/* Uniform mesh of [x0, x1] with `ne` elements written at nodes off..off+ne. */
+static void uniform(double *x, int off, int ne, double x0, double x1) {
+  for (int k = 0; k <= ne; k++)
+    x[off + k] = k == ne ? x1 : x0 + (x1 - x0) * ((double)k / ne);
+}
+
+static int elements_for(double len, double dx) {
+  double q = ceil(len * GP_BUILD_RATIO / dx - 1e-9);
+  return q < 2 ? 2 : (int)q;
+}
+
+/* Remesh each part to a uniform mesh at spacing <= dx/GP_BUILD_RATIO.  X and rho
+ * are interpolated linearly in the current position; ends and interface stay. */
+static int remesh(gp_stepper *s) {
+  int n = s->n;
+  int nparts = s->m.nparts;
+  int nodes_of[2][2] = {{0, s->nel_l}, {s->nel_l, n - 1}};
+  int ne[2] = {0, 0}, total = 0;
+  for (int p = 0; p < nparts; p++) {
+    double len = s->x[nodes_of[p][1]] - s->x[nodes_of[p][0]];
+    ne[p] = elements_for(len, s->o.dx);
+    total += ne[p];
+  }
+  if (total + 1 > s->cap)
+    return gp_error(GP_ENOMEM,
+                    "the tissue has grown to L = %.6g at t = %.6g and needs %d nodes at dx = %.3g, more than the %d "
+                    "allocated; raise the node capacity or dx",
+                    s->x[n - 1] - s->x[0], s->t, total + 1, s->o.dx, s->cap);
+  if (s->active)
+    nodal_density(s, s->x, s->c);
+  /* old arrays into scratch: xo = x, co = X, w2 = rho */
+  memcpy(s->xo, s->x, (size_t)n * sizeof(double));
+  memcpy(s->co, s->X, (size_t)n * sizeof(double));
+  if (s->active)
+    memcpy(s->w2, s->rho, (size_t)n * sizeof(double));
+  int off = 0;
+  for (int p = 0; p < nparts; p++) {
+    uniform(s->x, off, ne[p], s->xo[nodes_of[p][0]], s->xo[nodes_of[p][1]]);
+    off += ne[p];
+  }
+  int nn = total + 1;
+  int j = 0; /* old element containing the new node */
+  for (int i = 0; i < nn; i++) {
+    double xi = s->x[i];
+    while (j < n - 2 && s->xo[j + 1] <= xi)
+      j++;
+    double th = (xi - s->xo[j]) / (s->xo[j + 1] - s->xo[j]);
+    if (th < 0)
+      th = 0;
+    if (th > 1)
+      th = 1;
+    s->X[i] = s->co[j] + th * (s->co[j + 1] - s->co[j]);
+    if (s->active)
+      s->rho[i] = s->w2[j] + th * (s->w2[j + 1] - s->w2[j]);
+  }
+  /* keep end and interface reference positions exact */
+  s->X[0] = s->co[0];
+  s->X[nn - 1] = s->co[n - 1];
+  if (nparts == 2)
+    s->X[ne[0]] = s->co[s->nel_l];
+  s->n = nn;
+  s->nel_l = nparts == 2 ? ne[0] : nn - 1;
+  if (s->active) {
+    dual_lengths(nn, s->x, s->M);
+    for (int i = 0; i < nn; i++)
+      s->c[i] = s->rho[i] * s->M[i];
+  }
+  s->remeshes++;
+  s->vvalid = 0;
+  return GP_OK;
+}
+
+static int needs_remesh(const gp_stepper *s) {
+  double lim = s->o.dx;
+  for (int k = 0; k < s->n - 1; k++)
+    if (s->x[k + 1] - s->x[k] > lim)
+      return 1;
+  return 0;
+}
+
+double gp_stepper_dt_limit(gp_stepper *s, const char **which) {
+  /* Forward Euler is stable while dt * (largest decay rate) <= 2.  The rates:
+   *  - viscous relaxation: the generalised eigenvalues of K_E q = mu (M + K_eta) q
+   *    are bounded by max_e E/(eta lambda_e) (element by element K_E/K_eta =
+   *    E/(eta lambda), M >= 0), independent of dx: limit 2 tau lambda_min.
+   *  - turnover kappa |1 - 2 rho/rho0|; activity rho zeta |f'(rho)|/eta (the
+   *    density response of the active stress at high wavenumber);
+   *  - explicit diffusion with the lumped mass: 4 D/dx_min^2 (D dt/dx^2 <= 1/2;
+   *    with the consistent mass FEniCS uses it would be 12 D/dx^2, 1/6).
+   * The bound adds the rates, so it is sufficient, and sharp when one dominates. */
+  double rv = 0, rt = 0, ra = 0, rd = 0, dxmin = INFINITY;
+  for (int k = 0; k < s->n - 1; k++) {
+    const gp_part *p = &s->m.part[k < s->nel_l ? 0 : 1];
+    double dxe = s->x[k + 1] - s->x[k];
+    double lam = dxe / (s->X[k + 1] - s->X[k]);
+    double r = p->E / (p->eta * lam);
+    if (r > rv)
+      rv = r;
+    if (dxe < dxmin)
+      dxmin = dxe;
+  }
+  if (s->active) {
+    double etamin = s->m.part[0].eta;
+    if (s->m.nparts == 2 && s->m.part[1].eta < etamin)
+      etamin = s->m.part[1].eta;
+    if (s->vvalid == 0)
+      nodal_density(s, s->x, s->c);
+    for (int i = 0; i < s->n; i++) {
+      double df;
+      gp_regulation(s->rho[i], s->m.rho_hat, s->m.rho_s, NULL, &df);
+      double r = s->rho[i] * fabs(s->m.zeta * df) / etamin;
+      if (r > ra)
+        ra = r;
+      r = s->m.kappa * fabs(1.0 - 2.0 * s->rho[i] / s->m.rho0);
+      if (r > rt)
+        rt = r;
+    }
+    if (s->o.explicit_diffusion && s->m.D > 0)
+      rd = 4.0 * s->m.D / (dxmin * dxmin);
+  }
+  double tot = rv + rt + ra + rd;
+  if (which) {
+    *which = "viscous relaxation (dt <= 2 tau lambda_min)";
+    double big = rv;
+    if (rd > big) {
+      big = rd;
+      *which = "explicit diffusion (D dt/dx^2 <= 1/2)";
+    }
+    if (ra > big) {
+      big = ra;
+      *which = "activity (dt <= 2 eta/(rho zeta |f'(rho)|))";
+    }
+    if (rt > big)
+      *which = "turnover (dt <= 2/kappa)";
+  }
+  return tot > 0 ? 2.0 / tot : INFINITY;
+}
+
+int gp_stepper_nodes_needed(const gp_model *m, const gp_stepper_opts *o, long *nodes) {
+  double dx = isnan(o->dx) ? 5e-2 * min_ell(m) : o->dx;
+  double T = isfinite(o->t_end) ? o->t_end : 0.0;
+  /* Largest length: the steady length (x2 for transients), or linear growth at
+   * a speed bounded by the excess drive over the smallest impedance. */
+  double Zmin = m->part[0].Z, Emin = m->part[0].E;
+  if (m->nparts == 2) {
+    Zmin = fmin(Zmin, m->part[1].Z);
+    Emin = fmin(Emin, m->part[1].E);
+  }
+  double drive = fabs(m->sigma_b);
+  if (m->drive == GP_DRIVE_ACTIVE) {
+    /* |f| <= |rho_hat|/(2 rho_s) + 1 bounds the active stress */
+    drive = fabs(m->zeta) * (m->rho_hat / (2.0 * m->rho_s) + 1.0);
+  }
+  double speed = 2.0 * fmax(drive - 0.5 * Emin, 0.0) / Zmin + 0.05 * m->L0 / min_tau(m);
+  double Lmax = 4.0 * m->L0 * fmax(1.0, o->lambda_init) + speed * T;
+  double need = Lmax * GP_BUILD_RATIO / dx * (o->scheme == GP_SCHEME_ACCURATE ? 2.0 : 1.0) + 16;
+  if (need > 2e8)
+    return gp_error(GP_ENOMEM, "the run could need %.3g nodes (L up to %.3g at dx = %.3g); shorten t_end or raise dx",
+                    need, Lmax, dx);
+  *nodes = (long)need;
+  return GP_OK;
+}
+
+int gp_stepper_init(gp_stepper *s, const gp_model *m, const gp_stepper_opts *o) {
+  if (m->drive == GP_DRIVE_NONE)
+    return gp_error(GP_EINVAL, "no drive: give sigma_b (imposed boundary stress) or zeta (active-stress strength)");
+  s->m = *m;
+  s->o = *o;
+  gp_stepper_opts *op = &s->o;
+  if (!(op->t_end > 0) || !isfinite(op->t_end))
+    return gp_error(GP_EINVAL, "t_end = %g must be a finite number > 0", op->t_end);
+  if (!(op->lambda_init > 0) || !isfinite(op->lambda_init))
+    return gp_error(GP_EINVAL, "lambda_init = %g must be > 0", op->lambda_init);
+  if (isnan(op->tol))
+    op->tol = 1e-6 * m->L0;
+  if (!(op->tol > 0))
+    return gp_error(GP_EINVAL, "--tol %g must be > 0", op->tol);
+  if (isnan(op->dt))
+    op->dt = 1e-2 * min_tau(m);
+  if (!(op->dt > 0) || !isfinite(op->dt))
+    return gp_error(GP_EINVAL, "--dt %g must be a finite number > 0", op->dt);
+  if (isnan(op->dx))
+    op->dx = 5e-2 * min_ell(m);
+  if (!(op->dx > 0) || !isfinite(op->dx))
+    return gp_error(GP_EINVAL, "--dx %g must be a finite number > 0", op->dx);
+  if (isnan(op->every))
+    op->every = op->t_end / 1000.0;
+  if (!(op->every > 0))
+    return gp_error(GP_EINVAL, "--every %g must be > 0", op->every);
+
+  s->active = m->drive == GP_DRIVE_ACTIVE;
+  s->sb = m->drive == GP_DRIVE_IMPOSED ? m->sigma_b : 0.0;
+  s->dirichlet = s->active && m->D > 0 && m->rho_bc != GP_RHO_BC_NEUMANN;
+  s->rho_bc = m->rho_bc == GP_RHO_BC_ZERO ? 0.0 : m->rho0;
+  s->t = 0;
+  s->steps = s->remeshes = s->rhs_evals = 0;
+  s->t0 = 0;
+  s->steps0 = 0;
+  s->vvalid = 0;
+  ode_free(s);
+
+  /* Initial mesh: x in (-L0/2, L0/2) times lambda_init, left part first. */
+  int ne[2];
+  double len[2] = {m->part[0].L0, m->nparts == 2 ? m->part[1].L0 : 0.0};
+  int total = 0;
+  for (int p = 0; p < m->nparts; p++) {
+    ne[p] = elements_for(len[p] * op->lambda_init, op->dx);
+    total += ne[p];
+  }
+  if (total + 1 > s->cap)
+    return gp_error(GP_ENOMEM, "the initial mesh needs %d nodes at dx = %.3g, more than the %d allocated", total + 1,
+                    op->dx, s->cap);
+  double Xl = -0.5 * m->L0;
+  uniform(s->X, 0, ne[0], Xl, Xl + len[0]);
+  if (m->nparts == 2)
+    uniform(s->X, ne[0], ne[1], Xl + len[0], 0.5 * m->L0);
+  s->n = total + 1;
+  s->nel_l = m->nparts == 2 ? ne[0] : s->n - 1;
+  for (int i = 0; i < s->n; i++)
+    s->x[i] = op->lambda_init * s->X[i];
+  if (s->active) {
+    dual_lengths(s->n, s->x, s->M);
+    for (int i = 0; i < s->n; i++) {
+      double r = (s->dirichlet && (i == 0 || i == s->n - 1)) ? s->rho_bc : m->rho0;
+      s->c[i] = r * s->M[i];
+    }
+  }
+  if (op->scheme == GP_SCHEME_PAPER) {
+    const char *which;
+    double lim = gp_stepper_dt_limit(s, &which);
+    if (op->dt > lim && !op->force)
+      return gp_error(GP_EUNSTABLE,
+                      "--dt %.6g is beyond the forward-Euler stability limit dt <= %.6g of the initial state, set by %s; "
+                      "lower --dt, use --scheme accurate, or pass --force to run anyway",
+                      op->dt, lim, which);
+  }
+  return GP_OK;
+}
+
+/* ---- paper scheme -------------------------------------------------------- */
+
+static int check_state(gp_stepper *s, const double *x, const double *c) {
+  for (int k = 0; k < s->n - 1; k++) {
+    double dxe = x[k + 1] - x[k];
+    if (!(dxe > 0))
+      return isfinite(dxe) ? 1 : 2;
+  }
+  if (s->active)
+    for (int i = 0; i < s->n; i++) {
+      if (!isfinite(c[i]))
+        return 2;
+      if (c[i] < 0)
+        return 3;
+    }
+  return 0;
+}
+
+static int paper_step(gp_stepper *s) {
+  int n = s->n;
+  double dt = s->o.dt;
+  if (!s->vvalid) {
+    int f = solve_velocity(s, s->x, s->c, s->v);
+    if (f)
+      return f;
+  }
+  /* new state into xo/co, then swap */
+  for (int i = 0; i < n; i++)
+    s->xo[i] = s->x[i] + dt * s->v[i];
+  if (s->active) {
+    density_rate(s, s->x, s->c, s->v, s->w2, s->o.explicit_diffusion);
+    for (int i = 0; i < n; i++)
+      s->co[i] = s->c[i] + dt * s->w2[i];
+  }
+  int f = check_state(s, s->xo, s->co);
+  if (f)
+    return f;
+  if (s->active && !s->o.explicit_diffusion) {
+    if ((f = implicit_diffusion(s, s->xo, s->co, dt)))
+      return f;
+    if ((f = check_state(s, s->xo, s->co)))
+      return f;
+  }
+  double *t;
+  t = s->x;
+  s->x = s->xo;
+  s->xo = t;
+  t = s->c;
+  s->c = s->co;
+  s->co = t;
+  s->steps++;
+  s->t = s->t0 + (double)(s->steps - s->steps0) * dt;
+  /* the velocity of the new state, for dL/dt and the next step */
+  f = solve_velocity(s, s->x, s->c, s->v);
+  if (f) {
+    /* undo: the new state has no velocity */
+    t = s->x;
+    s->x = s->xo;
+    s->xo = t;
+    t = s->c;
+    s->c = s->co;
+    s->co = t;
+    s->steps--;
+    s->t = s->t0 + (double)(s->steps - s->steps0) * dt;
+    s->vvalid = 0;
+    return f;
+  }
+  s->vvalid = 1;
+  return 0;
+}
+
+/* ---- accurate scheme: method of lines, gsl_odeiv2 rk8pd ----------------- */
+
+static int ode_rhs(double t, const double y[], double dydt[], void *params) {
+  (void)t;
+  gp_stepper *s = params;
+  int n = s->n;
+  const double *x = y, *c = y + n;
+  int f = solve_velocity(s, x, c, dydt);
+  if (f)
+    return f == 2 ? GSL_EBADFUNC : GSL_FAILURE; /* GSL_FAILURE: retry with a smaller step */
+  if (s->active)
+    density_rate(s, x, c, dydt, dydt + n, 1);
+  return GSL_SUCCESS;
+}
+
+static int ode_setup(gp_stepper *s) {
+  ode_free(s);
+  gsl_set_error_handler_off(); /* GSL's default handler aborts; we return status codes */
+  int n = s->n;
+  s->ydim = (size_t)(s->active ? 2 * n : n);
+  memcpy(s->y, s->x, (size_t)n * sizeof(double));
+  if (s->active)
+    memcpy(s->y + n, s->c, (size_t)n * sizeof(double));
+  s->sys.function = ode_rhs;
+  s->sys.jacobian = NULL;
+  s->sys.dimension = s->ydim;
+  s->sys.params = s;
+  s->gs = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, s->ydim);
+  /* Per-step error per component below 1e-3 tol: L = x_r - x_l accumulates it
+   * over the run (checked against tol by the mesh-refinement loop). */
+  s->gc = gsl_odeiv2_control_standard_new(1e-3 * s->o.tol, 0.0, 1.0, 0.0);
+  s->ge = gsl_odeiv2_evolve_alloc(s->ydim);
+  if (!s->gs || !s->gc || !s->ge) {
+    ode_free(s);
+    return gp_error(GP_ENOMEM, "no memory for the ODE integrator (%zu unknowns)", s->ydim);
+  }
+  gsl_odeiv2_step_set_driver(s->gs, NULL);
+  if (!(s->h > 0))
+    s->h = 1e-3 * min_tau(&s->m);
+  return GP_OK;
+}
+
+static void ode_unpack(gp_stepper *s) {
+  int n = s->n;
+  memcpy(s->x, s->y, (size_t)n * sizeof(double));
+  if (s->active)
+    memcpy(s->c, s->y + n, (size_t)n * sizeof(double));
+}
+
+static int accurate_advance(gp_stepper *s, double tgt) {
+  if (!s->ge) {
+    int st = ode_setup(s);
+    if (st)
+      return st;
+  }
+  while (s->t < tgt) {
+    double t = s->t;
+    int st = gsl_odeiv2_evolve_apply(s->ge, s->gc, s->gs, &s->sys, &t, tgt, &s->h, s->y);
+    if (st != GSL_SUCCESS || !(s->h > 1e-14 * (1.0 + fabs(t)))) {
+      return gp_error(GP_EUNSTABLE,
+                      "the accurate scheme failed at t = %.9g (last good time): %s; step size %.3g; the state is "
+                      "the last good one",
+                      s->t, s->fault ? fault_text(s->fault) : "the integrator could not take a step", s->h);
+    }
+    s->t = t;
+    s->steps++;
+    ode_unpack(s);
+    int f = check_state(s, s->x, s->c);
+    if (f)
+      return gp_error(GP_EUNSTABLE, "the accurate scheme's state became invalid at t = %.9g: %s", s->t,
+                      fault_text(f));
+    s->vvalid = 0;
+    if (needs_remesh(s)) {
+      if ((st = remesh(s)))
+        return st;
+      if ((st = ode_setup(s)))
+        return st;
+    }
+  }
+  return GP_OK;
+}
+
+int gp_stepper_advance(gp_stepper *s, double tgt) {
+  if (s->o.scheme == GP_SCHEME_ACCURATE)
+    return accurate_advance(s, tgt);
+  double dt = s->o.dt;
+  /* steps until t >= tgt (to within rounding of a whole number of steps) */
+  while (s->t < tgt - 1e-9 * dt) {
+    int f = paper_step(s);
+    if (f)
+      return gp_error(GP_EUNSTABLE,
+                      "the paper scheme blew up in the step after t = %.9g (the last good time, step %ld): %s. "
+                      "dt = %.3g; the forward-Euler limit of the last good state is dt <= %.3g; lower --dt",
+                      s->t, s->steps, fault_text(f), dt, gp_stepper_dt_limit(s, NULL));
+    if (needs_remesh(s)) {
+      int st = remesh(s);
+      if (st)
+        return st;
+    }
+  }
+  return GP_OK;
+}
+
+int gp_stepper_get(gp_stepper *s, gp_stepper_state *st) {
+  int n = s->n;
+  if (!s->vvalid) {
+    int f = solve_velocity(s, s->x, s->c, s->v);
+    if (f)
+      return gp_error(GP_EUNSTABLE, "the state at t = %.9g has no velocity: %s", s->t, fault_text(f));
+    s->vvalid = 1;
+  }
+  st->t = s->t;
+  st->L = s->x[n - 1] - s->x[0];
+  st->dLdt = s->v[n - 1] - s->v[0];
+  if (s->m.nparts == 2) {
+    st->L_l = s->x[s->nel_l] - s->x[0];
+    st->L_r = s->x[n - 1] - s->x[s->nel_l];
+  } else {
+    st->L_l = st->L;
+    st->L_r = 0;
+  }
+  st->lambda_min = INFINITY;
+  st->lambda_max = 0;
+  for (int k = 0; k < n - 1; k++) {
+    double lam = (s->x[k + 1] - s->x[k]) / (s->X[k + 1] - s->X[k]);
+    st->lambda_min = fmin(st->lambda_min, lam);
+    st->lambda_max = fmax(st->lambda_max, lam);
+  }
+  st->cells = 0;
+  st->rho_min = st->rho_max = NAN;
+  if (s->active) {
+    st->rho_min = INFINITY;
+    st->rho_max = -INFINITY;
+    for (int i = 0; i < n; i++) {
+      st->cells += s->c[i];
+      st->rho_min = fmin(st->rho_min, s->rho[i]);
+      st->rho_max = fmax(st->rho_max, s->rho[i]);
+    }
+  }
+  st->nodes = n;
+  st->steps = s->steps;
+  st->remeshes = s->remeshes;
+  st->rhs_evals = s->rhs_evals;
+  return GP_OK;
+}
+
+int gp_stepper_fields(gp_stepper *s, double *x, double *u, double *v, double *rho, int *nodes) {
+  gp_stepper_state st;
+  int e = gp_stepper_get(s, &st);
+  if (e)
+    return e;
+  for (int i = 0; i < s->n; i++) {
+    if (x)
+      x[i] = s->x[i];
+    if (u)
+      u[i] = s->x[i] - s->X[i];
+    if (v)
+      v[i] = s->v[i];
+    if (rho)
+      rho[i] = s->active ? s->rho[i] : NAN;
+  }
+  if (nodes)
+    *nodes = s->n;
+  return GP_OK;
+}

@@ -1,0 +1,39 @@
+/* stepper_impl.h - private state of the material-mesh time-stepper (src/stepper/). */
+#ifndef GP_STEPPER_IMPL_H
+#define GP_STEPPER_IMPL_H
+
+#include <gsl/gsl_odeiv2.h>
+
+#include "growphase/gp_stepper.h"
+
+struct gp_stepper {
+  int cap;     /* node capacity */
+  int n;       /* nodes */
+  int nel_l;   /* elements in the left part (n - 1 for one part) */
+  gp_model m;
+  gp_stepper_opts o;
+  int active;  /* density field present */
+  int dirichlet; /* rho fixed at the end nodes (D > 0 and rho_bc = rho0 or zero) */
+  double rho_bc;
+  double sb;   /* stress at the ends: sigma_b (imposed) or 0 (active) */
+  double t;
+  double t0; long steps0; /* paper scheme: t = t0 + (steps - steps0) dt, no accumulated rounding */
+  long steps, remeshes, rhs_evals;
+  /* nodal arrays, each of length cap */
+  double *X, *x, *c, *v, *rho, *fn, *M;
+  double *d, *e, *b;   /* tridiagonal system */
+  double *xo, *co;     /* previous state (paper scheme) / remesh scratch */
+  double *w1, *w2;     /* scratch */
+  int vvalid;          /* v is the velocity of the current state */
+  /* accurate scheme: y = [x, c] */
+  double *y;
+  size_t ydim;
+  gsl_odeiv2_step *gs;
+  gsl_odeiv2_control *gc;
+  gsl_odeiv2_evolve *ge;
+  gsl_odeiv2_system sys;
+  double h;
+  int fault;           /* last rhs fault: 0 none, 1 lambda <= 0, 2 not finite, 3 rho < 0 */
+};
+
+#endif

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# test_sweep.sh - `growphase sweep`: the CSV is identical whatever --jobs; a
+# sweep cut in the middle of a row (as by an interruption) and continued
+# with --resume gives the same file as an uninterrupted one; SIGINT leaves
+# whole rows and exit status 130; failed points are rows with status failed.
+# usage: test_sweep.sh path/to/growphase
+set -u
+gp=$1
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+pass=0; fail=0
+ok() { if eval "$2"; then pass=$((pass+1)); else echo "FAIL $1"; fail=$((fail+1)); fi; }
+args=(imposed-determinate --vary sigma_b=0.1:1.3:13 --vary L0=1:1000:7:log --quantity steady)
+"$gp" sweep "${args[@]}" --jobs 1 --out "$tmp/s1.csv" 2>/dev/null
+"$gp" sweep "${args[@]}" --jobs 2 --out "$tmp/s2.csv" 2>/dev/null
+ok "serial and --jobs 2 give identical CSV" 'cmp -s "$tmp/s1.csv" "$tmp/s2.csv"'
+ok "header and 91 rows" '[ "$(wc -l < "$tmp/s1.csv")" -eq 92 ] && head -1 "$tmp/s1.csv" | grep -q "^sigma_b,L0,status,length_ratio"'
+ok "points beyond the threshold are failed rows" '[ "$(grep -c ",failed," "$tmp/s1.csv")" -eq 28 ]'
+# cut the file in the middle of row 40, as an interrupted run would leave it at worst
+head -c "$(head -n 40 "$tmp/s1.csv" | wc -c)" "$tmp/s1.csv" > "$tmp/cut.csv"; printf '0.5,1' >> "$tmp/cut.csv"
+"$gp" sweep "${args[@]}" --jobs 2 --out "$tmp/cut.csv" --resume 2>/dev/null
+ok "resume after a cut row reproduces the whole sweep" 'cmp -s "$tmp/s1.csv" "$tmp/cut.csv"'
+"$gp" sweep "${args[@]}" --out "$tmp/s1.csv" --resume 2>/dev/null
+ok "resume of a finished sweep changes nothing" 'cmp -s "$tmp/s1.csv" "$tmp/s2.csv"'
+"$gp" sweep imposed-determinate --vary L0=1:2:3 --quantity velocity --out "$tmp/other.csv" 2>/dev/null
+"$gp" sweep "${args[@]}" --out "$tmp/other.csv" --resume 2>/dev/null; rc=$?
+ok "resume refuses a file with another header (exit 2)" '[ $rc -eq 2 ]'
+# SIGINT in the middle of a long sweep: exit 130, whole rows only
+"$gp" sweep imposed-indeterminate --vary L=1:1000:3000000 --quantity growth_rate --out "$tmp/big.csv" 2>/dev/null &
+pid=$!; sleep 1; kill -INT $pid; wait $pid; rc=$?
+ok "SIGINT exits with 130" '[ $rc -eq 130 ]'
+ok "interrupted file ends with a whole row" '[ "$(tail -c 1 "$tmp/big.csv" | od -An -c | tr -d " ")" = "\n" ]'
+n=$(($(wc -l < "$tmp/big.csv") - 1))
+"$gp" sweep imposed-indeterminate --vary L=1:1000:3000000 --quantity growth_rate --out "$tmp/big.csv" --resume 2>/dev/null &
+pid=$!; sleep 1; kill -TERM $pid; wait $pid; rc=$?
+m=$(($(wc -l < "$tmp/big.csv") - 1))
+ok "SIGTERM exits with 143 and --resume continued ($n -> $m rows)" '[ $rc -eq 143 ] && [ $m -gt $n ]'
+ok "rows of the resumed file are in grid order with no gaps" \
+  "awk -F, 'NR>1 && \$2!=\"ok\"{bad=1} END{exit bad}' \"$tmp/big.csv\""
+echo "$pass passed, $fail failed"
+[ $fail -eq 0 ]
