@@ -11,6 +11,11 @@
  * that fails becomes a row with status "failed" and the message, never an
  * invented value.  Quantities flagged GP_QUANTITY_SERIAL (ARPACK is not
  * reentrant) are evaluated under one critical section.
+ *
+ * Built with -DGP_MPI=ON and launched as `mpirun -np K growphase sweep ...`,
+ * the points of each chunk are dealt round-robin to the ranks (each still
+ * using its OpenMP threads), gathered to rank 0 and written there in grid
+ * order: the file is the serial one, row for row.
  */
 #include <errno.h>
 #include <fcntl.h>
@@ -24,6 +29,9 @@
 #include <unistd.h>
 #ifdef _OPENMP
 #include <omp.h>
+#endif
+#ifdef GP_HAVE_MPI
+#include <mpi.h>
 #endif
 
 #include "cli.h"
@@ -218,6 +226,108 @@ static long resume_scan(const char *path, char *header, size_t hsize) {
   return rows < 0 ? 0 : rows;
 }
 
+/* Rank 0: open the output (or resume it), write the header; sets *fd, *start. */
+static int open_output(const char *out, int resume, const char *header, long total, int *fd, long *start) {
+  *fd = STDOUT_FILENO;
+  *start = 0;
+  if (!out)
+    return write_all(*fd, header) != 0 ? gp_error(GP_EIO, "sweep: cannot write to stdout") : GP_OK;
+  if (resume && access(out, F_OK) == 0) {
+    char old[8192];
+    long done = resume_scan(out, old, sizeof old);
+    if (done < 0)
+      return gp_error(GP_EIO, "sweep: cannot read %s to resume: %s", out, strerror(errno));
+    if (old[0] && strcmp(old, header) != 0)
+      return gp_error(GP_EINVAL, "sweep: %s has a different header; it is not this sweep (remove it or drop --resume)",
+                      out);
+    if (done > total)
+      return gp_error(GP_EINVAL, "sweep: %s has %ld rows, more than this sweep's %ld points", out, done, total);
+    *start = done; /* whole data rows already written */
+    *fd = open(out, O_WRONLY | O_APPEND);
+    if (*fd >= 0 && !old[0] && write_all(*fd, header) != 0)
+      *fd = -1;
+  } else {
+    *fd = open(out, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (*fd >= 0 && write_all(*fd, header) != 0)
+      *fd = -1;
+  }
+  if (*fd < 0)
+    return gp_error(GP_EIO, "sweep: cannot write %s: %s", out, strerror(errno));
+  return GP_OK;
+}
+
+#ifdef GP_HAVE_MPI
+/* Evaluate the points c0..c1-1 dealt round-robin over the ranks and gather
+ * them on rank 0 into rows[] in grid order.  0 on success. */
+static int mpi_chunk(const sweep *sw, long c0, long c1, int rank, int nranks, char **rows) {
+  long mine = 0;
+  for (long i = c0 + rank; i < c1; i += nranks)
+    mine++;
+  char **loc = calloc((size_t)(mine ? mine : 1), sizeof *loc);
+  int bad = loc == NULL;
+#pragma omp parallel for schedule(dynamic, 1)
+  for (long k = 0; k < mine; k++)
+    if (loc)
+      loc[k] = eval_row(sw, c0 + rank + k * nranks);
+  size_t len = 0;
+  for (long k = 0; k < mine; k++)
+    len += loc[k] ? strlen(loc[k]) : 0;
+  char *buf = malloc(len + 1);
+  size_t off = 0;
+  for (long k = 0; k < mine; k++) {
+    if (!loc[k])
+      bad = 1;
+    else if (buf) {
+      memcpy(buf + off, loc[k], strlen(loc[k]));
+      off += strlen(loc[k]);
+    }
+    free(loc[k]);
+  }
+  free(loc);
+  if (!buf)
+    bad = 1;
+  int n = (int)off, *counts = NULL, *displs = NULL;
+  char *all = NULL;
+  if (rank == 0) {
+    counts = calloc((size_t)nranks, sizeof *counts);
+    displs = calloc((size_t)nranks, sizeof *displs);
+  }
+  MPI_Gather(&n, 1, MPI_INT, counts, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  if (rank == 0) {
+    long tot = 0;
+    for (int r = 0; r < nranks; r++) {
+      displs[r] = (int)tot;
+      tot += counts[r];
+    }
+    all = malloc((size_t)tot + 1);
+  }
+  MPI_Gatherv(buf, n, MPI_CHAR, all, counts, displs, MPI_CHAR, 0, MPI_COMM_WORLD);
+  free(buf);
+  int anybad = 0;
+  MPI_Reduce(&bad, &anybad, 1, MPI_INT, MPI_MAX, 0, MPI_COMM_WORLD);
+  if (rank == 0) {
+    /* rank r's rows are points c0 + r, c0 + r + nranks, ... in order */
+    for (int r = 0; r < nranks && all; r++) {
+      char *p = all + displs[r], *end = p + counts[r];
+      for (long i = c0 + r; i < c1 && p < end; i += nranks) {
+        char *nl = memchr(p, '\n', (size_t)(end - p));
+        size_t l = nl ? (size_t)(nl - p) + 1 : (size_t)(end - p);
+        rows[i - c0] = malloc(l + 1);
+        if (rows[i - c0]) {
+          memcpy(rows[i - c0], p, l);
+          rows[i - c0][l] = '\0';
+        }
+        p += l;
+      }
+    }
+    free(all);
+    free(counts);
+    free(displs);
+  }
+  return anybad;
+}
+#endif
+
 int cmd_sweep(int argc, char **argv) {
   const char *scene = NULL, *qname = NULL, *out = NULL;
   int resume = 0, jobs = 1;
@@ -288,6 +398,19 @@ int cmd_sweep(int argc, char **argv) {
   if (sw.total > 100000000)
     return cli_fail(gp_error(GP_EINVAL, "sweep: %ld points is more than the limit of 1e8", sw.total));
 
+  int rank = 0, nranks = 1;
+#ifdef GP_HAVE_MPI
+  int inited = 0;
+  MPI_Initialized(&inited);
+  if (!inited)
+    MPI_Init(NULL, NULL);
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &nranks);
+  if (nranks > 1 && rank != 0)
+    out = NULL; /* only rank 0 writes */
+#endif
+  (void)rank;
+
   /* Output columns: from the first point that evaluates (the probe). */
   for (long i = 0; i < sw.total && sw.ncols == 0; i++) {
     gp_params p;
@@ -319,32 +442,21 @@ int cmd_sweep(int argc, char **argv) {
 
   int fd = STDOUT_FILENO;
   long start = 0;
-  if (out) {
-    if (resume && access(out, F_OK) == 0) {
-      char old[8192];
-      long done = resume_scan(out, old, sizeof old);
-      if (done < 0)
-        return cli_fail(gp_error(GP_EIO, "sweep: cannot read %s to resume: %s", out, strerror(errno)));
-      if (old[0] && strcmp(old, header) != 0)
-        return cli_fail(gp_error(GP_EINVAL, "sweep: %s has a different header; it is not this sweep (remove it or "
-                                            "drop --resume)",
-                                 out));
-      start = done; /* whole data rows already written */
-      if (start > sw.total)
-        return cli_fail(gp_error(GP_EINVAL, "sweep: %s has %ld rows, more than this sweep's %ld points", out, start,
-                                 sw.total));
-      fd = open(out, O_WRONLY | O_APPEND);
-      if (fd >= 0 && !old[0] && write_all(fd, header) != 0)
-        fd = -1;
-    } else {
-      fd = open(out, O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      if (fd >= 0 && write_all(fd, header) != 0)
-        fd = -1;
-    }
-    if (fd < 0)
-      return cli_fail(gp_error(GP_EIO, "sweep: cannot write %s: %s", out, strerror(errno)));
-  } else if (write_all(fd, header) != 0)
-    return cli_fail(gp_error(GP_EIO, "sweep: cannot write to stdout"));
+  int sst = GP_OK;
+  if (rank == 0)
+    sst = open_output(out, resume, header, sw.total, &fd, &start);
+#ifdef GP_HAVE_MPI
+  if (nranks > 1) {
+    MPI_Bcast(&sst, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    MPI_Bcast(&start, 1, MPI_LONG, 0, MPI_COMM_WORLD);
+  }
+#endif
+  if (sst) {
+#ifdef GP_HAVE_MPI
+    MPI_Finalize();
+#endif
+    return rank == 0 ? cli_fail(sst) : gp_status_exit_code(sst);
+  }
 
   struct sigaction sa;
   memset(&sa, 0, sizeof sa);
@@ -357,18 +469,38 @@ int cmd_sweep(int argc, char **argv) {
   if (jobs > 1)
     fprintf(stderr, "growphase: note: built without OpenMP; --jobs %d runs serially\n", jobs);
 #endif
-  int tty = isatty(STDERR_FILENO) && out;
+  int tty = isatty(STDERR_FILENO) && out && rank == 0;
   long chunk = 8L * jobs;
   char **rows = calloc((size_t)chunk, sizeof *rows);
   if (!rows)
     return cli_fail(gp_error(GP_ENOMEM, "sweep: out of memory"));
   long failed = 0;
   int io_error = 0;
-  for (long c0 = start; c0 < sw.total && !stop_signal && !io_error; c0 += chunk) {
+  for (long c0 = start; c0 < sw.total; c0 += chunk) {
     long c1 = c0 + chunk < sw.total ? c0 + chunk : sw.total;
+    if (nranks == 1 && (stop_signal || io_error))
+      break;
+#ifdef GP_HAVE_MPI
+    if (nranks > 1) {
+      /* rank 0 decides for everyone, so that no rank waits for a gather that never comes */
+      int halt = (stop_signal ? 1 : 0) | (io_error ? 2 : 0);
+      MPI_Bcast(&halt, 1, MPI_INT, 0, MPI_COMM_WORLD);
+      if (halt) {
+        if ((halt & 1) && !stop_signal)
+          stop_signal = SIGTERM;
+        break;
+      }
+      if (mpi_chunk(&sw, c0, c1, rank, nranks, rows) != 0)
+        io_error = 2;
+      if (rank != 0)
+        continue;
+    } else
+#endif
+    {
 #pragma omp parallel for schedule(dynamic, 1)
-    for (long i = c0; i < c1; i++)
-      rows[i - c0] = stop_signal ? NULL : eval_row(&sw, i);
+      for (long i = c0; i < c1; i++)
+        rows[i - c0] = stop_signal ? NULL : eval_row(&sw, i);
+    }
     for (long i = c0; i < c1; i++) {
       char *rw = rows[i - c0];
       rows[i - c0] = NULL;
@@ -394,6 +526,11 @@ int cmd_sweep(int argc, char **argv) {
   if (tty)
     fprintf(stderr, "\n");
   free(rows);
+#ifdef GP_HAVE_MPI
+  MPI_Finalize();
+#endif
+  if (rank != 0)
+    return stop_signal ? 128 + (int)stop_signal : 0;
   if (out && close(fd) != 0)
     io_error = 1;
   if (io_error == 1)
