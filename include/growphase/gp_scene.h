@@ -96,6 +96,41 @@ int gp_ref_scene_apply(const gp_ref_scene *s, gp_params *p);
 /* Fill a gp_scene from the built-in table (questions: all that apply). */
 int gp_ref_scene_to_scene(const gp_ref_scene *s, gp_scene *sc);
 
+/* ---- the least model that answers a question ----------------------------
+ * gp_scene_answer answers each question of a scene with the cheapest method
+ * whose assumptions the scene meets: a closed form where one is exact, the
+ * spectrum where the question is linear, the time-stepper only where nothing
+ * cheaper holds (the threshold, finite kappa tau, an unstable steady state,
+ * a trajectory).  Where a closed form's assumption fails, the time-stepper
+ * answers and the closed form is shown beside it, with the difference. */
+typedef struct gp_answer {
+  char question[32];   /* steady_size, growth_rate, relaxation_rate, spectrum, fractions, trajectory, regime */
+  double value;        /* NAN when the answer is a word */
+  double err;          /* estimated absolute error, NAN if none stated */
+  char text[192];      /* the answer in words, with its value */
+  char method[128];    /* closed form / spectrum (solver, basis) / time-stepper (scheme, dt, dx) */
+  char reason[256];    /* why this method */
+  double closed;       /* the closed form shown beside a time-stepper answer (NAN if none) */
+  char note[256];      /* assumptions, or the difference explained */
+  double seconds;
+  int status;          /* GP_OK, or the failure of the method (text says what) */
+} gp_answer;
+
+#define GP_SCENE_MAX_ANSWERS 8
+
+/* Options for the time-stepper answers: scheme 0 paper / 1 accurate; t_end
+ * overrides the scene's (NAN: the scene's, else 200 tau). */
+typedef struct gp_answer_opts {
+  int scheme;
+  double t_end;
+  int quick; /* 1: shorter runs (tests) */
+} gp_answer_opts;
+void gp_answer_opts_init(gp_answer_opts *o);
+
+/* Answer every question of sc; *n answers.  Returns GP_OK unless the scene
+ * itself is invalid (each answer carries its own status). */
+int gp_scene_answer(const gp_scene *sc, const gp_answer_opts *o, gp_answer *out, int *n);
+
 #ifdef __cplusplus
 }
 #endif
