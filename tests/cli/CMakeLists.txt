@@ -4,3 +4,4 @@ add_test(NAME cli.sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep.sh $<TARG
 if(GP_MPI)
   add_test(NAME cli.sweep_mpi COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_mpi.sh $<TARGET_FILE:growphase_cli>)
 endif()
+add_test(NAME cli.run_least_model COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_run.sh $<TARGET_FILE:growphase_cli>)
