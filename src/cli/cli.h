@@ -44,6 +44,7 @@ int cmd_profile(int argc, char **argv);
 int cmd_report(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);
 int cmd_run(int argc, char **argv);
+int cmd_validate(int argc, char **argv);
 int cmd_spectrum(int argc, char **argv);
 int cmd_simulate(int argc, char **argv);
 

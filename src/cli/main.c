@@ -13,6 +13,7 @@ typedef struct command {
 static const command commands[] = {
     {"report", cmd_report, "every reference scene: the paper's statement beside growphase's answer"},
     {"run", cmd_run, "answer a scene's questions with the least model that can: run SCENE... [--json]"},
+    {"validate", cmd_validate, "check another solver's trajectory against a scene: validate SCENE --trajectory FILE.csv [--json]"},
     {"eval", cmd_eval, "evaluate a closed form: eval QUANTITY name=value ... [--json] | eval --list"},
     {"simulate", cmd_simulate, "integrate the full model in time: simulate name=value ... --t-end T [--json]"},
     {"spectrum", cmd_spectrum, "growth rates about the steady state: spectrum name=value ... [--modes K] [--basis N] [--solver dense|arpack|exact|auto] [--json]"},
