@@ -54,8 +54,12 @@ static double axis_value(const axis *a, long k) {
   if (k == a->n - 1)
     return a->to;
   double f = (double)k / (double)(a->n - 1);
-  if (a->log)
-    return exp(log(a->from) + (log(a->to) - log(a->from)) * f);
+  if (a->log) {
+    /* rounded to 15 significant digits, so that decades come out exact (1, 10, not 1.0000000000000004) */
+    char buf[32];
+    snprintf(buf, sizeof buf, "%.15g", exp(log(a->from) + (log(a->to) - log(a->from)) * f));
+    return strtod(buf, NULL);
+  }
   /* weighted form: reproduces decimal grids (0.1, 0.2, ...) better than from + k h */
   return (a->from * (double)(a->n - 1 - k) + a->to * (double)k) / (double)(a->n - 1);
 }

@@ -11,6 +11,9 @@
 #include "growphase/gp_spectrum.h"
 #include "growphase/gp_status.h"
 
+/* src/scene/quantity_sim.c: a time-stepper run summarised (sweepable). */
+int gp_scene_simulation_quantity(gp_params *p, gp_result *r);
+
 #define TRY(expr)         \
   do {                    \
     int st_ = (expr);     \
@@ -290,6 +293,11 @@ static const gp_quantity gp_quantities[] = {
     {"active_modes", "exact 2x2 eigenvalues of the active model, rho_bc = rho0, modes 1..n",
      "zeta, rho0, rho_hat, rho_s, kappa, D, E, eta, gamma, L0, n",
      "mu_re, mu_im (arrays of 2n: two eigenvalues per mode), stable, oscillatory", gp_spectrum_active_modes_quantity, 0},
+    {"simulation", "the time-stepper to t (paper scheme), summarised, closed forms beside",
+     "drive, E, eta, gamma, L0, kappa, D, rho_bc, part parameters, t (end time)",
+     "outcome, control, kappa_tau, L_ratio, rate_scaled, L_ratio_closed, rate_scaled_closed, relaxation_rate, "
+     "oscillation_period, steps",
+     gp_scene_simulation_quantity, 0},
     {"regulation", "regulation function f and f'", "rho, rho_hat, rho_s", "f, df", q_regulation, 0},
     {"seth_hill", "Seth-Hill strain and its threshold", "lambda, m", "strain, threshold", q_seth_hill, 0},
 };

@@ -24,6 +24,14 @@ ok "resume of a finished sweep changes nothing" 'cmp -s "$tmp/s1.csv" "$tmp/s2.c
 "$gp" sweep imposed-determinate --vary L0=1:2:3 --quantity velocity --out "$tmp/other.csv" 2>/dev/null
 "$gp" sweep "${args[@]}" --out "$tmp/other.csv" --resume 2>/dev/null; rc=$?
 ok "resume refuses a file with another header (exit 2)" '[ $rc -eq 2 ]'
+# a small Fig. 2(a): time-stepper summaries over zeta f(rho0)/E and kappa tau, serial and parallel
+fig=(S1 --vary zeta=0.4:12:3 --vary kappa=0.01:100:3:log t=10 --quantity simulation)
+"$gp" sweep "${fig[@]}" --out "$tmp/f1.csv" 2>/dev/null
+"$gp" sweep "${fig[@]}" --jobs 2 --out "$tmp/f2.csv" 2>/dev/null
+ok "time-stepper sweep: serial and --jobs 2 identical" 'cmp -s "$tmp/f1.csv" "$tmp/f2.csv" && [ "$(grep -c ",ok," "$tmp/f1.csv")" -eq 9 ]'
+head -n 5 "$tmp/f1.csv" > "$tmp/f3.csv"
+"$gp" sweep "${fig[@]}" --jobs 2 --out "$tmp/f3.csv" --resume 2>/dev/null
+ok "time-stepper sweep resumed gives the same CSV" 'cmp -s "$tmp/f1.csv" "$tmp/f3.csv"'
 # SIGINT in the middle of a long sweep: exit 130, whole rows only
 "$gp" sweep imposed-indeterminate --vary L=1:1000:3000000 --quantity growth_rate --out "$tmp/big.csv" 2>/dev/null &
 pid=$!; sleep 1; kill -INT $pid; wait $pid; rc=$?

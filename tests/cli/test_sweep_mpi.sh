@@ -17,5 +17,9 @@ ok "mpirun -np 2 with --jobs 2 gives the serial CSV" 'cmp -s "$tmp/serial.csv" "
 head -n 30 "$tmp/serial.csv" > "$tmp/cut.csv"; printf '0.4,3' >> "$tmp/cut.csv"
 "${mpi[@]}" "$gp" sweep "${args[@]}" --out "$tmp/cut.csv" --resume 2>/dev/null
 ok "mpirun resume after a cut row gives the serial CSV" 'cmp -s "$tmp/serial.csv" "$tmp/cut.csv"'
+fig=(S1 --vary zeta=0.4:12:3 --vary kappa=0.01:100:3:log t=10 --quantity simulation)
+"$gp" sweep "${fig[@]}" --out "$tmp/f1.csv" 2>/dev/null
+"${mpi[@]}" "$gp" sweep "${fig[@]}" --out "$tmp/f2.csv" 2>/dev/null
+ok "time-stepper sweep (small Fig. 2(a)): mpirun -np 2 gives the serial CSV" 'cmp -s "$tmp/f1.csv" "$tmp/f2.csv"'
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
