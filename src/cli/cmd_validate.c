@@ -44,7 +44,7 @@ typedef struct claim {
 static int read_traj(const char *path, gp_stepper_traj *tr, int *has_parts) {
   FILE *f = fopen(path, "r");
   if (!f)
-    return gp_error(GP_EIO, "validate: cannot open trajectory %s", path);
+    return gp_error(GP_EINVAL, "validate: cannot open trajectory %s (the file must exist and be readable)", path);
   char *line = NULL;
   size_t cap = 0;
   int lineno = 0, ct = -1, cL = -1, cd = -1, cl = -1, cr = -1, ncol = 0, st = GP_OK;

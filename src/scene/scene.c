@@ -241,7 +241,7 @@ int gp_scene_load_string(const char *text, const char *label, gp_scene *sc) {
 int gp_scene_load(const char *path, gp_scene *sc) {
   FILE *f = fopen(path, "rb");
   if (!f)
-    return gp_error(GP_EIO, "cannot open scene file %s", path);
+    return gp_error(GP_EINVAL, "cannot open scene file %s (the file must exist and be readable)", path);
   if (fseek(f, 0, SEEK_END) != 0) {
     fclose(f);
     return gp_error(GP_EIO, "cannot read scene file %s", path);

@@ -55,6 +55,44 @@ check "unknown option" eval velocity --jsn
 check "unknown command" frobnicate
 check "points"     profile velocity sigma_b=2 L=1 --points 1
 check "give L"     profile velocity sigma_b=2
+# every subcommand
+check "grows perennially" spectrum sigma_b=1.5
+check "must exceed"   spectrum sigma_b=0.5 --basis 3 --modes 6
+check "eta"           spectrum sigma_b=0.5 eta=-1
+check "rho_bc = zero" spectrum zeta=2 rho_bc=zero
+check "modes"         spectrum sigma_b=0.5 --modes 0
+check "basis"         spectrum sigma_b=0.5 --basis 100000000
+check "t-end"         simulate sigma_b=0.5
+check "t-end"         simulate sigma_b=0.5 --t-end -1
+check "sigma_b"       simulate sigma_b=nan --t-end 1
+check "every"         simulate sigma_b=0.5 --t-end 10 --every 0
+check "unknown scene" run nosuchscene
+check "t-end"         run S1 --t-end -5
+check "kapa"          sweep S1 --vary kapa=1:2:3 --quantity steady
+check "COUNT"         sweep S1 --vary kappa=1:2:0 --quantity steady
+check "log axis"      sweep S1 --vary kappa=-1:2:3:log --quantity steady
+check "at least one --vary" sweep S1 --quantity steady
+check "unknown quantity" sweep S1 --vary kappa=1:2:3 --quantity nope
+check "unknown argument" report --bogus
+check "usage"         validate S1
+check "cannot open"   validate S1 --trajectory /nonexistent.csv
+check "unknown scene" sweep nosuchscene --vary kappa=1:2:3 --quantity steady
+# no output file is left behind (or truncated) by a refused request
+tmpd=$(mktemp -d)
+files_ok() { # file args...
+  local f=$1; shift
+  "$gp" "$@" >/dev/null 2>&1
+  if [ -e "$f" ] || ls "$f".tmp.* >/dev/null 2>&1; then echo "FAIL growphase $* left $f behind"; fail=$((fail+1)); else pass=$((pass+1)); fi
+}
+files_ok "$tmpd/p.csv" profile velocity sigma_b=2 L=1 --points 1 --out "$tmpd/p.csv"
+files_ok "$tmpd/p2.csv" profile velocity sigma_b=2 eta=-1 L=1 --points 10 --out "$tmpd/p2.csv"
+files_ok "$tmpd/s.csv" sweep S1 --vary kapa=1:2:3 --quantity steady --out "$tmpd/s.csv"
+files_ok "$tmpd/m.csv" simulate sigma_b=nan --t-end 1 --out "$tmpd/m.csv"
+files_ok "$tmpd/m2.csv" simulate sigma_b=0.5 --t-end 10 --dt 10 --out "$tmpd/m2.csv"
+echo keep > "$tmpd/keep.csv"
+"$gp" profile velocity sigma_b=2 x=9 L=1 --vary x=5:9 --points 3 --out "$tmpd/keep.csv" >/dev/null 2>&1
+if [ "$(cat "$tmpd/keep.csv")" = keep ]; then pass=$((pass+1)); else echo "FAIL a failed profile truncated an existing file"; fail=$((fail+1)); fi
+rm -rf "$tmpd"
 echo "$pass passed, $fail failed"
 rm -f /tmp/gp_err.$$
 [ $fail -eq 0 ]

@@ -98,7 +98,7 @@ int main(int argc, char **argv) {
   {
     gp_scene sc;
     int st = gp_scene_load("/nonexistent/x.ini", &sc);
-    check(st == GP_EIO && strstr(gp_last_error(), "/nonexistent/x.ini"), "missing file", gp_last_error());
+    check(st == GP_EINVAL && strstr(gp_last_error(), "/nonexistent/x.ini"), "missing file", gp_last_error());
   }
   printf("%d passed, %d failed\n", passes, fails);
   return fails ? 1 : 0;
