@@ -1,6 +1,6 @@
-add_subdirectory(closed)
-add_subdirectory(cli)
-add_subdirectory(install)
-add_subdirectory(scene)
-add_subdirectory(spectrum)
-add_subdirectory(stepper)
+# One folder of tests per module; a folder is included once it has its CMakeLists.txt.
+foreach(d closed cli install scene spectrum stepper)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
+    add_subdirectory(${d})
+  endif()
+endforeach()

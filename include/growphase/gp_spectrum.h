@@ -29,6 +29,10 @@ int gp_spectrum_active_mode(const gp_model *m, int n, double re[2], double im[2]
 
 /* The `active_modes` quantity of `growphase eval` (modes 1..n). */
 int gp_spectrum_active_modes_quantity(gp_params *p, gp_result *r);
+/* The `spectrum` quantity (src/spectrum/quantity.c): the K = n (default 6)
+ * least-stable eigenvalues, mu1_re, mu1_im, ..., stable, oscillatory,
+ * neutral_modes, unresolved, solver.  Not reentrant (ARPACK). */
+int gp_spectrum_quantity(gp_params *p, gp_result *r);
 
 /* ---- Galerkin linearisation (src/spectrum/assemble.c) -------------------
  *
@@ -83,12 +87,33 @@ void gp_spectrum_system_free(gp_spectrum_system *s);
 /* Assemble the pencil of model m; s->cap must be at least the dimension. */
 int gp_spectrum_assemble(const gp_model *m, gp_spectrum_basis kind, int nbasis, gp_spectrum_system *s);
 
+/* The steady state a pencil is formed about: per part eps_a = 1 - s/E_a and
+ * lambda*_a = 1/eps_a.  gp_spectrum_base_of takes them from the model's s;
+ * gp_spectrum_base_at_eps puts the critical part (smallest E) at exactly
+ * eps, the other at eps_a = ((E_a - E_c) + E_c eps)/E_a, without forming
+ * s = E_c (1 - eps) and recomputing 1 - s/E_c from it (which loses
+ * DBL_EPSILON/eps relative: 1e-8 at eps = 1e-8).  Imposed stress only for
+ * _at_eps (GP_EINVAL otherwise); eps in (0, 1]. */
+typedef struct gp_spectrum_base {
+  double eps[2];
+  double lambda[2];
+} gp_spectrum_base;
+int gp_spectrum_base_of(const gp_model *m, gp_spectrum_base *b);
+int gp_spectrum_base_at_eps(const gp_model *m, double eps, gp_spectrum_base *b);
+/* gp_spectrum_assemble about a given base state. */
+int gp_spectrum_assemble_base(const gp_model *m, const gp_spectrum_base *b, gp_spectrum_basis kind, int nbasis,
+                              gp_spectrum_system *s);
+
 /* ---- eigenvalues with certificates -------------------------------------- */
 typedef struct gp_spectrum_eig {
   double re, im;   /* the growth rate mu */
   double residual; /* ||A x - mu B x|| / ((||A|| + |mu| ||B||) ||x||), Frobenius norms */
   double drift;    /* |mu(N) - mu(2N)| / |mu(2N)| (NAN if not computed) */
   int resolved;    /* drift <= drift_tol */
+  double cond;     /* rounding: |delta mu|/|mu| <~ cond * DBL_EPSILON (symmetric pencils; NAN otherwise).
+                    * The componentwise condition of mu under relative perturbations of the entries
+                    * of A and B, (|x|'|A||x|/|x'Ax| + |x|'|B||x|/|x'Bx|), plus, for a solver whose
+                    * error is absolute in the spectral radius rho (dense on A x = mu B x), rho/|mu|. */
 } gp_spectrum_eig;
 
 typedef enum gp_spectrum_solver {
@@ -103,13 +128,23 @@ int gp_spectrum_solver_parse(const char *word);
 
 /* Dense solve: the K least-stable eigenvalues (largest real part first;
  * of a complex pair the one with im > 0 first), residuals filled, drift NAN.
- * *nout = min(K, available).  GP_ELAPACK on info != 0. */
+ * *nout = min(K, available).  GP_ELAPACK on info != 0.
+ * Symmetric pencils are solved inverted (GP_DENSE_INVERTED): with the
+ * translation deflated -A = K_E is positive definite, and dsygvd on
+ * B x = theta (-A) x, theta = -1/mu, gives the least-stable (smallest |mu|)
+ * modes with an error relative to |mu| instead of to the spectral radius
+ * max|mu| (which near the threshold is eps^-2 times larger: see scaling.c). */
+typedef enum gp_dense_form { GP_DENSE_INVERTED = 0, GP_DENSE_DIRECT = 1 } gp_dense_form;
 int gp_spectrum_solve_dense(const gp_spectrum_system *s, int K, gp_spectrum_eig *out, int *nout);
+/* As gp_spectrum_solve_dense with the form chosen (GP_DENSE_DIRECT: dsygvd on
+ * A x = mu B x, the baseline; general pencils ignore the form). */
+int gp_spectrum_solve_dense_form(const gp_spectrum_system *s, int K, gp_dense_form form, gp_spectrum_eig *out,
+                                 int *nout);
 
 /* ARPACK options; gp_spectrum_arpack_defaults fills them. */
 typedef struct gp_spectrum_arpack_opts {
   int ncv;      /* Lanczos/Arnoldi basis size (0: min(dim, max(2 nev + 1, 20))) */
-  int maxiter;  /* restarts (default 3000) */
+  int maxiter;  /* restarts (default 500) */
   double tol;   /* relative accuracy of the Ritz values (0: machine precision) */
   double sigma; /* real shift (default 0; the translation is deflated) */
   int nev;      /* Ritz values wanted (0: K for symmetric pencils, K + 1 otherwise) */
@@ -137,6 +172,11 @@ int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, gp_spectrum_arp
  * (may be NULL) receives the number of roots the phase count says lie in
  * the searched interval (two-part only, else K). */
 int gp_spectrum_exact(const gp_model *m, int K, gp_spectrum_eig *out, int *count);
+/* gp_spectrum_exact about a given base state (imposed stress only). */
+int gp_spectrum_exact_base(const gp_model *m, const gp_spectrum_base *b, int K, gp_spectrum_eig *out, int *count);
+
+/* Sort eigenvalues least stable first (re descending, then im descending). */
+void gp_spectrum_sort(gp_spectrum_eig *e, int n);
 
 /* ---- the whole computation: N and 2N, drift, flags ---------------------- */
 typedef struct gp_spectrum_opts {
@@ -169,6 +209,66 @@ typedef struct gp_spectrum_result {
  * GP_EINVAL for K < 1, K > GP_SPECTRUM_MODES_MAX, N < K + 1 or N too large,
  * GP_ENOMEM if the pencil would not fit (refused before allocating). */
 int gp_spectrum_compute(const gp_model *m, const gp_spectrum_opts *o, gp_spectrum_result *r);
+
+
+/* ---- near the threshold (src/spectrum/scaling.c) -------------------------
+ *
+ * The slowest rate mu_1 as the critical part (smallest E) approaches its
+ * threshold, eps = 1 - s/E_c -> 0, imposed stress, one or two parts.  One
+ * part: mu_1 = -eps alpha_1^2 = -E pi^2 eps^3/(gamma L0^2 + eta pi^2 eps^2)
+ * (S3), asymptote -(E pi^2/(gamma L0^2)) eps^3, crossover where
+ * gamma L0^2/eps^2 = eta pi^2, eps_c = L0 sqrt(gamma/eta)/pi.  Two parts,
+ * one critical: the critical part is stretched 1/eps and its friction
+ * (~ 1/eps) outweighs the other part's, which moves with the interface as a
+ * free end: mu_1 -> -(E_c pi^2/(gamma_c L_c0^2)) eps^3 with an O(eps)
+ * correction (measured by `growphase scaling`).  Both critical (E_l = E_r):
+ * the coefficient is the first rate of -(E q')' = nu gamma q, free ends. */
+typedef enum gp_scaling_solver {
+  GP_SCALING_DENSE = 0,    /* dsygvd on the inverted pencil (the fix) */
+  GP_SCALING_DENSE_DIRECT, /* dsygvd on A x = mu B x (the baseline) */
+  GP_SCALING_ARPACK,       /* dsaupd shift-invert, sigma = 0 */
+  GP_SCALING_EXACT,        /* closed form (one part) or dispersion relation (two parts) */
+  GP_SCALING_NSOLVERS
+} gp_scaling_solver;
+/* "dense", "dense_direct", "arpack", "exact". */
+const char *gp_scaling_solver_name(gp_scaling_solver s);
+
+typedef struct gp_scaling_opts {
+  int nbasis;              /* N (default 64) */
+  gp_spectrum_basis basis; /* default cosine */
+  unsigned solvers;        /* bit (1u << gp_scaling_solver); default all; exact always runs */
+  int check;               /* drift against 2N in the error estimate (default 1) */
+} gp_scaling_opts;
+void gp_scaling_opts_defaults(gp_scaling_opts *o);
+
+typedef struct gp_scaling_point {
+  double eps;
+  double asymptote;                    /* -(coefficient) eps^3 */
+  double mu[GP_SCALING_NSOLVERS];      /* mu_1 (NAN: not run or failed) */
+  double est[GP_SCALING_NSOLVERS];     /* estimated relative error of mu_1: 2 drift + 16 cond DBL_EPSILON */
+  double err[GP_SCALING_NSOLVERS];     /* |mu - exact|/|exact| (the check of est) */
+  double exponent[GP_SCALING_NSOLVERS]; /* d ln|mu_1|/d ln eps, centred differences on the grid */
+  double exponent_analytic;            /* one part: 3 - 2x/(1 + x), x = eta pi^2 eps^2/(gamma L0^2); else NAN */
+  double naive_err;                    /* dense with s = E_c (1 - eps) and 1 - s/E_c recomputed, vs exact */
+} gp_scaling_point;
+
+typedef struct gp_scaling_summary {
+  double coefficient;   /* mu_1 ~ -coefficient eps^3 */
+  double eps_c;         /* crossover of the critical part */
+  int critical;         /* 0 left (or only) part, 1 right, 2 both */
+  /* Per solver and tolerance (1e-8, 1e-3): the smallest grid eps down to
+   * which the estimate says the solver is accurate (NAN: nowhere), and the
+   * largest grid eps at which the actual error first exceeds it (NAN: never). */
+  double claimed[GP_SCALING_NSOLVERS][2];
+  double lost[GP_SCALING_NSOLVERS][2];
+} gp_scaling_summary;
+
+/* mu_1 for each eps[0..n-1] (strictly decreasing, in (0, 1]) of the
+ * imposed-stress model m (its sigma_b is ignored: the base state is put at
+ * each eps by gp_spectrum_base_at_eps).  A solver that fails at a point
+ * leaves NAN there and the run continues; GP_EINVAL for bad input. */
+int gp_spectrum_scaling(const gp_model *m, const double *eps, int n, const gp_scaling_opts *o, gp_scaling_point *pts,
+                        gp_scaling_summary *sum);
 
 #ifdef __cplusplus
 }

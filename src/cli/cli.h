@@ -46,6 +46,8 @@ int cmd_sweep(int argc, char **argv);
 int cmd_run(int argc, char **argv);
 int cmd_validate(int argc, char **argv);
 int cmd_spectrum(int argc, char **argv);
+int cmd_scaling(int argc, char **argv);
+int cmd_track(int argc, char **argv);
 int cmd_simulate(int argc, char **argv);
 
 #endif

@@ -17,6 +17,7 @@ static const command commands[] = {
     {"eval", cmd_eval, "evaluate a closed form: eval QUANTITY name=value ... [--json] | eval --list"},
     {"simulate", cmd_simulate, "integrate the full model in time: simulate name=value ... --t-end T [--json]"},
     {"spectrum", cmd_spectrum, "growth rates about the steady state: spectrum name=value ... [--modes K] [--basis N] [--solver dense|arpack|exact|auto] [--json]"},
+    {"scaling", cmd_scaling, "the slowest rate near the threshold, by every solver: scaling name=value ... --eps FROM:TO:COUNT [--solver dense|arpack|exact|all] [--basis N] [--json]"},
     {"sweep", cmd_sweep, "a quantity over a grid of one or two parameters: sweep SCENE --vary NAME=FROM:TO:COUNT[:log] --quantity Q [--out FILE.csv] [--resume] [--jobs J]"},
     {"profile", cmd_profile, "a closed form on a grid as CSV: profile QUANTITY ... --points N [--out FILE.csv]"},
 };

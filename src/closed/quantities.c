@@ -300,6 +300,9 @@ static const gp_quantity gp_quantities[] = {
      gp_scene_simulation_quantity, 0},
     {"regulation", "regulation function f and f'", "rho, rho_hat, rho_s", "f, df", q_regulation, 0},
     {"seth_hill", "Seth-Hill strain and its threshold", "lambda, m", "strain, threshold", q_seth_hill, 0},
+    {"spectrum", "the K least-stable eigenvalues about the steady state (Galerkin, drift-checked)",
+     "model parameters, n = K (default 6)", "mu1_re, mu1_im, ..., stable, oscillatory, neutral_modes, unresolved, solver",
+     gp_spectrum_quantity, GP_QUANTITY_SERIAL},
 };
 
 int gp_quantity_count(void) { return (int)(sizeof gp_quantities / sizeof gp_quantities[0]); }

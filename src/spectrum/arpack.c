@@ -31,7 +31,7 @@ enum { PT_X = 0, PT_Y = 1, PT_BX = 2 };
 
 void gp_spectrum_arpack_defaults(gp_spectrum_arpack_opts *o) {
   memset(o, 0, sizeof *o);
-  o->maxiter = 3000;
+  o->maxiter = 500;
   o->tol = 0;
   o->sigma = 0;
 }
@@ -239,6 +239,7 @@ int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, gp_spectrum_arp
       xi = tmp + 4 * (size_t)n;
     }
     e[j].residual = gp_spectrum_residual(s->A, s->B, n, nA, nB, e[j].re, e[j].im, xr, xi, tmp);
+    e[j].cond = s->symmetric ? gp_spectrum_cond_sym(s->A, s->B, n, xr) : NAN;
   }
   if (extra && m > 0) { /* drop the exact neutral mode */
     int jmin = 0;

@@ -291,8 +291,17 @@ static void shape(int p, double xi, double *v, double *d, double *P) {
 /* Global index of local function l of part a in the q basis (vertices
  * 0..np, then bubbles part by part), and in the r basis (-1: removed). */
 static int qmap(int np, int p, int a, int l) {
-  if (l < 2)
-    return a + l;
+  if (l < 2) {
+    int v = a + l;
+    /* Two parts: the interface vertex takes index 0 and becomes the constant
+     * below, so the remaining vertex functions are the end hats, each
+     * supported in one part: K_E is then block diagonal by part, and near a
+     * part's threshold (E_a/lambda_a^2 ~ eps^2) it is graded instead of
+     * mixing scales eps^2 and 1 in one entry (see scaling.c). */
+    if (np == 2)
+      return v == 1 ? 0 : v == 0 ? 1 : 2;
+    return v;
+  }
   return (np + 1) + a * (p - 1) + (l - 2);
 }
 static int rmap(int np, int p, int a, int l, int neu) {
@@ -375,14 +384,53 @@ static int assemble_poly(const gp_model *m, const coef *c, int p, int nqf, int n
 
 /* ---- deflation and driver -------------------------------------------------- */
 
+int gp_spectrum_base_of(const gp_model *m, gp_spectrum_base *b) {
+  int st = gp_spectrum_check_model(m, b->lambda);
+  if (st)
+    return st;
+  for (int a = 0; a < 2; a++) {
+    const gp_part *pt = &m->part[m->nparts == 1 ? 0 : a];
+    double Ed = (m->nparts == 1 ? m->d : 1) * pt->E;
+    b->eps[a] = fma(-1.0, m->s, Ed) / Ed;
+  }
+  return GP_OK;
+}
+
+int gp_spectrum_base_at_eps(const gp_model *m, double eps, gp_spectrum_base *b) {
+  if (m->drive != GP_DRIVE_IMPOSED)
+    return gp_error(GP_EINVAL, "spectrum: a base state at a given eps = 1 - s/E is for the imposed-stress model "
+                               "(give sigma_b, not zeta)");
+  if (!(eps > 0 && eps <= 1))
+    return gp_error(GP_EINVAL, "spectrum: eps = 1 - s/E = %g must be in (0, 1]", eps);
+  if (m->nparts == 1 && m->d != 1)
+    return gp_error(GP_EDOM, "spectrum: the linearisation is one-dimensional; d = %d must be 1", m->d);
+  double Ec = m->part[0].E;
+  if (m->nparts == 2)
+    Ec = fmin(Ec, m->part[1].E);
+  for (int a = 0; a < 2; a++) {
+    double Ea = m->part[m->nparts == 1 ? 0 : a].E;
+    b->eps[a] = Ea == Ec ? eps : ((Ea - Ec) + Ec * eps) / Ea;
+    b->lambda[a] = 1.0 / b->eps[a];
+  }
+  return GP_OK;
+}
+
 int gp_spectrum_assemble(const gp_model *m, gp_spectrum_basis kind, int nbasis, gp_spectrum_system *s) {
-  double lam[2];
+  gp_spectrum_base b;
+  int st = gp_spectrum_base_of(m, &b);
+  if (st)
+    return st;
+  return gp_spectrum_assemble_base(m, &b, kind, nbasis, s);
+}
+
+int gp_spectrum_assemble_base(const gp_model *m, const gp_spectrum_base *b, gp_spectrum_basis kind, int nbasis,
+                              gp_spectrum_system *s) {
   int st, dim;
   if ((st = gp_spectrum_system_dim(m, kind, nbasis, &dim)))
     return st;
   if (!s || dim > s->cap)
     return gp_error(GP_EINVAL, "spectrum: workspace of dimension %d is too small for %d", s ? s->cap : 0, dim);
-  gp_spectrum_check_model(m, lam);
+  const double *lam = b->lambda;
   coef c;
   fill_coef(m, lam, &c);
   int nqf = 0, nrf = 0;

@@ -63,6 +63,21 @@ double gp_spectrum_residual(const double *A, const double *B, int n, double nA, 
   return den > 0 ? sqrt(rr) / den : INFINITY;
 }
 
+double gp_spectrum_cond_sym(const double *A, const double *B, int n, const double *x) {
+  double aa = 0, xa = 0, bb = 0, xb = 0;
+  for (int j = 0; j < n; j++) {
+    double sa = 0, sb = 0, ta = 0, tb = 0;
+    const double *Aj = A + (size_t)j * n, *Bj = B + (size_t)j * n;
+    for (int i = 0; i < n; i++) {
+      sa += fabs(Aj[i] * x[i]), ta += Aj[i] * x[i];
+      sb += fabs(Bj[i] * x[i]), tb += Bj[i] * x[i];
+    }
+    aa += sa * fabs(x[j]), xa += ta * x[j];
+    bb += sb * fabs(x[j]), xb += tb * x[j];
+  }
+  return aa / fabs(xa) + bb / fabs(xb);
+}
+
 static int cmp_eig(const void *pa, const void *pb) {
   const gp_spectrum_eig *a = pa, *b = pb;
   if (a->re != b->re)
@@ -91,6 +106,11 @@ static int cmp_idx(const void *pa, const void *pb) {
 }
 
 int gp_spectrum_solve_dense(const gp_spectrum_system *s, int K, gp_spectrum_eig *out, int *nout) {
+  return gp_spectrum_solve_dense_form(s, K, GP_DENSE_INVERTED, out, nout);
+}
+
+int gp_spectrum_solve_dense_form(const gp_spectrum_system *s, int K, gp_dense_form form, gp_spectrum_eig *out,
+                                 int *nout) {
   int n = s->dim;
   size_t nn = (size_t)n * (size_t)n;
   if (K < 1)
@@ -102,12 +122,27 @@ int gp_spectrum_solve_dense(const gp_spectrum_system *s, int K, gp_spectrum_eig 
     return gp_error(GP_ENOMEM, "spectrum: no memory for the dense solve (dimension %d needs %.3g GB)", n,
                     2.0 * (double)nn * 8 / 1e9);
   }
-  memcpy(a, s->A, nn * sizeof *a);
-  memcpy(b, s->B, nn * sizeof *b);
   int st = GP_OK;
   if (s->symmetric) {
     double *w = work + 4 * n;
-    lapack_int info = LAPACKE_dsygvd(LAPACK_COL_MAJOR, 1, 'V', 'U', n, a, n, b, n, w);
+    lapack_int info = 1;
+    int inv = form == GP_DENSE_INVERTED;
+    if (inv) { /* B x = theta K_E x, theta = -1/mu > 0 */
+      memcpy(a, s->B, nn * sizeof *a);
+      for (size_t k = 0; k < nn; k++)
+        b[k] = -s->A[k];
+      info = LAPACKE_dsygvd(LAPACK_COL_MAJOR, 1, 'V', 'U', n, a, n, b, n, w);
+      if (info != 0) /* -A not numerically positive definite: fall back to the direct form */
+        inv = 0;
+      else
+        for (int j = 0; j < n; j++)
+          w[j] = -1.0 / w[j]; /* ascending theta > 0 gives ascending mu < 0 */
+    }
+    if (!inv) {
+      memcpy(a, s->A, nn * sizeof *a);
+      memcpy(b, s->B, nn * sizeof *b);
+      info = LAPACKE_dsygvd(LAPACK_COL_MAJOR, 1, 'V', 'U', n, a, n, b, n, w);
+    }
     if (info != 0) {
       st = gp_error(GP_ELAPACK,
                     info > n ? "spectrum: dsygvd: B is not positive definite (leading minor %d); the basis is "
@@ -116,16 +151,21 @@ int gp_spectrum_solve_dense(const gp_spectrum_system *s, int K, gp_spectrum_eig 
                     (int)(info > n ? info - n : info));
     } else {
       int k = 0;
+      double rho = fmax(fabs(w[0]), fabs(w[n - 1]));
       for (int j = n - 1; j >= 0 && k < K; j--, k++) {
         out[k].re = w[j];
         out[k].im = 0;
         out[k].drift = NAN;
         out[k].resolved = 0;
         out[k].residual = gp_spectrum_residual(s->A, s->B, n, nA, nB, w[j], 0, a + (size_t)j * n, NULL, work);
+        /* Direct form: dsygvd's error is absolute, ~ DBL_EPSILON max|mu|. */
+        out[k].cond = gp_spectrum_cond_sym(s->A, s->B, n, a + (size_t)j * n) + (inv ? 0.0 : rho / fabs(w[j]));
       }
       *nout = k;
     }
   } else {
+    memcpy(a, s->A, nn * sizeof *a);
+    memcpy(b, s->B, nn * sizeof *b);
     double *ar = malloc(3 * (size_t)n * sizeof *ar), *vr = malloc(nn * sizeof *vr);
     idx_eig *ix = malloc((size_t)n * sizeof *ix);
     if (!ar || !vr || !ix) {
@@ -179,6 +219,7 @@ int gp_spectrum_solve_dense(const gp_spectrum_system *s, int K, gp_spectrum_eig 
           out[k].im = ix[j].im;
           out[k].drift = NAN;
           out[k].resolved = 0;
+          out[k].cond = NAN;
           const double *xr = vr + (size_t)ix[j].col * n;
           const double *xim = NULL;
           if (ix[j].conj) {

@@ -113,6 +113,7 @@ static int exact_two_part(const gp_model *m, const double lam[2], int K, gp_spec
     out[n - 1].im = 0;
     out[n - 1].residual = (x1 - x0) / r;
     out[n - 1].drift = NAN;
+    out[n - 1].cond = NAN;
     out[n - 1].resolved = 1;
     lo = r;
   }
@@ -122,10 +123,16 @@ static int exact_two_part(const gp_model *m, const double lam[2], int K, gp_spec
 }
 
 int gp_spectrum_exact(const gp_model *m, int K, gp_spectrum_eig *out, int *count) {
-  double lam[2];
-  int st = gp_spectrum_check_model(m, lam);
+  gp_spectrum_base b;
+  int st = gp_spectrum_base_of(m, &b);
   if (st)
     return st;
+  return gp_spectrum_exact_base(m, &b, K, out, count);
+}
+
+int gp_spectrum_exact_base(const gp_model *m, const gp_spectrum_base *b, int K, gp_spectrum_eig *out, int *count) {
+  const double *lam = b->lambda;
+  int st = GP_OK;
   if (K < 1)
     return gp_error(GP_EINVAL, "spectrum exact: number of modes K = %d must be >= 1", K);
   if (count)
@@ -133,11 +140,11 @@ int gp_spectrum_exact(const gp_model *m, int K, gp_spectrum_eig *out, int *count
   if (m->drive == GP_DRIVE_IMPOSED && m->nparts == 1) {
     /* S3: mu_n = -eps alpha_n^2, alpha_n^2 = E n^2 pi^2/(gamma L*^2 + eta n^2 pi^2), L* = L0/eps. */
     const gp_part *pt = &m->part[0];
-    double eps = (pt->E - m->s) / pt->E;
+    double eps = b->eps[0];
     for (int n = 1; n <= K; n++) {
       double k2 = (double)n * n * M_PI * M_PI;
       double a2 = pt->E * k2 * eps * eps / (pt->gamma * m->L0 * m->L0 + pt->eta * k2 * eps * eps);
-      out[n - 1] = (gp_spectrum_eig){.re = -eps * a2, .im = 0, .residual = 0, .drift = NAN, .resolved = 1};
+      out[n - 1] = (gp_spectrum_eig){.re = -eps * a2, .im = 0, .residual = 0, .drift = NAN, .resolved = 1, .cond = NAN};
     }
     return GP_OK;
   }
@@ -153,7 +160,7 @@ int gp_spectrum_exact(const gp_model *m, int K, gp_spectrum_eig *out, int *count
       double re[2], im[2];
       st = gp_spectrum_active_mode(m, n, re, im);
       for (int j = 0; j < 2; j++)
-        all[2 * (n - 1) + j] = (gp_spectrum_eig){.re = re[j], .im = im[j], .residual = 0, .drift = NAN, .resolved = 1};
+        all[2 * (n - 1) + j] = (gp_spectrum_eig){.re = re[j], .im = im[j], .residual = 0, .drift = NAN, .resolved = 1, .cond = NAN};
     }
     if (!st) {
       gp_spectrum_sort(all, 2 * nmax);

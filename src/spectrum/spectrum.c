@@ -90,7 +90,7 @@ static int plan_shift(const gp_model *m, const gp_spectrum_opts *o, int N, int K
       R = fmax(R, hypot(e[j].re - sigma, e[j].im));
     int cnt = 0;
     for (int j = 0; j < nc; j++)
-      if (hypot(e[j].re - sigma, e[j].im) <= 1.25 * R)
+      if (hypot(e[j].re - sigma, e[j].im) <= 1.05 * R)
         cnt++;
     ao->sigma = sigma;
     ao->nev = cnt + 2 + (m->kappa == 0 && m->rho_bc == GP_RHO_BC_NEUMANN);

@@ -19,7 +19,9 @@ double gp_spectrum_fnorm(const double *M, int n);
  * mu = mr + i mi; nA, nB the Frobenius norms; work has 4 n doubles. */
 double gp_spectrum_residual(const double *A, const double *B, int n, double nA, double nB, double mr, double mi,
                             const double *xr, const double *xi, double *work);
-/* Sort eigenvalues least stable first (re descending, then im descending). */
-void gp_spectrum_sort(gp_spectrum_eig *e, int n);
+
+/* Componentwise condition of a real eigenvalue of a symmetric pencil with
+ * eigenvector x: |x|'|A||x|/|x'Ax| + |x|'|B||x|/|x'Bx|. */
+double gp_spectrum_cond_sym(const double *A, const double *B, int n, const double *x);
 
 #endif

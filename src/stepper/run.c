@@ -151,7 +151,7 @@ int gp_stepper_run(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj 
   st = run_once(m, &lo, &prev, NULL, NULL);
   tr->levels = 1;
   long steps = prev.steps, rem = prev.remeshes, rhs = prev.rhs_evals;
-  for (int level = 1; !st && level < 14; level++) {
+  for (int level = 1; !st && level < 12; level++) {
     lo.dx *= 0.5;
     if (snap && snap(NULL, -1.0, ud)) { /* a new level: the writer discards earlier snapshots */
       st = gp_error(GP_EINTR, "stopped by the snapshot writer");
@@ -176,7 +176,7 @@ int gp_stepper_run(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj 
       break;
     if (emax <= lo.tol)
       break;
-    if (level == 13) {
+    if (level == 11) {
       st = gp_error(GP_ENOCONV, "the accurate scheme reached dx = %.3g with an estimated error %.3g in L above tol = %.3g",
                     lo.dx, emax, lo.tol);
       break;

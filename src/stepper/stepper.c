@@ -337,9 +337,24 @@ static int remesh(gp_stepper *s) {
   s->n = nn;
   s->nel_l = nparts == 2 ? ne[0] : nn - 1;
   if (s->active) {
+    /* rho interpolated linearly.  Without Dirichlet ends (D = 0, or neumann)
+     * the total cell number is a conserved quantity, so the contents are then
+     * scaled to keep it exactly (second order locally, conservative globally);
+     * with Dirichlet ends the total is not conserved and no scaling is done. */
+    double before = 0, after = 0;
+    for (int i = 0; i < n; i++)
+      before += s->c[i];
     dual_lengths(nn, s->x, s->M);
-    for (int i = 0; i < nn; i++)
+    for (int i = 0; i < nn; i++) {
       s->c[i] = s->rho[i] * s->M[i];
+      if (s->dirichlet && (i == 0 || i == nn - 1))
+        s->c[i] = s->rho_bc * s->M[i];
+      after += s->c[i];
+    }
+    double scale = after > 0 ? before / after : 1.0;
+    if (!s->dirichlet && scale > 0 && isfinite(scale))
+      for (int i = 0; i < nn; i++)
+        s->c[i] *= scale;
   }
   s->remeshes++;
   s->vvalid = 0;

@@ -1,0 +1,104 @@
+/*
+ * bench_stepper.c - speed of the material-mesh stepper (prints figures, never asserts).
+ *
+ *  1. node-steps per second of the paper scheme (forward Euler, one dptsv per
+ *     step; two with the density) on imposed-determinate and S1 to t = 20;
+ *  2. time to accuracy in L(20) of imposed-determinate for both schemes,
+ *     against the Chebyshev-DOP853 reference 14.9809793554871
+ *     (tests/stepper/reference_eulerian.py).
+ * Usage: bench_stepper [repeats]
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+#include "growphase/gp_status.h"
+#include "growphase/gp_stepper.h"
+
+static double now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static gp_model model(const char *a, const char *b) {
+  gp_params p;
+  gp_params_init(&p);
+  gp_params_assign(&p, a);
+  if (b)
+    gp_params_assign(&p, b);
+  gp_model m;
+  gp_model_from_params(&p, &m, 1, 0);
+  return m;
+}
+
+static void node_steps(const char *name, const gp_model *m, int reps) {
+  gp_stepper_opts o;
+  gp_stepper_opts_init(&o);
+  o.t_end = 20;
+  long cap;
+  gp_stepper_nodes_needed(m, &o, &cap);
+  gp_stepper *s = gp_stepper_alloc((int)cap);
+  double best = INFINITY, ns = 0;
+  for (int r = 0; r < reps; r++) {
+    gp_stepper_init(s, m, &o);
+    double t0 = now();
+    /* node-steps counted per step with the current node count */
+    double cnt = 0;
+    for (int k = 1; k <= 20; k++) {
+      gp_stepper_state a, b;
+      gp_stepper_get(s, &a);
+      gp_stepper_advance(s, (double)k);
+      gp_stepper_get(s, &b);
+      cnt += (double)(b.steps - a.steps) * 0.5 * (a.nodes + b.nodes);
+    }
+    double dt = now() - t0;
+    if (dt < best) {
+      best = dt;
+      ns = cnt;
+    }
+  }
+  printf("%-22s paper scheme to t = 20: %.4f s, %.3g node-steps/s\n", name, best, ns / best);
+  gp_stepper_free(s);
+}
+
+int main(int argc, char **argv) {
+  int reps = argc > 1 ? atoi(argv[1]) : 3;
+  gp_model det = model("sigma_b=0.5", NULL), s1 = model("zeta=2", "kappa=1");
+  node_steps("imposed-determinate", &det, reps);
+  node_steps("S1 (density)", &s1, reps);
+
+  const double ref = 14.9809793554871;
+  printf("\ntime to accuracy, imposed-determinate L(20) (reference %.13g)\n", ref);
+  printf("%-9s %-10s %-10s %-12s %-10s\n", "scheme", "dt|tol", "dx", "error", "seconds");
+  const double dts[4] = {0.04, 0.02, 0.01, 0.005};
+  for (int k = 0; k < 4; k++) {
+    gp_stepper_opts o;
+    gp_stepper_opts_init(&o);
+    o.t_end = 20;
+    o.every = 20;
+    o.dt = dts[k];
+    gp_stepper_traj tr;
+    gp_stepper_traj_init(&tr);
+    gp_stepper_run(&det, &o, &tr, NULL, NULL);
+    printf("%-9s %-10g %-10g %-12.3g %-10.4f\n", "paper", dts[k], tr.dx_used, fabs(tr.L[tr.n - 1] - ref), tr.seconds);
+    gp_stepper_traj_free(&tr);
+  }
+  const double tols[5] = {1e-2, 1e-3, 1e-4, 1e-5, 1e-6};
+  for (int k = 0; k < 5; k++) {
+    gp_stepper_opts o;
+    gp_stepper_opts_init(&o);
+    o.scheme = GP_SCHEME_ACCURATE;
+    o.t_end = 20;
+    o.every = 1;
+    o.tol = tols[k];
+    gp_stepper_traj tr;
+    gp_stepper_traj_init(&tr);
+    gp_stepper_run(&det, &o, &tr, NULL, NULL);
+    printf("%-9s %-10g %-10g %-12.3g %-10.4f (%d mesh levels)\n", "accurate", tols[k], tr.dx_used,
+           fabs(tr.L[tr.n - 1] - ref), tr.seconds, tr.levels);
+    gp_stepper_traj_free(&tr);
+  }
+  return 0;
+}

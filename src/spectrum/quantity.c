@@ -1,0 +1,76 @@
+/*
+ * quantity.c - the `spectrum` quantity of `growphase eval` (and so of
+ * `growphase sweep`): the K least-stable eigenvalues of the linearisation
+ * about the steady state, as gp_spectrum_compute finds them (auto solver,
+ * cosine basis N = max(64, 2K + 2), drift check at 2N).  Each rate carries
+ * its error estimate drift |mu|.  Registered with GP_QUANTITY_SERIAL: the
+ * ARPACK path is not reentrant.  No timing is reported, so a sweep's CSV
+ * does not depend on the number of threads.
+ */
+#include <math.h>
+#include <stdio.h>
+
+#include "growphase/gp_spectrum.h"
+#include "growphase/gp_status.h"
+
+/* Outputs per mode (re, im) and the five summary outputs must fit a gp_result. */
+#define QUANTITY_MODES_MAX ((GP_RESULT_MAX_OUT - 5) / 2)
+
+int gp_spectrum_quantity(gp_params *p, gp_result *r) {
+  gp_model m;
+  int st = gp_model_from_params(p, &m, 1, 0);
+  if (st)
+    return st;
+  if (m.drive == GP_DRIVE_ACTIVE) {
+    (void)gp_par(p, GP_P_KAPPA);
+    (void)gp_par(p, GP_P_D);
+    (void)gp_par(p, GP_P_RHO_BC);
+  }
+  int K = 6;
+  if (p->given[GP_P_N]) {
+    double n = gp_par(p, GP_P_N);
+    if (!(n >= 1 && n <= QUANTITY_MODES_MAX))
+      return gp_error(GP_EINVAL, "spectrum: n = %g (the number of modes K) must be an integer from 1 to %d", n,
+                      QUANTITY_MODES_MAX);
+    K = (int)n;
+  }
+  gp_spectrum_opts o;
+  gp_spectrum_opts_defaults(&o);
+  o.nmodes = K;
+  o.nbasis = 2 * K + 2 > 64 ? 2 * K + 2 : 64;
+  gp_spectrum_result res;
+  if ((st = gp_spectrum_compute(&m, &o, &res)))
+    return st;
+  if (res.n < K)
+    return gp_error(GP_ENOCONV, "spectrum: only %d of the %d modes asked for were found; lower n", res.n, K);
+  char name[GP_NAME_MAX];
+  for (int j = 0; j < K && !st; j++) {
+    const gp_spectrum_eig *e = &res.eig[j];
+    double err = isfinite(e->drift) ? e->drift * hypot(e->re, e->im) : NAN;
+    snprintf(name, sizeof name, "mu%d_re", j + 1);
+    st = gp_result_num_err(r, name, e->re, err);
+    snprintf(name, sizeof name, "mu%d_im", j + 1);
+    if (!st)
+      st = gp_result_num_err(r, name, e->im, e->im != 0 ? err : 0.0);
+  }
+  if (!st)
+    st = gp_result_bool(r, "stable", res.stable);
+  if (!st)
+    st = gp_result_bool(r, "oscillatory", res.oscillatory);
+  if (!st)
+    st = gp_result_num(r, "neutral_modes", res.neutral_modes);
+  if (!st)
+    st = gp_result_num(r, "unresolved", res.unresolved);
+  if (!st)
+    st = gp_result_word(r, "solver", gp_spectrum_solver_name(res.solver));
+  snprintf(r->method, sizeof r->method, "spectrum (%s, cosine basis N = %d, drift vs 2N)",
+           gp_spectrum_solver_name(res.solver), o.nbasis);
+  snprintf(r->reason, sizeof r->reason, "Galerkin linearisation about the uniform steady state; the K = %d "
+                                        "least-stable eigenvalues, each certified by its drift between N and 2N",
+           K);
+  snprintf(r->assumptions, sizeof r->assumptions,
+           "linear, about rho = rho0, lambda = lambda*; the translation (and, for kappa = 0 with neumann, the "
+           "density dilation) excluded as neutral_modes; sorted by real part, least stable first; errors are the "
+           "N-to-2N drift");
+  return st;
+}

@@ -1,0 +1,23 @@
+# Spectrum tests: Galerkin pencils against independent exact references.
+foreach(t imposed_homogeneous active_rho0 two_part_exact dense_arpack bad_input scaling)
+  add_executable(test_spectrum_${t} test_${t}.c)
+  target_link_libraries(test_spectrum_${t} PRIVATE growphase_static)
+  add_test(NAME spectrum_${t} COMMAND test_spectrum_${t})
+endforeach()
+
+# The CLI: JSON shape, exit codes of refusals.
+add_test(NAME spectrum_cli_json COMMAND growphase_cli spectrum sigma_b=0.5 --modes 3 --json)
+set_tests_properties(spectrum_cli_json PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"eigenvalues\":.*\"re\":.*-0\\.01203993208463.*\"neutral_modes\":.1.*\"stable\":.true.*\"oscillatory\":.false.*\"solver\":.\"dense\".*\"basis\":.64")
+add_test(NAME spectrum_cli_s3_oscillatory COMMAND growphase_cli spectrum zeta=2 kappa=0.1 --json)
+set_tests_properties(spectrum_cli_s3_oscillatory PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"stable\":.false,.*\"oscillatory\":.true")
+add_test(NAME spectrum_cli_rho_bc_zero_refused COMMAND growphase_cli spectrum zeta=2 rho_bc=zero)
+set_tests_properties(spectrum_cli_rho_bc_zero_refused PROPERTIES WILL_FAIL TRUE)
+add_test(NAME spectrum_cli_bad_modes_refused COMMAND growphase_cli spectrum sigma_b=0.5 --modes 0)
+set_tests_properties(spectrum_cli_bad_modes_refused PROPERTIES WILL_FAIL TRUE)
+add_test(NAME spectrum_cli_exact_two_part COMMAND growphase_cli spectrum sigma_b=0.5 E_l=1 E_r=1 eta_l=1.5 gamma_l=1.5 eta_r=1 gamma_r=1 L_l0=10 L_r0=20 --solver exact --json)
+set_tests_properties(spectrum_cli_exact_two_part PROPERTIES
+  PASS_REGULAR_EXPRESSION "-0\\.00113262132378098.*\"roots_counted\"")
+add_test(NAME spectrum_cli_scaling COMMAND growphase_cli scaling --eps 0.5:1e-8:8 --json)
+set_tests_properties(spectrum_cli_scaling PROPERTIES PASS_REGULAR_EXPRESSION "\"coefficient\":.*\"points\":")

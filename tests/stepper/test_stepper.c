@@ -1,0 +1,535 @@
+/*
+ * test_stepper.c - cross-checks of the material-mesh time-stepper (src/stepper/).
+ *
+ * One executable, one check group per argv[1] (each registered as its own
+ * ctest).  Independent references: the paper's Eulerian equations (Sec. S3)
+ * discretised by Chebyshev collocation and integrated by DOP853 at rtol 1e-12
+ * (tests/stepper/reference_eulerian.py, values inline, converged to 1e-9
+ * between N = 32 and 48), and the closed forms of gp_closed.h / gp_spectrum.h.
+ * Each check prints PASS/FAIL with the value, the reference and the tolerance.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "growphase/gp_closed.h"
+#include "growphase/gp_spectrum.h"
+#include "growphase/gp_status.h"
+#include "growphase/gp_stepper.h"
+
+static int fails = 0;
+
+static void check(const char *what, double got, double want, double tol) {
+  int ok = fabs(got - want) <= tol && isfinite(got);
+  printf("%s: %s: got %.12g, want %.12g, |diff| %.3g <= %.3g\n", ok ? "PASS" : "FAIL", what, got, want,
+         fabs(got - want), tol);
+  if (!ok)
+    fails++;
+}
+static void check_true(const char *what, int cond) {
+  printf("%s: %s\n", cond ? "PASS" : "FAIL", what);
+  if (!cond)
+    fails++;
+}
+
+/* Model from "name=value" strings, NULL-terminated. */
+static gp_model model(const char *const *a) {
+  gp_params p;
+  gp_params_init(&p);
+  for (; *a; a++)
+    if (gp_params_assign(&p, *a)) {
+      printf("FAIL: bad parameter %s: %s\n", *a, gp_last_error());
+      exit(1);
+    }
+  gp_model m;
+  if (gp_model_from_params(&p, &m, 1, 0)) {
+    printf("FAIL: model: %s\n", gp_last_error());
+    exit(1);
+  }
+  return m;
+}
+
+static int run(const gp_model *m, gp_stepper_opts *o, gp_stepper_traj *tr) {
+  gp_stepper_traj_init(tr);
+  int st = gp_stepper_run(m, o, tr, NULL, NULL);
+  if (st)
+    printf("note: run status %s: %s\n", gp_status_name(st), gp_last_error());
+  return st;
+}
+
+/* L at time t from a trajectory (rows at multiples of `every`). */
+static double L_at(const gp_stepper_traj *tr, double t) {
+  for (size_t i = 0; i < tr->n; i++)
+    if (fabs(tr->t[i] - t) < 1e-6)
+      return tr->L[i];
+  return NAN;
+}
+
+static const char *const DET[] = {"sigma_b=0.5", NULL};
+static const char *const THR[] = {"sigma_b=1", NULL};
+static const char *const IND[] = {"sigma_b=1.5", NULL};
+static const char *const S1[] = {"zeta=2", "kappa=1", NULL};
+
+/* Chebyshev-DOP853 reference values of L(t) (reference_eulerian.py, N = 48). */
+static const double REF_DET[3] = {12.4672477124636, 13.577793319712, 14.9809793554871}; /* t = 5, 10, 20 */
+static const double REF_THR20 = 21.2261851610844;
+static const double REF_IND5 = 18.5073004975453;
+static const double REF_S1[3] = {12.6784318358278, 13.6981726648651, 15.0888168247836};
+
+/* The material-coordinate model against the paper's Eulerian one. */
+static void t_reference(void) {
+  gp_stepper_opts o;
+  gp_stepper_traj tr;
+  const double ts[3] = {5, 10, 20};
+  /* paper scheme: first-order error dt/2 * |d2L/dt2| integrated, ~7e-4 at t = 20 */
+  gp_model m = model(DET);
+  gp_stepper_opts_init(&o);
+  o.t_end = 20;
+  o.every = 5;
+  run(&m, &o, &tr);
+  for (int k = 0; k < 3; k++)
+    check("imposed-determinate paper L(t) vs Eulerian Chebyshev", L_at(&tr, ts[k]), REF_DET[k], 1.5e-3);
+  gp_stepper_traj_free(&tr);
+  /* accurate scheme at tol 1e-6: the error must be below tol */
+  o.scheme = GP_SCHEME_ACCURATE;
+  o.tol = 1e-6;
+  run(&m, &o, &tr);
+  for (int k = 0; k < 3; k++)
+    check("imposed-determinate accurate (tol 1e-6) L(t) vs Eulerian Chebyshev", L_at(&tr, ts[k]), REF_DET[k], 1e-6);
+  gp_stepper_traj_free(&tr);
+  /* threshold and indeterminate */
+  m = model(THR);
+  gp_stepper_opts_init(&o);
+  o.t_end = 20;
+  o.every = 5;
+  run(&m, &o, &tr);
+  /* first-order error ~ (dt/2) int |L''| dt: larger here, where L'' is larger */
+  check("imposed-threshold paper L(20)", L_at(&tr, 20), REF_THR20, 5e-3);
+  gp_stepper_traj_free(&tr);
+  m = model(IND);
+  o.t_end = 5;
+  o.every = 1;
+  run(&m, &o, &tr);
+  check("imposed-indeterminate paper L(5) (initial dL/dt = 4: larger first-order error)", L_at(&tr, 5), REF_IND5,
+        1e-2);
+  gp_stepper_traj_free(&tr);
+  o.scheme = GP_SCHEME_ACCURATE;
+  o.tol = 1e-5;
+  run(&m, &o, &tr);
+  check("imposed-indeterminate accurate (tol 1e-5) L(5)", L_at(&tr, 5), REF_IND5, 1e-5);
+  gp_stepper_traj_free(&tr);
+  /* active S1 (rho_bc = rho0, D = 0.1): the density equation too */
+  m = model(S1);
+  gp_stepper_opts_init(&o);
+  o.t_end = 20;
+  o.every = 5;
+  run(&m, &o, &tr);
+  for (int k = 0; k < 3; k++)
+    check("S1 paper L(t) vs Eulerian Chebyshev", L_at(&tr, ts[k]), REF_S1[k], 2e-3);
+  gp_stepper_traj_free(&tr);
+  o.scheme = GP_SCHEME_ACCURATE;
+  o.tol = 1e-5;
+  run(&m, &o, &tr);
+  for (int k = 0; k < 3; k++)
+    check("S1 accurate (tol 1e-5) L(t) vs Eulerian Chebyshev", L_at(&tr, ts[k]), REF_S1[k], 1e-5);
+  gp_stepper_traj_free(&tr);
+}
+
+/* imposed-determinate: L -> 20 and the fitted rate = (1 - sigma_b/E) alpha_1^2 (S3). */
+static void t_relaxation(void) {
+  gp_model m = model(DET);
+  gp_stepper_opts o;
+  gp_stepper_opts_init(&o);
+  o.t_end = 1000;
+  o.every = 1;
+  gp_stepper_traj tr;
+  run(&m, &o, &tr);
+  gp_stepper_summary s;
+  gp_stepper_analyse(&tr, &s);
+  check_true("imposed-determinate comes to rest", s.regime == GP_OUTCOME_REST);
+  check("imposed-determinate L(1000) -> L* = 20", s.L_final, 20.0, 1e-4);
+  gp_relaxation rx;
+  gp_closed_relaxation(&m.part[0], m.s, m.L0, 1, &rx);
+  /* forward Euler biases the rate by mu dt/2 = 6e-5 relative; the fit window
+   * (|dL/dt| < 1e-4 max) leaves a nonlinear bias below 1e-3 */
+  check("imposed-determinate fitted relaxation rate vs S3 (1 - s/E) alpha_1^2", s.relaxation_rate, -rx.rate,
+        1.5e-3 * -rx.rate);
+  gp_stepper_traj_free(&tr);
+  /* the neutral mode is a translation, not a dilation: a uniformly dilated
+   * steady state (lambda = 2.2 instead of 2) relaxes back to L* = 20 */
+  o.t_end = 600;
+  o.lambda_init = 2.2;
+  run(&m, &o, &tr);
+  check("dilated steady state returns to L* = 20 (dilation is not neutral)", tr.L[tr.n - 1], 20.0, 2e-3);
+  gp_stepper_traj_free(&tr);
+  o.lambda_init = 2.0;
+  o.t_end = 50;
+  run(&m, &o, &tr);
+  check("the steady state lambda* = 2 stays put", tr.L[tr.n - 1], 20.0, 1e-10);
+  gp_stepper_traj_free(&tr);
+}
+
+/* imposed-indeterminate: dL/dt -> 2 (sigma_b - E)/Z tanh(L/2 ell). */
+static void t_growth(void) {
+  gp_model m = model(IND);
+  gp_stepper_opts o;
+  gp_stepper_opts_init(&o);
+  o.t_end = 60;
+  o.every = 0.5;
+  gp_stepper_traj tr;
+  run(&m, &o, &tr);
+  gp_stepper_summary s;
+  gp_stepper_analyse(&tr, &s);
+  check_true("imposed-indeterminate grows without bound", s.regime == GP_OUTCOME_GROWS);
+  double dLdt, asym;
+  gp_closed_growth_rate(&m.part[0], m.s, s.L_final, &dLdt, &asym);
+  /* the u = x branch is approached exponentially; at t = 60 the gap is < 1e-3 */
+  check("imposed-indeterminate dL/dt(60) vs 2(sigma_b - E)/Z tanh(L/2 ell)", s.dLdt_final, dLdt, 1e-3);
+  check_true("imposed-indeterminate remeshed while growing", tr.remeshes > 10);
+  gp_stepper_traj_free(&tr);
+  /* threshold: no linear regime; L - L0 ~ t^p with 0 < p < 1 */
+  m = model(THR);
+  o.t_end = 200;
+  o.every = 1;
+  run(&m, &o, &tr);
+  gp_stepper_analyse(&tr, &s);
+  printf("note: threshold sigma_b = E: L(200) = %.6g, fitted exponent p = %.4f over t in [100, 200], regime %s\n",
+         s.L_final, s.growth_exponent, gp_outcome_name(s.regime));
+  check_true("threshold: growth exponent strictly between 0 and 1, regime not 'grows'",
+             s.growth_exponent > 0.2 && s.growth_exponent < 0.8 && s.regime != GP_OUTCOME_GROWS);
+  gp_stepper_traj_free(&tr);
+}
+
+static void t_two_part(void) {
+  const char *ratios[3][2] = {{"L_l0=15", "L_r0=15"}, {"L_l0=10", "L_r0=20"}, {"L_l0=7.5", "L_r0=22.5"}};
+  gp_stepper_opts o;
+  gp_stepper_traj tr;
+  for (int k = 0; k < 3; k++) {
+    const char *a[] = {"E_l=1", "E_r=1", "eta_l=1.5", "gamma_l=1.5", "eta_r=1", "gamma_r=1", "sigma_b=2",
+                       ratios[k][0], ratios[k][1], NULL};
+    gp_model m = model(a);
+    gp_stepper_opts_init(&o);
+    o.t_end = 100;
+    o.every = 1;
+    o.dx = 0.1; /* fractions are insensitive to dx; halves the cost */
+    run(&m, &o, &tr);
+    double f0 = tr.L_l[0] / tr.L[0], f1 = tr.L_l[tr.n - 1] / tr.L[tr.n - 1];
+    printf("note: untuned %s %s: L_l/L %.4f -> %.4f at t = 100 (asymptote Z_r/(Z_l+Z_r) = 0.4)\n", ratios[k][0],
+           ratios[k][1], f0, f1);
+    /* the distance to 0.4 shrinks at least 4x by t = 100 (measured 5.2-5.7x) */
+    check_true("untuned fraction drifts toward 0.4 (distance shrinks >= 4x)", fabs(f1 - 0.4) <= 0.25 * fabs(f0 - 0.4));
+    gp_stepper_traj_free(&tr);
+  }
+  const char *mt[] = {"E_l=1", "E_r=1", "eta_l=2", "gamma_l=2", "eta_r=1", "gamma_r=1", "sigma_b=2", "L_l0=10",
+                      "L_r0=20", NULL};
+  gp_model m = model(mt);
+  gp_stepper_opts_init(&o);
+  o.t_end = 100;
+  o.every = 1;
+  o.dx = 0.1;
+  run(&m, &o, &tr);
+  double dev = 0, tdev = 0;
+  for (size_t i = 0; i < tr.n; i++)
+    if (fabs(tr.L_l[i] / tr.L[i] - 1.0 / 3.0) > dev) {
+      dev = fabs(tr.L_l[i] / tr.L[i] - 1.0 / 3.0);
+      tdev = tr.t[i];
+    }
+  printf("note: matched: largest |L_l/L - 1/3| = %.4g at t = %.3g; at t = 100: %.4g\n", dev, tdev,
+         fabs(tr.L_l[tr.n - 1] / tr.L[tr.n - 1] - 1.0 / 3.0));
+  /* the early transient, while the edge layers (~ell) are not yet screened
+   * from each other, moves the fraction by < 1e-2; it returns to 1/3 */
+  check("two-part-matched: max |L_l/L - 1/3| over t in [0, 100]", dev, 0.0, 1e-2);
+  check("two-part-matched: L_l/L at t = 100", tr.L_l[tr.n - 1] / tr.L[tr.n - 1], 1.0 / 3.0, 1e-3);
+  gp_stepper_traj_free(&tr);
+}
+
+/* two-part-mixed: the right part stops but is dragged through the substrate. */
+static void t_mixed(void) {
+  const char *a[] = {"E_l=1", "E_r=3", "sigma_b=2", "L_l0=15", "L_r0=15", NULL};
+  gp_model m = model(a);
+  gp_stepper_opts o;
+  gp_stepper_opts_init(&o);
+  o.t_end = 1000;
+  o.every = 10;
+  o.dx = 0.25;
+  o.dt = 0.05;
+  gp_stepper_traj tr;
+  run(&m, &o, &tr);
+  size_t n = tr.n;
+  double Lr = tr.L_r[n - 1];
+  double dLr = (tr.L_r[n - 1] - tr.L_r[n - 11]) / (tr.t[n - 1] - tr.t[n - 11]);
+  double dLl = (tr.L_l[n - 1] - tr.L_l[n - 11]) / (tr.t[n - 1] - tr.t[n - 11]);
+  /* Quasi-static drag: the right part, at rest in its own frame, translates at
+   * V = (sigma_b - E_l)/(Z_l + gamma_r L_r) (the left part pushes it with the
+   * speed of a free edge under the interface stress sigma_I = sigma_b - gamma_r V L_r),
+   * so its stress rises linearly from sigma_I to sigma_b and
+   * L_r0 = L_r - (sigma_I L_r + gamma_r V L_r^2/2)/E_r.  Solve for L_r by bisection. */
+  double lo = 15, hi = 45;
+  for (int it = 0; it < 200; it++) {
+    double L = 0.5 * (lo + hi), V = 1.0 / (1.0 + L), sI = 2.0 - V * L;
+    double g = L - (sI * L + V * L * L / 2) / 3.0 - 15.0;
+    if (g > 0)
+      hi = L;
+    else
+      lo = L;
+  }
+  printf("note: mixed: L_r(1000) = %.6g (paper's L*_r = 45; drag prediction %.6g), dL_r/dt = %.3g, dL_l/dt = %.4g\n",
+         Lr, lo, dLr, dLl);
+  check_true("mixed: right part nearly stopped (dL_r/dt < 2e-3) while the left grows (dL_l/dt > 0.9)",
+             dLr < 2e-3 && dLl > 0.9);
+  check("mixed: right part's length vs the drag prediction (not the paper's 45)", Lr, lo, 0.01 * lo);
+  gp_stepper_traj_free(&tr);
+}
+
+static void t_active(void) {
+  gp_stepper_opts o;
+  gp_stepper_traj tr;
+  gp_stepper_summary s;
+  /* S1: L* / L0 = 2 whatever kappa; the rate equals the least stable odd mode of the 2x2 spectrum */
+  const char *k1[] = {"zeta=2", "kappa=1", NULL}, *k3[] = {"zeta=2", "kappa=3", NULL};
+  const char *const *ks[2] = {k1, k3};
+  for (int k = 0; k < 2; k++) {
+    gp_model m = model(ks[k]);
+    gp_stepper_opts_init(&o);
+    o.t_end = 1000;
+    o.every = 1;
+    run(&m, &o, &tr);
+    gp_stepper_analyse(&tr, &s);
+    check_true("S1 comes to rest", s.regime == GP_OUTCOME_REST);
+    check("S1 L(1000)/L0 -> 2", s.L_final / 10.0, 2.0, 2e-4);
+    double re[2], im[2];
+    gp_spectrum_active_mode(&m, 1, re, im);
+    check("S1 fitted relaxation rate vs 2x2 spectrum mode 1", s.relaxation_rate, -re[0], 2e-3 * -re[0]);
+    gp_stepper_traj_free(&tr);
+  }
+  /* S2: growth rate -> 2 (c - 1) E/Z = 3 as kappa tau grows (non-monotonically) */
+  double rate[3];
+  const char *kk[3] = {"kappa=10", "kappa=30", "kappa=100"};
+  for (int k = 0; k < 3; k++) {
+    const char *a[] = {"zeta=10", kk[k], NULL};
+    gp_model m = model(a);
+    gp_stepper_opts_init(&o);
+    o.t_end = 40;
+    o.every = 0.5;
+    run(&m, &o, &tr);
+    gp_stepper_analyse(&tr, &s);
+    rate[k] = s.dLdt_final;
+    printf("note: S2 %s: dL/dt(40) = %.5g (asymptote 3), regime %s\n", kk[k], rate[k], gp_outcome_name(s.regime));
+    gp_stepper_traj_free(&tr);
+  }
+  check_true("S2 growth rate approaches 3 as kappa grows", fabs(rate[2] - 3) < fabs(rate[1] - 3) &&
+                                                              fabs(rate[1] - 3) < fabs(rate[0] - 3));
+  check("S2 kappa = 100 growth rate vs 2(c-1)E/Z", rate[2], 3.0, 0.1);
+  /* S3: oscillates; compare with the 2x2 spectrum's complex pairs */
+  gp_model m = model((const char *[]){"zeta=2", "kappa=0.1", NULL});
+  gp_stepper_opts_init(&o);
+  o.t_end = 300;
+  o.every = 0.5;
+  run(&m, &o, &tr);
+  gp_stepper_analyse(&tr, &s);
+  double best = -1, per = NAN;
+  for (int n = 1; n <= 15; n += 2) { /* L sees only the odd (antisymmetric) modes */
+    double re[2], im[2];
+    gp_spectrum_active_mode(&m, n, re, im);
+    if (im[0] > 0 && re[0] > best) {
+      best = re[0];
+      per = 2 * M_PI / im[0];
+    }
+  }
+  printf("note: S3: regime %s, period %.4g, decays %d; spectrum's least stable odd mode: growth %.4g, period %.4g\n",
+         gp_outcome_name(s.regime), s.oscillation_period, s.oscillation_decays, best, per);
+  check_true("S3 oscillates and does not decay (spectrum: growing complex pairs)",
+             s.regime == GP_OUTCOME_OSCILLATES && s.oscillation_decays == 0 && best > 0);
+  check("S3 oscillation period vs the least stable odd mode's 2 pi/Im mu", s.oscillation_period, per, 0.25 * per);
+  gp_stepper_traj_free(&tr);
+}
+
+/* Order of convergence: paper scheme first order in dt; accurate error follows tol. */
+static void t_order(void) {
+  gp_model m = model(DET);
+  gp_stepper_opts o;
+  gp_stepper_traj tr;
+  double err[3];
+  const double dts[3] = {0.04, 0.02, 0.01};
+  for (int k = 0; k < 3; k++) {
+    gp_stepper_opts_init(&o);
+    o.t_end = 10;
+    o.every = 1;
+    o.dt = dts[k];
+    o.dx = 0.02; /* space error ~1e-6, below the dt error */
+    run(&m, &o, &tr);
+    err[k] = L_at(&tr, 10) - REF_DET[1];
+    printf("note: paper scheme dt = %g: L(10) error %.4g\n", dts[k], err[k]);
+    gp_stepper_traj_free(&tr);
+  }
+  check("paper scheme: error ratio dt 0.04 / 0.02 (first order: 2)", err[0] / err[1], 2.0, 0.1);
+  check("paper scheme: error ratio dt 0.02 / 0.01 (first order: 2)", err[1] / err[2], 2.0, 0.1);
+  const double tols[3] = {1e-4, 1e-5, 1e-6};
+  double e2[3];
+  for (int k = 0; k < 3; k++) {
+    gp_stepper_opts_init(&o);
+    o.scheme = GP_SCHEME_ACCURATE;
+    o.t_end = 10;
+    o.every = 1;
+    o.tol = tols[k];
+    run(&m, &o, &tr);
+    e2[k] = fabs(L_at(&tr, 10) - REF_DET[1]);
+    printf("note: accurate tol = %g: L(10) error %.3g, final dx %.4g, %d mesh levels\n", tols[k], e2[k], tr.dx_used,
+           tr.levels);
+    check_true("accurate: error in L(10) below tol", e2[k] <= tols[k]);
+    gp_stepper_traj_free(&tr);
+  }
+  check_true("accurate: error decreases with tol", e2[2] < e2[1] && e2[1] < e2[0]);
+}
+
+/* Properties: cell number without turnover; monotone mesh; random parameters. */
+static void t_properties(void) {
+  gp_stepper_opts o;
+  const char *bcs[2] = {"D=0", "D=0.1"};
+  for (int k = 0; k < 2; k++) {
+    const char *a[] = {"zeta=2", "kappa=0", bcs[k], "rho_bc=neumann", NULL};
+    gp_model m = model(a);
+    for (int sc = 0; sc < 2; sc++) {
+      gp_stepper_opts_init(&o);
+      o.scheme = sc ? GP_SCHEME_ACCURATE : GP_SCHEME_PAPER;
+      o.t_end = 20; /* across remeshes (the transfer is conservative) */
+      o.tol = 1e-4;
+      long cap;
+      gp_stepper_nodes_needed(&m, &o, &cap);
+      gp_stepper *s = gp_stepper_alloc((int)cap);
+      gp_stepper_init(s, &m, &o);
+      gp_stepper_state st0, st1;
+      gp_stepper_get(s, &st0);
+      gp_stepper_advance(s, 20.0);
+      gp_stepper_get(s, &st1);
+      char what[160];
+      snprintf(what, sizeof what, "cell number conserved, kappa = 0, %s, neumann, %s scheme (relative change)", bcs[k],
+               sc ? "accurate" : "paper");
+      /* rounding only: a sum of n contents, over steps of the same size */
+      check(what, st1.cells / st0.cells - 1.0, 0.0, 1e-11);
+      check_true("remeshed at least once, tissue moved", st1.remeshes > 0 && st1.L > st0.L * 1.05);
+      gp_stepper_free(s);
+    }
+  }
+  /* random imposed and active parameters: the mesh stays monotone (lambda > 0),
+   * rho stays positive, and every row is finite */
+  srand(12345);
+  for (int k = 0; k < 12; k++) {
+    char b[6][48];
+    double u1 = rand() / (double)RAND_MAX, u2 = rand() / (double)RAND_MAX, u3 = rand() / (double)RAND_MAX;
+    snprintf(b[0], 48, "E=%.4f", 0.5 + u1);
+    snprintf(b[1], 48, "eta=%.4f", 0.5 + u2);
+    snprintf(b[2], 48, "gamma=%.4f", 0.5 + u3);
+    double u4 = rand() / (double)RAND_MAX;
+    if (k % 2)
+      snprintf(b[3], 48, "sigma_b=%.4f", -0.5 + 2.5 * u4);
+    else
+      snprintf(b[3], 48, "zeta=%.4f", 12 * u4);
+    snprintf(b[4], 48, "kappa=%.4f", 0.1 + 2 * (rand() / (double)RAND_MAX));
+    snprintf(b[5], 48, "rho_bc=%s", k % 3 == 0 ? "zero" : k % 3 == 1 ? "rho0" : "neumann");
+    const char *a[] = {b[0], b[1], b[2], b[3], k % 2 ? NULL : b[4], b[5], NULL};
+    gp_model m = model(a);
+    gp_stepper_opts_init(&o);
+    o.t_end = 10;
+    o.every = 0.5;
+    o.dx = 0.1;
+    long cap;
+    gp_stepper_nodes_needed(&m, &o, &cap);
+    gp_stepper *s = gp_stepper_alloc((int)cap);
+    int st = gp_stepper_init(s, &m, &o);
+    int ok = st == GP_OK;
+    for (int j = 1; j <= 20 && ok; j++) {
+      ok = gp_stepper_advance(s, 0.5 * j) == GP_OK;
+      gp_stepper_state ss;
+      ok = ok && gp_stepper_get(s, &ss) == GP_OK;
+      ok = ok && ss.lambda_min > 0 && isfinite(ss.L) && isfinite(ss.dLdt) && (k % 2 || ss.rho_min >= 0);
+    }
+    char what[320];
+    snprintf(what, sizeof what, "random run %d (%s %s %s %s): monotone mesh, rho >= 0, finite", k, b[0], b[1], b[2],
+             b[3]);
+    check_true(what, ok);
+    gp_stepper_free(s);
+  }
+}
+
+/* Forward-Euler limits: refused without --force, blow-up detected with it. */
+static void t_stability(void) {
+  gp_model m = model(DET);
+  gp_stepper_opts o;
+  gp_stepper_opts_init(&o);
+  o.t_end = 200;
+  o.dt = 4.5; /* beyond 2 tau lambda_min = 2 at the start and 2 tau lambda* = 4 at rest */
+  o.dx = 0.2;
+  gp_stepper *s = gp_stepper_alloc(2000);
+  int st = gp_stepper_init(s, &m, &o);
+  check_true("dt = 4.5 tau refused (viscous limit 2 tau lambda_min)",
+             st == GP_EUNSTABLE && strstr(gp_last_error(), "viscous") != NULL);
+  o.force = 1;
+  gp_stepper_init(s, &m, &o);
+  st = gp_stepper_advance(s, 200);
+  gp_stepper_state ss;
+  gp_stepper_get(s, &ss);
+  printf("note: forced dt = 4.5: %s\n", gp_last_error());
+  check_true("forced dt = 4.5 tau blows up, detected, state is the last good one",
+             st == GP_EUNSTABLE && strstr(gp_last_error(), "last good") && ss.lambda_min > 0 && isfinite(ss.L));
+  o.force = 0;
+  o.dt = 1.5;
+  st = gp_stepper_init(s, &m, &o);
+  if (!st)
+    st = gp_stepper_advance(s, 200);
+  gp_stepper_get(s, &ss);
+  if (st)
+    printf("note: %s\n", gp_last_error());
+  check_true("dt = 1.5 tau (inside the limit) runs to t = 200", st == GP_OK && ss.t >= 200 - 1e-9 && ss.t < 200 + 1.5);
+  gp_stepper_free(s);
+
+  /* explicit diffusion: D dt/dx^2 <= 1/2 with the lumped mass */
+  gp_model ma = model(S1);
+  s = gp_stepper_alloc(20000);
+  const double nu[2] = {0.4, 0.7};
+  for (int k = 0; k < 2; k++) {
+    gp_stepper_opts_init(&o);
+    o.t_end = 2;
+    o.explicit_diffusion = 1;
+    o.force = 1;
+    double h = sqrt(ma.D * 0.01 / nu[k]); /* initial element: dx/1.5 */
+    o.dx = 1.5 * h * (1 + 1e-12);
+    gp_stepper_init(s, &ma, &o);
+    st = gp_stepper_advance(s, 2.0);
+    char what[120];
+    snprintf(what, sizeof what, "explicit diffusion at D dt/dx^2 = %.1f %s", nu[k],
+             k ? "blows up (detected)" : "is stable");
+    check_true(what, k ? st == GP_EUNSTABLE : st == GP_OK);
+  }
+  /* the paper's own dt, dx, D with implicit diffusion: fine */
+  gp_stepper_opts_init(&o);
+  o.t_end = 2;
+  st = gp_stepper_init(s, &ma, &o);
+  if (!st)
+    st = gp_stepper_advance(s, 2.0);
+  check_true("paper dt, dx, D with backward-Euler diffusion runs", st == GP_OK);
+  gp_stepper_free(s);
+}
+
+int main(int argc, char **argv) {
+  static const struct {
+    const char *name;
+    void (*fn)(void);
+  } groups[] = {{"reference", t_reference}, {"relaxation", t_relaxation}, {"growth", t_growth},
+                {"two_part", t_two_part},   {"mixed", t_mixed},           {"active", t_active},
+                {"order", t_order},         {"properties", t_properties}, {"stability", t_stability}};
+  int ran = 0;
+  for (size_t g = 0; g < sizeof groups / sizeof groups[0]; g++)
+    if (argc < 2 || strcmp(argv[1], groups[g].name) == 0) {
+      printf("== %s\n", groups[g].name);
+      groups[g].fn();
+      ran++;
+    }
+  if (!ran) {
+    printf("unknown group %s\n", argc > 1 ? argv[1] : "");
+    return 2;
+  }
+  printf("%s: %d failure(s)\n", fails ? "FAIL" : "PASS", fails);
+  return fails ? 1 : 0;
+}
