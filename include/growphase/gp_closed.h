@@ -54,6 +54,27 @@ typedef struct gp_two_part {
 int gp_closed_two_part(const gp_part *pl, const gp_part *pr, double s, double Ll, double Lr, double phi,
                        gp_two_part *out);
 
+/* ---- two parts, mixed regime: the stopping part under drag --------------
+ * min(E_l, E_r) < s < max(E_l, E_r): part a (E_a > s) stops, part g grows.
+ * The stopped part does not sit at its own L_a0/(1 - s/E_a): the growing
+ * part's interface layer drags it through the substrate at
+ *   V = (s - E_g)/(Z_g + gamma_a L_a)
+ * (v = V e^{-|x - x_I|/ell_g} in g's layer, sigma_I = E_g + Z_g V; in a,
+ * d_x sigma = gamma_a V, sigma = s at its free end), so its stress falls
+ * linearly towards the interface and its length solves
+ *   E_a L_a0 = (E_a - s) L_a + gamma_a (s - E_g) L_a^2 / (2 (Z_g + gamma_a L_a)),
+ * found with GSL's Brent solver (one root in (0, L_a0 E_a/(E_a - s)]).
+ * Assumes the growing part is long against ell_g and quasi-static drag.
+ * `stop` = 0 (left stops) or 1 (right stops). */
+typedef struct gp_mixed {
+  int stop;          /* part that stops */
+  double L_stop;     /* its final length */
+  double L_naive;    /* L_a0/(1 - s/E_a), the drag-free value */
+  double V;          /* drift velocity of the stopped part (+x positive): pushed away from the growing part */
+  double w_grow;     /* far edge speed of the growing part (s - E_g)/Z_g */
+} gp_mixed;
+int gp_closed_mixed(const gp_part *pl, const gp_part *pr, double s, gp_mixed *out);
+
 /* ---- Green's function of gamma - eta d_x^2 with no-flux ends (S8) ------- */
 int gp_closed_green(double eta, double gamma, double x, double y, double L, double *G, double *integral);
 

@@ -103,7 +103,9 @@ static int report_scene(const gp_scene *sc0, const gp_answer_opts *ao, row *rw, 
     const gp_answer *gr = find(ans, n, "growth_rate");
     rw->value = main->value;
     snprintf(rw->answer, sizeof rw->answer, "%s", main->text);
-    snprintf(rw->agree, sizeof rw->agree, "%s", strstr(regime->text, "mixed") && gr && gr->value > 0 ? "yes" : "NO");
+    snprintf(rw->agree, sizeof rw->agree, "%s", strstr(regime->text, "mixed") && gr && gr->value > 0
+                                                  ? "yes, but the stopped part is dragged: shorter than E/(E - s) says"
+                                                  : "NO");
     break;
   }
   case GP_CLAIM_OSCILLATES: {

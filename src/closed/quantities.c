@@ -217,6 +217,21 @@ static int q_fractions(gp_params *p, gp_result *r) {
   return GP_OK;
 }
 
+static int q_mixed(gp_params *p, gp_result *r) {
+  gp_model m;
+  TRY(gp_model_from_params(p, &m, 1, 1));
+  gp_mixed mx;
+  TRY(gp_closed_mixed(&m.part[0], &m.part[1], m.s, &mx));
+  TRY(gp_result_word(r, "stops", mx.stop ? "right" : "left"));
+  TRY(gp_result_num(r, "L_stop", mx.L_stop));
+  TRY(gp_result_num(r, "L_stop_drag_free", mx.L_naive));
+  TRY(gp_result_num(r, "drift_velocity", mx.V));
+  TRY(gp_result_num(r, "w_grow", mx.w_grow));
+  closed_method(r, "mixed regime; the growing part long against its ell (its interface layer drags the stopped "
+                   "part at V = (s - E_g)/(Z_g + gamma_a L_a)); quasi-static. Not in the paper: derived in gp_closed.h");
+  return GP_OK;
+}
+
 static int q_green(gp_params *p, gp_result *r) {
   TRY(gp_par_require(p, GP_P_X, "green"));
   TRY(gp_par_require(p, GP_P_Y, "green"));
@@ -287,6 +302,9 @@ static const gp_quantity gp_quantities[] = {
     {"fractions", "asymptotic length fractions (error outside -w_l < Delta < w_r)",
      "drive, E_l, E_r, eta_l, eta_r, gamma_l, gamma_r", "fraction_l, fraction_r, impedance_fraction_l, shift",
      q_fractions, 0},
+    {"mixed", "mixed regime: length of the part that stops, under the growing part's drag",
+     "drive, E_l, E_r, eta_l, eta_r, gamma_l, gamma_r, L_l0, L_r0",
+     "stops, L_stop, L_stop_drag_free, drift_velocity, w_grow", q_mixed, 0},
     {"green", "Green's function of gamma - eta d_x^2, no-flux ends", "eta, gamma, x, y, L", "G, integral", q_green, 0},
     {"relaxation", "linear relaxation rate of mode n", "drive, E, eta, gamma, L0, n",
      "alpha2, rate, eps, eps3_asymptote", q_relaxation, 0},

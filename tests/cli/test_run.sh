@@ -38,7 +38,7 @@ check("oscillates" in a["trajectory"]["answer"], "S3 trajectory oscillates")
 a = d["two-part-untuned-1to2"]
 check(a["fractions"]["method"].startswith("closed form") and abs(a["fractions"]["value"] - 0.4) < 1e-15, "fractions by closed form")
 a = d["two-part-mixed"]
-check(a["regime"]["answer"].startswith("mixed") and abs(a["steady_size"]["value"] - 45) < 1e-12, "mixed: right part stops at 45")
+check(a["regime"]["answer"].startswith("mixed") and abs(a["steady_size"]["value"] - 30.3227) < 1e-3, "mixed: right part stops at 30.32 (dragged), not 45")
 for s in d.values():
     for q in s.values():
         check(q["status"] == "ok" and q["method"] and q["seconds"] >= 0, "every answer has a method, a cost and status ok")
