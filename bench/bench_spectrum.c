@@ -5,12 +5,18 @@
  * 4096: assembly, dense dsygvd (all eigenpairs), ARPACK shift-invert for
  * the 6 least-stable modes, and their largest relative difference; medians
  * of repeats.  Then the cost of 1e-10 on the first six rates per method.
- * Usage: bench_spectrum [NMAX]
+ * With --scipy SCRIPT (bench/spectrum_scipy.py), the same pencils are also
+ * written to a temporary file and solved by SciPy (scipy.linalg.eigh on the
+ * inverted pencil, scipy.sparse.linalg.eigsh shift-invert about 0) through
+ * /usr/bin/python3, and the C/SciPy time ratios are printed side by side.
+ * Usage: bench_spectrum [NMAX] [--scipy SCRIPT [--scipy-nmax N]]
  */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "growphase/gp_spectrum.h"
 #include "growphase/gp_status.h"
@@ -43,8 +49,80 @@ static gp_model model(void) {
   return m;
 }
 
+/* C and SciPy on the same pencils, N = 32 ... nmax. */
+static int scipy_peer(const gp_model *m, const char *script, int nmax) {
+  printf("\nSciPy peer (%s via /usr/bin/python3), same pencils, K = 6, medians (seconds)\n", script);
+  printf("%6s %12s %12s %9s %12s %12s %9s %14s\n", "N", "C dense", "SciPy eigh", "C/SciPy", "C arpack", "SciPy eigsh",
+         "C/SciPy", "max rel diff");
+  char path[] = "/tmp/gp_bench_pencil_XXXXXX";
+  int fd = mkstemp(path);
+  if (fd < 0)
+    return fprintf(stderr, "bench: cannot create a temporary file\n"), 1;
+  close(fd);
+  for (int N = 32; N <= nmax; N *= 2) {
+    int reps = N <= 512 ? 5 : N <= 1024 ? 3 : 1, dim;
+    gp_spectrum_system_dim(m, GP_BASIS_COSINE, N, &dim);
+    gp_spectrum_system *s = gp_spectrum_system_alloc(dim);
+    if (!s || gp_spectrum_assemble(m, GP_BASIS_COSINE, N, s))
+      return fprintf(stderr, "%s\n", gp_last_error()), 1;
+    double td[5], tr[5];
+    gp_spectrum_eig d[6], e[6];
+    int nd = 0, ne = 0;
+    for (int r = 0; r < reps; r++) {
+      double t0 = now();
+      if (gp_spectrum_solve_dense(s, 6, d, &nd))
+        return fprintf(stderr, "%s\n", gp_last_error()), 1;
+      double t1 = now();
+      gp_spectrum_arpack_opts ao;
+      gp_spectrum_arpack_defaults(&ao);
+      if (gp_spectrum_solve_arpack(s, 6, &ao, e, &ne))
+        return fprintf(stderr, "%s\n", gp_last_error()), 1;
+      td[r] = t1 - t0, tr[r] = now() - t1;
+    }
+    FILE *f = fopen(path, "wb");
+    long long hdr[2] = {dim, 6};
+    size_t nn = (size_t)dim * (size_t)dim;
+    if (!f || fwrite(hdr, sizeof hdr, 1, f) != 1 || fwrite(s->A, sizeof *s->A, nn, f) != nn ||
+        fwrite(s->B, sizeof *s->B, nn, f) != nn || fclose(f))
+      return fprintf(stderr, "bench: cannot write %s\n", path), 1;
+    gp_spectrum_system_free(s);
+    char cmd[8400];
+    snprintf(cmd, sizeof cmd, "/usr/bin/python3 '%s' '%s' %d", script, path, reps);
+    FILE *py = popen(cmd, "r");
+    double te = NAN, ts = NAN, mu[12];
+    int got = py ? fscanf(py, "%lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf", &te, &ts, &mu[0], &mu[1],
+                          &mu[2], &mu[3], &mu[4], &mu[5], &mu[6], &mu[7], &mu[8], &mu[9], &mu[10], &mu[11])
+                     : 0;
+    if (py)
+      pclose(py);
+    if (got != 14) {
+      remove(path);
+      return fprintf(stderr, "bench: the SciPy script failed (%s)\n", cmd), 1;
+    }
+    double diff = 0;
+    for (int j = 0; j < 6; j++) {
+      diff = fmax(diff, fabs(d[j].re - mu[j]) / fabs(d[j].re));
+      diff = fmax(diff, fabs(e[j].re - mu[6 + j]) / fabs(e[j].re));
+    }
+    double cd = median(td, reps), ca = median(tr, reps);
+    printf("%6d %12.4e %12.4e %9.2f %12.4e %12.4e %9.2f %14.2e\n", N, cd, te, cd / te, ca, ts, ca / ts, diff);
+    fflush(stdout);
+  }
+  remove(path);
+  return 0;
+}
+
 int main(int argc, char **argv) {
-  int nmax = argc > 1 ? atoi(argv[1]) : 4096;
+  int nmax = 4096, scipy_nmax = 2048;
+  const char *script = NULL;
+  for (int i = 1; i < argc; i++) {
+    if (!strcmp(argv[i], "--scipy") && i + 1 < argc)
+      script = argv[++i];
+    else if (!strcmp(argv[i], "--scipy-nmax") && i + 1 < argc)
+      scipy_nmax = atoi(argv[++i]);
+    else
+      nmax = atoi(argv[i]);
+  }
   gp_model m = model();
   printf("two-part-untuned 1:2, sigma_b = 0.5, cosine basis, K = 6; medians of repeats (seconds)\n");
   printf("%6s %4s %12s %12s %12s %10s %14s\n", "N", "reps", "assembly", "dense", "arpack", "dense/arp", "max rel diff");
@@ -100,5 +178,7 @@ int main(int argc, char **argv) {
     }
   }
   printf("  cosine basis: error ~ C/N with C ~ 2.3e-4 (measured), so 1e-10 needs N ~ 2e6: out of reach\n");
+  if (script)
+    return scipy_peer(&m, script, scipy_nmax);
   return 0;
 }

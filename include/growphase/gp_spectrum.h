@@ -270,6 +270,54 @@ typedef struct gp_scaling_summary {
 int gp_spectrum_scaling(const gp_model *m, const double *eps, int n, const gp_scaling_opts *o, gp_scaling_point *pts,
                         gp_scaling_summary *sum);
 
+/* ---- following eigenvalues along a parameter (src/spectrum/track.c) ------
+ *
+ * The K least-stable eigenvalues at the first parameter value are followed
+ * along the grid: at each step the whole pencil is solved (dense dggev, its
+ * eigenvectors kept) and each tracked mode takes the eigenvalue whose
+ * eigenvector has the largest overlap |v_prev^H w|/(|v_prev| |w|) with its
+ * previous one (greedy assignment, largest overlaps first), not the one of
+ * the same rank.  Between steps, a tracked eigenvalue that changes from
+ * real to complex (or back) brackets a merge of a real pair into a complex
+ * pair (onset of oscillation), and a real part that changes sign brackets
+ * a loss (or gain) of stability; each is located by GSL's Brent solver to
+ * xtol in the parameter, evaluating at p the eigenvalue nearest the value
+ * predicted by linear interpolation from the bracket's ends (warm start),
+ * with g(p) = -(2 im)^2 (complex) or +(distance to the nearest other real
+ * eigenvalue)^2 (real) for a merge, and g(p) = re for a crossing. */
+#define GP_TRACK_EVENTS_MAX 256
+typedef enum gp_track_event_type { GP_TRACK_MERGE = 0, GP_TRACK_CROSSING = 1 } gp_track_event_type;
+typedef struct gp_track_event {
+  gp_track_event_type type;
+  double param;    /* located value */
+  double bracket;  /* width of the final Brent bracket */
+  double re, im;   /* the tracked eigenvalue there */
+  int mode;        /* index of the tracked mode (0-based) */
+  int to_complex;  /* merge: 1 real -> complex along the grid; crossing: 1 re goes - -> + */
+} gp_track_event;
+typedef struct gp_track_opts {
+  int nmodes;              /* K (default 6) */
+  int nbasis;              /* N (default 48) */
+  gp_spectrum_basis basis; /* default cosine */
+  double xtol;             /* parameter tolerance (default 1e-12 relative, absolute below 1) */
+} gp_track_opts;
+void gp_track_opts_defaults(gp_track_opts *o);
+typedef struct gp_track_result {
+  int nsteps, K;
+  double *param;       /* nsteps */
+  double *re, *im;     /* nsteps x K, row-major by step */
+  double *overlap;     /* nsteps x K: overlap of the match (1 at step 0) */
+  int nevents;
+  gp_track_event ev[GP_TRACK_EVENTS_MAX];
+} gp_track_result;
+/* Track along parameter `id` over values[0..n-1] (monotone), the other
+ * parameters from p.  The result owns its arrays (gp_track_result_free).
+ * GP_EINVAL for bad input (naming the parameter and range), GP_EDOM where
+ * a value has no steady state, GP_ELAPACK on a failed solve. */
+int gp_spectrum_track(const gp_params *p, int id, const double *values, int n, const gp_track_opts *o,
+                      gp_track_result *r);
+void gp_track_result_free(gp_track_result *r);
+
 #ifdef __cplusplus
 }
 #endif

@@ -377,6 +377,8 @@ int cmd_sweep(int argc, char **argv) {
     st = gp_error(GP_EINVAL, "sweep: give --quantity Q (one of %s)", gp_quantity_names());
   if (!st && !(sw.q = gp_quantity_lookup(qname)))
     st = gp_error(GP_EINVAL, "sweep: unknown quantity '%s'; known quantities: %s", qname, gp_quantity_names());
+  if (!st && out && strcmp(out, "-") == 0)
+    out = NULL; /* "-": standard output */
   if (!st && resume && !out)
     st = gp_error(GP_EINVAL, "sweep: --resume needs --out FILE.csv");
   gp_scene sc;
