@@ -1,8 +1,10 @@
 /*
  * bench_stepper.c - speed of the material-mesh stepper (prints figures, never asserts).
  *
- *  1. node-steps per second of the paper scheme (forward Euler, one dptsv per
- *     step; two with the density) on imposed-determinate and S1 to t = 20;
+ *  1. node-steps per second of the paper scheme (forward Euler, one velocity
+ *     solve per step; with the density also one diffusion solve) on
+ *     imposed-determinate and S1 to t = 20, the LAPACK dptsv reference path
+ *     (before) and the fused path (after) side by side, medians;
  *  2. time to accuracy in L(20) of imposed-determinate for both schemes,
  *     against the Chebyshev-DOP853 reference 14.9809793554871
  *     (tests/stepper/reference_eulerian.py).
@@ -22,6 +24,11 @@ static double now(void) {
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+static int cmp_double(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
 static gp_model model(const char *a, const char *b) {
   gp_params p;
   gp_params_init(&p);
@@ -33,38 +40,55 @@ static gp_model model(const char *a, const char *b) {
   return m;
 }
 
+/* Node-steps per second of the paper scheme to t = 20, the reference path
+ * (opts.lapack = 1: assembly, LAPACK dptsv, separate update/check/remesh-test
+ * passes, i.e. the stepper before the fused solve) and the default fused path,
+ * interleaved repeat by repeat so that the machine's load hits both alike. */
 static void node_steps(const char *name, const gp_model *m, int reps) {
+  long cap;
   gp_stepper_opts o;
   gp_stepper_opts_init(&o);
   o.t_end = 20;
-  long cap;
   gp_stepper_nodes_needed(m, &o, &cap);
   gp_stepper *s = gp_stepper_alloc((int)cap);
-  double best = INFINITY, ns = 0;
-  for (int r = 0; r < reps; r++) {
-    gp_stepper_init(s, m, &o);
-    double t0 = now();
-    /* node-steps counted per step with the current node count */
-    double cnt = 0;
-    for (int k = 1; k <= 20; k++) {
+  double *times[2] = {malloc((size_t)reps * sizeof(double)), malloc((size_t)reps * sizeof(double))};
+  double best[2] = {INFINITY, INFINITY}, ns[2] = {0, 0}, Lend[2] = {NAN, NAN};
+  for (int r = 0; r < reps; r++)
+    for (int path = 0; path < 2; path++) {
+      o.lapack = path == 0;
+      gp_stepper_init(s, m, &o);
+      double t0 = now();
+      /* node-steps counted per step with the current node count */
+      double cnt = 0;
       gp_stepper_state a, b;
-      gp_stepper_get(s, &a);
-      gp_stepper_advance(s, (double)k);
-      gp_stepper_get(s, &b);
-      cnt += (double)(b.steps - a.steps) * 0.5 * (a.nodes + b.nodes);
+      for (int k = 1; k <= 20; k++) {
+        gp_stepper_get(s, &a);
+        gp_stepper_advance(s, (double)k);
+        gp_stepper_get(s, &b);
+        cnt += (double)(b.steps - a.steps) * 0.5 * (a.nodes + b.nodes);
+      }
+      double dt = now() - t0;
+      times[path][r] = dt;
+      ns[path] = cnt;
+      Lend[path] = b.L;
+      if (dt < best[path])
+        best[path] = dt;
     }
-    double dt = now() - t0;
-    if (dt < best) {
-      best = dt;
-      ns = cnt;
-    }
+  const char *label[2] = {"before: assemble + dptsv", "after: fused LDL^T sweep"};
+  for (int path = 0; path < 2; path++) {
+    qsort(times[path], (size_t)reps, sizeof(double), cmp_double);
+    double med = reps % 2 ? times[path][reps / 2] : 0.5 * (times[path][reps / 2 - 1] + times[path][reps / 2]);
+    printf("%-20s %-26s median %.4f s, best %.4f s of %d: %.3g node-steps/s (median), %.3g (best); L(20) = %.13g\n",
+           name, label[path], med, best[path], reps, ns[path] / med, ns[path] / best[path], Lend[path]);
+    free(times[path]);
   }
-  printf("%-22s paper scheme to t = 20: %.4f s, %.3g node-steps/s\n", name, best, ns / best);
   gp_stepper_free(s);
 }
 
 int main(int argc, char **argv) {
-  int reps = argc > 1 ? atoi(argv[1]) : 3;
+  int reps = argc > 1 ? atoi(argv[1]) : 11;
+  if (reps < 1)
+    reps = 1;
   gp_model det = model("sigma_b=0.5", NULL), s1 = model("zeta=2", "kappa=1");
   node_steps("imposed-determinate", &det, reps);
   node_steps("S1 (density)", &s1, reps);

@@ -44,6 +44,9 @@ typedef struct gp_stepper_opts {
   double lambda_init; /* initial uniform stretch; 1 (u = 0) is the paper's initial state */
   int explicit_diffusion; /* paper scheme: forward Euler for diffusion too (limit D dt/dx^2 <= 1/2) */
   int force;          /* run even beyond the forward-Euler stability limit */
+  int lapack;         /* 1: assemble, then LAPACK dptsv, in separate passes (the reference path,
+                         kept for benchmarks and tests); 0 (default): the fused single-sweep
+                         LDL^T solve, which gives the same velocities to rounding (~1e-15) */
 } gp_stepper_opts;
 
 /* Defaults: paper scheme, everything else NAN/0 except lambda_init = 1. */

@@ -2,6 +2,12 @@
  * cmd_simulate.c - `growphase simulate`: the full nonlinear model integrated in
  * time on a material mesh (src/stepper/), rows of L(t) as CSV, field snapshots,
  * and a summary (regime, fitted rates, cost) as a table or JSON.
+ *
+ * An optional SCENE (a .ini path or a reference scene name, found as by
+ * `growphase run`: cli_load_scene) gives the starting parameters; name=value
+ * arguments then override them, and --t-end defaults to the scene's
+ * [questions] t_end.  Without a scene the parameters start from the defaults
+ * and --t-end is required.
  */
 #include <math.h>
 #include <stdio.h>
@@ -16,7 +22,7 @@
 #include "growphase/gp_stepper.h"
 
 static const char usage_text[] =
-    "simulate name=value ... --t-end T [--scheme paper|accurate] [--dt DT] [--dx DX] [--tol TOL] "
+    "simulate [SCENE] [name=value ...] [--t-end T] [--scheme paper|accurate] [--dt DT] [--dx DX] [--tol TOL] "
     "[--every DT_OUT] [--out FILE.csv|-] [--fields FILE.csv] [--json] [--force]";
 
 typedef struct fields_writer {
@@ -118,6 +124,33 @@ int cmd_simulate(int argc, char **argv) {
   int json = 0;
   gp_params p;
   gp_params_init(&p);
+  /* command-line parameters (a scene's own may be overridden once each) */
+  unsigned char cli_given[GP_NPARAMS];
+  memset(cli_given, 0, sizeof cli_given);
+  const char *scene_arg = NULL;
+  gp_scene scene;
+  memset(&scene, 0, sizeof scene);
+  /* first pass: the scene, so that name=value overrides apply on top of it */
+  for (int i = 1; i < argc; i++) {
+    const char *a = argv[i];
+    if (a[0] == '-' && a[1] == '-') {
+      if (strcmp(a, "--json") && strcmp(a, "--force") && i + 1 < argc)
+        i++; /* the option's value */
+      continue;
+    }
+    if (strchr(a, '='))
+      continue;
+    if (scene_arg)
+      return cli_usage_error("simulate: more than one scene given ('%s' and '%s'); simulate runs one\nusage: growphase %s",
+                             scene_arg, a, usage_text);
+    scene_arg = a;
+  }
+  if (scene_arg) {
+    int st = cli_load_scene(scene_arg, &scene);
+    if (st)
+      return cli_fail(st);
+    p = scene.params;
+  }
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i];
     int more = i + 1 < argc;
@@ -161,9 +194,7 @@ int cmd_simulate(int argc, char **argv) {
     else if (a[0] == '-' && a[1] == '-')
       return cli_usage_error("simulate: unknown or incomplete option %s\nusage: growphase %s", a, usage_text);
     else if (!strchr(a, '='))
-      return cli_usage_error("simulate: '%s': scene files are not read yet; give the scene's parameters as "
-                             "name=value (see MODEL.md)\nusage: growphase %s",
-                             a, usage_text);
+      continue; /* the scene, loaded above */
     else {
       const char *eq = strchr(a, '=');
       char name[64];
@@ -172,16 +203,21 @@ int cmd_simulate(int argc, char **argv) {
         memcpy(name, a, len);
         name[len] = '\0';
         int id = gp_param_lookup(name);
-        if (id >= 0 && p.given[id])
+        if (id >= 0 && cli_given[id])
           return cli_usage_error("simulate: parameter %s is given twice", name);
+        if (id >= 0)
+          cli_given[id] = 1;
       }
       int st = gp_params_assign(&p, a);
       if (st)
         return cli_fail(st);
     }
   }
+  if (isnan(o.t_end) && scene_arg && isfinite(scene.t_end) && scene.t_end > 0)
+    o.t_end = scene.t_end;
   if (isnan(o.t_end))
-    return cli_usage_error("simulate: give --t-end T (the end time, > 0)\nusage: growphase %s", usage_text);
+    return cli_usage_error("simulate: give --t-end T (the end time, > 0)%s\nusage: growphase %s",
+                           scene_arg ? "; the scene gives no [questions] t_end" : "", usage_text);
   gp_model m;
   int st = gp_model_from_params(&p, &m, 1, 0);
   if (st)
@@ -265,6 +301,8 @@ int cmd_simulate(int argc, char **argv) {
   }
   const gp_part *p0 = &m.part[0];
   int e = 0;
+  if (scene_arg)
+    e |= gp_result_word(&r, "scene", scene.name[0] ? scene.name : scene_arg);
   e |= gp_result_word(&r, "regime", gp_outcome_name(sum.regime));
   e |= gp_result_num(&r, "t_end", tr.t[tr.n - 1]);
   e |= gp_result_num_err(&r, "L_final", sum.L_final, emax);
@@ -325,8 +363,8 @@ int cmd_simulate(int argc, char **argv) {
   }
   for (int i = 0; i < GP_NPARAMS; i++)
     if (p.given[i] && !p.used[i])
-      fprintf(stderr, "growphase: note: parameter %s was given but simulate does not use it\n",
-              gp_param_info_of(i)->name);
+      fprintf(stderr, "growphase: note: parameter %s was given%s but simulate does not use it\n",
+              gp_param_info_of(i)->name, cli_given[i] ? "" : " by the scene");
   if (json)
     st = cli_print_json(stdout, &r, &p);
   else

@@ -24,6 +24,8 @@ struct gp_stepper {
   double *d, *e, *b;   /* tridiagonal system */
   double *xo, *co;     /* previous state (paper scheme) / remesh scratch */
   double *w1, *w2;     /* scratch */
+  double *lf, *zf;     /* fused solve: LDL^T multipliers l_i and scaled right sides z_i/D_i */
+  double dxmax;        /* largest element of the state x (paper scheme, fused path) */
   int vvalid;          /* v is the velocity of the current state */
   /* accurate scheme: y = [x, c] */
   double *y;

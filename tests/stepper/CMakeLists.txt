@@ -1,7 +1,17 @@
 # Cross-checks of the material-mesh time-stepper, one ctest per check group.
 add_executable(test_stepper test_stepper.c)
 target_link_libraries(test_stepper PRIVATE growphase_static)
-foreach(g reference relaxation growth two_part mixed active order properties stability)
+foreach(g reference relaxation growth two_part mixed active order properties stability moduli paths)
   add_test(NAME stepper_${g} COMMAND test_stepper ${g})
   set_tests_properties(stepper_${g} PROPERTIES TIMEOUT 600 LABELS stepper)
 endforeach()
+# simulate [SCENE]: scenes by name or path, overrides, t_end from the scene.
+add_test(NAME stepper_simulate_scene
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_simulate_scene.sh $<TARGET_FILE:growphase_cli>
+                 ${CMAKE_SOURCE_DIR}/data/scenes)
+set_tests_properties(stepper_simulate_scene PROPERTIES TIMEOUT 300 LABELS stepper)
+# validate on the FEniCS peer's committed trajectories (bench/fenics_peer.py; no dolfin needed here).
+add_test(NAME stepper_validate_fenics
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_validate_fenics.sh $<TARGET_FILE:growphase_cli>
+                 ${CMAKE_SOURCE_DIR}/data/figures)
+set_tests_properties(stepper_validate_fenics PROPERTIES TIMEOUT 300 LABELS stepper)

@@ -453,6 +453,40 @@ static void t_properties(void) {
   }
 }
 
+/* The fused single-sweep solve (default) against the LAPACK dptsv reference
+ * path (opts.lapack = 1): the same discrete scheme, so the same L(t) to rounding,
+ * for one part, two parts (the part boundary inside the sweep) and the active model. */
+static void t_paths(void) {
+  const char *two[] = {"E_l=1", "E_r=1.25", "eta_l=1.5", "gamma_l=1.5", "eta_r=1", "gamma_r=1", "sigma_b=2",
+                       "L_l0=10", "L_r0=20", NULL};
+  const char *const *models[3] = {DET, two, S1};
+  const char *names[3] = {"imposed-determinate", "two-part", "S1"};
+  for (int k = 0; k < 3; k++) {
+    gp_model m = model(models[k]);
+    double L[2][2];
+    for (int sc = 0; sc < 2; sc++)
+      for (int path = 0; path < 2; path++) {
+        gp_stepper_opts o;
+        gp_stepper_opts_init(&o);
+        o.scheme = sc ? GP_SCHEME_ACCURATE : GP_SCHEME_PAPER;
+        o.tol = 1e-4;
+        o.t_end = 10;
+        o.every = 1;
+        o.lapack = path;
+        gp_stepper_traj tr;
+        run(&m, &o, &tr);
+        L[sc][path] = tr.L[tr.n - 1];
+        gp_stepper_traj_free(&tr);
+      }
+    char what[160];
+    snprintf(what, sizeof what, "%s paper scheme L(10): fused sweep vs LAPACK dptsv path (relative)", names[k]);
+    check(what, L[0][0] / L[0][1] - 1.0, 0.0, 1e-12);
+    /* adaptive steps: rounding moves the step sizes, so agreement is to well within tol, not to rounding */
+    snprintf(what, sizeof what, "%s accurate scheme (tol 1e-4) L(10): fused sweep vs LAPACK dptsv path", names[k]);
+    check(what, L[1][0] - L[1][1], 0.0, 1e-2 * 1e-4);
+  }
+}
+
 /* Forward-Euler limits: refused without --force, blow-up detected with it. */
 static void t_stability(void) {
   gp_model m = model(DET);
@@ -512,13 +546,63 @@ static void t_stability(void) {
   gp_stepper_free(s);
 }
 
+/* two-part-moduli (E_r = 1.25 != E_l = 1, Z_l = 1.5, Z_r = 1, sigma_b = 2,
+ * L_l0 = L_r0 = 15): both edges grow, each at the free-edge speed
+ * (sigma_b - E_a)/Z_a of the u = x branch, so dL/dt -> 1/1.5 + 0.75/1 = 17/12.
+ * The paper's L_l/L -> 0.4 + 2 Delta/(dL/dt) = 0.541 (the scene's value) is
+ * NOT what the full model does by t = 400: the fraction falls from 0.5 to
+ * 0.479 by t = 50 and then keeps drifting down, logarithmically slowly
+ * (measured dF/d ln t = -1.3e-3 over t in [100, 400]), towards the
+ * equal-moduli asymptote Z_r/(Z_l + Z_r) = 0.4 and away from 0.541.  The
+ * test pins these observations (see the notes it prints). */
+static void t_moduli(void) {
+  const char *a[] = {"E_l=1", "E_r=1.25", "eta_l=1.5", "gamma_l=1.5", "eta_r=1", "gamma_r=1", "sigma_b=2",
+                     "L_l0=15", "L_r0=15", NULL};
+  gp_model m = model(a);
+  gp_stepper_opts o;
+  gp_stepper_opts_init(&o);
+  o.t_end = 400;
+  o.every = 5;
+  o.dx = 0.1; /* fractions are insensitive to dx (as for two-part-untuned) */
+  gp_stepper_traj tr;
+  run(&m, &o, &tr);
+  gp_stepper_summary s;
+  gp_stepper_analyse(&tr, &s);
+  size_t n = tr.n;
+  double F[4];
+  const double ts[4] = {50, 100, 200, 400};
+  for (int k = 0; k < 4; k++) {
+    F[k] = NAN;
+    for (size_t i = 0; i < n; i++)
+      if (fabs(tr.t[i] - ts[k]) < 1e-6)
+        F[k] = tr.L_l[i] / tr.L[i];
+  }
+  double paper = 0.4 + 2 * 0.1 / (17.0 / 12.0); /* 0.541, the scene's value (Delta = 0.1) */
+  double slope = (F[3] - F[1]) / log(ts[3] / ts[1]);
+  printf("note: two-part-moduli: L_l/L = %.5f, %.5f, %.5f, %.5f at t = 50, 100, 200, 400; dF/dln t = %.3g; paper's "
+         "0.4 + 2 Delta/(dL/dt) = %.4f; dL/dt(400) = %.6g\n",
+         F[0], F[1], F[2], F[3], slope, paper, s.dLdt_final);
+  check_true("two-part-moduli grows without bound", s.regime == GP_OUTCOME_GROWS);
+  check("two-part-moduli dL/dt(400) vs (sigma_b - E_l)/Z_l + (sigma_b - E_r)/Z_r = 17/12", s.dLdt_final, 17.0 / 12.0,
+        2e-3);
+  check_true("two-part-moduli fraction decreases monotonically over t = 50, 100, 200, 400",
+             F[0] > F[1] && F[1] > F[2] && F[2] > F[3]);
+  check("two-part-moduli L_l/L at t = 400 (measured 0.47629 at dx 0.1, 0.47629 at dx 0.05)", F[3], 0.4763,
+        2e-3);
+  check("two-part-moduli logarithmic drift dF/dln t over t in [100, 400] (measured -1.3e-3)", slope, -1.3e-3, 4e-4);
+  check_true("two-part-moduli: the full model is not at the paper's 0.541 by t = 400 (differs by > 0.05)",
+             fabs(F[3] - paper) > 0.05);
+  gp_stepper_traj_free(&tr);
+}
+
 int main(int argc, char **argv) {
   static const struct {
     const char *name;
     void (*fn)(void);
   } groups[] = {{"reference", t_reference}, {"relaxation", t_relaxation}, {"growth", t_growth},
                 {"two_part", t_two_part},   {"mixed", t_mixed},           {"active", t_active},
-                {"order", t_order},         {"properties", t_properties}, {"stability", t_stability}};
+                {"order", t_order},         {"properties", t_properties}, {"stability", t_stability},
+                {"moduli", t_moduli},       {"paths", t_paths}};
   int ran = 0;
   for (size_t g = 0; g < sizeof groups / sizeof groups[0]; g++)
     if (argc < 2 || strcmp(argv[1], groups[g].name) == 0) {

@@ -1,0 +1,116 @@
+#!/usr/bin/python3
+"""bench_fenics.py - growphase against the paper's scheme in FEniCS, side by side in one run.
+
+Scene imposed-determinate (sigma_b = 0.5) to t = 20, issue 4 "Speed":
+  1. same scheme, same dt and dx: bench/fenics_peer.py (its time loop alone)
+     against the whole process `growphase simulate sigma_b=0.5 --t-end 20`
+     (goal: growphase >= 50x faster);
+  2. equal error in L(20) against the Chebyshev-DOP853 reference
+     14.9809793554871 (tests/stepper/reference_eulerian.py): the cheapest
+     growphase run (paper scheme over dt, accurate scheme over tol) whose
+     error is at most FEniCS's, its time against FEniCS's loop (goal >= 500x).
+     Both the whole process and the library's own run time ("seconds" of
+     --json: the time loop alone, as for FEniCS) are shown.
+Medians over --repeats runs; nothing is asserted (a benchmark, not a test).
+
+usage: bench_fenics.py GROWPHASE [--repeats N] [--fenics-repeats K] [--csv OUT.csv]
+  --csv: also write FEniCS's trajectory (t, L) there
+  (data/figures/fenics_imposed_determinate.csv is the committed one).
+Needs Debian's python3-dolfin for /usr/bin/python3; without it, says so and exits 0.
+"""
+import argparse
+import json
+import os
+import re
+import statistics
+import subprocess
+import sys
+import time
+
+REF = 14.9809793554871
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+ap = argparse.ArgumentParser()
+ap.add_argument("growphase")
+ap.add_argument("--repeats", type=int, default=11)
+ap.add_argument("--fenics-repeats", type=int, default=3)
+ap.add_argument("--csv", default=None)
+a = ap.parse_args()
+
+probe = subprocess.run(["/usr/bin/python3", "-c", "import dolfin"], capture_output=True, text=True)
+if probe.returncode != 0:
+    print("bench_fenics: skipped: /usr/bin/python3 cannot import dolfin (apt-get install python3-dolfin):")
+    print(probe.stderr.strip().splitlines()[-1] if probe.stderr.strip() else "no output")
+    sys.exit(0)
+
+
+def fenics_once(csv):
+    cmd = ["/usr/bin/python3", os.path.join(HERE, "fenics_peer.py")]
+    if csv:
+        cmd += ["--out", csv]
+    r = subprocess.run(cmd, capture_output=True, text=True, check=True)
+    L = float(re.search(r"^L\(20\) = (\S+)", r.stdout, re.M).group(1))
+    loop = float(re.search(r"time loop = (\S+) s", r.stdout).group(1))
+    sps = float(re.search(r"steps/s = (\S+)", r.stdout).group(1))
+    return L, loop, sps, r.stdout
+
+
+def gp_once(args):
+    t0 = time.perf_counter()
+    r = subprocess.run([a.growphase, "simulate"] + args + ["--json"], capture_output=True, text=True, check=True)
+    wall = time.perf_counter() - t0
+    out = json.loads(r.stdout)["outputs"]
+    return out["L_final"], wall, out["seconds"], out.get("steps")
+
+
+def gp_median(args):
+    rows = [gp_once(args) for _ in range(a.repeats)]
+    return rows[0][0], statistics.median(r[1] for r in rows), statistics.median(r[2] for r in rows), rows[0][3]
+
+
+base = ["sigma_b=0.5", "--t-end", "20"]
+# interleave: FEniCS, growphase, FEniCS, growphase, ... so that a change in
+# the machine's load hits both
+fen, gp_walls, gp_secs = [], [], []
+gp_L = None
+for k in range(a.fenics_repeats):
+    fen.append(fenics_once(a.csv if k == 0 else None))
+    for _ in range(max(1, a.repeats // a.fenics_repeats)):
+        L, w, s, steps = gp_once(base)
+        gp_L = L
+        gp_walls.append(w)
+        gp_secs.append(s)
+fL = fen[0][0]
+f_loop = statistics.median(f[1] for f in fen)
+f_sps = 2000 / f_loop
+print(fen[0][3].splitlines()[0])
+print("\n1. same scheme (paper, Sec. S8), dt = 0.01, dx <= 0.05, imposed-determinate to t = 20")
+print("   %-44s %-18s %-12s %s" % ("", "L(20)", "seconds", "steps/s"))
+print("   %-44s %-18.13g %-12.4f %.0f   (time loop alone, median of %d)" % ("FEniCS (bench/fenics_peer.py)", fL, f_loop,
+                                                                           f_sps, len(fen)))
+gw, gs = statistics.median(gp_walls), statistics.median(gp_secs)
+print("   %-44s %-18.13g %-12.4f %.0f   (whole process, median of %d)" % ("growphase simulate sigma_b=0.5 --t-end 20",
+                                                                        gp_L, gw, 2000 / gw, len(gp_walls)))
+print("   %-44s %-18s %-12.4f %.0f   (its time loop alone)" % ("  (library run time, --json seconds)", "", gs,
+                                                               2000 / gs))
+print("   |L_growphase - L_FEniCS| = %.3g (the same discrete scheme)" % abs(gp_L - fL))
+print("   ratio FEniCS loop / growphase whole process = %.1fx (goal >= 50x)" % (f_loop / gw))
+print("   ratio FEniCS loop / growphase time loop     = %.1fx" % (f_loop / gs))
+
+ferr = abs(fL - REF)
+print("\n2. equal error in L(20) (reference %.13g); FEniCS error %.3g" % (REF, ferr))
+print("   %-52s %-11s %-12s %-12s" % ("growphase run", "error", "process s", "loop s"))
+cands = [["--dt", d] for d in ("0.04", "0.02", "0.01")] + [["--scheme", "accurate", "--tol", t, "--every", "1"]
+                                                           for t in ("1e-2", "1e-3", "1e-4")]
+best = None
+for c in cands:
+    L, w, s, _ = gp_median(base + c)
+    err = abs(L - REF)
+    ok = err <= ferr * (1 + 1e-9)
+    print("   %-52s %-11.3g %-12.4f %-12.5f %s" % (" ".join(base + c), err, w, s, "<= FEniCS's" if ok else ""))
+    if ok and (best is None or w < best[1]):
+        best = (c, w, s, err)
+if best:
+    print("   best at equal (or smaller) error: %s, error %.3g" % (" ".join(best[0]), best[3]))
+    print("   ratio FEniCS loop / growphase whole process = %.0fx (goal >= 500x)" % (f_loop / best[1]))
+    print("   ratio FEniCS loop / growphase time loop     = %.0fx" % (f_loop / best[2]))
