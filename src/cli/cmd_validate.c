@@ -15,6 +15,8 @@
  *                 spectrum);      tol 10% (the nonlinear approach is faster)
  *   growth rate   (dL/dt)_end against 2(s - E)/Z tanh(L/2 ell) (imposed, one
  *                 part) or growphase's trajectory at t_end;        tol 2e-2
+ *   (steady size and approach rate are "cannot tell", not failures, when the
+ *   file ends before its approach is exponential)
  *   fractions     L_l/L at t_end against growphase's trajectory;  tol 2e-3,
  *                 and the asymptotic closed form (informational: the drift
  *                 towards it is slow)
@@ -263,8 +265,13 @@ int cmd_validate(int argc, char **argv) {
       gp_model_steady_stretch(&m, 1, &lr);
     double Ls = m.nparts == 1 ? lam * m.L0 : lam * m.part[0].L0 + lr * m.part[1].L0;
     double rate = so_obs.relaxation_rate;
-    double Lx = isfinite(rate) && rate > 0 ? obs.L[obs.n - 1] + obs.dLdt[obs.n - 1] / rate : obs.L[obs.n - 1];
-    add(c, &nc, "steady size L*", Ls, Lx, 1e-2, 0, "closed form; observed: L_end + (dL/dt)_end/rate (tail extrapolation)");
+    /* A trajectory that ends before its approach has become exponential cannot say what it relaxes to:
+     * those claims are then "cannot tell", not failures. */
+    int tail = isfinite(rate) && rate > 0 && so_obs.regime == GP_OUTCOME_REST;
+    double Lx = tail ? obs.L[obs.n - 1] + obs.dLdt[obs.n - 1] / rate : obs.L[obs.n - 1];
+    add(c, &nc, "steady size L*", Ls, Lx, 1e-2, !tail,
+        tail ? "closed form; observed: L_end + (dL/dt)_end/rate (tail extrapolation)"
+             : "cannot tell: the trajectory ends before its approach is exponential (run it longer)");
     double mu = NAN;
     if (m.drive == GP_DRIVE_IMPOSED && m.nparts == 1) {
       gp_relaxation rl;
@@ -277,7 +284,9 @@ int cmd_validate(int argc, char **argv) {
       if (gp_spectrum_compute(&m, &spo, &spr) == GP_OK && spr.n > 0)
         mu = -spr.eig[0].re;
     }
-    add(c, &nc, "approach rate", mu, rate, 0.1, 0, "slowest rate of the spectrum; observed: fitted exponential tail");
+    add(c, &nc, "approach rate", mu, rate, 0.1, !tail,
+        tail ? "slowest rate of the spectrum; observed: fitted exponential tail"
+             : "cannot tell: no exponential tail in the trajectory (run it longer)");
   } else if (g == GP_REGIME_INDETERMINATE || g == GP_REGIME_THRESHOLD || g == GP_REGIME_MIXED) {
     double Le = obs.L[obs.n - 1], expct;
     const char *how;
@@ -323,7 +332,7 @@ int cmd_validate(int argc, char **argv) {
       else
         cJSON_AddNullToObject(o, "relative_difference");
       cJSON_AddNumberToObject(o, "tolerance", c[i].tol);
-      cJSON_AddStringToObject(o, "verdict", c[i].verdict < 0 ? "info" : c[i].verdict ? "holds" : "FAILS");
+      cJSON_AddStringToObject(o, "verdict", c[i].verdict < 0 ? (strncmp(c[i].how, "cannot tell", 11) ? "info" : "cannot tell") : c[i].verdict ? "holds" : "FAILS");
       cJSON_AddStringToObject(o, "how", c[i].how);
       cJSON_AddItemToArray(arr, o);
     }
@@ -341,10 +350,19 @@ int cmd_validate(int argc, char **argv) {
       cli_num(e, sizeof e, c[i].expected);
       cli_num(o, sizeof o, c[i].observed);
       printf("%-20s %-22s %-22s %-11.3g %-9.3g %s\n", c[i].name, e, o, c[i].diff, c[i].tol,
-             c[i].verdict < 0 ? "info" : c[i].verdict ? "holds" : "FAILS");
+             c[i].verdict < 0 ? (strncmp(c[i].how, "cannot tell", 11) ? "info" : "cannot tell")
+             : c[i].verdict ? "holds" : "FAILS");
       printf("%-20s   (%s)\n", "", c[i].how);
     }
-    printf("%s\n", failed ? "NOT VALID: see the claims that fail" : "valid: every claim holds");
+    int untold = 0;
+    for (int i = 0; i < nc; i++)
+      untold += c[i].verdict < 0 && !strncmp(c[i].how, "cannot tell", 11);
+    if (failed)
+      printf("NOT VALID: see the claims that fail\n");
+    else if (untold)
+      printf("valid so far: every claim that can be judged holds (%d cannot be told from this trajectory)\n", untold);
+    else
+      printf("valid: every claim holds\n");
   }
   gp_stepper_traj_free(&obs);
   gp_stepper_traj_free(&ref);

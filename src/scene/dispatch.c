@@ -56,6 +56,7 @@ static gp_answer *next(gp_answer *out, int *n, const char *q) {
 typedef struct sim {
   int done, status;
   gp_stepper_summary sum;
+  double frac_final; /* L_l/L at the end (two parts) */
   double seconds, dt, dx, t_end;
   char msg[256];
 } sim;
@@ -78,6 +79,7 @@ static void run_sim(const gp_model *m, const gp_answer_opts *o, double t_end, si
   s->dx = tr.dx_used;
   if (s->status == GP_OK)
     s->status = gp_stepper_analyse(&tr, &s->sum);
+  s->frac_final = tr.n ? tr.L_l[tr.n - 1] / tr.L[tr.n - 1] : NAN;
   if (s->status)
     snprintf(s->msg, sizeof s->msg, "%s", gp_last_error());
   gp_stepper_traj_free(&tr);
@@ -317,13 +319,27 @@ int gp_scene_answer(const gp_scene *sc, const gp_answer_opts *o, gp_answer *out,
         snprintf(a->text, sizeof a->text, "none: %s", g == GP_REGIME_INDETERMINATE ?
                  "the interface outruns an edge (-w_l < Delta < w_r fails)" : "not both parts grow");
         snprintf(a->method, sizeof a->method, "closed form");
-      } else if (active && m.kappa * tau < GP_KAPPA_TAU_CLOSED) {
-        /* the density gradients shift the fractions: the full model answers */
+      } else if ((active && m.kappa * tau < GP_KAPPA_TAU_CLOSED) || tp.Delta != 0) {
+        /* The closed form's assumptions fail: density gradients (finite kappa tau), or an interface that
+         * drifts (Delta != 0: the growing branch u = x cannot hold on the side the interface moves into,
+         * and the full model does not reach the shifted fraction).  The full model answers. */
         run_sim(&m, o, t_end, &sm);
         sim_method(a, &sm, o);
         a->closed = tp.fraction_l;
-        snprintf(a->reason, sizeof a->reason, "the closed form neglects density gradients (kappa tau = %g)",
-                 m.kappa * tau);
+        if (!sm.status) {
+          a->value = sm.frac_final;
+          snprintf(a->text, sizeof a->text, "L_l/L = %.6g at t = %g (closed form %.6g, impedance-only value %.6g)",
+                   sm.frac_final, t_end, tp.fraction_l, m.part[1].Z / (m.part[0].Z + m.part[1].Z));
+        }
+        if (tp.Delta != 0)
+          snprintf(a->reason, sizeof a->reason, "E_l != E_r: the closed form assumes the interface drifts at Delta = "
+                                                "%.4g on the growing branch u = x, which the full model does not keep",
+                   tp.Delta);
+        else
+          snprintf(a->reason, sizeof a->reason, "the closed form neglects density gradients (kappa tau = %g)",
+                   m.kappa * tau);
+        snprintf(a->note, sizeof a->note, "closed form %.6g beside; the full model's fraction at t = %g differs by %+.3g",
+                 tp.fraction_l, t_end, sm.status ? NAN : sm.frac_final - tp.fraction_l);
       } else {
         a->value = tp.fraction_l;
         snprintf(a->text, sizeof a->text, "L_l/L -> %.15g (started at %.6g%s)", tp.fraction_l, m.part[0].L0 / m.L0,

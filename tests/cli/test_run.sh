@@ -8,7 +8,8 @@ gp=$1
 "$gp" run imposed-determinate imposed-indeterminate imposed-threshold S1 S2 two-part-untuned-1to2 two-part-mixed \
   --quick --t-end 40 --json > /tmp/gp_run.$$.a
 "$gp" run S3 --t-end 200 --json > /tmp/gp_run.$$.b
-/usr/bin/python3 -c 'import json,sys; a=json.load(open(sys.argv[1])); b=json.load(open(sys.argv[2])); a["scenes"]+=b["scenes"]; json.dump(a,open(sys.argv[3],"w"))' /tmp/gp_run.$$.a /tmp/gp_run.$$.b /tmp/gp_run.$$
+"$gp" run two-part-moduli --t-end 60 --json > /tmp/gp_run.$$.c
+/usr/bin/python3 -c 'import json,sys; a=json.load(open(sys.argv[1])); b=json.load(open(sys.argv[2])); a["scenes"]+=b["scenes"]+json.load(open(sys.argv[4]))["scenes"]; json.dump(a,open(sys.argv[3],"w"))' /tmp/gp_run.$$.a /tmp/gp_run.$$.b /tmp/gp_run.$$ /tmp/gp_run.$$.c
 /usr/bin/python3 - /tmp/gp_run.$$ <<'PY'
 import json, sys
 d = {s["scene"]: {a["question"]: a for a in s["answers"]} for s in json.load(open(sys.argv[1]))["scenes"]}
@@ -39,6 +40,9 @@ a = d["two-part-untuned-1to2"]
 check(a["fractions"]["method"].startswith("closed form") and abs(a["fractions"]["value"] - 0.4) < 1e-15, "fractions by closed form")
 a = d["two-part-mixed"]
 check(a["regime"]["answer"].startswith("mixed") and abs(a["steady_size"]["value"] - 30.3227) < 1e-3, "mixed: right part stops at 30.32 (dragged), not 45")
+a = d["two-part-moduli"]
+check(a["fractions"]["method"].startswith("time-stepper") and abs(a["fractions"]["closed_form_beside"] - 0.5411764705882353) < 1e-12
+      and a["fractions"]["value"] < 0.5, "two-part-moduli: Delta != 0, fractions by the time-stepper with the closed form beside")
 for s in d.values():
     for q in s.values():
         check(q["status"] == "ok" and q["method"] and q["seconds"] >= 0, "every answer has a method, a cost and status ok")
@@ -46,5 +50,5 @@ print("%d passed, %d failed" % (passed, failed))
 sys.exit(1 if failed else 0)
 PY
 rc=$?
-rm -f /tmp/gp_run.$$ /tmp/gp_run.$$.a /tmp/gp_run.$$.b
+rm -f /tmp/gp_run.$$ /tmp/gp_run.$$.a /tmp/gp_run.$$.b /tmp/gp_run.$$.c
 exit $rc

@@ -21,8 +21,8 @@ ok "... its trajectory, steady size and approach rate claims all hold" \
    '[ "$(grep -cE "^(trajectory L\(t\)|steady size L\*|approach rate) .* holds$" "$tmp/out")" -eq 3 ]'
 "$gp" validate imposed-determinate --trajectory "$fig/fenics_imposed_determinate_t20.csv" >"$tmp/out20" 2>&1; rc=$?
 cat "$tmp/out20"
-ok "FEniCS trajectory to t = 20: the trajectory claim holds (rc=$rc)" \
-   '[ $rc -le 1 ] && grep -qE "^trajectory L\(t\) .* holds$" "$tmp/out20"'
+ok "FEniCS trajectory to t = 20: the trajectory claim holds, the steady claims cannot be told yet (rc=$rc)" \
+   '[ $rc -eq 0 ] && grep -qE "^trajectory L\(t\) .* holds$" "$tmp/out20" && grep -q "cannot tell" "$tmp/out20"'
 # the same scheme: FEniCS's L(20) equals growphase's paper scheme to rounding
 L20=$(awk -F, '$1 == 20 { print $2 }' "$fig/fenics_imposed_determinate_t20.csv")
 G20=$("$gp" simulate sigma_b=0.5 --t-end 20 --every 20 --out - 2>/dev/null | awk -F, '$1 == 20 { print $2 }')
