@@ -10,6 +10,7 @@
  * and --t-end is required.
  */
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -34,6 +35,19 @@ typedef struct fields_writer {
 } fields_writer;
 
 static int write_fields_header(FILE *f) { return fprintf(f, "t,node,x,u,v,rho\n") < 0; }
+
+/* SIGINT/SIGTERM: the run stops at the next output time; the files then hold
+ * the trajectory up to there (whole rows, written atomically) and the exit
+ * status is 128 + the signal. */
+static volatile sig_atomic_t sim_signal;
+static void on_sim_signal(int sig) { sim_signal = sig; }
+static int snapshot(gp_stepper *s, double t, void *ud);
+static int snapshot_or_signal(gp_stepper *s, double t, void *ud) {
+  if (sim_signal)
+    return 1;
+  fields_writer *w = ud;
+  return w->open ? snapshot(s, t, ud) : 0;
+}
 
 static int snapshot(gp_stepper *s, double t, void *ud) {
   fields_writer *w = ud;
@@ -242,7 +256,15 @@ int cmd_simulate(int argc, char **argv) {
   }
   gp_stepper_traj tr;
   gp_stepper_traj_init(&tr);
-  st = gp_stepper_run(&m, &o, &tr, fields ? snapshot : NULL, &fw);
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_sim_signal;
+  sigaction(SIGINT, &sa, NULL);
+  sigaction(SIGTERM, &sa, NULL);
+  st = gp_stepper_run(&m, &o, &tr, snapshot_or_signal, &fw);
+  int interrupted = st == GP_EINTR && sim_signal;
+  if (interrupted)
+    st = GP_OK; /* keep what was computed: whole rows up to the last output time */
   free(fw.x);
   free(fw.u);
   free(fw.v);
@@ -257,7 +279,7 @@ int cmd_simulate(int argc, char **argv) {
     return code;
   }
   gp_stepper_summary sum;
-  st = gp_stepper_analyse(&tr, &sum);
+  st = interrupted ? GP_OK : gp_stepper_analyse(&tr, &sum);
   if (st) {
     if (fw.open)
       cli_atomic_abort(&fw.a);
@@ -290,6 +312,12 @@ int cmd_simulate(int argc, char **argv) {
     return cli_fail(st);
   }
 
+  if (interrupted) {
+    fprintf(stderr, "growphase: interrupted by signal %d at t = %g: %s hold the trajectory up to there\n",
+            (int)sim_signal, tr.n ? tr.t[tr.n - 1] : 0.0, out || fields ? "the output files" : "no files were asked for; nothing");
+    gp_stepper_traj_free(&tr);
+    return 128 + (int)sim_signal;
+  }
   gp_result r;
   gp_result_init(&r, "simulate");
   double emax = NAN;
