@@ -114,7 +114,8 @@ static int report_scene(const gp_scene *sc0, const gp_answer_opts *ao, row *rw, 
     if (tj)
       snprintf(rw->method, sizeof rw->method, "spectrum + time-stepper");
     int osc = tj && strstr(tj->text, "oscillates");
-    snprintf(rw->agree, sizeof rw->agree, "%s", osc ? "yes (an unstable oscillatory mode n > 1, see spectrum)" : "NO");
+    snprintf(rw->agree, sizeof rw->agree, "%s",
+             osc ? "partly: L oscillates, but growing, from unstable oscillatory modes n > 1 (see spectrum)" : "NO");
     if (sp && sp->status == GP_OK)
       rw->value = sp->value;
     break;
