@@ -46,6 +46,12 @@ typedef struct axis {
 } axis;
 
 static volatile sig_atomic_t stop_signal;
+
+static double sweep_now(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
 static void on_signal(int sig) { stop_signal = sig; }
 
 static double axis_value(const axis *a, long k) {
@@ -482,7 +488,30 @@ int cmd_sweep(int argc, char **argv) {
     return cli_fail(gp_error(GP_ENOMEM, "sweep: out of memory"));
   long failed = 0;
   int io_error = 0;
+  double last_chunk_seconds = 1.0;
+  long rows_cap = chunk;
   for (long c0 = start; c0 < sw.total; c0 += chunk) {
+    /* Chunks grow (doubling, up to 65536 points) until one takes ~0.1 s: cheap closed forms are
+     * not throttled by a parallel region and an fsync per handful of rows, while an interruption
+     * still loses at most ~0.1 s of work.  The chunk size does not change the file. */
+    if (c0 > start && last_chunk_seconds < 0.05 && chunk < 65536)
+      chunk *= 2;
+#ifdef GP_HAVE_MPI
+    if (nranks > 1) /* every rank must use the same chunk: rank 0's */
+      MPI_Bcast(&chunk, 1, MPI_LONG, 0, MPI_COMM_WORLD);
+#endif
+    if (chunk > rows_cap) {
+      char **bigger = realloc(rows, (size_t)chunk * sizeof *rows);
+      if (!bigger) {
+        io_error = 2;
+        chunk = rows_cap;
+      } else {
+        rows = bigger;
+        memset(rows + rows_cap, 0, (size_t)(chunk - rows_cap) * sizeof *rows);
+        rows_cap = chunk;
+      }
+    }
+    double chunk_t0 = sweep_now();
     long c1 = c0 + chunk < sw.total ? c0 + chunk : sw.total;
     if (nranks == 1 && (stop_signal || io_error))
       break;
@@ -507,6 +536,14 @@ int cmd_sweep(int argc, char **argv) {
       for (long i = c0; i < c1; i++)
         rows[i - c0] = stop_signal ? NULL : eval_row(&sw, i);
     }
+    /* the chunk's rows, in grid order, in one write; none of them once a signal has come */
+    size_t blen = 0;
+    for (long i = c0; i < c1; i++)
+      blen += rows[i - c0] ? strlen(rows[i - c0]) : 0;
+    char *batch = malloc(blen + 1);
+    size_t boff = 0;
+    if (!batch)
+      io_error = 2;
     for (long i = c0; i < c1; i++) {
       char *rw = rows[i - c0];
       rows[i - c0] = NULL;
@@ -518,12 +555,22 @@ int cmd_sweep(int argc, char **argv) {
       }
       if (strstr(rw, ",failed,"))
         failed++;
-      if (!io_error && write_all(fd, rw) != 0)
-        io_error = 1;
+      if (batch) {
+        size_t l = strlen(rw);
+        memcpy(batch + boff, rw, l);
+        boff += l;
+      }
       free(rw);
+    }
+    if (batch) {
+      batch[boff] = '\0';
+      if (!io_error && !stop_signal && write_all(fd, batch) != 0)
+        io_error = 1;
+      free(batch);
     }
     if (out && fsync(fd) != 0)
       io_error = 1;
+    last_chunk_seconds = sweep_now() - chunk_t0;
     if (tty) {
       int w = 40, done = (int)(w * (double)c1 / (double)sw.total);
       fprintf(stderr, "\r[%.*s%*s] %ld/%ld", done, "########################################", w - done, "", c1, sw.total);
