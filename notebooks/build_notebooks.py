@@ -1,0 +1,565 @@
+#!/usr/bin/python3
+"""build_notebooks.py - write notebooks/*.ipynb with nbformat (run it after editing the cells here).
+
+The notebooks read the CSVs that notebooks/make_figure_data.sh writes under
+data/figures/ (or $GP_FIGURE_DATA) and save PNG/GIF under notebooks/figures/
+(or $GP_FIGURE_OUT).  They plot; they compute nothing the CLI did not.
+"""
+import os
+
+import nbformat as nbf
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+COMMON = r'''
+import csv, glob, os
+import numpy as np
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+def _root():
+    d = os.path.abspath(os.getcwd())
+    while d != "/":
+        if os.path.isdir(os.path.join(d, "data", "figures")) and os.path.isdir(os.path.join(d, "notebooks")):
+            return d
+        d = os.path.dirname(d)
+    raise RuntimeError("run the notebook from inside the growphase tree")
+
+ROOT = _root()
+DATA = os.environ.get("GP_FIGURE_DATA", os.path.join(ROOT, "data", "figures"))
+FIGS = os.environ.get("GP_FIGURE_OUT", os.path.join(ROOT, "notebooks", "figures"))
+os.makedirs(FIGS, exist_ok=True)
+plt.rcParams.update({"figure.dpi": 100, "savefig.dpi": 110, "font.size": 9, "axes.titlesize": 9})
+
+def read_csv(name):
+    """columns of DATA/name as numpy arrays (float where every entry parses, else str); '#' lines skipped"""
+    with open(os.path.join(DATA, name)) as f:
+        lines = [l for l in f if not l.startswith("#")]
+    rows = list(csv.DictReader(lines))
+    cols = {}
+    for k in (rows[0].keys() if rows else []):
+        vals = [r[k] for r in rows]
+        try:
+            cols[k] = np.array([float(v) if v != "" else np.nan for v in vals])
+        except ValueError:
+            cols[k] = np.array(vals)
+    return cols
+
+def command_of(name):
+    """the 'command:' comment line of DATA/name (what produced the data)"""
+    with open(os.path.join(DATA, name)) as f:
+        for l in f:
+            if not l.startswith("#"):
+                break
+            if l.startswith("# command:"):
+                return l[len("# command:"):].strip()
+            if l.startswith("# growphase"):
+                return l[2:].split(";")[0].strip()
+    return ""
+
+def save(fig, name):
+    path = os.path.join(FIGS, name)
+    fig.savefig(path, bbox_inches="tight")
+    plt.close(fig)
+    print("wrote", path)
+
+def wrap(s, n=110):
+    out, line = [], ""
+    for w in s.split():
+        if len(line) + len(w) + 1 > n:
+            out.append(line)
+            line = w
+        else:
+            line = (line + " " + w).strip()
+    out.append(line)
+    return "\n".join(out)
+
+print("data from", DATA, "; figures to", FIGS)
+'''
+
+
+def nb(cells):
+    b = nbf.v4.new_notebook()
+    b.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
+    out = []
+    for kind, src in cells:
+        src = src.strip("\n")
+        out.append(nbf.v4.new_markdown_cell(src) if kind == "md" else nbf.v4.new_code_cell(src))
+    b.cells = out
+    return b
+
+
+PAPER = [
+    ("md", """# The paper's figures, numerics beside analytics
+
+Every panel below is read from `data/figures/*.csv`, written by `notebooks/make_figure_data.sh`
+(which calls only the `growphase` CLI); each figure's title names the command. Units: times in
+tau = eta/E, lengths in ell = sqrt(eta/gamma), L0 = 10 ell, c = zeta f(rho0)/E.
+The numbers are plotted as the CLI wrote them; the notebook only rescales (L/L0, t/tau_l)."""),
+    ("code", COMMON),
+    ("md", """## Fig. 2(a): phase diagram in the c - kappa tau plane
+
+Below c = 1: contours of L/L0 at t = 100 tau (numerics, green, solid) beside 1/(1-c) (analytic,
+dashed). Above: contours of (tau/L0) dL/dt at t = 100 tau beside 2(c-1)E/Z tau/L0. Markers: the
+time-stepper's verdict on each run."""),
+    ("code", r'''
+a = read_csv("fig2a.csv")
+f_over_E = np.nanmedian(a["control"] / a["zeta"])      # c / zeta as the CLI reports it (f(rho0)/E = 1/4)
+cs, ks = np.unique(a["control"]), np.unique(a["kappa_tau"])
+def grid(col):
+    g = np.full((len(ks), len(cs)), np.nan)
+    for i, (c, k) in enumerate(zip(a["control"], a["kappa_tau"])):
+        g[np.searchsorted(ks, k), np.searchsorted(cs, c)] = a[col][i]
+    return g
+Lr, rate = grid("L_ratio"), grid("rate_scaled")
+C, K = np.meshgrid(cs, ks)
+fig, ax = plt.subplots(figsize=(7.2, 4.6))
+below, above = cs < 1, cs > 1
+lv_L = [1.25, 1.5, 2, 3]
+cl = ax.contour(C[:, below], K[:, below], Lr[:, below], levels=lv_L, colors="green")
+ax.clabel(cl, fmt="%.2g", fontsize=7)
+for lv in lv_L:      # analytic: L*/L0 = 1/(1-c), independent of kappa
+    ax.axvline(1 - 1 / lv, color="green", ls="--", lw=0.8)
+lv_r = [0.05, 0.1, 0.2, 0.3]
+cr = ax.contour(C[:, above], K[:, above], rate[:, above], levels=lv_r, colors="tab:blue")
+ax.clabel(cr, fmt="%.2g", fontsize=7)
+cl_rate = read_csv("fig2_closed_rate.csv")
+for lv in lv_r:      # analytic: (tau/L0) dL/dt = 2(c-1)E/Z tau/L0, at the c where dLdt_asymptotic/L0 = lv
+    cc = np.interp(lv, cl_rate["dLdt_asymptotic"] / 10.0, cl_rate["zeta"] * f_over_E)
+    ax.axvline(cc, color="tab:blue", ls="--", lw=0.8)
+ax.axvline(1, color="k", lw=1.5)
+marks = {"comes to rest": ("o", "green"), "grows without bound": ("^", "tab:blue"),
+         "oscillates": ("s", "tab:red"), "undecided by t_end": ("x", "0.4")}
+for o, (m, col) in marks.items():
+    s = a["outcome"] == o
+    ax.scatter(a["control"][s], a["kappa_tau"][s], marker=m, c=col, s=14, label=o, zorder=3)
+ax.set_yscale("log")
+ax.set_xlabel(r"$c = \zeta f(\rho_0)/E$")
+ax.set_ylabel(r"$\kappa\tau$")
+ax.legend(fontsize=7, loc="upper right", framealpha=0.9)
+ax.text(0.45, 0.012, "L/L0 (t=100)", color="green")
+ax.text(1.9, 0.012, r"$(\tau/L_0)\,dL/dt$ (t=100)", color="tab:blue")
+ax.set_title(wrap("Fig. 2(a). solid: numerics, dashed: analytics 1/(1-c) and 2(c-1)E/Z tau/L0 (numerics at t = 100 tau: below c = 1 not yet at rest near the threshold). Data: growphase sweep S1 "
+                  "--vary zeta=0.4:12:15 --vary kappa=0.01:100:9:log t=100 --quantity simulation (fig2a.csv)"))
+save(fig, "fig2a_phase_diagram.png")
+'''),
+    ("md", "## Fig. 2(b): L(t) for three values of c (kappa tau = 1)"),
+    ("code", r'''
+runs = read_csv("fig2b_runs.csv")
+fig, ax = plt.subplots(figsize=(6, 4))
+for z, c, col in [(2, 0.5, "green"), (4, 1.0, "k"), (10, 2.5, "tab:blue")]:
+    d = read_csv("fig2b_zeta%d.csv" % z)
+    i = list(runs["zeta"]).index(z)
+    ax.plot(d["t"], d["L"] / 10.0, color=col, label="c = %g: %s (L/L0 = %.3g at t = %g)" % (c, runs["regime"][i], d["L"][-1] / 10, d["t"][-1]))
+i = list(runs["zeta"]).index(2)
+ax.axhline(runs["L_star"][i] / 10.0, color="green", ls="--", lw=0.8, label="analytic L*/L0 = 1/(1-c) = %.3g" % (runs["L_star"][i] / 10))
+g = read_csv("fig2b_closed_growing.csv")
+ax.plot(g["t"], g["L"] / 10.0, color="tab:blue", ls="--", lw=0.8, label="analytic growing solution, c = 2.5 (dL/dt -> 2(c-1)E/Z = 3)")
+ax.set_yscale("log")
+ax.set_xlabel(r"$t/\tau$")
+ax.set_ylabel(r"$L/L_0$")
+ax.legend(fontsize=7)
+ax.set_title(wrap("Fig. 2(b). Data: growphase simulate zeta=Z kappa=1 --t-end T --every 1 (fig2b_zeta*.csv); "
+                  "dashed: eval steady / sweep S2 --quantity growing_length"))
+save(fig, "fig2b_length_vs_time.png")
+'''),
+    ("md", """## Fig. 2(c): L*/L0 and the growth rate against c, for several kappa tau
+
+L*/L0 symbols come from long runs (t = 1000 tau, `fig2c_steady.csv`); growth-rate symbols from the
+Fig. 2(a) sweep (t = 100 tau). Inset: the growth rate against kappa tau at fixed c approaches the
+analytic value (horizontal lines) as kappa tau grows."""),
+    ("code", r'''
+st = read_csv("fig2c_steady.csv")
+cs_ = read_csv("fig2_closed_steady.csv")
+fig, ax = plt.subplots(figsize=(7, 4.4))
+ax.plot(cs_["zeta"] * f_over_E, cs_["length_ratio"], "g-", lw=1, label="analytic L*/L0 = 1/(1-c)")
+kcols = {0.1: "tab:orange", 1.0: "tab:purple", 10.0: "tab:cyan", 100.0: "tab:brown"}
+for k, col in kcols.items():
+    s = np.isclose(st["kappa_tau"], k)
+    if s.any():
+        ax.plot(st["control"][s], st["L_ratio"][s], "o", mfc="none", color=col, ms=6, label=r"L(t=1000)/L0, $\kappa\tau$ = %g" % k)
+ax.set_ylim(0.8, 8)
+ax.set_xlabel(r"$c = \zeta f(\rho_0)/E$")
+ax.set_ylabel(r"$L^\star/L_0$", color="green")
+ax2 = ax.twinx()
+ax2.plot(cl_rate["zeta"] * f_over_E, cl_rate["dLdt_asymptotic"] / 10.0, "b-", lw=1, label=r"analytic $2(c-1)E/Z\cdot\tau/L_0$")
+for k, col in kcols.items():
+    s = np.isclose(a["kappa_tau"], k) & (a["control"] > 1)
+    ax2.plot(a["control"][s], a["rate_scaled"][s], "^", color=col, ms=5, label=r"numerics, $\kappa\tau$ = %g" % k)
+ax2.set_ylabel(r"$(\tau/L_0)\,(dL/dt)^*$ at t = 100", color="tab:blue")
+ax.axvline(1, color="k", lw=0.8)
+h1, l1 = ax.get_legend_handles_labels(); h2, l2 = ax2.get_legend_handles_labels()
+ax.legend(h1 + h2, l1 + l2, fontsize=6.5, loc="upper left")
+ins = fig.add_axes([0.33, 0.58, 0.2, 0.2])
+c_up = cs[cs > 1]
+for c0, col in zip(c_up[np.linspace(0, len(c_up) - 1, 3).round().astype(int)[::-1]][::-1][-3:] if len(c_up) < 5 else c_up[[2, len(c_up) // 2, -1]], ["tab:red", "tab:green", "k"]):
+    s = np.isclose(a["control"], c0)
+    ins.semilogx(a["kappa_tau"][s], a["rate_scaled"][s], "o-", color=col, ms=3, lw=0.8)
+    ins.axhline(a["rate_scaled_closed"][s][0], color=col, ls="--", lw=0.8)
+    ins.text(0.012, a["rate_scaled_closed"][s][0] * 1.02, "c=%.2f" % c0, fontsize=6, color=col)
+ins.set_xlabel(r"$\kappa\tau$", fontsize=7); ins.set_ylabel("rate", fontsize=7); ins.tick_params(labelsize=6)
+ax.set_title(wrap("Fig. 2(c). Data: growphase sweep S1 --vary zeta=0.4:2.8:7 --vary kappa=0.1:10:3:log t=1000 "
+                  "--quantity simulation (fig2c_steady.csv), fig2a.csv, sweep ... --quantity steady / growth_rate (analytic)"))
+save(fig, "fig2c_size_and_rate.png")
+'''),
+    ("md", """## Fig. 3: length fractions of a two-part tissue against log t
+
+Untuned (Z_l = 1.5, Z_r = 1, sigma_b = 2): all three initial ratios drift to L_l/L = Z_r/(Z_l+Z_r) = 0.4;
+impedance-matched (Z_l/Z_r = 2 = L_r0/L_l0): stays at 1/3, 2/3. Time in tau_l = eta_l/E_l."""),
+    ("code", r'''
+clo = read_csv("fig3_closed.csv")
+fig, ax = plt.subplots(figsize=(6.8, 4.2))
+tau_l = {"1to1": 1.5, "1to2": 1.5, "1to3": 1.5, "matched": 2.0}
+for case, col, lab in [("1to1", "tab:blue", "1:1"), ("1to2", "tab:orange", "1:2"), ("1to3", "tab:green", "1:3"), ("matched", "0.3", "matched 1:2")]:
+    d = read_csv("fig3_%s.csv" % case)
+    s = d["t"] > 0
+    t = d["t"][s] / tau_l[case]
+    ax.semilogx(t, d["L_l"][s] / d["L"][s], "-", color=col, label=lab + " (left)")
+    ax.semilogx(t, d["L_r"][s] / d["L"][s], "--", color=col, label=lab + " (right)")
+for case, col in [("untuned", "r"), ("matched", "0.3")]:
+    i = list(clo["case"]).index(case)
+    for fr in (clo["fraction_l"][i], clo["fraction_r"][i]):
+        ax.axhline(fr, color=col, lw=0.6, ls=":")
+ax.set_xlabel(r"$t/\tau_l$")
+ax.set_ylabel(r"$L_\alpha/L$")
+ax.set_ylim(0.15, 0.85)
+ax.legend(fontsize=6.5, ncol=2, loc="upper left")
+runs3 = read_csv("fig3_runs.csv")
+ax.text(0.02, 0.03, "t = %g: fraction_l = %s (closed form 0.4; matched 1/3)" % (runs3["t_end"][0], ", ".join("%.4f" % v for v in runs3["fraction_l_final"])),
+        transform=ax.transAxes, fontsize=6.5)
+ins = fig.add_axes([0.66, 0.52, 0.2, 0.2])
+d = read_csv("fig3_1to1.csv")
+ins.plot(d["t"] / 1.5, d["L_l"], "tab:blue", lw=0.8); ins.plot(d["t"] / 1.5, d["L_r"], "tab:blue", ls="--", lw=0.8)
+ins.set_title("1:1, L_l and L_r", fontsize=6); ins.tick_params(labelsize=5)
+ax.set_title(wrap("Fig. 3. Data: growphase simulate E_l=1 E_r=1 eta_l=1.5 gamma_l=1.5 eta_r=1 gamma_r=1 sigma_b=2 "
+                  "L_l0=.. L_r0=.. --t-end 400 --every 0.25 (fig3_*.csv); dotted: eval fractions"))
+save(fig, "fig3_two_part_fractions.png")
+'''),
+    ("md", "## Fig. S1: imposed stress, sigma_b/E = 0.5, 1, 1.5, with the growth-rate inset"),
+    ("code", r'''
+r1 = read_csv("figS1_runs.csv")
+fig, ax = plt.subplots(figsize=(6, 4))
+ins = fig.add_axes([0.2, 0.5, 0.3, 0.3])
+for sb, col, tag in [(0.5, "green", "0.5"), (1.0, "k", "1"), (1.5, "tab:blue", "1.5")]:
+    d = read_csv("figS1_sb%s.csv" % tag)
+    i = list(r1["sigma_b"]).index(sb)
+    ax.plot(d["t"], d["L"] / 10.0, color=col, label=r"$\sigma_b/E$ = %s: %s" % (tag, r1["regime"][i]))
+    ins.plot(d["t"], d["dLdt"] / 10.0, color=col, lw=0.8)
+    if np.isfinite(r1["L_star"][i]):
+        ax.axhline(r1["L_star"][i] / 10.0, color=col, ls="--", lw=0.8, label="analytic L*/L0 = %g" % (r1["L_star"][i] / 10))
+    if np.isfinite(r1["growth_rate_asymptotic"][i]):
+        ins.axhline(r1["growth_rate_asymptotic"][i] / 10.0, color=col, ls="--", lw=0.8)
+        ax.text(0.55, 0.05, "dL/dt at t=%g: %.4f (analytic 2(sigma_b-E)/Z = %g)" % (r1["t_end"][i], r1["dLdt_final"][i], r1["growth_rate_asymptotic"][i]),
+                transform=ax.transAxes, fontsize=6.5, ha="center")
+ins.set_ylim(0, 0.2); ins.set_xlabel(r"$t/\tau$", fontsize=6); ins.set_ylabel(r"$(\tau/L_0)dL/dt$", fontsize=6); ins.tick_params(labelsize=6)
+ax.set_xlabel(r"$t/\tau$"); ax.set_ylabel(r"$L/L_0$"); ax.set_yscale("log")
+ax.legend(fontsize=6.5, loc="lower right", bbox_to_anchor=(1, 0.1))
+ax.set_title(wrap("Fig. S1. Data: growphase simulate sigma_b=S --t-end 400 --every 0.5 (figS1_sb*.csv); dashed: closed forms in the --json summary"))
+save(fig, "figS1_imposed_stress.png")
+'''),
+    ("md", """## The eps^3 law near the threshold
+
+eps = 1 - sigma_b/E. |mu_1| against eps by every solver of `growphase scaling`, the asymptote
+(E pi^2/(gamma L0^2)) eps^3, the local exponent d ln|mu_1|/d ln eps, and each solver's relative error
+against the exact rate (its accuracy limit). The crossover eps_c = L0/(pi ell) from eps^3 to eps
+lies beyond eps = 1 for L0 = 10 (eps_c = 3.18), so L0 = 1 (eps_c = 0.318) is shown too."""),
+    ("code", r'''
+sc = read_csv("eps3_scaling.csv")
+try:
+    stp = read_csv("eps3_stepper.csv")
+except FileNotFoundError:
+    stp = None
+fig, axs = plt.subplots(1, 3, figsize=(13, 4.2))
+styles = {"dense": ("o", 6), "dense_direct": ("s", 4), "arpack": ("^", 4), "exact": ("+", 7)}
+for L0, col in [(10, "tab:blue"), (1, "tab:red")]:
+    s0 = (sc["L0"] == L0) & (sc["family"] == "cosine")
+    ex = s0 & (sc["solver"] == "exact")
+    axs[0].loglog(sc["eps"][ex], -sc["asymptote"][ex], "-", color=col, lw=0.8, label="asymptote, L0=%g" % L0)
+    for solver, (m, ms) in styles.items():
+        s = s0 & (sc["solver"] == solver)
+        axs[0].loglog(sc["eps"][s], -sc["mu1"][s], m, color=col, ms=ms, mfc="none", label="%s, L0=%g" % (solver, L0))
+        axs[2].loglog(sc["eps"][s], np.maximum(sc["rel_err"][s], 1e-17), m + "-", color=col, ms=ms, lw=0.5, mfc="none", label="%s, L0=%g" % (solver, L0))
+    axs[1].semilogx(sc["eps"][ex], sc["exponent"][ex], "o", color=col, ms=3, label="local exponent, L0=%g" % L0)
+    axs[1].semilogx(sc["eps"][ex], sc["exponent_analytic"][ex], "-", color=col, lw=0.8)
+    eps_c = sc["eps_c"][ex][0]
+    for axx in axs[:2]:
+        if eps_c < 1:
+            axx.axvline(eps_c, color=col, ls=":", lw=1)
+    axs[1].text(1e-6, 1.3 if L0 == 1 else 1.6, "crossover eps_c = %.3g (L0=%g)" % (eps_c, L0), color=col, fontsize=7,
+                transform=axs[1].get_xaxis_transform() if False else axs[1].transData)
+sp = (sc["family"] == "poly") & (sc["solver"] == "dense")
+axs[2].loglog(sc["eps"][sp], np.maximum(sc["rel_err"][sp], 1e-17), "x-", color="tab:green", lw=0.5, label="poly N=16 dense, L0=10")
+if stp is not None:
+    eps_s = 1 - stp["sigma_b"]
+    axs[0].loglog(eps_s, stp["relaxation_rate"], "k*", ms=8, label="time-stepper fit (L0=10)")
+axs[0].set_xlabel(r"$\varepsilon = 1-\sigma_b/E$"); axs[0].set_ylabel(r"$|\mu_1|\ \tau$")
+axs[0].legend(fontsize=5.5, ncol=2)
+axs[1].set_xlabel(r"$\varepsilon$"); axs[1].set_ylabel(r"$d\ln|\mu_1|/d\ln\varepsilon$"); axs[1].set_ylim(0.8, 3.2)
+axs[1].axhline(3, color="k", lw=0.5); axs[1].axhline(1, color="k", lw=0.5)
+axs[2].set_xlabel(r"$\varepsilon$"); axs[2].set_ylabel("relative error of mu_1 (floored at 1e-17)")
+axs[2].legend(fontsize=5.5)
+ran = np.isfinite(sc["mu1"])       # a solver the run did not use has mu1 = null (its limits are then meaningless)
+lost = sorted(set("%s %s L0=%g: %.2g" % (f, so, l0, v) for f, so, l0, v in zip(sc["family"], sc["solver"], sc["L0"], sc["limit_lost_1e-8_at"]) if np.isfinite(v)) & set(
+    "%s %s L0=%g: %.2g" % (f, so, l0, v) for f, so, l0, v, r in zip(sc["family"], sc["solver"], sc["L0"], sc["limit_lost_1e-8_at"], ran) if r))
+axs[2].set_title("accuracy limit (rel. err 1e-8 lost at): " + ("; ".join(lost) if lost else "never, down to eps = %.0e, for every solver run" % np.nanmin(sc["eps"])), fontsize=7)
+print("solvers run:", sorted(set(zip(sc["family"][ran], sc["solver"][ran]))))
+print("max relative error of mu_1 over all eps, per solver:", {"%s/%s/L0=%g" % k: float(np.nanmax(sc["rel_err"][(sc["family"] == k[0]) & (sc["solver"] == k[1]) & (sc["L0"] == k[2])]))
+      for k in sorted(set(zip(sc["family"][ran], sc["solver"][ran], sc["L0"][ran])))})
+fig.suptitle(wrap("eps^3 law. Data: growphase scaling [L0=1] --eps 0.9:1e-8:41 --solver all --json (eps3_scaling.csv); "
+                  "stars: growphase simulate sigma_b=S --t-end 1500 relaxation_rate (eps3_stepper.csv)", 160), fontsize=8)
+fig.subplots_adjust(wspace=0.3, top=0.84)
+save(fig, "eps3_law.png")
+'''),
+]
+
+MOVIES = [
+    ("md", """# Movies S1-S3: u, v, rho on the moving domain
+
+Animated GIFs (matplotlib's pillow writer) from `growphase simulate ... --fields`, plus a PNG strip
+of snapshots for each."""),
+    ("code", COMMON),
+    ("code", r'''
+from matplotlib import animation
+mr = read_csv("movies_runs.csv")
+def frames_of(name):
+    d = read_csv(name)
+    ts = np.unique(d["t"])
+    return d, ts
+def movie(tag, title, max_frames=40):
+    name = "movie%s_fields.csv" % tag
+    d, ts = frames_of(name)
+    if len(ts) > max_frames:
+        ts = ts[np.linspace(0, len(ts) - 1, max_frames).round().astype(int)]
+    xmax = np.nanmax(np.abs(d["x"])) * 1.05
+    lims = [(np.nanmin(d[k]), np.nanmax(d[k])) for k in ("u", "v", "rho")]
+    fig, axs = plt.subplots(3, 1, figsize=(5, 4.4), sharex=True)
+    lines = []
+    for axx, k, (lo, hi) in zip(axs, ("u", "v", "rho"), lims):
+        pad = 0.05 * (hi - lo + 1e-12)
+        axx.set_ylim(lo - pad, hi + pad); axx.set_xlim(-xmax, xmax); axx.set_ylabel(k)
+        lines.append(axx.plot([], [], lw=1.2)[0])
+        axx.axhline(0, color="0.8", lw=0.5)
+    axs[-1].set_xlabel(r"$x/\ell$ (current configuration)")
+    head = fig.suptitle("")
+    def draw(t):
+        s = d["t"] == t
+        for ln, k in zip(lines, ("u", "v", "rho")):
+            ln.set_data(d["x"][s], d[k][s])
+        L = d["x"][s].max() - d["x"][s].min()
+        head.set_text("%s: t = %.1f tau, L/L0 = %.3f\n%s" % (tag, t, L / 10, wrap(command_of(name), 80)))
+        head.set_fontsize(7)
+        return lines
+    anim = animation.FuncAnimation(fig, draw, frames=list(ts), blit=False)
+    gif = os.path.join(FIGS, "movie%s.gif" % tag)
+    anim.save(gif, writer=animation.PillowWriter(fps=10), dpi=60)
+    plt.close(fig)
+    print("wrote", gif, len(ts), "frames")
+    # a strip of snapshots as PNG
+    fig, axs = plt.subplots(1, 3, figsize=(10, 2.8))
+    pick = ts[np.linspace(0, len(ts) - 1, 6).round().astype(int)]
+    cmap = plt.get_cmap("viridis")
+    for j, t in enumerate(pick):
+        s = d["t"] == t
+        for axx, k in zip(axs, ("u", "v", "rho")):
+            axx.plot(d["x"][s], d[k][s], color=cmap(j / 5), lw=1, label="t = %.0f" % t)
+    for axx, k in zip(axs, ("u", "v", "rho")):
+        axx.set_xlabel(r"$x/\ell$"); axx.set_title(k)
+    axs[2].legend(fontsize=6)
+    fig.suptitle(wrap("Movie %s (%s), snapshots. Data: %s" % (tag, title, command_of(name)), 150), fontsize=7)
+    fig.tight_layout()
+    save(fig, "movie%s_snapshots.png" % tag)
+movie("S1", "c = 0.5, kappa tau = 1: comes to rest")
+movie("S2", "c = 2.5, kappa tau = 1: grows at the edges")
+movie("S3", "c = 0.5, kappa tau = 0.1: oscillates")
+for i in range(len(mr["movie"])):
+    print(mr["movie"][i], mr["regime"][i], "L_final/L0 = %.4g" % (mr["L_final"][i] / 10), "period", mr["oscillation_period"][i])
+'''),
+]
+
+WP = [
+    ("md", """# Work-precision: error against wall time, one curve per method
+
+Seconds are the CLI's own timings (`seconds` in its JSON). All data from `data/figures/wp_*.csv`,
+written by `notebooks/make_figure_data.sh`. The notebook subtracts reference values only."""),
+    ("code", COMMON),
+    ("md", """## Spectra: the six least-stable rates of two-part-untuned 1:2 at sigma_b = 0.5
+
+Error = max over k <= 6 of |mu_k - mu_k(exact)|/|mu_k(exact)|, the exact dispersion relation as
+reference. Cosine Galerkin over N (dense and ARPACK), its remedy the piecewise-polynomial family
+over N, and the exact solver."""),
+    ("code", r'''
+sp = read_csv("wp_spectrum.csv")
+ex = np.where(sp["method"] == "exact")[0][0]
+ref = np.array([sp["mu%d_re" % k][ex] for k in range(1, 7)])
+err = np.zeros(len(sp["method"]))
+for k in range(1, 7):
+    err = np.maximum(err, np.abs(sp["mu%d_re" % k] - ref[k - 1]) / np.abs(ref[k - 1]))
+fig, ax = plt.subplots(figsize=(6.4, 4.4))
+for m, st in [("cosine-dense", "o-"), ("cosine-arpack", "s-"), ("poly-dense", "^-"), ("poly-arpack", "v-")]:
+    s = sp["method"] == m
+    ax.loglog(sp["seconds"][s], np.maximum(err[s], 1e-16), st, ms=4, label=m)
+    for t, e, n in zip(sp["seconds"][s], np.maximum(err[s], 1e-16), sp["N"][s]):
+        ax.annotate("%d" % n, (t, e), fontsize=6, xytext=(2, 2), textcoords="offset points")
+ax.loglog([sp["seconds"][ex]], [1e-16], "k*", ms=10, label="exact (the reference; drawn at 1e-16)")
+ax.set_xlabel("wall time [s] (as reported; includes the N vs 2N drift check)")
+ax.set_ylabel("max relative error, 6 least-stable rates")
+ax.legend(fontsize=7)
+ax.set_title(wrap("Spectra. Data: growphase spectrum E_l=1 E_r=1 eta_l=1.5 gamma_l=1.5 eta_r=1 gamma_r=1 sigma_b=0.5 "
+                  "L_l0=10 L_r0=20 --modes 6 [--solver dense|arpack|exact] [--family cosine|poly] --basis N --json (wp_spectrum.csv); labels: N", 100))
+save(fig, "wp_spectrum.png")
+for m in ["cosine-dense", "cosine-arpack", "poly-dense", "poly-arpack"]:
+    s = sp["method"] == m
+    j = np.argmin(err[s])
+    print("%-14s best error %.2e at N = %d in %.3g s" % (m, err[s][j], sp["N"][s][j], sp["seconds"][s][j]))
+print("exact solver: %.3g s" % sp["seconds"][ex])
+'''),
+    ("md", """## Time-stepper: L(t = 20 tau) of imposed-determinate (sigma_b = 0.5)
+
+The paper scheme over dt (dx = 0.05) and over dx (dt = 0.0025); the accurate scheme over tol;
+the reference is the accurate scheme at its tightest tol. The FEniCS peer's points are drawn if
+`data/figures/fenics_peer*.csv` exists."""),
+    ("code", r'''
+ws = read_csv("wp_stepper.csv")
+r = np.where(ws["method"] == "reference")[0][0]
+Lref = ws["L_final"][r]
+fig, ax = plt.subplots(figsize=(6.4, 4.4))
+for m, st, key in [("paper-dt", "o-", "dt"), ("paper-dx", "s-", "dx"), ("accurate", "^-", "tol")]:
+    s = ws["method"] == m
+    e = np.abs(ws["L_final"][s] - Lref)
+    ax.loglog(ws["seconds"][s], e, st, ms=4, label=m + " (over %s)" % key)
+    for t, ee, v in zip(ws["seconds"][s], e, ws[key][s]):
+        ax.annotate("%g" % v, (t, ee), fontsize=6, xytext=(2, 2), textcoords="offset points")
+peer = sorted(glob.glob(os.path.join(DATA, "fenics*.csv")))
+peer_note = "FEniCS peer: no data in data/figures (bench/fenics_peer.py not run yet)"
+for pth in peer:
+    p = read_csv(os.path.basename(pth))
+    if "t" in p and "L" in p and np.isclose(p["t"][-1], 20.0):
+        e_peer = abs(p["L"][-1] - Lref)
+        if "seconds" in p:
+            ax.loglog([p["seconds"][-1]], [e_peer], "kD", ms=7, label="FEniCS peer")
+        else:
+            ax.axhline(e_peer, color="k", ls=":", lw=1, label="FEniCS peer (bench/fenics_peer.py): error only, no wall time in its CSV")
+        peer_note = "FEniCS peer %s: L(20) = %.12g, error %.2e" % (os.path.basename(pth), p["L"][-1], e_peer)
+        break
+ax.text(0.98, 0.97, peer_note + "\nreference: accurate, tol = %g, L = %.12g (its L_err_max %.1e)" % (ws["tol"][r], Lref, ws["L_err_max"][r]),
+        transform=ax.transAxes, fontsize=6.5, ha="right", va="top")
+ax.set_xlabel("wall time [s]"); ax.set_ylabel(r"$|L(20) - L_{ref}(20)|\ /\ \ell$")
+ax.legend(fontsize=7, loc="lower left")
+ax.set_title(wrap("Time-stepper. Data: growphase simulate sigma_b=0.5 --t-end 20 [--scheme paper --dt DT --dx DX | "
+                  "--scheme accurate --tol TOL] --json (wp_stepper.csv); labels: dt, dx or tol", 100))
+save(fig, "wp_stepper.png")
+print(peer_note)
+'''),
+    ("md", """## A closed form against the time-stepper, for the same number
+
+L* (sigma_b = 0.5), the asymptotic dL/dt (sigma_b = 1.5) and the left fraction of two-part 1:1:
+the time-stepper's error as it integrates longer (labels: t_end), beside the closed form that
+`growphase run` uses (its seconds; its error is its own estimate, or drawn at 1e-16)."""),
+    ("code", r'''
+cs = read_csv("wp_closed_stepper.csv")
+run = read_csv("wp_closed_run.csv")
+def run_row(scene, q):
+    i = [k for k in range(len(run["scene"])) if run["scene"][k] == scene and run["question"][k] == q][0]
+    return run["value"][i], run["seconds"][i], run["error_estimate"][i], run["method"][i]
+items = [("Lstar", "L*/L0 (sigma_b = 0.5)", "imposed-determinate", "steady_size", lambda d: np.abs(d["L_final"] / 10 - 2.0)),
+         ("dLdt", "dL/dt (sigma_b = 1.5)", "imposed-indeterminate", "growth_rate", lambda d: np.abs(d["dLdt_final"] - 1.0)),
+         ("fraction", "L_l/L (two-part 1:1)", "two-part-untuned-1to1", "fractions", lambda d: np.abs(d["fraction_l_final"] - 0.4))]
+fig, ax = plt.subplots(figsize=(6.6, 4.4))
+lines = []
+for (key, lab, scene, q, errf), col in zip(items, ["tab:green", "tab:blue", "tab:red"]):
+    s = cs["number"] == key
+    d = {k: v[s] for k, v in cs.items()}
+    e = errf(d)
+    ax.loglog(d["seconds"], e, "o-", color=col, ms=4, label="time-stepper: " + lab)
+    for t, ee, te in zip(d["seconds"], e, d["t_end"]):
+        ax.annotate("%g" % te, (t, ee), fontsize=6, xytext=(2, 2), textcoords="offset points")
+    val, sec, est, meth = run_row(scene, q)
+    ee = est if np.isfinite(est) and est > 0 else 1e-16
+    ax.loglog([sec], [ee], "*", color=col, ms=12, label="%s: %s = %.6g" % (meth, q, val))
+    lines.append("%s: closed form %.2g s vs time-stepper %.2g s for error %.1e (t_end = %g): %.0fx" %
+                 (lab, sec, d["seconds"][-1], e[-1], d["t_end"][-1], d["seconds"][-1] / sec))
+ax.set_xlabel("wall time [s]"); ax.set_ylabel("error (closed forms: own estimate, or 1e-16)")
+ax.legend(fontsize=6.5, loc="center right")
+ax.set_title(wrap("Model no more than a scene needs. Data: growphase simulate ... --t-end T --json (wp_closed_stepper.csv) "
+                  "and growphase run imposed-determinate imposed-indeterminate two-part-untuned-1to1 --json (wp_closed_run.csv)", 100))
+save(fig, "wp_closed_vs_stepper.png")
+print("\n".join(lines))
+'''),
+]
+
+STAB = [
+    ("md", """# Stability map of the active model in the c - kappa tau plane
+
+Below c = 1 the steady state exists; the Galerkin spectrum (`sweep S1 --quantity spectrum`) says
+whether its least-stable eigenvalue is complex (oscillation) and whether it has positive real part
+(instability). Beside it, the closed-form 2x2-per-mode spectrum (`--quantity active_modes`, modes
+1..40) and the time-stepper's observed regimes from the Fig. 2(a) sweep (t = 100 tau)."""),
+    ("code", COMMON),
+    ("code", r'''
+sp = read_csv("stability_spectrum.csv")
+am = read_csv("stability_active_modes.csv")
+a = read_csv("fig2a.csv")
+f_over_E = np.nanmedian(a["control"] / a["zeta"])
+zs, ks = np.unique(sp["zeta"]), np.unique(sp["kappa"])
+cls = np.full((len(ks), len(zs)), np.nan)
+amu = np.full((len(ks), len(zs)), np.nan)
+for i in range(len(sp["zeta"])):
+    if sp["status"][i] != "ok":
+        continue
+    unstable = sp["mu1_re"][i] > 0
+    osc = sp["mu1_im"][i] != 0
+    cls[np.searchsorted(ks, sp["kappa"][i]), np.searchsorted(zs, sp["zeta"][i])] = 2 * unstable + osc
+for i in range(len(am["zeta"])):
+    if am["status"][i] == "ok":
+        amu[np.searchsorted(ks, am["kappa"][i]), np.searchsorted(zs, am["zeta"][i])] = 1.0 if am["stable"][i] == "false" else 0.0
+c = zs * f_over_E
+def edges(v, log=False):
+    v = np.log10(v) if log else v
+    e = np.concatenate([[v[0] - (v[1] - v[0]) / 2], (v[1:] + v[:-1]) / 2, [v[-1] + (v[-1] - v[-2]) / 2]])
+    return 10 ** e if log else e
+from matplotlib.colors import ListedColormap
+cmap = ListedColormap(["#d9f0d3", "#a6dba0", "#fdae61", "#d7191c"])
+fig, ax = plt.subplots(figsize=(7.6, 4.8))
+ax.pcolormesh(edges(c), edges(ks, True), cls, cmap=cmap, vmin=-0.5, vmax=3.5, shading="flat")
+C, K = np.meshgrid(c, ks)
+if np.nanmax(amu) > 0 and np.nanmin(amu) < 1:
+    ax.contour(C, K, amu, levels=[0.5], colors="k", linestyles="--", linewidths=1)
+ax.axvspan(1, 3.1, color="#deebf7")
+ax.axvline(1, color="k", lw=1.5)
+marks = {"comes to rest": ("o", "green"), "grows without bound": ("^", "tab:blue"),
+         "oscillates": ("s", "tab:red"), "undecided by t_end": ("x", "0.3")}
+for o, (m, col) in marks.items():
+    s = a["outcome"] == o
+    ax.scatter(a["control"][s], a["kappa_tau"][s], marker=m, **({"c": col} if m == "x" else {"facecolors": "none", "edgecolors": col}), s=26, lw=1.1, label="time-stepper: " + o, zorder=3)
+import matplotlib.patches as mpatches
+hs = [mpatches.Patch(color=cmap(i), label=l) for i, l in enumerate(["stable, real mu_1", "stable, complex mu_1 (damped oscillation)", "unstable, real mu_1", "unstable, complex mu_1 (oscillatory instability)"])]
+hs.append(plt.Line2D([], [], color="k", ls="--", label="active_modes (modes 1..40): stability boundary"))
+h2, l2 = ax.get_legend_handles_labels()
+ax.legend(handles=hs + h2, fontsize=6, loc="upper right", framealpha=0.92)
+ax.text(1.5, 0.02, "c > 1: no steady state\n(perennial growth)", fontsize=7)
+ax.set_yscale("log"); ax.set_xlim(0, 3.1); ax.set_ylim(ks.min() / 1.3, ks.max() * 1.3)
+ax.set_xlabel(r"$c = \zeta f(\rho_0)/E$"); ax.set_ylabel(r"$\kappa\tau$")
+ax.set_title(wrap("Stability map. Data: growphase sweep S1 --vary zeta=0.1:3.9:25 --vary kappa=0.01:100:21:log "
+                  "--quantity spectrum n=2 (stability_spectrum.csv), --quantity active_modes n=40 (dashed), "
+                  "markers: fig2a.csv outcome (sweep ... --quantity simulation t=100)", 105))
+save(fig, "stability_map.png")
+# where the boundaries sit, per kappa
+for j, k in enumerate(ks):
+    row = cls[j]
+    un = c[np.where(row >= 2)[0]]
+    osc = c[np.where(row % 2 == 1)[0]]
+    print("kappa tau = %-8.3g unstable for c in %s; least-stable complex for c in %s" %
+          (k, "[%.3f, %.3f]" % (un.min(), un.max()) if len(un) else "-", "[%.3f, %.3f]" % (osc.min(), osc.max()) if len(osc) else "-"))
+'''),
+]
+
+
+def main():
+    for name, cells in [("paper_figures.ipynb", PAPER), ("movies.ipynb", MOVIES), ("work_precision.ipynb", WP), ("stability_map.ipynb", STAB)]:
+        nbf.write(nb(cells), os.path.join(HERE, name))
+        print("wrote", name)
+
+
+if __name__ == "__main__":
+    main()
