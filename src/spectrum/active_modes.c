@@ -99,6 +99,7 @@ int gp_spectrum_active_modes_quantity(gp_params *p, gp_result *r) {
   snprintf(r->reason, sizeof r->reason, "for rho_bc = rho0 the linearisation decouples into cos/sin modes");
   snprintf(r->assumptions, sizeof r->assumptions,
            "linear, about rho = rho0, lambda = lambda*; homogeneous mechanics; rho = rho0 at the ends; "
-           "modes 1..n (the n = 0 translation is neutral)");
+           "stable and oscillatory refer to modes 1..n only (an instability may sit at higher n: at c = 0.5, "
+           "kappa tau = 0.1 modes 4..10 grow); the n = 0 translation is neutral");
   return st;
 }
