@@ -17,6 +17,12 @@ option(GP_MPI "Build `growphase sweep` with MPI (mpirun -np K growphase sweep ..
 include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
+# GSL's pkg-config adds its reference CBLAS (-lgslcblas), which would then win every cblas_* call
+# over OpenBLAS; link libgsl alone and let OpenBLAS provide CBLAS.
+find_library(GP_LIBGSL NAMES gsl REQUIRED)
+add_library(gp_gsl INTERFACE)
+target_include_directories(gp_gsl INTERFACE ${GSL_INCLUDE_DIRS})
+target_link_libraries(gp_gsl INTERFACE ${GP_LIBGSL})
 pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
 pkg_check_modules(OPENBLAS REQUIRED IMPORTED_TARGET openblas)
 pkg_check_modules(ARPACK REQUIRED IMPORTED_TARGET arpack)
@@ -45,7 +51,7 @@ if(GP_SKIP_REGEX)
 endif()
 file(GLOB GP_PUBLIC_HEADERS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/include/growphase/*.h)
 
-set(GP_DEPS PkgConfig::GSL PkgConfig::LAPACKE PkgConfig::OPENBLAS PkgConfig::ARPACK PkgConfig::INIH m)
+set(GP_DEPS gp_gsl PkgConfig::OPENBLAS PkgConfig::LAPACKE PkgConfig::ARPACK PkgConfig::INIH m)
 
 add_library(growphase_obj OBJECT ${GP_LIB_SOURCES})
 set_target_properties(growphase_obj PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -93,7 +99,7 @@ endif()
 add_subdirectory(bench)
 
 # Installation: headers, libraries, the CLI, data, pkg-config and CMake package files.
-install(TARGETS growphase growphase_static EXPORT growphaseTargets
+install(TARGETS growphase growphase_static gp_gsl EXPORT growphaseTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS growphase_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -4,8 +4,9 @@
 Reads a pencil A x = mu B x written by bench_spectrum (--scipy), solves it as
 a user would with Debian's python3-scipy, and prints one line:
     eigh_seconds eigsh_seconds mu_1 ... mu_K (eigh) mu_1 ... mu_K (eigsh)
-- scipy.linalg.eigh(B, -A): the same inverted symmetric-definite pencil that
-  gp_spectrum_solve_dense hands to dsygvd (theta = -1/mu), all eigenpairs;
+- scipy.linalg.eigh(B, -A, subset_by_index=[n-K, n-1]): the same inverted
+  symmetric-definite pencil that gp_spectrum_solve_dense hands to dsygvx
+  (theta = -1/mu), the K wanted eigenpairs only (driver gvx, as in C);
 - scipy.sparse.linalg.eigsh(A, k=K, M=B, sigma=0): ARPACK shift-invert about
   0, as gp_spectrum_solve_arpack does.
 File format: int64 n, int64 K, then A and B as n*n float64, column-major.
@@ -29,7 +30,7 @@ def main():
     te, ts = [], []
     for _ in range(reps):
         t0 = time.perf_counter()
-        theta = scipy.linalg.eigh(b, -a, eigvals_only=False)[0]
+        theta = scipy.linalg.eigh(b, -a, subset_by_index=[n - k, n - 1], driver="gvx")[0]
         te.append(time.perf_counter() - t0)
         t0 = time.perf_counter()
         w = scipy.sparse.linalg.eigsh(a, k=k, M=b, sigma=0.0, which="LM", return_eigenvectors=True)[0]

@@ -150,6 +150,8 @@ typedef struct gp_spectrum_arpack_opts {
   int nev;      /* Ritz values wanted (0: K for symmetric pencils, K + 1 otherwise) */
   int nconv;    /* out: Ritz values that converged */
   int iters;    /* out: restarts used */
+  int banded;   /* out: 1 if A - sigma B was factored in band storage (dpbtrf/dgbtrf) */
+  int bandwidth; /* out: its bandwidth (symmetric: superdiagonals; general: kl + ku) */
 } gp_spectrum_arpack_opts;
 void gp_spectrum_arpack_defaults(gp_spectrum_arpack_opts *o);
 /* ARPACK shift-invert solve for the K eigenvalues nearest sigma, returned
@@ -167,8 +169,15 @@ int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, gp_spectrum_arp
  *     bracketed by a Pruefer phase whose value /pi counts the roots, and
  *     refined with GSL's Brent solver to 1e-15 relative;
  *   active, rho_bc = rho0, one part: the 2x2 closed forms, all modes 1..N
- *     sorted.
- * `residual` holds the root's bracket width relative to |mu|.  *count
+ *     sorted;
+ *   active, rho_bc = neumann, one part: roots of the 2x2 boundary
+ *     determinant of u'' = M(mu) u, u = (delta sigma, r) (src/spectrum/exact.c,
+ *     evaluated in a scaled form), seeded by a poly-basis Galerkin solve
+ *     (p = 40), refined on the determinant by Brent (real) or Newton
+ *     (complex), and counted by the argument principle on a rectangle that
+ *     holds them (GP_ENOCONV if the count disagrees); *count is that count.
+ * `residual` holds the root's bracket width (neumann complex roots: the last
+ * Newton step) relative to |mu|.  *count
  * (may be NULL) receives the number of roots the phase count says lie in
  * the searched interval (two-part only, else K). */
 int gp_spectrum_exact(const gp_model *m, int K, gp_spectrum_eig *out, int *count);

@@ -16,7 +16,6 @@
  */
 #include <arpack.h>
 #include <stdint.h>
-#include <cblas.h>
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
@@ -117,7 +116,8 @@ int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, gp_spectrum_arp
          *tmp = malloc(5 * (size_t)n * sizeof *tmp), *dr = malloc(2 * (size_t)(nev + 1) * sizeof *dr),
          *z = malloc((size_t)n * (nev + 1) * sizeof *z), *workev = malloc(3 * (size_t)ncv * sizeof *workev);
   a_int *select = calloc((size_t)ncv, sizeof *select);
-  int st = GP_OK;
+  int st = GP_OK, kl = 0, ku = 0, band = 0, ldab = 1;
+  double *AB = NULL;
   if (!F || (!s->symmetric && !piv) || !resid || !v || !workd || !workl || !tmp || !dr || !z || !workev || !select) {
     st = gp_error(GP_ENOMEM, "spectrum: no memory for ARPACK (dimension %d, ncv %d)", n, ncv);
     goto done;
@@ -125,14 +125,36 @@ int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, gp_spectrum_arp
   /* F = sigma B - A (symmetric: Cholesky) or A - sigma B (LU). */
   for (size_t k = 0; k < nn; k++)
     F[k] = s->symmetric ? sigma * s->B[k] - s->A[k] : s->A[k] - sigma * s->B[k];
-  lapack_int info = s->symmetric ? LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'U', n, F, n)
-                                 : LAPACKE_dgetrf(LAPACK_COL_MAJOR, n, n, F, n, piv);
+  /* A banded F (exact zeros outside the band) is factored in band storage:
+   * O(n k^2) instead of O(n^3/3), and O(n k) per solve.  The homogeneous
+   * cosine pencil and, at sigma = 0, the two-part pencil with equal moduli
+   * (K_E = int (E/lambda*^2) phi' phi' is then diagonal: the per-part
+   * integrals of sin sin cancel exactly) have k = 0. */
+  gp_spectrum_bandwidth(F, n, &kl, &ku);
+  band = s->symmetric ? 8 * ku < n : 8 * (kl + ku) < n;
+  ldab = s->symmetric ? ku + 1 : 2 * kl + ku + 1;
+  if (band) {
+    AB = calloc((size_t)ldab * (size_t)n, sizeof *AB);
+    if (!AB) {
+      st = gp_error(GP_ENOMEM, "spectrum: no memory for the band factorisation (dimension %d)", n);
+      goto done;
+    }
+    for (int j = 0; j < n; j++)
+      for (int i = j - ku < 0 ? 0 : j - ku; i <= (s->symmetric ? j : (j + kl < n ? j + kl : n - 1)); i++)
+        AB[(size_t)j * ldab + (size_t)((s->symmetric ? ku : kl + ku) + i - j)] = GP_AT(F, n, i, j);
+  }
+  lapack_int info = band ? (s->symmetric ? LAPACKE_dpbtrf(LAPACK_COL_MAJOR, 'U', n, ku, AB, ldab)
+                                         : LAPACKE_dgbtrf(LAPACK_COL_MAJOR, n, n, kl, ku, AB, ldab, piv))
+                         : (s->symmetric ? LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'U', n, F, n)
+                                         : LAPACKE_dgetrf(LAPACK_COL_MAJOR, n, n, F, n, piv));
   if (info != 0) {
     st = gp_error(GP_ELAPACK, "spectrum: %s of A - sigma B failed (info = %d): sigma = %g is an eigenvalue or the "
                               "pencil is singular; choose another shift",
-                  s->symmetric ? "dpotrf" : "dgetrf", (int)info, sigma);
+                  s->symmetric ? (band ? "dpbtrf" : "dpotrf") : (band ? "dgbtrf" : "dgetrf"), (int)info, sigma);
     goto done;
   }
+  o->bandwidth = s->symmetric ? ku : kl + ku;
+  o->banded = band;
   a_int iparam[11] = {0}, ipntr[14] = {0};
   iparam[IP_ISHIFT] = 1;
   iparam[IP_MAXITER] = o->maxiter;
@@ -149,21 +171,29 @@ int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, gp_spectrum_arp
       break;
     double *x = workd + ipntr[PT_X] - 1, *y = workd + ipntr[PT_Y] - 1;
     if (ido == 2) { /* y = B x */
-      cblas_dgemv(CblasColMajor, CblasNoTrans, n, n, 1.0, s->B, n, x, 1, 0.0, y, 1);
+      gp_spectrum_gemv(n, s->B, x, y);
     } else if (ido == -1 || ido == 1) { /* y = (A - sigma B)^{-1} B x */
       const double *bx = x;
       if (s->symmetric && ido == 1) {
         bx = workd + ipntr[PT_BX] - 1;
       } else {
-        cblas_dgemv(CblasColMajor, CblasNoTrans, n, n, 1.0, s->B, n, x, 1, 0.0, tmp, 1);
+        gp_spectrum_gemv(n, s->B, x, tmp);
         bx = tmp;
       }
       memmove(y, bx, (size_t)n * sizeof *y);
+      /* The _work solvers: the plain LAPACKE wrappers scan the whole n x n
+       * factor for NaNs on every call, which doubled the cost of a step. */
       if (s->symmetric) {
-        LAPACKE_dpotrs(LAPACK_COL_MAJOR, 'U', n, 1, F, n, y, n);
-        cblas_dscal(n, -1.0, y, 1); /* (A - sigma B)^{-1} = -(sigma B - A)^{-1} */
+        if (band)
+          LAPACKE_dpbtrs_work(LAPACK_COL_MAJOR, 'U', n, ku, 1, AB, ldab, y, n);
+        else
+          LAPACKE_dpotrs_work(LAPACK_COL_MAJOR, 'U', n, 1, F, n, y, n);
+        for (int i = 0; i < n; i++) /* (A - sigma B)^{-1} = -(sigma B - A)^{-1} */
+          y[i] = -y[i];
+      } else if (band) {
+        LAPACKE_dgbtrs_work(LAPACK_COL_MAJOR, 'N', n, kl, ku, 1, AB, ldab, piv, y, n);
       } else {
-        LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', n, 1, F, n, piv, y, n);
+        LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'N', n, 1, F, n, piv, y, n);
       }
     } else {
       st = gp_error(GP_EARPACK, "spectrum: ARPACK requested an unsupported operation (ido = %d)", (int)ido);
@@ -231,7 +261,15 @@ int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, gp_spectrum_arp
     }
     m++;
   }
-  for (int j = 0; j < m; j++) {
+  if (s->symmetric && m > 0) { /* real pairs, column j of z for e[j]: one batched certificate */
+    int cst = gp_spectrum_certify_sym(s->A, s->B, n, nA, nB, m, dr, z, e);
+    if (cst) {
+      free(e), free(col), free(cj);
+      st = cst;
+      goto done;
+    }
+  }
+  for (int j = 0; j < m && !s->symmetric; j++) {
     const double *xr = z + (size_t)col[j] * n, *xi = NULL;
     if (cj[j]) {
       for (int r = 0; r < n; r++)
@@ -259,6 +297,7 @@ int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, gp_spectrum_arp
   *nout = k;
   free(e), free(col), free(cj);
 done:
+  free(AB);
   free(F), free(piv), free(resid), free(v), free(workd), free(workl), free(tmp), free(dr), free(z), free(workev),
       free(select);
   return st;

@@ -11,9 +11,11 @@
  * (Higham and Higham, SIAM J. Matrix Anal. Appl. 20 (1998) 493, Thm. 2.1,
  * with Frobenius norms), computed against the original matrices.
  */
-#include <cblas.h>
+#include <complex.h>
 #include <lapacke.h>
+#include <float.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -22,31 +24,65 @@
 #include "spectrum/spectrum_impl.h"
 
 double gp_spectrum_fnorm(const double *M, int n) {
-  /* Scaled sum of squares (no overflow). */
-  double scale = 0, ssq = 1;
+  /* One pass of plain squares; only if that overflowed or lost the small
+   * entries to underflow (largest entry outside [2^-500, 2^500]) a second
+   * pass scaled by a power of two near the largest entry (exact scaling). */
   size_t nn = (size_t)n * (size_t)n;
+  double amax = 0, ssq = 0;
   for (size_t k = 0; k < nn; k++) {
     double a = fabs(M[k]);
-    if (a == 0)
-      continue;
-    if (scale < a) {
-      ssq = 1 + ssq * (scale / a) * (scale / a);
-      scale = a;
-    } else {
-      ssq += (a / scale) * (a / scale);
-    }
+    amax = a > amax ? a : amax;
+    ssq += a * a;
   }
-  return scale * sqrt(ssq);
+  if (amax == 0 || (amax < 0x1p500 && amax > 0x1p-500) || !isfinite(amax))
+    return isnan(ssq) ? ssq : amax == 0 ? 0.0 : isfinite(amax) ? sqrt(ssq) : amax;
+  int ex;
+  frexp(amax, &ex);
+  double sc = ldexp(1.0, -ex);
+  ssq = 0;
+  for (size_t k = 0; k < nn; k++) {
+    double a = M[k] * sc;
+    ssq += a * a;
+  }
+  return sqrt(ssq) / sc;
+}
+
+/* Fortran BLAS (OpenBLAS); the hidden length of the character argument last. */
+extern void dgemv_(const char *trans, const int *m, const int *n, const double *alpha, const double *a,
+                   const int *lda, const double *x, const int *incx, const double *beta, double *y, const int *incy,
+                   size_t trans_len);
+
+void gp_spectrum_gemv(int n, const double *M, const double *x, double *y) {
+  const int one = 1;
+  const double alpha = 1.0, beta = 0.0;
+  dgemv_("N", &n, &n, &alpha, M, &n, x, &one, &beta, y, &one, 1);
+}
+
+void gp_spectrum_bandwidth(const double *M, int n, int *kl, int *ku) {
+  int l = 0, u = 0;
+  for (int j = 0; j < n; j++) {
+    const double *c = M + (size_t)j * n;
+    int first = 0, last = n - 1;
+    while (first < j && c[first] == 0)
+      first++;
+    while (last > j && c[last] == 0)
+      last--;
+    if (j - first > u)
+      u = j - first;
+    if (last - j > l)
+      l = last - j;
+  }
+  *kl = l, *ku = u;
 }
 
 double gp_spectrum_residual(const double *A, const double *B, int n, double nA, double nB, double mr, double mi,
                             const double *xr, const double *xi, double *work) {
   double *axr = work, *bxr = work + n, *axi = work + 2 * n, *bxi = work + 3 * n;
-  cblas_dgemv(CblasColMajor, CblasNoTrans, n, n, 1.0, A, n, xr, 1, 0.0, axr, 1);
-  cblas_dgemv(CblasColMajor, CblasNoTrans, n, n, 1.0, B, n, xr, 1, 0.0, bxr, 1);
+  gp_spectrum_gemv(n, A, xr, axr);
+  gp_spectrum_gemv(n, B, xr, bxr);
   if (xi) {
-    cblas_dgemv(CblasColMajor, CblasNoTrans, n, n, 1.0, A, n, xi, 1, 0.0, axi, 1);
-    cblas_dgemv(CblasColMajor, CblasNoTrans, n, n, 1.0, B, n, xi, 1, 0.0, bxi, 1);
+    gp_spectrum_gemv(n, A, xi, axi);
+    gp_spectrum_gemv(n, B, xi, bxi);
   }
   double rr = 0, xx = 0;
   for (int k = 0; k < n; k++) {
@@ -61,6 +97,49 @@ double gp_spectrum_residual(const double *A, const double *B, int n, double nA, 
   }
   double den = (nA + hypot(mr, mi) * nB) * sqrt(xx);
   return den > 0 ? sqrt(rr) / den : INFINITY;
+}
+
+extern void dgemm_(const char *ta, const char *tb, const int *m, const int *n, const int *k, const double *alpha,
+                   const double *a, const int *lda, const double *b, const int *ldb, const double *beta, double *c,
+                   const int *ldc, size_t la, size_t lb);
+
+int gp_spectrum_certify_sym(const double *A, const double *B, int n, double nA, double nB, int K, const double *mu,
+                            const double *Z, gp_spectrum_eig *out) {
+  double *w = malloc(4 * (size_t)n * (size_t)K * sizeof *w);
+  if (!w)
+    return gp_error(GP_ENOMEM, "spectrum: no memory for the certificates (dimension %d, %d modes)", n, K);
+  double *AZ = w, *BZ = w + (size_t)n * K, *aA = w + 2 * (size_t)n * K, *aB = w + 3 * (size_t)n * K;
+  const double one = 1, zero = 0;
+  /* One pass over A and one over B for all K vectors (BLAS 3). */
+  dgemm_("N", "N", &n, &K, &n, &one, A, &n, Z, &n, &zero, AZ, &n, 1, 1);
+  dgemm_("N", "N", &n, &K, &n, &one, B, &n, Z, &n, &zero, BZ, &n, 1, 1);
+  /* |A||x| and |B||x| for all K vectors in one more pass over each. */
+  memset(aA, 0, 2 * (size_t)n * K * sizeof *aA);
+  for (int j = 0; j < n; j++) {
+    const double *Aj = A + (size_t)j * n, *Bj = B + (size_t)j * n;
+    for (int k = 0; k < K; k++) {
+      double zj = fabs(Z[(size_t)k * n + j]), *ca = aA + (size_t)k * n, *cb = aB + (size_t)k * n;
+      for (int i = 0; i < n; i++) {
+        ca[i] += fabs(Aj[i]) * zj;
+        cb[i] += fabs(Bj[i]) * zj;
+      }
+    }
+  }
+  for (int k = 0; k < K; k++) {
+    const double *x = Z + (size_t)k * n, *ax = AZ + (size_t)k * n, *bx = BZ + (size_t)k * n;
+    double rr = 0, xx = 0, xa = 0, xb = 0, aa = 0, bb = 0;
+    for (int i = 0; i < n; i++) {
+      double r = ax[i] - mu[k] * bx[i];
+      rr += r * r, xx += x[i] * x[i];
+      xa += x[i] * ax[i], xb += x[i] * bx[i];
+      aa += fabs(x[i]) * aA[(size_t)k * n + i], bb += fabs(x[i]) * aB[(size_t)k * n + i];
+    }
+    double den = (nA + fabs(mu[k]) * nB) * sqrt(xx);
+    out[k].residual = den > 0 ? sqrt(rr) / den : INFINITY;
+    out[k].cond = aa / fabs(xa) + bb / fabs(xb);
+  }
+  free(w);
+  return GP_OK;
 }
 
 double gp_spectrum_cond_sym(const double *A, const double *B, int n, const double *x) {
@@ -105,6 +184,121 @@ static int cmp_idx(const void *pa, const void *pb) {
   return 0;
 }
 
+/* Inverted symmetric pencil, K < n wanted modes: B x = theta K_E x with
+ * dsygvx, range 'I' for the K largest theta (theta = -1/mu: the smallest
+ * |mu|).  Returns 1 (nothing written) if K_E is not numerically positive
+ * definite, so that the caller falls back to the direct form; a, b are n x n
+ * scratch, work 8 n. */
+static int sym_inverted_subset(const gp_spectrum_system *s, int K, double nA, double nB, double *a, double *b,
+                               double *work, gp_spectrum_eig *out, int *nout) {
+  int n = s->dim;
+  size_t nn = (size_t)n * (size_t)n;
+  memcpy(a, s->B, nn * sizeof *a);
+  for (size_t k = 0; k < nn; k++)
+    b[k] = -s->A[k];
+  double *w = work + 4 * n, *z = malloc((size_t)n * (size_t)K * sizeof *z);
+  lapack_int *ifail = malloc((size_t)n * sizeof *ifail), m = 0;
+  if (!z || !ifail) {
+    free(z), free(ifail);
+    return gp_error(GP_ENOMEM, "spectrum: no memory for the dsygvx eigenvectors (dimension %d)", n);
+  }
+  lapack_int info = LAPACKE_dsygvx(LAPACK_COL_MAJOR, 1, 'V', 'I', 'U', n, a, n, b, n, 0.0, 0.0, n - K + 1, n,
+                                   2 * LAPACKE_dlamch('S'), &m, w, z, n, ifail);
+  int st = GP_OK;
+  if (info > n) {
+    st = 1;
+  } else if (info != 0 || m != K) {
+    st = gp_error(GP_ELAPACK, "spectrum: dsygvx: %d of the %d wanted eigenvectors did not converge (info = %d)",
+                  (int)(info > 0 ? info : K - m), K, (int)info);
+  } else {
+    /* Ascending theta: the largest theta (least stable mu) last; reverse in place. */
+    for (int k = 0; k < K / 2; k++)
+      for (int i = 0; i < n; i++) {
+        double t = z[(size_t)k * n + i];
+        z[(size_t)k * n + i] = z[(size_t)(K - 1 - k) * n + i];
+        z[(size_t)(K - 1 - k) * n + i] = t;
+      }
+    double *mu = work;
+    for (int k = 0; k < K; k++) {
+      mu[k] = -1.0 / w[K - 1 - k];
+      out[k].re = mu[k];
+      out[k].im = 0;
+      out[k].drift = NAN;
+      out[k].resolved = 0;
+    }
+    st = gp_spectrum_certify_sym(s->A, s->B, n, nA, nB, K, mu, z, out);
+    if (!st)
+      *nout = K;
+  }
+  free(z), free(ifail);
+  return st;
+}
+
+/* Eigenvector of the general pencil for a known eigenvalue mu (from QZ) by
+ * inverse iteration: (A - mu B) y = B x, LU once (real dgetrf for real mu,
+ * zgetrf for complex), three steps from a fixed start.  mu is an eigenvalue
+ * to backward error ~ DBL_EPSILON, so A - mu B is nearly singular and one
+ * step already gives the vector to that accuracy (Peters and Wilkinson,
+ * Comm. ACM 22 (1979) 150); an exactly singular LU (info > 0) is retried
+ * at mu (1 + 4 DBL_EPSILON).  xr, xi (n each) receive the vector. */
+static int inverse_vector(const gp_spectrum_system *s, double mr, double mi, double complex *C, lapack_int *piv,
+                          double *xr, double *xi, double *work) {
+  int n = s->dim;
+  size_t nn = (size_t)n * (size_t)n;
+  double complex *y = (double complex *)work; /* 2n doubles */
+  double *bt = work + 2 * n;                 /* 2n doubles */
+  for (int tries = 0; tries < 3; tries++) {
+    lapack_int info;
+    if (mi == 0) {
+      double *R = (double *)C;
+      for (size_t k = 0; k < nn; k++)
+        R[k] = s->A[k] - mr * s->B[k];
+      info = LAPACKE_dgetrf(LAPACK_COL_MAJOR, n, n, R, n, piv);
+    } else {
+      double complex mu = mr + I * mi;
+      for (size_t k = 0; k < nn; k++)
+        C[k] = s->A[k] - mu * s->B[k];
+      info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, n, n, C, n, piv);
+    }
+    if (info < 0)
+      return gp_error(GP_ELAPACK, "spectrum: getrf argument %d is invalid", (int)-info);
+    if (info > 0) {
+      mr *= 1 + 4 * DBL_EPSILON, mi *= 1 + 4 * DBL_EPSILON;
+      continue;
+    }
+    uint64_t r = 0x9E3779B97F4A7C15ull;
+    for (int i = 0; i < n; i++) {
+      r ^= r << 13, r ^= r >> 7, r ^= r << 17;
+      xr[i] = 0.5 + (double)(r >> 11) * 0x1p-53;
+      xi[i] = 0;
+    }
+    for (int it = 0; it < 3; it++) {
+      gp_spectrum_gemv(n, s->B, xr, bt);
+      gp_spectrum_gemv(n, s->B, xi, bt + n);
+      double scale = 0;
+      if (mi == 0) {
+        LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'N', n, 1, (const double *)C, n, piv, bt, n);
+        for (int i = 0; i < n; i++)
+          scale = fmax(scale, fabs(bt[i]));
+        for (int i = 0; i < n; i++)
+          xr[i] = bt[i] / scale, xi[i] = 0;
+      } else {
+        for (int i = 0; i < n; i++)
+          y[i] = bt[i] + I * bt[n + i];
+        LAPACKE_zgetrs_work(LAPACK_COL_MAJOR, 'N', n, 1, C, n, piv, y, n);
+        for (int i = 0; i < n; i++)
+          scale = fmax(scale, cabs(y[i]));
+        for (int i = 0; i < n; i++)
+          xr[i] = creal(y[i]) / scale, xi[i] = cimag(y[i]) / scale;
+      }
+      if (!(scale > 0) || !isfinite(scale))
+        return gp_error(GP_ELAPACK, "spectrum: inverse iteration for mu = %g%+gi broke down", mr, mi);
+    }
+    return GP_OK;
+  }
+  return gp_error(GP_ELAPACK, "spectrum: A - mu B is exactly singular for mu = %g%+gi and its neighbours", mr, mi);
+}
+
 int gp_spectrum_solve_dense(const gp_spectrum_system *s, int K, gp_spectrum_eig *out, int *nout) {
   return gp_spectrum_solve_dense_form(s, K, GP_DENSE_INVERTED, out, nout);
 }
@@ -127,6 +321,17 @@ int gp_spectrum_solve_dense_form(const gp_spectrum_system *s, int K, gp_dense_fo
     double *w = work + 4 * n;
     lapack_int info = 1;
     int inv = form == GP_DENSE_INVERTED;
+    if (inv && K < n) {
+      /* Only the K wanted eigenpairs: dsygvx (Cholesky of K_E, reduction to
+       * standard form, tridiagonalisation, bisection for eigenvalues il..iu
+       * and inverse iteration for their K vectors only). */
+      int stx = sym_inverted_subset(s, K, nA, nB, a, b, work, out, nout);
+      if (stx != 1) {
+        free(a), free(b), free(work);
+        return stx;
+      }
+      inv = 0; /* -A not numerically positive definite: the direct form */
+    }
     if (inv) { /* B x = theta K_E x, theta = -1/mu > 0 */
       memcpy(a, s->B, nn * sizeof *a);
       for (size_t k = 0; k < nn; k++)
@@ -164,16 +369,21 @@ int gp_spectrum_solve_dense_form(const gp_spectrum_system *s, int K, gp_dense_fo
       *nout = k;
     }
   } else {
+    /* Few modes wanted: eigenvalues only from QZ, then the K eigenvectors by
+     * inverse iteration (one LU each, BLAS 3) instead of all n vectors
+     * (dtgevc and the back-transformation with the accumulated Z). */
+    int few = 8 * K <= n;
     memcpy(a, s->A, nn * sizeof *a);
     memcpy(b, s->B, nn * sizeof *b);
-    double *ar = malloc(3 * (size_t)n * sizeof *ar), *vr = malloc(nn * sizeof *vr);
+    double *ar = malloc(3 * (size_t)n * sizeof *ar), *vr = few ? NULL : malloc(nn * sizeof *vr);
     idx_eig *ix = malloc((size_t)n * sizeof *ix);
-    if (!ar || !vr || !ix) {
+    if (!ar || (!few && !vr) || !ix) {
       free(ar), free(vr), free(ix), free(a), free(b), free(work);
       return gp_error(GP_ENOMEM, "spectrum: no memory for dggev eigenvectors (dimension %d)", n);
     }
     double *ai = ar + n, *be = ar + 2 * n;
-    lapack_int info = LAPACKE_dggev(LAPACK_COL_MAJOR, 'N', 'V', n, a, n, b, n, ar, ai, be, NULL, 1, vr, n);
+    lapack_int info = LAPACKE_dggev(LAPACK_COL_MAJOR, 'N', few ? 'N' : 'V', n, a, n, b, n, ar, ai, be, NULL, 1,
+                                    few ? NULL : vr, n);
     if (info != 0) {
       st = gp_error(GP_ELAPACK, "spectrum: dggev failed (info = %d: %s)", (int)info,
                     info <= n ? "the QZ iteration failed" : "an error in dhgeqz/dtgevc");
@@ -214,24 +424,53 @@ int gp_spectrum_solve_dense_form(const gp_spectrum_system *s, int K, gp_dense_fo
         qsort(ix, (size_t)m, sizeof *ix, cmp_idx);
         int k = 0;
         double *xi = work + 4 * n;
-        for (int j = 0; j < m && k < K; j++, k++) {
+        double complex *C = NULL;
+        lapack_int *piv = NULL;
+        double *vv = NULL, *iwork = NULL;
+        if (few) {
+          free(a), free(b);
+          a = b = NULL;
+          C = malloc(nn * sizeof *C);
+          piv = malloc((size_t)n * sizeof *piv);
+          vv = malloc(2 * (size_t)n * sizeof *vv);
+          iwork = malloc(4 * (size_t)n * sizeof *iwork);
+          if (!C || !piv || !vv || !iwork)
+            st = gp_error(GP_ENOMEM, "spectrum: no memory for inverse iteration (dimension %d)", n);
+        }
+        for (int j = 0; j < m && k < K && !st; j++, k++) {
           out[k].re = ix[j].re;
           out[k].im = ix[j].im;
           out[k].drift = NAN;
           out[k].resolved = 0;
           out[k].cond = NAN;
-          const double *xr = vr + (size_t)ix[j].col * n;
-          const double *xim = NULL;
-          if (ix[j].conj) {
-            /* VR(:, col) + i VR(:, col + 1) belongs to the eigenvalue whose im has the sign of ai[col]. */
-            double sgn = (ai[ix[j].col] > 0) == (ix[j].im > 0) ? 1.0 : -1.0;
-            for (int r = 0; r < n; r++)
-              xi[r] = sgn * vr[(size_t)(ix[j].col + 1) * n + r];
-            xim = xi;
+          const double *xr, *xim = NULL;
+          if (few) {
+            /* The conjugate of the previous mode takes the conjugate vector. */
+            int again = !(k > 0 && ix[j].im != 0 && ix[j].re == ix[j - 1].re && ix[j].im == -ix[j - 1].im);
+            if (again)
+              st = inverse_vector(s, ix[j].re, ix[j].im, C, piv, vv, vv + n, iwork);
+            else
+              for (int r = 0; r < n; r++)
+                vv[n + r] = -vv[n + r];
+            if (st)
+              break;
+            xr = vv;
+            xim = ix[j].im != 0 ? vv + n : NULL;
+          } else {
+            xr = vr + (size_t)ix[j].col * n;
+            if (ix[j].conj) {
+              /* VR(:, col) + i VR(:, col + 1) belongs to the eigenvalue whose im has the sign of ai[col]. */
+              double sgn = (ai[ix[j].col] > 0) == (ix[j].im > 0) ? 1.0 : -1.0;
+              for (int r = 0; r < n; r++)
+                xi[r] = sgn * vr[(size_t)(ix[j].col + 1) * n + r];
+              xim = xi;
+            }
           }
           out[k].residual = gp_spectrum_residual(s->A, s->B, n, nA, nB, ix[j].re, ix[j].im, xr, xim, work);
         }
-        *nout = k;
+        if (!st)
+          *nout = k;
+        free(C), free(piv), free(vv), free(iwork);
       }
     }
     free(ar), free(vr), free(ix);

@@ -21,7 +21,10 @@
  * K least-stable modes are sought; they lie below nu_acc, where the
  * eigenvalues accumulate (G_a -> 0: the viscous limit -1/(lambda_a tau_a)).
  */
+#include <complex.h>
+#include <float.h>
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_poly.h>
 #include <gsl/gsl_roots.h>
 #include <math.h>
 #include <stdlib.h>
@@ -122,6 +125,332 @@ static int exact_two_part(const gp_model *m, const double lam[2], int K, gp_spec
   return st;
 }
 
+
+/* ---- active model, rho_bc = neumann, homogeneous mechanics ----------------
+ *
+ * With e^{mu t} and S = delta sigma, w = q_X, G = E/lambda*^2 + mu eta/lambda*,
+ * Cz = zeta f'(rho0): S = G w - Cz r, the X-derivative of the force balance
+ * gamma lambda* mu w = S_XX, and the density equation (times lambda*)
+ * lambda* mu r = -rho0 mu w - kappa lambda* r + (D/lambda*) r_XX give, with
+ * w = (S + Cz r)/G, the constant-coefficient system u'' = M(mu) u for
+ * u = (S, r):
+ *   M11 = gamma lambda* mu/G,               M12 = M11 Cz,
+ *   M21 = lambda* rho0 mu/(D G),            M22 = (lambda* / D)((mu + kappa) lambda* + rho0 mu Cz/G),
+ * with S = 0 and r_X = 0 at X' = 0 and X' = L0 (q = S_X/(gamma lambda* mu);
+ * the translation q = const has S = r = 0 and is not a solution here).
+ * From u(0) = (0, r0), u'(0) = (S0', 0):
+ *   u(L) = Ch u(0) + Sh u'(0),  u'(L) = M Sh u(0) + Ch u'(0),
+ *   Ch = cosh(sqrt(M) L0),  Sh = sinh(sqrt(M) L0) sqrt(M)^{-1}
+ * (entire functions of M, so no branch of the square root is chosen), and
+ * S(L) = r_X(L) = 0 leaves the 2x2 determinant
+ *   D(mu) = Ch12 Ch21 - Sh11 (M Sh)22 = 0.
+ * Evaluated as it stands D is rounding noise (its terms grow like
+ * e^{(z1 + z2) L0}, z_j^2 the eigenvalues of M); it is evaluated in the
+ * scaled form Dh of neu_det below, which is exact algebra, not an
+ * approximation.
+ * Checks: Cz = 0 gives the passive rates (Sh11 = 0: M11 = -(n pi/L0)^2) and
+ * the density rates -kappa - D k^2/lambda*^2 ((M Sh)22 = 0); D(0) != 0 for
+ * kappa > 0 (mu = 0 is not a rate), D(0) = 0 for kappa = 0 (the extra
+ * neutral mode).  D is real on the real axis and analytic except at
+ * mu = -E/(eta lambda*) (G = 0), where the rates accumulate.
+ *
+ * Roots: Galerkin estimates (per-part polynomial basis, an independent
+ * discretisation) are refined on D itself: real estimates by a sign-change
+ * bracket and GSL's Brent solver, complex ones by complex Newton (central
+ * difference derivative).  No root is missed: the argument principle,
+ * (1/2 pi) times the change of arg D along a rectangle that holds the
+ * refined roots and keeps clear of the accumulation point, must equal the
+ * number of refined roots inside, or the solver fails (GP_ENOCONV). */
+typedef struct neu_par {
+  double gl, P0, Ge, Cz, rho0, kappa, D, lam, L;
+} neu_par;
+
+
+/* M(mu) and, multiplied by G, its characteristic polynomial pieces. */
+static void neu_M(double complex mu, const neu_par *p, double complex m[4]) {
+  double complex G = p->P0 + mu * p->Ge;
+  m[0] = p->gl * mu / G;
+  m[1] = m[0] * p->Cz;
+  m[2] = p->lam * p->rho0 * mu / (p->D * G);
+  m[3] = (p->lam / p->D) * ((mu + p->kappa) * p->lam + p->rho0 * mu * p->Cz / G);
+}
+
+/* tanh(zL)/z and z tanh(zL), even in z; sech(zL). */
+static double complex tanc(double complex z, double L) {
+  return cabs(z * L) < 1e-5 ? L * (1 - z * z * L * L / 3) : ctanh(z * L) / z;
+}
+
+/* The scaled dispersion function.  With eigenvectors v_j = (m12, nu_j - m11)
+ * of M, c_j = cosh(z_j L), s_j = sinh(z_j L), A = nu2 - m11, B = nu1 - m11,
+ * the determinant above is, exactly,
+ *   D (nu1 - nu2)^2 = -2AB + 2AB c1 c2 - s1 s2 (A^2 z2/z1 + B^2 z1/z2),
+ * (using s_j^2 = c_j^2 - 1), whose terms are ~ e^{(z1 + z2) L}: evaluated
+ * as it stands the determinant is pure rounding noise once Re(z L) ~ 30.
+ * Dividing by c1 c2 gives the well-scaled
+ *   Dh = 2AB (1 - sech(z1 L) sech(z2 L)) - A^2 (t1/z1)(t2 z2) - B^2 (t1 z1)(t2/z2),
+ * t_j = tanh(z_j L), even in each z_j and symmetric under nu1 <-> nu2, so it
+ * is analytic in mu away from G = 0 and from the poles c1 c2 = 0; its extra
+ * zeros are those of (nu1 - nu2)^2.  Roots are sought on Dh; the counting
+ * in neu_count corrects for its poles and extra zeros. */
+static double complex neu_det(double complex mu, const neu_par *p) {
+  double complex m[4];
+  neu_M(mu, p, m);
+  double complex half = 0.5 * (m[0] - m[3]), delta = csqrt(half * half + m[1] * m[2]), mid = 0.5 * (m[0] + m[3]);
+  double complex nu1 = mid + delta, nu2 = mid - delta;
+  double complex z1 = csqrt(nu1), z2 = csqrt(nu2);
+  double complex A = -half - delta, B = -half + delta; /* nu2 - m11, nu1 - m11 */
+  double L = p->L;
+  double complex sech12 = 1 / (ccosh(z1 * L) * ccosh(z2 * L));
+  if (!isfinite(cabs(sech12)))
+    sech12 = 0;
+  double complex tz1 = tanc(z1, L), tz2 = tanc(z2, L);
+  return 2 * A * B * (1 - sech12) - A * A * tz1 * (nu2 * tz2) - B * B * (nu1 * tz1) * tz2;
+}
+
+/* Roots mu of G det(M(mu) - nu I) = 0 (a quadratic in mu): G det = (gl lam^2/D) mu (mu + kappa)
+ * - nu (gl mu + G m22) + nu^2 G, with G m22 = (lam/D)((mu + kappa) lam G + rho0 Cz mu). */
+static int neu_nu_roots(const neu_par *p, double nu, double complex r[2]) {
+  double k = p->lam / p->D;
+  /* G m22 = k (lam (mu + kappa)(P0 + Ge mu) + rho0 Cz mu) = k (lam Ge mu^2 + (lam P0 + lam kappa Ge + rho0 Cz) mu + lam kappa P0) */
+  double a2 = p->gl * p->lam * p->lam / p->D - nu * k * p->lam * p->Ge;
+  double a1 = p->gl * p->lam * p->lam * p->kappa / p->D - nu * p->gl -
+              nu * k * (p->lam * p->P0 + p->lam * p->kappa * p->Ge + p->rho0 * p->Cz) + nu * nu * p->Ge;
+  double a0 = -nu * k * p->lam * p->kappa * p->P0 + nu * nu * p->P0;
+  if (a2 == 0)
+    return 0;
+  double complex dsc = csqrt((double complex)(a1 * a1 - 4 * a2 * a0));
+  double complex q = -0.5 * (a1 + (a1 >= 0 ? dsc : -dsc));
+  r[0] = q / a2;
+  r[1] = q != 0 ? a0 / q : 0;
+  return 2;
+}
+
+static double neu_det_real(double x, void *p) { return creal(neu_det(x, p)); }
+
+/* Change of arg D from a to b, subdividing until each piece turns < pi/4. */
+static double arg_change(double complex a, double complex fa, double complex b, double complex fb, const neu_par *p,
+                         int depth, int *bad) {
+  double dphi = carg(fb / fa);
+  if (fabs(dphi) < M_PI / 4 || depth > 40) {
+    if (depth > 40)
+      *bad = 1;
+    return dphi;
+  }
+  double complex m = 0.5 * (a + b), fm = neu_det(m, p);
+  if (!(cabs(fm) > 0) || !isfinite(cabs(fm))) {
+    *bad = 1;
+    return 0;
+  }
+  return arg_change(a, fa, m, fm, p, depth + 1, bad) + arg_change(m, fm, b, fb, p, depth + 1, bad);
+}
+
+static int neu_count(const neu_par *p, double x0, double x1, double y0, double y1, int *count) {
+  double complex corner[5] = {x0 + I * y0, x1 + I * y0, x1 + I * y1, x0 + I * y1, x0 + I * y0};
+  double total = 0;
+  int bad = 0, M = 64;
+  for (int e = 0; e < 4; e++)
+    for (int i = 0; i < M; i++) {
+      double complex a = corner[e] + (corner[e + 1] - corner[e]) * i / M;
+      double complex b = corner[e] + (corner[e + 1] - corner[e]) * (i + 1) / M;
+      double complex fa = neu_det(a, p), fb = neu_det(b, p);
+      if (!(cabs(fa) > 0) || !(cabs(fb) > 0) || !isfinite(cabs(fa)) || !isfinite(cabs(fb)))
+        return gp_error(GP_ENOCONV, "spectrum exact: the dispersion function vanishes or overflows on the counting "
+                                    "contour");
+      total += arg_change(a, fa, b, fb, p, 0, &bad);
+    }
+  if (bad)
+    return gp_error(GP_ENOCONV, "spectrum exact: the argument-principle contour passes too close to a root");
+  /* Zeros of Dh = zeros of D + zeros of (nu1 - nu2)^2 - poles (c1 c2 = 0,
+   * i.e. nu_j = -((n + 1/2) pi/L)^2).  Both are roots of polynomials in mu:
+   * G^2 (nu1 - nu2)^2 = (gl mu - G m22)^2 + 4 G m12 G m21 (a quartic), and
+   * the quadratics of neu_nu_roots. */
+  int poles = 0, extra = 0;
+#define INSIDE(z) (creal(z) > x0 && creal(z) < x1 && cimag(z) > y0 && cimag(z) < y1)
+  for (int n = 0; n < 20000; n++) {
+    double nu = -((n + 0.5) * M_PI / p->L) * ((n + 0.5) * M_PI / p->L);
+    double complex r[2];
+    int nr = neu_nu_roots(p, nu, r);
+    for (int j = 0; j < nr; j++)
+      poles += INSIDE(r[j]);
+  }
+  {
+    /* G m22 = k2 mu^2 + k1 mu + k0; gl mu - G m22; G m12 G m21 = gl Cz lam rho0 mu^2 / D. */
+    double k = p->lam / p->D;
+    double k2 = k * p->lam * p->Ge, k1 = k * (p->lam * p->P0 + p->lam * p->kappa * p->Ge + p->rho0 * p->Cz),
+           k0 = k * p->lam * p->kappa * p->P0;
+    double e2 = -k2, e1 = p->gl - k1, e0 = -k0; /* gl mu - G m22 */
+    double c4 = e2 * e2, c3 = 2 * e2 * e1, c2 = e1 * e1 + 2 * e2 * e0 + 4 * p->gl * p->Cz * p->lam * p->rho0 / p->D,
+           c1 = 2 * e1 * e0, c0 = e0 * e0;
+    double cf[5] = {c0, c1, c2, c3, c4}, zr[8];
+    gsl_poly_complex_workspace *w = gsl_poly_complex_workspace_alloc(5);
+    if (!w || gsl_poly_complex_solve(cf, 5, w, zr) != GSL_SUCCESS) {
+      gsl_poly_complex_workspace_free(w);
+      return gp_error(GP_ENOCONV, "spectrum exact: the double eigenvalues of M(mu) could not be located");
+    }
+    gsl_poly_complex_workspace_free(w);
+    for (int j = 0; j < 4; j++)
+      extra += INSIDE(zr[2 * j] + I * zr[2 * j + 1]);
+  }
+#undef INSIDE
+  *count = (int)lround(total / (2 * M_PI)) + poles - extra;
+  return GP_OK;
+}
+
+static int neu_refine_real(const neu_par *p, double mu0, double *mu, double *width) {
+  /* Bracket by expanding about the estimate, then Brent to 2e-16 relative. */
+  double h = 1e-9 * fabs(mu0) + 1e-300, a = mu0 - h, b = mu0 + h;
+  double fa = neu_det_real(a, (void *)p), fb = neu_det_real(b, (void *)p);
+  for (int it = 0; it < 60 && (fa > 0) == (fb > 0); it++) {
+    h *= 2;
+    a = mu0 - h, b = mu0 + h;
+    fa = neu_det_real(a, (void *)p), fb = neu_det_real(b, (void *)p);
+    if (h > 1e-3 * fabs(mu0))
+      break;
+  }
+  if ((fa > 0) == (fb > 0))
+    return 1; /* no sign change near the estimate */
+  gsl_root_fsolver *sv = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+  if (!sv)
+    return gp_error(GP_ENOMEM, "spectrum exact: no memory for the root solver");
+  gsl_function F = {neu_det_real, (void *)p};
+  gsl_root_fsolver_set(sv, &F, a, b);
+  int status = GSL_CONTINUE;
+  for (int it = 0; it < 500 && status == GSL_CONTINUE; it++) {
+    if (gsl_root_fsolver_iterate(sv) != GSL_SUCCESS)
+      break;
+    status = gsl_root_test_interval(gsl_root_fsolver_x_lower(sv), gsl_root_fsolver_x_upper(sv), 0, 2e-16);
+  }
+  *mu = gsl_root_fsolver_root(sv);
+  *width = (gsl_root_fsolver_x_upper(sv) - gsl_root_fsolver_x_lower(sv)) / fabs(*mu);
+  gsl_root_fsolver_free(sv);
+  return *width < 1e-13 ? GP_OK : gp_error(GP_ENOCONV, "spectrum exact: Brent did not converge at mu = %g", *mu);
+}
+
+static int neu_refine_complex(const neu_par *p, double complex mu0, double complex *mu, double *step) {
+  /* Newton until the relative step is at rounding level: below 4 eps, or no
+   * longer decreasing once below 1e-12 (the noise floor of Dh there). */
+  double complex x = mu0;
+  double last = INFINITY;
+  for (int it = 0; it < 80; it++) {
+    double complex h = 1e-7 * cabs(x);
+    double complex f = neu_det(x, p), df = (neu_det(x + h, p) - neu_det(x - h, p)) / (2 * h);
+    double complex dx = f / df;
+    double rel = cabs(dx) / cabs(x);
+    if (!isfinite(rel))
+      break;
+    if (rel >= last && last < 1e-12) {
+      *mu = x, *step = last;
+      return GP_OK;
+    }
+    x -= dx;
+    last = rel;
+    if (last < 4 * DBL_EPSILON) {
+      *mu = x, *step = last;
+      return GP_OK;
+    }
+  }
+  return gp_error(GP_ENOCONV, "spectrum exact: Newton on the dispersion relation did not converge from %g%+gi (last "
+                              "relative step %.1e)",
+                  creal(mu0), cimag(mu0), last);
+}
+
+static int exact_neumann(const gp_model *m, const double lam[2], int K, gp_spectrum_eig *out, int *count) {
+  const gp_part *pt = &m->part[0];
+  neu_par p = {.gl = pt->gamma * lam[0], .P0 = pt->E / (lam[0] * lam[0]), .Ge = pt->eta / lam[0],
+               .Cz = m->zeta * m->df0, .rho0 = m->rho0, .kappa = m->kappa, .D = m->D, .lam = lam[0], .L = m->L0};
+  if (!(m->D > 0))
+    return gp_error(GP_EDOM, "spectrum exact: the neumann dispersion relation needs D > 0 (D = %g)", m->D);
+  /* Galerkin estimates: poly basis, p = 40 (converged to ~1e-11 on S1/S3). */
+  int P = 40, dim, ne = 0, Kx = K + 8, st;
+  if ((st = gp_spectrum_system_dim(m, GP_BASIS_POLY, P, &dim)))
+    return st;
+  gp_spectrum_system *s = gp_spectrum_system_alloc(dim);
+  gp_spectrum_eig *est = malloc((size_t)Kx * sizeof *est), *root = malloc((size_t)Kx * sizeof *root);
+  if (!s || !est || !root) {
+    gp_spectrum_system_free(s), free(est), free(root);
+    return gp_error(GP_ENOMEM, "spectrum exact: no memory for the Galerkin estimates");
+  }
+  st = gp_spectrum_assemble(m, GP_BASIS_POLY, P, s);
+  if (!st)
+    st = gp_spectrum_solve_dense(s, Kx, est, &ne);
+  gp_spectrum_system_free(s);
+  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  int nr = 0;
+  for (int j = 0; j < ne && !st; j++) {
+    if (est[j].im < 0) /* conjugate of the previous root */
+      continue;
+    double complex mu = est[j].re + I * est[j].im;
+    double res = 0;
+    int rst = 1;
+    if (est[j].im == 0) {
+      double x = est[j].re;
+      rst = neu_refine_real(&p, est[j].re, &x, &res);
+      if (rst == GP_OK)
+        mu = x;
+    }
+    if (rst == 1) /* complex estimate, or a real one without a sign change: Newton in the plane */
+      rst = neu_refine_complex(&p, est[j].re + I * est[j].im, &mu, &res);
+    if (rst) {
+      st = rst;
+      break;
+    }
+    if (fabs(cimag(mu)) <= 1e-13 * cabs(mu))
+      mu = creal(mu);
+    root[nr++] = (gp_spectrum_eig){.re = creal(mu), .im = fabs(cimag(mu)), .residual = res, .drift = NAN,
+                                  .cond = NAN, .resolved = 1};
+    if (cimag(mu) != 0 && nr < Kx)
+      root[nr] = root[nr - 1], root[nr].im = -root[nr].im, nr++;
+  }
+  gsl_set_error_handler(old);
+  if (!st) {
+    gp_spectrum_sort(root, nr);
+    /* Distinct roots (two estimates may converge to one root). */
+    for (int j = 1; j < nr; j++)
+      if (hypot(root[j].re - root[j - 1].re, root[j].im - root[j - 1].im) <= 1e-10 * hypot(root[j].re, root[j].im))
+        st = gp_error(GP_ENOCONV, "spectrum exact: two Galerkin estimates converged to the same root %g%+gi",
+                      root[j].re, root[j].im);
+  }
+  if (!st && m->kappa == 0) /* the extra neutral mode mu = 0: drop it */
+    for (int j = 0; j < nr; j++)
+      if (root[j].re == 0 && root[j].im == 0)
+        root[j] = root[--nr], gp_spectrum_sort(root, nr);
+  if (!st) {
+    int Kp = K; /* a conjugate pair is not split */
+    if (Kp < nr && root[Kp - 1].im > 0)
+      Kp++;
+    if (Kp >= nr)
+      st = gp_error(GP_ENOCONV, "spectrum exact: too few roots (%d) to place the counting contour for %d", nr, K);
+    else {
+      double acc = -p.P0 / p.Ge, maxim = 0, scale = 0;
+      for (int j = 0; j < Kp; j++)
+        maxim = fmax(maxim, fabs(root[j].im)), scale = fmax(scale, hypot(root[j].re, root[j].im));
+      double x0 = 0.5 * (root[Kp - 1].re + root[Kp].re), x1 = fmax(root[0].re, 0) + 0.5 * scale + 0.1;
+      double y1 = 2 * maxim + scale + 0.1;
+      if (!(root[Kp].re < root[Kp - 1].re) || !(x0 > acc))
+        st = gp_error(GP_ENOCONV, "spectrum exact: cannot separate the first %d roots from the rest (or from the "
+                                  "accumulation point %g) by a vertical line",
+                      Kp, acc);
+      int inside = 0, cnt = -1;
+      for (int j = 0; j < nr && !st; j++)
+        inside += root[j].re > x0 && fabs(root[j].im) < y1;
+      if (!st)
+        st = neu_count(&p, x0, x1, -y1, y1, &cnt);
+      if (!st && m->kappa == 0)
+        cnt--; /* mu = 0 is inside */
+      if (!st && cnt != inside)
+        st = gp_error(GP_ENOCONV, "spectrum exact: the argument principle counts %d roots in [%g, %g] x [%g, %g] but "
+                                  "%d were found from the Galerkin estimates",
+                      cnt, x0, x1, -y1, y1, inside);
+      if (!st && count)
+        *count = cnt;
+      for (int j = 0; j < K && !st; j++)
+        out[j] = root[j];
+    }
+  }
+  free(est), free(root);
+  return st;
+}
+
 int gp_spectrum_exact(const gp_model *m, int K, gp_spectrum_eig *out, int *count) {
   gp_spectrum_base b;
   int st = gp_spectrum_base_of(m, &b);
@@ -170,9 +499,11 @@ int gp_spectrum_exact_base(const gp_model *m, const gp_spectrum_base *b, int K, 
     free(all);
     return st;
   }
+  if (m->nparts == 1 && m->rho_bc == GP_RHO_BC_NEUMANN)
+    return exact_neumann(m, lam, K, out, count);
   return gp_error(GP_EINVAL, "spectrum: no exact solver for the active model with %s%s; exact references exist for "
-                             "imposed stress (one or two parts) and the active model with rho_bc = rho0 and one "
-                             "part; use --solver dense or arpack",
+                             "imposed stress (one or two parts) and the active model with one part (rho_bc = rho0 "
+                             "or neumann); use --solver dense or arpack",
                   m->nparts == 2 ? "two-part mechanics" : "rho_bc = ",
                   m->nparts == 2 ? "" : gp_rho_bc_name(m->rho_bc));
 }

@@ -24,4 +24,23 @@ double gp_spectrum_residual(const double *A, const double *B, int n, double nA, 
  * eigenvector x: |x|'|A||x|/|x'Ax| + |x|'|B||x|/|x'Bx|. */
 double gp_spectrum_cond_sym(const double *A, const double *B, int n, const double *x);
 
+/* Residuals and componentwise conditions (as gp_spectrum_residual and
+ * gp_spectrum_cond_sym) of K real eigenpairs (mu[k], Z(:, k)) of a
+ * symmetric pencil at once: two dgemm and one more pass over A and B,
+ * instead of 4 K matrix-vector passes.  Fills out[k].residual, .cond. */
+int gp_spectrum_certify_sym(const double *A, const double *B, int n, double nA, double nB, int K, const double *mu,
+                            const double *Z, gp_spectrum_eig *out);
+
+/* y = M x for an n x n column-major M (leading dimension n), through the
+ * Fortran BLAS dgemv_ of the LAPACK the library links (OpenBLAS).  Not
+ * cblas_dgemv: GSL's pkg-config puts -lgslcblas before OpenBLAS, so the
+ * CBLAS symbols bind to GSL's unblocked single-threaded reference CBLAS,
+ * which made every ARPACK step and every residual ~5x slower than the
+ * BLAS that SciPy uses (the cause of "eigsh is 2x faster"). */
+void gp_spectrum_gemv(int n, const double *M, const double *x, double *y);
+
+/* Lower and upper bandwidths of an n x n column-major matrix (exact zeros
+ * outside the band). */
+void gp_spectrum_bandwidth(const double *M, int n, int *kl, int *ku);
+
 #endif
