@@ -20,8 +20,9 @@
  *   steady_size = yes           ; steady_size growth_rate relaxation_rate spectrum fractions trajectory
  *   t_end = 200                 ; time horizon of the trajectory question
  *
- * Unknown sections or keys, a key given twice, a bad value, a line longer
- * than GP_SCENE_MAX_LINE, binary data: GP_EPARSE, with "FILE:LINE: message".
+ * Unknown sections or keys, a key given twice, both drives, a bad value, a
+ * line of more than 199 characters, binary data: GP_EPARSE, with
+ * "FILE:LINE: message".
  * The reference scenes of MODEL.md are also built in (gp_ref_scene_*), so
  * that `growphase report` needs no files; a test checks that the files and
  * the built-in table agree.
@@ -55,7 +56,9 @@ enum {
   GP_Q_TRAJECTORY = 1 << 5
 };
 
-#define GP_SCENE_MAX_LINE 4096
+/* Longest line accepted, newline included: Debian's inih reads at most INI_MAX_LINE = 200 bytes a line
+ * (longer lines would be split silently), so growphase refuses them. */
+#define GP_SCENE_MAX_LINE 200
 
 typedef struct gp_scene {
   char name[64];

@@ -127,18 +127,31 @@ int gp_params_set_value(gp_params *p, int id, double value) {
   return GP_OK;
 }
 
-int gp_params_set(gp_params *p, const char *name, const char *value) {
+/* A copy of text safe to echo in a message: at most 64 characters, control characters as '?'. */
+static const char *shown(const char *text, char *buf, size_t n) {
+  size_t i = 0;
+  for (; text[i] && i + 1 < n && i < 64; i++)
+    buf[i] = ((unsigned char)text[i] < 0x20 || text[i] == 0x7f) ? '?' : text[i];
+  buf[i] = '\0';
+  return buf;
+}
+
+int gp_params_set(gp_params *p, const char *name, const char *value_raw) {
+  char vbuf[80], nbuf[80];
+  const char *value = value_raw;
   int id = gp_param_lookup(name);
+  name = id >= 0 ? name : shown(name, nbuf, sizeof nbuf);
   if (id < 0)
     return gp_error(GP_EINVAL, "unknown parameter '%s'; known parameters: %s", name, gp_param_names());
-  if (value == NULL || value[0] == '\0')
+  if (value_raw == NULL || value_raw[0] == '\0')
     return gp_error(GP_EINVAL, "parameter %s has an empty value: must be %s", name, gp_param_range_text(id));
   double x;
   if (gp_param_table[id].range == GP_R_ENUM) {
     int k = -1;
     for (int j = 0; j < 3; j++)
-      if (strcmp(value, gp_rho_bc_names[j]) == 0)
+      if (strcmp(value_raw, gp_rho_bc_names[j]) == 0)
         k = j;
+    value = shown(value_raw, vbuf, sizeof vbuf);
     if (k < 0)
       return gp_error(GP_EINVAL, "parameter %s = '%.64s' is not allowed: must be %s", name, value,
                       gp_param_range_text(id));
@@ -146,10 +159,11 @@ int gp_params_set(gp_params *p, const char *name, const char *value) {
   } else {
     char *end = NULL;
     errno = 0;
-    x = strtod(value, &end);
+    x = strtod(value_raw, &end);
+    value = shown(value_raw, vbuf, sizeof vbuf);
     while (end && *end && isspace((unsigned char)*end))
       end++;
-    if (end == value || (end && *end != '\0'))
+    if (end == value_raw || (end && *end != '\0'))
       return gp_error(GP_EINVAL, "parameter %s = '%.64s' is not a number: must be %s", name, value,
                       gp_param_range_text(id));
     if (errno == ERANGE && !isfinite(x))

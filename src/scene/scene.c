@@ -167,6 +167,10 @@ static int handler(void *user, const char *section, const char *name, const char
     int id = gp_param_lookup(pname);
     if (id < 0)
       return fail(ps, "unknown parameter '%s' in [params]; known parameters: %s", name, gp_param_names());
+    if ((id == GP_P_SIGMA_B && sc->params.given[GP_P_ZETA]) || (id == GP_P_ZETA && sc->params.given[GP_P_SIGMA_B]))
+      return fail(ps, "both sigma_b and zeta given: a scene is driven either by an imposed stress (sigma_b) or by "
+                      "activity (zeta)%s%s",
+                  NULL, NULL);
     if (sc->params.given[id])
       return fail(ps, "parameter '%s' given twice (in [params] and in a part section)%s", pname, NULL);
     if (gp_params_set(&sc->params, pname, value) != GP_OK)

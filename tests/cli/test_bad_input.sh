@@ -55,6 +55,8 @@ check "unknown option" eval velocity --jsn
 check "unknown command" frobnicate
 check "points"     profile velocity sigma_b=2 L=1 --points 1
 check "give L"     profile velocity sigma_b=2
+out=$("$gp" eval steady $'sigma_b=0.5\x1b[31mRED' 2>&1 >/dev/null)
+if grep -q $'\x1b' <<<"$out" || [ -z "$out" ]; then echo "FAIL control characters echoed in a message"; fail=$((fail+1)); else pass=$((pass+1)); fi
 # every subcommand
 check "grows perennially" spectrum sigma_b=1.5
 check "must exceed"   spectrum sigma_b=0.5 --basis 3 --modes 6

@@ -6,9 +6,11 @@
  *   - a refused assignment returns GP_EINVAL with a message and leaves the
  *     parameter set exactly as it was;
  *   - an accepted one marks its name given, with a value in range;
- * and, when every assignment was accepted, gp_model_from_params and every
- * quantity of the `eval` table either fail with a message or return only
- * finite numbers.
+ * and, when every assignment was accepted, gp_model_from_params and each
+ * closed form of the `eval` table either fail with a message or return only
+ * finite numbers.  The table's numerical entries (spectrum, simulation) are
+ * left out: they cost milliseconds to seconds a call, and their inputs reach
+ * them through the same parser and model.
  *
  * Build and run: tools/fuzz params.
  */
@@ -23,6 +25,11 @@
 #include "growphase/gp_status.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+/* The closed forms of the `eval` table (microseconds each). */
+static const char *const closed_forms[] = {
+    "regime", "steady", "velocity", "growth_rate", "growing_length", "midpoint", "two_part",
+    "fractions", "green", "relaxation", "active_modes", "regulation", "seth_hill"};
 
 /* One assignment: refused cleanly or accepted into range. */
 static int assign_one(gp_params *p, const char *tok) {
@@ -83,8 +90,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
       FUZZ_CHECK(m.nparts == 1 || m.nparts == 2, "a model has one or two parts");
       FUZZ_CHECK(m.d >= 1 && m.d <= 3, "a model's dimension is 1, 2 or 3");
     }
-    for (int i = 0; i < gp_quantity_count(); i++)
-      fuzz_eval_quantity(gp_quantity_at(i), &p);
+    for (size_t i = 0; i < sizeof closed_forms / sizeof closed_forms[0]; i++) {
+      const gp_quantity *q = gp_quantity_lookup(closed_forms[i]);
+      FUZZ_CHECK(q != NULL, "every closed form is in the quantity table");
+      fuzz_eval_quantity(q, &p);
+    }
   }
   free(buf);
   return 0;

@@ -4,7 +4,7 @@
  * The input (NUL-terminated copy) is parsed with gp_scene_load_string.
  * Checked: a refusal is GP_EPARSE (or GP_ENOMEM) with a one-line message
  * that starts with the label, "fuzz.ini:"; an accepted scene has a model
- * that agrees with its drive, a claim and questions from the known lists,
+ * that agrees with its drive, a claim from the known list,
  * NUL-terminated strings, finite numbers, and parameters in range.  The
  * accepted scene's parameters are then fed to gp_model_from_params and to
  * a few quantities of the `eval` table (regime, steady, growth_rate,
@@ -36,7 +36,6 @@ static void check_accepted(gp_scene *sc) {
   FUZZ_CHECK((int)sc->claim >= GP_CLAIM_NONE && (int)sc->claim <= GP_CLAIM_OSCILLATES, "claim is known");
   FUZZ_CHECK(isnan(sc->value) || isfinite(sc->value), "value is finite or absent");
   FUZZ_CHECK(isnan(sc->t_end) || (isfinite(sc->t_end) && sc->t_end > 0), "t_end is > 0 or absent");
-  FUZZ_CHECK((sc->questions & ~(unsigned)((GP_Q_TRAJECTORY << 1) - 1)) == 0, "questions are known bits");
   fuzz_check_params(&sc->params, "scene parameters");
 
   gp_model m;

@@ -73,6 +73,14 @@ int main(int argc, char **argv) {
   bad("[scene]\nclaim = wins\n[params]\nsigma_b = 1\n", "t.ini:2: claim = 'wins'", "bad claim");
   bad("[scene]\nmodel = active\n[params]\nsigma_b = 1\n", "model = active disagrees", "model vs drive");
   bad("[params]\nkappa = 1\n", "no drive", "no drive");
+  bad("[params]\nsigma_b = 1\nkappa = 1\nzeta = 2\n", "t.ini:4: both sigma_b and zeta", "both drives");
+  {
+    char line[300] = "[params]\nsigma_b = 0.5 ; ";
+    size_t off = strlen(line);
+    memset(line + off, 'x', 200);
+    strcpy(line + off + 200, "\n");
+    bad(line, "t.ini:2: line longer than 199 characters", "a 224-character line");
+  }
   bad("", "no keys", "empty file");
   bad("; only a comment\n", "no keys", "comment only");
   bad("[params]\nsigma_b = 0.5\x01\n", "t.ini:2: binary data", "binary data");
