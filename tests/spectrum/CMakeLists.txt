@@ -21,3 +21,6 @@ set_tests_properties(spectrum_cli_exact_two_part PROPERTIES
   PASS_REGULAR_EXPRESSION "-0\\.00113262132378098.*\"roots_counted\"")
 add_test(NAME spectrum_cli_scaling COMMAND growphase_cli scaling --eps 0.5:1e-8:8 --json)
 set_tests_properties(spectrum_cli_scaling PROPERTIES PASS_REGULAR_EXPRESSION "\"coefficient\":.*\"points\":")
+add_executable(test_faults test_faults.c)
+target_link_libraries(test_faults PRIVATE growphase_static)
+add_test(NAME spectrum_faults COMMAND test_faults)
