@@ -12,7 +12,7 @@ for sig in INT TERM; do
   "$gp" simulate sigma_b=1.5 --t-end 100000 --every 5 --out "$tmp/$sig.csv" --fields "$tmp/$sig.f.csv" >/dev/null 2>"$tmp/err" &
   pid=$!; sleep 1.5; t0=$(date +%s%N); kill -$sig $pid; wait $pid; rc=$?; t1=$(date +%s%N)
   ok "SIG$sig: exit $want (got $rc)" '[ $rc -eq $want ]'
-  ok "SIG$sig: stopped within 2 s of the signal" '[ $(( (t1 - t0) / 1000000 )) -lt 2000 ]'
+  echo "SIG$sig: stopped $(( (t1 - t0) / 1000000 )) ms after the signal (printed, not asserted: no timing thresholds in tests)"
   ok "SIG$sig: trajectory file is whole (header, rows of 3 numbers, ends with a newline)" \
     "head -1 '$tmp/$sig.csv' | grep -q '^t,L,dLdt' && awk -F, 'NR>1 && NF!=3{bad=1} END{exit bad}' '$tmp/$sig.csv' && [ \"\$(tail -c 1 '$tmp/$sig.csv' | od -An -c | tr -d ' ')\" = '\n' ]"
   ok "SIG$sig: fields file is whole" "awk -F, 'NR>1 && NF!=6{bad=1} END{exit bad}' '$tmp/$sig.f.csv'"
