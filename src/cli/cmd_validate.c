@@ -140,8 +140,10 @@ static int read_traj(const char *path, gp_stepper_traj *tr, int *has_parts) {
   fclose(f);
   if (!st && tr->n < 3)
     st = gp_error(GP_EPARSE, "%s: a trajectory needs at least 3 rows (has %zu)", path, tr->n);
-  if (st)
+  if (st) {
+    gp_stepper_traj_free(tr); /* the caller owns nothing on failure */
     return st;
+  }
   *has_parts = cl >= 0 && cr >= 0;
   if (cd < 0) /* dL/dt by finite differences (second order inside) */
     for (size_t i = 0; i < tr->n; i++) {
