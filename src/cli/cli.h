@@ -21,6 +21,9 @@ int cli_usage_error(const char *fmt, ...)
 void cli_print_table(FILE *f, const gp_result *r);
 /* Write {"quantity", "inputs", "outputs", "method", ...} as JSON (cJSON). */
 int cli_print_json(FILE *f, const gp_result *r, const gp_params *p);
+/* Add {"inputs": {every parameter the computation used, defaults included}} to a JSON object. */
+struct cJSON;
+void cli_json_add_inputs(struct cJSON *root, const gp_params *p);
 /* Numbers formatted to round-trip (15 digits, 17 where needed). */
 void cli_num(char *buf, size_t n, double v);
 

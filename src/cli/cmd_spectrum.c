@@ -18,23 +18,10 @@ static int parse_int(const char *opt, const char *s, long lo, long hi, int *out)
   return 0;
 }
 
-static void add_inputs(cJSON *root, const gp_params *p) {
-  cJSON *in = cJSON_AddObjectToObject(root, "inputs");
-  for (int i = 0; i < GP_NPARAMS; i++) {
-    if (!p->used[i] || isnan(p->v[i]))
-      continue;
-    const gp_param_info *pi = gp_param_info_of(i);
-    if (pi->range == GP_R_ENUM)
-      cJSON_AddStringToObject(in, pi->name, gp_rho_bc_name((int)p->v[i]));
-    else
-      cJSON_AddNumberToObject(in, pi->name, p->v[i]);
-  }
-}
-
 static int print_json(const gp_spectrum_result *r, const gp_spectrum_opts *o, const gp_params *p) {
   cJSON *root = cJSON_CreateObject();
   cJSON_AddStringToObject(root, "command", "spectrum");
-  add_inputs(root, p);
+  cli_json_add_inputs(root, p);
   cJSON *ev = cJSON_AddArrayToObject(root, "eigenvalues");
   for (int j = 0; j < r->n; j++) {
     const gp_spectrum_eig *e = &r->eig[j];

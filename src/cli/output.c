@@ -91,20 +91,25 @@ static cJSON *out_json(const gp_out *o) {
   return cJSON_CreateNull();
 }
 
+void cli_json_add_inputs(cJSON *root, const gp_params *p) {
+  cJSON *in = cJSON_AddObjectToObject(root, "inputs");
+  if (!p)
+    return;
+  for (int i = 0; i < GP_NPARAMS; i++) {
+    if (!p->used[i] || isnan(p->v[i]))
+      continue;
+    const gp_param_info *pi = gp_param_info_of(i);
+    if (pi->range == GP_R_ENUM)
+      cJSON_AddStringToObject(in, pi->name, gp_rho_bc_name((int)p->v[i]));
+    else
+      cJSON_AddNumberToObject(in, pi->name, p->v[i]);
+  }
+}
+
 int cli_print_json(FILE *f, const gp_result *r, const gp_params *p) {
   cJSON *root = cJSON_CreateObject();
   cJSON_AddStringToObject(root, "quantity", r->quantity);
-  cJSON *in = cJSON_AddObjectToObject(root, "inputs");
-  if (p)
-    for (int i = 0; i < GP_NPARAMS; i++) {
-      if (!p->used[i] || isnan(p->v[i]))
-        continue;
-      const gp_param_info *pi = gp_param_info_of(i);
-      if (pi->range == GP_R_ENUM)
-        cJSON_AddStringToObject(in, pi->name, gp_rho_bc_name((int)p->v[i]));
-      else
-        cJSON_AddNumberToObject(in, pi->name, p->v[i]);
-    }
+  cli_json_add_inputs(root, p);
   cJSON *out = cJSON_AddObjectToObject(root, "outputs");
   for (int i = 0; i < r->nout; i++)
     cJSON_AddItemToObject(out, r->out[i].name, out_json(&r->out[i]));
