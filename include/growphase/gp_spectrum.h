@@ -125,6 +125,9 @@ typedef enum gp_spectrum_solver {
 /* "auto", "dense", "arpack", "exact"; gp_spectrum_solver_parse returns -1 if unknown. */
 const char *gp_spectrum_solver_name(gp_spectrum_solver s);
 int gp_spectrum_solver_parse(const char *word);
+/* "cosine", "poly"; gp_spectrum_basis_parse returns -1 if unknown. */
+const char *gp_spectrum_basis_name(gp_spectrum_basis b);
+int gp_spectrum_basis_parse(const char *word);
 
 /* Dense solve: the K least-stable eigenvalues (largest real part first;
  * of a complex pair the one with im > 0 first), residuals filled, drift NAN.

@@ -75,12 +75,10 @@ int cmd_scaling(int argc, char **argv) {
       o.nbasis = (int)v;
     } else if (!strcmp(a, "--family") && i + 1 < argc) {
       const char *f = argv[++i];
-      if (!strcmp(f, "cosine"))
-        o.basis = GP_BASIS_COSINE;
-      else if (!strcmp(f, "poly"))
-        o.basis = GP_BASIS_POLY;
-      else
+      int b = gp_spectrum_basis_parse(f);
+      if (b < 0)
         return cli_usage_error("scaling: --family %s must be cosine or poly", f);
+      o.basis = (gp_spectrum_basis)b;
     } else if (!strcmp(a, "--solver") && i + 1 < argc) {
       const char *w = argv[++i];
       if (!strcmp(w, "all"))
@@ -138,7 +136,7 @@ int cmd_scaling(int argc, char **argv) {
     cJSON_AddNumberToObject(root, "coefficient", sum.coefficient);
     cJSON_AddNumberToObject(root, "eps_c", sum.eps_c);
     cJSON_AddNumberToObject(root, "basis", o.nbasis);
-    cJSON_AddStringToObject(root, "basis_family", o.basis == GP_BASIS_POLY ? "poly" : "cosine");
+    cJSON_AddStringToObject(root, "basis_family", gp_spectrum_basis_name(o.basis));
     cJSON *rows = cJSON_AddArrayToObject(root, "points");
     for (int i = 0; i < count; i++) {
       cJSON *r = cJSON_CreateObject();
@@ -170,7 +168,7 @@ int cmd_scaling(int argc, char **argv) {
     free(txt);
   } else {
     printf("threshold scaling of %s (%s basis N = %d): mu_1 ~ -%.15g eps^3; crossover eps_c = %.6g\n", crit,
-           o.basis == GP_BASIS_POLY ? "poly" : "cosine", o.nbasis, sum.coefficient, sum.eps_c);
+           gp_spectrum_basis_name(o.basis), o.nbasis, sum.coefficient, sum.eps_c);
     printf("%-10s %-23s %-23s %-23s %-23s %-23s %-12s %-12s %-12s %-12s %-9s %-9s %-9s\n", "eps", "exact", "dense",
            "dense_direct", "arpack", "asymptote", "p_exact", "err_dense", "err_direct", "err_arpack", "est_dense",
            "est_direct", "est_arpack");

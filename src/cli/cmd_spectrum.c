@@ -49,7 +49,7 @@ static int print_json(const gp_spectrum_result *r, const gp_spectrum_opts *o, co
     cJSON_AddNumberToObject(root, "roots_counted", r->roots_counted);
   } else {
     cJSON_AddNumberToObject(root, "basis", o->nbasis);
-    cJSON_AddStringToObject(root, "basis_family", o->basis == GP_BASIS_POLY ? "poly" : "cosine");
+    cJSON_AddStringToObject(root, "basis_family", gp_spectrum_basis_name(o->basis));
     cJSON_AddNumberToObject(root, "dim", r->dim);
     cJSON_AddNumberToObject(root, "drift_tol", o->drift_tol);
     if (r->solver == GP_SOLVER_ARPACK) {
@@ -70,7 +70,7 @@ static int print_json(const gp_spectrum_result *r, const gp_spectrum_opts *o, co
 static void print_table(const gp_spectrum_result *r, const gp_spectrum_opts *o) {
   printf("solver %s", gp_spectrum_solver_name(r->solver));
   if (r->solver != GP_SOLVER_EXACT)
-    printf(", %s basis N = %d (pencil dimension %d)", o->basis == GP_BASIS_POLY ? "poly" : "cosine", o->nbasis, r->dim);
+    printf(", %s basis N = %d (pencil dimension %d)", gp_spectrum_basis_name(o->basis), o->nbasis, r->dim);
   printf(", %.3g s\n", r->seconds);
   printf("%4s  %-24s  %-24s  %-10s  %-10s  %s\n", "mode", "re", "im", "residual", "drift", "resolved");
   for (int j = 0; j < r->n; j++) {
@@ -111,12 +111,10 @@ int cmd_spectrum(int argc, char **argv) {
       o.solver = (gp_spectrum_solver)s;
     } else if (strcmp(a, "--family") == 0 && i + 1 < argc) {
       const char *f = argv[++i];
-      if (strcmp(f, "cosine") == 0)
-        o.basis = GP_BASIS_COSINE;
-      else if (strcmp(f, "poly") == 0)
-        o.basis = GP_BASIS_POLY;
-      else
+      int b = gp_spectrum_basis_parse(f);
+      if (b < 0)
         return cli_usage_error("spectrum: --family %s must be cosine or poly", f);
+      o.basis = (gp_spectrum_basis)b;
     } else if (strcmp(a, "--drift-tol") == 0 && i + 1 < argc) {
       char *end;
       o.drift_tol = strtod(argv[++i], &end);

@@ -77,12 +77,10 @@ int cmd_track(int argc, char **argv) {
       o.nbasis = (int)v;
     } else if (!strcmp(a, "--family") && i + 1 < argc) {
       const char *f = argv[++i];
-      if (!strcmp(f, "cosine"))
-        o.basis = GP_BASIS_COSINE;
-      else if (!strcmp(f, "poly"))
-        o.basis = GP_BASIS_POLY;
-      else
+      int b = gp_spectrum_basis_parse(f);
+      if (b < 0)
         return cli_usage_error("track: --family %s must be cosine or poly", f);
+      o.basis = (gp_spectrum_basis)b;
     } else if (!strcmp(a, "--xtol") && i + 1 < argc) {
       char *end;
       o.xtol = strtod(argv[++i], &end);

@@ -220,3 +220,13 @@ int gp_spectrum_compute(const gp_model *m, const gp_spectrum_opts *o, gp_spectru
   r->seconds = now() - t0;
   return GP_OK;
 }
+
+const char *gp_spectrum_basis_name(gp_spectrum_basis b) { return b == GP_BASIS_POLY ? "poly" : "cosine"; }
+
+int gp_spectrum_basis_parse(const char *word) {
+  if (!strcmp(word, "cosine"))
+    return GP_BASIS_COSINE;
+  if (!strcmp(word, "poly"))
+    return GP_BASIS_POLY;
+  return -1;
+}
