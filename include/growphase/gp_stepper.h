@@ -31,8 +31,24 @@ extern "C" {
 
 typedef enum gp_scheme {
   GP_SCHEME_PAPER = 0, /* forward Euler (diffusion backward Euler), periodic remeshing */
-  GP_SCHEME_ACCURATE   /* adaptive Dormand-Prince 8(5,3) in time, mesh refined until the L error meets tol */
+  GP_SCHEME_ACCURATE   /* adaptive in time (see gp_integrator), mesh refined until the L error meets tol */
 } gp_scheme;
+
+/* Time integrator of the accurate scheme. */
+typedef enum gp_integrator {
+  GP_INTEGRATOR_AUTO = 0, /* ARK4 when the density diffuses (active, D > 0), else RK8PD */
+  GP_INTEGRATOR_RK8PD,    /* explicit Dormand-Prince 8(5,3), gsl_odeiv2_step_rk8pd */
+  GP_INTEGRATOR_ARK4      /* additive Runge-Kutta ARK4(3)6L[2]SA (Kennedy & Carpenter 2003):
+                             diffusion implicit (ESDIRK, one SPD tridiagonal solve per stage),
+                             motion and turnover explicit; embedded third-order error estimate */
+} gp_integrator;
+/* "auto", "rk8pd", "ark4"; gp_integrator_parse returns -1 for an unknown name. */
+const char *gp_integrator_name(gp_integrator i);
+int gp_integrator_parse(const char *name);
+/* The ARK4 tableau (row-major s x s explicit and implicit matrices, the weights
+ * b and the embedded weights bh); returns the number of stages s.  Exposed so
+ * that tests can check its order conditions independently. */
+int gp_stepper_ark_tableau(const double **ae, const double **ai, const double **b, const double **bh);
 
 typedef struct gp_stepper_opts {
   gp_scheme scheme;
@@ -44,6 +60,9 @@ typedef struct gp_stepper_opts {
   double lambda_init; /* initial uniform stretch; 1 (u = 0) is the paper's initial state */
   int explicit_diffusion; /* paper scheme: forward Euler for diffusion too (limit D dt/dx^2 <= 1/2) */
   int force;          /* run even beyond the forward-Euler stability limit */
+  gp_integrator integrator; /* accurate: time integrator (default AUTO) */
+  double h_fixed;     /* accurate, ARK4 only: > 0 takes fixed steps of this size without error
+                         control (for measuring the order in time); 0 (default) adaptive */
   int lapack;         /* 1: assemble, then LAPACK dptsv, in separate passes (the reference path,
                          kept for benchmarks and tests); 0 (default): the fused single-sweep
                          LDL^T solve, which gives the same velocities to rounding (~1e-15) */
@@ -77,6 +96,7 @@ typedef struct gp_stepper_state {
   double cells;        /* total cell number, sum of rho over the lumped dual cells */
   int nodes;
   long steps, remeshes, rhs_evals;
+  long rejected;       /* accurate scheme: rejected trial steps */
 } gp_stepper_state;
 int gp_stepper_get(gp_stepper *s, gp_stepper_state *st);
 /* Copy the nodal fields (each array of length >= nodes; NULL to skip):
@@ -97,6 +117,8 @@ typedef struct gp_stepper_traj {
   int nodes_final;
   double dx_used, dt_used, tol;
   int levels;          /* accurate: mesh levels run */
+  gp_integrator integrator; /* accurate: the integrator used (AUTO resolved) */
+  long rejected;       /* accurate: rejected steps (error too large or a fault in a trial stage) */
   double seconds;
   int failed;          /* 1 if the run stopped early (blow-up); t[n-1] is the last good time */
   char message[256];

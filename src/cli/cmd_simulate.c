@@ -24,7 +24,7 @@
 
 static const char usage_text[] =
     "simulate [SCENE] [name=value ...] [--t-end T] [--scheme paper|accurate] [--dt DT] [--dx DX] [--tol TOL] "
-    "[--every DT_OUT] [--out FILE.csv|-] [--fields FILE.csv] [--json] [--force]";
+    "[--integrator auto|rk8pd|ark4] [--every DT_OUT] [--out FILE.csv|-] [--fields FILE.csv] [--json] [--force]";
 
 typedef struct fields_writer {
   cli_atomic a;
@@ -197,6 +197,12 @@ int cmd_simulate(int argc, char **argv) {
         o.scheme = GP_SCHEME_ACCURATE;
       else
         return cli_usage_error("simulate: --scheme %s: one of paper, accurate", sc);
+    } else if (strcmp(a, "--integrator") == 0 && more) {
+      const char *nm = argv[++i];
+      int k = gp_integrator_parse(nm);
+      if (k < 0)
+        return cli_usage_error("simulate: --integrator %s: one of auto, rk8pd, ark4", nm);
+      o.integrator = (gp_integrator)k;
     } else if (strcmp(a, "--out") == 0 && more)
       out = argv[++i];
     else if (strcmp(a, "--fields") == 0 && more)
@@ -375,12 +381,16 @@ int cmd_simulate(int argc, char **argv) {
     e |= gp_result_num(&r, "tol", tr.tol);
     e |= gp_result_num(&r, "L_err_max", emax);
     e |= gp_result_num(&r, "mesh_levels", tr.levels);
+    e |= gp_result_word(&r, "integrator", gp_integrator_name(tr.integrator));
+    e |= gp_result_num(&r, "rejected_steps", (double)tr.rejected);
   } else
     e |= gp_result_num(&r, "dt", tr.dt_used);
   e |= gp_result_num(&r, "seconds", tr.seconds);
   r.seconds = tr.seconds;
   snprintf(r.method, sizeof r.method, "%s",
-           accurate ? "time-stepper, accurate (rk8pd, P1 material mesh halved to tol)"
+           accurate ? (tr.integrator == GP_INTEGRATOR_ARK4
+                           ? "time-stepper, accurate (ark4: IMEX, diffusion implicit; P1 material mesh halved to tol)"
+                           : "time-stepper, accurate (rk8pd; P1 material mesh halved to tol)")
                     : "time-stepper, paper (forward Euler, P1 material mesh, implicit diffusion)");
   snprintf(r.assumptions, sizeof r.assumptions,
            "1-D, initial u = 0, rho = rho0; regime read from the run up to t_end (see relaxation window)");

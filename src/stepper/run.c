@@ -2,9 +2,10 @@
  * run.c - whole runs of the material-mesh stepper: output rows every DT_OUT,
  * and for the accurate scheme the control of the spatial error.
  *
- * Accurate scheme: the time error is held far below tol by the embedded
- * Dormand-Prince 8(5,3) pair (gsl_odeiv2_step_rk8pd; Hairer, Norsett & Wanner,
- * "Solving ODEs I", II.5 and II.10).  The P1 space discretisation is second
+ * Accurate scheme: the time error is held far below tol by an embedded pair:
+ * Dormand-Prince 8(5,3) (gsl_odeiv2_step_rk8pd; Hairer, Norsett & Wanner,
+ * "Solving ODEs I", II.5 and II.10) or, when the density diffuses, the
+ * additive ARK4(3)6L[2]SA with the diffusion implicit (stepper.c).  The P1 space discretisation is second
  * order, so L_h - L = C h^2 + O(h^4) and |L_h - L_{h/2}|/3 estimates the error
  * of L_{h/2} (Richardson; Hairer-Norsett-Wanner II.9).  The run is repeated on
  * meshes halved until that estimate is below tol at every output time; the
@@ -116,6 +117,8 @@ static int run_once(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj
   }
   gp_stepper_get(s, &ss);
   tr->steps += ss.steps;
+  tr->rejected += ss.rejected;
+  tr->integrator = ro->integrator;
   tr->remeshes += ss.remeshes;
   tr->rhs_evals += ss.rhs_evals;
   tr->nodes_final = ss.nodes;
@@ -150,7 +153,7 @@ int gp_stepper_run(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj 
   gp_stepper_traj_init(&prev);
   st = run_once(m, &lo, &prev, NULL, NULL);
   tr->levels = 1;
-  long steps = prev.steps, rem = prev.remeshes, rhs = prev.rhs_evals;
+  long steps = prev.steps, rem = prev.remeshes, rhs = prev.rhs_evals, rej = prev.rejected;
   for (int level = 1; !st && level < 12; level++) {
     lo.dx *= 0.5;
     if (snap && snap(NULL, -1.0, ud)) { /* a new level: the writer discards earlier snapshots */
@@ -161,6 +164,7 @@ int gp_stepper_run(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj 
     st = run_once(m, &lo, tr, snap, ud);
     tr->levels = level + 1;
     steps += tr->steps;
+    rej += tr->rejected;
     rem += tr->remeshes;
     rhs += tr->rhs_evals;
     if (st && st != GP_EUNSTABLE)
@@ -187,6 +191,7 @@ int gp_stepper_run(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj 
   }
   gp_stepper_traj_free(&prev);
   tr->steps = steps;
+  tr->rejected = rej;
   tr->remeshes = rem;
   tr->rhs_evals = rhs;
   tr->seconds = now() - t0;

@@ -35,6 +35,11 @@ struct gp_stepper {
   gsl_odeiv2_evolve *ge;
   gsl_odeiv2_system sys;
   double h;
+  long rejected;       /* accurate: rejected trial steps */
+  /* accurate, ARK4: stage rates kE[6] (2 cap each: velocity, then explicit
+   * content rate), kI[6] (cap each: diffusion) and the stage state (2 cap) */
+  double *ark;
+  int ark_k0;          /* the first stage's rates are those of the current state */
   int fault;           /* last rhs fault: 0 none, 1 lambda <= 0, 2 not finite, 3 rho < 0 */
 };
 
