@@ -595,6 +595,145 @@ static void t_moduli(void) {
   gp_stepper_traj_free(&tr);
 }
 
+/* ARK4 (the accurate scheme's integrator when the density diffuses):
+ * (1) its tableau satisfies the additive order conditions to order 4 (the
+ *     embedded weights to order 3) - an independent check of the typed
+ *     coefficients (Kennedy & Carpenter 2003, Sec. 3; with b and c shared by
+ *     both tableaux the coupling conditions are the mixed products below);
+ * (2) at fixed steps on a fixed mesh it converges at fourth order in time to
+ *     a different integrator (rk8pd, per-step tolerance 1e-13) on the same
+ *     semi-discrete system; with the diffusion stiff (h 4 D/dx^2 up to 72)
+ *     at a reduced order, as expected of an ESDIRK;
+ * (3) adaptive, it meets the tolerance against that reference. */
+static double ark_L(const gp_model *m, double dx, double T, gp_integrator integ, double h, double tol, long *steps,
+                    long *remeshes) {
+  gp_stepper_opts o;
+  gp_stepper_opts_init(&o);
+  o.scheme = GP_SCHEME_ACCURATE;
+  o.integrator = integ;
+  o.h_fixed = h;
+  o.tol = tol;
+  o.dx = dx;
+  o.t_end = T;
+  long cap;
+  gp_stepper_nodes_needed(m, &o, &cap);
+  gp_stepper *s = gp_stepper_alloc((int)cap);
+  gp_stepper_state st;
+  st.L = NAN;
+  if (gp_stepper_init(s, m, &o) || gp_stepper_advance(s, T) || gp_stepper_get(s, &st))
+    printf("note: ark_L failed: %s\n", gp_last_error());
+  *steps = st.steps;
+  *remeshes = st.remeshes;
+  gp_stepper_free(s);
+  return st.L;
+}
+
+static void t_ark(void) {
+  const double *ae, *ai, *b, *bh;
+  int S = gp_stepper_ark_tableau(&ae, &ai, &b, &bh);
+  double c[16], worst = 0, worst_h = 0;
+  for (int i = 0; i < S; i++) {
+    double ce = 0, ci = 0;
+    for (int j = 0; j < S; j++) {
+      ce += ae[i * S + j];
+      ci += ai[i * S + j];
+    }
+    c[i] = ce;
+    worst = fmax(worst, fabs(ce - ci)); /* both tableaux share c */
+  }
+  const double *A[2] = {ae, ai};
+  for (int w = 0; w < 2; w++) {
+    const double *bb = w ? bh : b;
+    double r = 0;
+    double s1 = 0, s2 = 0, s3 = 0;
+    for (int i = 0; i < S; i++) {
+      s1 += bb[i];
+      s2 += bb[i] * c[i];
+      s3 += bb[i] * c[i] * c[i];
+    }
+    r = fmax(r, fmax(fabs(s1 - 1), fmax(fabs(s2 - 0.5), fabs(s3 - 1.0 / 3))));
+    for (int p = 0; p < 2; p++) {
+      double s = 0;
+      for (int i = 0; i < S; i++)
+        for (int j = 0; j < S; j++)
+          s += bb[i] * A[p][i * S + j] * c[j];
+      r = fmax(r, fabs(s - 1.0 / 6));
+    }
+    if (w == 0) { /* order 4, main weights only */
+      double s4 = 0;
+      for (int i = 0; i < S; i++)
+        s4 += b[i] * c[i] * c[i] * c[i];
+      r = fmax(r, fabs(s4 - 0.25));
+      for (int p = 0; p < 2; p++) {
+        double sa = 0, sb = 0;
+        for (int i = 0; i < S; i++)
+          for (int j = 0; j < S; j++) {
+            sa += b[i] * c[i] * A[p][i * S + j] * c[j];
+            sb += b[i] * A[p][i * S + j] * c[j] * c[j];
+          }
+        r = fmax(r, fmax(fabs(sa - 1.0 / 8), fabs(sb - 1.0 / 12)));
+        for (int q = 0; q < 2; q++) {
+          double sc = 0;
+          for (int i = 0; i < S; i++)
+            for (int j = 0; j < S; j++)
+              for (int k = 0; k < S; k++)
+                sc += b[i] * A[p][i * S + j] * A[q][j * S + k] * c[k];
+          r = fmax(r, fabs(sc - 1.0 / 24));
+        }
+      }
+      worst = fmax(worst, r);
+    } else
+      worst_h = r;
+  }
+  /* rationals of up to 14 digits rounded to double: a few eps */
+  check("ARK4 tableau: largest residual of the order conditions 1-4 (b, shared c)", worst, 0.0, 1e-14);
+  check("ARK4 tableau: largest residual of the order conditions 1-3 (embedded bh)", worst_h, 0.0, 1e-14);
+  double bsum = 0;
+  for (int i = 0; i < S; i++)
+    bsum += fabs(b[i] - bh[i]);
+  check_true("ARK4 tableau: the embedded weights differ from the main ones (an error estimate exists)", bsum > 1e-3);
+
+  /* fixed steps on a fixed mesh: S1 (zeta = 2, kappa = 1, D = 0.1) to t = 2, no remeshing */
+  const char *a[] = {"zeta=2", "kappa=1", NULL};
+  gp_model m = model(a);
+  const double dxs[2] = {0.5, 0.05};
+  for (int g = 0; g < 2; g++) {
+    long st, rm;
+    double ref = ark_L(&m, dxs[g], 1.0, GP_INTEGRATOR_RK8PD, 0, 1e-10, &st, &rm);
+    printf("note: dx = %g: rk8pd reference L(1) = %.15g (%ld steps, %ld remeshes)\n", dxs[g], ref, st, rm);
+    check_true("fixed mesh (no remeshing) for the order study", rm == 0);
+    double e[4];
+    const double hs[4] = {0.2, 0.1, 0.05, 0.025};
+    for (int k = 0; k < 4; k++) {
+      double L = ark_L(&m, dxs[g], 1.0, GP_INTEGRATOR_ARK4, hs[k], 1.0, &st, &rm);
+      e[k] = fabs(L - ref);
+      printf("note: dx = %g, h = %g (h 4D/dx^2 = %.3g): |L(1) - rk8pd| = %.3g\n", dxs[g], hs[k],
+             hs[k] * 4 * 0.1 / (dxs[g] * dxs[g] / 2.25), e[k]);
+    }
+    for (int k = 1; k < 4; k++) {
+      char what[160];
+      double p = log2(e[k - 1] / e[k]);
+      if (g == 0) {
+        /* not stiff (h 4D/dx^2 <= 0.72): the classical order; measured 3.998-4.020 */
+        snprintf(what, sizeof what, "ARK4 order in time, not stiff, h %g -> %g (4)", hs[k - 1], hs[k]);
+        check(what, p, 4.0, 0.1);
+      } else {
+        /* stiff (h 4D/dx^2 = 9..72): the ESDIRK's stage order 2 and the Dirichlet ends reduce it
+         * (order reduction, Hairer & Wanner II, IV.15); measured 3.46-3.63, -> 4 as h 4D/dx^2 -> 0 */
+        snprintf(what, sizeof what, "ARK4 order in time, stiff diffusion, h %g -> %g (between 3.3 and 4.2)",
+                 hs[k - 1], hs[k]);
+        check_true(what, p > 3.3 && p < 4.2);
+        printf("note:   observed order %.3f\n", p);
+      }
+    }
+    /* adaptive at tol = 1e-6 (per-step 1e-9): the global error in L stays below tol */
+    double L = ark_L(&m, dxs[g], 1.0, GP_INTEGRATOR_ARK4, 0, 1e-6, &st, &rm);
+    char what[160];
+    snprintf(what, sizeof what, "ARK4 adaptive, tol 1e-6, dx = %g: L(1) vs rk8pd (%ld steps)", dxs[g], st);
+    check(what, L, ref, 1e-6);
+  }
+}
+
 int main(int argc, char **argv) {
   static const struct {
     const char *name;
@@ -602,7 +741,7 @@ int main(int argc, char **argv) {
   } groups[] = {{"reference", t_reference}, {"relaxation", t_relaxation}, {"growth", t_growth},
                 {"two_part", t_two_part},   {"mixed", t_mixed},           {"active", t_active},
                 {"order", t_order},         {"properties", t_properties}, {"stability", t_stability},
-                {"moduli", t_moduli},       {"paths", t_paths}};
+                {"moduli", t_moduli},       {"paths", t_paths},           {"ark", t_ark}};
   int ran = 0;
   for (size_t g = 0; g < sizeof groups / sizeof groups[0]; g++)
     if (argc < 2 || strcmp(argv[1], groups[g].name) == 0) {
