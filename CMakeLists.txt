@@ -13,6 +13,7 @@ endif()
 option(GP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GP_WERROR "Treat warnings as errors" OFF)
 option(GP_MPI "Build `growphase sweep` with MPI (mpirun -np K growphase sweep ...)" OFF)
+option(GP_STATIC_CLI_DEPS "Link the CLI to the static archives of OpenBLAS, LAPACKE, ARPACK, GSL and inih when they exist (process start-up ~4 ms instead of ~13 ms)" ON)
 
 include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)
@@ -78,7 +79,41 @@ file(GLOB GP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.c)
 add_executable(growphase_cli ${GP_CLI_SOURCES})
 set_target_properties(growphase_cli PROPERTIES OUTPUT_NAME growphase)
 target_include_directories(growphase_cli PRIVATE ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(growphase_cli PRIVATE growphase_static PkgConfig::CJSON)
+# Start-up: loading the 36 MB shared OpenBLAS (DYNAMIC_ARCH kernel tables to
+# relocate) costs a process ~7 ms here, more than a short simulation; linked
+# from the static archives Debian ships, `growphase` starts in ~4 ms
+# (bench/bench_fenics.py measures the whole process).  The library itself,
+# the tests and benchmarks link the shared system libraries as usual.
+set(GP_CLI_STATIC_OK OFF)
+if(GP_STATIC_CLI_DEPS AND NOT GP_SANITIZE)
+  find_library(GP_A_LAPACKE NAMES liblapacke.a)
+  find_library(GP_A_OPENBLAS NAMES libopenblas.a HINTS ${OPENBLAS_LIBDIR} NO_DEFAULT_PATH)
+  find_library(GP_A_ARPACK NAMES libarpack.a)
+  find_library(GP_A_GSL NAMES libgsl.a)
+  find_library(GP_A_INIH NAMES libinih.a)
+  foreach(a gfortran quadmath)
+    execute_process(COMMAND ${CMAKE_C_COMPILER} -print-file-name=lib${a}.a
+      OUTPUT_VARIABLE GP_A_${a} OUTPUT_STRIP_TRAILING_WHITESPACE)
+  endforeach()
+  if(GP_A_LAPACKE AND GP_A_OPENBLAS AND GP_A_ARPACK AND GP_A_GSL AND GP_A_INIH
+     AND IS_ABSOLUTE "${GP_A_gfortran}" AND EXISTS "${GP_A_gfortran}"
+     AND IS_ABSOLUTE "${GP_A_quadmath}" AND EXISTS "${GP_A_quadmath}")
+    set(GP_CLI_STATIC_OK ON)
+  else()
+    message(STATUS "growphase: static archives of the numerical libraries not all found; the CLI links the shared ones "
+                   "(install libgfortran-12-dev and libopenblas-pthread-dev for the faster-starting CLI)")
+  endif()
+endif()
+if(GP_CLI_STATIC_OK)
+  find_package(Threads REQUIRED)
+  target_sources(growphase_cli PRIVATE $<TARGET_OBJECTS:growphase_obj>)
+  target_include_directories(growphase_cli PRIVATE ${CMAKE_SOURCE_DIR}/include ${GSL_INCLUDE_DIRS})
+  target_link_libraries(growphase_cli PRIVATE ${GP_A_ARPACK} ${GP_A_LAPACKE} ${GP_A_GSL} ${GP_A_INIH}
+    ${GP_A_OPENBLAS} ${GP_A_gfortran} ${GP_A_quadmath} Threads::Threads m PkgConfig::CJSON)
+  message(STATUS "growphase: the CLI links the static OpenBLAS, LAPACKE, ARPACK, GSL and inih archives")
+else()
+  target_link_libraries(growphase_cli PRIVATE growphase_static PkgConfig::CJSON)
+endif()
 find_package(OpenMP)
 if(OpenMP_C_FOUND)
   target_link_libraries(growphase_cli PRIVATE OpenMP::OpenMP_C)

@@ -5,8 +5,9 @@
  *     solve per step; with the density also one diffusion solve) on
  *     imposed-determinate and S1 to t = 20, the LAPACK dptsv reference path
  *     (before) and the fused path (after) side by side, medians;
- *  2. time to accuracy in L(20) of imposed-determinate for both schemes,
- *     against the Chebyshev-DOP853 reference 14.9809793554871
+ *  2. time to accuracy in L(20) of imposed-determinate and of S1 for both
+ *     schemes (S1: the accurate scheme with ark4 and rk8pd), against the
+ *     Chebyshev-DOP853 references 14.9809793554871 and 15.0888168247836
  *     (tests/stepper/reference_eulerian.py).
  * Usage: bench_stepper [repeats]
  */
@@ -85,6 +86,57 @@ static void node_steps(const char *name, const gp_model *m, int reps) {
   gp_stepper_free(s);
 }
 
+/* Time to accuracy in L(20): the paper scheme over dt, the accurate scheme
+ * over tol (with the density: both integrators, rk8pd only to 1e-4, beyond
+ * which it takes minutes), errors against the Chebyshev-DOP853 reference. */
+static void one(const char *label, const gp_model *m, double ref, gp_stepper_opts *o) {
+  o->t_end = 20;
+  gp_stepper_traj tr;
+  gp_stepper_traj_init(&tr);
+  int st = gp_stepper_run(m, o, &tr, NULL, NULL);
+  if (st) {
+    printf("%-15s failed: %s\n", label, gp_last_error());
+    gp_stepper_traj_free(&tr);
+    return;
+  }
+  char par[32];
+  snprintf(par, sizeof par, "%g", o->scheme == GP_SCHEME_PAPER ? o->dt : o->tol);
+  printf("%-15s %-10s %-10g %-12.3g %-10.4f %ld steps, %ld velocity solves", label, par, tr.dx_used,
+         fabs(tr.L[tr.n - 1] - ref), tr.seconds, tr.steps, tr.rhs_evals);
+  if (o->scheme == GP_SCHEME_ACCURATE)
+    printf(", %d mesh levels, %ld rejected", tr.levels, tr.rejected);
+  printf("\n");
+  gp_stepper_traj_free(&tr);
+}
+
+static void time_to_accuracy(const char *name, const gp_model *m, double ref, int active) {
+  printf("\ntime to accuracy, %s L(20) (reference %.13g)\n", name, ref);
+  printf("%-15s %-10s %-10s %-12s %-10s\n", "scheme", "dt|tol", "dx", "error", "seconds");
+  const double dts[4] = {0.04, 0.02, 0.01, 0.005};
+  for (int k = 0; k < 4; k++) {
+    gp_stepper_opts o;
+    gp_stepper_opts_init(&o);
+    o.every = 20;
+    o.dt = dts[k];
+    one("paper", m, ref, &o);
+  }
+  const double tols[5] = {1e-2, 1e-3, 1e-4, 1e-5, 1e-6};
+  for (int it = 0; it < (active ? 2 : 1); it++)
+    for (int k = 0; k < 5; k++) {
+      if (it == 1 && tols[k] < 1e-4)
+        continue;
+      gp_stepper_opts o;
+      gp_stepper_opts_init(&o);
+      o.scheme = GP_SCHEME_ACCURATE;
+      o.integrator = active && it == 0 ? GP_INTEGRATOR_ARK4 : GP_INTEGRATOR_RK8PD;
+      o.every = 1;
+      o.tol = tols[k];
+      char label[32];
+      snprintf(label, sizeof label, "accurate/%s", gp_integrator_name(o.integrator));
+      one(label, m, ref, &o);
+    }
+}
+
 int main(int argc, char **argv) {
   int reps = argc > 1 ? atoi(argv[1]) : 11;
   if (reps < 1)
@@ -93,36 +145,7 @@ int main(int argc, char **argv) {
   node_steps("imposed-determinate", &det, reps);
   node_steps("S1 (density)", &s1, reps);
 
-  const double ref = 14.9809793554871;
-  printf("\ntime to accuracy, imposed-determinate L(20) (reference %.13g)\n", ref);
-  printf("%-9s %-10s %-10s %-12s %-10s\n", "scheme", "dt|tol", "dx", "error", "seconds");
-  const double dts[4] = {0.04, 0.02, 0.01, 0.005};
-  for (int k = 0; k < 4; k++) {
-    gp_stepper_opts o;
-    gp_stepper_opts_init(&o);
-    o.t_end = 20;
-    o.every = 20;
-    o.dt = dts[k];
-    gp_stepper_traj tr;
-    gp_stepper_traj_init(&tr);
-    gp_stepper_run(&det, &o, &tr, NULL, NULL);
-    printf("%-9s %-10g %-10g %-12.3g %-10.4f\n", "paper", dts[k], tr.dx_used, fabs(tr.L[tr.n - 1] - ref), tr.seconds);
-    gp_stepper_traj_free(&tr);
-  }
-  const double tols[5] = {1e-2, 1e-3, 1e-4, 1e-5, 1e-6};
-  for (int k = 0; k < 5; k++) {
-    gp_stepper_opts o;
-    gp_stepper_opts_init(&o);
-    o.scheme = GP_SCHEME_ACCURATE;
-    o.t_end = 20;
-    o.every = 1;
-    o.tol = tols[k];
-    gp_stepper_traj tr;
-    gp_stepper_traj_init(&tr);
-    gp_stepper_run(&det, &o, &tr, NULL, NULL);
-    printf("%-9s %-10g %-10g %-12.3g %-10.4f (%d mesh levels)\n", "accurate", tols[k], tr.dx_used,
-           fabs(tr.L[tr.n - 1] - ref), tr.seconds, tr.levels);
-    gp_stepper_traj_free(&tr);
-  }
+  time_to_accuracy("imposed-determinate", &det, 14.9809793554871, 0);
+  time_to_accuracy("S1 (density, D = 0.1)", &s1, 15.0888168247836, 1);
   return 0;
 }
