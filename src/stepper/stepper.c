@@ -171,9 +171,20 @@ static void dual_lengths(int n, const double *x, double *M) {
   M[n - 1] = 0.5 * (x[n - 1] - x[n - 2]);
 }
 
+/* f(rho) = rho (rho_hat - rho)/(rho^2 + rho_s^2) with one division where rho^2
+ * cannot overflow (rho, rho_s below 1e150), else gp_regulation's scaled form. */
+static inline double regulation(double r, double rho_hat, double rs2) {
+  if (r < 1e150 && rs2 < 1e300)
+    return r * (rho_hat - r) / (r * r + rs2);
+  double f;
+  gp_regulation(r, rho_hat, sqrt(rs2), &f, NULL);
+  return f;
+}
+
 /* Density and f at the nodes from the cell contents c and positions x. */
 static int nodal_density(gp_stepper *s, const double *x, const double *c) {
   int n = s->n;
+  const double rho_hat = s->m.rho_hat, rs2 = s->m.rho_s * s->m.rho_s;
   dual_lengths(n, x, s->M);
   for (int i = 0; i < n; i++) {
     double r = c[i] / s->M[i];
@@ -184,7 +195,7 @@ static int nodal_density(gp_stepper *s, const double *x, const double *c) {
     if (r < 0)
       return s->fault = 3;
     s->rho[i] = r;
-    gp_regulation(r, s->m.rho_hat, s->m.rho_s, &s->fn[i], NULL);
+    s->fn[i] = regulation(r, rho_hat, rs2);
   }
   return 0;
 }
@@ -253,8 +264,16 @@ static int solve_velocity_fused(gp_stepper *s, const double *x, const double *vo
   const double *fn = s->fn;
   const int active = s->active;
   double dxmax = 0.0;
-  /* row 0 before its element: d = 0, b = -sb; no coupling to the left */
+  /* row 0 before its element: d = 0, b = -sb; no coupling to the left.
+   * The pivots D_k = P_k/P_{k-1} come from the leading principal minors,
+   * P_k = d_k P_{k-1} - e_{k-1}^2 P_{k-2} (P_{-1} = 1, P_{-2} = 0): the
+   * recurrence carried from node to node is a multiply and an fma, and the
+   * division 1/D_k = P_{k-1}/P_k is off that chain, so the sweep is no longer
+   * bound by the latency of a division per node (Thomas' D_k = d_k - e^2/D_{k-1}
+   * is).  The rounding is that of LDL^T: each D_k is the same difference,
+   * scaled by P_{k-1}.  P is rescaled by exact powers of two to stay in range. */
   double dk = 0.0, bk = -sb, lk = 0.0, zprev = 0.0, eprev = 0.0;
+  double Pm1 = 1.0, Pm2 = 0.0; /* P_{k-1}, P_{k-2} */
   double xl = vold ? x[0] + dt * vold[0] : x[0];
   if (vold)
     xn[0] = xl;
@@ -280,10 +299,17 @@ static int solve_velocity_fused(gp_stepper *s, const double *x, const double *vo
       /* finish row k: eliminate its coupling to row k-1 */
       dk += diag;
       bk += se;
-      const double D = dk - lk * eprev;
-      if (!(D > 0))
-        return s->fault = isfinite(D) ? 4 : 2;
-      const double invD = 1.0 / D;
+      double P = dk * Pm1 - (eprev * eprev) * Pm2;
+      if (!(P > 0))
+        return s->fault = isfinite(P) ? 4 : 2;
+      const double invD = Pm1 / P;
+      if (P > 0x1p600 || P < 0x1p-600) {
+        const double sc = P > 1.0 ? 0x1p-600 : 0x1p600;
+        P *= sc;
+        Pm1 *= sc;
+      }
+      Pm2 = Pm1;
+      Pm1 = P;
       const double z = bk - lk * zprev;
       zf[k] = z * invD;
       lk = off * invD; /* l_{k+1} */
@@ -300,10 +326,10 @@ static int solve_velocity_fused(gp_stepper *s, const double *x, const double *vo
   /* last row */
   bk += sb;
   {
-    const double D = dk - lk * eprev;
-    if (!(D > 0))
-      return s->fault = isfinite(D) ? 4 : 2;
-    v[n - 1] = (bk - lk * zprev) / D;
+    const double P = dk * Pm1 - (eprev * eprev) * Pm2;
+    if (!(P > 0))
+      return s->fault = isfinite(P) ? 4 : 2;
+    v[n - 1] = (bk - lk * zprev) * (Pm1 / P);
   }
   for (int i = n - 2; i >= 0; i--)
     v[i] = zf[i] - lf[i + 1] * v[i + 1];
@@ -362,6 +388,39 @@ static void density_rate(gp_stepper *s, const double *x, const double *c, const 
   }
 }
 
+/* Solve the SPD tridiagonal system (diagonal d[0..m-1], off-diagonal e[0..m-2])
+ * for the right side b in place, by LDL^T with the pivots from the leading
+ * principal minors (as solve_velocity_fused: no division on the recurrence
+ * carried from row to row).  w: scratch of length m.  Returns 0, or 4 if a
+ * pivot is not positive (as dptsv's info > 0), 2 if not finite. */
+static int spd_tridiag_solve(int m, const double *d, const double *e, double *b, double *w) {
+  double Pm1 = 1.0, Pm2 = 0.0, ep = 0.0, l = 0.0, zp = 0.0;
+  for (int k = 0; k < m; k++) {
+    double P = d[k] * Pm1 - (ep * ep) * Pm2;
+    if (!(P > 0))
+      return isfinite(P) ? 4 : 2;
+    const double invD = Pm1 / P;
+    if (P > 0x1p600 || P < 0x1p-600) {
+      const double sc = P > 1.0 ? 0x1p-600 : 0x1p600;
+      P *= sc;
+      Pm1 *= sc;
+    }
+    Pm2 = Pm1;
+    Pm1 = P;
+    const double z = b[k] - l * zp;
+    zp = z;
+    b[k] = z * invD; /* z_k / D_k */
+    if (k < m - 1) {
+      ep = e[k];
+      l = ep * invD; /* l_{k+1} */
+      w[k + 1] = l;
+    }
+  }
+  for (int k = m - 2; k >= 0; k--)
+    b[k] -= w[k + 1] * b[k + 1];
+  return 0;
+}
+
 /* Backward-Euler diffusion on the mesh x: given contents cs (after turnover),
  * solve M rho + dt K rho = cs for rho (end nodes fixed if Dirichlet), set c = M rho. */
 static int implicit_diffusion(gp_stepper *s, const double *x, double *c, double dt) {
@@ -386,10 +445,16 @@ static int implicit_diffusion(gp_stepper *s, const double *x, double *c, double 
     b[0] += dt * D / (x[1] - x[0]) * s->rho_bc;
     b[m - 1] += dt * D / (x[n - 1] - x[n - 2]) * s->rho_bc;
   }
-  int nrhs = 1, info = 0;
-  LAPACK_dptsv(&m, &nrhs, d, e, b, &m, &info);
-  if (info != 0)
-    return s->fault = 4;
+  if (s->o.lapack) {
+    int nrhs = 1, info = 0;
+    LAPACK_dptsv(&m, &nrhs, d, e, b, &m, &info);
+    if (info != 0)
+      return s->fault = 4;
+  } else {
+    int f = spd_tridiag_solve(m, d, e, b, s->lf);
+    if (f)
+      return s->fault = f;
+  }
   for (int i = lo; i <= hi; i++)
     c[i] = s->M[i] * b[i - lo];
   if (s->dirichlet) {
