@@ -1152,13 +1152,16 @@ int gp_stepper_get(gp_stepper *s, gp_stepper_state *st) {
     st->L_l = st->L;
     st->L_r = 0;
   }
-  st->lambda_min = INFINITY;
-  st->lambda_max = 0;
+  /* comparisons, not fmin/fmax: those are library calls at the baseline x86-64
+   * ISA, and this runs at every output time (1000 times a run by default) */
+  double lmin = INFINITY, lmax = 0;
   for (int k = 0; k < n - 1; k++) {
     double lam = (s->x[k + 1] - s->x[k]) / (s->X[k + 1] - s->X[k]);
-    st->lambda_min = fmin(st->lambda_min, lam);
-    st->lambda_max = fmax(st->lambda_max, lam);
+    lmin = lam < lmin ? lam : lmin;
+    lmax = lam > lmax ? lam : lmax;
   }
+  st->lambda_min = lmin;
+  st->lambda_max = lmax;
   st->cells = 0;
   st->rho_min = st->rho_max = NAN;
   if (s->active) {
@@ -1166,8 +1169,8 @@ int gp_stepper_get(gp_stepper *s, gp_stepper_state *st) {
     st->rho_max = -INFINITY;
     for (int i = 0; i < n; i++) {
       st->cells += s->c[i];
-      st->rho_min = fmin(st->rho_min, s->rho[i]);
-      st->rho_max = fmax(st->rho_max, s->rho[i]);
+      st->rho_min = s->rho[i] < st->rho_min ? s->rho[i] : st->rho_min;
+      st->rho_max = s->rho[i] > st->rho_max ? s->rho[i] : st->rho_max;
     }
   }
   st->nodes = n;
