@@ -430,7 +430,7 @@ for m, st, key in [("paper-dt", "o-", "dt"), ("paper-dx", "s-", "dx"), ("accurat
     ax.loglog(ws["seconds"][s], e, st, ms=4, label=m + " (over %s)" % key)
     for t, ee, v in zip(ws["seconds"][s], e, ws[key][s]):
         ax.annotate("%g" % v, (t, ee), fontsize=6, xytext=(2, 2), textcoords="offset points")
-peer = sorted(glob.glob(os.path.join(DATA, "fenics*.csv")))
+peer = sorted(glob.glob(os.path.join(DATA, "fenics_imposed_determinate*.csv")))
 peer_note = "FEniCS peer: no data in data/figures (bench/fenics_peer.py not run yet)"
 for pth in peer:
     p = read_csv(os.path.basename(pth))
@@ -450,6 +450,44 @@ ax.set_title(wrap("Time-stepper. Data: growphase simulate sigma_b=0.5 --t-end 20
                   "--scheme accurate --tol TOL] --json (wp_stepper.csv); labels: dt, dx or tol", 100))
 save(fig, "wp_stepper.png")
 print(peer_note)
+'''),
+    ("md", """## Time-stepper with the density: L(t = 20 tau) of S1 (zeta = 2, kappa = 1, D = 0.1)
+
+The paper scheme over dt (dx = 0.05, diffusion backward Euler); the accurate scheme over tol with
+each of its integrators: ark4 (IMEX, diffusion implicit; the default when the density diffuses) and
+rk8pd (explicit, limited by the diffusion's stability on the fine meshes its tolerance asks for).
+Reference: the paper's Eulerian equations by Chebyshev collocation and DOP853 at rtol 1e-12
+(`tests/stepper/reference_eulerian.py`), L(20) = 15.0888168247836, independent of growphase."""),
+    ("code", r'''
+wa = read_csv("wp_stepper_active.csv")
+Lref_a = 15.0888168247836
+fig, ax = plt.subplots(figsize=(6.4, 4.4))
+best = {}
+for m, st, key in [("paper-dt", "o-", "dt"), ("accurate-ark4", "^-", "tol"), ("accurate-rk8pd", "v--", "tol")]:
+    s = wa["method"] == m
+    if not s.any():
+        continue
+    e = np.abs(wa["L_final"][s] - Lref_a)
+    ax.loglog(wa["seconds"][s], e, st, ms=4, label=m + " (over %s)" % key)
+    for t, ee, v in zip(wa["seconds"][s], e, wa[key][s]):
+        ax.annotate("%g" % v, (t, ee), fontsize=6, xytext=(2, 2), textcoords="offset points")
+    best[m] = (wa["seconds"][s], e, wa[key][s])
+ax.set_xlabel("wall time [s]"); ax.set_ylabel(r"$|L(20) - L_{ref}(20)|\ /\ \ell$")
+ax.legend(fontsize=7, loc="lower left")
+ax.set_title(wrap("Time-stepper with the density. Data: growphase simulate S1 --t-end 20 [--scheme paper --dt DT | "
+                  "--scheme accurate --tol TOL --integrator ark4|rk8pd] --json (wp_stepper_active.csv); labels: dt or tol", 100))
+save(fig, "wp_stepper_active.png")
+# the cheapest accurate run whose error is at most the paper scheme's at its default dt = 0.01
+pt, pe, pdt = best["paper-dt"]
+i = int(np.argmin(np.abs(pdt - 0.01)))
+for m in ("accurate-ark4", "accurate-rk8pd"):
+    if m in best:
+        t, e, _ = best[m]
+        ok = e <= pe[i]
+        if ok.any():
+            j = np.where(ok)[0][np.argmin(t[ok])]
+            print("%s: error %.2e in %.3g s; paper dt = %g: error %.2e in %.3g s (%.1fx the paper scheme's time)" %
+                  (m, e[j], t[j], pdt[i], pe[i], pt[i], t[j] / pt[i]))
 '''),
     ("md", """## A closed form against the time-stepper, for the same number
 

@@ -198,6 +198,20 @@ for dx in $(q "0.4 0.2 0.1 0.05 0.025" "0.2 0.05"); do stp method:paper-dx,dx:$d
 for tol in $(q "1e-2 1e-3 1e-4 1e-5 1e-6 1e-7" "1e-3 1e-4"); do stp method:accurate,tol:$tol --scheme accurate --tol "$tol"; done
 $J2C rows --comment "growphase simulate sigma_b=0.5 --t-end 20 [--scheme paper --dt DT --dx DX | --scheme accurate --tol TOL] --json; error of L_final against the method=reference row; L in ell" \
   "$OUT/wp_stepper.csv" "${args[@]}"
+say "work-precision: time-stepper on S1 (density, D = 0.1), L(20)"
+args=()
+stpa() {  # stpa LABEL ARGS...
+  local lab=$1
+  shift
+  local f="$TMP/stpa_${#args[@]}.json"
+  "$GP" simulate S1 --t-end 20 "$@" --json > "$f"
+  args+=("$lab=$f")
+}
+for dt in $(q "0.04 0.02 0.01 0.005 0.0025" "0.04 0.01"); do stpa method:paper-dt,dt:$dt --scheme paper --dt "$dt"; done
+for tol in $(q "1e-2 1e-3 1e-4 1e-5 1e-6" "1e-2 1e-3"); do stpa method:accurate-ark4,tol:$tol --scheme accurate --tol "$tol" --integrator ark4; done
+for tol in $(q "1e-2 1e-3 1e-4" "1e-2"); do stpa method:accurate-rk8pd,tol:$tol --scheme accurate --tol "$tol" --integrator rk8pd; done
+$J2C rows --comment "growphase simulate S1 --t-end 20 [--scheme paper --dt DT | --scheme accurate --tol TOL --integrator ark4|rk8pd] --json; error of L_final against the Eulerian Chebyshev reference 15.0888168247836 (tests/stepper/reference_eulerian.py); L in ell" \
+  "$OUT/wp_stepper_active.csv" "${args[@]}"
 if ls "$OUT"/fenics*.csv > /dev/null 2>&1; then say "FEniCS peer data found (bench/fenics_peer.py): $(ls "$OUT"/fenics*.csv)"; fi
 
 # ---- work-precision: closed form against the time-stepper --------------------------

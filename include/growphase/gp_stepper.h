@@ -116,10 +116,13 @@ typedef struct gp_stepper_traj {
   long steps, remeshes, rhs_evals;
   int nodes_final;
   double dx_used, dt_used, tol;
-  int levels;          /* accurate: mesh levels run */
+  int levels;          /* accurate: mesh levels run (3 at least) */
+  double observed_order; /* accurate: log2 of the ratio of the last two level differences (2 expected), NAN if unknown */
   gp_integrator integrator; /* accurate: the integrator used (AUTO resolved) */
   long rejected;       /* accurate: rejected steps (error too large or a fault in a trial stage) */
   double seconds;
+  double dt_limit[2];  /* forward-Euler stability limit (gp_stepper_dt_limit) of the initial and the final state */
+  const char *dt_limit_by[2]; /* the term that sets each (a static string) */
   int failed;          /* 1 if the run stopped early (blow-up); t[n-1] is the last good time */
   char message[256];
 } gp_stepper_traj;
@@ -131,8 +134,9 @@ typedef int (*gp_stepper_snapshot_fn)(gp_stepper *s, double t, void *user_data);
 
 /* Integrate `m` with options `o` from 0 to o->t_end, recording a row every
  * o->every.  The accurate scheme repeats the run on meshes halved until the
- * estimated error of L (|L_h - L_{h/2}|/3, Richardson for a second-order
- * space discretisation) is below tol at every output time.  On blow-up the
+ * estimated error of L (|L_h - L_{2h}|/(2^p - 1), Richardson with the order p
+ * observed over three levels at least, clamped to [1, 2]; p = 2 for P1 in the
+ * asymptotic range) is below tol at every output time.  On blow-up the
  * trajectory up to the last good time is kept, tr->failed is set and the
  * status is GP_EUNSTABLE. */
 int gp_stepper_run(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj *tr,

@@ -381,10 +381,21 @@ int cmd_simulate(int argc, char **argv) {
     e |= gp_result_num(&r, "tol", tr.tol);
     e |= gp_result_num(&r, "L_err_max", emax);
     e |= gp_result_num(&r, "mesh_levels", tr.levels);
+    e |= num_or_null(&r, "observed_order_in_dx", tr.observed_order);
     e |= gp_result_word(&r, "integrator", gp_integrator_name(tr.integrator));
     e |= gp_result_num(&r, "rejected_steps", (double)tr.rejected);
   } else
     e |= gp_result_num(&r, "dt", tr.dt_used);
+  /* the forward-Euler limit of the paper scheme (the diffusion is implicit unless --explicit-diffusion) */
+  for (int k = 0; k < 2; k++) {
+    char by[64]; /* the term's name, without its formula */
+    snprintf(by, sizeof by, "%s", tr.dt_limit_by[k]);
+    char *paren = strstr(by, " (");
+    if (paren)
+      *paren = '\0';
+    e |= num_or_null(&r, k ? "dt_limit_final" : "dt_limit_initial", tr.dt_limit[k]);
+    e |= gp_result_word(&r, k ? "dt_limit_final_by" : "dt_limit_initial_by", by);
+  }
   e |= gp_result_num(&r, "seconds", tr.seconds);
   r.seconds = tr.seconds;
   snprintf(r.method, sizeof r.method, "%s",

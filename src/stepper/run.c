@@ -7,9 +7,11 @@
  * "Solving ODEs I", II.5 and II.10) or, when the density diffuses, the
  * additive ARK4(3)6L[2]SA with the diffusion implicit (stepper.c).  The P1 space discretisation is second
  * order, so L_h - L = C h^2 + O(h^4) and |L_h - L_{h/2}|/3 estimates the error
- * of L_{h/2} (Richardson; Hairer-Norsett-Wanner II.9).  The run is repeated on
- * meshes halved until that estimate is below tol at every output time; the
- * rows of the finest run are returned, with the estimate in L_err.
+ * of L_{h/2} (Richardson; Hairer-Norsett-Wanner II.9) once h is small enough
+ * for the h^2 term to dominate, which three levels check (the observed order,
+ * see gp_stepper_run).  The run is repeated on meshes halved until the
+ * estimate is below tol at every output time; the rows of the finest run are
+ * returned, with the estimate in L_err.
  */
 #include <math.h>
 #include <stdio.h>
@@ -23,6 +25,9 @@
 void gp_stepper_traj_init(gp_stepper_traj *tr) {
   memset(tr, 0, sizeof *tr);
   tr->dx_used = tr->dt_used = tr->tol = NAN;
+  tr->dt_limit[0] = tr->dt_limit[1] = NAN;
+  tr->observed_order = NAN;
+  tr->dt_limit_by[0] = tr->dt_limit_by[1] = "";
 }
 
 void gp_stepper_traj_free(gp_stepper_traj *tr) {
@@ -88,6 +93,7 @@ static int run_once(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj
     return st;
   }
   const gp_stepper_opts *ro = gp_stepper_options(s);
+  tr->dt_limit[0] = gp_stepper_dt_limit(s, &tr->dt_limit_by[0]);
   gp_stepper_state ss;
   st = gp_stepper_get(s, &ss);
   if (!st)
@@ -116,6 +122,7 @@ static int run_once(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj
       st = gp_error(GP_EINTR, "stopped by the snapshot writer at t = %g", ss.t);
   }
   gp_stepper_get(s, &ss);
+  tr->dt_limit[1] = gp_stepper_dt_limit(s, &tr->dt_limit_by[1]);
   tr->steps += ss.steps;
   tr->rejected += ss.rejected;
   tr->integrator = ro->integrator;
@@ -140,7 +147,13 @@ int gp_stepper_run(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj 
     tr->seconds = now() - t0;
     return st;
   }
-  /* accurate: mesh halving until the Richardson estimate meets tol */
+  /* accurate: mesh halving until the Richardson estimate meets tol.  Three
+   * levels at least, so that the order is observed, not assumed: with
+   * d0 = max |L_2h - L_4h| and d1 = max |L_h - L_2h| over the output rows,
+   * p = log2(d0/d1) clamped to [1, 2], and the error of L_h is estimated as
+   * |L_h - L_2h|/(2^p - 1): d1/3 when the second order is seen, up to d1 itself
+   * when the meshes are too coarse for it (e.g. S2 at tol 0.1, where assuming
+   * p = 2 on dx = 0.4, 0.2 under-estimated the error by 2.7x). */
   gp_stepper_opts lo = *o;
   double ell = m->part[0].ell;
   if (m->nparts == 2 && m->part[1].ell < ell)
@@ -148,12 +161,14 @@ int gp_stepper_run(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj 
   if (isnan(lo.tol))
     lo.tol = 1e-6 * m->L0;
   if (isnan(lo.dx))
-    lo.dx = fmin(0.4 * ell, m->L0 / 8.0);
-  gp_stepper_traj prev;
+    lo.dx = fmin(ell, m->L0 / 10.0);
+  gp_stepper_traj prev, prev2;
   gp_stepper_traj_init(&prev);
+  gp_stepper_traj_init(&prev2);
   st = run_once(m, &lo, &prev, NULL, NULL);
   tr->levels = 1;
   long steps = prev.steps, rem = prev.remeshes, rhs = prev.rhs_evals, rej = prev.rejected;
+  double d0 = NAN;
   for (int level = 1; !st && level < 12; level++) {
     lo.dx *= 0.5;
     if (snap && snap(NULL, -1.0, ud)) { /* a new level: the writer discards earlier snapshots */
@@ -169,26 +184,35 @@ int gp_stepper_run(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj 
     rhs += tr->rhs_evals;
     if (st && st != GP_EUNSTABLE)
       break;
-    double emax = 0;
     size_t nr = tr->n < prev.n ? tr->n : prev.n;
+    double d1 = 0;
+    for (size_t i = 0; i < nr; i++)
+      d1 = fmax(d1, fabs(tr->L[i] - prev.L[i]));
+    double p = 2.0;
+    if (isfinite(d0) && d1 > 0)
+      p = fmin(2.0, fmax(1.0, log2(d0 / d1)));
+    double div = exp2(p) - 1.0, emax = 0;
     for (size_t i = 0; i < nr; i++) {
-      tr->L_err[i] = fabs(tr->L[i] - prev.L[i]) / 3.0;
-      if (tr->L_err[i] > emax)
-        emax = tr->L_err[i];
+      tr->L_err[i] = fabs(tr->L[i] - prev.L[i]) / div;
+      emax = fmax(emax, tr->L_err[i]);
     }
+    tr->observed_order = isfinite(d0) && d1 > 0 ? log2(d0 / d1) : NAN;
     if (st)
       break;
-    if (emax <= lo.tol)
+    if (level >= 2 && emax <= lo.tol)
       break;
     if (level == 11) {
       st = gp_error(GP_ENOCONV, "the accurate scheme reached dx = %.3g with an estimated error %.3g in L above tol = %.3g",
                     lo.dx, emax, lo.tol);
       break;
     }
-    gp_stepper_traj tmp = prev;
+    d0 = d1;
+    gp_stepper_traj tmp = prev2;
+    prev2 = prev;
     prev = *tr;
     *tr = tmp;
   }
+  gp_stepper_traj_free(&prev2);
   gp_stepper_traj_free(&prev);
   tr->steps = steps;
   tr->rejected = rej;

@@ -68,6 +68,7 @@ check "t-end"         simulate sigma_b=0.5
 check "t-end"         simulate sigma_b=0.5 --t-end -1
 check "sigma_b"       simulate sigma_b=nan --t-end 1
 check "every"         simulate sigma_b=0.5 --t-end 10 --every 0
+check "integrator"    simulate sigma_b=0.5 --t-end 10 --scheme accurate --integrator rk4
 check "unknown scene" run nosuchscene
 check "t-end"         run S1 --t-end -5
 check "kapa"          sweep S1 --vary kapa=1:2:3 --quantity steady
