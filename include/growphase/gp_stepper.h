@@ -21,6 +21,7 @@
 #ifndef GP_STEPPER_H
 #define GP_STEPPER_H
 
+#include <signal.h>
 #include <stddef.h>
 
 #include "growphase/gp_model.h"
@@ -63,6 +64,8 @@ typedef struct gp_stepper_opts {
   gp_integrator integrator; /* accurate: time integrator (default AUTO) */
   double h_fixed;     /* accurate, ARK4 only: > 0 takes fixed steps of this size without error
                          control (for measuring the order in time); 0 (default) adaptive */
+  volatile sig_atomic_t *stop; /* if given and nonzero at an output time, gp_stepper_run stops there
+                                  with GP_EINTR, keeping the rows so far (for signal handlers) */
   int lapack;         /* 1: assemble, then LAPACK dptsv, in separate passes (the reference path,
                          kept for benchmarks and tests); 0 (default): the fused single-sweep
                          LDL^T solve, which gives the same velocities to rounding (~1e-15) */

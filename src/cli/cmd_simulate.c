@@ -267,7 +267,10 @@ int cmd_simulate(int argc, char **argv) {
   sa.sa_handler = on_sim_signal;
   sigaction(SIGINT, &sa, NULL);
   sigaction(SIGTERM, &sa, NULL);
-  st = gp_stepper_run(&m, &o, &tr, snapshot_or_signal, &fw);
+  /* the snapshot writer only with --fields: without it the accurate scheme's
+   * ark4 interpolates its rows instead of ending a step at every output time */
+  o.stop = &sim_signal;
+  st = gp_stepper_run(&m, &o, &tr, fields ? snapshot_or_signal : NULL, &fw);
   int interrupted = st == GP_EINTR && sim_signal;
   if (interrupted)
     st = GP_OK; /* keep what was computed: whole rows up to the last output time */

@@ -21,6 +21,7 @@
 
 #include "growphase/gp_status.h"
 #include "growphase/gp_stepper.h"
+#include "stepper/stepper_impl.h"
 
 void gp_stepper_traj_init(gp_stepper_traj *tr) {
   memset(tr, 0, sizeof *tr);
@@ -101,10 +102,20 @@ static int run_once(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj
   if (!st && snap && snap(s, 0.0, ud))
     st = gp_error(GP_EINTR, "stopped by the snapshot writer at t = 0");
   long nout = (long)ceil(ro->t_end / ro->every - 1e-9);
+  /* ark4 without field snapshots: steps chosen by the error control alone,
+   * the rows interpolated (cubic Hermite) instead of every output time
+   * ending a step (which made >= t_end/every steps per mesh level) */
+  const int dense = !snap && ro->scheme == GP_SCHEME_ACCURATE && ro->integrator == GP_INTEGRATOR_ARK4 && ro->h_fixed == 0;
   for (long k = 1; k <= nout && !st; k++) {
     double tk = k == nout ? ro->t_end : (double)k * ro->every;
-    st = gp_stepper_advance(s, tk);
-    int st2 = gp_stepper_get(s, &ss);
+    int st2;
+    if (dense) {
+      st = gp_stepper_advance_dense(s, tk, ro->t_end, &ss);
+      st2 = st == GP_EUNSTABLE ? gp_stepper_get(s, &ss) : GP_OK;
+    } else {
+      st = gp_stepper_advance(s, tk);
+      st2 = gp_stepper_get(s, &ss);
+    }
     if (st == GP_EUNSTABLE) {
       /* keep the last good state as the final row */
       tr->failed = 1;
@@ -120,6 +131,8 @@ static int run_once(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj
       st = traj_push(tr, &ss);
     if (!st && snap && snap(s, ss.t, ud))
       st = gp_error(GP_EINTR, "stopped by the snapshot writer at t = %g", ss.t);
+    if (!st && o->stop && *o->stop)
+      st = gp_error(GP_EINTR, "stopped at t = %g", ss.t);
   }
   gp_stepper_get(s, &ss);
   tr->dt_limit[1] = gp_stepper_dt_limit(s, &tr->dt_limit_by[1]);

@@ -689,6 +689,7 @@ int gp_stepper_init(gp_stepper *s, const gp_model *m, const gp_stepper_opts *o) 
   ode_free(s);
   s->rejected = 0;
   s->ark_k0 = 0;
+  s->hm_valid = 0;
   s->h = 0;
 
   /* Initial mesh: x in (-L0/2, L0/2) times lambda_init, left part first. */
@@ -1053,7 +1054,18 @@ static int ark_step(gp_stepper *s, double h, double atol, double *xn, double *cn
   return check_state(s, xn, act ? cn : s->c);
 }
 
-static int ark_advance(gp_stepper *s, double tgt) {
+/* End and interface nodes of the current mesh (the interface is the right end for one part). */
+static void ark_marks(const gp_stepper *s, const double *a, double out[3]) {
+  out[0] = a[0];
+  out[1] = a[s->nel_l];
+  out[2] = a[s->n - 1];
+}
+
+/* Steps until s->t >= tgt; no step goes beyond t_stop (tgt itself when
+ * `dense` is 0).  With `dense`, each accepted step also records the end and
+ * interface positions and velocities at both of its ends (s->hm_*), for the
+ * cubic Hermite interpolation of the output rows (ark_interp). */
+static int ark_advance_to(gp_stepper *s, double tgt, double t_stop, int dense) {
   if (!s->ark) {
     s->ark = malloc((size_t)(3 * ARK_S + 2) * (size_t)s->cap * sizeof(double));
     if (!s->ark)
@@ -1061,10 +1073,11 @@ static int ark_advance(gp_stepper *s, double tgt) {
     s->ark_k0 = 0;
   }
   const double hfix = s->o.h_fixed, atol = 1e-3 * s->o.tol;
+  double *kE0 = s->ark, *kI0 = s->ark + (size_t)(2 * ARK_S) * s->cap;
   if (!(s->h > 0))
     s->h = hfix > 0 ? hfix : 1e-3 * min_tau(&s->m);
   while (s->t < tgt - 1e-12 * (1.0 + fabs(tgt))) {
-    double h = s->h, rest = tgt - s->t;
+    double h = s->h, rest = t_stop - s->t;
     int last = h >= rest;
     if (last)
       h = rest;
@@ -1086,6 +1099,11 @@ static int ark_advance(gp_stepper *s, double tgt) {
       continue;
     }
     /* accept */
+    if (dense) {
+      s->hm_t0 = s->t;
+      ark_marks(s, s->x, s->hm_x0);
+      ark_marks(s, kE0, s->hm_v0); /* the first stage's rates: the velocity at the step's start */
+    }
     double *t = s->x;
     s->x = s->xo;
     s->xo = t;
@@ -1094,19 +1112,74 @@ static int ark_advance(gp_stepper *s, double tgt) {
       s->c = s->co;
       s->co = t;
     }
-    s->t = last ? tgt : s->t + h;
+    s->t = last ? t_stop : s->t + h;
     s->steps++;
     s->ark_k0 = 0;
     s->vvalid = 0;
     if (hfix == 0) {
       double fac = err > 0 ? fmin(4.0, fmax(0.2, 0.9 * pow(err, -0.25))) : 4.0;
-      /* a step shortened to land on tgt does not shrink the next one */
+      /* a step shortened to land on t_stop does not shrink the next one */
       s->h = last ? fmax(s->h, h * fac) : h * fac;
+    }
+    if (dense) {
+      /* the velocity at the step's end: the next step's first stage, on this mesh */
+      f = ark_rates(s, s->x, s->c, kE0, kI0);
+      if (f)
+        return gp_error(GP_EUNSTABLE, "the accurate scheme's state at t = %.9g has no velocity: %s", s->t,
+                        fault_text(f));
+      s->ark_k0 = 1;
+      s->hm_t1 = s->t;
+      ark_marks(s, s->x, s->hm_x1);
+      ark_marks(s, kE0, s->hm_v1);
+      s->hm_valid = 1;
     }
     if (needs_remesh(s)) {
       int st = remesh(s);
+      s->ark_k0 = 0;
       if (st)
         return st;
+    }
+  }
+  return GP_OK;
+}
+
+static int ark_advance(gp_stepper *s, double tgt) { return ark_advance_to(s, tgt, tgt, 0); }
+
+int gp_stepper_advance_dense(gp_stepper *s, double tgt, double t_stop, gp_stepper_state *st) {
+  if (!(s->o.scheme == GP_SCHEME_ACCURATE && s->o.integrator == GP_INTEGRATOR_ARK4 && s->o.h_fixed == 0))
+    return gp_error(GP_EINVAL, "dense output is for the accurate scheme's adaptive ark4 integrator only");
+  if (!(tgt <= t_stop))
+    return gp_error(GP_EINVAL, "dense output at t = %g beyond the stop time %g", tgt, t_stop);
+  int e = ark_advance_to(s, tgt, t_stop, 1);
+  if (s->ark_k0) { /* the velocity of the current state is the next step's first stage */
+    memcpy(s->v, s->ark, (size_t)s->n * sizeof(double));
+    s->vvalid = 1;
+  }
+  int e2 = gp_stepper_get(s, st);
+  if (e)
+    return e;
+  if (e2)
+    return e2;
+  if (s->t > tgt && s->hm_valid && s->hm_t0 <= tgt && tgt <= s->hm_t1) {
+    /* cubic Hermite in time through the step's two ends (positions and velocities):
+     * error O(h^4) in the positions, O(h^3) in the velocities */
+    double h = s->hm_t1 - s->hm_t0, th = (tgt - s->hm_t0) / h, th2 = th * th, th3 = th2 * th;
+    double h00 = 2 * th3 - 3 * th2 + 1, h10 = th3 - 2 * th2 + th, h01 = -2 * th3 + 3 * th2, h11 = th3 - th2;
+    double d00 = (6 * th2 - 6 * th) / h, d10 = 3 * th2 - 4 * th + 1, d01 = (-6 * th2 + 6 * th) / h, d11 = 3 * th2 - 2 * th;
+    double xm[3], vm[3];
+    for (int k = 0; k < 3; k++) {
+      xm[k] = h00 * s->hm_x0[k] + h * h10 * s->hm_v0[k] + h01 * s->hm_x1[k] + h * h11 * s->hm_v1[k];
+      vm[k] = d00 * s->hm_x0[k] + d10 * s->hm_v0[k] + d01 * s->hm_x1[k] + d11 * s->hm_v1[k];
+    }
+    st->t = tgt;
+    st->L = xm[2] - xm[0];
+    st->dLdt = vm[2] - vm[0];
+    if (s->m.nparts == 2) {
+      st->L_l = xm[1] - xm[0];
+      st->L_r = xm[2] - xm[1];
+    } else {
+      st->L_l = st->L;
+      st->L_r = 0;
     }
   }
   return GP_OK;

@@ -40,7 +40,17 @@ struct gp_stepper {
    * content rate), kI[6] (cap each: diffusion) and the stage state (2 cap) */
   double *ark;
   int ark_k0;          /* the first stage's rates are those of the current state */
+  /* dense output: the last accepted step's two ends, at the left end, interface, right end */
+  double hm_t0, hm_t1, hm_x0[3], hm_v0[3], hm_x1[3], hm_v1[3];
+  int hm_valid;
   int fault;           /* last rhs fault: 0 none, 1 lambda <= 0, 2 not finite, 3 rho < 0 */
 };
+
+/* Advance the accurate scheme's adaptive ark4 integrator until its time is at
+ * least tgt, its steps no longer than to t_stop (the run's end), and fill st
+ * with the current state, its t, L, dLdt, L_l, L_r interpolated at tgt
+ * (cubic Hermite through the last step).  The stepper's own time may then be
+ * beyond tgt: for whole runs without field snapshots (run.c). */
+int gp_stepper_advance_dense(gp_stepper *s, double tgt, double t_stop, gp_stepper_state *st);
 
 #endif

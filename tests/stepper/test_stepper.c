@@ -628,7 +628,50 @@ static double ark_L(const gp_model *m, double dx, double T, gp_integrator integ,
   return st.L;
 }
 
+static int snap_nothing(gp_stepper *s, double t, void *ud) {
+  (void)s;
+  (void)t;
+  (void)ud;
+  return 0;
+}
+
+/* Dense output: without a snapshot writer, ark4's rows are interpolated (cubic
+ * Hermite) between steps chosen by the error control alone; with one, every
+ * output time ends a step.  The two trajectories must agree to well within
+ * tol at every row, against the Chebyshev reference too. */
+static void ark_dense(void) {
+  const char *a[] = {"zeta=2", "kappa=1", NULL};
+  gp_model m = model(a);
+  gp_stepper_traj t1, t2;
+  gp_stepper_opts o;
+  gp_stepper_opts_init(&o);
+  o.scheme = GP_SCHEME_ACCURATE;
+  o.t_end = 20;
+  o.every = 0.05;
+  o.tol = 1e-5;
+  gp_stepper_traj_init(&t1);
+  gp_stepper_traj_init(&t2);
+  int e1 = gp_stepper_run(&m, &o, &t1, NULL, NULL);
+  int e2 = gp_stepper_run(&m, &o, &t2, snap_nothing, NULL);
+  check_true("S1 accurate runs, dense rows and stepped rows", !e1 && !e2 && t1.n == t2.n && t1.n == 401);
+  double dmax = 0, vmax = 0;
+  for (size_t i = 0; i < t1.n && i < t2.n; i++) {
+    dmax = fmax(dmax, fabs(t1.L[i] - t2.L[i]));
+    vmax = fmax(vmax, fabs(t1.dLdt[i] - t2.dLdt[i]));
+  }
+  printf("note: S1 tol 1e-5, 400 rows: dense %ld steps, stepped %ld steps; max |L| difference %.3g, |dL/dt| %.3g\n",
+         t1.steps, t2.steps, dmax, vmax);
+  check("dense vs stepped rows: max |L difference| (tol 1e-5)", dmax, 0.0, 1e-6);
+  check("dense vs stepped rows: max |dL/dt difference|", vmax, 0.0, 1e-5);
+  check_true("dense output takes fewer steps", t1.steps < t2.steps);
+  check("dense rows: L(5) vs Eulerian Chebyshev (tol 1e-5)", L_at(&t1, 5), REF_S1[0], 1e-5);
+  check("dense rows: L(10) vs Eulerian Chebyshev (tol 1e-5)", L_at(&t1, 10), REF_S1[1], 1e-5);
+  gp_stepper_traj_free(&t1);
+  gp_stepper_traj_free(&t2);
+}
+
 static void t_ark(void) {
+  ark_dense();
   const double *ae, *ai, *b, *bh;
   int S = gp_stepper_ark_tableau(&ae, &ai, &b, &bh);
   double c[16], worst = 0, worst_h = 0;
