@@ -100,6 +100,7 @@ typedef struct gp_stepper_state {
   int nodes;
   long steps, remeshes, rhs_evals;
   long rejected;       /* accurate scheme: rejected trial steps */
+  long retaken;        /* accurate scheme: steps retaken shorter so as to remesh when the largest element reaches dx */
 } gp_stepper_state;
 int gp_stepper_get(gp_stepper *s, gp_stepper_state *st);
 /* Copy the nodal fields (each array of length >= nodes; NULL to skip):
@@ -123,6 +124,7 @@ typedef struct gp_stepper_traj {
   double observed_order; /* accurate: log2 of the ratio of the last two level differences (2 expected), NAN if unknown */
   gp_integrator integrator; /* accurate: the integrator used (AUTO resolved) */
   long rejected;       /* accurate: rejected steps (error too large or a fault in a trial stage) */
+  long retaken;        /* accurate: steps retaken shorter to remesh on time (see gp_stepper_state) */
   double seconds;
   double dt_limit[2];  /* forward-Euler stability limit (gp_stepper_dt_limit) of the initial and the final state */
   const char *dt_limit_by[2]; /* the term that sets each (a static string) */

@@ -387,6 +387,7 @@ int cmd_simulate(int argc, char **argv) {
     e |= num_or_null(&r, "observed_order_in_dx", tr.observed_order);
     e |= gp_result_word(&r, "integrator", gp_integrator_name(tr.integrator));
     e |= gp_result_num(&r, "rejected_steps", (double)tr.rejected);
+    e |= gp_result_num(&r, "steps_retaken_to_remesh", (double)tr.retaken);
   } else
     e |= gp_result_num(&r, "dt", tr.dt_used);
   /* the forward-Euler limit of the paper scheme (the diffusion is implicit unless --explicit-diffusion) */

@@ -103,9 +103,13 @@ static int run_once(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj
     st = gp_error(GP_EINTR, "stopped by the snapshot writer at t = 0");
   long nout = (long)ceil(ro->t_end / ro->every - 1e-9);
   /* ark4 without field snapshots: steps chosen by the error control alone,
-   * the rows interpolated (cubic Hermite) instead of every output time
-   * ending a step (which made >= t_end/every steps per mesh level) */
-  const int dense = !snap && ro->scheme == GP_SCHEME_ACCURATE && ro->integrator == GP_INTEGRATOR_ARK4 && ro->h_fixed == 0;
+   * the rows interpolated (cubic Hermite) instead of every output time ending
+   * a step (which made >= t_end/every steps per level).  Not for rk8pd: the
+   * cubic's error goes as h^4, and rk8pd's steps grow as tol^(1/8), so the
+   * rows would be off by ~sqrt(tol) (3.6e-5 at tol 1e-6 on imposed-determinate);
+   * ark4's steps grow as tol^(1/4), which keeps the cubic at the level of tol. */
+  const int dense = !snap && ro->scheme == GP_SCHEME_ACCURATE && ro->integrator == GP_INTEGRATOR_ARK4 &&
+                    ro->h_fixed == 0;
   for (long k = 1; k <= nout && !st; k++) {
     double tk = k == nout ? ro->t_end : (double)k * ro->every;
     int st2;
@@ -138,6 +142,7 @@ static int run_once(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj
   tr->dt_limit[1] = gp_stepper_dt_limit(s, &tr->dt_limit_by[1]);
   tr->steps += ss.steps;
   tr->rejected += ss.rejected;
+  tr->retaken += ss.retaken;
   tr->integrator = ro->integrator;
   tr->remeshes += ss.remeshes;
   tr->rhs_evals += ss.rhs_evals;
@@ -180,7 +185,7 @@ int gp_stepper_run(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj 
   gp_stepper_traj_init(&prev2);
   st = run_once(m, &lo, &prev, NULL, NULL);
   tr->levels = 1;
-  long steps = prev.steps, rem = prev.remeshes, rhs = prev.rhs_evals, rej = prev.rejected;
+  long steps = prev.steps, rem = prev.remeshes, rhs = prev.rhs_evals, rej = prev.rejected, ret = prev.retaken;
   double d0 = NAN;
   for (int level = 1; !st && level < 12; level++) {
     lo.dx *= 0.5;
@@ -193,6 +198,7 @@ int gp_stepper_run(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj 
     tr->levels = level + 1;
     steps += tr->steps;
     rej += tr->rejected;
+    ret += tr->retaken;
     rem += tr->remeshes;
     rhs += tr->rhs_evals;
     if (st && st != GP_EUNSTABLE)
@@ -229,6 +235,7 @@ int gp_stepper_run(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj 
   gp_stepper_traj_free(&prev);
   tr->steps = steps;
   tr->rejected = rej;
+  tr->retaken = ret;
   tr->remeshes = rem;
   tr->rhs_evals = rhs;
   tr->seconds = now() - t0;

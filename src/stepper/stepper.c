@@ -551,6 +551,42 @@ static int remesh(gp_stepper *s) {
   return GP_OK;
 }
 
+static double max_element(int n, const double *x) {
+  double m = 0;
+  for (int k = 0; k < n - 1; k++) {
+    double d = x[k + 1] - x[k];
+    m = d > m ? d : m;
+  }
+  return m;
+}
+
+/* The accurate scheme remeshes when the largest element reaches dx, located in
+ * time to within GP_REMESH_LOCATE dx: a step that overshoots further is
+ * retaken shorter (its length from the linear growth of the largest element
+ * over the step).  Without this the remeshing instant, and with it an O(dx^2)
+ * transfer error, depended on the step sequence: imposed-threshold's L(200)
+ * moved by 3e-4 at dx = 0.125 between 36 long steps and 1004 short ones, so
+ * the mesh-halving estimate could not converge below that. */
+#define GP_REMESH_LOCATE 1e-4
+static double remesh_shorten(double dx, double before, double after) {
+  if (!(after > dx * (1.0 + GP_REMESH_LOCATE)) || !(before < dx))
+    return 1.0;
+  double f = (dx * (1.0 + 0.5 * GP_REMESH_LOCATE) - before) / (after - before);
+  return f < 0.02 ? 0.02 : f > 0.98 ? 0.98 : f;
+}
+
+/* After an accepted step of length h in which the largest element went from
+ * `before` to `after`: the next step, no longer than the linear prediction of
+ * when it reaches the remeshing size (so that steps land on the remeshing
+ * instead of overshooting it and being retaken). */
+static double remesh_cap(double h_next, double h, double dx, double before, double after) {
+  double g = (after - before) / h;
+  if (!(g > 0) || !(after < dx))
+    return h_next;
+  double hc = (dx * (1.0 + 0.5 * GP_REMESH_LOCATE) - after) / g;
+  return hc < h_next ? hc : h_next;
+}
+
 static int needs_remesh(const gp_stepper *s) {
   double lim = s->o.dx;
   for (int k = 0; k < s->n - 1; k++)
@@ -688,6 +724,7 @@ int gp_stepper_init(gp_stepper *s, const gp_model *m, const gp_stepper_opts *o) 
   s->vvalid = 0;
   ode_free(s);
   s->rejected = 0;
+  s->retaken = 0;
   s->ark_k0 = 0;
   s->hm_valid = 0;
   s->h = 0;
@@ -877,7 +914,18 @@ static void ode_unpack(gp_stepper *s) {
     memcpy(s->c, s->y + n, (size_t)n * sizeof(double));
 }
 
-static int accurate_advance(gp_stepper *s, double tgt) {
+/* End and interface nodes of the current mesh (the interface is the right end for one part). */
+static void marks_of(const gp_stepper *s, const double *a, double out[3]) {
+  out[0] = a[0];
+  out[1] = a[s->nel_l];
+  out[2] = a[s->n - 1];
+}
+
+/* rk8pd steps until s->t >= tgt, none beyond t_stop (tgt itself when `dense`
+ * is 0); with `dense`, each step's two ends are recorded for ark_interp's
+ * Hermite rows (the velocity at each step's end: one solve more per step,
+ * 1/13 of the step's). */
+static int accurate_advance_to(gp_stepper *s, double tgt, double t_stop, int dense) {
   if (!s->ge) {
     int st = ode_setup(s);
     if (st)
@@ -885,13 +933,37 @@ static int accurate_advance(gp_stepper *s, double tgt) {
   }
   while (s->t < tgt) {
     double t = s->t;
-    int st = gsl_odeiv2_evolve_apply(s->ge, s->gc, s->gs, &s->sys, &t, tgt, &s->h, s->y);
+    if (dense) {
+      if (!s->vvalid) {
+        int f = solve_velocity(s, s->x, s->c, s->v);
+        if (f)
+          return gp_error(GP_EUNSTABLE, "the state at t = %.9g has no velocity: %s", s->t, fault_text(f));
+        s->vvalid = 1;
+      }
+      s->hm_t0 = s->t;
+      marks_of(s, s->x, s->hm_x0);
+      marks_of(s, s->v, s->hm_v0);
+    }
+    double dmax0 = max_element(s->n, s->x);
+    int st = gsl_odeiv2_evolve_apply(s->ge, s->gc, s->gs, &s->sys, &t, t_stop, &s->h, s->y);
     if (st != GSL_SUCCESS || !(s->h > 1e-14 * (1.0 + fabs(t)))) {
       return gp_error(GP_EUNSTABLE,
                       "the accurate scheme failed at t = %.9g (last good time): %s; step size %.3g; the state is "
                       "the last good one",
                       s->t, s->fault ? fault_text(s->fault) : "the integrator could not take a step", s->h);
     }
+    double shorten = remesh_shorten(s->o.dx, dmax0, max_element(s->n, s->y));
+    if (shorten < 1.0) { /* overshot the remeshing size: retake the step shorter from the last state */
+      s->h = (t - s->t) * shorten;
+      memcpy(s->y, s->x, (size_t)s->n * sizeof(double));
+      if (s->active)
+        memcpy(s->y + s->n, s->c, (size_t)s->n * sizeof(double));
+      gsl_odeiv2_evolve_reset(s->ge);
+      gsl_odeiv2_step_reset(s->gs);
+      s->retaken++;
+      continue;
+    }
+    s->h = remesh_cap(s->h, t - s->t, s->o.dx, dmax0, max_element(s->n, s->y));
     s->t = t;
     s->steps++;
     ode_unpack(s);
@@ -900,6 +972,17 @@ static int accurate_advance(gp_stepper *s, double tgt) {
       return gp_error(GP_EUNSTABLE, "the accurate scheme's state became invalid at t = %.9g: %s", s->t,
                       fault_text(f));
     s->vvalid = 0;
+    if (dense) {
+      f = solve_velocity(s, s->x, s->c, s->v);
+      if (f)
+        return gp_error(GP_EUNSTABLE, "the accurate scheme's state at t = %.9g has no velocity: %s", s->t,
+                        fault_text(f));
+      s->vvalid = 1;
+      s->hm_t1 = s->t;
+      marks_of(s, s->x, s->hm_x1);
+      marks_of(s, s->v, s->hm_v1);
+      s->hm_valid = 1;
+    }
     if (needs_remesh(s)) {
       if ((st = remesh(s)))
         return st;
@@ -909,6 +992,8 @@ static int accurate_advance(gp_stepper *s, double tgt) {
   }
   return GP_OK;
 }
+
+static int accurate_advance(gp_stepper *s, double tgt) { return accurate_advance_to(s, tgt, tgt, 0); }
 
 /* ---- accurate scheme, ARK4: diffusion implicit, the rest explicit -------- */
 /*
@@ -1054,13 +1139,6 @@ static int ark_step(gp_stepper *s, double h, double atol, double *xn, double *cn
   return check_state(s, xn, act ? cn : s->c);
 }
 
-/* End and interface nodes of the current mesh (the interface is the right end for one part). */
-static void ark_marks(const gp_stepper *s, const double *a, double out[3]) {
-  out[0] = a[0];
-  out[1] = a[s->nel_l];
-  out[2] = a[s->n - 1];
-}
-
 /* Steps until s->t >= tgt; no step goes beyond t_stop (tgt itself when
  * `dense` is 0).  With `dense`, each accepted step also records the end and
  * interface positions and velocities at both of its ends (s->hm_*), for the
@@ -1098,11 +1176,18 @@ static int ark_advance_to(gp_stepper *s, double tgt, double t_stop, int dense) {
                         s->t, f ? fault_text(f) : "the error estimate stays above tol", s->h);
       continue;
     }
+    const double dm0 = max_element(s->n, s->x), dm1 = max_element(s->n, s->xo);
+    double shorten = hfix > 0 ? 1.0 : remesh_shorten(s->o.dx, dm0, dm1);
+    if (shorten < 1.0) { /* overshot the remeshing size: retake the step shorter */
+      s->h = h * shorten;
+      s->retaken++;
+      continue;
+    }
     /* accept */
     if (dense) {
       s->hm_t0 = s->t;
-      ark_marks(s, s->x, s->hm_x0);
-      ark_marks(s, kE0, s->hm_v0); /* the first stage's rates: the velocity at the step's start */
+      marks_of(s, s->x, s->hm_x0);
+      marks_of(s, kE0, s->hm_v0); /* the first stage's rates: the velocity at the step's start */
     }
     double *t = s->x;
     s->x = s->xo;
@@ -1120,6 +1205,7 @@ static int ark_advance_to(gp_stepper *s, double tgt, double t_stop, int dense) {
       double fac = err > 0 ? fmin(4.0, fmax(0.2, 0.9 * pow(err, -0.25))) : 4.0;
       /* a step shortened to land on t_stop does not shrink the next one */
       s->h = last ? fmax(s->h, h * fac) : h * fac;
+      s->h = remesh_cap(s->h, h, s->o.dx, dm0, dm1);
     }
     if (dense) {
       /* the velocity at the step's end: the next step's first stage, on this mesh */
@@ -1129,8 +1215,8 @@ static int ark_advance_to(gp_stepper *s, double tgt, double t_stop, int dense) {
                         fault_text(f));
       s->ark_k0 = 1;
       s->hm_t1 = s->t;
-      ark_marks(s, s->x, s->hm_x1);
-      ark_marks(s, kE0, s->hm_v1);
+      marks_of(s, s->x, s->hm_x1);
+      marks_of(s, kE0, s->hm_v1);
       s->hm_valid = 1;
     }
     if (needs_remesh(s)) {
@@ -1146,12 +1232,14 @@ static int ark_advance_to(gp_stepper *s, double tgt, double t_stop, int dense) {
 static int ark_advance(gp_stepper *s, double tgt) { return ark_advance_to(s, tgt, tgt, 0); }
 
 int gp_stepper_advance_dense(gp_stepper *s, double tgt, double t_stop, gp_stepper_state *st) {
-  if (!(s->o.scheme == GP_SCHEME_ACCURATE && s->o.integrator == GP_INTEGRATOR_ARK4 && s->o.h_fixed == 0))
-    return gp_error(GP_EINVAL, "dense output is for the accurate scheme's adaptive ark4 integrator only");
+  if (!(s->o.scheme == GP_SCHEME_ACCURATE && s->o.h_fixed == 0))
+    return gp_error(GP_EINVAL, "dense output is for the accurate scheme's adaptive steps only");
+  /* (run.c uses it with ark4 only: see there why not with rk8pd) */
   if (!(tgt <= t_stop))
     return gp_error(GP_EINVAL, "dense output at t = %g beyond the stop time %g", tgt, t_stop);
-  int e = ark_advance_to(s, tgt, t_stop, 1);
-  if (s->ark_k0) { /* the velocity of the current state is the next step's first stage */
+  int ark = s->o.integrator == GP_INTEGRATOR_ARK4;
+  int e = ark ? ark_advance_to(s, tgt, t_stop, 1) : accurate_advance_to(s, tgt, t_stop, 1);
+  if (ark && s->ark_k0) { /* the velocity of the current state is the next step's first stage */
     memcpy(s->v, s->ark, (size_t)s->n * sizeof(double));
     s->vvalid = 1;
   }
@@ -1251,6 +1339,7 @@ int gp_stepper_get(gp_stepper *s, gp_stepper_state *st) {
   st->remeshes = s->remeshes;
   st->rhs_evals = s->rhs_evals;
   st->rejected = s->rejected + (s->ge ? (long)s->ge->failed_steps : 0);
+  st->retaken = s->retaken;
   return GP_OK;
 }
 

@@ -36,6 +36,7 @@ struct gp_stepper {
   gsl_odeiv2_system sys;
   double h;
   long rejected;       /* accurate: rejected trial steps */
+  long retaken;        /* accurate: steps retaken shorter to remesh when the largest element reaches dx */
   /* accurate, ARK4: stage rates kE[6] (2 cap each: velocity, then explicit
    * content rate), kI[6] (cap each: diffusion) and the stage state (2 cap) */
   double *ark;

@@ -670,7 +670,42 @@ static void ark_dense(void) {
   gp_stepper_traj_free(&t2);
 }
 
+/* The accurate scheme's result must not depend on where the output times cut
+ * its steps: remeshing happens when the largest element reaches dx, located in
+ * time (stepper.c, remesh_shorten).  imposed-threshold to t = 200 on one mesh
+ * (dx = 0.125, no halving), rk8pd at tol 1e-7: one target against 1000 targets.
+ * Before the remeshing was located the two differed by 2.9e-4; now ~1e-8. */
+static void remesh_located(void) {
+  const char *a[] = {"sigma_b=1", NULL};
+  gp_model m = model(a);
+  double L[2];
+  long steps[2];
+  for (int k = 0; k < 2; k++) {
+    gp_stepper_opts o;
+    gp_stepper_opts_init(&o);
+    o.scheme = GP_SCHEME_ACCURATE;
+    o.tol = 1e-7;
+    o.dx = 0.125;
+    o.t_end = 200;
+    long cap;
+    gp_stepper_nodes_needed(&m, &o, &cap);
+    gp_stepper *s = gp_stepper_alloc((int)cap);
+    gp_stepper_init(s, &m, &o);
+    int nt = k ? 1000 : 1;
+    for (int j = 1; j <= nt; j++)
+      gp_stepper_advance(s, 200.0 * j / nt);
+    gp_stepper_state st;
+    gp_stepper_get(s, &st);
+    L[k] = st.L;
+    steps[k] = st.steps;
+    gp_stepper_free(s);
+  }
+  printf("note: imposed-threshold L(200), dx 0.125: %ld steps %.12f, %ld steps %.12f\n", steps[0], L[0], steps[1], L[1]);
+  check("accurate scheme: L(200) independent of the output times (one vs 1000 targets)", L[0], L[1], 1e-6);
+}
+
 static void t_ark(void) {
+  remesh_located();
   ark_dense();
   const double *ae, *ai, *b, *bh;
   int S = gp_stepper_ark_tableau(&ae, &ai, &b, &bh);
