@@ -13,18 +13,32 @@ Scene imposed-determinate (sigma_b = 0.5) to t = 20, issue 4 "Speed":
      --json: the time loop alone, as for FEniCS) are shown.
 Medians over --repeats runs; nothing is asserted (a benchmark, not a test).
 
+With --scenes all|LIST (comma-separated scene names of data/scenes), instead,
+one row per scene to --t-end (default 20), the same scheme on both sides:
+`bench/fenics_peer.py --scene SCENE` (its time loop, median of --fenics-repeats)
+against `growphase simulate SCENE --t-end T --json` (whole process and the
+library's "seconds", medians of --repeats, interleaved with the FEniCS runs),
+both ratios and |L_growphase - L_FEniCS| (and |L_l| for two parts); for the
+active scenes also |L| of one FEniCS run with its natural consistent-mass
+density forms (--density-mass consistent; --no-natural skips it), a
+different discretisation, to show how far that is from the scheme.
+
 usage: bench_fenics.py GROWPHASE [--repeats N] [--fenics-repeats K] [--csv OUT.csv]
-  --csv: also write FEniCS's trajectory (t, L) there
+                       [--scenes all|LIST [--t-end T] [--no-natural]]
+  --csv: also write FEniCS's trajectory (t, L) there (imposed-determinate section only)
   (data/figures/fenics_imposed_determinate.csv is the committed one).
 Needs Debian's python3-dolfin for /usr/bin/python3; without it, says so and exits 0.
 """
 import argparse
+import atexit
 import json
 import os
 import re
+import shutil
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 
 REF = 14.9809793554871
@@ -35,6 +49,9 @@ ap.add_argument("growphase")
 ap.add_argument("--repeats", type=int, default=11)
 ap.add_argument("--fenics-repeats", type=int, default=3)
 ap.add_argument("--csv", default=None)
+ap.add_argument("--scenes", default=None, help="all, or a comma-separated list of scenes: the per-scene table")
+ap.add_argument("--t-end", type=float, default=20.0, help="end time of the per-scene runs")
+ap.add_argument("--no-natural", action="store_true", help="per-scene table: skip the consistent-mass FEniCS run")
 a = ap.parse_args()
 
 probe = subprocess.run(["/usr/bin/python3", "-c", "import dolfin"], capture_output=True, text=True)
@@ -44,22 +61,30 @@ if probe.returncode != 0:
     sys.exit(0)
 
 
-def fenics_once(csv):
-    cmd = ["/usr/bin/python3", os.path.join(HERE, "fenics_peer.py")]
+PEER = os.path.join(HERE, "fenics_peer.py")
+SCRATCH = tempfile.mkdtemp(prefix="bench_fenics-")
+atexit.register(shutil.rmtree, SCRATCH, True)
+
+
+def fenics_once(csv, args=()):
+    cmd = ["/usr/bin/python3", PEER] + list(args)
     if csv:
-        cmd += ["--out", csv]
-    r = subprocess.run(cmd, capture_output=True, text=True, check=True)
-    L = float(re.search(r"^L\(20\) = (\S+)", r.stdout, re.M).group(1))
+        cmd += ["--out", os.path.abspath(csv)]
+    # in a scratch directory: dolfin writes jitfailure-* directories into the working one
+    r = subprocess.run(cmd, capture_output=True, text=True, check=True, cwd=SCRATCH)
+    L = float(re.search(r"^L\([^)]*\) = (\S+)", r.stdout, re.M).group(1))
     loop = float(re.search(r"time loop = (\S+) s", r.stdout).group(1))
     sps = float(re.search(r"steps/s = (\S+)", r.stdout).group(1))
     return L, loop, sps, r.stdout
 
 
-def gp_once(args):
+def gp_once(args, full=False):
     t0 = time.perf_counter()
     r = subprocess.run([a.growphase, "simulate"] + args + ["--json"], capture_output=True, text=True, check=True)
     wall = time.perf_counter() - t0
     out = json.loads(r.stdout)["outputs"]
+    if full:
+        return out, wall
     return out["L_final"], wall, out["seconds"], out.get("steps")
 
 
@@ -67,6 +92,58 @@ def gp_median(args):
     rows = [gp_once(args) for _ in range(a.repeats)]
     return rows[0][0], statistics.median(r[1] for r in rows), statistics.median(r[2] for r in rows), rows[0][3]
 
+
+def scenes_table():
+    if a.scenes == "all":
+        names = subprocess.run(["/usr/bin/python3", PEER, "--list"], capture_output=True, text=True,
+                               check=True).stdout.split()
+    else:
+        names = [n for n in a.scenes.split(",") if n]
+    T = a.t_end
+    tt = "%g" % T
+    per = max(1, a.repeats // a.fenics_repeats)
+    print("per-scene: bench/fenics_peer.py --scene S --t-end %s (FEniCS time loop, median of %d) against"
+          % (tt, a.fenics_repeats))
+    print("`%s simulate S --t-end %s --json` (whole process and library loop, medians of %d, interleaved);"
+          % (a.growphase, tt, per * a.fenics_repeats))
+    print("same scheme on both sides: paper, dt = 1e-2 tau_min, dx <= 5e-2 ell_min\n")
+    hdr = ("scene", "steps", "nodes", "FEniCS s", "gp proc s", "gp loop s", "F/proc", "F/loop", "|dL|", "|dL_l|",
+           "|dL| natural")
+    fmt = "%-22s %6s %6s %9s %10s %10s %7s %8s %9s %9s %12s"
+    print(fmt % hdr)
+    t_start = time.perf_counter()
+    for sc in names:
+        fen, walls, secs = [], [], []
+        gout = None
+        for _ in range(a.fenics_repeats):
+            fen.append(fenics_once(None, ["--scene", sc, "--t-end", tt]))
+            for _ in range(per):
+                o, w = gp_once([sc, "--t-end", tt], full=True)
+                gout = o
+                walls.append(w)
+                secs.append(o["seconds"])
+        fL = fen[0][0]
+        m = re.search(r"^L_l\([^)]*\) = ([^,\s]+)", fen[0][3], re.M)
+        dLl = "%.2g" % abs(float(m.group(1)) - gout["L_l_final"]) if m and "L_l_final" in gout else "-"
+        nodes = re.search(r"(\d+) nodes at the end", fen[0][3]).group(1)
+        nat = "-"
+        if not a.no_natural and "(active:" in fen[0][3]:
+            nat = "%.3g" % abs(fenics_once(None, ["--scene", sc, "--t-end", tt, "--density-mass", "consistent"])[0]
+                               - gout["L_final"])
+        fl = statistics.median(f[1] for f in fen)
+        gw, gs = statistics.median(walls), statistics.median(secs)
+        print(fmt % (sc, gout.get("steps"), nodes, "%.4f" % fl, "%.5f" % gw, "%.5f" % gs, "%.1f" % (fl / gw),
+                     "%.0f" % (fl / gs), "%.2g" % abs(gout["L_final"] - fL), dLl, nat), flush=True)
+    print("\nF/proc = FEniCS loop / growphase whole process; F/loop = FEniCS loop / growphase library loop;")
+    print("|dL| = |L_growphase(T) - L_FEniCS(T)|, the same discrete scheme (rounding only); |dL| natural: FEniCS")
+    print("with its consistent-mass density forms (fenics_peer.py --density-mass consistent), another")
+    print("discretisation of the same model (differs by O(dx^2)).  Bench wall time %.0f s." %
+          (time.perf_counter() - t_start))
+
+
+if a.scenes:
+    scenes_table()
+    sys.exit(0)
 
 base = ["sigma_b=0.5", "--t-end", "20"]
 # interleave: FEniCS, growphase, FEniCS, growphase, ... so that a change in

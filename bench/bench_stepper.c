@@ -87,8 +87,9 @@ static void node_steps(const char *name, const gp_model *m, int reps) {
 }
 
 /* Time to accuracy in L(20): the paper scheme over dt, the accurate scheme
- * over tol (with the density: both integrators, rk8pd only to 1e-4, beyond
- * which it takes minutes), errors against the Chebyshev-DOP853 reference. */
+ * over tol with both integrators (with the density rk8pd only to 1e-4, beyond
+ * which it takes minutes), errors against the Chebyshev-DOP853 reference.
+ * Rows every 1 (20 rows): few outputs, where rk8pd's long steps are not cut. */
 static void one(const char *label, const gp_model *m, double ref, gp_stepper_opts *o) {
   o->t_end = 20;
   gp_stepper_traj tr;
@@ -121,14 +122,14 @@ static void time_to_accuracy(const char *name, const gp_model *m, double ref, in
     one("paper", m, ref, &o);
   }
   const double tols[5] = {1e-2, 1e-3, 1e-4, 1e-5, 1e-6};
-  for (int it = 0; it < (active ? 2 : 1); it++)
+  for (int it = 0; it < 2; it++)
     for (int k = 0; k < 5; k++) {
-      if (it == 1 && tols[k] < 1e-4)
+      if (active && it == 1 && tols[k] < 1e-4)
         continue;
       gp_stepper_opts o;
       gp_stepper_opts_init(&o);
       o.scheme = GP_SCHEME_ACCURATE;
-      o.integrator = active && it == 0 ? GP_INTEGRATOR_ARK4 : GP_INTEGRATOR_RK8PD;
+      o.integrator = it == 0 ? GP_INTEGRATOR_ARK4 : GP_INTEGRATOR_RK8PD;
       o.every = 1;
       o.tol = tols[k];
       char label[32];

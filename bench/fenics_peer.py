@@ -14,25 +14,30 @@ Weak form on the current mesh, P1 for u and v (the stress condition is natural):
     int eta v' w' + gamma v w = sigma_b (w(x_r) - w(x_l)) - int E u' w' + int zeta f(rho) w'.
 E, eta, gamma are DG0 functions (piecewise constant: two parts for the two-part
 scenes, whose interface is a mesh node through every remeshing).  The active
-term is integrated by the vertex quadrature rule, so it is h_e w'_e times the
-mean of the nodal f, as in growphase (src/stepper/stepper.c).
+term is integrated by the vertex quadrature rule (dx(scheme="vertex")), so it
+is h_e w'_e times the mean of the nodal f(rho_i), as in growphase
+(src/stepper/stepper.c).
 
 Density (active scenes): a P1 function rho on the same moving mesh.  The
 density equation D_t rho = -rho v_x + kappa rho (1 - rho/rho0) + D rho_xx, on a
 mesh moving with the material, is d/dt int rho w = int kappa rho (1 - rho/rho0) w
-- int D rho' w' for a test function w carried by the nodes.  With the vertex
-quadrature (a lumped, diagonal mass: int rho w -> M_i rho_i with M_i the dual
-cell length, i.e. the nodal cell content c_i = rho_i M_i of growphase) and the
-default --density-mass lumped, one step is
-    b_i = int_vertex (rho + dt kappa rho (1 - rho/rho0)) w_i     on the old mesh,
-    (M + dt K) rho_new = b                                        on the new mesh,
-with rho = rho0 (rho_bc) at the two end nodes by a DirichletBC when D > 0:
-explicit turnover, backward-Euler diffusion, the same discrete scheme as
-`growphase simulate` (the dilution by the motion is exact: M_i follows the nodes).
+- int D rho' w' for a test function w carried by the nodes.  With the lumped
+mass (--density-mass lumped, the default): int rho w_i -> M_i rho_i, M_i = int w_i
+the dual-cell length (the row sums of the P1 mass matrix, assembled as the P1
+mass form's action on 1), i.e. growphase's nodal cell content c_i = rho_i M_i,
+and the turnover under the same vertex rule, one step is
+    b_i = M_i (rho_i + dt kappa rho_i (1 - rho_i/rho0))   on the old mesh,
+    (M + dt K) rho_new = b                                on the new mesh,
+K the assembled P1 stiffness D int rho' w', with rho = rho_bc (rho0) at the end
+nodes by a DirichletBC when D > 0: explicit turnover, backward-Euler
+diffusion, the same discrete scheme as `growphase simulate` (the dilution by
+the motion is exact: M_i follows the nodes).  (The vertex quadrature rule
+would give the same diagonal mass as a form, but FFC 2019's uflacs cannot
+compile a vertex-rule integral with an undifferentiated test function.)
 --density-mass consistent uses FEniCS's natural forms instead (consistent mass
 int rho w dx, turnover and f(rho) at the Gauss points): a different, equally
-first-order discretisation; L(T) then differs from growphase's by the
-spatial truncation error (see --density-mass below and bench_fenics.py).
+accurate (O(dx^2)) discretisation whose L(T) differs from growphase's by O(dx^2)
+(S1: 1.7e-5 at dx = 0.05, 4.2e-6 at dx = 0.025; S2: 9.4e-3 and 2.5e-3; t = 20).
 
 Scheme of Sec. S8: first-order Lagrange elements on a mesh whose nodes are
 material points; in each step the mesh is held fixed, v is solved on the
@@ -51,7 +56,7 @@ Prints L(T), the steps, the wall time of the time loop alone and steps/s;
 writes the trajectory (t, L [, L_l, L_r for two parts], every --every) as CSV
 with a header row.
 
-usage: fenics_peer.py [--scene NAME] [--out FILE.csv] [--t-end 20] [--dt DT] [--dx DX]
+usage: fenics_peer.py [--scene NAME] [name=value ...] [--out FILE.csv] [--t-end 20] [--dt DT] [--dx DX]
                       [--every 0.1] [--density-mass lumped|consistent] [--list]
 """
 import argparse
@@ -67,13 +72,17 @@ SCENES = os.path.join(HERE, "..", "data", "scenes")
 p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
 p.add_argument("--scene", default="imposed-determinate", help="a scene of data/scenes (NAME.ini)")
 p.add_argument("--list", action="store_true", help="list the scenes and exit")
+p.add_argument("assign", nargs="*", metavar="name=value",
+               help="override a [params] value of the scene (as growphase simulate SCENE name=value), "
+                    "e.g. rho_bc=neumann, D=0, kappa=0.5; E, eta, gamma, L0 only for one-part scenes")
 p.add_argument("--out", default=None, help="trajectory CSV (t, L [, L_l, L_r])")
 p.add_argument("--t-end", type=float, default=20.0)
 p.add_argument("--dt", type=float, default=None, help="time step (default 1e-2 tau_min)")
 p.add_argument("--dx", type=float, default=None, help="largest element length allowed (default 5e-2 ell_min)")
 p.add_argument("--every", type=float, default=0.1, help="output interval")
 p.add_argument("--density-mass", choices=("lumped", "consistent"), default="lumped",
-               help="lumped: growphase's scheme (vertex quadrature); consistent: FEniCS's natural forms")
+               help="lumped (default): growphase's scheme, lumped mass and the vertex rule; "
+                    "consistent: FEniCS's natural forms (consistent mass, Gauss points)")
 a = p.parse_args()
 
 if a.list:
@@ -87,7 +96,7 @@ DEFAULTS = dict(E=1.0, eta=1.0, gamma=1.0, L0=10.0, rho0=1.0, rho_hat=1.5, rho_s
                 rho_bc="rho0")
 
 
-def load_scene(name):
+def load_scene(name, assign=()):
     path = os.path.join(SCENES, name + ".ini")
     if not os.path.exists(path):
         sys.exit("fenics_peer: no scene %s (%s); scenes: %s" % (name, path, ", ".join(
@@ -96,12 +105,22 @@ def load_scene(name):
     cp.optionxform = str  # parameter names are case-sensitive (E, L0)
     cp.read(path)
     prm = dict(DEFAULTS)
-    for k, v in cp["params"].items():
+    given = list(cp["params"].items())
+    for kv in assign:
+        if "=" not in kv:
+            sys.exit("fenics_peer: %s: not name=value" % kv)
+        given.append(tuple(kv.split("=", 1)))
+    for k, v in given:
+        if k not in DEFAULTS and k not in ("sigma_b", "zeta"):
+            sys.exit("fenics_peer: unknown parameter %s (known: %s)" % (k, ", ".join(list(DEFAULTS) + ["sigma_b",
+                                                                                                      "zeta"])))
         prm[k] = v if k == "rho_bc" else float(v)
     if ("sigma_b" in prm) == ("zeta" in prm):
         sys.exit("fenics_peer: scene %s must give exactly one of sigma_b and zeta" % name)
     parts = []
     if cp.has_section("left") or cp.has_section("right"):
+        if any(kv.split("=")[0] in ("E", "eta", "gamma", "L0") for kv in assign):
+            sys.exit("fenics_peer: %s is a two-part scene: its E, eta, gamma, L0 are per part" % name)
         for sec in ("left", "right"):
             q = cp[sec] if cp.has_section(sec) else {}
             parts.append(dict(E=float(q.get("E", prm["E"])), eta=float(q.get("eta", prm["eta"])),
@@ -112,7 +131,7 @@ def load_scene(name):
     return prm, parts
 
 
-prm, parts = load_scene(a.scene)
+prm, parts = load_scene(a.scene, a.assign)
 ACTIVE = "zeta" in prm
 sigma_b = 0.0 if ACTIVE else prm["sigma_b"]
 zeta = prm.get("zeta", 0.0)
@@ -135,7 +154,7 @@ BUILD = 1.5  # elements are built at dx/BUILD, as in growphase
 df.set_log_level(df.LogLevel.WARNING)
 df.parameters["form_compiler"]["optimize"] = True
 df.parameters["form_compiler"]["cpp_optimize"] = True
-# vertex quadrature: integrands at the nodes, weights h/2 (a lumped, diagonal mass matrix)
+# vertex quadrature: integrands at the nodes, weights h/2 (the active stress, the cell count)
 dxv = df.dx(scheme="vertex", degree=1)
 
 
@@ -165,7 +184,6 @@ class Problem:
         self.v2d = df.vertex_to_dof_map(V)
         self.dof_l = int(self.v2d[0])
         self.dof_r = int(self.v2d[ne])
-        self.dof_I = int(self.v2d[nel_l])
         # material parameters per cell (DG0)
         V0 = df.FunctionSpace(self.mesh, "DG", 0)
         cell_part = [0 if k < nel_l else 1 for k in range(ne)]
@@ -216,13 +234,17 @@ class Problem:
                 # declared"), so the mass is assembled as the action of the P1 mass form on 1
                 # and the turnover, a nodal evaluation under the vertex rule, is M_i g(rho_i).
                 self.mass_form = df.Form(w * df.dx)
-                self.a_rho = df.Form(dt * Dif * rt.dx(0) * w.dx(0) * df.dx)
+                # (D = 0: no stiffness, rho_new = b/M_new)
+                self.a_rho = df.Form(dt * Dif * rt.dx(0) * w.dx(0) * df.dx) if Dif > 0 else None
                 self.M = df.PETScVector()
                 self.diag = df.Function(V).vector().copy()
             else:
                 # FEniCS's natural forms: consistent mass, turnover and f(rho) at the Gauss points
                 Lf = Lf + zeta * f_reg(r) * w.dx(0) * df.dx
-                self.a_rho = df.Form(rt * w * df.dx + dt * Dif * rt.dx(0) * w.dx(0) * df.dx)
+                a_rho = rt * w * df.dx
+                if Dif > 0:
+                    a_rho = a_rho + dt * Dif * rt.dx(0) * w.dx(0) * df.dx
+                self.a_rho = df.Form(a_rho)
                 self.L_rho = df.Form((r + dt * kappa * r * (1.0 - r / rho0)) * w * df.dx)
             self.cells_form = df.Form(r * dxv if LUMPED else r * df.dx)
             self.A_rho = df.PETScMatrix()
@@ -274,7 +296,11 @@ class Problem:
         self.u.vector().apply("insert")
         c = self.mesh.coordinates()
         c[:, 0] += dt * vv[self.v2d]  # vertex i carries dof v2d[i]
-        if ACTIVE:  # (M + dt K) rho = b on the new mesh
+        if ACTIVE and self.a_rho is None:  # lumped, D = 0: M_new rho = b
+            df.assemble(self.mass_form, tensor=self.M)
+            self.rho.vector().set_local(self.b_rho.get_local() / self.M.get_local())
+            self.rho.vector().apply("insert")
+        elif ACTIVE:  # (M + dt K) rho = b on the new mesh
             df.assemble(self.a_rho, tensor=self.A_rho)
             if LUMPED:
                 df.assemble(self.mass_form, tensor=self.M)
@@ -326,7 +352,7 @@ def row(t, prob):
 
 
 prob = initial_problem()
-nsteps = int(round(a.t_end / dt))
+nsteps = max(1, int(math.ceil(a.t_end / dt - 1e-9)))  # as growphase: the first step count reaching t_end
 out_every = max(1, int(round(a.every / dt)))
 rows = [row(0.0, prob)]
 remeshes = 0

@@ -454,7 +454,7 @@ print(peer_note)
     ("md", """## Time-stepper with the density: L(t = 20 tau) of S1 (zeta = 2, kappa = 1, D = 0.1)
 
 The paper scheme over dt (dx = 0.05, diffusion backward Euler); the accurate scheme over tol with
-each of its integrators: ark4 (IMEX, diffusion implicit; the default when the density diffuses) and
+each of its integrators: ark4 (IMEX, diffusion implicit, dense output; the default) and
 rk8pd (explicit, limited by the diffusion's stability on the fine meshes its tolerance asks for).
 Reference: the paper's Eulerian equations by Chebyshev collocation and DOP853 at rtol 1e-12
 (`tests/stepper/reference_eulerian.py`), L(20) = 15.0888168247836, independent of growphase."""),

@@ -37,7 +37,7 @@ typedef enum gp_scheme {
 
 /* Time integrator of the accurate scheme. */
 typedef enum gp_integrator {
-  GP_INTEGRATOR_AUTO = 0, /* ARK4 when the density diffuses (active, D > 0), else RK8PD */
+  GP_INTEGRATOR_AUTO = 0, /* ARK4 */
   GP_INTEGRATOR_RK8PD,    /* explicit Dormand-Prince 8(5,3), gsl_odeiv2_step_rk8pd */
   GP_INTEGRATOR_ARK4      /* additive Runge-Kutta ARK4(3)6L[2]SA (Kennedy & Carpenter 2003):
                              diffusion implicit (ESDIRK, one SPD tridiagonal solve per stage),

@@ -3,9 +3,9 @@
  * and for the accurate scheme the control of the spatial error.
  *
  * Accurate scheme: the time error is held far below tol by an embedded pair:
- * Dormand-Prince 8(5,3) (gsl_odeiv2_step_rk8pd; Hairer, Norsett & Wanner,
- * "Solving ODEs I", II.5 and II.10) or, when the density diffuses, the
- * additive ARK4(3)6L[2]SA with the diffusion implicit (stepper.c).  The P1 space discretisation is second
+ * the additive ARK4(3)6L[2]SA with the diffusion implicit (the default,
+ * stepper.c) or Dormand-Prince 8(5,3) (gsl_odeiv2_step_rk8pd; Hairer,
+ * Norsett & Wanner, "Solving ODEs I", II.5 and II.10).  The P1 space discretisation is second
  * order, so L_h - L = C h^2 + O(h^4) and |L_h - L_{h/2}|/3 estimates the error
  * of L_{h/2} (Richardson; Hairer-Norsett-Wanner II.9) once h is small enough
  * for the h^2 term to dominate, which three levels check (the observed order,

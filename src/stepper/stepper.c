@@ -706,8 +706,12 @@ int gp_stepper_init(gp_stepper *s, const gp_model *m, const gp_stepper_opts *o) 
     return gp_error(GP_EINVAL, "--every %g must be > 0", op->every);
   if (op->integrator < GP_INTEGRATOR_AUTO || op->integrator > GP_INTEGRATOR_ARK4)
     return gp_error(GP_EINVAL, "integrator %d: one of auto, rk8pd, ark4", (int)op->integrator);
+  /* ark4 by default: implicit diffusion, and dense output (its rows need no
+   * step to end on them); rk8pd is kept as the independent check and for
+   * few outputs at tight tolerances (bench_stepper: 3-15x slower than ark4 on
+   * the reference scenes at the default 1000 rows, similar at 20 rows) */
   if (op->integrator == GP_INTEGRATOR_AUTO)
-    op->integrator = m->drive == GP_DRIVE_ACTIVE && m->D > 0 ? GP_INTEGRATOR_ARK4 : GP_INTEGRATOR_RK8PD;
+    op->integrator = GP_INTEGRATOR_ARK4;
   if (!(op->h_fixed >= 0) || !isfinite(op->h_fixed))
     return gp_error(GP_EINVAL, "h_fixed = %g must be a finite number >= 0 (0: adaptive steps)", op->h_fixed);
   if (op->h_fixed > 0 && !(op->scheme == GP_SCHEME_ACCURATE && op->integrator == GP_INTEGRATOR_ARK4))

@@ -49,7 +49,7 @@ printf '[scene]\nname = x\n[params]\nsigma_b = 0.5\n' > "$tmp/x.ini"
 ok "a scene without t_end needs --t-end (rc=$rc)" '[ $rc -eq 2 ] && grep -q "no \[questions\] t_end" "$tmp/err"'
 "$gp" simulate "$tmp/x.ini" --t-end 1 >/dev/null 2>&1; rc=$?
 ok "... and runs with it (rc=$rc)" '[ $rc -eq 0 ]'
-# the accurate scheme picks its integrator: ark4 with a diffusing density, rk8pd without;
+# the accurate scheme's integrator: ark4 by default;
 # --integrator overrides it, and the two agree on the same meshes to within tol (tol 1e-4:
 # each run's L(T) is within tol of the truth, so they are within 2 tol of each other)
 js() { /usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["outputs"][sys.argv[2]])' "$@"; }
@@ -63,7 +63,7 @@ ok "S1 accurate --integrator rk8pd (rc=$rc)" '[ $rc -eq 0 ] && [ "$(js "$tmp/i2.
 ok "ark4 and rk8pd agree on L(5) within 2 tol" \
   '/usr/bin/python3 -c "import sys; sys.exit(not abs(float(sys.argv[1]) - float(sys.argv[2])) <= 2e-4)" "$(js "$tmp/i1.json" L_final)" "$(js "$tmp/i2.json" L_final)"'
 "$gp" simulate sigma_b=0.5 --t-end 5 --scheme accurate --tol 1e-4 --json >"$tmp/i3.json" 2>&1
-ok "imposed accurate: integrator rk8pd by default" '[ "$(js "$tmp/i3.json" integrator)" = rk8pd ]'
+ok "imposed accurate: integrator ark4 by default too" '[ "$(js "$tmp/i3.json" integrator)" = ark4 ]'
 # the forward-Euler limit of the paper scheme is reported: 2 tau lambda for imposed-determinate at t = 0
 "$gp" simulate sigma_b=0.5 --t-end 5 --json >"$tmp/i4.json" 2>&1
 ok "paper scheme reports dt_limit_initial = 2 (viscous relaxation)" \
