@@ -52,10 +52,21 @@ def run(sigma_b=None, zeta=None, E=1.0, eta=1.0, gamma=1.0, L0=10.0, kappa=1.0, 
             b[i] = sb - E / L * (Ds[i, :] @ u) + (zeta * f(rho[i]) if active else 0.0)
         return np.linalg.solve(A, b)
 
+    # neumann: rho_0 and rho_N from Ds[0] rho = Ds[N] rho = 0 given the interior values
+    Bn = np.array([[Ds[0, 0], Ds[0, -1]], [Ds[-1, 0], Ds[-1, -1]]])
+
+    def neumann_ends(rho):
+        r = rho.copy()
+        rhs_ = -np.array([Ds[0, 1:-1] @ r[1:-1], Ds[-1, 1:-1] @ r[1:-1]])
+        r[0], r[-1] = np.linalg.solve(Bn, rhs_)
+        return r
+
     def rhs(t, y):
         u = y[:n]
         L = y[n]
         rho = y[n + 1:] if active else None
+        if active and D > 0 and bc == "neumann":
+            rho = neumann_ends(rho)
         v = velocity(u, L, rho)
         Ld = v[-1] - v[0]
         adv = (v - Ld * (s - 0.5)) / L
@@ -65,8 +76,8 @@ def run(sigma_b=None, zeta=None, E=1.0, eta=1.0, gamma=1.0, L0=10.0, kappa=1.0, 
             dr = -(Ds @ rho) * adv - rho * (Ds @ v) / L + kappa * rho * (1 - rho / rho0) + D / L**2 * (Dss @ rho)
             if D > 0 and bc in ("rho0", "zero"):
                 dr[0] = dr[-1] = 0.0
-            elif D > 0:  # neumann: replace the end rows by rho_s = 0 enforced through a penalty-free projection
-                pass
+            elif D > 0:  # neumann: the end values are not unknowns but follow from rho_s = 0 (below)
+                dr[0] = dr[-1] = 0.0
             out.append(dr)
         return np.concatenate(out)
 
@@ -86,6 +97,7 @@ if __name__ == "__main__":
                      ("imposed-indeterminate", dict(sigma_b=1.5)),
                      ("imposed-threshold", dict(sigma_b=1.0)),
                      ("S1 (zeta=2, kappa=1)", dict(zeta=2.0)),
+                     ("S1, rho_bc = neumann", dict(zeta=2.0, bc="neumann")),
                      ]:
         for N in (32, 48):
             L = run(N=N, **kw)

@@ -76,6 +76,8 @@ static const double REF_DET[3] = {12.4672477124636, 13.577793319712, 14.98097935
 static const double REF_THR20 = 21.2261851610844;
 static const double REF_IND5 = 18.5073004975453;
 static const double REF_S1[3] = {12.6784318358278, 13.6981726648651, 15.0888168247836};
+/* S1 with rho_bc = neumann (the end values from rho_s = 0; N = 32 and 48 agree to 8e-10) */
+static const double REF_S1N[3] = {12.7545055335513, 13.666685439958, 15.0763794565236};
 
 /* The material-coordinate model against the paper's Eulerian one. */
 static void t_reference(void) {
@@ -133,6 +135,22 @@ static void t_reference(void) {
   run(&m, &o, &tr);
   for (int k = 0; k < 3; k++)
     check("S1 accurate (tol 1e-5) L(t) vs Eulerian Chebyshev", L_at(&tr, ts[k]), REF_S1[k], 1e-5);
+  gp_stepper_traj_free(&tr);
+  /* S1 with a no-flux density boundary (rho_bc = neumann): the other boundary path */
+  const char *S1N[] = {"zeta=2", "kappa=1", "rho_bc=neumann", NULL};
+  m = model(S1N);
+  gp_stepper_opts_init(&o);
+  o.t_end = 20;
+  o.every = 5;
+  run(&m, &o, &tr);
+  for (int k = 0; k < 3; k++) /* measured 2.2e-3, 6.2e-4, 7.6e-4: first order in dt, as with rho0 */
+    check("S1 neumann paper L(t) vs Eulerian Chebyshev", L_at(&tr, ts[k]), REF_S1N[k], 3e-3);
+  gp_stepper_traj_free(&tr);
+  o.scheme = GP_SCHEME_ACCURATE;
+  o.tol = 1e-5;
+  run(&m, &o, &tr);
+  for (int k = 0; k < 3; k++)
+    check("S1 neumann accurate (tol 1e-5) L(t) vs Eulerian Chebyshev", L_at(&tr, ts[k]), REF_S1N[k], 1e-5);
   gp_stepper_traj_free(&tr);
 }
 
