@@ -41,6 +41,14 @@ static void add_num(cJSON *o, const char *k, double v) {
     cJSON_AddNullToObject(o, k);
 }
 
+/* v in `form`, or "-" when it is missing (NAN) */
+static void short_num(char *b, size_t n, double v, const char *form) {
+  if (isnan(v))
+    snprintf(b, n, "-");
+  else
+    snprintf(b, n, form, v);
+}
+
 static void fmt(char *b, size_t n, double v) {
   if (isnan(v))
     snprintf(b, n, "-");
@@ -169,28 +177,62 @@ int cmd_scaling(int argc, char **argv) {
   } else {
     printf("threshold scaling of %s (%s basis N = %d): mu_1 ~ -%.15g eps^3; crossover eps_c = %.6g\n", crit,
            gp_spectrum_basis_name(o.basis), o.nbasis, sum.coefficient, sum.eps_c);
-    printf("%-10s %-23s %-23s %-23s %-23s %-23s %-12s %-12s %-12s %-12s %-9s %-9s %-9s\n", "eps", "exact", "dense",
-           "dense_direct", "arpack", "asymptote", "p_exact", "err_dense", "err_direct", "err_arpack", "est_dense",
-           "est_direct", "est_arpack");
+    /* the columns of the solvers that ran (--solver picks them); "-" where a value is missing */
+    int ran[GP_SCALING_NSOLVERS];
+    for (int k = 0; k < GP_SCALING_NSOLVERS; k++) {
+      ran[k] = 0;
+      for (int i = 0; i < count; i++)
+        ran[k] |= !isnan(pts[i].mu[k]);
+    }
+    printf("%-10s", "eps");
+    for (int k = 0; k < GP_SCALING_NSOLVERS; k++)
+      if (ran[k])
+        printf(" %-23s", gp_scaling_solver_name((gp_scaling_solver)k));
+    printf(" %-23s %-12s", "asymptote", "p_exact");
+    for (int k = 0; k < GP_SCALING_NSOLVERS; k++)
+      if (ran[k] && k != GP_SCALING_EXACT)
+        printf(" err_%-12s est_%-12s", gp_scaling_solver_name((gp_scaling_solver)k),
+               gp_scaling_solver_name((gp_scaling_solver)k));
+    printf("\n");
     for (int i = 0; i < count; i++) {
       const gp_scaling_point *q = &pts[i];
-      char b[6][40];
-      fmt(b[0], 40, q->mu[GP_SCALING_EXACT]);
-      fmt(b[1], 40, q->mu[GP_SCALING_DENSE]);
-      fmt(b[2], 40, q->mu[GP_SCALING_DENSE_DIRECT]);
-      fmt(b[3], 40, q->mu[GP_SCALING_ARPACK]);
-      fmt(b[4], 40, q->asymptote);
-      printf("%-10.3e %-23s %-23s %-23s %-23s %-23s %-12.9f %-12.2e %-12.2e %-12.2e %-9.1e %-9.1e %-9.1e\n", q->eps, b[0],
-             b[1], b[2], b[3], b[4], q->exponent[GP_SCALING_EXACT], q->err[GP_SCALING_DENSE],
-             q->err[GP_SCALING_DENSE_DIRECT], q->err[GP_SCALING_ARPACK], q->est[GP_SCALING_DENSE],
-             q->est[GP_SCALING_DENSE_DIRECT], q->est[GP_SCALING_ARPACK]);
+      char b[40];
+      printf("%-10.3e", q->eps);
+      for (int k = 0; k < GP_SCALING_NSOLVERS; k++)
+        if (ran[k]) {
+          fmt(b, sizeof b, q->mu[k]);
+          printf(" %-23s", b);
+        }
+      fmt(b, sizeof b, q->asymptote);
+      printf(" %-23s %-12.9f", b, q->exponent[GP_SCALING_EXACT]);
+      for (int k = 0; k < GP_SCALING_NSOLVERS; k++)
+        if (ran[k] && k != GP_SCALING_EXACT) {
+          char e1[16], e2[16];
+          short_num(e1, sizeof e1, q->err[k], "%.2e");
+          short_num(e2, sizeof e2, q->est[k], "%.1e");
+          printf(" %-16s %-16s", e1, e2);
+        }
+      printf("\n");
     }
     printf("\naccuracy limits (claimed: the estimate says accurate down to this eps; lost: the error against the "
            "exact rate first exceeds the tolerance here):\n");
-    for (int k = 0; k < GP_SCALING_NSOLVERS; k++)
-      printf("  %-13s 1e-8: claimed down to %-10.3g lost at %-10.3g   1e-3: claimed down to %-10.3g lost at %.3g\n",
-             gp_scaling_solver_name((gp_scaling_solver)k), sum.claimed[k][0], sum.lost[k][0], sum.claimed[k][1],
-             sum.lost[k][1]);
+    for (int k = 0; k < GP_SCALING_NSOLVERS; k++) {
+      if (!ran[k] || k == GP_SCALING_EXACT)
+        continue;
+      char c0[24], l0[40], c1[24], l1[40];
+      short_num(c0, sizeof c0, sum.claimed[k][0], "%.3g");
+      short_num(c1, sizeof c1, sum.claimed[k][1], "%.3g");
+      if (isnan(sum.lost[k][0]))
+        snprintf(l0, sizeof l0, "not in the range");
+      else
+        snprintf(l0, sizeof l0, "%.3g", sum.lost[k][0]);
+      if (isnan(sum.lost[k][1]))
+        snprintf(l1, sizeof l1, "not in the range");
+      else
+        snprintf(l1, sizeof l1, "%.3g", sum.lost[k][1]);
+      printf("  %-13s 1e-8: claimed down to %-10s lost at %-17s 1e-3: claimed down to %-10s lost at %s\n",
+             gp_scaling_solver_name((gp_scaling_solver)k), c0, l0, c1, l1);
+    }
     printf("exponent of the exact rate at the smallest eps: %.12f; naive 1 - s/E (s rounded) at eps = %.3g: rel err "
            "%.2e\n",
            pts[count - 1].exponent[GP_SCALING_EXACT], pts[count - 1].eps, pts[count - 1].naive_err);
