@@ -184,6 +184,12 @@ int gp_spectrum_compute(const gp_model *m, const gp_spectrum_opts *o, gp_spectru
     r->n = nout;
     if (o->check) {
       int K2 = solver == GP_SOLVER_ARPACK ? K + 2 : 2 * K + 4, n2 = 0, d2;
+      /* no more modes than the 2N pencil has (small bases: two parts at N = 8 give 15) */
+      if ((st = gp_spectrum_system_dim(m, o->basis, 2 * N, &d2)))
+        return st;
+      int kmax = d2 - (solver == GP_SOLVER_ARPACK ? 3 : 0);
+      if (K2 > kmax)
+        K2 = kmax > K ? kmax : K;
       gp_spectrum_eig *e2 = malloc((size_t)K2 * sizeof *e2);
       if (!e2)
         return gp_error(GP_ENOMEM, "spectrum: no memory");

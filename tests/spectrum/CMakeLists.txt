@@ -19,6 +19,10 @@ set_tests_properties(spectrum_cli_bad_modes_refused PROPERTIES WILL_FAIL TRUE)
 add_test(NAME spectrum_cli_exact_two_part COMMAND growphase_cli spectrum sigma_b=0.5 E_l=1 E_r=1 eta_l=1.5 gamma_l=1.5 eta_r=1 gamma_r=1 L_l0=10 L_r0=20 --solver exact --json)
 set_tests_properties(spectrum_cli_exact_two_part PROPERTIES
   PASS_REGULAR_EXPRESSION "-0\\.00113262132378098.*\"roots_counted\"")
+# a small basis on two parts: the drift check at 2N asks for no more modes than that pencil has
+# (it asked for 16 of 15 and failed); the modes are then flagged unresolved, as they should be
+add_test(NAME spectrum_cli_small_basis_two_part COMMAND growphase_cli spectrum sigma_b=0.5 E_l=1 E_r=1 eta_l=1.5 gamma_l=1.5 L_l0=10 L_r0=20 --basis 8 --json)
+set_tests_properties(spectrum_cli_small_basis_two_part PROPERTIES PASS_REGULAR_EXPRESSION "\"resolved\":.false")
 add_test(NAME spectrum_cli_scaling COMMAND growphase_cli scaling --eps 0.5:1e-8:8 --json)
 set_tests_properties(spectrum_cli_scaling PROPERTIES PASS_REGULAR_EXPRESSION "\"coefficient\":.*\"points\":")
 add_executable(test_faults test_faults.c)
