@@ -161,6 +161,9 @@ typedef struct gp_stepper_summary {
   double L_final, dLdt_final;
   double relaxation_rate;    /* fitted decay rate of |dL/dt| (REST), else NAN */
   double relaxation_window[2];
+  int relaxation_linear;     /* 1 if the window is the linear regime (|dL/dt| <= 1e-4 of its largest)
+                                or the rates of its two halves agree to 3%; 0 otherwise (the rate may
+                                then be biased high by the nonlinear approach: S1 at t = 200, 12%) */
   double growth_rate;        /* dL/dt at the end (GROWS), else NAN */
   double growth_exponent;    /* fitted p of L - L0 ~ t^p over the second half (GROWS/UNDECIDED), else NAN */
   double oscillation_period; /* from the zero crossings of dL/dt, NAN if fewer than 3 */

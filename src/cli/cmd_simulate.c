@@ -350,6 +350,8 @@ int cmd_simulate(int argc, char **argv) {
   }
   e |= gp_result_num(&r, "dLdt_final", sum.dLdt_final);
   e |= num_or_null(&r, "relaxation_rate", sum.relaxation_rate);
+  if (isfinite(sum.relaxation_rate))
+    e |= gp_result_bool(&r, "relaxation_fit_in_linear_regime", sum.relaxation_linear);
   e |= num_or_null(&r, "growth_rate", sum.growth_rate);
   e |= num_or_null(&r, "growth_exponent", sum.growth_exponent);
   e |= num_or_null(&r, "oscillation_period", sum.oscillation_period);

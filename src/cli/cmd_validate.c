@@ -286,9 +286,13 @@ int cmd_validate(int argc, char **argv) {
       if (gp_spectrum_compute(&m, &spo, &spr) == GP_OK && spr.n > 0)
         mu = -spr.eig[0].re;
     }
-    add(c, &nc, "approach rate", mu, rate, 0.1, !tail,
-        tail ? "slowest rate of the spectrum; observed: fitted exponential tail"
-             : "cannot tell: no exponential tail in the trajectory (run it longer)");
+    /* the rate only from the linear regime: a tail fitted earlier is biased high by the nonlinear
+     * approach (S1 to its t_end = 200: 0.0138 against 0.0123) */
+    int lin = tail && so_obs.relaxation_linear;
+    add(c, &nc, "approach rate", mu, rate, 0.1, !lin,
+        lin ? "slowest rate of the spectrum; observed: fitted exponential tail (linear regime)"
+            : tail ? "cannot tell: the tail's rate still drifts (its halves differ by > 3%): not yet linear (run it longer)"
+                   : "cannot tell: no exponential tail in the trajectory (run it longer)");
   } else if (g == GP_REGIME_INDETERMINATE || g == GP_REGIME_THRESHOLD || g == GP_REGIME_MIXED) {
     double Le = obs.L[obs.n - 1], expct;
     const char *how;

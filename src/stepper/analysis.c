@@ -46,6 +46,7 @@ int gp_stepper_analyse(const gp_stepper_traj *tr, gp_stepper_summary *sum) {
   memset(sum, 0, sizeof *sum);
   sum->relaxation_rate = sum->growth_rate = sum->growth_exponent = sum->oscillation_period = NAN;
   sum->relaxation_window[0] = sum->relaxation_window[1] = NAN;
+  sum->relaxation_linear = 0;
   sum->oscillation_decays = -1;
   sum->regime = GP_OUTCOME_UNDECIDED;
   size_t n = tr->n;
@@ -124,9 +125,11 @@ int gp_stepper_analyse(const gp_stepper_traj *tr, gp_stepper_summary *sum) {
         w1 = i + 1;
       }
     }
+    int linear = 1;
     if (w0 == n || w1 - w0 < 8) {
       w0 = a;
       w1 = n;
+      linear = 0;
     }
     size_t m = w1 - w0;
     double *lg = malloc(m * sizeof *lg);
@@ -149,6 +152,12 @@ int gp_stepper_analyse(const gp_stepper_traj *tr, gp_stepper_summary *sum) {
         sum->relaxation_rate = -s_all;
         sum->relaxation_window[0] = t[w0];
         sum->relaxation_window[1] = t[w1 - 1];
+        /* linear enough also when the halves' rates agree to 3%: the local rate still drifting
+         * towards its linear value shows as a difference between them, 1.8-2.7 times smaller than
+         * the bias, so 3% keeps the bias under the 10% validate allows (S1: 4.4% at t_end = 200
+         * with the rate 12% high; 1.0% at t_end = 400, 1.4% high; FEniCS imposed-determinate to
+         * t = 300: 2.3%, 4.2% high) */
+        sum->relaxation_linear = linear || fabs(s1 - s2) <= 0.03 * fabs(s_all);
       }
     }
     free(lg);

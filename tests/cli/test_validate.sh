@@ -31,6 +31,15 @@ ok "a malformed trajectory is refused with its line number (exit 2)" '[ $rc -eq 
 printf 'time,length\n0,10\n' > "$tmp/hdr.csv"
 "$gp" validate imposed-determinate --trajectory "$tmp/hdr.csv" >"$tmp/out" 2>"$tmp/err"; rc=$?
 ok "a file without t and L columns is refused (exit 2)" '[ $rc -eq 2 ] && grep -q "columns t and L" "$tmp/err"'
+# S1 to its t_end = 200: the tail is not yet linear (its fitted rate is 12% high), so the approach
+# rate cannot be told (it was a failure); to t = 400 it holds
+"$gp" simulate S1 --out "$tmp/s1.csv" >/dev/null 2>&1
+"$gp" validate S1 --trajectory "$tmp/s1.csv" >"$tmp/out" 2>&1; rc=$?
+ok "S1 to t = 200: valid so far, the approach rate cannot be told (rc=$rc)" \
+  '[ $rc -eq 0 ] && grep -qE "^approach rate .* cannot tell$" "$tmp/out"'
+"$gp" simulate S1 --t-end 400 --out "$tmp/s1b.csv" >/dev/null 2>&1
+"$gp" validate S1 --trajectory "$tmp/s1b.csv" >"$tmp/out" 2>&1; rc=$?
+ok "S1 to t = 400: the approach rate holds (rc=$rc)" '[ $rc -eq 0 ] && grep -qE "^approach rate .* holds$" "$tmp/out"'
 "$gp" validate two-part-untuned-1to2 --trajectory "$tmp/det.csv" >"$tmp/out" 2>"$tmp/err"; rc=$?
 ok "a two-part scene needs L_l and L_r (exit 2)" '[ $rc -eq 2 ]'
 echo "$pass passed, $fail failed"
