@@ -56,6 +56,19 @@ Prints L(T), the steps, the wall time of the time loop alone and steps/s;
 writes the trajectory (t, L [, L_l, L_r for two parts], every --every) as CSV
 with a header row.
 
+Committed trajectories (data/figures/fenics_<scene>.csv, '-' as '_'; each
+final L equals `growphase simulate` at the same t_end to <= 1.5e-12; all pass
+`growphase validate SCENE --trajectory FILE` except S3, whose paper-scheme
+trajectory, growphase's own included, is 3.3e-3 from the accurate one at t ~ 400,
+beyond validate's 2e-3, and S2, whose validate did not finish in 500 s):
+  --scene S1 --t-end 400 --every 0.5      (past its t_end 200: the approach-rate
+                                           claim needs the exponential tail)
+  --scene S2 --t-end 100 --every 0.5,  --scene S3 --t-end 400 --every 0.5,
+  --scene imposed-threshold --t-end 200 --every 0.5,
+  --scene imposed-indeterminate --t-end 100 --every 0.5,
+  --scene two-part-* --t-end 20 --every 0.1  (their t_end 400 would take ~4 min each);
+fenics_imposed_determinate{,_t20}.csv are older runs of the same scheme.
+
 usage: fenics_peer.py [--scene NAME] [name=value ...] [--out FILE.csv] [--t-end 20] [--dt DT] [--dx DX]
                       [--every 0.1] [--density-mass lumped|consistent] [--list]
 """
