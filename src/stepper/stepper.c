@@ -926,8 +926,8 @@ static void marks_of(const gp_stepper *s, const double *a, double out[3]) {
 }
 
 /* rk8pd steps until s->t >= tgt, none beyond t_stop (tgt itself when `dense`
- * is 0); with `dense`, each step's two ends are recorded for ark_interp's
- * Hermite rows (the velocity at each step's end: one solve more per step,
+ * is 0); with `dense`, each step's two ends are recorded for the Hermite
+ * rows of gp_stepper_advance_dense (the velocity at each step's end: one solve more per step,
  * 1/13 of the step's). */
 static int accurate_advance_to(gp_stepper *s, double tgt, double t_stop, int dense) {
   if (!s->ge) {
@@ -1146,7 +1146,7 @@ static int ark_step(gp_stepper *s, double h, double atol, double *xn, double *cn
 /* Steps until s->t >= tgt; no step goes beyond t_stop (tgt itself when
  * `dense` is 0).  With `dense`, each accepted step also records the end and
  * interface positions and velocities at both of its ends (s->hm_*), for the
- * cubic Hermite interpolation of the output rows (ark_interp). */
+ * cubic Hermite interpolation of the output rows (gp_stepper_advance_dense). */
 static int ark_advance_to(gp_stepper *s, double tgt, double t_stop, int dense) {
   if (!s->ark) {
     s->ark = malloc((size_t)(3 * ARK_S + 2) * (size_t)s->cap * sizeof(double));
