@@ -392,7 +392,7 @@ int cmd_simulate(int argc, char **argv) {
     e |= gp_result_num(&r, "steps_retaken_to_remesh", (double)tr.retaken);
   } else
     e |= gp_result_num(&r, "dt", tr.dt_used);
-  /* the forward-Euler limit of the paper scheme (the diffusion is implicit unless --explicit-diffusion) */
+  /* the forward-Euler limit of the paper scheme (its diffusion is implicit, so no diffusion term) */
   for (int k = 0; k < 2; k++) {
     char by[64]; /* the term's name, without its formula */
     snprintf(by, sizeof by, "%s", tr.dt_limit_by[k]);

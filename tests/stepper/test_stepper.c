@@ -613,7 +613,7 @@ static void t_moduli(void) {
   gp_stepper_traj_free(&tr);
 }
 
-/* ARK4 (the accurate scheme's integrator when the density diffuses):
+/* ARK4 (the accurate scheme's default integrator):
  * (1) its tableau satisfies the additive order conditions to order 4 (the
  *     embedded weights to order 3) - an independent check of the typed
  *     coefficients (Kennedy & Carpenter 2003, Sec. 3; with b and c shared by
