@@ -433,13 +433,16 @@ static int implicit_diffusion(gp_stepper *s, const double *x, double *c, double 
   int lo = s->dirichlet ? 1 : 0, hi = s->dirichlet ? n - 2 : n - 1; /* unknown range */
   int m = hi - lo + 1;
   double *d = s->d, *e = s->e, *b = s->w1;
+  const double dtD = dt * D;
+  /* one division per element: its conductance dt D/dx serves both of its nodes */
+  double gl = lo > 0 ? dtD / (x[lo] - x[lo - 1]) : 0.0;
   for (int i = lo; i <= hi; i++) {
-    double gl = i > 0 ? dt * D / (x[i] - x[i - 1]) : 0.0;
-    double gr = i < n - 1 ? dt * D / (x[i + 1] - x[i]) : 0.0;
+    double gr = i < n - 1 ? dtD / (x[i + 1] - x[i]) : 0.0;
     d[i - lo] = s->M[i] + gl + gr;
     if (i < hi)
       e[i - lo] = -gr;
     b[i - lo] = c[i];
+    gl = gr;
   }
   if (s->dirichlet) {
     b[0] += dt * D / (x[1] - x[0]) * s->rho_bc;
