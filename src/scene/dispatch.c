@@ -57,7 +57,7 @@ typedef struct sim {
   int done, status;
   gp_stepper_summary sum;
   double frac_final; /* L_l/L at the end (two parts) */
-  double seconds, dt, dx, t_end;
+  double seconds, dt, dx, t_end, tol;
   char msg[256];
 } sim;
 
@@ -68,6 +68,11 @@ static void run_sim(const gp_model *m, const gp_answer_opts *o, double t_end, si
   gp_stepper_opts so;
   gp_stepper_opts_init(&so);
   so.scheme = o->scheme ? GP_SCHEME_ACCURATE : GP_SCHEME_PAPER;
+  /* the accurate scheme at 1e-4 L0 in L: ten times inside the tightest claim tolerance (2e-3 on a
+   * fraction or trajectory) where L ~ L0, and affordable on every scene (S2 to t = 100, L = 544:
+   * 3.6 min; its default 1e-6 L0 would take hours there) */
+  if (o->scheme)
+    so.tol = 1e-4 * m->L0;
   so.t_end = t_end;
   s->t_end = t_end;
   gp_stepper_traj tr;
@@ -77,6 +82,7 @@ static void run_sim(const gp_model *m, const gp_answer_opts *o, double t_end, si
   s->seconds = now() - t0;
   s->dt = tr.dt_used;
   s->dx = tr.dx_used;
+  s->tol = tr.tol;
   if (s->status == GP_OK)
     s->status = gp_stepper_analyse(&tr, &s->sum);
   s->frac_final = tr.n ? tr.L_l[tr.n - 1] / tr.L[tr.n - 1] : NAN;
@@ -86,8 +92,12 @@ static void run_sim(const gp_model *m, const gp_answer_opts *o, double t_end, si
 }
 
 static void sim_method(gp_answer *a, const sim *s, const gp_answer_opts *o) {
-  snprintf(a->method, sizeof a->method, "time-stepper (%s scheme, dt = %.3g, dx = %.3g, t_end = %g)",
-           o->scheme ? "accurate" : "paper", s->dt, s->dx, s->t_end);
+  if (o->scheme)
+    snprintf(a->method, sizeof a->method, "time-stepper (accurate scheme, tol = %.3g in L, final dx = %.3g, t_end = %g)",
+             s->tol, s->dx, s->t_end);
+  else
+    snprintf(a->method, sizeof a->method, "time-stepper (paper scheme, dt = %.3g, dx = %.3g, t_end = %g)", s->dt, s->dx,
+             s->t_end);
   a->seconds = s->seconds;
   a->status = s->status;
   if (s->status)
