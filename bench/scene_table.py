@@ -2,7 +2,7 @@
 """scene_table.py - the two time-stepper schemes side by side on every reference scene.
 
 For each scene: `growphase simulate SCENE --t-end T --json` (paper scheme) and the same with
-`--scheme accurate --tol TOL` (error-controlled: ark4 with the density, rk8pd without), one after the
+`--scheme accurate --tol TOL` (error-controlled, its default integrator ark4), one after the
 other, and prints a Markdown table with the paper's claim, both schemes' L(T), dL/dt(T) and seconds,
 the accurate scheme's estimated error and integrator, and the forward-Euler limit of the paper
 scheme (initial state; the term that sets it).  A benchmark: nothing is asserted.

@@ -236,7 +236,7 @@ int cmd_validate(int argc, char **argv) {
   so.every = t_end / 2000;
   /* 1e-5 of the trajectory's largest L, absolute: 200 times inside the trajectory claim's 2e-3
    * relative where L is largest (and inside it wherever L > L_max/200); the scheme's default,
-   * 1e-6 L0, made S2 to t = 100 (L = 420) take more than 500 s */
+   * 1e-6 L0, made S2 to t = 100 (L = 544) take more than 500 s */
   double Lmax = 0;
   for (size_t i = 0; i < obs.n; i++)
     Lmax = fmax(Lmax, obs.L[i]);
