@@ -244,6 +244,29 @@ static int solve_velocity_lapack(gp_stepper *s, const double *x, const double *c
   return 0;
 }
 
+/* One pivot of LDL^T for an SPD tridiagonal matrix from its leading principal
+ * minors, P_k = d_k P_{k-1} - e_{k-1}^2 P_{k-2}: sets *invD = 1/D_k =
+ * P_{k-1}/P_k and shifts (*Pm1, *Pm2) = (P_k, P_{k-1}), rescaled by exact
+ * powers of two to stay in range.  The recurrence carried from row to row is a
+ * multiply and an fma; the division is off it (Thomas' D_k = d_k - e^2/D_{k-1}
+ * has it on it).  The rounding is that of LDL^T: each D_k is the same
+ * difference, scaled by P_{k-1}.  Returns 0, 4 if the pivot is not positive
+ * (as dptsv's info > 0), 2 if it is not finite. */
+static inline int minor_pivot(double d, double e, double *Pm1, double *Pm2, double *invD) {
+  double P = d * *Pm1 - (e * e) * *Pm2, p1 = *Pm1;
+  if (!(P > 0))
+    return isfinite(P) ? 4 : 2;
+  *invD = p1 / P;
+  if (P > 0x1p600 || P < 0x1p-600) {
+    const double sc = P > 1.0 ? 0x1p-600 : 0x1p600;
+    P *= sc;
+    p1 *= sc;
+  }
+  *Pm2 = p1;
+  *Pm1 = P;
+  return 0;
+}
+
 /* The same system solved in one sweep: each element is assembled as the
  * forward elimination of the LDL^T factorisation (Thomas algorithm for an SPD
  * tridiagonal matrix, Golub & Van Loan 4.3.6; no pivoting needed) reaches it,
@@ -264,14 +287,9 @@ static int solve_velocity_fused(gp_stepper *s, const double *x, const double *vo
   const double *fn = s->fn;
   const int active = s->active;
   double dxmax = 0.0;
-  /* row 0 before its element: d = 0, b = -sb; no coupling to the left.
-   * The pivots D_k = P_k/P_{k-1} come from the leading principal minors,
-   * P_k = d_k P_{k-1} - e_{k-1}^2 P_{k-2} (P_{-1} = 1, P_{-2} = 0): the
-   * recurrence carried from node to node is a multiply and an fma, and the
-   * division 1/D_k = P_{k-1}/P_k is off that chain, so the sweep is no longer
-   * bound by the latency of a division per node (Thomas' D_k = d_k - e^2/D_{k-1}
-   * is).  The rounding is that of LDL^T: each D_k is the same difference,
-   * scaled by P_{k-1}.  P is rescaled by exact powers of two to stay in range. */
+  /* row 0 before its element: d = 0, b = -sb; no coupling to the left.  The
+   * pivots from the leading principal minors (minor_pivot, P_{-1} = 1,
+   * P_{-2} = 0), so the sweep is not bound by a division's latency per node. */
   double dk = 0.0, bk = -sb, lk = 0.0, zprev = 0.0, eprev = 0.0;
   double Pm1 = 1.0, Pm2 = 0.0; /* P_{k-1}, P_{k-2} */
   double xl = vold ? x[0] + dt * vold[0] : x[0];
@@ -299,17 +317,10 @@ static int solve_velocity_fused(gp_stepper *s, const double *x, const double *vo
       /* finish row k: eliminate its coupling to row k-1 */
       dk += diag;
       bk += se;
-      double P = dk * Pm1 - (eprev * eprev) * Pm2;
-      if (!(P > 0))
-        return s->fault = isfinite(P) ? 4 : 2;
-      const double invD = Pm1 / P;
-      if (P > 0x1p600 || P < 0x1p-600) {
-        const double sc = P > 1.0 ? 0x1p-600 : 0x1p600;
-        P *= sc;
-        Pm1 *= sc;
-      }
-      Pm2 = Pm1;
-      Pm1 = P;
+      double invD;
+      const int f = minor_pivot(dk, eprev, &Pm1, &Pm2, &invD);
+      if (f)
+        return s->fault = f;
       const double z = bk - lk * zprev;
       zf[k] = z * invD;
       lk = off * invD; /* l_{k+1} */
@@ -326,10 +337,11 @@ static int solve_velocity_fused(gp_stepper *s, const double *x, const double *vo
   /* last row */
   bk += sb;
   {
-    const double P = dk * Pm1 - (eprev * eprev) * Pm2;
-    if (!(P > 0))
-      return s->fault = isfinite(P) ? 4 : 2;
-    v[n - 1] = (bk - lk * zprev) * (Pm1 / P);
+    double invD;
+    const int f = minor_pivot(dk, eprev, &Pm1, &Pm2, &invD);
+    if (f)
+      return s->fault = f;
+    v[n - 1] = (bk - lk * zprev) * invD;
   }
   for (int i = n - 2; i >= 0; i--)
     v[i] = zf[i] - lf[i + 1] * v[i + 1];
@@ -390,23 +402,15 @@ static void density_rate(gp_stepper *s, const double *x, const double *c, const 
 
 /* Solve the SPD tridiagonal system (diagonal d[0..m-1], off-diagonal e[0..m-2])
  * for the right side b in place, by LDL^T with the pivots from the leading
- * principal minors (as solve_velocity_fused: no division on the recurrence
- * carried from row to row).  w: scratch of length m.  Returns 0, or 4 if a
+ * principal minors (minor_pivot, as solve_velocity_fused).  w: scratch of length m.  Returns 0, or 4 if a
  * pivot is not positive (as dptsv's info > 0), 2 if not finite. */
 static int spd_tridiag_solve(int m, const double *d, const double *e, double *b, double *w) {
   double Pm1 = 1.0, Pm2 = 0.0, ep = 0.0, l = 0.0, zp = 0.0;
   for (int k = 0; k < m; k++) {
-    double P = d[k] * Pm1 - (ep * ep) * Pm2;
-    if (!(P > 0))
-      return isfinite(P) ? 4 : 2;
-    const double invD = Pm1 / P;
-    if (P > 0x1p600 || P < 0x1p-600) {
-      const double sc = P > 1.0 ? 0x1p-600 : 0x1p600;
-      P *= sc;
-      Pm1 *= sc;
-    }
-    Pm2 = Pm1;
-    Pm1 = P;
+    double invD;
+    const int f = minor_pivot(d[k], ep, &Pm1, &Pm2, &invD);
+    if (f)
+      return f;
     const double z = b[k] - l * zp;
     zp = z;
     b[k] = z * invD; /* z_k / D_k */
@@ -959,7 +963,8 @@ static int accurate_advance_to(gp_stepper *s, double tgt, double t_stop, int den
                       "the last good one",
                       s->t, s->fault ? fault_text(s->fault) : "the integrator could not take a step", s->h);
     }
-    double shorten = remesh_shorten(s->o.dx, dmax0, max_element(s->n, s->y));
+    const double dmax1 = max_element(s->n, s->y);
+    double shorten = remesh_shorten(s->o.dx, dmax0, dmax1);
     if (shorten < 1.0) { /* overshot the remeshing size: retake the step shorter from the last state */
       s->h = (t - s->t) * shorten;
       memcpy(s->y, s->x, (size_t)s->n * sizeof(double));
@@ -970,7 +975,7 @@ static int accurate_advance_to(gp_stepper *s, double tgt, double t_stop, int den
       s->retaken++;
       continue;
     }
-    s->h = remesh_cap(s->h, t - s->t, s->o.dx, dmax0, max_element(s->n, s->y));
+    s->h = remesh_cap(s->h, t - s->t, s->o.dx, dmax0, dmax1);
     s->t = t;
     s->steps++;
     ode_unpack(s);
