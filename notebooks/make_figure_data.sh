@@ -185,11 +185,13 @@ $J2C rows --comment "growphase spectrum $TP12 --modes 6 [--solver S --basis N --
 # ---- work-precision: time-stepper ----------------------------------------------------
 say "work-precision: time-stepper on imposed-determinate, L(20)"
 args=()
-stp() {  # stp LABEL ARGS...
+STP_MODEL=sigma_b=0.5
+stp() {  # stp LABEL ARGS...: growphase simulate $STP_MODEL --t-end 20 ARGS --json, one row
   local lab=$1
   shift
-  local f="$TMP/stp_${#args[@]}.json"
-  "$GP" simulate sigma_b=0.5 --t-end 20 "$@" --json > "$f"
+  STP_N=$((${STP_N:-0} + 1))
+  local f="$TMP/stp_$STP_N.json"
+  "$GP" simulate "$STP_MODEL" --t-end 20 "$@" --json > "$f"
   args+=("$lab=$f")
 }
 stp method:reference --scheme accurate --tol "$(q 1e-8 1e-6)"
@@ -200,16 +202,10 @@ $J2C rows --comment "growphase simulate sigma_b=0.5 --t-end 20 [--scheme paper -
   "$OUT/wp_stepper.csv" "${args[@]}"
 say "work-precision: time-stepper on S1 (density, D = 0.1), L(20)"
 args=()
-stpa() {  # stpa LABEL ARGS...
-  local lab=$1
-  shift
-  local f="$TMP/stpa_${#args[@]}.json"
-  "$GP" simulate S1 --t-end 20 "$@" --json > "$f"
-  args+=("$lab=$f")
-}
-for dt in $(q "0.04 0.02 0.01 0.005 0.0025" "0.04 0.01"); do stpa method:paper-dt,dt:$dt --scheme paper --dt "$dt"; done
-for tol in $(q "1e-2 1e-3 1e-4 1e-5 1e-6" "1e-2 1e-3"); do stpa method:accurate-ark4,tol:$tol --scheme accurate --tol "$tol" --integrator ark4; done
-for tol in $(q "1e-2 1e-3 1e-4" "1e-2"); do stpa method:accurate-rk8pd,tol:$tol --scheme accurate --tol "$tol" --integrator rk8pd; done
+STP_MODEL=S1
+for dt in $(q "0.04 0.02 0.01 0.005 0.0025" "0.04 0.01"); do stp method:paper-dt,dt:$dt --scheme paper --dt "$dt"; done
+for tol in $(q "1e-2 1e-3 1e-4 1e-5 1e-6" "1e-2 1e-3"); do stp method:accurate-ark4,tol:$tol --scheme accurate --tol "$tol" --integrator ark4; done
+for tol in $(q "1e-2 1e-3 1e-4" "1e-2"); do stp method:accurate-rk8pd,tol:$tol --scheme accurate --tol "$tol" --integrator rk8pd; done
 $J2C rows --comment "growphase simulate S1 --t-end 20 [--scheme paper --dt DT | --scheme accurate --tol TOL --integrator ark4|rk8pd] --json; error of L_final against the Eulerian Chebyshev reference 15.0888168247836 (tests/stepper/reference_eulerian.py); L in ell" \
   "$OUT/wp_stepper_active.csv" "${args[@]}"
 if ls "$OUT"/fenics*.csv > /dev/null 2>&1; then say "FEniCS peer data found (bench/fenics_peer.py): $(ls "$OUT"/fenics*.csv)"; fi
