@@ -420,16 +420,26 @@ The paper scheme over dt (dx = 0.05) and over dx (dt = 0.0025); the accurate sch
 the reference is the accurate scheme at its tightest tol. The FEniCS peer's points are drawn if
 `data/figures/fenics_peer*.csv` exists."""),
     ("code", r'''
+def wp_curves(ax, d, Lref, methods):
+    """one error-vs-seconds curve per (method, style, parameter) of d, points labelled by the
+    parameter; returns {method: (seconds, error, parameter)} for the methods present"""
+    out = {}
+    for m, st, key in methods:
+        s = d["method"] == m
+        if not s.any():
+            continue
+        e = np.abs(d["L_final"][s] - Lref)
+        ax.loglog(d["seconds"][s], e, st, ms=4, label=m + " (over %s)" % key)
+        for t, ee, v in zip(d["seconds"][s], e, d[key][s]):
+            ax.annotate("%g" % v, (t, ee), fontsize=6, xytext=(2, 2), textcoords="offset points")
+        out[m] = (d["seconds"][s], e, d[key][s])
+    return out
+
 ws = read_csv("wp_stepper.csv")
 r = np.where(ws["method"] == "reference")[0][0]
 Lref = ws["L_final"][r]
 fig, ax = plt.subplots(figsize=(6.4, 4.4))
-for m, st, key in [("paper-dt", "o-", "dt"), ("paper-dx", "s-", "dx"), ("accurate", "^-", "tol")]:
-    s = ws["method"] == m
-    e = np.abs(ws["L_final"][s] - Lref)
-    ax.loglog(ws["seconds"][s], e, st, ms=4, label=m + " (over %s)" % key)
-    for t, ee, v in zip(ws["seconds"][s], e, ws[key][s]):
-        ax.annotate("%g" % v, (t, ee), fontsize=6, xytext=(2, 2), textcoords="offset points")
+wp_curves(ax, ws, Lref, [("paper-dt", "o-", "dt"), ("paper-dx", "s-", "dx"), ("accurate", "^-", "tol")])
 peer = sorted(glob.glob(os.path.join(DATA, "fenics_imposed_determinate*.csv")))
 peer_note = "FEniCS peer: no data in data/figures (bench/fenics_peer.py not run yet)"
 for pth in peer:
@@ -462,16 +472,7 @@ Reference: the paper's Eulerian equations by Chebyshev collocation and DOP853 at
 wa = read_csv("wp_stepper_active.csv")
 Lref_a = 15.0888168247836
 fig, ax = plt.subplots(figsize=(6.4, 4.4))
-best = {}
-for m, st, key in [("paper-dt", "o-", "dt"), ("accurate-ark4", "^-", "tol"), ("accurate-rk8pd", "v--", "tol")]:
-    s = wa["method"] == m
-    if not s.any():
-        continue
-    e = np.abs(wa["L_final"][s] - Lref_a)
-    ax.loglog(wa["seconds"][s], e, st, ms=4, label=m + " (over %s)" % key)
-    for t, ee, v in zip(wa["seconds"][s], e, wa[key][s]):
-        ax.annotate("%g" % v, (t, ee), fontsize=6, xytext=(2, 2), textcoords="offset points")
-    best[m] = (wa["seconds"][s], e, wa[key][s])
+best = wp_curves(ax, wa, Lref_a, [("paper-dt", "o-", "dt"), ("accurate-ark4", "^-", "tol"), ("accurate-rk8pd", "v--", "tol")])
 ax.set_xlabel("wall time [s]"); ax.set_ylabel(r"$|L(20) - L_{ref}(20)|\ /\ \ell$")
 ax.legend(fontsize=7, loc="lower left")
 ax.set_title(wrap("Time-stepper with the density. Data: growphase simulate S1 --t-end 20 [--scheme paper --dt DT | "
