@@ -43,8 +43,8 @@ static double median(double *v, int n) {
 static gp_model model(void) {
   gp_params p;
   gp_params_init(&p);
-  const char *a[] = {"sigma_b=0.5", "E_l=1", "E_r=1", "eta_l=1.5", "gamma_l=1.5", "eta_r=1", "gamma_r=1", "L_l0=10",
-                     "L_r0=20"};
+  const char *a[] = {"sigma_b=0.5", "E_l=1",     "E_r=1",   "eta_l=1.5", "gamma_l=1.5",
+                     "eta_r=1",     "gamma_r=1", "L_l0=10", "L_r0=20"};
   for (size_t i = 0; i < sizeof a / sizeof a[0]; i++)
     gp_params_assign(&p, a[i]);
   gp_model m;
@@ -55,8 +55,8 @@ static gp_model model(void) {
 static gp_model model_moduli(void) {
   gp_params p;
   gp_params_init(&p);
-  const char *a[] = {"sigma_b=0.5", "E_l=1", "E_r=1.25", "eta_l=1.5", "gamma_l=1.5", "eta_r=1", "gamma_r=1",
-                     "L_l0=15", "L_r0=15"};
+  const char *a[] = {"sigma_b=0.5", "E_l=1",     "E_r=1.25", "eta_l=1.5", "gamma_l=1.5",
+                     "eta_r=1",     "gamma_r=1", "L_l0=15",  "L_r0=15"};
   for (size_t i = 0; i < sizeof a / sizeof a[0]; i++)
     gp_params_assign(&p, a[i]);
   gp_model m;
@@ -151,7 +151,7 @@ static int scipy_peer(const gp_model *m, const char *script, int nmax) {
     double te = NAN, ts = NAN, mu[12];
     int got = py ? fscanf(py, "%lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf", &te, &ts, &mu[0], &mu[1],
                           &mu[2], &mu[3], &mu[4], &mu[5], &mu[6], &mu[7], &mu[8], &mu[9], &mu[10], &mu[11])
-                     : 0;
+                 : 0;
     if (py)
       pclose(py);
     if (got != 14) {

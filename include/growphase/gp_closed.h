@@ -37,18 +37,17 @@ int gp_closed_growth_rate(const gp_part *pt, double s, double L, double *dLdt, d
 int gp_closed_growing_length(const gp_part *pt, double s, double L0, double t, double *L);
 /* Midpoint strain rate k = (s - E)/eta sech(L/2 ell) and the total log
  * separation -ln tanh(L0/4 ell) (S4). */
-int gp_closed_midpoint(const gp_part *pt, double s, double L, double L0, double *k, double *logsep,
-                       double *factor);
+int gp_closed_midpoint(const gp_part *pt, double s, double L, double L0, double *k, double *logsep, double *factor);
 
 /* ---- two-part tissue on the growing branch (S5, S6) --------------------- */
 typedef struct gp_two_part {
-  double v_l, v_I, v_r, dLdt;  /* edge and interface velocities, eq. (S-matrix) */
-  double w_l, w_r, Delta;      /* asymptotic edge speeds and interface drift */
-  int valid;                   /* s > max(E) and -w_l < Delta < w_r */
+  double v_l, v_I, v_r, dLdt;    /* edge and interface velocities, eq. (S-matrix) */
+  double w_l, w_r, Delta;        /* asymptotic edge speeds and interface drift */
+  int valid;                     /* s > max(E) and -w_l < Delta < w_r */
   double fraction_l, fraction_r; /* asymptotic fractions (NAN unless valid) */
-  double phi;                  /* L_l0/L0, NAN if not given */
-  double residual;             /* Delta - (phi w_r - (1 - phi) w_l), NAN if phi is */
-  double z_ratio;              /* Z_l/Z_r preserving phi with Z_r, E fixed; NAN if none */
+  double phi;                    /* L_l0/L0, NAN if not given */
+  double residual;               /* Delta - (phi w_r - (1 - phi) w_l), NAN if phi is */
+  double z_ratio;                /* Z_l/Z_r preserving phi with Z_r, E fixed; NAN if none */
 } gp_two_part;
 /* `phi` may be NAN.  Parts l = pl, r = pr, current lengths Ll, Lr. */
 int gp_closed_two_part(const gp_part *pl, const gp_part *pr, double s, double Ll, double Lr, double phi,
@@ -67,11 +66,11 @@ int gp_closed_two_part(const gp_part *pl, const gp_part *pr, double s, double Ll
  * Assumes the growing part is long against ell_g and quasi-static drag.
  * `stop` = 0 (left stops) or 1 (right stops). */
 typedef struct gp_mixed {
-  int stop;          /* part that stops */
-  double L_stop;     /* its final length */
-  double L_naive;    /* L_a0/(1 - s/E_a), the drag-free value */
-  double V;          /* drift velocity of the stopped part (+x positive): pushed away from the growing part */
-  double w_grow;     /* far edge speed of the growing part (s - E_g)/Z_g */
+  int stop;       /* part that stops */
+  double L_stop;  /* its final length */
+  double L_naive; /* L_a0/(1 - s/E_a), the drag-free value */
+  double V;       /* drift velocity of the stopped part (+x positive): pushed away from the growing part */
+  double w_grow;  /* far edge speed of the growing part (s - E_g)/Z_g */
 } gp_mixed;
 int gp_closed_mixed(const gp_part *pl, const gp_part *pr, double s, gp_mixed *out);
 

@@ -33,17 +33,17 @@ typedef struct gp_part {
 
 typedef struct gp_model {
   gp_drive drive;
-  int nparts;      /* 1 or 2; part[0] is the left (or only) part */
+  int nparts; /* 1 or 2; part[0] is the left (or only) part */
   gp_part part[2];
-  int d;           /* spatial dimension of the isotropic steady state (1 part only) */
-  double L0;       /* total initial length */
-  double s;        /* drive stress: sigma_b or zeta f(rho0) */
-  double sigma_b;  /* imposed stress (0 for the active model) */
-  double zeta;     /* activity (0 for the imposed model) */
+  int d;          /* spatial dimension of the isotropic steady state (1 part only) */
+  double L0;      /* total initial length */
+  double s;       /* drive stress: sigma_b or zeta f(rho0) */
+  double sigma_b; /* imposed stress (0 for the active model) */
+  double zeta;    /* activity (0 for the imposed model) */
   double rho0, rho_hat, rho_s, kappa, D;
   int rho_bc;
-  double f0;       /* f(rho0) */
-  double df0;      /* f'(rho0) */
+  double f0;  /* f(rho0) */
+  double df0; /* f'(rho0) */
 } gp_model;
 
 /* Build the model from parameters.  `need_drive`: error if neither sigma_b

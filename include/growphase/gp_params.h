@@ -30,44 +30,44 @@ typedef enum gp_range {
 
 /* PX(id, name, default (NAN = none), range, group, description)
  * group: 'm' material/model, 'a' active, '2' two-part, 'q' quantity input. */
-#define GP_PARAM_LIST(PX)                                                              \
-  PX(E, "E", 1.0, GP_R_POS, 'm', "elastic modulus")                                   \
-  PX(ETA, "eta", 1.0, GP_R_POS, 'm', "viscosity")                                     \
-  PX(GAMMA, "gamma", 1.0, GP_R_POS, 'm', "substrate friction")                        \
-  PX(L0, "L0", 10.0, GP_R_POS, 'm', "initial length")                                 \
-  PX(SIGMA_B, "sigma_b", NAN, GP_R_FINITE, 'm', "imposed boundary stress (imposed-stress model)") \
-  PX(ZETA, "zeta", NAN, GP_R_FINITE, 'a', "active-stress strength (active model)")    \
-  PX(RHO0, "rho0", 1.0, GP_R_POS, 'a', "logistic carrying capacity")                  \
-  PX(RHO_HAT, "rho_hat", 1.5, GP_R_POS, 'a', "mechanical set point, f(rho_hat) = 0")  \
-  PX(RHO_S, "rho_s", 1.0, GP_R_POS, 'a', "saturation density of f")                   \
-  PX(KAPPA, "kappa", 1.0, GP_R_NONNEG, 'a', "birth-death rate")                       \
-  PX(D, "D", 0.1, GP_R_NONNEG, 'a', "density diffusivity (numerical regularisation)") \
-  PX(RHO_BC, "rho_bc", 0.0, GP_R_ENUM, 'a', "density boundary condition: rho0, zero or neumann") \
-  PX(DIM, "d", 1.0, GP_R_INT1, 'm', "spatial dimension of the isotropic steady state") \
-  PX(E_L, "E_l", NAN, GP_R_POS, '2', "elastic modulus of the left part")              \
-  PX(E_R, "E_r", NAN, GP_R_POS, '2', "elastic modulus of the right part")             \
-  PX(ETA_L, "eta_l", NAN, GP_R_POS, '2', "viscosity of the left part")                \
-  PX(ETA_R, "eta_r", NAN, GP_R_POS, '2', "viscosity of the right part")               \
-  PX(GAMMA_L, "gamma_l", NAN, GP_R_POS, '2', "friction of the left part")             \
-  PX(GAMMA_R, "gamma_r", NAN, GP_R_POS, '2', "friction of the right part")            \
-  PX(L_L0, "L_l0", NAN, GP_R_POS, '2', "initial length of the left part")             \
-  PX(L_R0, "L_r0", NAN, GP_R_POS, '2', "initial length of the right part")            \
-  PX(X, "x", NAN, GP_R_FINITE, 'q', "position in the current configuration")         \
-  PX(Y, "y", NAN, GP_R_FINITE, 'q', "source position (Green's function)")            \
-  PX(L, "L", NAN, GP_R_POS, 'q', "current length")                                    \
-  PX(T, "t", NAN, GP_R_NONNEG, 'q', "time")                                           \
-  PX(N, "n", NAN, GP_R_INT0, 'q', "mode number")                                      \
-  PX(RHO, "rho", NAN, GP_R_NONNEG, 'q', "cell number density")                        \
-  PX(LAMBDA, "lambda", NAN, GP_R_POS, 'q', "stretch dx/dX")                           \
-  PX(M, "m", NAN, GP_R_FINITE, 'q', "Seth-Hill index")                                \
-  PX(L_L, "L_l", NAN, GP_R_POS, 'q', "current length of the left part")               \
+#define GP_PARAM_LIST(PX)                                                                                              \
+  PX(E, "E", 1.0, GP_R_POS, 'm', "elastic modulus")                                                                    \
+  PX(ETA, "eta", 1.0, GP_R_POS, 'm', "viscosity")                                                                      \
+  PX(GAMMA, "gamma", 1.0, GP_R_POS, 'm', "substrate friction")                                                         \
+  PX(L0, "L0", 10.0, GP_R_POS, 'm', "initial length")                                                                  \
+  PX(SIGMA_B, "sigma_b", NAN, GP_R_FINITE, 'm', "imposed boundary stress (imposed-stress model)")                      \
+  PX(ZETA, "zeta", NAN, GP_R_FINITE, 'a', "active-stress strength (active model)")                                     \
+  PX(RHO0, "rho0", 1.0, GP_R_POS, 'a', "logistic carrying capacity")                                                   \
+  PX(RHO_HAT, "rho_hat", 1.5, GP_R_POS, 'a', "mechanical set point, f(rho_hat) = 0")                                   \
+  PX(RHO_S, "rho_s", 1.0, GP_R_POS, 'a', "saturation density of f")                                                    \
+  PX(KAPPA, "kappa", 1.0, GP_R_NONNEG, 'a', "birth-death rate")                                                        \
+  PX(D, "D", 0.1, GP_R_NONNEG, 'a', "density diffusivity (numerical regularisation)")                                  \
+  PX(RHO_BC, "rho_bc", 0.0, GP_R_ENUM, 'a', "density boundary condition: rho0, zero or neumann")                       \
+  PX(DIM, "d", 1.0, GP_R_INT1, 'm', "spatial dimension of the isotropic steady state")                                 \
+  PX(E_L, "E_l", NAN, GP_R_POS, '2', "elastic modulus of the left part")                                               \
+  PX(E_R, "E_r", NAN, GP_R_POS, '2', "elastic modulus of the right part")                                              \
+  PX(ETA_L, "eta_l", NAN, GP_R_POS, '2', "viscosity of the left part")                                                 \
+  PX(ETA_R, "eta_r", NAN, GP_R_POS, '2', "viscosity of the right part")                                                \
+  PX(GAMMA_L, "gamma_l", NAN, GP_R_POS, '2', "friction of the left part")                                              \
+  PX(GAMMA_R, "gamma_r", NAN, GP_R_POS, '2', "friction of the right part")                                             \
+  PX(L_L0, "L_l0", NAN, GP_R_POS, '2', "initial length of the left part")                                              \
+  PX(L_R0, "L_r0", NAN, GP_R_POS, '2', "initial length of the right part")                                             \
+  PX(X, "x", NAN, GP_R_FINITE, 'q', "position in the current configuration")                                           \
+  PX(Y, "y", NAN, GP_R_FINITE, 'q', "source position (Green's function)")                                              \
+  PX(L, "L", NAN, GP_R_POS, 'q', "current length")                                                                     \
+  PX(T, "t", NAN, GP_R_NONNEG, 'q', "time")                                                                            \
+  PX(N, "n", NAN, GP_R_INT0, 'q', "mode number")                                                                       \
+  PX(RHO, "rho", NAN, GP_R_NONNEG, 'q', "cell number density")                                                         \
+  PX(LAMBDA, "lambda", NAN, GP_R_POS, 'q', "stretch dx/dX")                                                            \
+  PX(M, "m", NAN, GP_R_FINITE, 'q', "Seth-Hill index")                                                                 \
+  PX(L_L, "L_l", NAN, GP_R_POS, 'q', "current length of the left part")                                                \
   PX(L_R, "L_r", NAN, GP_R_POS, 'q', "current length of the right part")
 
 typedef enum gp_param_id {
 #define GP_X_ID(id, name, def, range, group, desc) GP_P_##id,
   GP_PARAM_LIST(GP_X_ID)
 #undef GP_X_ID
-  GP_NPARAMS
+      GP_NPARAMS
 } gp_param_id;
 
 /* Values of rho_bc. */

@@ -21,11 +21,11 @@ typedef enum gp_out_kind { GP_OUT_NUM, GP_OUT_WORD, GP_OUT_BOOL, GP_OUT_NULL, GP
 typedef struct gp_out {
   char name[GP_NAME_MAX];
   gp_out_kind kind;
-  double num;      /* GP_OUT_NUM */
-  double err;      /* estimated absolute error, NAN if none stated */
-  char word[32];   /* GP_OUT_WORD */
-  int b;           /* GP_OUT_BOOL */
-  double *arr;     /* GP_OUT_ARRAY, owned by the result */
+  double num;    /* GP_OUT_NUM */
+  double err;    /* estimated absolute error, NAN if none stated */
+  char word[32]; /* GP_OUT_WORD */
+  int b;         /* GP_OUT_BOOL */
+  double *arr;   /* GP_OUT_ARRAY, owned by the result */
   size_t n;
 } gp_out;
 

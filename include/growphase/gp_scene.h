@@ -63,12 +63,12 @@ enum {
 typedef struct gp_scene {
   char name[64];
   char file[512];
-  char model[32];  /* "imposed" or "active" */
+  char model[32]; /* "imposed" or "active" */
   char paper[256];
   gp_claim claim;
-  double value;    /* NAN if none */
+  double value; /* NAN if none */
   unsigned questions;
-  double t_end;    /* NAN if not given */
+  double t_end; /* NAN if not given */
   gp_params params;
 } gp_scene;
 
@@ -88,7 +88,7 @@ typedef struct gp_ref_scene {
   const char *params; /* space-separated name=value beyond the defaults */
   const char *paper;  /* what the paper says, in words */
   gp_claim claim;
-  double value;       /* the paper's number (NAN if none) */
+  double value; /* the paper's number (NAN if none) */
 } gp_ref_scene;
 
 int gp_ref_scene_count(void);
@@ -107,16 +107,16 @@ int gp_ref_scene_to_scene(const gp_ref_scene *s, gp_scene *sc);
  * a trajectory).  Where a closed form's assumption fails, the time-stepper
  * answers and the closed form is shown beside it, with the difference. */
 typedef struct gp_answer {
-  char question[32];   /* steady_size, growth_rate, relaxation_rate, spectrum, fractions, trajectory, regime */
-  double value;        /* NAN when the answer is a word */
-  double err;          /* estimated absolute error, NAN if none stated */
-  char text[192];      /* the answer in words, with its value */
-  char method[128];    /* closed form / spectrum (solver, basis) / time-stepper (scheme, dt, dx) */
-  char reason[256];    /* why this method */
-  double closed;       /* the closed form shown beside a time-stepper answer (NAN if none) */
-  char note[256];      /* assumptions, or the difference explained */
+  char question[32]; /* steady_size, growth_rate, relaxation_rate, spectrum, fractions, trajectory, regime */
+  double value;      /* NAN when the answer is a word */
+  double err;        /* estimated absolute error, NAN if none stated */
+  char text[192];    /* the answer in words, with its value */
+  char method[128];  /* closed form / spectrum (solver, basis) / time-stepper (scheme, dt, dx) */
+  char reason[256];  /* why this method */
+  double closed;     /* the closed form shown beside a time-stepper answer (NAN if none) */
+  char note[256];    /* assumptions, or the difference explained */
   double seconds;
-  int status;          /* GP_OK, or the failure of the method (text says what) */
+  int status; /* GP_OK, or the failure of the method (text says what) */
 } gp_answer;
 
 #define GP_SCENE_MAX_ANSWERS 8

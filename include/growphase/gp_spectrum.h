@@ -71,8 +71,8 @@ typedef struct gp_spectrum_system {
   int neutral;       /* exact neutral modes removed or dropped by the solvers */
   int extra_neutral; /* 1: one exact neutral mode is still in the pencil */
   gp_spectrum_basis basis;
-  int nbasis;        /* N */
-  double *A, *B;     /* dim x dim, column-major, leading dimension dim */
+  int nbasis;    /* N */
+  double *A, *B; /* dim x dim, column-major, leading dimension dim */
 } gp_spectrum_system;
 
 /* Largest N accepted (the dense pencil of the active model at this N needs
@@ -146,14 +146,14 @@ int gp_spectrum_solve_dense_form(const gp_spectrum_system *s, int K, gp_dense_fo
 
 /* ARPACK options; gp_spectrum_arpack_defaults fills them. */
 typedef struct gp_spectrum_arpack_opts {
-  int ncv;      /* Lanczos/Arnoldi basis size (0: min(dim, max(2 nev + 1, 20))) */
-  int maxiter;  /* restarts (default 500) */
-  double tol;   /* relative accuracy of the Ritz values (0: machine precision) */
-  double sigma; /* real shift (default 0; the translation is deflated) */
-  int nev;      /* Ritz values wanted (0: K for symmetric pencils, K + 1 otherwise) */
-  int nconv;    /* out: Ritz values that converged */
-  int iters;    /* out: restarts used */
-  int banded;   /* out: 1 if A - sigma B was factored in band storage (dpbtrf/dgbtrf) */
+  int ncv;       /* Lanczos/Arnoldi basis size (0: min(dim, max(2 nev + 1, 20))) */
+  int maxiter;   /* restarts (default 500) */
+  double tol;    /* relative accuracy of the Ritz values (0: machine precision) */
+  double sigma;  /* real shift (default 0; the translation is deflated) */
+  int nev;       /* Ritz values wanted (0: K for symmetric pencils, K + 1 otherwise) */
+  int nconv;     /* out: Ritz values that converged */
+  int iters;     /* out: restarts used */
+  int banded;    /* out: 1 if A - sigma B was factored in band storage (dpbtrf/dgbtrf) */
   int bandwidth; /* out: its bandwidth (symmetric: superdiagonals; general: kl + ku) */
 } gp_spectrum_arpack_opts;
 void gp_spectrum_arpack_defaults(gp_spectrum_arpack_opts *o);
@@ -192,12 +192,12 @@ void gp_spectrum_sort(gp_spectrum_eig *e, int n);
 
 /* ---- the whole computation: N and 2N, drift, flags ---------------------- */
 typedef struct gp_spectrum_opts {
-  int nmodes;              /* K (default 6) */
-  int nbasis;              /* N (default 64) */
+  int nmodes; /* K (default 6) */
+  int nbasis; /* N (default 64) */
   gp_spectrum_solver solver;
   gp_spectrum_basis basis;
-  int check;               /* solve again at 2N for the drift (default 1) */
-  double drift_tol;        /* resolved when drift <= drift_tol (default 1e-8) */
+  int check;        /* solve again at 2N for the drift (default 1) */
+  double drift_tol; /* resolved when drift <= drift_tol (default 1e-8) */
 } gp_spectrum_opts;
 void gp_spectrum_opts_defaults(gp_spectrum_opts *o);
 
@@ -205,15 +205,15 @@ typedef struct gp_spectrum_result {
   int n;                   /* eigenvalues in eig[] */
   gp_spectrum_eig eig[64]; /* least stable first */
   int neutral_modes;
-  int stable;              /* every reported (resolved) real part < 0 */
-  int oscillatory;         /* a reported resolved eigenvalue has im != 0 */
-  int unresolved;          /* reported modes that failed the drift test */
+  int stable;                /* every reported (resolved) real part < 0 */
+  int oscillatory;           /* a reported resolved eigenvalue has im != 0 */
+  int unresolved;            /* reported modes that failed the drift test */
   gp_spectrum_solver solver; /* the solver that ran (auto resolved) */
-  int dim;                 /* pencil dimension at N */
-  int roots_counted;       /* exact solver: roots the phase count found */
-  int checked;             /* drift computed (solve at 2N ran) */
-  double sigma;            /* ARPACK: the shift used */
-  int nev;                 /* ARPACK: Ritz values asked for */
+  int dim;                   /* pencil dimension at N */
+  int roots_counted;         /* exact solver: roots the phase count found */
+  int checked;               /* drift computed (solve at 2N ran) */
+  double sigma;              /* ARPACK: the shift used */
+  int nev;                   /* ARPACK: Ritz values asked for */
   double seconds;
 } gp_spectrum_result;
 #define GP_SPECTRUM_MODES_MAX 64
@@ -221,7 +221,6 @@ typedef struct gp_spectrum_result {
  * GP_EINVAL for K < 1, K > GP_SPECTRUM_MODES_MAX, N < K + 1 or N too large,
  * GP_ENOMEM if the pencil would not fit (refused before allocating). */
 int gp_spectrum_compute(const gp_model *m, const gp_spectrum_opts *o, gp_spectrum_result *r);
-
 
 /* ---- near the threshold (src/spectrum/scaling.c) -------------------------
  *
@@ -255,19 +254,19 @@ void gp_scaling_opts_defaults(gp_scaling_opts *o);
 
 typedef struct gp_scaling_point {
   double eps;
-  double asymptote;                    /* -(coefficient) eps^3 */
-  double mu[GP_SCALING_NSOLVERS];      /* mu_1 (NAN: not run or failed) */
-  double est[GP_SCALING_NSOLVERS];     /* estimated relative error of mu_1: 2 drift + 16 cond DBL_EPSILON */
-  double err[GP_SCALING_NSOLVERS];     /* |mu - exact|/|exact| (the check of est) */
+  double asymptote;                     /* -(coefficient) eps^3 */
+  double mu[GP_SCALING_NSOLVERS];       /* mu_1 (NAN: not run or failed) */
+  double est[GP_SCALING_NSOLVERS];      /* estimated relative error of mu_1: 2 drift + 16 cond DBL_EPSILON */
+  double err[GP_SCALING_NSOLVERS];      /* |mu - exact|/|exact| (the check of est) */
   double exponent[GP_SCALING_NSOLVERS]; /* d ln|mu_1|/d ln eps, centred differences on the grid */
-  double exponent_analytic;            /* one part: 3 - 2x/(1 + x), x = eta pi^2 eps^2/(gamma L0^2); else NAN */
-  double naive_err;                    /* dense with s = E_c (1 - eps) and 1 - s/E_c recomputed, vs exact */
+  double exponent_analytic;             /* one part: 3 - 2x/(1 + x), x = eta pi^2 eps^2/(gamma L0^2); else NAN */
+  double naive_err;                     /* dense with s = E_c (1 - eps) and 1 - s/E_c recomputed, vs exact */
 } gp_scaling_point;
 
 typedef struct gp_scaling_summary {
-  double coefficient;   /* mu_1 ~ -coefficient eps^3 */
-  double eps_c;         /* crossover of the critical part */
-  int critical;         /* 0 left (or only) part, 1 right, 2 both */
+  double coefficient; /* mu_1 ~ -coefficient eps^3 */
+  double eps_c;       /* crossover of the critical part */
+  int critical;       /* 0 left (or only) part, 1 right, 2 both */
   /* Per solver and tolerance (1e-8, 1e-3): the smallest grid eps down to
    * which the estimate says the solver is accurate (NAN: nowhere), and the
    * largest grid eps at which the actual error first exceeds it (NAN: never). */
@@ -301,11 +300,11 @@ int gp_spectrum_scaling(const gp_model *m, const double *eps, int n, const gp_sc
 typedef enum gp_track_event_type { GP_TRACK_MERGE = 0, GP_TRACK_CROSSING = 1 } gp_track_event_type;
 typedef struct gp_track_event {
   gp_track_event_type type;
-  double param;    /* located value */
-  double bracket;  /* width of the final Brent bracket */
-  double re, im;   /* the tracked eigenvalue there */
-  int mode;        /* index of the tracked mode (0-based) */
-  int to_complex;  /* merge: 1 real -> complex along the grid; crossing: 1 re goes - -> + */
+  double param;   /* located value */
+  double bracket; /* width of the final Brent bracket */
+  double re, im;  /* the tracked eigenvalue there */
+  int mode;       /* index of the tracked mode (0-based) */
+  int to_complex; /* merge: 1 real -> complex along the grid; crossing: 1 re goes - -> + */
 } gp_track_event;
 typedef struct gp_track_opts {
   int nmodes;              /* K (default 6) */
@@ -316,9 +315,9 @@ typedef struct gp_track_opts {
 void gp_track_opts_defaults(gp_track_opts *o);
 typedef struct gp_track_result {
   int nsteps, K;
-  double *param;       /* nsteps */
-  double *re, *im;     /* nsteps x K, row-major by step */
-  double *overlap;     /* nsteps x K: overlap of the match (1 at step 0) */
+  double *param;   /* nsteps */
+  double *re, *im; /* nsteps x K, row-major by step */
+  double *overlap; /* nsteps x K: overlap of the match (1 at step 0) */
   int nevents;
   gp_track_event ev[GP_TRACK_EVENTS_MAX];
 } gp_track_result;

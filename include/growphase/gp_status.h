@@ -14,25 +14,25 @@ extern "C" {
 #endif
 
 /* X(code, value, name, description) -- one list, so codes and names never drift. */
-#define GP_STATUS_LIST(X)                                                        \
-  X(GP_OK, 0, "ok", "success")                                                   \
-  X(GP_EINVAL, 1, "invalid-input", "a parameter is missing, unknown or out of range") \
-  X(GP_EDOM, 2, "outside-domain", "the request is outside the model's domain")  \
-  X(GP_EPARSE, 3, "parse-error", "malformed input text")                        \
-  X(GP_ENOMEM, 4, "no-memory", "memory could not be allocated or would exceed the limit") \
-  X(GP_ELAPACK, 5, "lapack-failed", "a LAPACK routine returned info != 0")       \
-  X(GP_EARPACK, 6, "arpack-failed", "ARPACK did not converge or reported an error") \
-  X(GP_ENOCONV, 7, "not-converged", "an iterative method did not converge")      \
-  X(GP_EUNSTABLE, 8, "unstable", "a time-stepper became unstable")               \
-  X(GP_EOVERFLOW, 9, "overflow", "a result is not representable as a finite double") \
-  X(GP_EIO, 10, "io-error", "a file could not be read or written")               \
+#define GP_STATUS_LIST(X)                                                                                              \
+  X(GP_OK, 0, "ok", "success")                                                                                         \
+  X(GP_EINVAL, 1, "invalid-input", "a parameter is missing, unknown or out of range")                                  \
+  X(GP_EDOM, 2, "outside-domain", "the request is outside the model's domain")                                         \
+  X(GP_EPARSE, 3, "parse-error", "malformed input text")                                                               \
+  X(GP_ENOMEM, 4, "no-memory", "memory could not be allocated or would exceed the limit")                              \
+  X(GP_ELAPACK, 5, "lapack-failed", "a LAPACK routine returned info != 0")                                             \
+  X(GP_EARPACK, 6, "arpack-failed", "ARPACK did not converge or reported an error")                                    \
+  X(GP_ENOCONV, 7, "not-converged", "an iterative method did not converge")                                            \
+  X(GP_EUNSTABLE, 8, "unstable", "a time-stepper became unstable")                                                     \
+  X(GP_EOVERFLOW, 9, "overflow", "a result is not representable as a finite double")                                   \
+  X(GP_EIO, 10, "io-error", "a file could not be read or written")                                                     \
   X(GP_EINTR, 11, "interrupted", "interrupted by a signal")
 
 typedef enum gp_status {
 #define GP_X_ENUM(code, value, name, desc) code = value,
   GP_STATUS_LIST(GP_X_ENUM)
 #undef GP_X_ENUM
-  GP_STATUS_COUNT
+      GP_STATUS_COUNT
 } gp_status;
 
 /* Short machine-readable name of a status code ("invalid-input"). */

@@ -53,20 +53,20 @@ int gp_stepper_ark_tableau(const double **ae, const double **ai, const double **
 
 typedef struct gp_stepper_opts {
   gp_scheme scheme;
-  double dt;          /* paper: time step; default (NAN) 1e-2 tau (smallest tau of the parts) */
-  double dx;          /* largest current element length; default (NAN) 5e-2 ell (paper) or from tol */
-  double tol;         /* accurate: target absolute error in L(t); default (NAN) 1e-6 L0 */
-  double t_end;       /* end time (> 0) */
-  double every;       /* output interval; default (NAN) t_end/1000 */
-  double lambda_init; /* initial uniform stretch; 1 (u = 0) is the paper's initial state */
-  int explicit_diffusion; /* paper scheme: forward Euler for diffusion too (limit D dt/dx^2 <= 1/2) */
-  int force;          /* run even beyond the forward-Euler stability limit */
-  gp_integrator integrator; /* accurate: time integrator (default AUTO) */
-  double h_fixed;     /* accurate, ARK4 only: > 0 takes fixed steps of this size without error
+  double dt;                   /* paper: time step; default (NAN) 1e-2 tau (smallest tau of the parts) */
+  double dx;                   /* largest current element length; default (NAN) 5e-2 ell (paper) or from tol */
+  double tol;                  /* accurate: target absolute error in L(t); default (NAN) 1e-6 L0 */
+  double t_end;                /* end time (> 0) */
+  double every;                /* output interval; default (NAN) t_end/1000 */
+  double lambda_init;          /* initial uniform stretch; 1 (u = 0) is the paper's initial state */
+  int explicit_diffusion;      /* paper scheme: forward Euler for diffusion too (limit D dt/dx^2 <= 1/2) */
+  int force;                   /* run even beyond the forward-Euler stability limit */
+  gp_integrator integrator;    /* accurate: time integrator (default AUTO) */
+  double h_fixed;              /* accurate, ARK4 only: > 0 takes fixed steps of this size without error
                          control (for measuring the order in time); 0 (default) adaptive */
   volatile sig_atomic_t *stop; /* if given and nonzero at an output time, gp_stepper_run stops there
                                   with GP_EINTR, keeping the rows so far (for signal handlers) */
-  int lapack;         /* 1: assemble, then LAPACK dptsv, in separate passes (the reference path,
+  int lapack;                  /* 1: assemble, then LAPACK dptsv, in separate passes (the reference path,
                          kept for benchmarks and tests); 0 (default): the fused single-sweep
                          LDL^T solve, which gives the same velocities to rounding (~1e-15) */
 } gp_stepper_opts;
@@ -96,11 +96,11 @@ int gp_stepper_advance(gp_stepper *s, double t);
 typedef struct gp_stepper_state {
   double t, L, dLdt, L_l, L_r;
   double lambda_min, lambda_max, rho_min, rho_max;
-  double cells;        /* total cell number, sum of rho over the lumped dual cells */
+  double cells; /* total cell number, sum of rho over the lumped dual cells */
   int nodes;
   long steps, remeshes, rhs_evals;
-  long rejected;       /* accurate scheme: rejected trial steps */
-  long retaken;        /* accurate scheme: steps retaken shorter so as to remesh when the largest element reaches dx */
+  long rejected; /* accurate scheme: rejected trial steps */
+  long retaken;  /* accurate scheme: steps retaken shorter so as to remesh when the largest element reaches dx */
 } gp_stepper_state;
 int gp_stepper_get(gp_stepper *s, gp_stepper_state *st);
 /* Copy the nodal fields (each array of length >= nodes; NULL to skip):
@@ -116,19 +116,20 @@ double gp_stepper_dt_limit(gp_stepper *s, const char **which);
 typedef struct gp_stepper_traj {
   size_t n, cap;
   double *t, *L, *dLdt, *L_l, *L_r;
-  double *L_err;       /* accurate scheme: estimated error of L (NAN for the paper scheme) */
+  double *L_err; /* accurate scheme: estimated error of L (NAN for the paper scheme) */
   long steps, remeshes, rhs_evals;
   int nodes_final;
   double dx_used, dt_used, tol;
-  int levels;          /* accurate: mesh levels run (3 at least) */
-  double observed_order; /* accurate: log2 of the ratio of the last two level differences (2 expected), NAN if unknown */
+  int levels; /* accurate: mesh levels run (3 at least) */
+  double
+      observed_order; /* accurate: log2 of the ratio of the last two level differences (2 expected), NAN if unknown */
   gp_integrator integrator; /* accurate: the integrator used (AUTO resolved) */
-  long rejected;       /* accurate: rejected steps (error too large or a fault in a trial stage) */
-  long retaken;        /* accurate: steps retaken shorter to remesh on time (see gp_stepper_state) */
+  long rejected;            /* accurate: rejected steps (error too large or a fault in a trial stage) */
+  long retaken;             /* accurate: steps retaken shorter to remesh on time (see gp_stepper_state) */
   double seconds;
-  double dt_limit[2];  /* forward-Euler stability limit (gp_stepper_dt_limit) of the initial and the final state */
+  double dt_limit[2]; /* forward-Euler stability limit (gp_stepper_dt_limit) of the initial and the final state */
   const char *dt_limit_by[2]; /* the term that sets each (a static string) */
-  int failed;          /* 1 if the run stopped early (blow-up); t[n-1] is the last good time */
+  int failed;                 /* 1 if the run stopped early (blow-up); t[n-1] is the last good time */
   char message[256];
 } gp_stepper_traj;
 void gp_stepper_traj_init(gp_stepper_traj *tr);
@@ -144,8 +145,8 @@ typedef int (*gp_stepper_snapshot_fn)(gp_stepper *s, double t, void *user_data);
  * asymptotic range) is below tol at every output time.  On blow-up the
  * trajectory up to the last good time is kept, tr->failed is set and the
  * status is GP_EUNSTABLE. */
-int gp_stepper_run(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj *tr,
-                   gp_stepper_snapshot_fn snap, void *user_data);
+int gp_stepper_run(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj *tr, gp_stepper_snapshot_fn snap,
+                   void *user_data);
 
 /* ---- classifying a trajectory ------------------------------------------- */
 typedef enum gp_outcome {
@@ -159,7 +160,7 @@ const char *gp_outcome_name(gp_outcome o);
 typedef struct gp_stepper_summary {
   gp_outcome regime;
   double L_final, dLdt_final;
-  double relaxation_rate;    /* fitted decay rate of |dL/dt| (REST), else NAN */
+  double relaxation_rate; /* fitted decay rate of |dL/dt| (REST), else NAN */
   double relaxation_window[2];
   int relaxation_linear;     /* 1 if the window is the linear regime (|dL/dt| <= 1e-4 of its largest)
                                 or the rates of its two halves agree to 3%; 0 otherwise (the rate may

@@ -30,8 +30,8 @@ static void list_quantities(void) {
 static void warn_unused(const gp_params *p, const char *who) {
   for (int i = 0; i < GP_NPARAMS; i++)
     if (p->given[i] && !p->used[i])
-      fprintf(stderr, "growphase: note: parameter %s was given but %s does not use it\n",
-              gp_param_info_of(i)->name, who);
+      fprintf(stderr, "growphase: note: parameter %s was given but %s does not use it\n", gp_param_info_of(i)->name,
+              who);
 }
 
 /* Parse name=value arguments; a name given twice is an error. */

@@ -88,24 +88,28 @@ static int report_scene(const gp_scene *sc0, const gp_answer_opts *ao, row *rw, 
     else if (isnan(main->closed))
       snprintf(rw->agree, sizeof rw->agree, "%s", rel <= 1e-13 ? "yes" : "NO");
     else
-      snprintf(rw->agree, sizeof rw->agree, "%s: full model %.4g vs %.4g (%s)", rel <= 0.02 ? "yes" : "NO",
-               main->value, sc.value, main->reason);
+      snprintf(rw->agree, sizeof rw->agree, "%s: full model %.4g vs %.4g (%s)", rel <= 0.02 ? "yes" : "NO", main->value,
+               sc.value, main->reason);
     break;
   }
   case GP_CLAIM_THRESHOLD: {
     rw->value = main->value;
     snprintf(rw->answer, sizeof rw->answer, "%s", main->text);
     int no_linear = strstr(main->text, "undecided") || strstr(main->text, "grows");
-    snprintf(rw->agree, sizeof rw->agree, "%s", main->status ? "FAILED" : no_linear ? "yes: still growing, sublinearly" : "NO");
+    snprintf(rw->agree, sizeof rw->agree, "%s",
+             main->status ? "FAILED"
+             : no_linear  ? "yes: still growing, sublinearly"
+                          : "NO");
     break;
   }
   case GP_CLAIM_MIXED: {
     const gp_answer *gr = find(ans, n, "growth_rate");
     rw->value = main->value;
     snprintf(rw->answer, sizeof rw->answer, "%s", main->text);
-    snprintf(rw->agree, sizeof rw->agree, "%s", strstr(regime->text, "mixed") && gr && gr->value > 0
-                                                  ? "yes, but the stopped part is dragged: shorter than E/(E - s) says"
-                                                  : "NO");
+    snprintf(rw->agree, sizeof rw->agree, "%s",
+             strstr(regime->text, "mixed") && gr && gr->value > 0
+                 ? "yes, but the stopped part is dragged: shorter than E/(E - s) says"
+                 : "NO");
     break;
   }
   case GP_CLAIM_OSCILLATES: {
@@ -196,8 +200,8 @@ int cmd_report(int argc, char **argv) {
       putchar('-');
     putchar('\n');
     for (int i = 0; i < n; i++)
-      printf("%-*s | %-*s | %-*s | %-*s | %s\n", w[0], rows[i].scene, w[1], rows[i].paper, w[2], rows[i].answer,
-             w[3], rows[i].method, rows[i].agree);
+      printf("%-*s | %-*s | %-*s | %-*s | %s\n", w[0], rows[i].scene, w[1], rows[i].paper, w[2], rows[i].answer, w[3],
+             rows[i].method, rows[i].agree);
   }
   free(rows);
   if (failed) {

@@ -52,8 +52,9 @@ int cmd_run(int argc, char **argv) {
       if (*end || !isfinite(ao.t_end) || !(ao.t_end > 0))
         st = gp_error(GP_EINVAL, "run: --t-end %s must be a finite number > 0", argv[i]);
     } else if (argv[i][0] == '-' && argv[i][1] == '-')
-      st = gp_error(GP_EINVAL, "run: unknown or incomplete option %s (options: --json, --scheme paper|accurate, "
-                               "--t-end T, --quick)",
+      st = gp_error(GP_EINVAL,
+                    "run: unknown or incomplete option %s (options: --json, --scheme paper|accurate, "
+                    "--t-end T, --quick)",
                     argv[i]);
     else if (strchr(argv[i], '='))
       assign[na++] = argv[i];
@@ -112,8 +113,7 @@ int cmd_run(int argc, char **argv) {
       }
       cJSON_AddItemToArray(arr, o);
     } else {
-      printf("scene %s (%s)%s%s\n", all[k].name, all[k].file, all[k].paper[0] ? ": the paper says " : "",
-             all[k].paper);
+      printf("scene %s (%s)%s%s\n", all[k].name, all[k].file, all[k].paper[0] ? ": the paper says " : "", all[k].paper);
       for (int i = 0; i < n; i++) {
         printf("  %-16s %s\n", ans[i].question, ans[i].text);
         printf("  %-16s   method: %s, %.3g s\n", "", ans[i].method, ans[i].seconds);

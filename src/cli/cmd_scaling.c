@@ -135,7 +135,10 @@ int cmd_scaling(int argc, char **argv) {
     free(eps), free(pts);
     return cli_fail(st);
   }
-  const char *crit = m.nparts == 1 ? "the tissue" : sum.critical == 0 ? "left part" : sum.critical == 1 ? "right part" : "both parts";
+  const char *crit = m.nparts == 1       ? "the tissue"
+                     : sum.critical == 0 ? "left part"
+                     : sum.critical == 1 ? "right part"
+                                         : "both parts";
   if (json) {
     cJSON *root = cJSON_CreateObject();
     cJSON_AddStringToObject(root, "command", "scaling");

@@ -155,8 +155,9 @@ int cmd_simulate(int argc, char **argv) {
     if (strchr(a, '='))
       continue;
     if (scene_arg)
-      return cli_usage_error("simulate: more than one scene given ('%s' and '%s'); simulate runs one\nusage: growphase %s",
-                             scene_arg, a, usage_text);
+      return cli_usage_error(
+          "simulate: more than one scene given ('%s' and '%s'); simulate runs one\nusage: growphase %s", scene_arg, a,
+          usage_text);
     scene_arg = a;
   }
   if (scene_arg) {
@@ -323,7 +324,8 @@ int cmd_simulate(int argc, char **argv) {
 
   if (interrupted) {
     fprintf(stderr, "growphase: interrupted by signal %d at t = %g: %s hold the trajectory up to there\n",
-            (int)sim_signal, tr.n ? tr.t[tr.n - 1] : 0.0, out || fields ? "the output files" : "no files were asked for; nothing");
+            (int)sim_signal, tr.n ? tr.t[tr.n - 1] : 0.0,
+            out || fields ? "the output files" : "no files were asked for; nothing");
     gp_stepper_traj_free(&tr);
     return 128 + (int)sim_signal;
   }

@@ -79,7 +79,9 @@ static void print_table(const gp_spectrum_result *r, const gp_spectrum_opts *o) 
     cli_num(re, sizeof re, e->re);
     cli_num(im, sizeof im, e->im);
     printf("%4d  %-24s  %-24s  %-10.2e  %-10.2e  %s\n", j + 1, re, im, e->residual, e->drift,
-           !r->checked ? "unchecked" : e->resolved ? "yes" : "NO (unresolved)");
+           !r->checked   ? "unchecked"
+           : e->resolved ? "yes"
+                         : "NO (unresolved)");
   }
   printf("neutral_modes %d (translation%s), stable %s, oscillatory %s\n", r->neutral_modes,
          r->neutral_modes > 1 ? " and the density dilation" : "", r->stable ? "yes" : "no",
@@ -164,8 +166,9 @@ int cmd_spectrum(int argc, char **argv) {
       fprintf(stderr, "growphase: note: parameter %s was given but spectrum does not use it\n",
               gp_param_info_of(i)->name);
   if (r.unresolved)
-    fprintf(stderr, "growphase: note: %d of %d eigenvalues drift by more than %g between N = %d and 2N; they are "
-                    "flagged unresolved\n",
+    fprintf(stderr,
+            "growphase: note: %d of %d eigenvalues drift by more than %g between N = %d and 2N; they are "
+            "flagged unresolved\n",
             r.unresolved, r.n, o.drift_tol, o.nbasis);
   if (json)
     st = print_json(&r, &o, &p);

@@ -84,8 +84,8 @@ static int parse_axis(const char *spec, axis *a) {
   char tail[16] = "";
   int got = sscanf(eq + 1, "%lf:%lf:%ld:%15s", &a->from, &a->to, &a->n, tail);
   if (got < 3 || !isfinite(a->from) || !isfinite(a->to) || a->n < 1 || a->n > 10000000)
-    return gp_error(GP_EINVAL, "--vary %s: expected NAME=FROM:TO:COUNT[:log] with finite FROM, TO and 1 <= COUNT <= 1e7",
-                    spec);
+    return gp_error(GP_EINVAL,
+                    "--vary %s: expected NAME=FROM:TO:COUNT[:log] with finite FROM, TO and 1 <= COUNT <= 1e7", spec);
   a->log = 0;
   if (got == 4) {
     if (strcmp(tail, "log"))
@@ -367,8 +367,9 @@ int cmd_sweep(int argc, char **argv) {
         st = gp_error(GP_EINVAL, "sweep: --jobs %s must be an integer from 1 to 1024", argv[i]);
       jobs = (int)j;
     } else if (argv[i][0] == '-' && argv[i][1] == '-')
-      st = gp_error(GP_EINVAL, "sweep: unknown or incomplete option %s (options: --vary NAME=FROM:TO:COUNT[:log], "
-                               "--quantity Q, --out FILE.csv, --resume, --jobs J)",
+      st = gp_error(GP_EINVAL,
+                    "sweep: unknown or incomplete option %s (options: --vary NAME=FROM:TO:COUNT[:log], "
+                    "--quantity Q, --out FILE.csv, --resume, --jobs J)",
                     argv[i]);
     else if (!strchr(argv[i], '=') && !scene)
       scene = argv[i];
@@ -573,7 +574,8 @@ int cmd_sweep(int argc, char **argv) {
     last_chunk_seconds = sweep_now() - chunk_t0;
     if (tty) {
       int w = 40, done = (int)(w * (double)c1 / (double)sw.total);
-      fprintf(stderr, "\r[%.*s%*s] %ld/%ld", done, "########################################", w - done, "", c1, sw.total);
+      fprintf(stderr, "\r[%.*s%*s] %ld/%ld", done, "########################################", w - done, "", c1,
+              sw.total);
     }
   }
   if (tty)

@@ -105,8 +105,10 @@ int cmd_track(int argc, char **argv) {
     return cli_fail(gp_error(GP_ENOMEM, "track: no memory for %d values", count));
   for (int i = 0; i < count; i++) {
     double f = (double)i / (count - 1);
-    v[i] = i == 0 ? from : i == count - 1 ? to : logsp ? exp(log(from) + (log(to) - log(from)) * f)
-                                                        : from * (1 - f) + to * f;
+    v[i] = i == 0           ? from
+           : i == count - 1 ? to
+           : logsp          ? exp(log(from) + (log(to) - log(from)) * f)
+                            : from * (1 - f) + to * f;
   }
   gp_track_result r;
   int st = gp_spectrum_track(&p, id, v, count, &o, &r);
@@ -172,8 +174,8 @@ int cmd_track(int argc, char **argv) {
       const gp_track_event *e = &r.ev[q];
       char b[40];
       cli_num(b, sizeof b, e->param);
-      printf("  %s = %-22s mode %-2d %-46s mu = %+.10e %+.10ei (bracket %.1e)\n", pname, b, e->mode + 1,
-             event_text(e), e->re, e->im, e->bracket);
+      printf("  %s = %-22s mode %-2d %-46s mu = %+.10e %+.10ei (bracket %.1e)\n", pname, b, e->mode + 1, event_text(e),
+             e->re, e->im, e->bracket);
     }
   }
   gp_track_result_free(&r);

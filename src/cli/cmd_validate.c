@@ -297,9 +297,9 @@ int cmd_validate(int argc, char **argv) {
      * approach (S1 to its t_end = 200: 0.0138 against 0.0123) */
     int lin = tail && so_obs.relaxation_linear;
     add(c, &nc, "approach rate", mu, rate, 0.1, !lin,
-        lin ? "slowest rate of the spectrum; observed: fitted exponential tail (linear regime)"
-            : tail ? "cannot tell: the tail's rate still drifts (its halves differ by > 3%): not yet linear (run it longer)"
-                   : "cannot tell: no exponential tail in the trajectory (run it longer)");
+        lin    ? "slowest rate of the spectrum; observed: fitted exponential tail (linear regime)"
+        : tail ? "cannot tell: the tail's rate still drifts (its halves differ by > 3%): not yet linear (run it longer)"
+               : "cannot tell: no exponential tail in the trajectory (run it longer)");
   } else if (g == GP_REGIME_INDETERMINATE || g == GP_REGIME_THRESHOLD || g == GP_REGIME_MIXED) {
     double Le = obs.L[obs.n - 1], expct;
     const char *how;
@@ -345,7 +345,10 @@ int cmd_validate(int argc, char **argv) {
       else
         cJSON_AddNullToObject(o, "relative_difference");
       cJSON_AddNumberToObject(o, "tolerance", c[i].tol);
-      cJSON_AddStringToObject(o, "verdict", c[i].verdict < 0 ? (strncmp(c[i].how, "cannot tell", 11) ? "info" : "cannot tell") : c[i].verdict ? "holds" : "FAILS");
+      cJSON_AddStringToObject(o, "verdict",
+                              c[i].verdict < 0 ? (strncmp(c[i].how, "cannot tell", 11) ? "info" : "cannot tell")
+                              : c[i].verdict   ? "holds"
+                                               : "FAILS");
       cJSON_AddStringToObject(o, "how", c[i].how);
       cJSON_AddItemToArray(arr, o);
     }
@@ -364,7 +367,8 @@ int cmd_validate(int argc, char **argv) {
       cli_num(o, sizeof o, c[i].observed);
       printf("%-20s %-22s %-22s %-11.3g %-9.3g %s\n", c[i].name, e, o, c[i].diff, c[i].tol,
              c[i].verdict < 0 ? (strncmp(c[i].how, "cannot tell", 11) ? "info" : "cannot tell")
-             : c[i].verdict ? "holds" : "FAILS");
+             : c[i].verdict   ? "holds"
+                              : "FAILS");
       printf("%-20s   (%s)\n", "", c[i].how);
     }
     int untold = 0;

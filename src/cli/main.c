@@ -13,13 +13,22 @@ typedef struct command {
 static const command commands[] = {
     {"report", cmd_report, "every reference scene: the paper's statement beside growphase's answer"},
     {"run", cmd_run, "answer a scene's questions with the least model that can: run SCENE... [--json]"},
-    {"validate", cmd_validate, "check another solver's trajectory against a scene: validate SCENE --trajectory FILE.csv [--json]"},
+    {"validate", cmd_validate,
+     "check another solver's trajectory against a scene: validate SCENE --trajectory FILE.csv [--json]"},
     {"eval", cmd_eval, "evaluate a closed form: eval QUANTITY name=value ... [--json] | eval --list"},
     {"simulate", cmd_simulate, "integrate the full model in time: simulate name=value ... --t-end T [--json]"},
-    {"spectrum", cmd_spectrum, "growth rates about the steady state: spectrum name=value ... [--modes K] [--basis N] [--solver dense|arpack|exact|auto] [--json]"},
-    {"scaling", cmd_scaling, "the slowest rate near the threshold, by every solver: scaling name=value ... --eps FROM:TO:COUNT [--solver dense|arpack|exact|all] [--basis N] [--json]"},
-    {"track", cmd_track, "follow the least-stable eigenvalues along a parameter: track name=value ... --vary NAME=FROM:TO:COUNT[:log] [--modes K] [--json]"},
-    {"sweep", cmd_sweep, "a quantity over a grid of one or two parameters: sweep SCENE --vary NAME=FROM:TO:COUNT[:log] --quantity Q [--out FILE.csv] [--resume] [--jobs J]"},
+    {"spectrum", cmd_spectrum,
+     "growth rates about the steady state: spectrum name=value ... [--modes K] [--basis N] [--solver "
+     "dense|arpack|exact|auto] [--json]"},
+    {"scaling", cmd_scaling,
+     "the slowest rate near the threshold, by every solver: scaling name=value ... --eps FROM:TO:COUNT [--solver "
+     "dense|arpack|exact|all] [--basis N] [--json]"},
+    {"track", cmd_track,
+     "follow the least-stable eigenvalues along a parameter: track name=value ... --vary NAME=FROM:TO:COUNT[:log] "
+     "[--modes K] [--json]"},
+    {"sweep", cmd_sweep,
+     "a quantity over a grid of one or two parameters: sweep SCENE --vary NAME=FROM:TO:COUNT[:log] --quantity Q [--out "
+     "FILE.csv] [--resume] [--jobs J]"},
     {"profile", cmd_profile, "a closed form on a grid as CSV: profile QUANTITY ... --points N [--out FILE.csv]"},
 };
 

@@ -61,10 +61,10 @@ int gp_closed_velocity(const gp_part *pt, double s, double x, double L, double *
                     half);
   double w = (s - pt->E) / pt->Z;
   dd inv = dd_inv_ell(pt->eta, pt->gamma);
-  dd arg = dd_mul(dd_diff(ax, half), inv);   /* (|x| - L/2)/ell <= 0 */
+  dd arg = dd_mul(dd_diff(ax, half), inv); /* (|x| - L/2)/ell <= 0 */
   double e1 = dd_exp(arg);
-  double b = ax * inv.hi;                    /* |x|/ell */
-  double a = half * inv.hi;                  /* L/(2 ell) */
+  double b = ax * inv.hi;   /* |x|/ell */
+  double a = half * inv.hi; /* L/(2 ell) */
   double val = w * e1 * (-expm1(-2.0 * b)) / (1.0 + exp(-2.0 * a));
   *v = x < 0 ? -val : val;
   return GP_OK;
@@ -118,8 +118,7 @@ int gp_closed_growing_length(const gp_part *pt, double s, double L0, double t, d
   return GP_OK;
 }
 
-int gp_closed_midpoint(const gp_part *pt, double s, double L, double L0, double *k, double *logsep,
-                       double *factor) {
+int gp_closed_midpoint(const gp_part *pt, double s, double L, double L0, double *k, double *logsep, double *factor) {
   int st = check_length("midpoint", "L", L);
   if (st || (st = check_length("midpoint", "L0", L0)))
     return st;
@@ -240,9 +239,9 @@ int gp_closed_green(double eta, double gamma, double x, double y, double L, doub
   dd inv = dd_inv_ell(eta, gamma);
   double Z = sqrt(eta * gamma);
   double lo = fmin(x, y), hi = fmax(x, y);
-  double p = (lo + half) * inv.hi;   /* (x< + L/2)/ell >= 0 */
-  double q = (half - hi) * inv.hi;   /* (L/2 - x>)/ell >= 0 */
-  double A = L * inv.hi;             /* L/ell */
+  double p = (lo + half) * inv.hi;       /* (x< + L/2)/ell >= 0 */
+  double q = (half - hi) * inv.hi;       /* (L/2 - x>)/ell >= 0 */
+  double A = L * inv.hi;                 /* L/ell */
   dd sep = dd_mul(dd_diff(lo, hi), inv); /* -(x> - x<)/ell = p + q - A */
   /* G = (ell/eta) cosh p cosh q / sinh A
    *   = e^{p+q-A} (1 + e^{-2p})(1 + e^{-2q}) / (2 Z (1 - e^{-2A})) */

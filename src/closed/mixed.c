@@ -29,8 +29,9 @@ int gp_closed_mixed(const gp_part *pl, const gp_part *pr, double s, gp_mixed *o)
   else if (pr->E > s && s > pl->E)
     stop = 1;
   else
-    return gp_error(GP_EDOM, "mixed: needs min(E_l, E_r) < s < max(E_l, E_r) (here s = %.17g, E_l = %.17g, E_r = %.17g)",
-                    s, pl->E, pr->E);
+    return gp_error(GP_EDOM,
+                    "mixed: needs min(E_l, E_r) < s < max(E_l, E_r) (here s = %.17g, E_l = %.17g, E_r = %.17g)", s,
+                    pl->E, pr->E);
   const gp_part *a = stop ? pr : pl, *g = stop ? pl : pr;
   mixed_args ma = {a->E, s, a->gamma, g->E, g->Z, a->L0};
   o->stop = stop;

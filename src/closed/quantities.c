@@ -14,11 +14,11 @@
 /* src/scene/quantity_sim.c: a time-stepper run summarised (sweepable). */
 int gp_scene_simulation_quantity(gp_params *p, gp_result *r);
 
-#define TRY(expr)         \
-  do {                    \
-    int st_ = (expr);     \
-    if (st_ != GP_OK)     \
-      return st_;         \
+#define TRY(expr)                                                                                                      \
+  do {                                                                                                                 \
+    int st_ = (expr);                                                                                                  \
+    if (st_ != GP_OK)                                                                                                  \
+      return st_;                                                                                                      \
   } while (0)
 
 static void closed_method(gp_result *r, const char *assumptions) {
@@ -35,8 +35,10 @@ static int num_or_null(gp_result *r, const char *name, double v) {
 static int one_part(gp_params *p, gp_model *m, const char *who) {
   TRY(gp_model_from_params(p, m, 1, 0));
   if (m->nparts != 1)
-    return gp_error(GP_EINVAL, "%s is for a homogeneous tissue; part parameters (E_l ... L_r0) were given: "
-                               "use two_part", who);
+    return gp_error(GP_EINVAL,
+                    "%s is for a homogeneous tissue; part parameters (E_l ... L_r0) were given: "
+                    "use two_part",
+                    who);
   return GP_OK;
 }
 
@@ -227,8 +229,9 @@ static int q_mixed(gp_params *p, gp_result *r) {
   TRY(gp_result_num(r, "L_stop_drag_free", mx.L_naive));
   TRY(gp_result_num(r, "drift_velocity", mx.V));
   TRY(gp_result_num(r, "w_grow", mx.w_grow));
-  closed_method(r, "mixed regime; the growing part long against its ell (its interface layer drags the stopped "
-                   "part at V = (s - E_g)/(Z_g + gamma_a L_a)); quasi-static. Not in the paper: derived in gp_closed.h");
+  closed_method(r,
+                "mixed regime; the growing part long against its ell (its interface layer drags the stopped "
+                "part at V = (s - E_g)/(Z_g + gamma_a L_a)); quasi-static. Not in the paper: derived in gp_closed.h");
   return GP_OK;
 }
 
@@ -284,14 +287,16 @@ static int q_seth_hill(gp_params *p, gp_result *r) {
 }
 
 static const gp_quantity gp_quantities[] = {
-    {"regime", "phase of the tissue and its control parameter", "sigma_b | zeta (+rho0, rho_hat, rho_s), E, d; or E_l, E_r",
+    {"regime", "phase of the tissue and its control parameter",
+     "sigma_b | zeta (+rho0, rho_hat, rho_s), E, d; or E_l, E_r",
      "regime, control, threshold[, threshold_upper, drive_stress]", q_regime, 0},
     {"steady", "steady-state size (error where none exists)", "as regime, L0; two parts: L_l0, L_r0",
      "length_ratio, length, strain, volume_ratio | length_l, length_r, strain_l, strain_r", q_steady, 0},
     {"velocity", "v*(x) on the growing branch", "drive, E, eta, gamma, x, L", "v", q_velocity, 0},
     {"growth_rate", "dL/dt on the growing branch", "drive, E, eta, gamma, L (two parts: L_l, L_r)",
      "dLdt, dLdt_asymptotic", q_growth_rate, 0},
-    {"growing_length", "L(t) solving dL/dt = 2 w tanh(L/2 ell)", "drive, E, eta, gamma, L0, t", "L", q_growing_length, 0},
+    {"growing_length", "L(t) solving dL/dt = 2 w tanh(L/2 ell)", "drive, E, eta, gamma, L0, t", "L", q_growing_length,
+     0},
     {"midpoint", "strain rate at the midpoint and total separation", "drive, E, eta, gamma, L, L0",
      "strain_rate, log_separation, separation_factor", q_midpoint, 0},
     {"two_part", "two-part velocities (3x3 matrix of S5) and fractions (S6)",
@@ -310,7 +315,8 @@ static const gp_quantity gp_quantities[] = {
      "alpha2, rate, eps, eps3_asymptote", q_relaxation, 0},
     {"active_modes", "exact 2x2 eigenvalues of the active model, rho_bc = rho0, modes 1..n",
      "zeta, rho0, rho_hat, rho_s, kappa, D, E, eta, gamma, L0, n",
-     "mu_re, mu_im (arrays of 2n: two eigenvalues per mode), stable, oscillatory", gp_spectrum_active_modes_quantity, 0},
+     "mu_re, mu_im (arrays of 2n: two eigenvalues per mode), stable, oscillatory", gp_spectrum_active_modes_quantity,
+     0},
     {"simulation", "the time-stepper to t (paper scheme), summarised, closed forms beside",
      "drive, E, eta, gamma, L0, kappa, D, rho_bc, part parameters, t (end time)",
      "outcome, control, kappa_tau, L_ratio, rate_scaled, L_ratio_closed, rate_scaled_closed, relaxation_rate, "
@@ -319,8 +325,9 @@ static const gp_quantity gp_quantities[] = {
     {"regulation", "regulation function f and f'", "rho, rho_hat, rho_s", "f, df", q_regulation, 0},
     {"seth_hill", "Seth-Hill strain and its threshold", "lambda, m", "strain, threshold", q_seth_hill, 0},
     {"spectrum", "the K least-stable eigenvalues about the steady state (Galerkin, drift-checked)",
-     "model parameters, n = K (default 6)", "mu1_re, mu1_im, ..., stable, oscillatory, neutral_modes, unresolved, solver",
-     gp_spectrum_quantity, GP_QUANTITY_SERIAL},
+     "model parameters, n = K (default 6)",
+     "mu1_re, mu1_im, ..., stable, oscillatory, neutral_modes, unresolved, solver", gp_spectrum_quantity,
+     GP_QUANTITY_SERIAL},
 };
 
 int gp_quantity_count(void) { return (int)(sizeof gp_quantities / sizeof gp_quantities[0]); }

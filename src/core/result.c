@@ -36,8 +36,9 @@ static gp_out *push(gp_result *r, const char *name, gp_out_kind kind) {
 
 int gp_result_num_err(gp_result *r, const char *name, double v, double err) {
   if (!isfinite(v))
-    return gp_error(GP_EOVERFLOW, "%s: output %s is not a finite double (%g); the inputs are beyond the range "
-                                  "in which it is representable",
+    return gp_error(GP_EOVERFLOW,
+                    "%s: output %s is not a finite double (%g); the inputs are beyond the range "
+                    "in which it is representable",
                     r->quantity, name, v);
   gp_out *o = push(r, name, GP_OUT_NUM);
   if (!o)

@@ -10,8 +10,8 @@ static _Thread_local int gp_err_status;
 
 const char *gp_status_name(int status) {
   switch (status) {
-#define GP_X_NAME(code, value, name, desc) \
-  case value:                              \
+#define GP_X_NAME(code, value, name, desc)                                                                             \
+  case value:                                                                                                          \
     return name;
     GP_STATUS_LIST(GP_X_NAME)
 #undef GP_X_NAME
@@ -22,8 +22,8 @@ const char *gp_status_name(int status) {
 
 const char *gp_status_desc(int status) {
   switch (status) {
-#define GP_X_DESC(code, value, name, desc) \
-  case value:                              \
+#define GP_X_DESC(code, value, name, desc)                                                                             \
+  case value:                                                                                                          \
     return desc;
     GP_STATUS_LIST(GP_X_DESC)
 #undef GP_X_DESC

@@ -93,8 +93,8 @@ static void run_sim(const gp_model *m, const gp_answer_opts *o, double t_end, si
 
 static void sim_method(gp_answer *a, const sim *s, const gp_answer_opts *o) {
   if (o->scheme)
-    snprintf(a->method, sizeof a->method, "time-stepper (accurate scheme, tol = %.3g in L, final dx = %.3g, t_end = %g)",
-             s->tol, s->dx, s->t_end);
+    snprintf(a->method, sizeof a->method,
+             "time-stepper (accurate scheme, tol = %.3g in L, final dx = %.3g, t_end = %g)", s->tol, s->dx, s->t_end);
   else
     snprintf(a->method, sizeof a->method, "time-stepper (paper scheme, dt = %.3g, dx = %.3g, t_end = %g)", s->dt, s->dx,
              s->t_end);
@@ -164,8 +164,9 @@ int gp_scene_answer(const gp_scene *sc, const gp_answer_opts *o, gp_answer *out,
       snprintf(a->text, sizeof a->text, "%s by the closed form, but its steady state is linearly unstable%s",
                gp_regime_name(g), sp.r.oscillatory ? " with complex eigenvalues: oscillatory" : "");
       snprintf(a->method, sizeof a->method, "closed form + spectrum (%s solver)", gp_spectrum_solver_name(sp.r.solver));
-      snprintf(a->reason, sizeof a->reason, "the phase rule s < E is exact for the existence of the steady state; "
-                                            "whether it is reached is a linear question");
+      snprintf(a->reason, sizeof a->reason,
+               "the phase rule s < E is exact for the existence of the steady state; "
+               "whether it is reached is a linear question");
     } else {
       snprintf(a->text, sizeof a->text, "%s (control %.6g)", gp_regime_name(g), m.s / thr_lo);
       snprintf(a->method, sizeof a->method, "closed form");
@@ -193,8 +194,9 @@ int gp_scene_answer(const gp_scene *sc, const gp_answer_opts *o, gp_answer *out,
           snprintf(a->text, sizeof a->text, "%s; L/L0 = %.6g at t = %g", gp_outcome_name(sm.sum.regime), a->value,
                    t_end);
         }
-        snprintf(a->reason, sizeof a->reason, "the closed-form steady state L*/L0 = %.6g exists but is linearly "
-                                              "unstable, so the tissue need not reach it",
+        snprintf(a->reason, sizeof a->reason,
+                 "the closed-form steady state L*/L0 = %.6g exists but is linearly "
+                 "unstable, so the tissue need not reach it",
                  ratio);
         snprintf(a->note, sizeof a->note, "closed form %.6g beside; the difference is the unstable transient", ratio);
       } else {
@@ -209,15 +211,18 @@ int gp_scene_answer(const gp_scene *sc, const gp_answer_opts *o, gp_answer *out,
       gp_mixed mx;
       a->status = gp_closed_mixed(&m.part[0], &m.part[1], m.s, &mx);
       a->value = mx.L_stop;
-      snprintf(a->text, sizeof a->text, "the %s part stops at L = %.12g (not its drag-free %.6g); the %s part grows "
-                                        "for ever",
+      snprintf(a->text, sizeof a->text,
+               "the %s part stops at L = %.12g (not its drag-free %.6g); the %s part grows "
+               "for ever",
                mx.stop ? "right" : "left", mx.L_stop, mx.L_naive, mx.stop ? "left" : "right");
       snprintf(a->method, sizeof a->method, "closed form (mixed-regime drag, growphase)");
-      snprintf(a->reason, sizeof a->reason, "the growing part's interface layer drags the stopped part through the "
-                                            "substrate at V = %.4g, so its stress is not uniform",
+      snprintf(a->reason, sizeof a->reason,
+               "the growing part's interface layer drags the stopped part through the "
+               "substrate at V = %.4g, so its stress is not uniform",
                mx.V);
-      snprintf(a->note, sizeof a->note, "asymptotic (growing part long against ell, quasi-static); the time-stepper "
-                                        "agrees to 0.04%% on two-part-mixed; E/(E - s) alone would give %.6g",
+      snprintf(a->note, sizeof a->note,
+               "asymptotic (growing part long against ell, quasi-static); the time-stepper "
+               "agrees to 0.04%% on two-part-mixed; E/(E - s) alone would give %.6g",
                mx.L_naive);
     } else {
       snprintf(a->text, sizeof a->text, "none: %s (s = %.6g >= %.6g), no steady state", gp_regime_name(g), m.s, thr_lo);
@@ -281,8 +286,9 @@ int gp_scene_answer(const gp_scene *sc, const gp_answer_opts *o, gp_answer *out,
       a->value = closed;
       snprintf(a->text, sizeof a->text, "dL/dt -> %.15g", closed);
       snprintf(a->method, sizeof a->method, "closed form");
-      snprintf(a->reason, sizeof a->reason, "%s", g == GP_REGIME_MIXED ? "the growing part's edge speed w_a" :
-                                                  "the asymptote 2(s - E)/Z (sum of the edge speeds)");
+      snprintf(a->reason, sizeof a->reason, "%s",
+               g == GP_REGIME_MIXED ? "the growing part's edge speed w_a"
+                                    : "the asymptote 2(s - E)/Z (sum of the edge speeds)");
       snprintf(a->note, sizeof a->note, "asymptotic: L >> ell%s", active ? ", kappa tau >> 1" : "");
     } else {
       run_sim(&m, o, t_end, &sm);
@@ -306,8 +312,9 @@ int gp_scene_answer(const gp_scene *sc, const gp_answer_opts *o, gp_answer *out,
         snprintf(a->reason, sizeof a->reason, "the closed form 2(s - E)/Z assumes kappa tau >> 1; here kappa tau = %g",
                  m.kappa * tau);
         if (!sm.status)
-          snprintf(a->note, sizeof a->note, "closed form %.6g beside: the density-gradient correction O(max d_x rho) "
-                                            "is %+.3g at t = %g",
+          snprintf(a->note, sizeof a->note,
+                   "closed form %.6g beside: the density-gradient correction O(max d_x rho) "
+                   "is %+.3g at t = %g",
                    closed, sm.sum.dLdt_final - closed, t_end);
       }
     }
@@ -323,11 +330,12 @@ int gp_scene_answer(const gp_scene *sc, const gp_answer_opts *o, gp_answer *out,
       snprintf(a->method, sizeof a->method, "closed form");
     } else {
       gp_two_part tp;
-      gp_closed_two_part(&m.part[0], &m.part[1], m.s, 1e6 * m.part[0].ell, 1e6 * m.part[1].ell,
-                         m.part[0].L0 / m.L0, &tp);
+      gp_closed_two_part(&m.part[0], &m.part[1], m.s, 1e6 * m.part[0].ell, 1e6 * m.part[1].ell, m.part[0].L0 / m.L0,
+                         &tp);
       if (!tp.valid) {
-        snprintf(a->text, sizeof a->text, "none: %s", g == GP_REGIME_INDETERMINATE ?
-                 "the interface outruns an edge (-w_l < Delta < w_r fails)" : "not both parts grow");
+        snprintf(a->text, sizeof a->text, "none: %s",
+                 g == GP_REGIME_INDETERMINATE ? "the interface outruns an edge (-w_l < Delta < w_r fails)"
+                                              : "not both parts grow");
         snprintf(a->method, sizeof a->method, "closed form");
       } else if ((active && m.kappa * tau < GP_KAPPA_TAU_CLOSED) || tp.Delta != 0) {
         /* The closed form's assumptions fail: density gradients (finite kappa tau), or an interface that
@@ -342,23 +350,27 @@ int gp_scene_answer(const gp_scene *sc, const gp_answer_opts *o, gp_answer *out,
                    sm.frac_final, t_end, tp.fraction_l, m.part[1].Z / (m.part[0].Z + m.part[1].Z));
         }
         if (tp.Delta != 0)
-          snprintf(a->reason, sizeof a->reason, "E_l != E_r: the closed form assumes the interface drifts at Delta = "
-                                                "%.4g on the growing branch u = x, which the full model does not keep",
+          snprintf(a->reason, sizeof a->reason,
+                   "E_l != E_r: the closed form assumes the interface drifts at Delta = "
+                   "%.4g on the growing branch u = x, which the full model does not keep",
                    tp.Delta);
         else
           snprintf(a->reason, sizeof a->reason, "the closed form neglects density gradients (kappa tau = %g)",
                    m.kappa * tau);
-        snprintf(a->note, sizeof a->note, "closed form %.6g beside; the full model's fraction at t = %g differs by %+.3g",
-                 tp.fraction_l, t_end, sm.status ? NAN : sm.frac_final - tp.fraction_l);
+        snprintf(a->note, sizeof a->note,
+                 "closed form %.6g beside; the full model's fraction at t = %g differs by %+.3g", tp.fraction_l, t_end,
+                 sm.status ? NAN : sm.frac_final - tp.fraction_l);
       } else {
         a->value = tp.fraction_l;
         snprintf(a->text, sizeof a->text, "L_l/L -> %.15g (started at %.6g%s)", tp.fraction_l, m.part[0].L0 / m.L0,
                  fabs(tp.residual) < 1e-12 ? ": preserved" : "");
         snprintf(a->method, sizeof a->method, "closed form (S6)");
-        snprintf(a->reason, sizeof a->reason, "asymptotic edge speeds w_a and interface drift Delta are exact as "
-                                              "L_a/ell_a -> infinity");
-        snprintf(a->note, sizeof a->note, "asymptotic: at early times (L_a ~ ell_a) the fractions still drift; the "
-                                          "trajectory question shows the drift");
+        snprintf(a->reason, sizeof a->reason,
+                 "asymptotic edge speeds w_a and interface drift Delta are exact as "
+                 "L_a/ell_a -> infinity");
+        snprintf(a->note, sizeof a->note,
+                 "asymptotic: at early times (L_a ~ ell_a) the fractions still drift; the "
+                 "trajectory question shows the drift");
       }
     }
     if (a->seconds == 0)
@@ -394,7 +406,9 @@ int gp_scene_answer(const gp_scene *sc, const gp_answer_opts *o, gp_answer *out,
                        t_end);
       if (!isnan(sm.sum.oscillation_period) && k > 0)
         snprintf(a->text + k, sizeof a->text - (size_t)k, "; period %.4g, %s", sm.sum.oscillation_period,
-                 sm.sum.oscillation_decays == 1 ? "decaying" : sm.sum.oscillation_decays == 0 ? "not decaying" : "");
+                 sm.sum.oscillation_decays == 1   ? "decaying"
+                 : sm.sum.oscillation_decays == 0 ? "not decaying"
+                                                  : "");
     }
     snprintf(a->reason, sizeof a->reason, "a transient: only the full nonlinear model has it");
   }

@@ -57,10 +57,10 @@ int gp_scene_simulation_quantity(gp_params *p, gp_result *r) {
     closed_rate = tau / m.L0 * 2 * (m.s - m.part[0].E) / m.part[0].Z;
   }
   int e = GP_OK;
-#define PUT(call)      \
-  do {                 \
-    if (!e)            \
-      e = (call);      \
+#define PUT(call)                                                                                                      \
+  do {                                                                                                                 \
+    if (!e)                                                                                                            \
+      e = (call);                                                                                                      \
   } while (0)
   PUT(gp_result_word(r, "outcome", gp_outcome_name(sum.regime)));
   PUT(gp_result_num(r, "control", m.s / lo));
@@ -68,7 +68,8 @@ int gp_scene_simulation_quantity(gp_params *p, gp_result *r) {
   PUT(gp_result_num(r, "L_ratio", sum.L_final / m.L0));
   PUT(gp_result_num(r, "rate_scaled", tau / m.L0 * sum.dLdt_final));
   PUT(isnan(closed_ratio) ? gp_result_null(r, "L_ratio_closed") : gp_result_num(r, "L_ratio_closed", closed_ratio));
-  PUT(isnan(closed_rate) ? gp_result_null(r, "rate_scaled_closed") : gp_result_num(r, "rate_scaled_closed", closed_rate));
+  PUT(isnan(closed_rate) ? gp_result_null(r, "rate_scaled_closed")
+                         : gp_result_num(r, "rate_scaled_closed", closed_rate));
   PUT(isnan(sum.relaxation_rate) ? gp_result_null(r, "relaxation_rate")
                                  : gp_result_num(r, "relaxation_rate", sum.relaxation_rate));
   PUT(isnan(sum.oscillation_period) ? gp_result_null(r, "oscillation_period")

@@ -17,7 +17,7 @@
 #include "growphase/gp_scene.h"
 #include "growphase/gp_status.h"
 
-static const char *const claim_names[] = {"none",    "steady_ratio", "threshold", "growth_rate",
+static const char *const claim_names[] = {"none",     "steady_ratio", "threshold", "growth_rate",
                                           "fraction", "mixed",        "oscillates"};
 
 const char *gp_claim_name(gp_claim c) {
@@ -37,8 +37,8 @@ static const struct {
   const char *key;
   unsigned bit;
 } question_keys[] = {
-    {"steady_size", GP_Q_STEADY_SIZE},   {"growth_rate", GP_Q_GROWTH_RATE}, {"relaxation_rate", GP_Q_RELAXATION_RATE},
-    {"spectrum", GP_Q_SPECTRUM},         {"fractions", GP_Q_FRACTIONS},     {"trajectory", GP_Q_TRAJECTORY},
+    {"steady_size", GP_Q_STEADY_SIZE}, {"growth_rate", GP_Q_GROWTH_RATE}, {"relaxation_rate", GP_Q_RELAXATION_RATE},
+    {"spectrum", GP_Q_SPECTRUM},       {"fractions", GP_Q_FRACTIONS},     {"trajectory", GP_Q_TRAJECTORY},
 };
 #define NQUESTIONS (sizeof question_keys / sizeof question_keys[0])
 
@@ -138,8 +138,9 @@ static int handler(void *user, const char *section, const char *name, const char
     else if (!strcmp(name, "claim")) {
       int c = gp_claim_lookup(value);
       if (c < 0)
-        return fail(ps, "claim = '%.60s': must be one of none, steady_ratio, threshold, growth_rate, fraction, "
-                        "mixed, oscillates%s",
+        return fail(ps,
+                    "claim = '%.60s': must be one of none, steady_ratio, threshold, growth_rate, fraction, "
+                    "mixed, oscillates%s",
                     value, NULL);
       sc->claim = (gp_claim)c;
     } else if (!strcmp(name, "value")) {
@@ -168,8 +169,9 @@ static int handler(void *user, const char *section, const char *name, const char
     if (id < 0)
       return fail(ps, "unknown parameter '%s' in [params]; known parameters: %s", name, gp_param_names());
     if ((id == GP_P_SIGMA_B && sc->params.given[GP_P_ZETA]) || (id == GP_P_ZETA && sc->params.given[GP_P_SIGMA_B]))
-      return fail(ps, "both sigma_b and zeta given: a scene is driven either by an imposed stress (sigma_b) or by "
-                      "activity (zeta)%s%s",
+      return fail(ps,
+                  "both sigma_b and zeta given: a scene is driven either by an imposed stress (sigma_b) or by "
+                  "activity (zeta)%s%s",
                   NULL, NULL);
     if (sc->params.given[id])
       return fail(ps, "parameter '%s' given twice (in [params] and in a part section)%s", pname, NULL);
@@ -197,8 +199,9 @@ static int handler(void *user, const char *section, const char *name, const char
           sc->questions &= ~question_keys[i].bit;
         return 1;
       }
-    return fail(ps, "unknown question '%s' (known: steady_size, growth_rate, relaxation_rate, spectrum, fractions, "
-                    "trajectory, t_end)%s",
+    return fail(ps,
+                "unknown question '%s' (known: steady_size, growth_rate, relaxation_rate, spectrum, fractions, "
+                "trajectory, t_end)%s",
                 name, NULL);
   }
   return fail(ps, "unknown section [%s] (sections: scene, params, left, right, questions)%s", section, NULL);

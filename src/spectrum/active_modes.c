@@ -60,8 +60,9 @@ int gp_spectrum_active_modes_quantity(gp_params *p, gp_result *r) {
   if (m.nparts != 1)
     return gp_error(GP_EINVAL, "active_modes is for homogeneous mechanics; part parameters were given");
   if (m.rho_bc != GP_RHO_BC_RHO0)
-    return gp_error(GP_EINVAL, "active_modes: the modes decouple only for rho_bc = rho0 (given rho_bc = %s); use "
-                               "`growphase spectrum` for the coupled problem",
+    return gp_error(GP_EINVAL,
+                    "active_modes: the modes decouple only for rho_bc = rho0 (given rho_bc = %s); use "
+                    "`growphase spectrum` for the coupled problem",
                     gp_rho_bc_name(m.rho_bc));
   (void)gp_par(p, GP_P_KAPPA);
   (void)gp_par(p, GP_P_D);

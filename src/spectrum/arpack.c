@@ -148,8 +148,9 @@ int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, gp_spectrum_arp
                          : (s->symmetric ? LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'U', n, F, n)
                                          : LAPACKE_dgetrf(LAPACK_COL_MAJOR, n, n, F, n, piv));
   if (info != 0) {
-    st = gp_error(GP_ELAPACK, "spectrum: %s of A - sigma B failed (info = %d): sigma = %g is an eigenvalue or the "
-                              "pencil is singular; choose another shift",
+    st = gp_error(GP_ELAPACK,
+                  "spectrum: %s of A - sigma B failed (info = %d): sigma = %g is an eigenvalue or the "
+                  "pencil is singular; choose another shift",
                   s->symmetric ? (band ? "dpbtrf" : "dpotrf") : (band ? "dgbtrf" : "dgetrf"), (int)info, sigma);
     goto done;
   }
@@ -213,8 +214,8 @@ int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, gp_spectrum_arp
   a_int einfo = 0;
   double *di = dr + nev + 1;
   if (s->symmetric)
-    dseupd_c(1, "A", select, dr, z, n, sigma, bmat, n, "LM", nev, o->tol, resid, ncv, v, n, iparam, ipntr, workd,
-             workl, lworkl, &einfo);
+    dseupd_c(1, "A", select, dr, z, n, sigma, bmat, n, "LM", nev, o->tol, resid, ncv, v, n, iparam, ipntr, workd, workl,
+             lworkl, &einfo);
   else
     dneupd_c(1, "A", select, dr, di, z, n, sigma, 0.0, workev, bmat, n, "LM", nev, o->tol, resid, ncv, v, n, iparam,
              ipntr, workd, workl, lworkl, &einfo);
@@ -289,8 +290,9 @@ int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, gp_spectrum_arp
   gp_spectrum_sort(e, m);
   int k = m < K ? m : K;
   if (k < K && m < K) {
-    st = gp_error(GP_EARPACK, "spectrum: ARPACK returned %d of the %d modes asked for; raise ncv or use --solver "
-                              "dense",
+    st = gp_error(GP_EARPACK,
+                  "spectrum: ARPACK returned %d of the %d modes asked for; raise ncv or use --solver "
+                  "dense",
                   k, K);
   }
   memcpy(out, e, (size_t)k * sizeof *e);

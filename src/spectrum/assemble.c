@@ -340,9 +340,9 @@ static int assemble_poly(const gp_model *m, const coef *c, int p, int nqf, int n
       shape(p, xi, v, d, P);
       for (int lj = 0; lj <= p; lj++)
         for (int li = 0; li <= p; li++) {
-          double vv = wg * J * v[li] * v[lj];          /* int u v dX */
-          double dd = wg * d[li] * d[lj] / J;          /* int u' v' dX */
-          double dv = wg * d[li] * v[lj];              /* int u' v dX (u = li) */
+          double vv = wg * J * v[li] * v[lj]; /* int u v dX */
+          double dd = wg * d[li] * d[lj] / J; /* int u' v' dX */
+          double dv = wg * d[li] * v[lj];     /* int u' v dX (u = li) */
           int qi = qmap(np, p, a, li), qj = qmap(np, p, a, lj);
           GP_AT(B, ld, qi, qj) += c->wM[a] * vv + c->wKeta[a] * dd;
           GP_AT(A, ld, qi, qj) -= c->wKE[a] * dd;

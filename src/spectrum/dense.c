@@ -48,9 +48,8 @@ double gp_spectrum_fnorm(const double *M, int n) {
 }
 
 /* Fortran BLAS (OpenBLAS); the hidden length of the character argument last. */
-extern void dgemv_(const char *trans, const int *m, const int *n, const double *alpha, const double *a,
-                   const int *lda, const double *x, const int *incx, const double *beta, double *y, const int *incy,
-                   size_t trans_len);
+extern void dgemv_(const char *trans, const int *m, const int *n, const double *alpha, const double *a, const int *lda,
+                   const double *x, const int *incx, const double *beta, double *y, const int *incy, size_t trans_len);
 
 void gp_spectrum_gemv(int n, const double *M, const double *x, double *y) {
   const int one = 1;
@@ -171,7 +170,7 @@ void gp_spectrum_sort(gp_spectrum_eig *e, int n) { qsort(e, (size_t)n, sizeof *e
 /* Index sort for the dggev output (re descending, im descending). */
 typedef struct idx_eig {
   double re, im;
-  int col; /* column of VR holding the real part */
+  int col;  /* column of VR holding the real part */
   int conj; /* 0 real, +1 first of a pair (imag part in col + 1), -1 second (imag part -col(+1)) */
 } idx_eig;
 
@@ -246,7 +245,7 @@ static int inverse_vector(const gp_spectrum_system *s, double mr, double mi, dou
   int n = s->dim;
   size_t nn = (size_t)n * (size_t)n;
   double complex *y = (double complex *)work; /* 2n doubles */
-  double *bt = work + 2 * n;                 /* 2n doubles */
+  double *bt = work + 2 * n;                  /* 2n doubles */
   for (int tries = 0; tries < 3; tries++) {
     lapack_int info;
     if (mi == 0) {
@@ -382,8 +381,8 @@ int gp_spectrum_solve_dense_form(const gp_spectrum_system *s, int K, gp_dense_fo
       return gp_error(GP_ENOMEM, "spectrum: no memory for dggev eigenvectors (dimension %d)", n);
     }
     double *ai = ar + n, *be = ar + 2 * n;
-    lapack_int info = LAPACKE_dggev(LAPACK_COL_MAJOR, 'N', few ? 'N' : 'V', n, a, n, b, n, ar, ai, be, NULL, 1,
-                                    few ? NULL : vr, n);
+    lapack_int info =
+        LAPACKE_dggev(LAPACK_COL_MAJOR, 'N', few ? 'N' : 'V', n, a, n, b, n, ar, ai, be, NULL, 1, few ? NULL : vr, n);
     if (info != 0) {
       st = gp_error(GP_ELAPACK, "spectrum: dggev failed (info = %d: %s)", (int)info,
                     info <= n ? "the QZ iteration failed" : "an error in dhgeqz/dtgevc");

@@ -125,7 +125,6 @@ static int exact_two_part(const gp_model *m, const double lam[2], int K, gp_spec
   return st;
 }
 
-
 /* ---- active model, rho_bc = neumann, homogeneous mechanics ----------------
  *
  * With e^{mu t} and S = delta sigma, w = q_X, G = E/lambda*^2 + mu eta/lambda*,
@@ -164,7 +163,6 @@ static int exact_two_part(const gp_model *m, const double lam[2], int K, gp_spec
 typedef struct neu_par {
   double gl, P0, Ge, Cz, rho0, kappa, D, lam, L;
 } neu_par;
-
 
 /* M(mu) and, multiplied by G, its characteristic polynomial pieces. */
 static void neu_M(double complex mu, const neu_par *p, double complex m[4]) {
@@ -349,15 +347,23 @@ static int neu_refine_complex(const neu_par *p, double complex mu0, double compl
       return GP_OK;
     }
   }
-  return gp_error(GP_ENOCONV, "spectrum exact: Newton on the dispersion relation did not converge from %g%+gi (last "
-                              "relative step %.1e)",
+  return gp_error(GP_ENOCONV,
+                  "spectrum exact: Newton on the dispersion relation did not converge from %g%+gi (last "
+                  "relative step %.1e)",
                   creal(mu0), cimag(mu0), last);
 }
 
 static int exact_neumann(const gp_model *m, const double lam[2], int K, gp_spectrum_eig *out, int *count) {
   const gp_part *pt = &m->part[0];
-  neu_par p = {.gl = pt->gamma * lam[0], .P0 = pt->E / (lam[0] * lam[0]), .Ge = pt->eta / lam[0],
-               .Cz = m->zeta * m->df0, .rho0 = m->rho0, .kappa = m->kappa, .D = m->D, .lam = lam[0], .L = m->L0};
+  neu_par p = {.gl = pt->gamma * lam[0],
+               .P0 = pt->E / (lam[0] * lam[0]),
+               .Ge = pt->eta / lam[0],
+               .Cz = m->zeta * m->df0,
+               .rho0 = m->rho0,
+               .kappa = m->kappa,
+               .D = m->D,
+               .lam = lam[0],
+               .L = m->L0};
   if (!(m->D > 0))
     return gp_error(GP_EDOM, "spectrum exact: the neumann dispersion relation needs D > 0 (D = %g)", m->D);
   /* Galerkin estimates: poly basis, p = 40 (converged to ~1e-11 on S1/S3). */
@@ -396,8 +402,8 @@ static int exact_neumann(const gp_model *m, const double lam[2], int K, gp_spect
     }
     if (fabs(cimag(mu)) <= 1e-13 * cabs(mu))
       mu = creal(mu);
-    root[nr++] = (gp_spectrum_eig){.re = creal(mu), .im = fabs(cimag(mu)), .residual = res, .drift = NAN,
-                                  .cond = NAN, .resolved = 1};
+    root[nr++] = (gp_spectrum_eig){
+        .re = creal(mu), .im = fabs(cimag(mu)), .residual = res, .drift = NAN, .cond = NAN, .resolved = 1};
     if (cimag(mu) != 0 && nr < Kx)
       root[nr] = root[nr - 1], root[nr].im = -root[nr].im, nr++;
   }
@@ -427,8 +433,9 @@ static int exact_neumann(const gp_model *m, const double lam[2], int K, gp_spect
       double x0 = 0.5 * (root[Kp - 1].re + root[Kp].re), x1 = fmax(root[0].re, 0) + 0.5 * scale + 0.1;
       double y1 = 2 * maxim + scale + 0.1;
       if (!(root[Kp].re < root[Kp - 1].re) || !(x0 > acc))
-        st = gp_error(GP_ENOCONV, "spectrum exact: cannot separate the first %d roots from the rest (or from the "
-                                  "accumulation point %g) by a vertical line",
+        st = gp_error(GP_ENOCONV,
+                      "spectrum exact: cannot separate the first %d roots from the rest (or from the "
+                      "accumulation point %g) by a vertical line",
                       Kp, acc);
       int inside = 0, cnt = -1;
       for (int j = 0; j < nr && !st; j++)
@@ -438,8 +445,9 @@ static int exact_neumann(const gp_model *m, const double lam[2], int K, gp_spect
       if (!st && m->kappa == 0)
         cnt--; /* mu = 0 is inside */
       if (!st && cnt != inside)
-        st = gp_error(GP_ENOCONV, "spectrum exact: the argument principle counts %d roots in [%g, %g] x [%g, %g] but "
-                                  "%d were found from the Galerkin estimates",
+        st = gp_error(GP_ENOCONV,
+                      "spectrum exact: the argument principle counts %d roots in [%g, %g] x [%g, %g] but "
+                      "%d were found from the Galerkin estimates",
                       cnt, x0, x1, -y1, y1, inside);
       if (!st && count)
         *count = cnt;
@@ -489,7 +497,8 @@ int gp_spectrum_exact_base(const gp_model *m, const gp_spectrum_base *b, int K, 
       double re[2], im[2];
       st = gp_spectrum_active_mode(m, n, re, im);
       for (int j = 0; j < 2; j++)
-        all[2 * (n - 1) + j] = (gp_spectrum_eig){.re = re[j], .im = im[j], .residual = 0, .drift = NAN, .resolved = 1, .cond = NAN};
+        all[2 * (n - 1) + j] =
+            (gp_spectrum_eig){.re = re[j], .im = im[j], .residual = 0, .drift = NAN, .resolved = 1, .cond = NAN};
     }
     if (!st) {
       gp_spectrum_sort(all, 2 * nmax);
@@ -501,9 +510,9 @@ int gp_spectrum_exact_base(const gp_model *m, const gp_spectrum_base *b, int K, 
   }
   if (m->nparts == 1 && m->rho_bc == GP_RHO_BC_NEUMANN)
     return exact_neumann(m, lam, K, out, count);
-  return gp_error(GP_EINVAL, "spectrum: no exact solver for the active model with %s%s; exact references exist for "
-                             "imposed stress (one or two parts) and the active model with one part (rho_bc = rho0 "
-                             "or neumann); use --solver dense or arpack",
-                  m->nparts == 2 ? "two-part mechanics" : "rho_bc = ",
-                  m->nparts == 2 ? "" : gp_rho_bc_name(m->rho_bc));
+  return gp_error(GP_EINVAL,
+                  "spectrum: no exact solver for the active model with %s%s; exact references exist for "
+                  "imposed stress (one or two parts) and the active model with one part (rho_bc = rho0 "
+                  "or neumann); use --solver dense or arpack",
+                  m->nparts == 2 ? "two-part mechanics" : "rho_bc = ", m->nparts == 2 ? "" : gp_rho_bc_name(m->rho_bc));
 }

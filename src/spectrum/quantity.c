@@ -65,8 +65,9 @@ int gp_spectrum_quantity(gp_params *p, gp_result *r) {
     st = gp_result_word(r, "solver", gp_spectrum_solver_name(res.solver));
   snprintf(r->method, sizeof r->method, "spectrum (%s, cosine basis N = %d, drift vs 2N)",
            gp_spectrum_solver_name(res.solver), o.nbasis);
-  snprintf(r->reason, sizeof r->reason, "Galerkin linearisation about the uniform steady state; the K = %d "
-                                        "least-stable eigenvalues, each certified by its drift between N and 2N",
+  snprintf(r->reason, sizeof r->reason,
+           "Galerkin linearisation about the uniform steady state; the K = %d "
+           "least-stable eigenvalues, each certified by its drift between N and 2N",
            K);
   snprintf(r->assumptions, sizeof r->assumptions,
            "linear, about rho = rho0, lambda = lambda*; the translation (and, for kappa = 0 with neumann, the "

@@ -100,8 +100,7 @@ static int galerkin_mu1(const gp_model *m, const gp_spectrum_base *b, const gp_s
       gp_spectrum_arpack_defaults(&ao);
       st = gp_spectrum_solve_arpack(s, 1, &ao, e, &n);
     } else {
-      st = gp_spectrum_solve_dense_form(s, 1, which == GP_SCALING_DENSE ? GP_DENSE_INVERTED : GP_DENSE_DIRECT, e,
-                                        &n);
+      st = gp_spectrum_solve_dense_form(s, 1, which == GP_SCALING_DENSE ? GP_DENSE_INVERTED : GP_DENSE_DIRECT, e, &n);
     }
   }
   gp_spectrum_system_free(s);
@@ -193,8 +192,8 @@ int gp_spectrum_scaling(const gp_model *m, const double *eps, int n, const gp_sc
       mn.s = mn.sigma_b = pc->E * (1 - eps[i]);
       gp_spectrum_base bn;
       double mu, cond;
-      if (gp_spectrum_base_of(&mn, &bn) == GP_OK && galerkin_mu1(&mn, &bn, o, o->nbasis, GP_SCALING_DENSE, &mu,
-                                                                 &cond) == GP_OK)
+      if (gp_spectrum_base_of(&mn, &bn) == GP_OK &&
+          galerkin_mu1(&mn, &bn, o, o->nbasis, GP_SCALING_DENSE, &mu, &cond) == GP_OK)
         p->naive_err = fabs(mu - ref) / fabs(ref);
     }
   }

@@ -84,8 +84,9 @@ static int solve_at(const gp_params *p0, int id, double v, const gp_track_opts *
   if ((st = gp_spectrum_system_dim(&m, o->basis, o->nbasis, &dim)))
     return st;
   if (dim != e->dim)
-    return gp_error(GP_EINVAL, "track: the pencil dimension changes along the parameter (%d to %d); vary a "
-                               "parameter that keeps the model's kind",
+    return gp_error(GP_EINVAL,
+                    "track: the pencil dimension changes along the parameter (%d to %d); vary a "
+                    "parameter that keeps the model's kind",
                     e->dim, dim);
   if ((st = gp_spectrum_assemble(&m, o->basis, o->nbasis, e->sys)))
     return st;
@@ -93,8 +94,8 @@ static int solve_at(const gp_params *p0, int id, double v, const gp_track_opts *
   size_t nn = (size_t)n * (size_t)n;
   memcpy(e->a, e->sys->A, nn * sizeof *e->a);
   memcpy(e->b, e->sys->B, nn * sizeof *e->b);
-  lapack_int info = LAPACKE_dggev(LAPACK_COL_MAJOR, 'N', 'V', n, e->a, n, e->b, n, e->ar, e->ai, e->be, NULL, 1,
-                                  e->V, n);
+  lapack_int info =
+      LAPACKE_dggev(LAPACK_COL_MAJOR, 'N', 'V', n, e->a, n, e->b, n, e->ar, e->ai, e->be, NULL, 1, e->V, n);
   if (info != 0)
     return gp_error(GP_ELAPACK, "track: dggev failed at %s = %.17g (info = %d)", gp_param_info_of(id)->name, v,
                     (int)info);
@@ -153,11 +154,11 @@ typedef struct refine {
   int id;
   const gp_track_opts *o;
   eigs *e;
-  double x0, x1;           /* bracket ends */
-  double r0, i0, r1, i1;   /* tracked eigenvalue at the ends */
+  double x0, x1;         /* bracket ends */
+  double r0, i0, r1, i1; /* tracked eigenvalue at the ends */
   int type;
   int failed;
-  double re, im;           /* the eigenvalue at the last evaluation */
+  double re, im; /* the eigenvalue at the last evaluation */
 } refine;
 
 static double refine_f(double x, void *vp) {
@@ -242,8 +243,10 @@ int gp_spectrum_track(const gp_params *p, int id, const double *values, int n, c
   if ((st = gp_spectrum_system_dim(&m, o->basis, o->nbasis, &dim)))
     return st;
   if (dim > 4000)
-    return gp_error(GP_EINVAL, "track: --basis N = %d gives dimension %d; the tracker solves densely, so keep the "
-                               "dimension at most 4000", o->nbasis, dim);
+    return gp_error(GP_EINVAL,
+                    "track: --basis N = %d gives dimension %d; the tracker solves densely, so keep the "
+                    "dimension at most 4000",
+                    o->nbasis, dim);
   if (K > dim - 1)
     return gp_error(GP_EINVAL, "track: %d modes asked for but the pencil has dimension %d; raise --basis", K, dim);
   eigs e;
@@ -260,8 +263,7 @@ int gp_spectrum_track(const gp_params *p, int id, const double *values, int n, c
   gsl_root_fsolver *sv = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
   eigs e2;
   memset(&e2, 0, sizeof e2);
-  if (!r->param || !r->re || !r->im || !r->overlap || !pv || !score || !used || !done || !sv ||
-      eigs_alloc(&e2, dim)) {
+  if (!r->param || !r->re || !r->im || !r->overlap || !pv || !score || !used || !done || !sv || eigs_alloc(&e2, dim)) {
     st = gp_error(GP_ENOMEM, "track: no memory for %d steps of %d modes", n, K);
     goto out;
   }
@@ -296,9 +298,9 @@ int gp_spectrum_track(const gp_params *p, int id, const double *values, int n, c
         for (int k = 0; k < e.m; k++) {
           double prev_im = r->im[(size_t)(i - 1) * K + j];
           double sgn = (e.im[k] > 0) == (prev_im > 0) ? 1e-9 : 0;
-          score[(size_t)j * dim + k] =
-              overlap(pv + (size_t)j * dim, pv + (size_t)(K + j) * dim, e.vr + (size_t)k * dim, e.vi + (size_t)k * dim,
-                      dim) + sgn;
+          score[(size_t)j * dim + k] = overlap(pv + (size_t)j * dim, pv + (size_t)(K + j) * dim, e.vr + (size_t)k * dim,
+                                               e.vi + (size_t)k * dim, dim) +
+                                       sgn;
         }
       for (int k = 0; k < e.m; k++)
         used[k] = 0;
@@ -331,8 +333,8 @@ int gp_spectrum_track(const gp_params *p, int id, const double *values, int n, c
         if (!hit)
           continue;
         refine c = {p, id, o, &e2, values[i - 1], values[i], re0[j], im0[j], re[j], im[j], type, 0, 0, 0};
-        gp_track_event ev = {(gp_track_event_type)type, 0, 0, 0, 0, j,
-                             type == GP_TRACK_MERGE ? im0[j] == 0 : re0[j] < 0};
+        gp_track_event ev = {
+            (gp_track_event_type)type, 0, 0, 0, 0, j, type == GP_TRACK_MERGE ? im0[j] == 0 : re0[j] < 0};
         if ((st = locate(&c, sv, &ev)))
           break;
         int dup = 0; /* the conjugate of a tracked pair gives the same event */

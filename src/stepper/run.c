@@ -108,8 +108,8 @@ static int run_once(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj
    * cubic's error goes as h^4, and rk8pd's steps grow as tol^(1/8), so the
    * rows would be off by ~sqrt(tol) (3.6e-5 at tol 1e-6 on imposed-determinate);
    * ark4's steps grow as tol^(1/4), which keeps the cubic at the level of tol. */
-  const int dense = !snap && ro->scheme == GP_SCHEME_ACCURATE && ro->integrator == GP_INTEGRATOR_ARK4 &&
-                    ro->h_fixed == 0;
+  const int dense =
+      !snap && ro->scheme == GP_SCHEME_ACCURATE && ro->integrator == GP_INTEGRATOR_ARK4 && ro->h_fixed == 0;
   for (long k = 1; k <= nout && !st; k++) {
     double tk = k == nout ? ro->t_end : (double)k * ro->every;
     int st2;
@@ -221,8 +221,9 @@ int gp_stepper_run(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj 
     if (level >= 2 && emax <= lo.tol)
       break;
     if (level == 11) {
-      st = gp_error(GP_ENOCONV, "the accurate scheme reached dx = %.3g with an estimated error %.3g in L above tol = %.3g",
-                    lo.dx, emax, lo.tol);
+      st = gp_error(GP_ENOCONV,
+                    "the accurate scheme reached dx = %.3g with an estimated error %.3g in L above tol = %.3g", lo.dx,
+                    emax, lo.tol);
       break;
     }
     d0 = d1;

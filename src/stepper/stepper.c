@@ -73,8 +73,8 @@ gp_stepper *gp_stepper_alloc(int max_nodes) {
     return NULL;
   size_t n = (size_t)max_nodes;
   s->cap = max_nodes;
-  double **arr[] = {&s->X, &s->x, &s->c, &s->v, &s->rho, &s->fn, &s->M, &s->d,
-                    &s->e, &s->b, &s->xo, &s->co, &s->w1, &s->w2, &s->lf, &s->zf};
+  double **arr[] = {&s->X, &s->x, &s->c,  &s->v,  &s->rho, &s->fn, &s->M,  &s->d,
+                    &s->e, &s->b, &s->xo, &s->co, &s->w1,  &s->w2, &s->lf, &s->zf};
   for (size_t k = 0; k < sizeof arr / sizeof arr[0]; k++) {
     *arr[k] = malloc(n * sizeof(double));
     if (!*arr[k]) {
@@ -277,8 +277,7 @@ static inline int minor_pivot(double d, double e, double *Pm1, double *Pm2, doub
  * Memory traffic: one pass forward, one back, over arrays in cache; one
  * division per element (1/dxe) and one per node (1/D).  Returns 0 or a fault
  * code as solve_velocity (4: a pivot D_i <= 0, as dptsv's info > 0). */
-static int solve_velocity_fused(gp_stepper *s, const double *x, const double *vold, double dt, double *xn,
-                                double *v) {
+static int solve_velocity_fused(gp_stepper *s, const double *x, const double *vold, double dt, double *xn, double *v) {
   const int n = s->n;
   s->fault = 0;
   double *restrict lf = s->lf, *restrict zf = s->zf;
@@ -308,8 +307,8 @@ static int solve_velocity_fused(gp_stepper *s, const double *x, const double *vo
         return s->fault = isfinite(dxe) ? 1 : 2;
       dxmax = dxe > dxmax ? dxe : dxmax;
       const double inv = 1.0 / dxe;
-      const double a = eta * inv;            /* eta/(lambda h) */
-      const double mm = gam6 * dxe;          /* gamma lambda h / 6 */
+      const double a = eta * inv;                  /* eta/(lambda h) */
+      const double mm = gam6 * dxe;                /* gamma lambda h / 6 */
       double se = E - E * (X[k + 1] - X[k]) * inv; /* E (1 - 1/lambda) */
       if (active)
         se -= zeta * 0.5 * (fn[k] + fn[k + 1]);
@@ -381,8 +380,7 @@ static const char *fault_text(int f) {
 
 /* Rate of the cell contents: turnover (and, when `with_diff`, diffusion) at (x, c)
  * with velocity v and the nodal density already computed. */
-static void density_rate(gp_stepper *s, const double *x, const double *c, const double *v, double *dc,
-                         int with_diff) {
+static void density_rate(gp_stepper *s, const double *x, const double *c, const double *v, double *dc, int with_diff) {
   int n = s->n;
   const double kap = s->m.kappa, r0 = s->m.rho0, D = s->m.D;
   for (int i = 0; i < n; i++)
@@ -770,10 +768,11 @@ int gp_stepper_init(gp_stepper *s, const gp_model *m, const gp_stepper_opts *o) 
     const char *which;
     double lim = gp_stepper_dt_limit(s, &which);
     if (op->dt > lim && !op->force)
-      return gp_error(GP_EUNSTABLE,
-                      "--dt %.6g is beyond the forward-Euler stability limit dt <= %.6g of the initial state, set by %s; "
-                      "lower --dt, use --scheme accurate, or pass --force to run anyway",
-                      op->dt, lim, which);
+      return gp_error(
+          GP_EUNSTABLE,
+          "--dt %.6g is beyond the forward-Euler stability limit dt <= %.6g of the initial state, set by %s; "
+          "lower --dt, use --scheme accurate, or pass --force to run anyway",
+          op->dt, lim, which);
   }
   return GP_OK;
 }
@@ -981,8 +980,7 @@ static int accurate_advance_to(gp_stepper *s, double tgt, double t_stop, int den
     ode_unpack(s);
     int f = check_state(s, s->x, s->c);
     if (f)
-      return gp_error(GP_EUNSTABLE, "the accurate scheme's state became invalid at t = %.9g: %s", s->t,
-                      fault_text(f));
+      return gp_error(GP_EUNSTABLE, "the accurate scheme's state became invalid at t = %.9g: %s", s->t, fault_text(f));
     s->vvalid = 0;
     if (dense) {
       f = solve_velocity(s, s->x, s->c, s->v);
@@ -1045,8 +1043,9 @@ static const double ARK_AI[ARK_S][ARK_S] = {
     {15267082809.0 / 155376265600, -71443401.0 / 120774400, 730878875.0 / 902184768, 2285395.0 / 8070912, 1.0 / 4, 0},
     {82889.0 / 524892, 0, 15625.0 / 83664, 69875.0 / 102672, -2260.0 / 8211, 1.0 / 4}};
 static const double ARK_B[ARK_S] = {82889.0 / 524892, 0, 15625.0 / 83664, 69875.0 / 102672, -2260.0 / 8211, 1.0 / 4};
-static const double ARK_BH[ARK_S] = {4586570599.0 / 29645900160, 0, 178811875.0 / 945068544,
-                                     814220225.0 / 1159782912, -3700637.0 / 11593932, 61727.0 / 225920};
+static const double ARK_BH[ARK_S] = {4586570599.0 / 29645900160, 0,
+                                     178811875.0 / 945068544,    814220225.0 / 1159782912,
+                                     -3700637.0 / 11593932,      61727.0 / 225920};
 static const double ARK_GAMMA = 1.0 / 4;
 
 int gp_stepper_ark_tableau(const double **ae, const double **ai, const double **b, const double **bh) {
@@ -1174,8 +1173,9 @@ static int ark_advance_to(gp_stepper *s, double tgt, double t_stop, int dense) {
     double err = 0;
     int f = ark_step(s, h, atol, s->xo, s->co, &err);
     if (hfix > 0 && f) {
-      return gp_error(GP_EUNSTABLE, "the ark4 scheme at the fixed step h = %.3g failed after t = %.9g (last good time): %s",
-                      h, s->t, fault_text(f));
+      return gp_error(GP_EUNSTABLE,
+                      "the ark4 scheme at the fixed step h = %.3g failed after t = %.9g (last good time): %s", h, s->t,
+                      fault_text(f));
     }
     if (f || (hfix == 0 && err > 1.0)) {
       s->rejected++;
@@ -1265,7 +1265,8 @@ int gp_stepper_advance_dense(gp_stepper *s, double tgt, double t_stop, gp_steppe
      * error O(h^4) in the positions, O(h^3) in the velocities */
     double h = s->hm_t1 - s->hm_t0, th = (tgt - s->hm_t0) / h, th2 = th * th, th3 = th2 * th;
     double h00 = 2 * th3 - 3 * th2 + 1, h10 = th3 - 2 * th2 + th, h01 = -2 * th3 + 3 * th2, h11 = th3 - th2;
-    double d00 = (6 * th2 - 6 * th) / h, d10 = 3 * th2 - 4 * th + 1, d01 = (-6 * th2 + 6 * th) / h, d11 = 3 * th2 - 2 * th;
+    double d00 = (6 * th2 - 6 * th) / h, d10 = 3 * th2 - 4 * th + 1, d01 = (-6 * th2 + 6 * th) / h,
+           d11 = 3 * th2 - 2 * th;
     double xm[3], vm[3];
     for (int k = 0; k < 3; k++) {
       xm[k] = h00 * s->hm_x0[k] + h * h10 * s->hm_v0[k] + h01 * s->hm_x1[k] + h * h11 * s->hm_v1[k];

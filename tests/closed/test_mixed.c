@@ -19,15 +19,15 @@ static gp_part part(double E, double eta, double gamma, double L0) {
 
 int main(void) {
   int fails = 0, passes = 0;
-#define CHECK(c, ...)          \
-  do {                         \
-    if (c)                     \
-      passes++;                \
-    else {                     \
-      fails++;                 \
-      printf("FAIL " __VA_ARGS__); \
-      printf("\n");            \
-    }                          \
+#define CHECK(c, ...)                                                                                                  \
+  do {                                                                                                                 \
+    if (c)                                                                                                             \
+      passes++;                                                                                                        \
+    else {                                                                                                             \
+      fails++;                                                                                                         \
+      printf("FAIL " __VA_ARGS__);                                                                                     \
+      printf("\n");                                                                                                    \
+    }                                                                                                                  \
   } while (0)
   gp_part l = part(1, 1, 1, 15), r = part(3, 1, 1, 15);
   gp_mixed mx;
@@ -41,8 +41,10 @@ int main(void) {
   gp_part rs = part(3, 1e-10, 1e-10, 15); /* vanishing friction: no drag */
   gp_closed_mixed(&l, &rs, 2, &mx);
   CHECK(fabs(mx.L_stop - 45) < 1e-6 * 45, "gamma -> 0 gives the drag-free 45: %.12g", mx.L_stop);
-  for (int k = 0; k < 200; k++) { /* random tissues: the root is below the drag-free length and satisfies its equation */
-    double Eg = 0.5 + 0.01 * k, Ea = Eg + 0.2 + 0.013 * k, s = 0.5 * (Eg + Ea), ga = 0.1 + 0.02 * k, Zg = 0.3 + 0.01 * k;
+  for (int k = 0; k < 200;
+       k++) { /* random tissues: the root is below the drag-free length and satisfies its equation */
+    double Eg = 0.5 + 0.01 * k, Ea = Eg + 0.2 + 0.013 * k, s = 0.5 * (Eg + Ea), ga = 0.1 + 0.02 * k,
+           Zg = 0.3 + 0.01 * k;
     gp_part g = part(Eg, Zg * Zg / 1.0, 1.0, 10), a = part(Ea, ga, ga, 5 + k);
     g.Z = Zg;
     gp_mixed o;

@@ -177,9 +177,11 @@ int main(int argc, char **argv) {
     fprintf(stderr, "usage: %s DIR [FILE[:QUANTITY]...]\n", argv[0]);
     return 2;
   }
-  static const char *const all[] = {"regime",   "steady:steady", "steady_two_part:steady", "velocity",
-                                    "growth_rate", "growing_length", "midpoint", "two_part", "green",
-                                    "relaxation", "regulation", "seth_hill", NULL};
+  static const char *const all[] = {"regime",     "steady:steady", "steady_two_part:steady",
+                                    "velocity",   "growth_rate",   "growing_length",
+                                    "midpoint",   "two_part",      "green",
+                                    "relaxation", "regulation",    "seth_hill",
+                                    NULL};
   const char *const *list = all;
   if (argc > 2)
     list = (const char *const *)argv + 2;

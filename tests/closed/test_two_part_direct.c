@@ -58,10 +58,10 @@ int main(void) {
      *   right v = R e^{-th'} + U e^{th' - b}, sigma = E_r + Z_r (-R e^{-th'} + U e^{th' - b}) */
     double ea = exp(-a), eb = exp(-b);
     double M[16] = {
-        -l.Z, l.Z * ea, 0, 0,                /* sigma(x_l) = s */
-        ea, 1, -1, -eb,                      /* v continuous at x_I */
-        -l.Z * ea, l.Z, r.Z, -r.Z * eb,      /* sigma continuous at x_I */
-        0, 0, -r.Z * eb, r.Z,                /* sigma(x_r) = s */
+        -l.Z,      l.Z * ea, 0,         0,         /* sigma(x_l) = s */
+        ea,        1,        -1,        -eb,       /* v continuous at x_I */
+        -l.Z * ea, l.Z,      r.Z,       -r.Z * eb, /* sigma continuous at x_I */
+        0,         0,        -r.Z * eb, r.Z,       /* sigma(x_r) = s */
     };
     double rhs[4] = {s - l.E, 0, r.E - l.E, s - r.E};
     lapack_int ipiv[4];
@@ -91,13 +91,17 @@ int main(void) {
     }
     /* Natural scale: the edge speeds and the edge terms T_a w_a they are made of. */
     double scale = fmax(fmax(fabs(vl), fabs(vr)), fmax(fabs(tanh(a) * tp.w_l), fabs(tanh(b) * tp.w_r)));
-    double e1 = fmax(fmax(fabs(tp.v_l - vl), fabs(tp.v_I - vI)), fmax(fabs(tp.v_r - vr), fabs(tp.dLdt - (vr - vl)))) / scale;
+    double e1 =
+        fmax(fmax(fabs(tp.v_l - vl), fabs(tp.v_I - vI)), fmax(fabs(tp.v_r - vr), fabs(tp.dLdt - (vr - vl)))) / scale;
     double e2 = fmax(fmax(fabsl(pvl - vl), fabsl(pvI - vI)), fmaxl(fabsl(pvr - vr), fabsl(pdL - (vr - vl)))) / scale;
-    double e3 = fmax(fmax(fabsl(pvl - tp.v_l), fabsl(pvI - tp.v_I)), fmaxl(fabsl(pvr - tp.v_r), fabsl(pdL - tp.dLdt))) / scale;
+    double e3 =
+        fmax(fmax(fabsl(pvl - tp.v_l), fabsl(pvI - tp.v_I)), fmaxl(fabsl(pvr - tp.v_r), fabsl(pdL - tp.dLdt))) / scale;
     if (e3 > worst_cp)
       worst_cp = e3;
     if (!(e3 <= 1e-13)) {
-      printf("FAIL case %d: a = %g, b = %g: closed form vs paper matrix %.3g [%.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g]\n", it, a, b, e3, l.E, l.eta, l.gamma, r.E, r.eta, r.gamma, s, Ll, Lr);
+      printf("FAIL case %d: a = %g, b = %g: closed form vs paper matrix %.3g [%.17g %.17g %.17g %.17g %.17g %.17g "
+             "%.17g %.17g %.17g]\n",
+             it, a, b, e3, l.E, l.eta, l.gamma, r.E, r.eta, r.gamma, s, Ll, Lr);
       fails++;
     }
     if (e1 > worst_direct)
@@ -105,7 +109,8 @@ int main(void) {
     if (e2 > worst_paper)
       worst_paper = e2;
     if (!(e1 <= 1e-11) || !(e2 <= 1e-11)) {
-      printf("FAIL case %d: a = %g, b = %g: closed form vs direct %.3g, paper matrix vs direct %.3g\n", it, a, b, e1, e2);
+      printf("FAIL case %d: a = %g, b = %g: closed form vs direct %.3g, paper matrix vs direct %.3g\n", it, a, b, e1,
+             e2);
       fails++;
     }
     n++;

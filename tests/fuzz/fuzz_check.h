@@ -21,13 +21,13 @@
 #include "growphase/gp_status.h"
 
 /* Abort with a message naming the broken invariant. */
-#define FUZZ_CHECK(cond, what)                                                            \
-  do {                                                                                    \
-    if (!(cond)) {                                                                        \
-      fprintf(stderr, "fuzz: invariant broken: %s (%s) at %s:%d; last error: '%s'\n",     \
-              (what), #cond, __FILE__, __LINE__, gp_last_error());                        \
-      abort();                                                                            \
-    }                                                                                     \
+#define FUZZ_CHECK(cond, what)                                                                                         \
+  do {                                                                                                                 \
+    if (!(cond)) {                                                                                                     \
+      fprintf(stderr, "fuzz: invariant broken: %s (%s) at %s:%d; last error: '%s'\n", (what), #cond, __FILE__,         \
+              __LINE__, gp_last_error());                                                                              \
+      abort();                                                                                                         \
+    }                                                                                                                  \
   } while (0)
 
 /* After a call returned `st` != GP_OK: a known code and a non-empty one-line message. */

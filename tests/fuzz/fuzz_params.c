@@ -27,9 +27,9 @@
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 /* The closed forms of the `eval` table (microseconds each). */
-static const char *const closed_forms[] = {
-    "regime", "steady", "velocity", "growth_rate", "growing_length", "midpoint", "two_part",
-    "fractions", "green", "relaxation", "active_modes", "regulation", "seth_hill"};
+static const char *const closed_forms[] = {"regime",       "steady",     "velocity",  "growth_rate", "growing_length",
+                                           "midpoint",     "two_part",   "fractions", "green",       "relaxation",
+                                           "active_modes", "regulation", "seth_hill"};
 
 /* One assignment: refused cleanly or accepted into range. */
 static int assign_one(gp_params *p, const char *tok) {

@@ -68,7 +68,8 @@ int main(int argc, char **argv) {
   bad("[paramz]\nsigma_b = 0.5\n", "t.ini:2: unknown section [paramz]", "unknown section");
   bad("[params]\nsigma_b = 0.5\n[left]\nnu = 3\n", "t.ini:4: unknown key 'nu' in [left]", "unknown part key");
   bad("[params]\nsigma_b = 0.5\nE_l = 1\n[left]\nE = 2\n", "t.ini:5: parameter 'E_l' given twice", "part twice");
-  bad("[params]\nsigma_b = 0.5\n[questions]\nspectrum = maybe\n", "t.ini:4: spectrum = 'maybe' must be yes or no", "bad yes/no");
+  bad("[params]\nsigma_b = 0.5\n[questions]\nspectrum = maybe\n", "t.ini:4: spectrum = 'maybe' must be yes or no",
+      "bad yes/no");
   bad("[params]\nsigma_b = 0.5\n[questions]\nt_end = -3\n", "t.ini:4: t_end", "bad t_end");
   bad("[scene]\nclaim = wins\n[params]\nsigma_b = 1\n", "t.ini:2: claim = 'wins'", "bad claim");
   bad("[scene]\nmodel = active\n[params]\nsigma_b = 1\n", "model = active disagrees", "model vs drive");
@@ -97,8 +98,8 @@ int main(int argc, char **argv) {
   }
   {
     gp_scene sc;
-    int st = gp_scene_load_string("[params]\nzeta = 2 ; inline comment\nkappa=0.1\n[left]\nE = 2\nL0 = 4\n[right]\nL0 = 6\n",
-                                  "ok.ini", &sc);
+    int st = gp_scene_load_string(
+        "[params]\nzeta = 2 ; inline comment\nkappa=0.1\n[left]\nE = 2\nL0 = 4\n[right]\nL0 = 6\n", "ok.ini", &sc);
     check(st == GP_OK && sc.params.v[GP_P_ZETA] == 2 && sc.params.v[GP_P_KAPPA] == 0.1 && sc.params.v[GP_P_E_L] == 2 &&
               sc.params.v[GP_P_L_L0] == 4 && sc.params.v[GP_P_L_R0] == 6 && strcmp(sc.model, "active") == 0,
           "a well-formed scene", gp_last_error());

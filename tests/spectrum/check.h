@@ -29,5 +29,5 @@ static inline int check_summary(void) {
   return check_failures ? 1 : 0;
 }
 
-#define TOL_EPS(k) ((k) * DBL_EPSILON)
+#define TOL_EPS(k) ((k)*DBL_EPSILON)
 #endif

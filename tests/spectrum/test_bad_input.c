@@ -33,7 +33,8 @@ int main(void) {
   expect("N beyond memory", make_model("zeta=2", NULL), 6, 10000, GP_SOLVER_DENSE, GP_ENOMEM);
   expect("N beyond the limit", make_model("sigma_b=0.5", NULL), 6, 20001, GP_SOLVER_DENSE, GP_EINVAL);
   /* neumann with one part now has an exact solver; with two parts it has none. */
-  expect("exact for two-part neumann", make_model("zeta=2", "rho_bc=neumann", "E_l=1", "E_r=1.5", "L_l0=4", "L_r0=6", NULL), 6,
-         64, GP_SOLVER_EXACT, GP_EINVAL);
+  expect("exact for two-part neumann",
+         make_model("zeta=2", "rho_bc=neumann", "E_l=1", "E_r=1.5", "L_l0=4", "L_r0=6", NULL), 6, 64, GP_SOLVER_EXACT,
+         GP_EINVAL);
   return check_summary();
 }

@@ -64,8 +64,9 @@ static void compare(const char *name, gp_model m, int N, int K) {
 }
 
 int main(void) {
-  compare("two-part imposed", make_model("sigma_b=0.5", "E_l=1", "E_r=1", "eta_l=1.5", "gamma_l=1.5", "eta_r=1",
-                                         "gamma_r=1", "L_l0=10", "L_r0=20", NULL),
+  compare("two-part imposed",
+          make_model("sigma_b=0.5", "E_l=1", "E_r=1", "eta_l=1.5", "gamma_l=1.5", "eta_r=1", "gamma_r=1", "L_l0=10",
+                     "L_r0=20", NULL),
           256, 6);
   compare("active rho0 kappa=0.1", make_model("zeta=2", "kappa=0.1", NULL), 64, 4);
   compare("active rho0 kappa=1", make_model("zeta=2", "kappa=1", NULL), 64, 4);

@@ -34,12 +34,13 @@ int main(void) {
   memset(s->B, 0, 64 * sizeof(double));
   for (int i = 0; i < 8; i++) {
     s->A[i * 9] = (i % 2) ? 1.0 : -1.0; /* -A indefinite: the (inverted) symmetric solve factors -A */
-    s->B[i * 9] = -1.0;                  /* and B not definite either */
+    s->B[i * 9] = -1.0;                 /* and B not definite either */
   }
   gp_spectrum_eig e[8];
   int n = -1;
   int st = gp_spectrum_solve_dense(s, 3, e, &n);
-  check(st == GP_ELAPACK && strstr(gp_last_error(), "dsyg") && n <= 0, "dense solve of an indefinite pencil: GP_ELAPACK naming the LAPACK routine, no eigenvalues");
+  check(st == GP_ELAPACK && strstr(gp_last_error(), "dsyg") && n <= 0,
+        "dense solve of an indefinite pencil: GP_ELAPACK naming the LAPACK routine, no eigenvalues");
   gp_spectrum_system_free(s);
 
   /* 2. ARPACK: a two-part pencil with one restart allowed. */
@@ -62,8 +63,8 @@ int main(void) {
   gp_spectrum_eig ee[12];
   n = -1;
   st = gp_spectrum_solve_arpack(s, 6, &ao, ee, &n);
-  check(st == GP_EARPACK && strstr(gp_last_error(), "converged") && (strstr(gp_last_error(), "raise") ||
-                                                                        strstr(gp_last_error(), "increase")),
+  check(st == GP_EARPACK && strstr(gp_last_error(), "converged") &&
+            (strstr(gp_last_error(), "raise") || strstr(gp_last_error(), "increase")),
         "ARPACK with maxiter = 1: GP_EARPACK saying how many converged and what to raise");
   gp_spectrum_system_free(s);
   printf("%d passed, %d failed\n", passes, fails);

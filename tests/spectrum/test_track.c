@@ -98,12 +98,14 @@ int main(void) {
     for (int n = 1; n <= NMODES; n++) {
       an x;
       analytic(&m, n, &x);
-      double c[2] = {e->type == GP_TRACK_CROSSING ? x.cross : x.merge[0], e->type == GP_TRACK_CROSSING ? NAN : x.merge[1]};
+      double c[2] = {e->type == GP_TRACK_CROSSING ? x.cross : x.merge[0],
+                     e->type == GP_TRACK_CROSSING ? NAN : x.merge[1]};
       for (int k = 0; k < 2; k++)
         if (fabs(c[k] - e->param) < best)
           best = fabs(c[k] - e->param), want = c[k], bn = n;
     }
-    snprintf(what, sizeof what, "%s of tracked mode %d at kappa = %.15g vs analytic (n = %d) %.15g: |diff| %.1e <= 1e-10",
+    snprintf(what, sizeof what,
+             "%s of tracked mode %d at kappa = %.15g vs analytic (n = %d) %.15g: |diff| %.1e <= 1e-10",
              e->type == GP_TRACK_MERGE ? "merge" : "crossing", e->mode + 1, e->param, bn, want, best);
     check_true(what, best <= 1e-10);
     if (e->type == GP_TRACK_MERGE)

@@ -97,7 +97,7 @@ int main(void) {
                                 "L_l0=10", "L_r0=20", NULL));
   run("moduli", make_model("sigma_b=0.5", "E_l=1", "E_r=1.25", "eta_l=1.5", "gamma_l=1.5", "eta_r=1", "gamma_r=1",
                            "L_l0=15", "L_r0=15", NULL));
-  run("matched", make_model("sigma_b=0.8", "E_l=1", "E_r=1", "eta_l=2", "gamma_l=2", "eta_r=1", "gamma_r=1",
-                            "L_l0=10", "L_r0=20", NULL));
+  run("matched", make_model("sigma_b=0.8", "E_l=1", "E_r=1", "eta_l=2", "gamma_l=2", "eta_r=1", "gamma_r=1", "L_l0=10",
+                            "L_r0=20", NULL));
   return check_summary();
 }

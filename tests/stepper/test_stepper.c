@@ -113,8 +113,7 @@ static void t_reference(void) {
   o.t_end = 5;
   o.every = 1;
   run(&m, &o, &tr);
-  check("imposed-indeterminate paper L(5) (initial dL/dt = 4: larger first-order error)", L_at(&tr, 5), REF_IND5,
-        1e-2);
+  check("imposed-indeterminate paper L(5) (initial dL/dt = 4: larger first-order error)", L_at(&tr, 5), REF_IND5, 1e-2);
   gp_stepper_traj_free(&tr);
   o.scheme = GP_SCHEME_ACCURATE;
   o.tol = 1e-5;
@@ -224,8 +223,8 @@ static void t_two_part(void) {
   gp_stepper_opts o;
   gp_stepper_traj tr;
   for (int k = 0; k < 3; k++) {
-    const char *a[] = {"E_l=1", "E_r=1", "eta_l=1.5", "gamma_l=1.5", "eta_r=1", "gamma_r=1", "sigma_b=2",
-                       ratios[k][0], ratios[k][1], NULL};
+    const char *a[] = {"E_l=1",     "E_r=1",     "eta_l=1.5",  "gamma_l=1.5", "eta_r=1",
+                       "gamma_r=1", "sigma_b=2", ratios[k][0], ratios[k][1],  NULL};
     gp_model m = model(a);
     gp_stepper_opts_init(&o);
     o.t_end = 100;
@@ -239,8 +238,8 @@ static void t_two_part(void) {
     check_true("untuned fraction drifts toward 0.4 (distance shrinks >= 4x)", fabs(f1 - 0.4) <= 0.25 * fabs(f0 - 0.4));
     gp_stepper_traj_free(&tr);
   }
-  const char *mt[] = {"E_l=1", "E_r=1", "eta_l=2", "gamma_l=2", "eta_r=1", "gamma_r=1", "sigma_b=2", "L_l0=10",
-                      "L_r0=20", NULL};
+  const char *mt[] = {"E_l=1",     "E_r=1",     "eta_l=2", "gamma_l=2", "eta_r=1",
+                      "gamma_r=1", "sigma_b=2", "L_l0=10", "L_r0=20",   NULL};
   gp_model m = model(mt);
   gp_stepper_opts_init(&o);
   o.t_end = 100;
@@ -336,8 +335,8 @@ static void t_active(void) {
     printf("note: S2 %s: dL/dt(40) = %.5g (asymptote 3), regime %s\n", kk[k], rate[k], gp_outcome_name(s.regime));
     gp_stepper_traj_free(&tr);
   }
-  check_true("S2 growth rate approaches 3 as kappa grows", fabs(rate[2] - 3) < fabs(rate[1] - 3) &&
-                                                              fabs(rate[1] - 3) < fabs(rate[0] - 3));
+  check_true("S2 growth rate approaches 3 as kappa grows",
+             fabs(rate[2] - 3) < fabs(rate[1] - 3) && fabs(rate[1] - 3) < fabs(rate[0] - 3));
   check("S2 kappa = 100 growth rate vs 2(c-1)E/Z", rate[2], 3.0, 0.1);
   /* S3: oscillates; compare with the 2x2 spectrum's complex pairs */
   gp_model m = model((const char *[]){"zeta=2", "kappa=0.1", NULL});
@@ -475,8 +474,8 @@ static void t_properties(void) {
  * path (opts.lapack = 1): the same discrete scheme, so the same L(t) to rounding,
  * for one part, two parts (the part boundary inside the sweep) and the active model. */
 static void t_paths(void) {
-  const char *two[] = {"E_l=1", "E_r=1.25", "eta_l=1.5", "gamma_l=1.5", "eta_r=1", "gamma_r=1", "sigma_b=2",
-                       "L_l0=10", "L_r0=20", NULL};
+  const char *two[] = {"E_l=1",     "E_r=1.25",  "eta_l=1.5", "gamma_l=1.5", "eta_r=1",
+                       "gamma_r=1", "sigma_b=2", "L_l0=10",   "L_r0=20",     NULL};
   const char *const *models[3] = {DET, two, S1};
   const char *names[3] = {"imposed-determinate", "two-part", "S1"};
   for (int k = 0; k < 3; k++) {
@@ -574,8 +573,8 @@ static void t_stability(void) {
  * equal-moduli asymptote Z_r/(Z_l + Z_r) = 0.4 and away from 0.541.  The
  * test pins these observations (see the notes it prints). */
 static void t_moduli(void) {
-  const char *a[] = {"E_l=1", "E_r=1.25", "eta_l=1.5", "gamma_l=1.5", "eta_r=1", "gamma_r=1", "sigma_b=2",
-                     "L_l0=15", "L_r0=15", NULL};
+  const char *a[] = {"E_l=1",     "E_r=1.25",  "eta_l=1.5", "gamma_l=1.5", "eta_r=1",
+                     "gamma_r=1", "sigma_b=2", "L_l0=15",   "L_r0=15",     NULL};
   gp_model m = model(a);
   gp_stepper_opts o;
   gp_stepper_opts_init(&o);
@@ -605,8 +604,7 @@ static void t_moduli(void) {
         2e-3);
   check_true("two-part-moduli fraction decreases monotonically over t = 50, 100, 200, 400",
              F[0] > F[1] && F[1] > F[2] && F[2] > F[3]);
-  check("two-part-moduli L_l/L at t = 400 (measured 0.47629 at dx 0.1, 0.47629 at dx 0.05)", F[3], 0.4763,
-        2e-3);
+  check("two-part-moduli L_l/L at t = 400 (measured 0.47629 at dx 0.1, 0.47629 at dx 0.05)", F[3], 0.4763, 2e-3);
   check("two-part-moduli logarithmic drift dF/dln t over t in [100, 400] (measured -1.3e-3)", slope, -1.3e-3, 4e-4);
   check_true("two-part-moduli: the full model is not at the paper's 0.541 by t = 400 (differs by > 0.05)",
              fabs(F[3] - paper) > 0.05);
@@ -718,7 +716,8 @@ static void remesh_located(void) {
     steps[k] = st.steps;
     gp_stepper_free(s);
   }
-  printf("note: imposed-threshold L(200), dx 0.125: %ld steps %.12f, %ld steps %.12f\n", steps[0], L[0], steps[1], L[1]);
+  printf("note: imposed-threshold L(200), dx 0.125: %ld steps %.12f, %ld steps %.12f\n", steps[0], L[0], steps[1],
+         L[1]);
   check("accurate scheme: L(200) independent of the output times (one vs 1000 targets)", L[0], L[1], 1e-6);
 }
 
@@ -816,8 +815,8 @@ static void t_ark(void) {
       } else {
         /* stiff (h 4D/dx^2 = 9..72): the ESDIRK's stage order 2 and the Dirichlet ends reduce it
          * (order reduction, Hairer & Wanner II, IV.15); measured 3.46-3.63, -> 4 as h 4D/dx^2 -> 0 */
-        snprintf(what, sizeof what, "ARK4 order in time, stiff diffusion, h %g -> %g (between 3.3 and 4.2)",
-                 hs[k - 1], hs[k]);
+        snprintf(what, sizeof what, "ARK4 order in time, stiff diffusion, h %g -> %g (between 3.3 and 4.2)", hs[k - 1],
+                 hs[k]);
         check_true(what, p > 3.3 && p < 4.2);
         printf("note:   observed order %.3f\n", p);
       }
