@@ -60,6 +60,7 @@ target_include_directories(growphase_obj PUBLIC
   $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(growphase_obj PUBLIC ${GP_DEPS})
+target_compile_definitions(growphase_obj PRIVATE GP_VERSION_STRING="${PROJECT_VERSION}")
 
 add_library(growphase SHARED $<TARGET_OBJECTS:growphase_obj>)
 add_library(growphase_static STATIC $<TARGET_OBJECTS:growphase_obj>)

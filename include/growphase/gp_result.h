@@ -13,6 +13,23 @@
 extern "C" {
 #endif
 
+/* Verdicts of a check (validate's claims, report's agreement): X(code, name).
+ * A verdict is HOLDS or FAILS only with evidence; otherwise CANNOT_TELL with its reason. */
+#define GP_VERDICT_LIST(X)                                                                                             \
+  X(GP_VERDICT_HOLDS, "holds")                                                                                         \
+  X(GP_VERDICT_FAILS, "fails")                                                                                         \
+  X(GP_VERDICT_CANNOT_TELL, "cannot_tell")                                                                             \
+  X(GP_VERDICT_INFO, "info")
+typedef enum gp_verdict {
+#define GP_X_ENUM(code, name) code,
+  GP_VERDICT_LIST(GP_X_ENUM)
+#undef GP_X_ENUM
+      GP_VERDICT_COUNT
+} gp_verdict;
+/* "holds", "fails", "cannot_tell", "info"; gp_verdict_parse returns -1 if unknown. */
+const char *gp_verdict_name(gp_verdict v);
+int gp_verdict_parse(const char *name);
+
 typedef enum gp_out_kind { GP_OUT_NUM, GP_OUT_WORD, GP_OUT_BOOL, GP_OUT_NULL, GP_OUT_ARRAY } gp_out_kind;
 
 #define GP_RESULT_MAX_OUT 64

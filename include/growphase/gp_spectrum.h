@@ -110,6 +110,7 @@ typedef struct gp_spectrum_eig {
   double residual; /* ||A x - mu B x|| / ((||A|| + |mu| ||B||) ||x||), Frobenius norms */
   double drift;    /* |mu(N) - mu(2N)| / |mu(2N)| (NAN if not computed) */
   int resolved;    /* drift <= drift_tol */
+  int mode;        /* mode index n (0 if not determined); one definition, see gp_spectrum_mode_index */
   double cond;     /* rounding: |delta mu|/|mu| <~ cond * DBL_EPSILON (symmetric pencils; NAN otherwise).
                     * The componentwise condition of mu under relative perturbations of the entries
                     * of A and B, (|x|'|A||x|/|x'Ax| + |x|'|B||x|/|x'Bx|), plus, for a solver whose
@@ -196,8 +197,10 @@ typedef struct gp_spectrum_opts {
   int nbasis; /* N (default 64) */
   gp_spectrum_solver solver;
   gp_spectrum_basis basis;
-  int check;        /* solve again at 2N for the drift (default 1) */
-  double drift_tol; /* resolved when drift <= drift_tol (default 1e-8) */
+  int check;          /* solve again at 2N for the drift (default 1) */
+  double drift_tol;   /* resolved when drift <= drift_tol (default 1e-8) */
+  double tol;         /* target relative accuracy of every requested eigenvalue (default 1e-10) */
+  int eigenfunctions; /* 1: return each eigenfunction (delta u, delta rho on a grid of X) (default 0) */
 } gp_spectrum_opts;
 void gp_spectrum_opts_defaults(gp_spectrum_opts *o);
 

@@ -53,6 +53,20 @@ int gp_last_status(void);
 /* Forget the last error. */
 void gp_clear_error(void);
 
+/* Combine two statuses by precedence (the idea of GSL's GSL_ERROR_SELECT_2):
+ * the first error wins, GP_OK only if both are GP_OK.  Never OR statuses:
+ * two codes OR-ed give a value that is no status. */
+static inline int gp_status_select(int first, int second) { return first != GP_OK ? first : second; }
+/* Evaluate `call` only while `st` is GP_OK; keep the first error. */
+#define GP_TRY(st, call)                                                                                               \
+  do {                                                                                                                 \
+    if ((st) == GP_OK)                                                                                                 \
+      (st) = (call);                                                                                                   \
+  } while (0)
+
+/* The library's version, "MAJOR.MINOR.PATCH" (the CMake project version). */
+const char *gp_version(void);
+
 /* Exit status the CLI uses for a library status: 0 ok, 2 bad input or
  * outside the domain, 3 numerical failure, 4 I/O, 130 interrupted. */
 int gp_status_exit_code(int status);

@@ -7,6 +7,21 @@
 #include "growphase/gp_result.h"
 #include "growphase/gp_status.h"
 
+static const char *const verdict_names[] = {
+#define GP_X_NAME(code, name) name,
+    GP_VERDICT_LIST(GP_X_NAME)
+#undef GP_X_NAME
+};
+
+const char *gp_verdict_name(gp_verdict v) { return (unsigned)v < GP_VERDICT_COUNT ? verdict_names[v] : "unknown"; }
+
+int gp_verdict_parse(const char *name) {
+  for (int i = 0; name && i < GP_VERDICT_COUNT; i++)
+    if (strcmp(name, verdict_names[i]) == 0)
+      return i;
+  return -1;
+}
+
 void gp_result_init(gp_result *r, const char *quantity) {
   memset(r, 0, sizeof *r);
   snprintf(r->quantity, sizeof r->quantity, "%s", quantity ? quantity : "");

@@ -48,6 +48,11 @@ void gp_clear_error(void) {
   gp_err_status = GP_OK;
 }
 
+#ifndef GP_VERSION_STRING
+#error "GP_VERSION_STRING must be defined by the build (CMake project version)"
+#endif
+const char *gp_version(void) { return GP_VERSION_STRING; }
+
 int gp_status_exit_code(int status) {
   switch (status) {
   case GP_OK:

@@ -45,6 +45,8 @@ void gp_spectrum_opts_defaults(gp_spectrum_opts *o) {
   o->basis = GP_BASIS_COSINE;
   o->check = 1;
   o->drift_tol = 1e-8;
+  o->tol = 1e-10;
+  o->eigenfunctions = 0;
 }
 
 static double now(void) {
