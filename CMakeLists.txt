@@ -1,7 +1,7 @@
 # growphase: closed forms, Galerkin spectra and a material-mesh time-stepper for
 # the growing active tissue model of Watwani, Kumar and Vasan.
 cmake_minimum_required(VERSION 3.18)
-project(growphase VERSION 0.1.0 LANGUAGES C)
+project(growphase VERSION 0.2.0 LANGUAGES C)
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)

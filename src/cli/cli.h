@@ -17,12 +17,15 @@ int cli_usage_error(const char *fmt, ...)
 #endif
     ;
 
+struct cJSON;
 /* Write a result as an aligned two-column table. */
 void cli_print_table(FILE *f, const gp_result *r);
 /* Write {"quantity", "inputs", "outputs", "method", ...} as JSON (cJSON). */
-int cli_print_json(FILE *f, const gp_result *r, const gp_params *p);
+int cli_print_json(FILE *f, const gp_result *r, const gp_params *p, const char *command);
+/* Write `root` (consumed) as one JSON object inside the envelope every command shares
+ * (data/schema/growphase.schema.json): {"growphase": version, "command", "status": "ok", ...root's members}. */
+int cli_json_write(FILE *f, struct cJSON *root, const char *command);
 /* Add {"inputs": {every parameter the computation used, defaults included}} to a JSON object. */
-struct cJSON;
 void cli_json_add_inputs(struct cJSON *root, const gp_params *p);
 /* Numbers formatted to round-trip (15 digits, 17 where needed). */
 void cli_num(char *buf, size_t n, double v);

@@ -103,7 +103,7 @@ int cmd_eval(int argc, char **argv) {
   }
   warn_unused(&p, q->name);
   if (json)
-    st = cli_print_json(stdout, &r, &p);
+    st = cli_print_json(stdout, &r, &p, "eval");
   else
     cli_print_table(stdout, &r);
   gp_result_clear(&r);

@@ -180,11 +180,11 @@ int cmd_report(int argc, char **argv) {
       cJSON_AddNumberToObject(o, "seconds", rows[i].seconds);
       cJSON_AddItemToArray(arr, o);
     }
-    char *s = cJSON_Print(root);
-    if (s)
-      printf("%s\n", s);
-    free(s);
-    cJSON_Delete(root);
+    int jst = cli_json_write(stdout, root, "report");
+    if (jst) {
+      free(rows);
+      return cli_fail(jst);
+    }
   } else {
     int w[5] = {5, 5, 9, 6, 9};
     for (int i = 0; i < n; i++) {

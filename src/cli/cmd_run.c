@@ -132,11 +132,11 @@ int cmd_run(int argc, char **argv) {
       }
   }
   if (root) {
-    char *s = cJSON_Print(root);
-    if (s)
-      printf("%s\n", s);
-    free(s);
-    cJSON_Delete(root);
+    int jst = cli_json_write(stdout, root, "run");
+    if (jst) {
+      free(all);
+      return cli_fail(jst);
+    }
   }
   free(all);
   return failures ? 3 : 0;

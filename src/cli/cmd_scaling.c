@@ -172,11 +172,9 @@ int cmd_scaling(int argc, char **argv) {
       add_num(s, "claimed_1e-3_down_to", sum.claimed[k][1]);
       add_num(s, "lost_1e-3_at", sum.lost[k][1]);
     }
-    char *txt = cJSON_Print(root);
-    cJSON_Delete(root);
-    if (txt)
-      printf("%s\n", txt);
-    free(txt);
+    int jst = cli_json_write(stdout, root, "scaling");
+    if (jst)
+      return cli_fail(jst);
   } else {
     printf("threshold scaling of %s (%s basis N = %d): mu_1 ~ -%.15g eps^3; crossover eps_c = %.6g\n", crit,
            gp_spectrum_basis_name(o.basis), o.nbasis, sum.coefficient, sum.eps_c);

@@ -423,7 +423,7 @@ int cmd_simulate(int argc, char **argv) {
       fprintf(stderr, "growphase: note: parameter %s was given%s but simulate does not use it\n",
               gp_param_info_of(i)->name, cli_given[i] ? "" : " by the scene");
   if (json)
-    st = cli_print_json(stdout, &r, &p);
+    st = cli_print_json(stdout, &r, &p, "simulate");
   else
     cli_print_table(stdout, &r);
   gp_result_clear(&r);

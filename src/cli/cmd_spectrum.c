@@ -58,13 +58,7 @@ static int print_json(const gp_spectrum_result *r, const gp_spectrum_opts *o, co
     }
   }
   cJSON_AddNumberToObject(root, "seconds", r->seconds);
-  char *s = cJSON_Print(root);
-  cJSON_Delete(root);
-  if (!s)
-    return gp_error(GP_ENOMEM, "JSON output failed");
-  printf("%s\n", s);
-  free(s);
-  return GP_OK;
+  return cli_json_write(stdout, root, "spectrum");
 }
 
 static void print_table(const gp_spectrum_result *r, const gp_spectrum_opts *o) {

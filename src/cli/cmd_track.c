@@ -150,11 +150,9 @@ int cmd_track(int argc, char **argv) {
       cJSON_AddNumberToObject(x, "im", e->im);
       cJSON_AddItemToArray(evs, x);
     }
-    char *txt = cJSON_Print(root);
-    cJSON_Delete(root);
-    if (txt)
-      printf("%s\n", txt);
-    free(txt);
+    int jst = cli_json_write(stdout, root, "track");
+    if (jst)
+      return cli_fail(jst);
   } else {
     printf("%-14s", pname);
     for (int j = 0; j < K; j++)

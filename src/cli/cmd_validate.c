@@ -353,11 +353,12 @@ int cmd_validate(int argc, char **argv) {
       cJSON_AddItemToArray(arr, o);
     }
     cJSON_AddBoolToObject(root, "valid", failed == 0);
-    char *s = cJSON_Print(root);
-    if (s)
-      printf("%s\n", s);
-    free(s);
-    cJSON_Delete(root);
+    int jst = cli_json_write(stdout, root, "validate");
+    if (jst) {
+      gp_stepper_traj_free(&obs);
+      gp_stepper_traj_free(&ref);
+      return cli_fail(jst);
+    }
   } else {
     printf("validate %s against scene %s (%zu rows, t = %g .. %g)\n", path, sc.name, obs.n, obs.t[0], t_end);
     printf("%-20s %-22s %-22s %-11s %-9s %s\n", "claim", "expected", "observed", "rel. diff", "tolerance", "verdict");

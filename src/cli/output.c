@@ -106,8 +106,37 @@ void cli_json_add_inputs(cJSON *root, const gp_params *p) {
   }
 }
 
-int cli_print_json(FILE *f, const gp_result *r, const gp_params *p) {
+int cli_json_write(FILE *f, cJSON *root, const char *command) {
+  if (!root)
+    return gp_error(GP_ENOMEM, "JSON output failed (out of memory)");
+  cJSON *env = cJSON_CreateObject();
+  if (!env) {
+    cJSON_Delete(root);
+    return gp_error(GP_ENOMEM, "JSON output failed (out of memory)");
+  }
+  /* The envelope first, then the command's own members in their order. */
+  cJSON_AddStringToObject(env, "growphase", gp_version());
+  cJSON_AddStringToObject(env, "command", command);
+  cJSON_AddStringToObject(env, "status", "ok");
+  cJSON_DeleteItemFromObjectCaseSensitive(root, "command");
+  while (root->child) {
+    cJSON *c = cJSON_DetachItemViaPointer(root, root->child);
+    cJSON_AddItemToObject(env, c->string, c); /* the key string is copied */
+  }
+  cJSON_Delete(root);
+  char *s = cJSON_Print(env);
+  cJSON_Delete(env);
+  if (!s)
+    return gp_error(GP_ENOMEM, "JSON output failed (out of memory)");
+  int bad = fprintf(f, "%s\n", s) < 0 || fflush(f) != 0;
+  free(s);
+  return bad ? gp_error(GP_EIO, "cannot write the JSON output: %s", strerror(errno)) : GP_OK;
+}
+
+int cli_print_json(FILE *f, const gp_result *r, const gp_params *p, const char *command) {
   cJSON *root = cJSON_CreateObject();
+  if (!root)
+    return gp_error(GP_ENOMEM, "JSON output failed (out of memory)");
   cJSON_AddStringToObject(root, "quantity", r->quantity);
   cli_json_add_inputs(root, p);
   cJSON *out = cJSON_AddObjectToObject(root, "outputs");
@@ -121,14 +150,7 @@ int cli_print_json(FILE *f, const gp_result *r, const gp_params *p) {
     cJSON_AddStringToObject(root, "assumptions", r->assumptions);
   if (!isnan(r->seconds))
     cJSON_AddNumberToObject(root, "seconds", r->seconds);
-  char *s = cJSON_Print(root);
-  int ok = s != NULL;
-  if (s) {
-    fprintf(f, "%s\n", s);
-    free(s);
-  }
-  cJSON_Delete(root);
-  return ok ? GP_OK : gp_error(GP_ENOMEM, "JSON output failed");
+  return cli_json_write(f, root, command);
 }
 
 int cli_atomic_open(cli_atomic *a, const char *path) {

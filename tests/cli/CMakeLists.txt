@@ -8,3 +8,6 @@ add_test(NAME cli.run_least_model COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_run.s
 add_test(NAME cli.validate COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_validate.sh $<TARGET_FILE:growphase_cli>)
 add_test(NAME cli.sweep_spectrum COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_spectrum.sh $<TARGET_FILE:growphase_cli>)
 add_test(NAME cli.signals COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_signals.sh $<TARGET_FILE:growphase_cli>)
+# Every command's --json against the committed JSON Schema (Debian's python3-jsonschema).
+add_test(NAME cli.json_schema COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_schema.py
+  $<TARGET_FILE:growphase_cli> ${CMAKE_SOURCE_DIR}/data/schema/growphase.schema.json)
