@@ -29,6 +29,9 @@ pkg_check_modules(OPENBLAS REQUIRED IMPORTED_TARGET openblas)
 pkg_check_modules(ARPACK REQUIRED IMPORTED_TARGET arpack)
 pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
 pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
+# netCDF-4 output (simulate --fields FILE.nc, sweep --out FILE.nc): the CLI needs only the header;
+# libnetcdf is loaded with dlopen on first use (src/cli/ncout.h says why).
+pkg_check_modules(NETCDF REQUIRED netcdf)
 
 add_compile_definitions(_XOPEN_SOURCE=700)
 add_compile_options(-Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes)
@@ -79,7 +82,8 @@ add_library(growphase::growphase ALIAS growphase)
 file(GLOB GP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.c)
 add_executable(growphase_cli ${GP_CLI_SOURCES})
 set_target_properties(growphase_cli PROPERTIES OUTPUT_NAME growphase)
-target_include_directories(growphase_cli PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(growphase_cli PRIVATE ${CMAKE_SOURCE_DIR}/src ${NETCDF_INCLUDE_DIRS})
+target_link_libraries(growphase_cli PRIVATE ${CMAKE_DL_LIBS})
 # Start-up: loading the 36 MB shared OpenBLAS (DYNAMIC_ARCH kernel tables to
 # relocate) costs a process ~7 ms here, more than a short simulation; linked
 # from the static archives Debian ships, `growphase` starts in ~4 ms

@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "ncout.h"
 #include "growphase/gp_closed.h"
 #include "growphase/gp_model.h"
 #include "growphase/gp_status.h"
@@ -28,6 +29,7 @@ static const char usage_text[] =
 
 typedef struct fields_writer {
   cli_atomic a;
+  cli_nc_fields *nc; /* --fields FILE.nc: netCDF-4 instead of CSV */
   int open;
   int two;
   double *x, *u, *v, *rho;
@@ -52,6 +54,8 @@ static int snapshot_or_signal(gp_stepper *s, double t, void *ud) {
 static int snapshot(gp_stepper *s, double t, void *ud) {
   fields_writer *w = ud;
   FILE *f = w->a.f;
+  if (!s && w->nc) /* a new mesh level of the accurate scheme: start the file again */
+    return cli_nc_fields_restart(w->nc) != GP_OK;
   if (!s) { /* a new mesh level of the accurate scheme: start the file again */
     fflush(f);
     if (ftruncate(fileno(f), 0) != 0)
@@ -77,6 +81,8 @@ static int snapshot(gp_stepper *s, double t, void *ud) {
   int n;
   if (gp_stepper_fields(s, w->x, w->u, w->v, w->rho, &n))
     return 1;
+  if (w->nc)
+    return cli_nc_fields_append(w->nc, t, n, w->x, w->u, w->v, isnan(w->rho[0]) ? NULL : w->rho) != GP_OK;
   char bt[32], b1[32], b2[32], b3[32], b4[32];
   cli_num(bt, sizeof bt, t);
   for (int i = 0; i < n; i++) {
@@ -91,6 +97,15 @@ static int snapshot(gp_stepper *s, double t, void *ud) {
       return 1;
   }
   return 0;
+}
+
+static void fields_abort(fields_writer *w) {
+  if (w->nc)
+    cli_nc_fields_abort(w->nc);
+  else
+    cli_atomic_abort(&w->a);
+  w->nc = NULL;
+  w->open = 0;
 }
 
 static int write_rows(FILE *f, const gp_stepper_traj *tr, int two, int accurate) {
@@ -255,7 +270,12 @@ int cmd_simulate(int argc, char **argv) {
   fields_writer fw;
   memset(&fw, 0, sizeof fw);
   fw.two = m.nparts == 2;
-  if (fields) {
+  if (fields && cli_nc_path(fields)) {
+    cli_nc_meta meta = {.params = &p, .tol = NAN, .dt = NAN, .dx = NAN, .two_parts = m.nparts == 2};
+    if ((st = cli_nc_fields_open(&fw.nc, fields, &meta)))
+      return cli_fail(st);
+    fw.open = 1;
+  } else if (fields) {
     if ((st = cli_atomic_open(&fw.a, fields)))
       return cli_fail(st);
     fw.open = 1;
@@ -281,7 +301,7 @@ int cmd_simulate(int argc, char **argv) {
   free(fw.rho);
   if (st) {
     if (fw.open)
-      cli_atomic_abort(&fw.a);
+      fields_abort(&fw);
     gp_stepper_traj_free(&tr);
     int code = cli_fail(st);
     if (st == GP_EUNSTABLE)
@@ -292,7 +312,7 @@ int cmd_simulate(int argc, char **argv) {
   st = interrupted ? GP_OK : gp_stepper_analyse(&tr, &sum);
   if (st) {
     if (fw.open)
-      cli_atomic_abort(&fw.a);
+      fields_abort(&fw);
     gp_stepper_traj_free(&tr);
     return cli_fail(st);
   }
@@ -312,12 +332,29 @@ int cmd_simulate(int argc, char **argv) {
     }
   }
   if (!st && fw.open) {
-    st = cli_atomic_commit(&fw.a);
+    double emax_nc = NAN;
+    for (size_t i = 0; accurate && i < tr.n; i++)
+      if (!isnan(tr.L_err[i]))
+        emax_nc = isnan(emax_nc) ? tr.L_err[i] : fmax(emax_nc, tr.L_err[i]);
+    if (fw.nc) {
+      cli_nc_meta meta = {.params = &p,
+                          .scene = scene_arg ? (scene.name[0] ? scene.name : scene_arg) : NULL,
+                          .scheme = accurate ? "accurate" : "paper",
+                          .integrator = accurate ? gp_integrator_name(tr.integrator) : NULL,
+                          .tol = accurate ? tr.tol : NAN,
+                          .dt = accurate ? NAN : tr.dt_used,
+                          .dx = tr.dx_used,
+                          .two_parts = fw.two};
+      st = cli_nc_fields_commit(fw.nc, &meta, emax_nc);
+    } else {
+      st = cli_atomic_commit(&fw.a);
+    }
+    fw.nc = NULL;
     fw.open = 0;
   }
   if (st) {
     if (fw.open)
-      cli_atomic_abort(&fw.a);
+      fields_abort(&fw);
     gp_stepper_traj_free(&tr);
     return cli_fail(st);
   }

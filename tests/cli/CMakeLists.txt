@@ -11,3 +11,5 @@ add_test(NAME cli.signals COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_signals.sh $<
 # Every command's --json against the committed JSON Schema (Debian's python3-jsonschema).
 add_test(NAME cli.json_schema COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_schema.py
   $<TARGET_FILE:growphase_cli> ${CMAKE_SOURCE_DIR}/data/schema/growphase.schema.json)
+# netCDF-4 field output read back with xarray (Debian's python3-xarray, python3-netcdf4).
+add_test(NAME cli.netcdf_fields COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_netcdf.py $<TARGET_FILE:growphase_cli>)
