@@ -21,10 +21,17 @@ int gp_scene_simulation_quantity(gp_params *p, gp_result *r);
       return st_;                                                                                                      \
   } while (0)
 
+static void copy_text(char *dst, size_t n, const char *src) {
+  size_t len = strlen(src);
+  len = len < n ? len : n - 1;
+  memcpy(dst, src, len);
+  dst[len] = '\0';
+}
+
 static void closed_method(gp_result *r, const char *assumptions) {
-  snprintf(r->method, sizeof r->method, "closed form");
-  snprintf(r->reason, sizeof r->reason, "an exact expression exists; no discretisation is needed");
-  snprintf(r->assumptions, sizeof r->assumptions, "%s", assumptions);
+  copy_text(r->method, sizeof r->method, "closed form");
+  copy_text(r->reason, sizeof r->reason, "an exact expression exists; no discretisation is needed");
+  copy_text(r->assumptions, sizeof r->assumptions, assumptions);
 }
 
 static int num_or_null(gp_result *r, const char *name, double v) {

@@ -84,10 +84,6 @@ static int check_value(int id, double x, const char *text) {
   const gp_param_info *in = &gp_param_table[id];
   const char *shown = text ? text : "";
   char num[64];
-  if (!text) {
-    snprintf(num, sizeof num, "%.17g", x);
-    shown = num;
-  }
   int ok = isfinite(x);
   switch (in->range) {
   case GP_R_POS:
@@ -109,6 +105,10 @@ static int check_value(int id, double x, const char *text) {
   case GP_R_ENUM:
     ok = ok && x >= 0 && x <= 2 && x == floor(x);
     break;
+  }
+  if (!ok && !text) { /* the value as a number, formatted only for the message */
+    snprintf(num, sizeof num, "%.17g", x);
+    shown = num;
   }
   if (!ok)
     return gp_error(GP_EINVAL, "parameter %s = %s is out of range: must be %s (%s)", in->name, shown,

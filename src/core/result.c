@@ -6,6 +6,7 @@
 
 #include "growphase/gp_result.h"
 #include "growphase/gp_status.h"
+#include "core/shortest.h"
 
 static const char *const verdict_names[] = {
 #define GP_X_NAME(code, name) name,
@@ -22,9 +23,22 @@ int gp_verdict_parse(const char *name) {
   return -1;
 }
 
+/* Copy src into dst[n], truncated, always terminated (snprintf's "%s" without its formatting cost). */
+static void copy_text(char *dst, size_t n, const char *src) {
+  size_t len = strlen(src);
+  if (len >= n)
+    len = n - 1;
+  memcpy(dst, src, len);
+  dst[len] = '\0';
+}
+
 void gp_result_init(gp_result *r, const char *quantity) {
-  memset(r, 0, sizeof *r);
-  snprintf(r->quantity, sizeof r->quantity, "%s", quantity ? quantity : "");
+  /* Only the header: outputs are zeroed one by one as they are added (push), so
+   * that the ~9 kB of slots a result holds are not cleared on every evaluation
+   * (profile and sweep evaluate millions). */
+  copy_text(r->quantity, sizeof r->quantity, quantity ? quantity : "");
+  r->nout = 0;
+  r->method[0] = r->reason[0] = r->assumptions[0] = '\0';
   r->seconds = NAN;
 }
 
@@ -43,7 +57,7 @@ static gp_out *push(gp_result *r, const char *name, gp_out_kind kind) {
   }
   gp_out *o = &r->out[r->nout++];
   memset(o, 0, sizeof *o);
-  snprintf(o->name, sizeof o->name, "%s", name);
+  copy_text(o->name, sizeof o->name, name);
   o->kind = kind;
   o->err = NAN;
   return o;
@@ -109,10 +123,4 @@ const gp_out *gp_result_get(const gp_result *r, const char *name) {
   return NULL;
 }
 
-void gp_format_double(char *buf, size_t size, double v) {
-  for (int prec = 15; prec <= 17; prec++) {
-    snprintf(buf, size, "%.*g", prec, v);
-    if (strtod(buf, NULL) == v)
-      return;
-  }
-}
+void gp_format_double(char *buf, size_t size, double v) { gp_shortest_format(buf, size, v); }

@@ -1,0 +1,3 @@
+add_executable(test_shortest test_shortest.c)
+target_link_libraries(test_shortest PRIVATE growphase_static)
+add_test(NAME core.shortest_round_trip COMMAND test_shortest)
