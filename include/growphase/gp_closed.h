@@ -3,9 +3,9 @@
  * the whole input range (no overflow of cosh, no 0*inf, no cancellation in
  * 1 - sech or in the two-part velocity matrix as L -> 0).
  *
- * Two layers: plain functions of doubles (gp_closed_*), and the quantity
- * table behind `growphase eval`, whose entries take a gp_params and fill a
- * gp_result.  Every closed form states the assumptions it rests on in the
+ * Two layers: plain functions of doubles (gp_closed_*), and the closed
+ * forms as quantities (gp_closed_quantity_*), which take a gp_params and
+ * fill a gp_result: the entries of the quantity table (gp_quantity.h).  Every closed form states the assumptions it rests on in the
  * result (field `assumptions`).  References are to paper.tex (main text,
  * and supplementary sections S3-S9).
  */
@@ -91,26 +91,23 @@ int gp_closed_relaxation(const gp_part *pt, double s, double L0, double n, gp_re
  * for m < 0 (the bound on sigma/E), NAN otherwise. */
 int gp_closed_seth_hill(double lambda, double m, double *strain, double *threshold);
 
-/* ---- the quantity table behind `growphase eval` ------------------------ */
-typedef struct gp_quantity {
-  const char *name;
-  const char *summary;
-  const char *inputs;  /* human-readable list of the inputs */
-  const char *outputs; /* human-readable list of the outputs */
-  int (*eval)(gp_params *p, gp_result *r);
-  unsigned flags; /* GP_QUANTITY_* */
-} gp_quantity;
-
-/* The quantity calls a non-reentrant library (ARPACK keeps Fortran SAVE
- * state): never evaluate it from two threads at once. */
-#define GP_QUANTITY_SERIAL 1u
-
-int gp_quantity_count(void);
-const gp_quantity *gp_quantity_at(int i);
-/* NULL if unknown. */
-const gp_quantity *gp_quantity_lookup(const char *name);
-/* Comma-separated list of quantity names. */
-const char *gp_quantity_names(void);
+/* ---- the closed forms as quantities ----------------------------------
+ * Each reads its parameters from p (marking them used) and fills r with its
+ * outputs, the method and its assumptions; the entries of the quantity table
+ * (gp_quantity.h) of the same names. */
+int gp_closed_quantity_regime(gp_params *p, gp_result *r);
+int gp_closed_quantity_steady(gp_params *p, gp_result *r);
+int gp_closed_quantity_velocity(gp_params *p, gp_result *r);
+int gp_closed_quantity_growth_rate(gp_params *p, gp_result *r);
+int gp_closed_quantity_growing_length(gp_params *p, gp_result *r);
+int gp_closed_quantity_midpoint(gp_params *p, gp_result *r);
+int gp_closed_quantity_two_part(gp_params *p, gp_result *r);
+int gp_closed_quantity_fractions(gp_params *p, gp_result *r);
+int gp_closed_quantity_mixed(gp_params *p, gp_result *r);
+int gp_closed_quantity_green(gp_params *p, gp_result *r);
+int gp_closed_quantity_relaxation(gp_params *p, gp_result *r);
+int gp_closed_quantity_regulation(gp_params *p, gp_result *r);
+int gp_closed_quantity_seth_hill(gp_params *p, gp_result *r);
 
 #ifdef __cplusplus
 }

@@ -31,6 +31,7 @@
 #define GP_SCENE_H
 
 #include "growphase/gp_params.h"
+#include "growphase/gp_result.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -133,6 +134,14 @@ void gp_answer_opts_init(gp_answer_opts *o);
 /* Answer every question of sc; *n answers.  Returns GP_OK unless the scene
  * itself is invalid (each answer carries its own status). */
 int gp_scene_answer(const gp_scene *sc, const gp_answer_opts *o, gp_answer *out, int *n);
+
+/* The `simulation` quantity (src/scene/quantity_sim.c): one time-stepper run
+ * to t = the parameter t, summarised, the closed forms beside; with
+ * options `o` (NULL: the paper scheme at its defaults; o->t_end is replaced
+ * by t). */
+struct gp_stepper_opts;
+int gp_scene_simulation_quantity(gp_params *p, gp_result *r);
+int gp_scene_simulation_quantity_opts(gp_params *p, const struct gp_stepper_opts *o, gp_result *r);
 
 #ifdef __cplusplus
 }

@@ -33,6 +33,11 @@ int gp_spectrum_active_modes_quantity(gp_params *p, gp_result *r);
  * least-stable eigenvalues, mu1_re, mu1_im, ..., stable, oscillatory,
  * neutral_modes, unresolved, solver.  Not reentrant (ARPACK). */
 int gp_spectrum_quantity(gp_params *p, gp_result *r);
+struct gp_spectrum_opts;
+/* The same with method options o (NULL: the defaults above): o->nmodes <= 0
+ * takes K from n (default 6), o->nbasis <= 0 takes N = max(64, 2K + 2); the
+ * solver, basis family and tol are o's.  GP_EINVAL if K is given both ways. */
+int gp_spectrum_quantity_opts(gp_params *p, const struct gp_spectrum_opts *o, gp_result *r);
 
 /* ---- Galerkin linearisation (src/spectrum/assemble.c) -------------------
  *

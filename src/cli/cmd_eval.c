@@ -6,6 +6,7 @@
 
 #include "cli.h"
 #include "growphase/gp_closed.h"
+#include "growphase/gp_quantity.h"
 #include "growphase/gp_status.h"
 
 static void list_quantities(void) {

@@ -36,6 +36,7 @@
 
 #include "cli.h"
 #include "growphase/gp_closed.h"
+#include "growphase/gp_quantity.h"
 #include "growphase/gp_status.h"
 
 typedef struct axis {

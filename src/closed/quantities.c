@@ -1,18 +1,15 @@
 /*
- * quantities.c - the table of quantities behind `growphase eval`: each entry
- * reads its parameters (marking them used), evaluates a closed form and
- * fills a gp_result with its outputs, the method and its assumptions.
+ * quantities.c - the closed forms as quantities (gp_closed_quantity_*, the
+ * entries of the table in src/quantity/): each reads its parameters (marking
+ * them used), evaluates a closed form and fills a gp_result with its
+ * outputs, the method and its assumptions.
  */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "growphase/gp_closed.h"
-#include "growphase/gp_spectrum.h"
 #include "growphase/gp_status.h"
-
-/* src/scene/quantity_sim.c: a time-stepper run summarised (sweepable). */
-int gp_scene_simulation_quantity(gp_params *p, gp_result *r);
 
 #define TRY(expr)                                                                                                      \
   do {                                                                                                                 \
@@ -286,71 +283,17 @@ static int q_seth_hill(gp_params *p, gp_result *r) {
   return GP_OK;
 }
 
-static const gp_quantity gp_quantities[] = {
-    {"regime", "phase of the tissue and its control parameter",
-     "sigma_b | zeta (+rho0, rho_hat, rho_s), E, d; or E_l, E_r",
-     "regime, control, threshold[, threshold_upper, drive_stress]", q_regime, 0},
-    {"steady", "steady-state size (error where none exists)", "as regime, L0; two parts: L_l0, L_r0",
-     "length_ratio, length, strain, volume_ratio | length_l, length_r, strain_l, strain_r", q_steady, 0},
-    {"velocity", "v*(x) on the growing branch", "drive, E, eta, gamma, x, L", "v", q_velocity, 0},
-    {"growth_rate", "dL/dt on the growing branch", "drive, E, eta, gamma, L (two parts: L_l, L_r)",
-     "dLdt, dLdt_asymptotic", q_growth_rate, 0},
-    {"growing_length", "L(t) solving dL/dt = 2 w tanh(L/2 ell)", "drive, E, eta, gamma, L0, t", "L", q_growing_length,
-     0},
-    {"midpoint", "strain rate at the midpoint and total separation", "drive, E, eta, gamma, L, L0",
-     "strain_rate, log_separation, separation_factor", q_midpoint, 0},
-    {"two_part", "two-part velocities (3x3 matrix of S5) and fractions (S6)",
-     "drive, E_l, E_r, eta_l, eta_r, gamma_l, gamma_r, L_l, L_r[, L_l0, L_r0]",
-     "v_l, v_I, v_r, dLdt, w_l, w_r, Delta, fraction_l, fraction_r, proportions_valid, proportion_residual, "
-     "impedance_ratio_to_preserve",
-     q_two_part, 0},
-    {"fractions", "asymptotic length fractions (error outside -w_l < Delta < w_r)",
-     "drive, E_l, E_r, eta_l, eta_r, gamma_l, gamma_r", "fraction_l, fraction_r, impedance_fraction_l, shift",
-     q_fractions, 0},
-    {"mixed", "mixed regime: length of the part that stops, under the growing part's drag",
-     "drive, E_l, E_r, eta_l, eta_r, gamma_l, gamma_r, L_l0, L_r0",
-     "stops, L_stop, L_stop_drag_free, drift_velocity, w_grow", q_mixed, 0},
-    {"green", "Green's function of gamma - eta d_x^2, no-flux ends", "eta, gamma, x, y, L", "G, integral", q_green, 0},
-    {"relaxation", "linear relaxation rate of mode n", "drive, E, eta, gamma, L0, n",
-     "alpha2, rate, eps, eps3_asymptote", q_relaxation, 0},
-    {"active_modes", "exact 2x2 eigenvalues of the active model, rho_bc = rho0, modes 1..n",
-     "zeta, rho0, rho_hat, rho_s, kappa, D, E, eta, gamma, L0, n",
-     "mu_re, mu_im (arrays of 2n: two eigenvalues per mode), stable, oscillatory", gp_spectrum_active_modes_quantity,
-     0},
-    {"simulation", "the time-stepper to t (paper scheme), summarised, closed forms beside",
-     "drive, E, eta, gamma, L0, kappa, D, rho_bc, part parameters, t (end time)",
-     "outcome, control, kappa_tau, L_ratio, rate_scaled, L_ratio_closed, rate_scaled_closed, relaxation_rate, "
-     "oscillation_period, steps",
-     gp_scene_simulation_quantity, 0},
-    {"regulation", "regulation function f and f'", "rho, rho_hat, rho_s", "f, df", q_regulation, 0},
-    {"seth_hill", "Seth-Hill strain and its threshold", "lambda, m", "strain, threshold", q_seth_hill, 0},
-    {"spectrum", "the K least-stable eigenvalues about the steady state (Galerkin, drift-checked)",
-     "model parameters, n = K (default 6)",
-     "mu1_re, mu1_im, ..., stable, oscillatory, neutral_modes, unresolved, solver", gp_spectrum_quantity,
-     GP_QUANTITY_SERIAL},
-};
-
-int gp_quantity_count(void) { return (int)(sizeof gp_quantities / sizeof gp_quantities[0]); }
-
-const gp_quantity *gp_quantity_at(int i) {
-  if (i < 0 || i >= gp_quantity_count())
-    return NULL;
-  return &gp_quantities[i];
-}
-
-const gp_quantity *gp_quantity_lookup(const char *name) {
-  for (int i = 0; i < gp_quantity_count(); i++)
-    if (strcmp(gp_quantities[i].name, name) == 0)
-      return &gp_quantities[i];
-  return NULL;
-}
-
-const char *gp_quantity_names(void) {
-  static char buf[512];
-  if (buf[0] == '\0') {
-    size_t off = 0;
-    for (int i = 0; i < gp_quantity_count(); i++)
-      off += (size_t)snprintf(buf + off, sizeof buf - off, "%s%s", i ? ", " : "", gp_quantities[i].name);
-  }
-  return buf;
-}
+/* The closed forms as quantities (gp_closed.h); the table behind `growphase eval` is src/quantity/. */
+int gp_closed_quantity_regime(gp_params *p, gp_result *r) { return q_regime(p, r); }
+int gp_closed_quantity_steady(gp_params *p, gp_result *r) { return q_steady(p, r); }
+int gp_closed_quantity_velocity(gp_params *p, gp_result *r) { return q_velocity(p, r); }
+int gp_closed_quantity_growth_rate(gp_params *p, gp_result *r) { return q_growth_rate(p, r); }
+int gp_closed_quantity_growing_length(gp_params *p, gp_result *r) { return q_growing_length(p, r); }
+int gp_closed_quantity_midpoint(gp_params *p, gp_result *r) { return q_midpoint(p, r); }
+int gp_closed_quantity_two_part(gp_params *p, gp_result *r) { return q_two_part(p, r); }
+int gp_closed_quantity_fractions(gp_params *p, gp_result *r) { return q_fractions(p, r); }
+int gp_closed_quantity_mixed(gp_params *p, gp_result *r) { return q_mixed(p, r); }
+int gp_closed_quantity_green(gp_params *p, gp_result *r) { return q_green(p, r); }
+int gp_closed_quantity_relaxation(gp_params *p, gp_result *r) { return q_relaxation(p, r); }
+int gp_closed_quantity_regulation(gp_params *p, gp_result *r) { return q_regulation(p, r); }
+int gp_closed_quantity_seth_hill(gp_params *p, gp_result *r) { return q_seth_hill(p, r); }

@@ -10,12 +10,13 @@
 
 #include "growphase/gp_closed.h"
 #include "growphase/gp_model.h"
+#include "growphase/gp_scene.h"
 #include "growphase/gp_status.h"
 #include "growphase/gp_stepper.h"
 
-int gp_scene_simulation_quantity(gp_params *p, gp_result *r);
+int gp_scene_simulation_quantity(gp_params *p, gp_result *r) { return gp_scene_simulation_quantity_opts(p, NULL, r); }
 
-int gp_scene_simulation_quantity(gp_params *p, gp_result *r) {
+int gp_scene_simulation_quantity_opts(gp_params *p, const gp_stepper_opts *given, gp_result *r) {
   gp_model m;
   int st = gp_model_from_params(p, &m, 1, 0);
   if (st)
@@ -32,6 +33,8 @@ int gp_scene_simulation_quantity(gp_params *p, gp_result *r) {
   }
   gp_stepper_opts so;
   gp_stepper_opts_init(&so);
+  if (given)
+    so = *given;
   so.t_end = t_end;
   gp_stepper_traj tr;
   gp_stepper_traj_init(&tr);
@@ -77,7 +80,11 @@ int gp_scene_simulation_quantity(gp_params *p, gp_result *r) {
   PUT(gp_result_num(r, "steps", (double)tr.steps));
 #undef PUT
   r->seconds = tr.seconds; /* not an output: a sweep's CSV must not depend on timing */
-  snprintf(r->method, sizeof r->method, "time-stepper (paper scheme, dt = %.3g, dx = %.3g)", tr.dt_used, tr.dx_used);
+  if (so.scheme == GP_SCHEME_ACCURATE)
+    snprintf(r->method, sizeof r->method, "time-stepper (accurate scheme, %s, tol = %.3g, dx = %.3g)",
+             gp_integrator_name(tr.integrator), tr.tol, tr.dx_used);
+  else
+    snprintf(r->method, sizeof r->method, "time-stepper (paper scheme, dt = %.3g, dx = %.3g)", tr.dt_used, tr.dx_used);
   snprintf(r->reason, sizeof r->reason, "a transient to t = %g: only the full model has it", t_end);
   snprintf(r->assumptions, sizeof r->assumptions,
            "outcome read from the run up to t; L_ratio and rate_scaled = (tau/L0) dL/dt at t; the closed forms beside "

@@ -16,7 +16,9 @@
 /* Outputs per mode (re, im) and the five summary outputs must fit a gp_result. */
 #define QUANTITY_MODES_MAX ((GP_RESULT_MAX_OUT - 5) / 2)
 
-int gp_spectrum_quantity(gp_params *p, gp_result *r) {
+int gp_spectrum_quantity(gp_params *p, gp_result *r) { return gp_spectrum_quantity_opts(p, NULL, r); }
+
+int gp_spectrum_quantity_opts(gp_params *p, const gp_spectrum_opts *given, gp_result *r) {
   gp_model m;
   int st = gp_model_from_params(p, &m, 1, 0);
   if (st)
@@ -27,7 +29,14 @@ int gp_spectrum_quantity(gp_params *p, gp_result *r) {
     (void)gp_par(p, GP_P_RHO_BC);
   }
   int K = 6;
-  if (p->given[GP_P_N]) {
+  if (given && given->nmodes > 0) {
+    if (p->given[GP_P_N])
+      return gp_error(GP_EINVAL, "spectrum: give the number of modes once: n = K or --modes K, not both");
+    if (given->nmodes > QUANTITY_MODES_MAX)
+      return gp_error(GP_EINVAL, "spectrum: --modes %d must be an integer from 1 to %d", given->nmodes,
+                      QUANTITY_MODES_MAX);
+    K = given->nmodes;
+  } else if (p->given[GP_P_N]) {
     double n = gp_par(p, GP_P_N);
     if (!(n >= 1 && n <= QUANTITY_MODES_MAX))
       return gp_error(GP_EINVAL, "spectrum: n = %g (the number of modes K) must be an integer from 1 to %d", n,
@@ -36,8 +45,10 @@ int gp_spectrum_quantity(gp_params *p, gp_result *r) {
   }
   gp_spectrum_opts o;
   gp_spectrum_opts_defaults(&o);
+  if (given)
+    o = *given;
   o.nmodes = K;
-  o.nbasis = 2 * K + 2 > 64 ? 2 * K + 2 : 64;
+  o.nbasis = given && given->nbasis > 0 ? given->nbasis : 2 * K + 2 > 64 ? 2 * K + 2 : 64;
   gp_spectrum_result res;
   if ((st = gp_spectrum_compute(&m, &o, &res)))
     return st;
@@ -63,8 +74,8 @@ int gp_spectrum_quantity(gp_params *p, gp_result *r) {
     st = gp_result_num(r, "unresolved", res.unresolved);
   if (!st)
     st = gp_result_word(r, "solver", gp_spectrum_solver_name(res.solver));
-  snprintf(r->method, sizeof r->method, "spectrum (%s, cosine basis N = %d, drift vs 2N)",
-           gp_spectrum_solver_name(res.solver), o.nbasis);
+  snprintf(r->method, sizeof r->method, "spectrum (%s, %s basis N = %d, drift vs 2N)",
+           gp_spectrum_solver_name(res.solver), gp_spectrum_basis_name(o.basis), o.nbasis);
   snprintf(r->reason, sizeof r->reason,
            "Galerkin linearisation about the uniform steady state; the K = %d "
            "least-stable eigenvalues, each certified by its drift between N and 2N",

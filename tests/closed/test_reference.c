@@ -20,6 +20,7 @@
 #include <string.h>
 
 #include "growphase/gp_closed.h"
+#include "growphase/gp_quantity.h"
 #include "growphase/gp_status.h"
 
 #define TOL 1e-13

@@ -16,6 +16,7 @@
 #include <string.h>
 
 #include "growphase/gp_closed.h"
+#include "growphase/gp_quantity.h"
 #include "growphase/gp_params.h"
 #include "growphase/gp_result.h"
 #include "growphase/gp_status.h"
