@@ -27,6 +27,7 @@ typedef struct gp_grid_limits {
   long min_count, max_count; /* COUNT in [min_count, max_count] */
   int default_log;           /* spacing when neither :log nor :lin is written */
   int distinct;              /* 1: FROM != TO */
+  int log_only;              /* 1: log-spaced always (:lin refused) */
 } gp_grid_limits;
 /* min_count 1, max_count 1e7, linear by default, FROM = TO allowed. */
 void gp_grid_limits_init(gp_grid_limits *l);

@@ -8,6 +8,7 @@
 #include "growphase/gp_closed.h"
 #include "growphase/gp_quantity.h"
 #include "growphase/gp_status.h"
+#include "opts.h"
 
 static void list_quantities(void) {
   printf("%-16s  %-60s  %s\n", "quantity", "inputs", "outputs");
@@ -35,66 +36,53 @@ static void warn_unused(const gp_params *p, const char *who) {
               who);
 }
 
-/* Parse name=value arguments; a name given twice is an error. */
-static int parse_assignments(gp_params *p, int n, char **args) {
-  for (int i = 0; i < n; i++) {
-    const char *eq = strchr(args[i], '=');
-    if (eq) {
-      char name[64];
-      size_t len = (size_t)(eq - args[i]);
-      if (len > 0 && len < sizeof name) {
-        memcpy(name, args[i], len);
-        name[len] = '\0';
-        int id = gp_param_lookup(name);
-        if (id >= 0 && p->given[id])
-          return gp_error(GP_EINVAL, "parameter %s is given twice", name);
-      }
-    }
-    int st = gp_params_assign(p, args[i]);
-    if (st)
-      return st;
-  }
-  return GP_OK;
-}
-
 int cmd_eval(int argc, char **argv) {
-  int json = 0;
-  const char *qname = NULL;
-  char **assign = calloc((size_t)argc + 1, sizeof *assign);
-  int na = 0;
-  if (!assign)
-    return cli_usage_error("out of memory");
-  for (int i = 1; i < argc; i++) {
-    if (strcmp(argv[i], "--json") == 0)
-      json = 1;
-    else if (strcmp(argv[i], "--list") == 0) {
-      list_quantities();
-      free(assign);
-      return 0;
-    } else if (argv[i][0] == '-' && argv[i][1] == '-') {
-      free(assign);
-      return cli_usage_error("eval: unknown option %s (options: --json, --list)", argv[i]);
-    } else if (!strchr(argv[i], '=') && !qname)
-      qname = argv[i];
-    else
-      assign[na++] = argv[i];
+  int json = 0, list = 0;
+  cli_opt opts[] = {
+      {.name = "json", .kind = CLI_FLAG, .dst = &json, .ival = 1, .def = "off", .help = "print the result as JSON"},
+      {.name = "list",
+       .kind = CLI_FLAG,
+       .dst = &list,
+       .ival = 1,
+       .def = "off",
+       .help = "list the quantities, their inputs and outputs, and the parameters"},
+  };
+  cli_cmd c = {.name = "eval",
+               .summary = "Evaluate a closed form (or any quantity of the table) at one point.",
+               .positional = "QUANTITY",
+               .min_pos = 0,
+               .max_pos = 1,
+               .params = 1,
+               .example = "growphase eval steady sigma_b=0.5",
+               .opts = opts,
+               .nopts = CLI_NOPTS(opts)};
+  cli_args a;
+  int rc = cli_parse(&c, argc, argv, &a);
+  if (rc)
+    return rc == CLI_EXIT_HELP ? 0 : rc;
+  if (list) {
+    cli_args_free(&a);
+    list_quantities();
+    return 0;
   }
+  const char *qname = a.npos ? a.pos[0] : NULL;
   if (!qname) {
-    free(assign);
+    cli_args_free(&a);
     return cli_usage_error("eval: name a quantity (one of %s); `growphase eval --list` describes them",
                            gp_quantity_names());
   }
   const gp_quantity *q = gp_quantity_lookup(qname);
   if (!q) {
-    free(assign);
+    cli_args_free(&a);
     return cli_usage_error("eval: unknown quantity '%s'; known quantities: %s", qname, gp_quantity_names());
   }
   gp_params p;
   gp_params_init(&p);
-  int st = parse_assignments(&p, na, assign);
-  free(assign);
-  if (st)
-    return cli_fail(st);
+  rc = cli_apply_params(&a, &p);
+  cli_args_free(&a);
+  if (rc)
+    return rc;
+  int st;
   gp_result r;
   gp_result_init(&r, q->name);
   st = q->eval(&p, &r);
@@ -114,89 +102,92 @@ int cmd_eval(int argc, char **argv) {
 /* ---- profile ----------------------------------------------------------- */
 
 int cmd_profile(int argc, char **argv) {
-  const char *qname = NULL, *out = NULL, *vary = NULL;
-  long points = 101;
-  char **assign = calloc((size_t)argc + 1, sizeof *assign);
-  int na = 0;
-  if (!assign)
-    return cli_usage_error("out of memory");
-  for (int i = 1; i < argc; i++) {
-    if (strcmp(argv[i], "--points") == 0 && i + 1 < argc) {
-      char *end;
-      points = strtol(argv[++i], &end, 10);
-      if (*end || points < 2 || points > 100000000) {
-        free(assign);
-        return cli_usage_error("profile: --points %s must be an integer from 2 to 1e8", argv[i]);
-      }
-    } else if (strcmp(argv[i], "--out") == 0 && i + 1 < argc)
-      out = argv[++i];
-    else if (strcmp(argv[i], "--vary") == 0 && i + 1 < argc)
-      vary = argv[++i];
-    else if (argv[i][0] == '-' && argv[i][1] == '-') {
-      free(assign);
-      return cli_usage_error("profile: unknown or incomplete option %s (options: --points N, --vary NAME=FROM:TO, "
-                             "--out FILE.csv)",
-                             argv[i]);
-    } else if (!strchr(argv[i], '=') && !qname)
-      qname = argv[i];
-    else
-      assign[na++] = argv[i];
-  }
-  const gp_quantity *q = qname ? gp_quantity_lookup(qname) : NULL;
+  const char *out = "-";
+  int points = 101;
+  cli_vary vary[1];
+  cli_opt opts[] = {
+      {.name = "vary",
+       .kind = CLI_VARY,
+       .dst = vary,
+       .metavar = "NAME=FROM:TO:COUNT[:log]",
+       .def = "the quantity's own variable (x of velocity, y of green: [-L/2, L/2]; t of growing_length: [0, t])",
+       .help = "the parameter to grid and its grid",
+       .lim = {.min_count = 2, .max_count = 100000000}},
+      {.name = "points",
+       .kind = CLI_INT,
+       .dst = &points,
+       .metavar = "N",
+       .def = "101",
+       .help = "points of the quantity's own grid (without --vary; with it, COUNT gives them)",
+       .lo = 2,
+       .hi = 100000000},
+      {.name = "out", .kind = CLI_OUTPUT, .dst = &out, .metavar = "FILE.csv|-", .def = "-", .help = "the CSV"},
+  };
+  cli_cmd c = {.name = "profile",
+               .summary = "A closed form on a grid of one parameter, as CSV (a header row, then one row a point).",
+               .positional = "QUANTITY",
+               .min_pos = 0,
+               .max_pos = 1,
+               .params = 1,
+               .example = "growphase profile velocity sigma_b=1.5 L=20 --points 1000 --out v.csv",
+               .opts = opts,
+               .nopts = CLI_NOPTS(opts)};
+  cli_args args;
+  int rc = cli_parse(&c, argc, argv, &args);
+  if (rc)
+    return rc == CLI_EXIT_HELP ? 0 : rc;
+  const gp_quantity *q = args.npos ? gp_quantity_lookup(args.pos[0]) : NULL;
   if (!q) {
-    free(assign);
+    cli_args_free(&args);
     return cli_usage_error("profile: name a quantity (one of %s)", gp_quantity_names());
+  }
+  if (cli_find(&c, "vary")->given && cli_find(&c, "points")->given) {
+    cli_args_free(&args);
+    return cli_usage_error("profile: --points does not apply with --vary: the grid's COUNT gives the points");
   }
   gp_params p;
   gp_params_init(&p);
-  int st = parse_assignments(&p, na, assign);
-  free(assign);
-  if (st)
-    return cli_fail(st);
+  rc = cli_apply_params(&args, &p);
+  cli_args_free(&args);
+  if (rc)
+    return rc;
+  int st = GP_OK;
 
-  /* The grid: --vary NAME=FROM:TO, or the quantity's natural variable. */
+  /* The grid: --vary NAME=FROM:TO:COUNT[:log], or the quantity's natural variable. */
   int vid = -1;
-  double from = NAN, to = NAN;
-  if (vary) {
-    char name[64];
-    const char *eq = strchr(vary, '=');
-    size_t len = eq ? (size_t)(eq - vary) : 0;
-    if (!eq || len == 0 || len >= sizeof name || sscanf(eq + 1, "%lf:%lf", &from, &to) != 2 || !isfinite(from) ||
-        !isfinite(to))
-      return cli_usage_error("profile: --vary %s must be NAME=FROM:TO with finite numbers", vary);
-    memcpy(name, vary, len);
-    name[len] = '\0';
-    vid = gp_param_lookup(name);
-    if (vid < 0)
-      return cli_usage_error("profile: --vary: unknown parameter '%s'; known: %s", name, gp_param_names());
+  gp_grid grid = {.count = points};
+  if (cli_find(&c, "vary")->given) {
+    vid = vary[0].id;
+    grid = vary[0].g;
   } else if (strcmp(q->name, "velocity") == 0 || strcmp(q->name, "green") == 0) {
     vid = strcmp(q->name, "velocity") == 0 ? GP_P_X : GP_P_Y;
     if (!p.given[GP_P_L])
       return cli_usage_error("profile %s: give L (the current length); the grid spans [-L/2, L/2]", q->name);
-    from = -0.5 * p.v[GP_P_L];
-    to = 0.5 * p.v[GP_P_L];
+    grid.from = -0.5 * p.v[GP_P_L];
+    grid.to = 0.5 * p.v[GP_P_L];
   } else if (strcmp(q->name, "growing_length") == 0) {
     vid = GP_P_T;
     if (!p.given[GP_P_T])
       return cli_usage_error("profile growing_length: give t (the end time); the grid spans [0, t]");
-    from = 0;
-    to = p.v[GP_P_T];
+    grid.from = 0;
+    grid.to = p.v[GP_P_T];
   } else {
-    return cli_usage_error("profile %s: say which parameter to grid with --vary NAME=FROM:TO", q->name);
+    return cli_usage_error("profile %s: say which parameter to grid with --vary NAME=FROM:TO:COUNT[:log]", q->name);
   }
+  long npoints = grid.count;
+  int to_stdout = cli_is_stdout(out);
 
   cli_atomic a = {0};
   FILE *f = stdout;
-  if (out) {
+  if (!to_stdout) {
     if ((st = cli_atomic_open(&a, out)))
       return cli_fail(st);
     f = a.f;
   }
   gp_result r;
   gp_result_init(&r, q->name);
-  for (long i = 0; i < points && !st; i++) {
-    /* Endpoints exactly, interior points by linear interpolation. */
-    double val = i == 0 ? from : i == points - 1 ? to : from + (to - from) * ((double)i / (double)(points - 1));
+  for (long i = 0; i < npoints && !st; i++) {
+    double val = gp_grid_point(&grid, i); /* the formula of gp_grid.h, as sweep and track */
     if ((st = gp_params_set_value(&p, vid, val)))
       break;
     gp_result_clear(&r);
@@ -221,11 +212,11 @@ int cmd_profile(int argc, char **argv) {
   }
   gp_result_clear(&r);
   if (st) {
-    if (out)
+    if (!to_stdout)
       cli_atomic_abort(&a);
     return cli_fail(st);
   }
-  if (out && (st = cli_atomic_commit(&a)))
+  if (!to_stdout && (st = cli_atomic_commit(&a)))
     return cli_fail(st);
   return 0;
 }

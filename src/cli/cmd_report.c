@@ -18,6 +18,7 @@
 #include "growphase/gp_scene.h"
 #include "growphase/gp_spectrum.h"
 #include "growphase/gp_status.h"
+#include "opts.h"
 
 typedef struct row {
   char scene[64], paper[256], answer[200], method[128], agree[512];
@@ -136,14 +137,26 @@ int cmd_report(int argc, char **argv) {
   int json = 0;
   gp_answer_opts ao;
   gp_answer_opts_init(&ao);
-  for (int i = 1; i < argc; i++) {
-    if (strcmp(argv[i], "--json") == 0)
-      json = 1;
-    else if (strcmp(argv[i], "--accurate") == 0)
-      ao.scheme = 1;
-    else
-      return cli_usage_error("report: unknown argument %s (options: --json, --accurate)", argv[i]);
-  }
+  cli_opt opts[] = {
+      {.name = "json", .kind = CLI_FLAG, .dst = &json, .ival = 1, .def = "off", .help = "print the rows as JSON"},
+      {.name = "accurate",
+       .kind = CLI_FLAG,
+       .dst = &ao.scheme,
+       .ival = 1,
+       .def = "off (the paper scheme)",
+       .help = "time-stepper runs with the accurate scheme"},
+  };
+  cli_cmd c = {.name = "report",
+               .summary = "Every reference scene: what the paper states beside what growphase computes, the method "
+                          "and the agreement.",
+               .example = "growphase report",
+               .opts = opts,
+               .nopts = CLI_NOPTS(opts)};
+  cli_args args;
+  int rc = cli_parse(&c, argc, argv, &args);
+  if (rc)
+    return rc == CLI_EXIT_HELP ? 0 : rc;
+  cli_args_free(&args);
   int n = gp_ref_scene_count();
   row *rows = calloc((size_t)n, sizeof *rows);
   if (!rows)

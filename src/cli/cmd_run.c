@@ -13,6 +13,7 @@
 
 #include "cli.h"
 #include "growphase/gp_status.h"
+#include "opts.h"
 
 static void add_num_or_null(cJSON *o, const char *k, double v) {
   if (isnan(v))
@@ -21,60 +22,58 @@ static void add_num_or_null(cJSON *o, const char *k, double v) {
     cJSON_AddNumberToObject(o, k, v);
 }
 
+static const char *const scheme_words[] = {"paper", "accurate", NULL};
+
 int cmd_run(int argc, char **argv) {
   int json = 0;
   gp_answer_opts ao;
   gp_answer_opts_init(&ao);
-  const char **scenes = calloc((size_t)argc + 1, sizeof *scenes);
-  char **assign = calloc((size_t)argc + 1, sizeof *assign);
-  int ns = 0, na = 0, st = GP_OK;
-  if (!scenes || !assign) {
-    free(scenes);
-    free(assign);
-    return cli_usage_error("out of memory");
-  }
-  for (int i = 1; i < argc && !st; i++) {
-    if (!strcmp(argv[i], "--json"))
-      json = 1;
-    else if (!strcmp(argv[i], "--quick"))
-      ao.quick = 1;
-    else if (!strcmp(argv[i], "--scheme") && i + 1 < argc) {
-      i++;
-      if (!strcmp(argv[i], "paper"))
-        ao.scheme = 0;
-      else if (!strcmp(argv[i], "accurate"))
-        ao.scheme = 1;
-      else
-        st = gp_error(GP_EINVAL, "run: --scheme %s must be paper or accurate", argv[i]);
-    } else if (!strcmp(argv[i], "--t-end") && i + 1 < argc) {
-      char *end;
-      ao.t_end = strtod(argv[++i], &end);
-      if (*end || !isfinite(ao.t_end) || !(ao.t_end > 0))
-        st = gp_error(GP_EINVAL, "run: --t-end %s must be a finite number > 0", argv[i]);
-    } else if (argv[i][0] == '-' && argv[i][1] == '-')
-      st = gp_error(GP_EINVAL,
-                    "run: unknown or incomplete option %s (options: --json, --scheme paper|accurate, "
-                    "--t-end T, --quick)",
-                    argv[i]);
-    else if (strchr(argv[i], '='))
-      assign[na++] = argv[i];
-    else
-      scenes[ns++] = argv[i];
-  }
-  if (!st && ns == 0)
-    st = gp_error(GP_EINVAL, "run: name at least one scene (a .ini file or a reference scene name)");
-  gp_scene *all = st ? NULL : calloc((size_t)ns, sizeof *all);
-  if (!st && !all)
+  cli_opt opts[] = {
+      {.name = "json", .kind = CLI_FLAG, .dst = &json, .ival = 1, .def = "off", .help = "print the answers as JSON"},
+      {.name = "scheme",
+       .kind = CLI_ENUM,
+       .dst = &ao.scheme,
+       .words = scheme_words,
+       .def = "paper",
+       .help = "the time-stepper's scheme where one is needed"},
+      {.name = "t-end",
+       .kind = CLI_DOUBLE,
+       .dst = &ao.t_end,
+       .metavar = "T",
+       .def = "the scene's [questions] t_end",
+       .help = "end time of the time-stepper runs",
+       .lo = 0,
+       .lo_open = 1,
+       .hi = INFINITY},
+      {.name = "quick", .kind = CLI_FLAG, .dst = &ao.quick, .ival = 1, .def = "off", .help = "shorter runs (tests)"},
+  };
+  cli_cmd c = {.name = "run",
+               .summary = "Answer each question of a scene with the least model that can, saying which, why, and at "
+                          "what cost; the closed form beside where its assumptions fail.",
+               .positional = "SCENE",
+               .pos_help = "a .ini path or a reference scene name",
+               .min_pos = 1,
+               .max_pos = -1,
+               .params = 1,
+               .example = "growphase run S1 --quick",
+               .opts = opts,
+               .nopts = CLI_NOPTS(opts)};
+  cli_args args;
+  int rc = cli_parse(&c, argc, argv, &args);
+  if (rc)
+    return rc == CLI_EXIT_HELP ? 0 : rc;
+  int ns = args.npos, st = GP_OK;
+  gp_scene *all = calloc((size_t)ns, sizeof *all);
+  if (!all)
     st = gp_error(GP_ENOMEM, "run: out of memory");
   for (int k = 0; k < ns && !st; k++) {
-    st = cli_load_scene(scenes[k], &all[k]);
-    for (int i = 0; i < na && !st; i++)
-      st = gp_params_assign(&all[k].params, assign[i]);
+    st = cli_load_scene(args.pos[k], &all[k]);
+    for (int i = 0; i < args.nassign && !st; i++)
+      st = gp_params_assign(&all[k].params, args.assign[i]);
     if (!st && all[k].questions == 0)
       all[k].questions = GP_Q_TRAJECTORY;
   }
-  free(assign);
-  free(scenes);
+  cli_args_free(&args);
   if (st) {
     free(all);
     return cli_fail(st);

@@ -16,23 +16,9 @@
 #include "cli.h"
 #include "growphase/gp_spectrum.h"
 #include "growphase/gp_status.h"
+#include "opts.h"
 
 #define SCALING_MAX_POINTS 10000
-
-static int parse_grid(const char *s, double *from, double *to, int *count) {
-  char *end;
-  *from = strtod(s, &end);
-  if (*end != ':')
-    return -1;
-  *to = strtod(end + 1, &end);
-  if (*end != ':')
-    return -1;
-  long c = strtol(end + 1, &end, 10);
-  if (*end || c < 2 || c > SCALING_MAX_POINTS)
-    return -1;
-  *count = (int)c;
-  return (*from > 0 && *from <= 1 && *to > 0 && *to < *from) ? 0 : -1;
-}
 
 static void add_num(cJSON *o, const char *k, double v) {
   if (isfinite(v))
@@ -56,61 +42,151 @@ static void fmt(char *b, size_t n, double v) {
     snprintf(b, n, "%.15e", v);
 }
 
+/* The table in at most 100 columns: the exact rate, then one block per solver that ran, then the limits. */
+static void print_narrow(const gp_scaling_point *pts, int count, const gp_scaling_summary *sum, const char *crit,
+                         const gp_scaling_opts *o) {
+  printf("threshold scaling of %s (%s basis N = %d):\n  mu_1 ~ -%.15g eps^3; crossover eps_c = %.6g\n", crit,
+         gp_spectrum_basis_name(o->basis), o->nbasis, sum->coefficient, sum->eps_c);
+  int ran[GP_SCALING_NSOLVERS];
+  for (int k = 0; k < GP_SCALING_NSOLVERS; k++) {
+    ran[k] = 0;
+    for (int i = 0; i < count; i++)
+      ran[k] |= !isnan(pts[i].mu[k]);
+  }
+  char b[40], b2[40];
+  printf("\nexact rate:\n%-10s %-23s %-23s %s\n", "eps", "exact", "asymptote", "p_exact");
+  for (int i = 0; i < count; i++) {
+    fmt(b, sizeof b, pts[i].mu[GP_SCALING_EXACT]);
+    fmt(b2, sizeof b2, pts[i].asymptote);
+    printf("%-10.3e %-23s %-23s %.9f\n", pts[i].eps, b, b2, pts[i].exponent[GP_SCALING_EXACT]);
+  }
+  for (int k = 0; k < GP_SCALING_NSOLVERS; k++) {
+    if (!ran[k] || k == GP_SCALING_EXACT)
+      continue;
+    const char *nm = gp_scaling_solver_name((gp_scaling_solver)k);
+    printf("\n%s:\n%-10s %-23s %-12s %-12s %s\n", nm, "eps", "mu1", "rel err", "est rel err", "exponent");
+    for (int i = 0; i < count; i++) {
+      char e1[16], e2[16], p[24];
+      fmt(b, sizeof b, pts[i].mu[k]);
+      short_num(e1, sizeof e1, pts[i].err[k], "%.2e");
+      short_num(e2, sizeof e2, pts[i].est[k], "%.1e");
+      short_num(p, sizeof p, pts[i].exponent[k], "%.9f");
+      printf("%-10.3e %-23s %-12s %-12s %s\n", pts[i].eps, b, e1, e2, p);
+    }
+  }
+  int any = 0;
+  for (int k = 0; k < GP_SCALING_NSOLVERS; k++)
+    any |= ran[k] && k != GP_SCALING_EXACT;
+  if (any) {
+    printf("\naccuracy limits (claimed: the estimate says the rate is accurate to the tolerance down to this\n"
+           "eps; lost: its error against the exact rate first exceeds the tolerance here):\n");
+    printf("  %-13s %-16s %-17s %-16s %s\n", "solver", "claimed (1e-8)", "lost (1e-8)", "claimed (1e-3)",
+           "lost (1e-3)");
+    for (int k = 0; k < GP_SCALING_NSOLVERS; k++) {
+      if (!ran[k] || k == GP_SCALING_EXACT)
+        continue;
+      char c[2][24], l[2][40];
+      for (int t = 0; t < 2; t++) {
+        short_num(c[t], sizeof c[t], sum->claimed[k][t], "%.3g");
+        if (isnan(sum->lost[k][t]))
+          snprintf(l[t], sizeof l[t], "not in the range");
+        else
+          snprintf(l[t], sizeof l[t], "%.3g", sum->lost[k][t]);
+      }
+      printf("  %-13s %-16s %-17s %-16s %s\n", gp_scaling_solver_name((gp_scaling_solver)k), c[0], l[0], c[1], l[1]);
+    }
+  }
+  const gp_scaling_point *last = &pts[count - 1];
+  printf("\nexponent of the exact rate at the smallest eps: %.12f\n", last->exponent[GP_SCALING_EXACT]);
+  if (isnan(last->naive_err))
+    printf("naive 1 - s/E (s rounded) at eps = %.3g: not computed (it uses the dense solver)\n", last->eps);
+  else
+    printf("naive 1 - s/E (s rounded) at eps = %.3g: rel err %.2e\n", last->eps, last->naive_err);
+}
+
+static const char *const solver_words[] = {"dense", "arpack", "exact", "all", NULL};
+static const char *const family_words[] = {"cosine", "poly", NULL};
+
 int cmd_scaling(int argc, char **argv) {
   gp_scaling_opts o;
   gp_scaling_opts_defaults(&o);
-  double from = 0.5, to = 1e-8;
-  int count = 31, json = 0;
+  gp_grid grid = {.from = 0.5, .to = 1e-8, .count = 31, .log = 1};
+  int json = 0, wide = 0, solver = 3, family = (int)o.basis, nocheck = 0;
   gp_params p;
   gp_params_init(&p);
-  for (int i = 1; i < argc; i++) {
-    const char *a = argv[i];
-    if (!strcmp(a, "--json"))
-      json = 1;
-    else if (!strcmp(a, "--no-check"))
-      o.check = 0;
-    else if (!strcmp(a, "--eps") && i + 1 < argc) {
-      if (parse_grid(argv[++i], &from, &to, &count))
-        return cli_usage_error("scaling: --eps %s must be FROM:TO:COUNT with 1 >= FROM > TO > 0 and COUNT an "
-                               "integer from 2 to %d",
-                               argv[i], SCALING_MAX_POINTS);
-    } else if (!strcmp(a, "--basis") && i + 1 < argc) {
-      char *end;
-      long v = strtol(argv[++i], &end, 10);
-      if (*end || v < 3 || v > GP_SPECTRUM_NBASIS_MAX / 2)
-        return cli_usage_error("scaling: --basis %s must be an integer from 3 to %d", argv[i],
-                               GP_SPECTRUM_NBASIS_MAX / 2);
-      o.nbasis = (int)v;
-    } else if (!strcmp(a, "--family") && i + 1 < argc) {
-      const char *f = argv[++i];
-      int b = gp_spectrum_basis_parse(f);
-      if (b < 0)
-        return cli_usage_error("scaling: --family %s must be cosine or poly", f);
-      o.basis = (gp_spectrum_basis)b;
-    } else if (!strcmp(a, "--solver") && i + 1 < argc) {
-      const char *w = argv[++i];
-      if (!strcmp(w, "all"))
-        o.solvers = (1u << GP_SCALING_NSOLVERS) - 1;
-      else if (!strcmp(w, "dense"))
-        o.solvers = (1u << GP_SCALING_DENSE) | (1u << GP_SCALING_DENSE_DIRECT);
-      else if (!strcmp(w, "arpack"))
-        o.solvers = 1u << GP_SCALING_ARPACK;
-      else if (!strcmp(w, "exact"))
-        o.solvers = 0;
-      else
-        return cli_usage_error("scaling: --solver %s must be one of dense, arpack, exact, all", w);
-    } else if (a[0] == '-' && a[1] == '-') {
-      return cli_usage_error("scaling: unknown or incomplete option %s (options: --eps FROM:TO:COUNT, --solver "
-                             "dense|arpack|exact|all, --basis N, --family cosine|poly, --no-check, --json)",
-                             a);
-    } else if (strchr(a, '=')) {
-      int st = gp_params_assign(&p, a);
-      if (st)
-        return cli_fail(st);
-    } else {
-      return cli_usage_error("scaling: unexpected argument '%s' (give name=value parameters)", a);
-    }
-  }
+  cli_opt opts[] = {
+      {.name = "eps",
+       .kind = CLI_GRID,
+       .dst = &grid,
+       .metavar = "FROM:TO:COUNT[:log]",
+       .def = "0.5:1e-8:31",
+       .help = "the grid of eps = 1 - s/E_c, 1 >= FROM > TO > 0 (log-spaced)",
+       .lim = {.min_count = 2, .max_count = SCALING_MAX_POINTS, .default_log = 1, .distinct = 1, .log_only = 1}},
+      {.name = "solver",
+       .kind = CLI_ENUM,
+       .dst = &solver,
+       .words = solver_words,
+       .def = "all",
+       .help = "the solvers compared with the exact rate (exact: the exact rate alone)"},
+      {.name = "basis",
+       .kind = CLI_INT,
+       .dst = &o.nbasis,
+       .metavar = "N",
+       .def = "64",
+       .help = "basis size",
+       .lo = 3,
+       .hi = GP_SPECTRUM_NBASIS_MAX / 2,
+       .cond = {{"solver", 0xBu}},
+       .why = "the exact rate has no basis"},
+      {.name = "family",
+       .kind = CLI_ENUM,
+       .dst = &family,
+       .words = family_words,
+       .def = "cosine",
+       .help = "basis family",
+       .cond = {{"solver", 0xBu}},
+       .why = "the exact rate has no basis"},
+      {.name = "no-check",
+       .kind = CLI_FLAG,
+       .dst = &nocheck,
+       .ival = 1,
+       .def = "off (the drift against 2N enters the error estimate)",
+       .help = "leave the 2N drift out of the error estimate",
+       .cond = {{"solver", 0xBu}},
+       .why = "the exact rate has no drift"},
+      {.name = "wide",
+       .kind = CLI_FLAG,
+       .dst = &wide,
+       .ival = 1,
+       .def = "off (at most 100 columns)",
+       .help = "one row per eps with every solver's columns"},
+      {.name = "json", .kind = CLI_FLAG, .dst = &json, .ival = 1, .def = "off", .help = "print the result as JSON"},
+  };
+  cli_cmd c = {.name = "scaling",
+               .summary = "The slowest rate mu_1 near the threshold, by every solver, beside the exact rate, the eps^3 "
+                          "asymptote and the local exponent; then each solver's accuracy limit (imposed stress).",
+               .params = 1,
+               .example = "growphase scaling --eps 0.5:1e-8:8 --solver dense",
+               .opts = opts,
+               .nopts = CLI_NOPTS(opts)};
+  cli_args args;
+  int rc = cli_parse(&c, argc, argv, &args);
+  if (rc)
+    return rc == CLI_EXIT_HELP ? 0 : rc;
+  rc = cli_apply_params(&args, &p);
+  cli_args_free(&args);
+  if (rc)
+    return rc;
+  if (!(grid.from > 0 && grid.from <= 1 && grid.to > 0 && grid.to < grid.from))
+    return cli_usage_error("scaling: --eps %.17g:%.17g:%ld must have 1 >= FROM > TO > 0", grid.from, grid.to,
+                           grid.count);
+  o.basis = (gp_spectrum_basis)family;
+  if (nocheck)
+    o.check = 0;
+  static const unsigned solver_bits[] = {(1u << GP_SCALING_DENSE) | (1u << GP_SCALING_DENSE_DIRECT),
+                                         1u << GP_SCALING_ARPACK, 0, (1u << GP_SCALING_NSOLVERS) - 1};
+  o.solvers = solver_bits[solver];
+  int count = (int)grid.count;
   if (p.given[GP_P_ZETA])
     return cli_fail(gp_error(GP_EINVAL, "scaling: the threshold scaling is for the imposed-stress model; zeta "
                                         "(active model) is not supported: give the materials (E, eta, gamma, L0 "
@@ -128,7 +204,7 @@ int cmd_scaling(int argc, char **argv) {
     return cli_fail(gp_error(GP_ENOMEM, "scaling: no memory for %d points", count));
   }
   for (int i = 0; i < count; i++)
-    eps[i] = i == 0 ? from : i == count - 1 ? to : exp(log(from) + (log(to) - log(from)) * i / (count - 1));
+    eps[i] = gp_grid_point(&grid, i); /* the formula of gp_grid.h, as sweep, track, profile */
   gp_scaling_summary sum;
   st = gp_spectrum_scaling(&m, eps, count, &o, pts, &sum);
   if (st) {
@@ -177,6 +253,8 @@ int cmd_scaling(int argc, char **argv) {
     if (txt)
       printf("%s\n", txt);
     free(txt);
+  } else if (!wide) {
+    print_narrow(pts, count, &sum, crit, &o);
   } else {
     printf("threshold scaling of %s (%s basis N = %d): mu_1 ~ -%.15g eps^3; crossover eps_c = %.6g\n", crit,
            gp_spectrum_basis_name(o.basis), o.nbasis, sum.coefficient, sum.eps_c);
@@ -236,9 +314,11 @@ int cmd_scaling(int argc, char **argv) {
       printf("  %-13s 1e-8: claimed down to %-10s lost at %-17s 1e-3: claimed down to %-10s lost at %s\n",
              gp_scaling_solver_name((gp_scaling_solver)k), c0, l0, c1, l1);
     }
+    char naive[24];
+    short_num(naive, sizeof naive, pts[count - 1].naive_err, "%.2e");
     printf("exponent of the exact rate at the smallest eps: %.12f; naive 1 - s/E (s rounded) at eps = %.3g: rel err "
-           "%.2e\n",
-           pts[count - 1].exponent[GP_SCALING_EXACT], pts[count - 1].eps, pts[count - 1].naive_err);
+           "%s\n",
+           pts[count - 1].exponent[GP_SCALING_EXACT], pts[count - 1].eps, naive);
   }
   free(eps), free(pts);
   return 0;

@@ -21,14 +21,12 @@
 #include "growphase/gp_model.h"
 #include "growphase/gp_status.h"
 #include "growphase/gp_stepper.h"
-
-static const char usage_text[] =
-    "simulate [SCENE] [name=value ...] [--t-end T] [--scheme paper|accurate] [--dt DT] [--dx DX] [--tol TOL] "
-    "[--integrator auto|rk8pd|ark4] [--every DT_OUT] [--out FILE.csv|-] [--fields FILE.csv] [--json] [--force]";
+#include "opts.h"
 
 typedef struct fields_writer {
   cli_atomic a;
   int open;
+  int to_stdout; /* --fields -: the snapshots go to standard output */
   int two;
   double *x, *u, *v, *rho;
   int cap;
@@ -123,122 +121,157 @@ static int num_or_null(gp_result *r, const char *name, double v) {
   return isfinite(v) ? gp_result_num(r, name, v) : gp_result_null(r, name);
 }
 
-static int parse_pos(const char *opt, const char *txt, double *v) {
-  char *end;
-  *v = strtod(txt, &end);
-  if (*end || !isfinite(*v) || !(*v > 0))
-    return cli_usage_error("simulate: %s %s must be a finite number > 0", opt, txt);
-  return 0;
-}
+static const char *const scheme_words[] = {"paper", "accurate", NULL};
+static const char *const integrator_words[] = {"auto", "rk8pd", "ark4", NULL};
 
 int cmd_simulate(int argc, char **argv) {
   gp_stepper_opts o;
   gp_stepper_opts_init(&o);
   const char *out = NULL, *fields = NULL;
-  int json = 0;
+  int json = 0, scheme = (int)o.scheme, integrator = (int)o.integrator;
   gp_params p;
   gp_params_init(&p);
+  cli_opt opts[] = {
+      {.name = "t-end",
+       .kind = CLI_DOUBLE,
+       .dst = &o.t_end,
+       .metavar = "T",
+       .def = "the scene's [questions] t_end (without a scene: required)",
+       .help = "end time",
+       .lo = 0,
+       .lo_open = 1,
+       .hi = INFINITY},
+      {.name = "scheme",
+       .kind = CLI_ENUM,
+       .dst = &scheme,
+       .words = scheme_words,
+       .def = "paper",
+       .help = "paper: forward Euler at the paper's dt, dx; accurate: adaptive in time, mesh halved to --tol"},
+      {.name = "dt",
+       .kind = CLI_DOUBLE,
+       .dst = &o.dt,
+       .metavar = "DT",
+       .def = "1e-2 tau",
+       .help = "time step of the paper scheme",
+       .lo = 0,
+       .lo_open = 1,
+       .hi = INFINITY,
+       .cond = {{"scheme", 0x1u}},
+       .why = "the accurate scheme chooses its steps from --tol"},
+      {.name = "dx",
+       .kind = CLI_DOUBLE,
+       .dst = &o.dx,
+       .metavar = "DX",
+       .def = "5e-2 ell (paper), from --tol (accurate)",
+       .help = "largest current element length",
+       .lo = 0,
+       .lo_open = 1,
+       .hi = INFINITY},
+      {.name = "tol",
+       .kind = CLI_DOUBLE,
+       .dst = &o.tol,
+       .metavar = "TOL",
+       .def = "1e-6 L0",
+       .help = "target absolute error in L(t) of the accurate scheme",
+       .lo = 0,
+       .lo_open = 1,
+       .hi = INFINITY,
+       .cond = {{"scheme", 0x2u}},
+       .why = "the paper scheme takes the paper's dt and dx, not a tolerance"},
+      {.name = "integrator",
+       .kind = CLI_ENUM,
+       .dst = &integrator,
+       .words = integrator_words,
+       .def = "auto (ark4)",
+       .help = "time integrator of the accurate scheme",
+       .cond = {{"scheme", 0x2u}},
+       .why = "the paper scheme is forward Euler"},
+      {.name = "every",
+       .kind = CLI_DOUBLE,
+       .dst = &o.every,
+       .metavar = "DT_OUT",
+       .def = "t_end/1000",
+       .help = "output interval of the rows (and the --fields snapshots)",
+       .lo = 0,
+       .lo_open = 1,
+       .hi = INFINITY},
+      {.name = "out",
+       .kind = CLI_OUTPUT,
+       .dst = &out,
+       .metavar = "FILE.csv|-",
+       .def = "none",
+       .help = "rows t, L, dLdt (L_l, L_r; L_err) as CSV; with -, the summary goes to stderr"},
+      {.name = "fields",
+       .kind = CLI_OUTPUT,
+       .dst = &fields,
+       .metavar = "FILE.csv|-",
+       .def = "none",
+       .help = "snapshots t, node, x, u, v, rho at every output time; with -, the summary goes to stderr"},
+      {.name = "json", .kind = CLI_FLAG, .dst = &json, .ival = 1, .def = "off", .help = "print the summary as JSON"},
+      {.name = "force",
+       .kind = CLI_FLAG,
+       .dst = &o.force,
+       .ival = 1,
+       .def = "off",
+       .help = "run even beyond the forward-Euler stability limit",
+       .cond = {{"scheme", 0x1u}},
+       .why = "only the paper scheme has a forward-Euler limit"},
+  };
+  cli_cmd c = {.name = "simulate",
+               .summary = "Integrate the full nonlinear model in time on a material mesh: rows of L(t), field "
+                          "snapshots, and a summary (regime, fitted rates, cost).",
+               .positional = "SCENE",
+               .pos_help = "a .ini path or a reference scene name: the starting parameters",
+               .min_pos = 0,
+               .max_pos = 1,
+               .params = 1,
+               .example = "growphase simulate sigma_b=0.5 --t-end 20 --out -",
+               .opts = opts,
+               .nopts = CLI_NOPTS(opts)};
+  cli_args args;
+  int rc = cli_parse(&c, argc, argv, &args);
+  if (rc)
+    return rc == CLI_EXIT_HELP ? 0 : rc;
+  o.scheme = (gp_scheme)scheme;
+  o.integrator = (gp_integrator)integrator;
+  const char *scene_arg = args.npos ? args.pos[0] : NULL;
+  gp_scene scene;
+  memset(&scene, 0, sizeof scene);
+  if (scene_arg) {
+    int st = cli_load_scene(scene_arg, &scene);
+    if (st) {
+      cli_args_free(&args);
+      return cli_fail(st);
+    }
+    p = scene.params;
+  }
   /* command-line parameters (a scene's own may be overridden once each) */
   unsigned char cli_given[GP_NPARAMS];
   memset(cli_given, 0, sizeof cli_given);
-  const char *scene_arg = NULL;
-  gp_scene scene;
-  memset(&scene, 0, sizeof scene);
-  /* first pass: the scene, so that name=value overrides apply on top of it */
-  for (int i = 1; i < argc; i++) {
-    const char *a = argv[i];
-    if (a[0] == '-' && a[1] == '-') {
-      if (strcmp(a, "--json") && strcmp(a, "--force") && i + 1 < argc)
-        i++; /* the option's value */
-      continue;
-    }
-    if (strchr(a, '='))
-      continue;
-    if (scene_arg)
-      return cli_usage_error(
-          "simulate: more than one scene given ('%s' and '%s'); simulate runs one\nusage: growphase %s", scene_arg, a,
-          usage_text);
-    scene_arg = a;
+  for (int i = 0; i < args.nassign; i++) {
+    char name[64];
+    size_t len = strcspn(args.assign[i], "=");
+    snprintf(name, sizeof name, "%.*s", (int)(len < sizeof name ? len : sizeof name - 1), args.assign[i]);
+    int id = gp_param_lookup(name);
+    if (id >= 0)
+      cli_given[id] = 1;
   }
-  if (scene_arg) {
-    int st = cli_load_scene(scene_arg, &scene);
-    if (st)
-      return cli_fail(st);
-    p = scene.params;
-  }
-  for (int i = 1; i < argc; i++) {
-    const char *a = argv[i];
-    int more = i + 1 < argc;
-    double val;
-    if (strcmp(a, "--t-end") == 0 && more) {
-      if (parse_pos(a, argv[++i], &val))
-        return 2;
-      o.t_end = val;
-    } else if (strcmp(a, "--dt") == 0 && more) {
-      if (parse_pos(a, argv[++i], &val))
-        return 2;
-      o.dt = val;
-    } else if (strcmp(a, "--dx") == 0 && more) {
-      if (parse_pos(a, argv[++i], &val))
-        return 2;
-      o.dx = val;
-    } else if (strcmp(a, "--tol") == 0 && more) {
-      if (parse_pos(a, argv[++i], &val))
-        return 2;
-      o.tol = val;
-    } else if (strcmp(a, "--every") == 0 && more) {
-      if (parse_pos(a, argv[++i], &val))
-        return 2;
-      o.every = val;
-    } else if (strcmp(a, "--scheme") == 0 && more) {
-      const char *sc = argv[++i];
-      if (strcmp(sc, "paper") == 0)
-        o.scheme = GP_SCHEME_PAPER;
-      else if (strcmp(sc, "accurate") == 0)
-        o.scheme = GP_SCHEME_ACCURATE;
-      else
-        return cli_usage_error("simulate: --scheme %s: one of paper, accurate", sc);
-    } else if (strcmp(a, "--integrator") == 0 && more) {
-      const char *nm = argv[++i];
-      int k = gp_integrator_parse(nm);
-      if (k < 0)
-        return cli_usage_error("simulate: --integrator %s: one of auto, rk8pd, ark4", nm);
-      o.integrator = (gp_integrator)k;
-    } else if (strcmp(a, "--out") == 0 && more)
-      out = argv[++i];
-    else if (strcmp(a, "--fields") == 0 && more)
-      fields = argv[++i];
-    else if (strcmp(a, "--json") == 0)
-      json = 1;
-    else if (strcmp(a, "--force") == 0)
-      o.force = 1;
-    else if (a[0] == '-' && a[1] == '-')
-      return cli_usage_error("simulate: unknown or incomplete option %s\nusage: growphase %s", a, usage_text);
-    else if (!strchr(a, '='))
-      continue; /* the scene, loaded above */
-    else {
-      const char *eq = strchr(a, '=');
-      char name[64];
-      size_t len = (size_t)(eq - a);
-      if (len > 0 && len < sizeof name) {
-        memcpy(name, a, len);
-        name[len] = '\0';
-        int id = gp_param_lookup(name);
-        if (id >= 0 && cli_given[id])
-          return cli_usage_error("simulate: parameter %s is given twice", name);
-        if (id >= 0)
-          cli_given[id] = 1;
-      }
-      int st = gp_params_assign(&p, a);
-      if (st)
-        return cli_fail(st);
-    }
-  }
+  rc = cli_apply_params(&args, &p);
+  cli_args_free(&args);
+  if (rc)
+    return rc;
+  if (cli_is_stdout(out) && cli_is_stdout(fields))
+    return cli_usage_error("simulate: --out - and --fields - would both write to standard output; give one a file");
+  if (cli_is_stdout(fields) && o.scheme == GP_SCHEME_ACCURATE)
+    return cli_usage_error("simulate: --fields - does not apply to --scheme accurate: its snapshots start again at "
+                           "each mesh level, which needs a file");
+  /* data on standard output: the summary goes to standard error */
+  FILE *summary = cli_is_stdout(out) || cli_is_stdout(fields) ? stderr : stdout;
   if (isnan(o.t_end) && scene_arg && isfinite(scene.t_end) && scene.t_end > 0)
     o.t_end = scene.t_end;
   if (isnan(o.t_end))
-    return cli_usage_error("simulate: give --t-end T (the end time, > 0)%s\nusage: growphase %s",
-                           scene_arg ? "; the scene gives no [questions] t_end" : "", usage_text);
+    return cli_usage_error("simulate: give --t-end T (the end time, > 0)%s (`growphase simulate --help`)",
+                           scene_arg ? "; the scene gives no [questions] t_end" : "");
   gp_model m;
   int st = gp_model_from_params(&p, &m, 1, 0);
   if (st)
@@ -255,7 +288,12 @@ int cmd_simulate(int argc, char **argv) {
   fields_writer fw;
   memset(&fw, 0, sizeof fw);
   fw.two = m.nparts == 2;
-  if (fields) {
+  if (cli_is_stdout(fields)) {
+    fw.a.f = stdout;
+    fw.to_stdout = 1;
+    fw.open = 1;
+    write_fields_header(fw.a.f);
+  } else if (fields) {
     if ((st = cli_atomic_open(&fw.a, fields)))
       return cli_fail(st);
     fw.open = 1;
@@ -280,7 +318,7 @@ int cmd_simulate(int argc, char **argv) {
   free(fw.v);
   free(fw.rho);
   if (st) {
-    if (fw.open)
+    if (fw.open && !fw.to_stdout)
       cli_atomic_abort(&fw.a);
     gp_stepper_traj_free(&tr);
     int code = cli_fail(st);
@@ -291,14 +329,14 @@ int cmd_simulate(int argc, char **argv) {
   gp_stepper_summary sum;
   st = interrupted ? GP_OK : gp_stepper_analyse(&tr, &sum);
   if (st) {
-    if (fw.open)
+    if (fw.open && !fw.to_stdout)
       cli_atomic_abort(&fw.a);
     gp_stepper_traj_free(&tr);
     return cli_fail(st);
   }
   int accurate = o.scheme == GP_SCHEME_ACCURATE;
   if (out) {
-    if (strcmp(out, "-") == 0)
+    if (cli_is_stdout(out))
       st = write_rows(stdout, &tr, fw.two, accurate);
     else {
       cli_atomic a;
@@ -312,11 +350,12 @@ int cmd_simulate(int argc, char **argv) {
     }
   }
   if (!st && fw.open) {
-    st = cli_atomic_commit(&fw.a);
+    st = fw.to_stdout ? (fflush(stdout) ? gp_error(GP_EIO, "writing the fields to stdout failed") : GP_OK)
+                      : cli_atomic_commit(&fw.a);
     fw.open = 0;
   }
   if (st) {
-    if (fw.open)
+    if (fw.open && !fw.to_stdout)
       cli_atomic_abort(&fw.a);
     gp_stepper_traj_free(&tr);
     return cli_fail(st);
@@ -423,9 +462,9 @@ int cmd_simulate(int argc, char **argv) {
       fprintf(stderr, "growphase: note: parameter %s was given%s but simulate does not use it\n",
               gp_param_info_of(i)->name, cli_given[i] ? "" : " by the scene");
   if (json)
-    st = cli_print_json(stdout, &r, &p);
+    st = cli_print_json(summary, &r, &p);
   else
-    cli_print_table(stdout, &r);
+    cli_print_table(summary, &r);
   gp_result_clear(&r);
   return st ? cli_fail(st) : 0;
 }

@@ -8,15 +8,7 @@
 #include "cli.h"
 #include "growphase/gp_spectrum.h"
 #include "growphase/gp_status.h"
-
-static int parse_int(const char *opt, const char *s, long lo, long hi, int *out) {
-  char *end;
-  long v = strtol(s, &end, 10);
-  if (!*s || *end || v < lo || v > hi)
-    return cli_usage_error("spectrum: %s %s must be an integer from %ld to %ld", opt, s, lo, hi);
-  *out = (int)v;
-  return 0;
-}
+#include "opts.h"
 
 static int print_json(const gp_spectrum_result *r, const gp_spectrum_opts *o, const gp_params *p) {
   cJSON *root = cJSON_CreateObject();
@@ -88,64 +80,104 @@ static void print_table(const gp_spectrum_result *r, const gp_spectrum_opts *o) 
          r->oscillatory ? "yes" : "no");
 }
 
+static const char *const solver_words[] = {"auto", "dense", "arpack", "exact", NULL};
+static const char *const family_words[] = {"cosine", "poly", NULL};
+
 int cmd_spectrum(int argc, char **argv) {
   gp_spectrum_opts o;
   gp_spectrum_opts_defaults(&o);
-  int json = 0, rc;
+  int json = 0, solver = (int)o.solver, family = (int)o.basis, nocheck = 0, eigf = 0;
   gp_params p;
   gp_params_init(&p);
-  for (int i = 1; i < argc; i++) {
-    const char *a = argv[i];
-    if (strcmp(a, "--json") == 0)
-      json = 1;
-    else if (strcmp(a, "--no-check") == 0)
-      o.check = 0;
-    else if (strcmp(a, "--modes") == 0 && i + 1 < argc) {
-      if ((rc = parse_int("--modes", argv[++i], 1, GP_SPECTRUM_MODES_MAX, &o.nmodes)))
-        return rc;
-    } else if (strcmp(a, "--basis") == 0 && i + 1 < argc) {
-      if ((rc = parse_int("--basis", argv[++i], 2, GP_SPECTRUM_NBASIS_MAX, &o.nbasis)))
-        return rc;
-    } else if (strcmp(a, "--solver") == 0 && i + 1 < argc) {
-      int s = gp_spectrum_solver_parse(argv[++i]);
-      if (s < 0)
-        return cli_usage_error("spectrum: --solver %s must be one of dense, arpack, exact, auto", argv[i]);
-      o.solver = (gp_spectrum_solver)s;
-    } else if (strcmp(a, "--family") == 0 && i + 1 < argc) {
-      const char *f = argv[++i];
-      int b = gp_spectrum_basis_parse(f);
-      if (b < 0)
-        return cli_usage_error("spectrum: --family %s must be cosine or poly", f);
-      o.basis = (gp_spectrum_basis)b;
-    } else if (strcmp(a, "--drift-tol") == 0 && i + 1 < argc) {
-      char *end;
-      o.drift_tol = strtod(argv[++i], &end);
-      if (*end || !(o.drift_tol > 0))
-        return cli_usage_error("spectrum: --drift-tol %s must be a number > 0", argv[i]);
-    } else if (a[0] == '-' && a[1] == '-') {
-      return cli_usage_error("spectrum: unknown or incomplete option %s (options: --modes K, --basis N, --solver "
-                             "dense|arpack|exact|auto, --family cosine|poly, --drift-tol TOL, --no-check, --json)",
-                             a);
-    } else if (strchr(a, '=')) {
-      const char *eq = strchr(a, '=');
-      char name[64];
-      size_t len = (size_t)(eq - a);
-      if (len > 0 && len < sizeof name) {
-        memcpy(name, a, len);
-        name[len] = '\0';
-        int id = gp_param_lookup(name);
-        if (id >= 0 && p.given[id])
-          return cli_fail(gp_error(GP_EINVAL, "parameter %s is given twice", name));
-      }
-      int st = gp_params_assign(&p, a);
-      if (st)
-        return cli_fail(st);
-    } else {
-      return cli_usage_error("spectrum: unexpected argument '%s' (scene files are not supported yet; give "
-                             "name=value parameters)",
-                             a);
-    }
-  }
+  cli_opt opts[] = {
+      {.name = "modes",
+       .kind = CLI_INT,
+       .dst = &o.nmodes,
+       .metavar = "K",
+       .def = "6",
+       .help = "the least-stable eigenvalues reported",
+       .lo = 1,
+       .hi = GP_SPECTRUM_MODES_MAX},
+      {.name = "solver",
+       .kind = CLI_ENUM,
+       .dst = &solver,
+       .words = solver_words,
+       .def = "auto",
+       .help = "the eigenvalue solver (exact: closed forms and dispersion relations)"},
+      {.name = "basis",
+       .kind = CLI_INT,
+       .dst = &o.nbasis,
+       .metavar = "N",
+       .def = "64",
+       .help = "Galerkin basis size",
+       .lo = 2,
+       .hi = GP_SPECTRUM_NBASIS_MAX,
+       .cond = {{"solver", 0x7u}},
+       .why = "the exact solver has no basis"},
+      {.name = "family",
+       .kind = CLI_ENUM,
+       .dst = &family,
+       .words = family_words,
+       .def = "cosine",
+       .help = "Galerkin basis family",
+       .cond = {{"solver", 0x7u}},
+       .why = "the exact solver has no basis"},
+      {.name = "drift-tol",
+       .kind = CLI_DOUBLE,
+       .dst = &o.drift_tol,
+       .metavar = "TOL",
+       .def = "1e-8",
+       .help = "an eigenvalue is resolved when it moves by at most this (relative) between N and 2N",
+       .lo = 0,
+       .lo_open = 1,
+       .hi = INFINITY,
+       .cond = {{"solver", 0x7u}},
+       .why = "the exact solver has no basis to double"},
+      {.name = "no-check",
+       .kind = CLI_FLAG,
+       .dst = &nocheck,
+       .ival = 1,
+       .def = "off (solve again at 2N)",
+       .help = "skip the solve at 2N (the eigenvalues are then unchecked)",
+       .cond = {{"solver", 0x7u}},
+       .why = "the exact solver has no basis to double"},
+      {.name = "tol",
+       .kind = CLI_DOUBLE,
+       .dst = &o.tol,
+       .metavar = "TOL",
+       .def = "1e-10",
+       .help = "target relative accuracy of every requested eigenvalue",
+       .lo = 0,
+       .lo_open = 1,
+       .hi = INFINITY},
+      {.name = "eigenfunctions",
+       .kind = CLI_FLAG,
+       .dst = &eigf,
+       .ival = 1,
+       .def = "off",
+       .help = "also return each eigenfunction (delta u, delta rho on a grid of X)"},
+      {.name = "json", .kind = CLI_FLAG, .dst = &json, .ival = 1, .def = "off", .help = "print the result as JSON"},
+  };
+  cli_cmd c = {.name = "spectrum",
+               .summary = "Growth rates of the linearisation about the steady state: the K least-stable eigenvalues, "
+                          "each checked by its drift between N and 2N.",
+               .params = 1,
+               .example = "growphase spectrum zeta=2 kappa=0.1 --modes 4",
+               .opts = opts,
+               .nopts = CLI_NOPTS(opts)};
+  cli_args args;
+  int rc = cli_parse(&c, argc, argv, &args);
+  if (rc)
+    return rc == CLI_EXIT_HELP ? 0 : rc;
+  rc = cli_apply_params(&args, &p);
+  cli_args_free(&args);
+  if (rc)
+    return rc;
+  o.solver = (gp_spectrum_solver)solver;
+  o.basis = (gp_spectrum_basis)family;
+  if (nocheck)
+    o.check = 0;
+  o.eigenfunctions = eigf;
   gp_model m;
   int st = gp_model_from_params(&p, &m, 1, 0);
   if (st)

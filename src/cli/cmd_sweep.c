@@ -38,13 +38,7 @@
 #include "growphase/gp_closed.h"
 #include "growphase/gp_quantity.h"
 #include "growphase/gp_status.h"
-
-typedef struct axis {
-  int id;
-  double from, to;
-  long n;
-  int log;
-} axis;
+#include "opts.h"
 
 static volatile sig_atomic_t stop_signal;
 
@@ -54,49 +48,6 @@ static double sweep_now(void) {
   return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 static void on_signal(int sig) { stop_signal = sig; }
-
-static double axis_value(const axis *a, long k) {
-  if (a->n == 1 || k == 0)
-    return a->from;
-  if (k == a->n - 1)
-    return a->to;
-  double f = (double)k / (double)(a->n - 1);
-  if (a->log) {
-    /* rounded to 15 significant digits, so that decades come out exact (1, 10, not 1.0000000000000004) */
-    char buf[32];
-    snprintf(buf, sizeof buf, "%.15g", exp(log(a->from) + (log(a->to) - log(a->from)) * f));
-    return strtod(buf, NULL);
-  }
-  /* weighted form: reproduces decimal grids (0.1, 0.2, ...) better than from + k h */
-  return (a->from * (double)(a->n - 1 - k) + a->to * (double)k) / (double)(a->n - 1);
-}
-
-static int parse_axis(const char *spec, axis *a) {
-  char name[64];
-  const char *eq = strchr(spec, '=');
-  size_t len = eq ? (size_t)(eq - spec) : 0;
-  if (!eq || len == 0 || len >= sizeof name)
-    return gp_error(GP_EINVAL, "--vary %s: expected NAME=FROM:TO:COUNT[:log]", spec);
-  memcpy(name, spec, len);
-  name[len] = '\0';
-  a->id = gp_param_lookup(name);
-  if (a->id < 0)
-    return gp_error(GP_EINVAL, "--vary: unknown parameter '%s'; known parameters: %s", name, gp_param_names());
-  char tail[16] = "";
-  int got = sscanf(eq + 1, "%lf:%lf:%ld:%15s", &a->from, &a->to, &a->n, tail);
-  if (got < 3 || !isfinite(a->from) || !isfinite(a->to) || a->n < 1 || a->n > 10000000)
-    return gp_error(GP_EINVAL,
-                    "--vary %s: expected NAME=FROM:TO:COUNT[:log] with finite FROM, TO and 1 <= COUNT <= 1e7", spec);
-  a->log = 0;
-  if (got == 4) {
-    if (strcmp(tail, "log"))
-      return gp_error(GP_EINVAL, "--vary %s: the optional fourth field must be 'log'", spec);
-    if (!(a->from > 0 && a->to > 0))
-      return gp_error(GP_EINVAL, "--vary %s: a log axis needs FROM > 0 and TO > 0", spec);
-    a->log = 1;
-  }
-  return GP_OK;
-}
 
 /* CSV field: quoted if it holds a comma, quote or newline. */
 static void csv_text(char *dst, size_t n, const char *s) {
@@ -120,7 +71,8 @@ static void csv_text(char *dst, size_t n, const char *s) {
 typedef struct sweep {
   const gp_quantity *q;
   gp_params base;
-  axis ax[2];
+  gp_quantity_opts qo; /* the method options given */
+  cli_vary ax[2];
   int nax;
   long total;
   char cols[GP_RESULT_MAX_OUT][GP_NAME_MAX]; /* output columns (numbers, words, bools) */
@@ -129,10 +81,10 @@ typedef struct sweep {
 
 static void point_params(const sweep *sw, long i, gp_params *p, double vals[2]) {
   *p = sw->base;
-  long k1 = sw->nax == 2 ? sw->ax[1].n : 1;
+  long k1 = sw->nax == 2 ? sw->ax[1].g.count : 1;
   long idx[2] = {i / k1, i % k1};
   for (int a = 0; a < sw->nax; a++) {
-    vals[a] = axis_value(&sw->ax[a], idx[a]);
+    vals[a] = gp_grid_point(&sw->ax[a].g, idx[a]); /* the formula of gp_grid.h, as track, scaling, profile */
     gp_clear_error();
   }
 }
@@ -150,9 +102,9 @@ static char *eval_row(const sweep *sw, long i) {
   if (!st) {
     if (sw->q->flags & GP_QUANTITY_SERIAL) {
 #pragma omp critical(gp_serial_quantity)
-      st = sw->q->eval(&p, &r);
+      st = gp_quantity_eval(sw->q, &p, &sw->qo, &r);
     } else
-      st = sw->q->eval(&p, &r);
+      st = gp_quantity_eval(sw->q, &p, &sw->qo, &r);
   }
   size_t cap = 256 + (size_t)sw->ncols * 40;
   char *row = malloc(cap), buf[600];
@@ -339,76 +291,193 @@ static int mpi_chunk(const sweep *sw, long c0, long c1, int rank, int nranks, ch
 }
 #endif
 
+/* The method options a quantity may take (gp_quantity.h), each applying to the
+ * quantities whose mask has its bit (filled in from the quantity table). */
+static const char *const solver_words[] = {"auto", "dense", "arpack", "exact", NULL};
+static const char *const family_words[] = {"cosine", "poly", NULL};
+static const char *const scheme_words[] = {"paper", "accurate", NULL};
+static const char *const integrator_words[] = {"auto", "rk8pd", "ark4", NULL};
+
 int cmd_sweep(int argc, char **argv) {
-  const char *scene = NULL, *qname = NULL, *out = NULL;
-  int resume = 0, jobs = 1;
+  const char *out = "-";
+  int resume = 0, jobs = 1, qi = -1;
+  int solver = GP_SOLVER_AUTO, nbasis = 64, family = GP_BASIS_COSINE, nmodes = 6, scheme = GP_SCHEME_PAPER,
+      integrator = GP_INTEGRATOR_AUTO;
+  double tol = NAN, dt = NAN;
   sweep sw;
   memset(&sw, 0, sizeof sw);
-  char **assign = calloc((size_t)argc + 1, sizeof *assign);
-  int na = 0;
-  if (!assign)
-    return cli_usage_error("out of memory");
-  int st = GP_OK;
-  for (int i = 1; i < argc && !st; i++) {
-    if (!strcmp(argv[i], "--vary") && i + 1 < argc) {
-      if (sw.nax == 2)
-        st = gp_error(GP_EINVAL, "sweep: at most two --vary axes");
-      else
-        st = parse_axis(argv[++i], &sw.ax[sw.nax++]);
-    } else if (!strcmp(argv[i], "--quantity") && i + 1 < argc)
-      qname = argv[++i];
-    else if (!strcmp(argv[i], "--out") && i + 1 < argc)
-      out = argv[++i];
-    else if (!strcmp(argv[i], "--resume"))
-      resume = 1;
-    else if (!strcmp(argv[i], "--jobs") && i + 1 < argc) {
-      char *end;
-      long j = strtol(argv[++i], &end, 10);
-      if (*end || j < 1 || j > 1024)
-        st = gp_error(GP_EINVAL, "sweep: --jobs %s must be an integer from 1 to 1024", argv[i]);
-      jobs = (int)j;
-    } else if (argv[i][0] == '-' && argv[i][1] == '-')
-      st = gp_error(GP_EINVAL,
-                    "sweep: unknown or incomplete option %s (options: --vary NAME=FROM:TO:COUNT[:log], "
-                    "--quantity Q, --out FILE.csv, --resume, --jobs J)",
-                    argv[i]);
-    else if (!strchr(argv[i], '=') && !scene)
-      scene = argv[i];
-    else
-      assign[na++] = argv[i];
+  const char *qwords[33];
+  int nq = gp_quantity_count() < 32 ? gp_quantity_count() : 32;
+  for (int i = 0; i < nq; i++)
+    qwords[i] = gp_quantity_at(i)->name;
+  qwords[nq] = NULL;
+  cli_opt opts[] = {
+      {.name = "vary",
+       .kind = CLI_VARY,
+       .dst = sw.ax,
+       .max = 2,
+       .metavar = "NAME=FROM:TO:COUNT[:log]",
+       .def = "required",
+       .help = "a parameter and its grid (two --vary: the product grid, the last varying fastest)",
+       .lim = {.min_count = 1, .max_count = 10000000}},
+      {.name = "quantity",
+       .kind = CLI_ENUM,
+       .dst = &qi,
+       .words = qwords,
+       .metavar = "Q",
+       .def = "required",
+       .help = "the quantity evaluated at each point (`growphase eval --list`)"},
+      {.name = "out", .kind = CLI_OUTPUT, .dst = &out, .metavar = "FILE.csv|-", .def = "-", .help = "the CSV"},
+      {.name = "resume",
+       .kind = CLI_FLAG,
+       .dst = &resume,
+       .ival = 1,
+       .def = "off",
+       .help = "continue an interrupted sweep of the same grid in --out FILE.csv"},
+      {.name = "jobs",
+       .kind = CLI_INT,
+       .dst = &jobs,
+       .metavar = "J",
+       .def = "1",
+       .help = "OpenMP threads",
+       .lo = 1,
+       .hi = 1024},
+      {.name = "solver",
+       .kind = CLI_ENUM,
+       .dst = &solver,
+       .words = solver_words,
+       .def = "auto",
+       .help = "spectrum: the eigenvalue solver",
+       .qopt = GP_QOPT_SOLVER},
+      {.name = "basis",
+       .kind = CLI_INT,
+       .dst = &nbasis,
+       .metavar = "N",
+       .def = "max(64, 2K + 2)",
+       .help = "spectrum: basis size",
+       .lo = 2,
+       .hi = GP_SPECTRUM_NBASIS_MAX,
+       .cond = {{0}, {"solver", 0x7u}},
+       .why = "the exact solver has no basis",
+       .qopt = GP_QOPT_BASIS},
+      {.name = "family",
+       .kind = CLI_ENUM,
+       .dst = &family,
+       .words = family_words,
+       .def = "cosine",
+       .help = "spectrum: basis family",
+       .cond = {{0}, {"solver", 0x7u}},
+       .why = "the exact solver has no basis",
+       .qopt = GP_QOPT_FAMILY},
+      {.name = "modes",
+       .kind = CLI_INT,
+       .dst = &nmodes,
+       .metavar = "K",
+       .def = "n, else 6",
+       .help = "spectrum: the number of least-stable eigenvalues (instead of the parameter n)",
+       .lo = 1,
+       .hi = GP_SPECTRUM_MODES_MAX,
+       .qopt = GP_QOPT_MODES},
+      {.name = "tol",
+       .kind = CLI_DOUBLE,
+       .dst = &tol,
+       .metavar = "TOL",
+       .def = "spectrum 1e-10 (relative); simulation 1e-6 L0 (absolute, in L)",
+       .help = "spectrum: eigenvalue tolerance; simulation: the accurate scheme's tolerance in L",
+       .lo = 0,
+       .lo_open = 1,
+       .hi = INFINITY,
+       .cond = {{0}, {"scheme", 0x2u}},
+       .why = "the paper scheme takes the paper's dt and dx, not a tolerance",
+       .qopt = GP_QOPT_TOL},
+      {.name = "scheme",
+       .kind = CLI_ENUM,
+       .dst = &scheme,
+       .words = scheme_words,
+       .def = "paper",
+       .help = "simulation: the time-stepping scheme",
+       .qopt = GP_QOPT_SCHEME},
+      {.name = "integrator",
+       .kind = CLI_ENUM,
+       .dst = &integrator,
+       .words = integrator_words,
+       .def = "auto (ark4)",
+       .help = "simulation: the accurate scheme's time integrator",
+       .cond = {{0}, {"scheme", 0x2u}},
+       .why = "the paper scheme is forward Euler",
+       .qopt = GP_QOPT_INTEGRATOR},
+      {.name = "dt",
+       .kind = CLI_DOUBLE,
+       .dst = &dt,
+       .metavar = "DT",
+       .def = "1e-2 tau",
+       .help = "simulation: the paper scheme's time step",
+       .lo = 0,
+       .lo_open = 1,
+       .hi = INFINITY,
+       .cond = {{0}, {"scheme", 0x1u}},
+       .why = "the accurate scheme chooses its steps from --tol",
+       .qopt = GP_QOPT_DT},
+  };
+  /* the quantities each method option applies to: from the quantity table's masks */
+  for (int k = 0; k < CLI_NOPTS(opts); k++) {
+    if (!opts[k].qopt)
+      continue;
+    unsigned mask = 0;
+    for (int i = 0; i < nq; i++)
+      if (gp_quantity_at(i)->opts & opts[k].qopt)
+        mask |= 1u << i;
+    opts[k].cond[0] = (cli_cond){"quantity", mask};
   }
-  if (!st && !scene)
-    st = gp_error(GP_EINVAL, "sweep: name a scene (a file or a reference scene name)");
-  if (!st && sw.nax == 0)
-    st = gp_error(GP_EINVAL, "sweep: give at least one --vary NAME=FROM:TO:COUNT[:log]");
-  if (!st && !qname)
-    st = gp_error(GP_EINVAL, "sweep: give --quantity Q (one of %s)", gp_quantity_names());
-  if (!st && !(sw.q = gp_quantity_lookup(qname)))
-    st = gp_error(GP_EINVAL, "sweep: unknown quantity '%s'; known quantities: %s", qname, gp_quantity_names());
-  if (!st && out && strcmp(out, "-") == 0)
+  cli_cmd cmd = {.name = "sweep",
+                 .summary = "A quantity over a grid of one or two parameters, as CSV in grid order (OpenMP threads, "
+                            "whole rows, --resume after an interruption).",
+                 .positional = "SCENE",
+                 .pos_help = "a .ini path or a reference scene name: the parameters at every point",
+                 .min_pos = 1,
+                 .max_pos = 1,
+                 .params = 1,
+                 .example = "growphase sweep S1 --vary sigma_b=0.1:0.9:9 --quantity steady --out -",
+                 .opts = opts,
+                 .nopts = CLI_NOPTS(opts)};
+  cli_args args;
+  int rc = cli_parse(&cmd, argc, argv, &args);
+  if (rc)
+    return rc == CLI_EXIT_HELP ? 0 : rc;
+  sw.nax = cli_find(&cmd, "vary")->given;
+  sw.q = gp_quantity_at(qi);
+  gp_quantity_opts_init(&sw.qo);
+  for (int k = 0; k < CLI_NOPTS(opts); k++)
+    if (opts[k].qopt && opts[k].given)
+      sw.qo.given |= opts[k].qopt;
+  sw.qo.solver = (gp_spectrum_solver)solver;
+  sw.qo.nbasis = nbasis;
+  sw.qo.family = (gp_spectrum_basis)family;
+  sw.qo.nmodes = nmodes;
+  sw.qo.tol = tol;
+  sw.qo.scheme = (gp_scheme)scheme;
+  sw.qo.integrator = (gp_integrator)integrator;
+  sw.qo.dt = dt;
+  if (cli_is_stdout(out))
     out = NULL; /* "-": standard output */
-  if (!st && resume && !out)
+  int st = GP_OK;
+  if (resume && !out)
     st = gp_error(GP_EINVAL, "sweep: --resume needs --out FILE.csv");
   gp_scene sc;
   if (!st)
-    st = cli_load_scene(scene, &sc);
-  if (!st) {
-    sw.base = sc.params;
-    for (int i = 0; i < na && !st; i++) {
-      const char *eq = strchr(assign[i], '=');
-      if (!eq) {
-        st = gp_error(GP_EINVAL, "sweep: unexpected argument '%s'", assign[i]);
-        break;
-      }
-      st = gp_params_assign(&sw.base, assign[i]);
-    }
-  }
-  free(assign);
-  if (!st && sw.nax == 2 && sw.ax[0].id == sw.ax[1].id)
-    st = gp_error(GP_EINVAL, "sweep: the two --vary axes name the same parameter");
-  if (st)
+    st = cli_load_scene(args.pos[0], &sc);
+  if (st) {
+    cli_args_free(&args);
     return cli_fail(st);
-  sw.total = sw.ax[0].n * (sw.nax == 2 ? sw.ax[1].n : 1);
+  }
+  sw.base = sc.params;
+  rc = cli_apply_params(&args, &sw.base);
+  cli_args_free(&args);
+  if (rc)
+    return rc;
+  if (sw.nax == 2 && sw.ax[0].id == sw.ax[1].id)
+    return cli_fail(gp_error(GP_EINVAL, "sweep: the two --vary axes name the same parameter"));
+  sw.total = sw.ax[0].g.count * (sw.nax == 2 ? sw.ax[1].g.count : 1);
   if (sw.total > 100000000)
     return cli_fail(gp_error(GP_EINVAL, "sweep: %ld points is more than the limit of 1e8", sw.total));
 
@@ -437,7 +506,7 @@ int cmd_sweep(int argc, char **argv) {
       continue;
     gp_result r;
     gp_result_init(&r, sw.q->name);
-    if (sw.q->eval(&p, &r) == GP_OK)
+    if (gp_quantity_eval(sw.q, &p, &sw.qo, &r) == GP_OK)
       for (int k = 0; k < r.nout; k++)
         if (r.out[k].kind != GP_OUT_ARRAY)
           snprintf(sw.cols[sw.ncols++], GP_NAME_MAX, "%s", r.out[k].name);

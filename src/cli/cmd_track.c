@@ -15,6 +15,7 @@
 #include "cli.h"
 #include "growphase/gp_spectrum.h"
 #include "growphase/gp_status.h"
+#include "opts.h"
 
 #define TRACK_MAX_POINTS 100000
 
@@ -24,92 +25,79 @@ static const char *event_text(const gp_track_event *e) {
   return e->to_complex ? "crossing: re goes - -> + (loss of stability)" : "crossing: re goes + -> - (stabilised)";
 }
 
+static const char *const family_words[] = {"cosine", "poly", NULL};
+
 int cmd_track(int argc, char **argv) {
   gp_track_opts o;
   gp_track_opts_defaults(&o);
   gp_params p;
   gp_params_init(&p);
-  int json = 0, id = -1, count = 0, logsp = 0;
-  double from = 0, to = 0;
-  for (int i = 1; i < argc; i++) {
-    const char *a = argv[i];
-    if (!strcmp(a, "--json"))
-      json = 1;
-    else if (!strcmp(a, "--vary") && i + 1 < argc) {
-      const char *v = argv[++i], *eq = strchr(v, '=');
-      char name[64];
-      if (!eq || (size_t)(eq - v) >= sizeof name)
-        return cli_usage_error("track: --vary %s must be NAME=FROM:TO:COUNT[:log]", v);
-      memcpy(name, v, (size_t)(eq - v));
-      name[eq - v] = '\0';
-      id = gp_param_lookup(name);
-      if (id < 0)
-        return cli_usage_error("track: --vary: unknown parameter %s (known: %s)", name, gp_param_names());
-      char *end;
-      from = strtod(eq + 1, &end);
-      if (*end != ':')
-        return cli_usage_error("track: --vary %s must be NAME=FROM:TO:COUNT[:log]", v);
-      to = strtod(end + 1, &end);
-      if (*end != ':')
-        return cli_usage_error("track: --vary %s must be NAME=FROM:TO:COUNT[:log]", v);
-      long c = strtol(end + 1, &end, 10);
-      if (!strcmp(end, ":log"))
-        logsp = 1;
-      else if (*end)
-        return cli_usage_error("track: --vary %s must be NAME=FROM:TO:COUNT[:log]", v);
-      if (c < 2 || c > TRACK_MAX_POINTS || !(from != to) || !isfinite(from) || !isfinite(to) ||
-          (logsp && !(from > 0 && to > 0)))
-        return cli_usage_error("track: --vary %s: COUNT must be an integer from 2 to %d, FROM != TO, and both > 0 "
-                               "with :log",
-                               v, TRACK_MAX_POINTS);
-      count = (int)c;
-    } else if (!strcmp(a, "--modes") && i + 1 < argc) {
-      char *end;
-      long v = strtol(argv[++i], &end, 10);
-      if (*end || v < 1 || v > GP_SPECTRUM_MODES_MAX)
-        return cli_usage_error("track: --modes %s must be an integer from 1 to %d", argv[i], GP_SPECTRUM_MODES_MAX);
-      o.nmodes = (int)v;
-    } else if (!strcmp(a, "--basis") && i + 1 < argc) {
-      char *end;
-      long v = strtol(argv[++i], &end, 10);
-      if (*end || v < 2 || v > 2000)
-        return cli_usage_error("track: --basis %s must be an integer from 2 to 2000", argv[i]);
-      o.nbasis = (int)v;
-    } else if (!strcmp(a, "--family") && i + 1 < argc) {
-      const char *f = argv[++i];
-      int b = gp_spectrum_basis_parse(f);
-      if (b < 0)
-        return cli_usage_error("track: --family %s must be cosine or poly", f);
-      o.basis = (gp_spectrum_basis)b;
-    } else if (!strcmp(a, "--xtol") && i + 1 < argc) {
-      char *end;
-      o.xtol = strtod(argv[++i], &end);
-      if (*end || !(o.xtol > 0 && o.xtol < 1e-2))
-        return cli_usage_error("track: --xtol %s must be a number in (0, 0.01)", argv[i]);
-    } else if (a[0] == '-' && a[1] == '-') {
-      return cli_usage_error("track: unknown or incomplete option %s (options: --vary NAME=FROM:TO:COUNT[:log], "
-                             "--modes K, --basis N, --family cosine|poly, --xtol T, --json)",
-                             a);
-    } else if (strchr(a, '=')) {
-      int st = gp_params_assign(&p, a);
-      if (st)
-        return cli_fail(st);
-    } else {
-      return cli_usage_error("track: unexpected argument '%s' (give name=value parameters)", a);
-    }
-  }
-  if (id < 0)
-    return cli_usage_error("track: --vary NAME=FROM:TO:COUNT is required");
+  int json = 0, family = (int)o.basis;
+  cli_vary vary[1];
+  cli_opt opts[] = {
+      {.name = "vary",
+       .kind = CLI_VARY,
+       .dst = vary,
+       .metavar = "NAME=FROM:TO:COUNT[:log]",
+       .def = "required",
+       .help = "the parameter followed and its grid",
+       .lim = {.min_count = 2, .max_count = TRACK_MAX_POINTS, .distinct = 1}},
+      {.name = "modes",
+       .kind = CLI_INT,
+       .dst = &o.nmodes,
+       .metavar = "K",
+       .def = "6",
+       .help = "the least-stable eigenvalues followed",
+       .lo = 1,
+       .hi = GP_SPECTRUM_MODES_MAX},
+      {.name = "basis",
+       .kind = CLI_INT,
+       .dst = &o.nbasis,
+       .metavar = "N",
+       .def = "48",
+       .help = "basis size of the dense solves",
+       .lo = 2,
+       .hi = 2000},
+      {.name = "family",
+       .kind = CLI_ENUM,
+       .dst = &family,
+       .words = family_words,
+       .def = "cosine",
+       .help = "basis family"},
+      {.name = "xtol",
+       .kind = CLI_DOUBLE,
+       .dst = &o.xtol,
+       .metavar = "T",
+       .def = "1e-12",
+       .help = "tolerance of an event's location in the parameter (relative, absolute below 1)",
+       .lo = 0,
+       .lo_open = 1,
+       .hi = 1e-2,
+       .hi_open = 1},
+      {.name = "json", .kind = CLI_FLAG, .dst = &json, .ival = 1, .def = "off", .help = "print the result as JSON"},
+  };
+  cli_cmd c = {.name = "track",
+               .summary = "Follow the least-stable eigenvalues along a parameter (matched by eigenvector overlap) and "
+                          "locate where a real pair merges and where a real part crosses zero.",
+               .params = 1,
+               .example = "growphase track zeta=2 --vary kappa=0.05:0.5:10 --modes 4",
+               .opts = opts,
+               .nopts = CLI_NOPTS(opts)};
+  cli_args args;
+  int rc = cli_parse(&c, argc, argv, &args);
+  if (rc)
+    return rc == CLI_EXIT_HELP ? 0 : rc;
+  rc = cli_apply_params(&args, &p);
+  cli_args_free(&args);
+  if (rc)
+    return rc;
+  o.basis = (gp_spectrum_basis)family;
+  int id = vary[0].id, count = (int)vary[0].g.count;
   double *v = malloc((size_t)count * sizeof *v);
   if (!v)
     return cli_fail(gp_error(GP_ENOMEM, "track: no memory for %d values", count));
-  for (int i = 0; i < count; i++) {
-    double f = (double)i / (count - 1);
-    v[i] = i == 0           ? from
-           : i == count - 1 ? to
-           : logsp          ? exp(log(from) + (log(to) - log(from)) * f)
-                            : from * (1 - f) + to * f;
-  }
+  for (int i = 0; i < count; i++)
+    v[i] = gp_grid_point(&vary[0].g, i); /* the formula of gp_grid.h, as sweep, scaling, profile */
   gp_track_result r;
   int st = gp_spectrum_track(&p, id, v, count, &o, &r);
   free(v);

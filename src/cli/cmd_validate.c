@@ -34,6 +34,7 @@
 #include "growphase/gp_spectrum.h"
 #include "growphase/gp_status.h"
 #include "growphase/gp_stepper.h"
+#include "opts.h"
 
 typedef struct claim {
   char name[48];
@@ -183,35 +184,37 @@ static void add(claim *c, int *n, const char *name, double exp, double obs, doub
 }
 
 int cmd_validate(int argc, char **argv) {
-  const char *scene = NULL, *path = NULL;
+  const char *path = NULL;
   int json = 0, st = GP_OK;
-  char **assign = calloc((size_t)argc + 1, sizeof *assign);
-  int na = 0;
-  if (!assign)
-    return cli_usage_error("out of memory");
-  for (int i = 1; i < argc && !st; i++) {
-    if (!strcmp(argv[i], "--trajectory") && i + 1 < argc)
-      path = argv[++i];
-    else if (!strcmp(argv[i], "--json"))
-      json = 1;
-    else if (argv[i][0] == '-' && argv[i][1] == '-')
-      st = gp_error(GP_EINVAL, "validate: unknown or incomplete option %s (options: --trajectory FILE.csv, --json)",
-                    argv[i]);
-    else if (strchr(argv[i], '='))
-      assign[na++] = argv[i];
-    else if (!scene)
-      scene = argv[i];
-    else
-      st = gp_error(GP_EINVAL, "validate: one scene at a time (got '%s' after '%s')", argv[i], scene);
-  }
-  if (!st && (!scene || !path))
-    st = gp_error(GP_EINVAL, "validate: usage: growphase validate SCENE --trajectory FILE.csv [--json]");
+  cli_opt opts[] = {
+      {.name = "trajectory",
+       .kind = CLI_STRING,
+       .dst = &path,
+       .metavar = "FILE.csv",
+       .def = "required",
+       .help = "the other solver's trajectory: a CSV with columns t, L (L_l, L_r for two parts; dLdt optional)"},
+      {.name = "json", .kind = CLI_FLAG, .dst = &json, .ival = 1, .def = "off", .help = "print the claims as JSON"},
+  };
+  cli_cmd cmd = {.name = "validate",
+                 .summary = "Check another solver's trajectory against what growphase predicts for a scene, claim by "
+                            "claim, each with a stated tolerance (exit 1 if a claim fails).",
+                 .positional = "SCENE",
+                 .pos_help = "a .ini path or a reference scene name",
+                 .min_pos = 1,
+                 .max_pos = 1,
+                 .params = 1,
+                 .example = "growphase validate imposed-determinate --trajectory traj.csv",
+                 .opts = opts,
+                 .nopts = CLI_NOPTS(opts)};
+  cli_args args;
+  int rc = cli_parse(&cmd, argc, argv, &args);
+  if (rc)
+    return rc == CLI_EXIT_HELP ? 0 : rc;
   gp_scene sc;
-  if (!st)
-    st = cli_load_scene(scene, &sc);
-  for (int i = 0; i < na && !st; i++)
-    st = gp_params_assign(&sc.params, assign[i]);
-  free(assign);
+  st = cli_load_scene(args.pos[0], &sc);
+  for (int i = 0; i < args.nassign && !st; i++)
+    st = gp_params_assign(&sc.params, args.assign[i]);
+  cli_args_free(&args);
   gp_model m;
   if (!st)
     st = gp_model_from_params(&sc.params, &m, 1, 0);

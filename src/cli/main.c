@@ -3,6 +3,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "growphase/gp_status.h"
 
 typedef struct command {
   const char *name;
@@ -33,23 +34,64 @@ static const command commands[] = {
 };
 
 static void usage(FILE *f) {
-  fprintf(f, "usage: growphase COMMAND [arguments]\n\ncommands:\n");
+  fprintf(f, "usage: growphase COMMAND [arguments]\n       growphase COMMAND --help | help COMMAND | help --usage | "
+             "--version\n\ncommands:\n");
   for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
     fprintf(f, "  %-10s %s\n", commands[i].name, commands[i].summary);
   fprintf(f, "\nWith no command, growphase runs `report`.\n");
 }
 
-int main(int argc, char **argv) {
-  if (argc < 2)
-    return cmd_report(1, argv);
-  if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "help") == 0) {
+static const command *lookup(const char *name) {
+  for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+    if (strcmp(name, commands[i].name) == 0)
+      return &commands[i];
+  return NULL;
+}
+
+static int unknown(const char *name) {
+  fprintf(stderr, "growphase: error: unknown command '%s'\n", name);
+  usage(stderr);
+  return 2;
+}
+
+/* `growphase help [COMMAND | --usage]`: a command's help, or every command's usage line (from its option table). */
+static int help(int argc, char **argv) {
+  if (argc < 3) {
     usage(stdout);
     return 0;
   }
-  for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
-    if (strcmp(argv[1], commands[i].name) == 0)
-      return commands[i].fn(argc - 1, argv + 1);
-  fprintf(stderr, "growphase: error: unknown command '%s'\n", argv[1]);
-  usage(stderr);
-  return 2;
+  if (argc > 3)
+    return cli_usage_error("help: one command at a time (got '%s' after '%s')", argv[3], argv[2]);
+  if (strcmp(argv[2], "--usage") == 0) {
+    int rc = 0;
+    for (size_t i = 0; i < sizeof commands / sizeof commands[0] && !rc; i++) {
+      char *sub[] = {(char *)commands[i].name, "--usage", NULL};
+      rc = commands[i].fn(2, sub);
+    }
+    return rc;
+  }
+  const command *c = lookup(argv[2]);
+  if (!c)
+    return unknown(argv[2]);
+  char *sub[] = {(char *)c->name, "--help", NULL};
+  return c->fn(2, sub);
+}
+
+int main(int argc, char **argv) {
+  if (argc < 2)
+    return cmd_report(1, argv);
+  if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
+    usage(stdout);
+    return 0;
+  }
+  if (strcmp(argv[1], "--version") == 0) {
+    printf("growphase %s\n", gp_version());
+    return 0;
+  }
+  if (strcmp(argv[1], "help") == 0)
+    return help(argc, argv);
+  const command *c = lookup(argv[1]);
+  if (c)
+    return c->fn(argc - 1, argv + 1);
+  return unknown(argv[1]);
 }

@@ -12,6 +12,7 @@ void gp_grid_limits_init(gp_grid_limits *l) {
   l->max_count = 10000000;
   l->default_log = 0;
   l->distinct = 0;
+  l->log_only = 0;
 }
 
 /* A finite double ending at ':' (consumed); 0 on success. */
@@ -31,7 +32,9 @@ int gp_grid_parse(const char *text, const char *what, const gp_grid_limits *lim,
     gp_grid_limits_init(&def);
     lim = &def;
   }
-  const char *form = lim->default_log ? "FROM:TO:COUNT[:lin] (log-spaced unless :lin)" : "FROM:TO:COUNT[:log]";
+  const char *form = lim->log_only      ? "FROM:TO:COUNT[:log] (log-spaced)"
+                     : lim->default_log ? "FROM:TO:COUNT[:lin] (log-spaced unless :lin)"
+                                        : "FROM:TO:COUNT[:log]";
   if (!text)
     return gp_error(GP_EINVAL, "%s: expected %s", what, form);
   const char *s = text;
@@ -47,14 +50,15 @@ int gp_grid_parse(const char *text, const char *what, const gp_grid_limits *lim,
     return gp_error(GP_EINVAL, "%s %s: COUNT = %ld must be an integer from %ld to %ld", what, text, c, lim->min_count,
                     lim->max_count);
   g->count = c;
-  g->log = lim->default_log;
+  g->log = lim->default_log || lim->log_only;
   if (*end == ':') {
     if (!strcmp(end + 1, "log"))
       g->log = 1;
-    else if (!strcmp(end + 1, "lin"))
+    else if (!strcmp(end + 1, "lin") && !lim->log_only)
       g->log = 0;
     else
-      return gp_error(GP_EINVAL, "%s %s: the optional fourth field must be 'log' or 'lin'", what, text);
+      return gp_error(GP_EINVAL, "%s %s: the optional fourth field must be %s", what, text,
+                      lim->log_only ? "'log' (this grid is always log-spaced)" : "'log' or 'lin'");
   }
   if (g->log && !(g->from > 0 && g->to > 0))
     return gp_error(GP_EINVAL, "%s %s: a log axis needs FROM > 0 and TO > 0", what, text);

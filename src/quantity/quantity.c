@@ -90,8 +90,8 @@ static const gp_quantity gp_quantities[] = {
      "alpha2, rate, eps, eps3_asymptote", gp_closed_quantity_relaxation, 0, NULL, 0},
     {"active_modes", "exact 2x2 eigenvalues of the active model, rho_bc = rho0, modes 1..n",
      "zeta, rho0, rho_hat, rho_s, kappa, D, E, eta, gamma, L0, n",
-     "mu_re, mu_im (arrays of 2n: two eigenvalues per mode), stable, oscillatory", gp_spectrum_active_modes_quantity,
-     0, NULL, 0},
+     "mu_re, mu_im (arrays of 2n: two eigenvalues per mode), stable, oscillatory", gp_spectrum_active_modes_quantity, 0,
+     NULL, 0},
     {"simulation", "the time-stepper to t (paper scheme), summarised, closed forms beside",
      "drive, E, eta, gamma, L0, kappa, D, rho_bc, part parameters, t (end time)",
      "outcome, control, kappa_tau, L_ratio, rate_scaled, L_ratio_closed, rate_scaled_closed, relaxation_rate, "
@@ -133,7 +133,7 @@ const char *gp_quantity_names(void) {
 }
 
 /* The option of each GP_QOPT_* bit, as the CLI spells it. */
-static const char *const qopt_names[] = {"--solver", "--basis", "--family", "--modes",
+static const char *const qopt_names[] = {"--solver", "--basis",  "--family",     "--modes",
                                          "--tol",    "--scheme", "--integrator", "--dt"};
 
 int gp_quantity_eval(const gp_quantity *q, gp_params *p, const gp_quantity_opts *o, gp_result *r) {

@@ -74,9 +74,9 @@ check "t-end"         run S1 --t-end -5
 check "kapa"          sweep S1 --vary kapa=1:2:3 --quantity steady
 check "COUNT"         sweep S1 --vary kappa=1:2:0 --quantity steady
 check "log axis"      sweep S1 --vary kappa=-1:2:3:log --quantity steady
-check "at least one --vary" sweep S1 --quantity steady
-check "unknown quantity" sweep S1 --vary kappa=1:2:3 --quantity nope
-check "unknown argument" report --bogus
+check "--vary NAME=FROM:TO:COUNT\[:log\] is required" sweep S1 --quantity steady
+check "--quantity nope must be one of" sweep S1 --vary kappa=1:2:3 --quantity nope
+check "unknown option" report --bogus
 check "usage"         validate S1
 check "cannot open"   validate S1 --trajectory /nonexistent.csv
 check "unknown scene" sweep nosuchscene --vary kappa=1:2:3 --quantity steady
@@ -93,7 +93,7 @@ files_ok "$tmpd/s.csv" sweep S1 --vary kapa=1:2:3 --quantity steady --out "$tmpd
 files_ok "$tmpd/m.csv" simulate sigma_b=nan --t-end 1 --out "$tmpd/m.csv"
 files_ok "$tmpd/m2.csv" simulate sigma_b=0.5 --t-end 10 --dt 10 --out "$tmpd/m2.csv"
 echo keep > "$tmpd/keep.csv"
-"$gp" profile velocity sigma_b=2 x=9 L=1 --vary x=5:9 --points 3 --out "$tmpd/keep.csv" >/dev/null 2>&1
+"$gp" profile velocity sigma_b=2 x=9 L=1 --vary x=5:9:3 --out "$tmpd/keep.csv" >/dev/null 2>&1
 if [ "$(cat "$tmpd/keep.csv")" = keep ]; then pass=$((pass+1)); else echo "FAIL a failed profile truncated an existing file"; fail=$((fail+1)); fi
 rm -rf "$tmpd"
 echo "$pass passed, $fail failed"
