@@ -227,7 +227,9 @@ int cmd_scaling(int argc, char **argv) {
     cJSON *rows = cJSON_AddArrayToObject(root, "points");
     for (int i = 0; i < count; i++) {
       cJSON *r = cJSON_CreateObject();
-      add_num(r, "eps", pts[i].eps);
+      char ev[40]; /* round-trip digits: cJSON's own 15 may be an ulp off, and the grid must read back exactly */
+      cli_num(ev, sizeof ev, pts[i].eps);
+      cJSON_AddRawToObject(r, "eps", ev);
       add_num(r, "asymptote", pts[i].asymptote);
       add_num(r, "exponent_analytic", pts[i].exponent_analytic);
       add_num(r, "naive_rel_err", pts[i].naive_err);

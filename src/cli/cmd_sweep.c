@@ -437,7 +437,7 @@ int cmd_sweep(int argc, char **argv) {
                  .min_pos = 1,
                  .max_pos = 1,
                  .params = 1,
-                 .example = "growphase sweep S1 --vary sigma_b=0.1:0.9:9 --quantity steady --out -",
+                 .example = "growphase sweep imposed-determinate --vary sigma_b=0.1:0.9:9 --quantity steady --out -",
                  .opts = opts,
                  .nopts = CLI_NOPTS(opts)};
   cli_args args;

@@ -114,7 +114,9 @@ int cmd_track(int argc, char **argv) {
     cJSON *steps = cJSON_AddArrayToObject(root, "steps");
     for (int i = 0; i < r.nsteps; i++) {
       cJSON *s = cJSON_CreateObject();
-      cJSON_AddNumberToObject(s, pname, r.param[i]);
+      char pv[40]; /* round-trip digits: cJSON's own 15 may be an ulp off, and the grid must read back exactly */
+      cli_num(pv, sizeof pv, r.param[i]);
+      cJSON_AddRawToObject(s, pname, pv);
       cJSON *ev = cJSON_AddArrayToObject(s, "eigenvalues");
       for (int j = 0; j < K; j++) {
         cJSON *x = cJSON_CreateObject();

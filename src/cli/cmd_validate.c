@@ -203,7 +203,8 @@ int cmd_validate(int argc, char **argv) {
                  .min_pos = 1,
                  .max_pos = 1,
                  .params = 1,
-                 .example = "growphase validate imposed-determinate --trajectory traj.csv",
+                 .example = "growphase simulate imposed-determinate --t-end 20 --out traj.csv && "
+                            "growphase validate imposed-determinate --trajectory traj.csv",
                  .opts = opts,
                  .nopts = CLI_NOPTS(opts)};
   cli_args args;

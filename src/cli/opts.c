@@ -247,8 +247,8 @@ static int set_value(const cli_cmd *c, cli_opt *o, const char *v) {
   case CLI_DOUBLE: {
     char *end;
     double x = strtod(v, &end);
-    int ok = *v && !*end && isfinite(x) && (o->lo_open ? x > o->lo : x >= o->lo) &&
-             (o->hi_open ? x < o->hi : x <= o->hi);
+    int ok =
+        *v && !*end && isfinite(x) && (o->lo_open ? x > o->lo : x >= o->lo) && (o->hi_open ? x < o->hi : x <= o->hi);
     if (!ok)
       return cli_usage_error("%s: %s %s must be %s", c->name, opt, v, rng);
     *(double *)o->dst = x;

@@ -8,3 +8,10 @@ add_test(NAME cli.run_least_model COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_run.s
 add_test(NAME cli.validate COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_validate.sh $<TARGET_FILE:growphase_cli>)
 add_test(NAME cli.sweep_spectrum COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_spectrum.sh $<TARGET_FILE:growphase_cli>)
 add_test(NAME cli.signals COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_signals.sh $<TARGET_FILE:growphase_cli>)
+# The rule set of the option parser, command by command (tests/cli/test_table.py describes each case).
+foreach(case help repeated inapplicable dash grids)
+  add_test(NAME cli.${case} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_table.py
+           $<TARGET_FILE:growphase_cli> ${case})
+endforeach()
+add_test(NAME cli.readme_usage COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_table.py
+         $<TARGET_FILE:growphase_cli> readme ${CMAKE_SOURCE_DIR}/README.md)

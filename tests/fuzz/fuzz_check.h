@@ -16,7 +16,6 @@
 #include <string.h>
 
 #include "growphase/gp_closed.h"
-#include "growphase/gp_quantity.h"
 #include "growphase/gp_params.h"
 #include "growphase/gp_result.h"
 #include "growphase/gp_status.h"
@@ -101,8 +100,15 @@ static inline void fuzz_check_result(const gp_result *r, const char *who) {
   }
 }
 
+/* A closed form as a quantity (gp_closed.h): the harnesses call these directly, not through the
+ * quantity table (src/quantity/), so that they link only closed/ and core/ (and scene/ for scenes). */
+typedef struct fuzz_quantity {
+  const char *name;
+  int (*eval)(gp_params *p, gp_result *r);
+} fuzz_quantity;
+
 /* Evaluate quantity `q` on a copy of p (quantities may fill in defaults) and check the outcome. */
-static inline void fuzz_eval_quantity(const gp_quantity *q, const gp_params *p) {
+static inline void fuzz_eval_quantity(const fuzz_quantity *q, const gp_params *p) {
   gp_params c = *p;
   gp_result r;
   gp_result_init(&r, q->name);

@@ -22,14 +22,26 @@
 #include "growphase/gp_closed.h"
 #include "growphase/gp_model.h"
 #include "growphase/gp_params.h"
+#include "growphase/gp_spectrum.h"
 #include "growphase/gp_status.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
-/* The closed forms of the `eval` table (microseconds each). */
-static const char *const closed_forms[] = {"regime",       "steady",     "velocity",  "growth_rate", "growing_length",
-                                           "midpoint",     "two_part",   "fractions", "green",       "relaxation",
-                                           "active_modes", "regulation", "seth_hill"};
+/* The closed forms of the `eval` table (microseconds each); active_modes is the exact 2x2
+ * spectrum (src/spectrum/active_modes.c, which needs nothing else of spectrum/). */
+static const fuzz_quantity closed_forms[] = {{"regime", gp_closed_quantity_regime},
+                                             {"steady", gp_closed_quantity_steady},
+                                             {"velocity", gp_closed_quantity_velocity},
+                                             {"growth_rate", gp_closed_quantity_growth_rate},
+                                             {"growing_length", gp_closed_quantity_growing_length},
+                                             {"midpoint", gp_closed_quantity_midpoint},
+                                             {"two_part", gp_closed_quantity_two_part},
+                                             {"fractions", gp_closed_quantity_fractions},
+                                             {"green", gp_closed_quantity_green},
+                                             {"relaxation", gp_closed_quantity_relaxation},
+                                             {"active_modes", gp_spectrum_active_modes_quantity},
+                                             {"regulation", gp_closed_quantity_regulation},
+                                             {"seth_hill", gp_closed_quantity_seth_hill}};
 
 /* One assignment: refused cleanly or accepted into range. */
 static int assign_one(gp_params *p, const char *tok) {
@@ -90,11 +102,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
       FUZZ_CHECK(m.nparts == 1 || m.nparts == 2, "a model has one or two parts");
       FUZZ_CHECK(m.d >= 1 && m.d <= 3, "a model's dimension is 1, 2 or 3");
     }
-    for (size_t i = 0; i < sizeof closed_forms / sizeof closed_forms[0]; i++) {
-      const gp_quantity *q = gp_quantity_lookup(closed_forms[i]);
-      FUZZ_CHECK(q != NULL, "every closed form is in the quantity table");
-      fuzz_eval_quantity(q, &p);
-    }
+    for (size_t i = 0; i < sizeof closed_forms / sizeof closed_forms[0]; i++)
+      fuzz_eval_quantity(&closed_forms[i], &p);
   }
   free(buf);
   return 0;

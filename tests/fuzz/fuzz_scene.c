@@ -46,12 +46,12 @@ static void check_accepted(gp_scene *sc) {
     fuzz_check_error(st, "gp_model_from_params on a scene");
     return;
   }
-  static const char *const quantities[] = {"regime", "steady", "growth_rate", "fractions"};
-  for (size_t i = 0; i < sizeof quantities / sizeof quantities[0]; i++) {
-    const gp_quantity *q = gp_quantity_lookup(quantities[i]);
-    FUZZ_CHECK(q != NULL, "the quantity table has regime, steady, growth_rate, fractions");
-    fuzz_eval_quantity(q, &sc->params);
-  }
+  static const fuzz_quantity quantities[] = {{"regime", gp_closed_quantity_regime},
+                                             {"steady", gp_closed_quantity_steady},
+                                             {"growth_rate", gp_closed_quantity_growth_rate},
+                                             {"fractions", gp_closed_quantity_fractions}};
+  for (size_t i = 0; i < sizeof quantities / sizeof quantities[0]; i++)
+    fuzz_eval_quantity(&quantities[i], &sc->params);
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
