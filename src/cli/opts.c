@@ -56,7 +56,7 @@ static void wrap(FILE *f, int col, int indent, const char *text) {
     if (col > indent && col + 1 + (int)w > 100) {
       fprintf(f, "\n%*s", indent, "");
       col = indent;
-    } else if (col > indent) {
+    } else if (col > 0) {
       fputc(' ', f);
       col++;
     }
@@ -146,7 +146,7 @@ void cli_usage_line(FILE *f, const cli_cmd *c) {
     fprintf(f, " %s--%s%s%s%s", required ? "" : "[", o->name, o->kind == CLI_FLAG ? "" : " ",
             o->kind == CLI_FLAG ? "" : mv, required ? "" : "]");
     if (o->max > 1)
-      fprintf(f, " %s--%s ...%s", required ? "[" : "[", o->name, "]");
+      fprintf(f, " [--%s ...]", o->name);
   }
   fprintf(f, "\n");
 }
@@ -309,7 +309,7 @@ static int set_value(const cli_cmd *c, cli_opt *o, const char *v) {
 /* The word index an enum option holds (-1: none). */
 static int enum_value(const cli_opt *s) { return s && s->kind == CLI_ENUM && s->dst ? *(int *)s->dst : -1; }
 
-/* Does option i apply?  Else *blk is the condition that fails (its selector and mask). */
+/* Does option o apply?  Else *sel and *mask are the condition that fails (its selector and mask). */
 static int applies(cli_cmd *c, const cli_opt *o, int depth, const cli_opt **sel, unsigned *mask) {
   if (depth > 8)
     return 1;
