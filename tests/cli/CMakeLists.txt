@@ -13,3 +13,10 @@ add_test(NAME cli.json_schema COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DI
   $<TARGET_FILE:growphase_cli> ${CMAKE_SOURCE_DIR}/data/schema/growphase.schema.json)
 # netCDF-4 field output read back with xarray (Debian's python3-xarray, python3-netcdf4).
 add_test(NAME cli.netcdf_fields COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_netcdf.py $<TARGET_FILE:growphase_cli>)
+# The rule set of the option parser, command by command (tests/cli/test_table.py describes each case).
+foreach(case help repeated inapplicable dash grids)
+  add_test(NAME cli.${case} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_table.py
+           $<TARGET_FILE:growphase_cli> ${case})
+endforeach()
+add_test(NAME cli.readme_usage COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_table.py
+         $<TARGET_FILE:growphase_cli> readme ${CMAKE_SOURCE_DIR}/README.md)
