@@ -219,9 +219,11 @@ int cmd_simulate(int argc, char **argv) {
       {.name = "fields",
        .kind = CLI_OUTPUT,
        .dst = &fields,
-       .metavar = "FILE.csv|-",
+       .metavar = "FILE.nc|FILE.csv|-",
        .def = "none",
-       .help = "snapshots t, node, x, u, v, rho at every output time; with -, the summary goes to stderr"},
+       .help = "snapshots at every output time: FILE.nc as CF netCDF-4 (x, u, v, rho, lambda over time and the "
+               "material coordinate X; the parameters, scheme, tolerance and error estimate as attributes), "
+               "else CSV t, node, x, u, v, rho; with -, CSV on stdout and the summary on stderr"},
       {.name = "json", .kind = CLI_FLAG, .dst = &json, .ival = 1, .def = "off", .help = "print the summary as JSON"},
       {.name = "force",
        .kind = CLI_FLAG,
