@@ -6,7 +6,7 @@
  * Point i of COUNT (f = i/(COUNT - 1)): the endpoints exactly (point 0 is
  * FROM, point COUNT - 1 is TO), the interior
  *   linear  FROM (1 - f) + TO f
- *   log     exp(log(FROM) + (log(TO) - log(FROM)) f)
+ *   log     10^(log10(FROM) + (log10(TO) - log10(FROM)) f)  (decades exact)
  * so that two commands given the same grid evaluate at bit-identical values.
  */
 #ifndef GP_GRID_H

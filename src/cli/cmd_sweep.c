@@ -38,6 +38,7 @@
 #include "growphase/gp_closed.h"
 #include "growphase/gp_quantity.h"
 #include "growphase/gp_status.h"
+#include "ncout.h"
 #include "opts.h"
 
 static volatile sig_atomic_t stop_signal;
@@ -68,6 +69,46 @@ static void csv_text(char *dst, size_t n, const char *s) {
   dst[o] = '\0';
 }
 
+/* ---- --out FILE.nc: the sweep runs into a temporary CSV (its chunks, signals,
+ * MPI and failed rows unchanged), which is then stored as a netCDF table.  Every
+ * number in that CSV reads back to the same double (15-17 digits), so the file
+ * holds the computed values exactly. */
+
+/* Split one CSV line into fields (quotes as csv_text writes them); returns the count. */
+static int csv_split(char *line, char **field, int max) {
+  int n = 0;
+  char *p = line;
+  while (n < max) {
+    char *f = p, *w = p;
+    if (*p == '"') {
+      p++;
+      for (;;) {
+        if (*p == '"' && p[1] == '"') {
+          *w++ = '"';
+          p += 2;
+        } else if (*p == '"') {
+          p++;
+          break;
+        } else if (*p == '\0') {
+          break;
+        } else {
+          *w++ = *p++;
+        }
+      }
+    } else {
+      while (*p && *p != ',' && *p != '\n' && *p != '\r')
+        *w++ = *p++;
+    }
+    char end = *p;
+    *w = '\0';
+    field[n++] = f;
+    if (end != ',')
+      break;
+    p++;
+  }
+  return n;
+}
+
 typedef struct sweep {
   const gp_quantity *q;
   gp_params base;
@@ -77,7 +118,10 @@ typedef struct sweep {
   long total;
   char cols[GP_RESULT_MAX_OUT][GP_NAME_MAX]; /* output columns (numbers, words, bools) */
   int ncols;
+  gp_params probe; /* the first point that evaluated, with the parameters it read marked used */
 } sweep;
+
+static int csv_to_netcdf(const char *csv, const char *nc_path, const sweep *sw, const char *title);
 
 static void point_params(const sweep *sw, long i, gp_params *p, double vals[2]) {
   *p = sw->base;
@@ -327,7 +371,13 @@ int cmd_sweep(int argc, char **argv) {
        .metavar = "Q",
        .def = "required",
        .help = "the quantity evaluated at each point (`growphase eval --list`)"},
-      {.name = "out", .kind = CLI_OUTPUT, .dst = &out, .metavar = "FILE.csv|-", .def = "-", .help = "the CSV"},
+      {.name = "out",
+       .kind = CLI_OUTPUT,
+       .dst = &out,
+       .metavar = "FILE.csv|FILE.nc|-",
+       .def = "-",
+       .help = "the table: CSV (whole rows, resumable), or FILE.nc as netCDF-4 (dimension point, a variable per "
+               "column, the parameters as attributes; written whole at the end)"},
       {.name = "resume",
        .kind = CLI_FLAG,
        .dst = &resume,
@@ -463,6 +513,15 @@ int cmd_sweep(int argc, char **argv) {
   int st = GP_OK;
   if (resume && !out)
     st = gp_error(GP_EINVAL, "sweep: --resume needs --out FILE.csv");
+  const char *nc_out = NULL; /* --out FILE.nc: the CSV goes to a temporary file first */
+  char csv_tmp[4200];
+  if (!st && out && cli_nc_path(out)) {
+    if (resume)
+      st = gp_error(GP_EINVAL, "sweep: --resume needs --out FILE.csv (a netCDF file is written once, at the end)");
+    nc_out = out;
+    snprintf(csv_tmp, sizeof csv_tmp, "%s.csv.tmp.%ld", out, (long)getpid());
+    out = csv_tmp;
+  }
   gp_scene sc;
   if (!st)
     st = cli_load_scene(args.pos[0], &sc);
@@ -475,6 +534,7 @@ int cmd_sweep(int argc, char **argv) {
   cli_args_free(&args);
   if (rc)
     return rc;
+  sw.probe = sw.base; /* until a point evaluates */
   if (sw.nax == 2 && sw.ax[0].id == sw.ax[1].id)
     return cli_fail(gp_error(GP_EINVAL, "sweep: the two --vary axes name the same parameter"));
   sw.total = sw.ax[0].g.count * (sw.nax == 2 ? sw.ax[1].g.count : 1);
@@ -506,7 +566,7 @@ int cmd_sweep(int argc, char **argv) {
       continue;
     gp_result r;
     gp_result_init(&r, sw.q->name);
-    if (gp_quantity_eval(sw.q, &p, &sw.qo, &r) == GP_OK)
+    if (gp_quantity_eval(sw.q, &p, &sw.qo, &r) == GP_OK && (sw.probe = p, 1))
       for (int k = 0; k < r.nout; k++)
         if (r.out[k].kind != GP_OUT_ARRAY)
           snprintf(sw.cols[sw.ncols++], GP_NAME_MAX, "%s", r.out[k].name);
@@ -658,6 +718,20 @@ int cmd_sweep(int argc, char **argv) {
     return stop_signal ? 128 + (int)stop_signal : 0;
   if (out && close(fd) != 0)
     io_error = 1;
+  if (nc_out) { /* the table as netCDF, or nothing */
+    int nst = io_error || stop_signal ? GP_OK : csv_to_netcdf(csv_tmp, nc_out, &sw, sw.q->name);
+    unlink(csv_tmp);
+    if (nst)
+      return cli_fail(nst);
+    if (stop_signal) {
+      fprintf(stderr,
+              "growphase: interrupted by signal %d: %s was not written (a netCDF sweep is written whole "
+              "at the end; use --out FILE.csv to keep whole rows and --resume)\n",
+              (int)stop_signal, nc_out);
+      return 128 + (int)stop_signal;
+    }
+    out = nc_out;
+  }
   if (io_error == 1)
     return cli_fail(gp_error(GP_EIO, "sweep: write to %s failed: %s", out ? out : "stdout", strerror(errno)));
   if (io_error == 2)
@@ -671,4 +745,110 @@ int cmd_sweep(int argc, char **argv) {
     fprintf(stderr, "growphase: note: %ld of %ld points failed (rows with status failed name the reason)\n", failed,
             sw.total);
   return 0;
+}
+
+static int csv_to_netcdf(const char *csv, const char *nc_path, const sweep *sw, const char *title) {
+  FILE *f = fopen(csv, "r");
+  if (!f)
+    return gp_error(GP_EIO, "sweep: cannot read back %s: %s", csv, strerror(errno));
+  char *line = NULL;
+  size_t cap = 0;
+  enum { MAXC = GP_RESULT_MAX_OUT + 4 };
+  char *field[MAXC];
+  int st = GP_OK, ncols = 0;
+  char names[MAXC][GP_NAME_MAX];
+  if (getline(&line, &cap, f) < 0) {
+    st = gp_error(GP_EIO, "sweep: %s is empty", csv);
+  } else {
+    ncols = csv_split(line, field, MAXC);
+    for (int c = 0; c < ncols; c++)
+      snprintf(names[c], GP_NAME_MAX, "%s", field[c]);
+  }
+  size_t nrows = 0, rcap = 0;
+  char **cells = NULL; /* nrows x ncols copies */
+  while (!st && getline(&line, &cap, f) > 0) {
+    if (nrows == rcap) {
+      rcap = rcap ? 2 * rcap : 1024;
+      char **bigger = realloc(cells, rcap * (size_t)ncols * sizeof *cells);
+      if (!bigger) {
+        st = gp_error(GP_ENOMEM, "sweep: out of memory for the netCDF table");
+        break;
+      }
+      cells = bigger;
+    }
+    int n = csv_split(line, field, MAXC);
+    for (int c = 0; c < ncols; c++)
+      cells[nrows * (size_t)ncols + (size_t)c] = strdup(c < n ? field[c] : "");
+    nrows++;
+  }
+  free(line);
+  fclose(f);
+  cli_nc_column col[MAXC];
+  double *num[MAXC] = {0};
+  for (int c = 0; c < ncols && !st; c++) {
+    /* a column is numeric when every non-empty cell reads as a whole number; else text */
+    int numeric = strcmp(names[c], "status") != 0 && strcmp(names[c], "message") != 0;
+    for (size_t r = 0; r < nrows && numeric; r++) {
+      const char *t = cells[r * (size_t)ncols + (size_t)c];
+      char *end;
+      if (*t) {
+        (void)strtod(t, &end);
+        numeric = *end == '\0';
+      }
+    }
+    col[c].name = names[c];
+    col[c].is_text = !numeric;
+    col[c].num = NULL;
+    col[c].text = NULL;
+    if (numeric) {
+      num[c] = malloc((nrows ? nrows : 1) * sizeof *num[c]);
+      if (!num[c]) {
+        st = gp_error(GP_ENOMEM, "sweep: out of memory for the netCDF table");
+        break;
+      }
+      for (size_t r = 0; r < nrows; r++) {
+        const char *t = cells[r * (size_t)ncols + (size_t)c];
+        num[c][r] = *t ? strtod(t, NULL) : NAN;
+      }
+      col[c].num = num[c];
+    }
+  }
+  const char **text = NULL;
+  if (!st && nrows > 0) {
+    text = malloc(nrows * (size_t)ncols * sizeof *text);
+    if (!text)
+      st = gp_error(GP_ENOMEM, "sweep: out of memory for the netCDF table");
+    for (int c = 0; c < ncols && !st; c++) {
+      for (size_t r = 0; r < nrows; r++)
+        text[(size_t)c * nrows + r] = cells[r * (size_t)ncols + (size_t)c];
+      if (col[c].is_text)
+        col[c].text = text + (size_t)c * nrows;
+    }
+  }
+  if (!st) {
+    gp_params given = sw->probe; /* every parameter a point read, defaults included, but the axes */
+    for (int i = 0; i < GP_NPARAMS; i++)
+      given.used[i] = given.used[i] || sw->base.given[i];
+    for (int a = 0; a < sw->nax; a++)
+      given.used[sw->ax[a].id] = 0;
+    const gp_quantity_opts *qo = &sw->qo;
+    cli_nc_meta meta = {
+        .params = &given,
+        .scheme = (qo->given & GP_QOPT_SCHEME) ? (qo->scheme == GP_SCHEME_ACCURATE ? "accurate" : "paper") : NULL,
+        .integrator = (qo->given & GP_QOPT_INTEGRATOR) ? gp_integrator_name(qo->integrator) : NULL,
+        .tol = (qo->given & GP_QOPT_TOL) ? qo->tol : NAN,
+        .dt = (qo->given & GP_QOPT_DT) ? qo->dt : NAN,
+        .dx = NAN};
+    char t[160];
+    snprintf(t, sizeof t, "growphase sweep of %s over %s%s%s", title, gp_param_info_of(sw->ax[0].id)->name,
+             sw->nax == 2 ? " and " : "", sw->nax == 2 ? gp_param_info_of(sw->ax[1].id)->name : "");
+    st = cli_nc_write_table(nc_path, col, ncols, nrows, &meta, t);
+  }
+  for (size_t i = 0; i < nrows * (size_t)ncols; i++)
+    free(cells[i]);
+  free(cells);
+  free(text);
+  for (int c = 0; c < ncols; c++)
+    free(num[c]);
+  return st;
 }

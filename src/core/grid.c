@@ -73,7 +73,12 @@ double gp_grid_point(const gp_grid *g, long i) {
   if (i >= g->count - 1)
     return g->to;
   double f = (double)i / (double)(g->count - 1);
-  if (g->log)
-    return exp(log(g->from) + (log(g->to) - log(g->from)) * f);
+  if (g->log) {
+    /* In base 10, so that a grid between powers of ten hits the decades exactly
+     * (0.1:10:5:log gives 1 and 10^0.5, not 1.0000000000000004 as e^(ln 0.1 + ...) does):
+     * log10 of a power of ten is the exact integer, and pow(10, k) is exact for integer k. */
+    double a = log10(g->from), b = log10(g->to);
+    return pow(10.0, a + (b - a) * f);
+  }
   return g->from * (1 - f) + g->to * f;
 }

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""test_netcdf.py - `simulate --fields FILE.nc` writes a CF netCDF-4 file that xarray opens, with the
+"""test_netcdf.py - `simulate --fields FILE.nc` (and `sweep --out FILE.nc`) writes a CF netCDF-4 file that xarray opens, with the
 parameters as attributes, and whose numbers are those of the run: L(t) equals the CSV rows of the same
 run to the last digit, x and u satisfy u = x - X exactly, x at the ends gives L, and rho starts at rho0.
 A failing run leaves no file behind.
@@ -82,6 +82,42 @@ ok("refused run: no file and no temporary left", not any(n.startswith("bad.nc") 
    str(os.listdir(tmp)))
 p = run(["simulate", "sigma_b=0.5", "--t-end", "1", "--fields", os.path.join(tmp, "no", "such", "dir.nc")])
 ok("unwritable path: exit 4 with a message", p.returncode == 4 and "cannot write" in p.stderr, p.stderr.strip())
+
+# sweep --out FILE.nc: the same numbers as the CSV of the same sweep, bit for bit (the CSV's digits
+# read back exactly), a failed point as NaN with its status and message, the parameters as attributes.
+for label, args in [
+    ("sweep of a closed form", ["sweep", "S1", "--vary", "zeta=0.4:6:8", "--vary", "kappa=0.1:10:3:log", "--quantity",
+                                "steady"]),
+    ("sweep of the simulation", ["sweep", "imposed-determinate", "--vary", "sigma_b=0.2:0.6:3", "t=2", "--quantity",
+                                 "simulation", "--scheme", "accurate", "--tol", "1e-3"]),
+]:
+    nc, rows = os.path.join(tmp, "s.nc"), os.path.join(tmp, "s.csv")
+    p1, p2 = run(args + ["--out", nc]), run(args + ["--out", rows])
+    ok(label + ": exit 0 (nc, csv)", p1.returncode == 0 and p2.returncode == 0, p1.stderr.strip() + p2.stderr.strip())
+    if p1.returncode or p2.returncode:
+        continue
+    d = xr.open_dataset(nc)
+    with open(rows) as f:
+        r = list(csv.DictReader(f))
+    ok(label + ": one point per CSV row", d.sizes["point"] == len(r), "%d vs %d" % (d.sizes["point"], len(r)))
+    same = True
+    for name in r[0].keys():
+        col = d[name].values
+        for i, row in enumerate(r):
+            t = row[name]
+            if name in ("status", "message") or col.dtype == object:
+                same &= str(col[i]) == t
+            else:
+                same &= (np.isnan(col[i]) and t == "") or (t != "" and col[i] == float(t))
+    ok(label + ": every cell equals the CSV's", same)
+    ok(label + ": parameters as attributes", all(k in d.attrs for k in ("param_E", "param_L0")), str(sorted(d.attrs)))
+    if "zeta" in d:
+        ok(label + ": failed points (zeta f(rho0) >= E) are NaN with status failed",
+           bool(np.all(np.isnan(d.length_ratio.values[d.status.values == "failed"]))) and "failed" in set(d.status.values))
+    d.close()
+ok("sweep --out FILE.nc --resume is refused", run(["sweep", "S1", "--vary", "zeta=1:2:2", "--quantity", "steady", "--out",
+                                                   os.path.join(tmp, "r.nc"), "--resume"]).returncode == 2)
+ok("no temporary files left", not [n for n in os.listdir(tmp) if ".tmp." in n], str(os.listdir(tmp)))
 
 print("%d failure(s)" % failures)
 sys.exit(1 if failures else 0)
