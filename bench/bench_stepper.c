@@ -18,6 +18,7 @@
 
 #include "growphase/gp_status.h"
 #include "growphase/gp_stepper.h"
+#include "stepper/stepper_test.h" /* private: the test knob lapack (the reference path) */
 
 static double now(void) {
   struct timespec ts;
@@ -42,7 +43,7 @@ static gp_model model(const char *a, const char *b) {
 }
 
 /* Node-steps per second of the paper scheme to t = 20, the reference path
- * (opts.lapack = 1: assembly, LAPACK dptsv, separate update/check/remesh-test
+ * (test knob lapack = 1: assembly, LAPACK dptsv, separate update/check/remesh-test
  * passes, i.e. the stepper before the fused solve) and the default fused path,
  * interleaved repeat by repeat so that the machine's load hits both alike. */
 static void node_steps(const char *name, const gp_model *m, int reps) {
@@ -56,8 +57,10 @@ static void node_steps(const char *name, const gp_model *m, int reps) {
   double best[2] = {INFINITY, INFINITY}, ns[2] = {0, 0}, Lend[2] = {NAN, NAN};
   for (int r = 0; r < reps; r++)
     for (int path = 0; path < 2; path++) {
-      o.lapack = path == 0;
-      gp_stepper_init(s, m, &o);
+      gp_stepper_test_opts to;
+      gp_stepper_test_opts_init(&to);
+      to.lapack = path == 0;
+      gp_stepper_init_test(s, m, &o, &to);
       double t0 = now();
       /* node-steps counted per step with the current node count */
       double cnt = 0;

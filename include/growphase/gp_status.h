@@ -5,6 +5,14 @@
  * exits and never prints.  On failure it also records a one-line message
  * (naming the parameter and the allowed range, or the numerical fault and
  * what to change) that gp_last_error() returns.  The record is per thread.
+ *
+ * GSL: the library turns GSL's default error handler (which prints and calls
+ * abort()) off once, on the first call of a library function that uses GSL,
+ * with gsl_set_error_handler_off() under pthread_once, and never touches it
+ * again: it reads GSL's status returns instead, and the handler is one
+ * process-global pointer, so saving and restoring it per call would race
+ * between threads (sweep --jobs).  An application that uses GSL itself and
+ * wants a handler of its own should install it after its first library call.
  */
 #ifndef GP_STATUS_H
 #define GP_STATUS_H

@@ -51,6 +51,9 @@ int gp_integrator_parse(const char *name);
  * that tests can check its order conditions independently. */
 int gp_stepper_ark_tableau(const double **ae, const double **ai, const double **b, const double **bh);
 
+/* The user's inputs (outputs are in gp_stepper_state and gp_stepper_traj; the
+ * test-only knobs - fixed steps, the LAPACK reference path, explicit
+ * diffusion - are in the private src/stepper/stepper_test.h). */
 typedef struct gp_stepper_opts {
   gp_scheme scheme;
   double dt;                   /* paper: time step; default (NAN) 1e-2 tau (smallest tau of the parts) */
@@ -59,16 +62,10 @@ typedef struct gp_stepper_opts {
   double t_end;                /* end time (> 0) */
   double every;                /* output interval; default (NAN) t_end/1000 */
   double lambda_init;          /* initial uniform stretch; 1 (u = 0) is the paper's initial state */
-  int explicit_diffusion;      /* paper scheme: forward Euler for diffusion too (limit D dt/dx^2 <= 1/2) */
   int force;                   /* run even beyond the forward-Euler stability limit */
   gp_integrator integrator;    /* accurate: time integrator (default AUTO) */
-  double h_fixed;              /* accurate, ARK4 only: > 0 takes fixed steps of this size without error
-                         control (for measuring the order in time); 0 (default) adaptive */
   volatile sig_atomic_t *stop; /* if given and nonzero at an output time, gp_stepper_run stops there
                                   with GP_EINTR, keeping the rows so far (for signal handlers) */
-  int lapack;                  /* 1: assemble, then LAPACK dptsv, in separate passes (the reference path,
-                         kept for benchmarks and tests); 0 (default): the fused single-sweep
-                         LDL^T solve, which gives the same velocities to rounding (~1e-15) */
 } gp_stepper_opts;
 
 /* Defaults: paper scheme, everything else NAN/0 except lambda_init = 1. */

@@ -10,6 +10,7 @@
 #include <gsl/gsl_roots.h>
 #include <math.h>
 
+#include "core/gsl_init.h"
 #include "growphase/gp_closed.h"
 #include "growphase/gp_status.h"
 
@@ -38,10 +39,10 @@ int gp_closed_mixed(const gp_part *pl, const gp_part *pr, double s, gp_mixed *o)
   o->L_naive = a->L0 * a->E / (a->E - s);
   o->w_grow = (s - g->E) / g->Z;
   gsl_function F = {mixed_f, &ma};
+  gp_gsl_init(); /* GSL's aborting handler off, once (core/gsl_init.c) */
   gsl_root_fsolver *rs = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
   if (!rs)
     return gp_error(GP_ENOMEM, "mixed: no memory for the root finder");
-  gsl_error_handler_t *old = gsl_set_error_handler_off();
   double lo = 0.0, hi = o->L_naive;
   int st = gsl_root_fsolver_set(rs, &F, lo, hi), it = 0;
   double root = NAN;
@@ -54,7 +55,6 @@ int gp_closed_mixed(const gp_part *pl, const gp_part *pr, double s, gp_mixed *o)
       break;
   }
   gsl_root_fsolver_free(rs);
-  gsl_set_error_handler(old);
   if (st != GSL_SUCCESS || !isfinite(root))
     return gp_error(GP_ENOCONV, "mixed: the root finder did not converge (bracket [0, %.6g])", o->L_naive);
   o->L_stop = root;

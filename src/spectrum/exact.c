@@ -29,6 +29,7 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "core/gsl_init.h"
 #include "growphase/gp_spectrum.h"
 #include "growphase/gp_status.h"
 #include "spectrum/spectrum_impl.h"
@@ -83,10 +84,10 @@ static int exact_two_part(const gp_model *m, const double lam[2], int K, gp_spec
   }
   if (count)
     *count = (int)floor(phase(hi, &t) / M_PI);
+  gp_gsl_init(); /* GSL's aborting handler off, once (core/gsl_init.c) */
   gsl_root_fsolver *sv = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
   if (!sv)
     return gp_error(GP_ENOMEM, "spectrum exact: no memory for the root solver");
-  gsl_error_handler_t *old = gsl_set_error_handler_off();
   int st = GP_OK;
   double lo = 0;
   for (int n = 1; n <= K && !st; n++) {
@@ -120,7 +121,6 @@ static int exact_two_part(const gp_model *m, const double lam[2], int K, gp_spec
     out[n - 1].resolved = 1;
     lo = r;
   }
-  gsl_set_error_handler(old);
   gsl_root_fsolver_free(sv);
   return st;
 }
@@ -380,7 +380,7 @@ static int exact_neumann(const gp_model *m, const double lam[2], int K, gp_spect
   if (!st)
     st = gp_spectrum_solve_dense(s, Kx, est, &ne);
   gp_spectrum_system_free(s);
-  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  gp_gsl_init(); /* GSL's aborting handler off, once (core/gsl_init.c) */
   int nr = 0;
   for (int j = 0; j < ne && !st; j++) {
     if (est[j].im < 0) /* conjugate of the previous root */
@@ -407,7 +407,6 @@ static int exact_neumann(const gp_model *m, const double lam[2], int K, gp_spect
     if (cimag(mu) != 0 && nr < Kx)
       root[nr] = root[nr - 1], root[nr].im = -root[nr].im, nr++;
   }
-  gsl_set_error_handler(old);
   if (!st) {
     gp_spectrum_sort(root, nr);
     /* Distinct roots (two estimates may converge to one root). */

@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/gsl_init.h"
 #include "growphase/gp_spectrum.h"
 #include "growphase/gp_status.h"
 #include "spectrum/spectrum_impl.h"
@@ -260,6 +261,7 @@ int gp_spectrum_track(const gp_params *p, int id, const double *values, int n, c
   double *pv = malloc(2 * (size_t)K * dim * sizeof *pv); /* previous vectors: re then im */
   double *score = malloc((size_t)K * dim * sizeof *score);
   int *used = malloc((size_t)dim * sizeof *used), *done = malloc((size_t)K * sizeof *done);
+  gp_gsl_init(); /* GSL's aborting handler off, once (core/gsl_init.c) */
   gsl_root_fsolver *sv = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
   eigs e2;
   memset(&e2, 0, sizeof e2);
@@ -268,7 +270,6 @@ int gp_spectrum_track(const gp_params *p, int id, const double *values, int n, c
     goto out;
   }
   r->K = K;
-  gsl_error_handler_t *old = gsl_set_error_handler_off();
   for (int i = 0; i < n && !st; i++) {
     if ((st = solve_at(p, id, values[i], o, &e)))
       break;
@@ -346,7 +347,6 @@ int gp_spectrum_track(const gp_params *p, int id, const double *values, int n, c
           r->ev[r->nevents++] = ev;
       }
   }
-  gsl_set_error_handler(old);
 out:
   if (st)
     gp_track_result_free(r);

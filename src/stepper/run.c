@@ -76,8 +76,8 @@ static double now(void) {
 }
 
 /* One run at the options' dx (and dt); rows into tr (emptied first). */
-static int run_once(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj *tr, gp_stepper_snapshot_fn snap,
-                    void *ud) {
+static int run_once(const gp_model *m, const gp_stepper_opts *o, const gp_stepper_test_opts *to, gp_stepper_traj *tr,
+                    gp_stepper_snapshot_fn snap, void *ud) {
   long cap;
   int st = gp_stepper_nodes_needed(m, o, &cap);
   if (st)
@@ -88,7 +88,7 @@ static int run_once(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj
   tr->n = 0;
   tr->failed = 0;
   tr->message[0] = '\0';
-  st = gp_stepper_init(s, m, o);
+  st = gp_stepper_init_test(s, m, o, to);
   if (st) {
     gp_stepper_free(s);
     return st;
@@ -109,7 +109,7 @@ static int run_once(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj
    * rows would be off by ~sqrt(tol) (3.6e-5 at tol 1e-6 on imposed-determinate);
    * ark4's steps grow as tol^(1/4), which keeps the cubic at the level of tol. */
   const int dense =
-      !snap && ro->scheme == GP_SCHEME_ACCURATE && ro->integrator == GP_INTEGRATOR_ARK4 && ro->h_fixed == 0;
+      !snap && ro->scheme == GP_SCHEME_ACCURATE && ro->integrator == GP_INTEGRATOR_ARK4 && !(to && to->h_fixed > 0);
   for (long k = 1; k <= nout && !st; k++) {
     double tk = k == nout ? ro->t_end : (double)k * ro->every;
     int st2;
@@ -156,11 +156,16 @@ static int run_once(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj
 
 int gp_stepper_run(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj *tr, gp_stepper_snapshot_fn snap,
                    void *ud) {
+  return gp_stepper_run_test(m, o, NULL, tr, snap, ud);
+}
+
+int gp_stepper_run_test(const gp_model *m, const gp_stepper_opts *o, const gp_stepper_test_opts *to,
+                        gp_stepper_traj *tr, gp_stepper_snapshot_fn snap, void *ud) {
   double t0 = now();
   gp_stepper_traj_free(tr);
   int st;
   if (o->scheme == GP_SCHEME_PAPER) {
-    st = run_once(m, o, tr, snap, ud);
+    st = run_once(m, o, to, tr, snap, ud);
     tr->levels = 1;
     tr->seconds = now() - t0;
     return st;
@@ -183,7 +188,7 @@ int gp_stepper_run(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj 
   gp_stepper_traj prev, prev2;
   gp_stepper_traj_init(&prev);
   gp_stepper_traj_init(&prev2);
-  st = run_once(m, &lo, &prev, NULL, NULL);
+  st = run_once(m, &lo, to, &prev, NULL, NULL);
   tr->levels = 1;
   long steps = prev.steps, rem = prev.remeshes, rhs = prev.rhs_evals, rej = prev.rejected, ret = prev.retaken;
   double d0 = NAN;
@@ -194,7 +199,7 @@ int gp_stepper_run(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj 
       break;
     }
     gp_stepper_traj_free(tr);
-    st = run_once(m, &lo, tr, snap, ud);
+    st = run_once(m, &lo, to, tr, snap, ud);
     tr->levels = level + 1;
     steps += tr->steps;
     rej += tr->rejected;

@@ -17,6 +17,7 @@
 #include "growphase/gp_spectrum.h"
 #include "growphase/gp_status.h"
 #include "growphase/gp_stepper.h"
+#include "stepper/stepper_test.h" /* private: the test-only knobs */
 
 static int fails = 0;
 
@@ -471,7 +472,7 @@ static void t_properties(void) {
 }
 
 /* The fused single-sweep solve (default) against the LAPACK dptsv reference
- * path (opts.lapack = 1): the same discrete scheme, so the same L(t) to rounding,
+ * path (test knob lapack = 1): the same discrete scheme, so the same L(t) to rounding,
  * for one part, two parts (the part boundary inside the sweep) and the active model. */
 static void t_paths(void) {
   const char *two[] = {"E_l=1",     "E_r=1.25",  "eta_l=1.5", "gamma_l=1.5", "eta_r=1",
@@ -489,9 +490,13 @@ static void t_paths(void) {
         o.tol = 1e-4;
         o.t_end = 10;
         o.every = 1;
-        o.lapack = path;
+        gp_stepper_test_opts to;
+        gp_stepper_test_opts_init(&to);
+        to.lapack = path;
         gp_stepper_traj tr;
-        run(&m, &o, &tr);
+        gp_stepper_traj_init(&tr);
+        if (gp_stepper_run_test(&m, &o, &to, &tr, NULL, NULL))
+          printf("note: run status: %s\n", gp_last_error());
         L[sc][path] = tr.L[tr.n - 1];
         gp_stepper_traj_free(&tr);
       }
@@ -542,11 +547,13 @@ static void t_stability(void) {
   for (int k = 0; k < 2; k++) {
     gp_stepper_opts_init(&o);
     o.t_end = 2;
-    o.explicit_diffusion = 1;
+    gp_stepper_test_opts to;
+    gp_stepper_test_opts_init(&to);
+    to.explicit_diffusion = 1;
     o.force = 1;
     double h = sqrt(ma.D * 0.01 / nu[k]); /* initial element: dx/1.5 */
     o.dx = 1.5 * h * (1 + 1e-12);
-    gp_stepper_init(s, &ma, &o);
+    gp_stepper_init_test(s, &ma, &o, &to);
     st = gp_stepper_advance(s, 2.0);
     char what[120];
     snprintf(what, sizeof what, "explicit diffusion at D dt/dx^2 = %.1f %s", nu[k],
@@ -627,7 +634,9 @@ static double ark_L(const gp_model *m, double dx, double T, gp_integrator integ,
   gp_stepper_opts_init(&o);
   o.scheme = GP_SCHEME_ACCURATE;
   o.integrator = integ;
-  o.h_fixed = h;
+  gp_stepper_test_opts to;
+  gp_stepper_test_opts_init(&to);
+  to.h_fixed = h;
   o.tol = tol;
   o.dx = dx;
   o.t_end = T;
@@ -636,7 +645,7 @@ static double ark_L(const gp_model *m, double dx, double T, gp_integrator integ,
   gp_stepper *s = gp_stepper_alloc((int)cap);
   gp_stepper_state st;
   st.L = NAN;
-  if (gp_stepper_init(s, m, &o) || gp_stepper_advance(s, T) || gp_stepper_get(s, &st))
+  if (gp_stepper_init_test(s, m, &o, &to) || gp_stepper_advance(s, T) || gp_stepper_get(s, &st))
     printf("note: ark_L failed: %s\n", gp_last_error());
   *steps = st.steps;
   *remeshes = st.remeshes;

@@ -1,0 +1,344 @@
+/*
+ * kernels.c - the time-stepper's velocity and diffusion kernels (the method
+ * is described in stepper.c): nodal density and regulation, the SPD
+ * tridiagonal velocity system solved by one fused assemble-and-eliminate
+ * sweep (LDL^T with the pivots from the leading principal minors,
+ * minor_pivot) or by the LAPACK dptsv reference path (test knob lapack), the
+ * rates of the cell contents, and the backward-Euler diffusion solve.
+ */
+#include <lapack.h>
+#include <math.h>
+
+#include "growphase/gp_status.h"
+#include "stepper/stepper_impl.h"
+
+/* f(rho) = rho (rho_hat - rho)/(rho^2 + rho_s^2) with one division where rho^2
+ * cannot overflow (rho, rho_s below 1e150), else gp_regulation's scaled form. */
+static inline double regulation(double r, double rho_hat, double rs2) {
+  if (r < 1e150 && rs2 < 1e300)
+    return r * (rho_hat - r) / (r * r + rs2);
+  double f;
+  gp_regulation(r, rho_hat, sqrt(rs2), &f, NULL);
+  return f;
+}
+
+/* Density and f at the nodes from the cell contents c and positions x. */
+int gp_stp_nodal_density(gp_stepper *s, const double *x, const double *c) {
+  int n = s->n;
+  const double rho_hat = s->m.rho_hat, rs2 = s->m.rho_s * s->m.rho_s;
+  gp_stp_dual_lengths(n, x, s->M);
+  for (int i = 0; i < n; i++) {
+    double r = c[i] / s->M[i];
+    if (s->dirichlet && (i == 0 || i == n - 1))
+      r = s->rho_bc;
+    if (!isfinite(r))
+      return s->fault = 2;
+    if (r < 0)
+      return s->fault = 3;
+    s->rho[i] = r;
+    s->fn[i] = regulation(r, rho_hat, rs2);
+  }
+  return 0;
+}
+
+/* Velocity of the configuration (x, c) into v: one SPD tridiagonal solve,
+ * assembled in one pass and solved by LAPACK dptsv (the reference path,
+ * test knob lapack = 1; solve_velocity_fused below is the default).
+ * Returns 0, or a fault code (1 lambda <= 0, 2 not finite, 3 rho < 0, 4 LAPACK). */
+static int solve_velocity_lapack(gp_stepper *s, const double *x, const double *c, double *v) {
+  int n = s->n;
+  s->fault = 0;
+  if (s->active) {
+    int f = gp_stp_nodal_density(s, x, c);
+    if (f)
+      return f;
+  }
+  double *d = s->d, *e = s->e, *b = v;
+  const double zeta = s->m.zeta;
+  d[0] = 0.0;
+  b[0] = -s->sb;
+  for (int k = 0; k < n - 1; k++) {
+    const gp_part *p = &s->m.part[k < s->nel_l ? 0 : 1];
+    double h = s->X[k + 1] - s->X[k];
+    double dxe = x[k + 1] - x[k];
+    if (!(dxe > 0))
+      return s->fault = isfinite(dxe) ? 1 : 2;
+    double a = p->eta / dxe;          /* eta/(lambda h) */
+    double mm = p->gamma * dxe / 6.0; /* gamma lambda h / 6 */
+    double se = p->E * (dxe - h) / dxe;
+    if (s->active)
+      se -= zeta * 0.5 * (s->fn[k] + s->fn[k + 1]);
+    d[k] += a + 2.0 * mm;
+    d[k + 1] = a + 2.0 * mm;
+    e[k] = mm - a;
+    b[k] += se;
+    b[k + 1] = -se;
+  }
+  b[n - 1] += s->sb;
+  int nn = n, nrhs = 1, info = 0;
+  LAPACK_dptsv(&nn, &nrhs, d, e, b, &nn, &info);
+  s->rhs_evals++;
+  if (info != 0)
+    return s->fault = 4;
+  if (!isfinite(b[0]) || !isfinite(b[n - 1]))
+    return s->fault = 2;
+  return 0;
+}
+
+/* One pivot of LDL^T for an SPD tridiagonal matrix from its leading principal
+ * minors, P_k = d_k P_{k-1} - e_{k-1}^2 P_{k-2}: sets *invD = 1/D_k =
+ * P_{k-1}/P_k and shifts (*Pm1, *Pm2) = (P_k, P_{k-1}), rescaled by exact
+ * powers of two to stay in range.  The recurrence carried from row to row is a
+ * multiply and an fma; the division is off it (Thomas' D_k = d_k - e^2/D_{k-1}
+ * has it on it).  The rounding is that of LDL^T: each D_k is the same
+ * difference, scaled by P_{k-1}.  Returns 0, 4 if the pivot is not positive
+ * (as dptsv's info > 0), 2 if it is not finite. */
+static inline int minor_pivot(double d, double e, double *Pm1, double *Pm2, double *invD) {
+  double P = d * *Pm1 - (e * e) * *Pm2, p1 = *Pm1;
+  if (!(P > 0))
+    return isfinite(P) ? 4 : 2;
+  *invD = p1 / P;
+  if (P > 0x1p600 || P < 0x1p-600) {
+    const double sc = P > 1.0 ? 0x1p-600 : 0x1p600;
+    P *= sc;
+    p1 *= sc;
+  }
+  *Pm2 = p1;
+  *Pm1 = P;
+  return 0;
+}
+
+/* The same system solved in one sweep: each element is assembled as the
+ * forward elimination of the LDL^T factorisation (Thomas algorithm for an SPD
+ * tridiagonal matrix, Golub & Van Loan 4.3.6; no pivoting needed) reaches it,
+ * and the back substitution writes v.  When `vold` is given the positions are
+ * those one forward-Euler step on, xn_i = x_i + dt vold_i, written into `xn`
+ * as the sweep goes (the paper scheme's position update fused with its next
+ * solve), and the largest element is left in s->dxmax for the remeshing test.
+ * Memory traffic: one pass forward, one back, over arrays in cache; one
+ * division per element (1/dxe) and one per node (1/D).  Returns 0 or a fault
+ * code as solve_velocity (4: a pivot D_i <= 0, as dptsv's info > 0). */
+int gp_stp_solve_velocity_fused(gp_stepper *s, const double *x, const double *vold, double dt, double *xn, double *v) {
+  const int n = s->n;
+  s->fault = 0;
+  double *restrict lf = s->lf, *restrict zf = s->zf;
+  const double *restrict X = s->X;
+  const double zeta = s->m.zeta, sb = s->sb;
+  const double *fn = s->fn;
+  const int active = s->active;
+  double dxmax = 0.0;
+  /* row 0 before its element: d = 0, b = -sb; no coupling to the left.  The
+   * pivots from the leading principal minors (minor_pivot, P_{-1} = 1,
+   * P_{-2} = 0), so the sweep is not bound by a division's latency per node. */
+  double dk = 0.0, bk = -sb, lk = 0.0, zprev = 0.0, eprev = 0.0;
+  double Pm1 = 1.0, Pm2 = 0.0; /* P_{k-1}, P_{k-2} */
+  double xl = vold ? x[0] + dt * vold[0] : x[0];
+  if (vold)
+    xn[0] = xl;
+  int k0 = 0;
+  for (int p = 0; p < s->m.nparts; p++) {
+    const int k1 = p == 0 ? s->nel_l : n - 1;
+    const double eta = s->m.part[p].eta, gam6 = s->m.part[p].gamma / 6.0, E = s->m.part[p].E;
+    for (int k = k0; k < k1; k++) {
+      double xr = vold ? x[k + 1] + dt * vold[k + 1] : x[k + 1];
+      if (vold)
+        xn[k + 1] = xr;
+      const double dxe = xr - xl;
+      if (!(dxe > 0))
+        return s->fault = isfinite(dxe) ? 1 : 2;
+      dxmax = dxe > dxmax ? dxe : dxmax;
+      const double inv = 1.0 / dxe;
+      const double a = eta * inv;                  /* eta/(lambda h) */
+      const double mm = gam6 * dxe;                /* gamma lambda h / 6 */
+      double se = E - E * (X[k + 1] - X[k]) * inv; /* E (1 - 1/lambda) */
+      if (active)
+        se -= zeta * 0.5 * (fn[k] + fn[k + 1]);
+      const double diag = a + 2.0 * mm, off = mm - a;
+      /* finish row k: eliminate its coupling to row k-1 */
+      dk += diag;
+      bk += se;
+      double invD;
+      const int f = minor_pivot(dk, eprev, &Pm1, &Pm2, &invD);
+      if (f)
+        return s->fault = f;
+      const double z = bk - lk * zprev;
+      zf[k] = z * invD;
+      lk = off * invD; /* l_{k+1} */
+      lf[k + 1] = lk;
+      zprev = z;
+      eprev = off;
+      /* start row k+1 with this element's share */
+      dk = diag;
+      bk = -se;
+      xl = xr;
+    }
+    k0 = k1;
+  }
+  /* last row */
+  bk += sb;
+  {
+    double invD;
+    const int f = minor_pivot(dk, eprev, &Pm1, &Pm2, &invD);
+    if (f)
+      return s->fault = f;
+    v[n - 1] = (bk - lk * zprev) * invD;
+  }
+  for (int i = n - 2; i >= 0; i--)
+    v[i] = zf[i] - lf[i + 1] * v[i + 1];
+  s->rhs_evals++;
+  s->dxmax = dxmax;
+  if (!isfinite(v[0]) || !isfinite(v[n - 1]))
+    return s->fault = 2;
+  return 0;
+}
+
+/* Velocity of (x, c): nodal density and f (active), then the solve. */
+int gp_stp_solve_velocity(gp_stepper *s, const double *x, const double *c, double *v) {
+  if (s->tst.lapack)
+    return solve_velocity_lapack(s, x, c, v);
+  s->fault = 0;
+  if (s->active) {
+    int f = gp_stp_nodal_density(s, x, c);
+    if (f)
+      return f;
+  }
+  return gp_stp_solve_velocity_fused(s, x, NULL, 0.0, NULL, v);
+}
+
+const char *gp_stp_fault_text(int f) {
+  switch (f) {
+  case 1:
+    return "an element inverted (lambda <= 0)";
+  case 2:
+    return "a value became NaN or infinite";
+  case 3:
+    return "the density became negative";
+  case 4:
+    return "the velocity system was not positive definite (LAPACK dptsv info != 0)";
+  }
+  return "unknown fault";
+}
+
+/* Rate of the cell contents: turnover (and, when `with_diff`, diffusion) at (x, c)
+ * with velocity v and the nodal density already computed. */
+void gp_stp_density_rate(gp_stepper *s, const double *x, const double *c, const double *v, double *dc, int with_diff) {
+  int n = s->n;
+  const double kap = s->m.kappa, r0 = s->m.rho0, D = s->m.D;
+  for (int i = 0; i < n; i++)
+    dc[i] = kap * c[i] * (1.0 - s->rho[i] / r0);
+  if (with_diff && D > 0) {
+    for (int k = 0; k < n - 1; k++) {
+      double F = D * (s->rho[k + 1] - s->rho[k]) / (x[k + 1] - x[k]);
+      dc[k] += F;
+      dc[k + 1] -= F;
+    }
+  }
+  if (s->dirichlet) { /* keep c = rho_bc M at the end nodes */
+    dc[0] = s->rho_bc * 0.5 * (v[1] - v[0]);
+    dc[n - 1] = s->rho_bc * 0.5 * (v[n - 1] - v[n - 2]);
+  }
+}
+
+/* Solve the SPD tridiagonal system (diagonal d[0..m-1], off-diagonal e[0..m-2])
+ * for the right side b in place, by LDL^T with the pivots from the leading
+ * principal minors (minor_pivot, as solve_velocity_fused).  w: scratch of length m.  Returns 0, or 4 if a
+ * pivot is not positive (as dptsv's info > 0), 2 if not finite. */
+static int spd_tridiag_solve(int m, const double *d, const double *e, double *b, double *w) {
+  double Pm1 = 1.0, Pm2 = 0.0, ep = 0.0, l = 0.0, zp = 0.0;
+  for (int k = 0; k < m; k++) {
+    double invD;
+    const int f = minor_pivot(d[k], ep, &Pm1, &Pm2, &invD);
+    if (f)
+      return f;
+    const double z = b[k] - l * zp;
+    zp = z;
+    b[k] = z * invD; /* z_k / D_k */
+    if (k < m - 1) {
+      ep = e[k];
+      l = ep * invD; /* l_{k+1} */
+      w[k + 1] = l;
+    }
+  }
+  for (int k = m - 2; k >= 0; k--)
+    b[k] -= w[k + 1] * b[k + 1];
+  return 0;
+}
+
+/* Backward-Euler diffusion on the mesh x: given contents cs (after turnover),
+ * solve M rho + dt K rho = cs for rho (end nodes fixed if Dirichlet), set c = M rho. */
+int gp_stp_implicit_diffusion(gp_stepper *s, const double *x, double *c, double dt) {
+  int n = s->n;
+  const double D = s->m.D;
+  gp_stp_dual_lengths(n, x, s->M);
+  if (!(D > 0)) {
+    return 0;
+  }
+  int lo = s->dirichlet ? 1 : 0, hi = s->dirichlet ? n - 2 : n - 1; /* unknown range */
+  int m = hi - lo + 1;
+  double *d = s->d, *e = s->e, *b = s->w1;
+  const double dtD = dt * D;
+  /* one division per element: its conductance dt D/dx serves both of its nodes */
+  double gl = lo > 0 ? dtD / (x[lo] - x[lo - 1]) : 0.0;
+  for (int i = lo; i <= hi; i++) {
+    double gr = i < n - 1 ? dtD / (x[i + 1] - x[i]) : 0.0;
+    d[i - lo] = s->M[i] + gl + gr;
+    if (i < hi)
+      e[i - lo] = -gr;
+    b[i - lo] = c[i];
+    gl = gr;
+  }
+  if (s->dirichlet) {
+    b[0] += dt * D / (x[1] - x[0]) * s->rho_bc;
+    b[m - 1] += dt * D / (x[n - 1] - x[n - 2]) * s->rho_bc;
+  }
+  if (s->tst.lapack) {
+    int nrhs = 1, info = 0;
+    LAPACK_dptsv(&m, &nrhs, d, e, b, &m, &info);
+    if (info != 0)
+      return s->fault = 4;
+  } else {
+    int f = spd_tridiag_solve(m, d, e, b, s->lf);
+    if (f)
+      return s->fault = f;
+  }
+  for (int i = lo; i <= hi; i++)
+    c[i] = s->M[i] * b[i - lo];
+  if (s->dirichlet) {
+    c[0] = s->rho_bc * s->M[0];
+    c[n - 1] = s->rho_bc * s->M[n - 1];
+  }
+  return 0;
+}
+
+int gp_stp_check_state(gp_stepper *s, const double *x, const double *c) {
+  for (int k = 0; k < s->n - 1; k++) {
+    double dxe = x[k + 1] - x[k];
+    if (!(dxe > 0))
+      return isfinite(dxe) ? 1 : 2;
+  }
+  if (s->active)
+    for (int i = 0; i < s->n; i++) {
+      if (!isfinite(c[i]))
+        return 2;
+      if (c[i] < 0)
+        return 3;
+    }
+  return 0;
+}
+
+
+/* Diffusion rate -K(x) rho of the nodal density in s->rho (0 at Dirichlet ends). */
+void gp_stp_diffusion_rate(gp_stepper *s, const double *x, double *dc) {
+  int n = s->n;
+  const double D = s->m.D;
+  for (int i = 0; i < n; i++)
+    dc[i] = 0.0;
+  if (D > 0)
+    for (int k = 0; k < n - 1; k++) {
+      double F = D * (s->rho[k + 1] - s->rho[k]) / (x[k + 1] - x[k]);
+      dc[k] += F;
+      dc[k + 1] -= F;
+    }
+  if (s->dirichlet)
+    dc[0] = dc[n - 1] = 0.0;
+}
