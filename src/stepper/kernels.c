@@ -326,7 +326,6 @@ int gp_stp_check_state(gp_stepper *s, const double *x, const double *c) {
   return 0;
 }
 
-
 /* Diffusion rate -K(x) rho of the nodal density in s->rho (0 at Dirichlet ends). */
 void gp_stp_diffusion_rate(gp_stepper *s, const double *x, double *dc) {
   int n = s->n;

@@ -18,7 +18,6 @@ void gp_stp_dual_lengths(int n, const double *x, double *M) {
   M[n - 1] = 0.5 * (x[n - 1] - x[n - 2]);
 }
 
-
 /* Uniform mesh of [x0, x1] with `ne` elements written at nodes off..off+ne. */
 void gp_stp_uniform(double *x, int off, int ne, double x0, double x1) {
   for (int k = 0; k <= ne; k++)

@@ -229,7 +229,6 @@ static int ark_advance_to(gp_stepper *s, double tgt, double t_stop, int dense) {
   return GP_OK;
 }
 
-
 /* With dense output the caller reads the current state's velocity: it is the
  * next step's first stage when that has been computed. */
 static int ark_advance(gp_stepper *s, double tgt, double t_stop, int dense) {

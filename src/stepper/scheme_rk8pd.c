@@ -121,7 +121,8 @@ static int accurate_advance_to(gp_stepper *s, double tgt, double t_stop, int den
     ode_unpack(s);
     int f = gp_stp_check_state(s, s->x, s->c);
     if (f)
-      return gp_error(GP_EUNSTABLE, "the accurate scheme's state became invalid at t = %.9g: %s", s->t, gp_stp_fault_text(f));
+      return gp_error(GP_EUNSTABLE, "the accurate scheme's state became invalid at t = %.9g: %s", s->t,
+                      gp_stp_fault_text(f));
     s->vvalid = 0;
     if (dense) {
       f = gp_stp_solve_velocity(s, s->x, s->c, s->v);
@@ -143,7 +144,6 @@ static int accurate_advance_to(gp_stepper *s, double tgt, double t_stop, int den
   }
   return GP_OK;
 }
-
 
 static long rk8pd_pending_rejected(const gp_stepper *s) { return s->ge ? (long)s->ge->failed_steps : 0; }
 

@@ -22,7 +22,7 @@ void gp_stepper_test_opts_init(gp_stepper_test_opts *t);
 
 /* gp_stepper_init and gp_stepper_run with test knobs (t == NULL: the defaults). */
 int gp_stepper_init_test(gp_stepper *s, const gp_model *m, const gp_stepper_opts *o, const gp_stepper_test_opts *t);
-int gp_stepper_run_test(const gp_model *m, const gp_stepper_opts *o, const gp_stepper_test_opts *t,
-                        gp_stepper_traj *tr, gp_stepper_snapshot_fn snap, void *user_data);
+int gp_stepper_run_test(const gp_model *m, const gp_stepper_opts *o, const gp_stepper_test_opts *t, gp_stepper_traj *tr,
+                        gp_stepper_snapshot_fn snap, void *user_data);
 
 #endif

@@ -4,7 +4,11 @@
  * GSL's process-global error handler is set once by the library and never
  * restored (src/core/gsl_init.c; before, mixed.c, exact.c and track.c saved
  * and restored it around each call and stepper.c switched it off: a data race
- * by construction, which the sanitizer builds can see).
+ * by construction).  The race itself cannot be shown deterministically (nor by
+ * ThreadSanitizer: the handler is written inside uninstrumented libgsl); what
+ * is checked is that the handler is off after the first GSL-using call and
+ * unchanged by the threads (the old save/restore fails the first check), and
+ * that concurrent results equal the serial ones.
  *
  * Work per thread: the mixed-regime closed form (Brent, gsl_root) on 50
  * tissues, the exact spectrum of a two-part imposed model (Brent) and of S1
@@ -90,7 +94,7 @@ static void *work(void *arg) {
     fail(j, gp_closed_mixed(&g, &a, s, &mx), "closed mixed");
     put(j, mx.L_stop), put(j, mx.L_naive), put(j, mx.V), put(j, mx.w_grow);
   }
-  const char *two[] = {"E_l=1",     "E_r=1.25",  "eta_l=1.5", "gamma_l=1.5", "eta_r=1",
+  const char *two[] = {"E_l=1",     "E_r=1.25",    "eta_l=1.5", "gamma_l=1.5", "eta_r=1",
                        "gamma_r=1", "sigma_b=0.5", "L_l0=10",   "L_r0=20",     NULL};
   const char *s1[] = {"zeta=2", "kappa=1", "rho_bc=neumann", NULL}; /* neumann: the exact Newton/Brent path */
   const char *const *models[2] = {two, s1};
@@ -131,6 +135,18 @@ int main(void) {
   int fails = 0;
   /* the library has not touched GSL's handler yet (NULL: GSL's default) */
   gsl_error_handler_t *h0 = gsl_set_error_handler(NULL);
+  /* one GSL-using call (the closed form): the handler is off after it and
+   * stays off (the old save/restore put GSL's aborting default back here) */
+  gp_part l = part(1, 1, 1, 15), r = part(3, 1, 1, 15);
+  gp_mixed mx;
+  int st0 = gp_closed_mixed(&l, &r, 2, &mx);
+  gsl_error_handler_t *hm = gsl_set_error_handler(NULL);
+  gsl_set_error_handler(hm);
+  if (st0 || hm == NULL) {
+    printf("FAIL after gp_closed_mixed (status %d) GSL's handler is %p (want the library's 'off', not NULL)\n", st0,
+           (void *)hm);
+    fails++;
+  }
   job serial, par[2];
   work(&serial);
   if (serial.status || serial.n != NOUT) {
@@ -140,8 +156,9 @@ int main(void) {
   /* after the first use, the library's handler is off (a non-NULL no-op handler) */
   gsl_error_handler_t *h1 = gsl_set_error_handler(NULL);
   gsl_set_error_handler(h1);
-  if (h0 != NULL || h1 == NULL) {
-    printf("FAIL GSL's handler: before the library %p (want NULL), after %p (want the library's 'off')\n",
+  if (h0 != NULL || h1 != hm) {
+    printf("FAIL GSL's handler: before the library %p (want NULL), after %p (want the same 'off' as after the first "
+           "call)\n",
            (void *)h0, (void *)h1);
     fails++;
   }
@@ -173,7 +190,7 @@ int main(void) {
     printf("FAIL GSL's handler changed under the threads (%p, was %p)\n", (void *)h2, (void *)h1);
     fails++;
   }
-  printf("%d values per thread (mixed, exact x2, track, rk8pd, ark4); S1 (neumann) L(2): rk8pd %.15g, ark4 %.15g; %s\n", NOUT,
-         serial.out[NOUT - 2], serial.out[NOUT - 1], fails ? "FAILED" : "threads equal serial");
+  printf("%d values per thread (mixed, exact x2, track, rk8pd, ark4); S1 (neumann) L(2): rk8pd %.15g, ark4 %.15g; %s\n",
+         NOUT, serial.out[NOUT - 2], serial.out[NOUT - 1], fails ? "FAILED" : "threads equal serial");
   return fails ? 1 : 0;
 }
