@@ -9,11 +9,17 @@
  *     schemes (S1: the accurate scheme with ark4 and rk8pd), against the
  *     Chebyshev-DOP853 references 14.9809793554871 and 15.0888168247836
  *     (tests/stepper/reference_eulerian.py).
- * Usage: bench_stepper [repeats]
+ *  3. work-precision of the accurate scheme's two ARK4(3)6L[2]SA integrators side
+ *     by side, the hand-written ark4 and SUNDIALS ARKODE's ARKStep (arkode),
+ *     on S1 and two-part-moduli to t = 20, S2 to t = 5 and sigma_b=3 eta=4 to
+ *     t = 20, runs alternated, CPU seconds (medians); errors of L(t_end)
+ *     against ark4 at tol 1e-6 (both converge to it: the same discretisation).
+ * Usage: bench_stepper [repeats] [arkode]   ("arkode": section 3 only)
  */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 #include "growphase/gp_status.h"
@@ -141,15 +147,96 @@ static void time_to_accuracy(const char *name, const gp_model *m, double ref, in
     }
 }
 
+static double cpu_now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* One accurate-scheme run: L(T), CPU seconds, steps; NAN on failure. */
+static double acc_run(const gp_model *m, gp_integrator integ, double tol, double T, double *sec, long *steps) {
+  gp_stepper_opts o;
+  gp_stepper_opts_init(&o);
+  o.scheme = GP_SCHEME_ACCURATE;
+  o.integrator = integ;
+  o.tol = tol;
+  o.t_end = T;
+  o.every = T / 20;
+  gp_stepper_traj tr;
+  gp_stepper_traj_init(&tr);
+  double t0 = cpu_now();
+  int st = gp_stepper_run(m, &o, &tr, NULL, NULL);
+  *sec = cpu_now() - t0;
+  *steps = tr.steps;
+  double L = st || !tr.n ? NAN : tr.L[tr.n - 1];
+  if (st)
+    printf("  (%s tol %g failed: %s)\n", gp_integrator_name(integ), tol, gp_last_error());
+  gp_stepper_traj_free(&tr);
+  return L;
+}
+
+static void arkode_vs_ark4(int reps) {
+  struct {
+    const char *name, *a[12];
+    double T;
+  } sc[] = {
+      {"S1", {"zeta=2", "kappa=1", NULL}, 20},
+      {"S2 (t = 5)", {"zeta=10", "kappa=1", NULL}, 5},
+      {"two-part-moduli",
+       {"sigma_b=2", "E_l=1", "eta_l=1.5", "gamma_l=1.5", "L_l0=15", "E_r=1.25", "eta_r=1", "gamma_r=1", "L_r0=15",
+        NULL},
+       20},
+      {"sigma_b=3 eta=4", {"sigma_b=3", "eta=4", NULL}, 20},
+  };
+  const double tols[] = {1e-2, 1e-3, 1e-4};
+  if (reps > 5)
+    reps = 5;
+  printf("\nwork-precision, hand-written ark4 vs ARKODE ARKStep (same tableau), CPU s medians of %d, L(T) error vs "
+         "ark4 at tol 1e-6\n",
+         reps);
+  printf("%-17s %-7s %-12s %-10s %-7s %-12s %-10s %-7s %s\n", "scene", "tol", "ark4 err", "ark4 s", "steps",
+         "arkode err", "arkode s", "steps", "arkode/ark4 time");
+  for (size_t k = 0; k < sizeof sc / sizeof sc[0]; k++) {
+    gp_params p;
+    gp_params_init(&p);
+    for (int i = 0; sc[k].a[i]; i++)
+      gp_params_assign(&p, sc[k].a[i]);
+    gp_model m;
+    gp_model_from_params(&p, &m, 1, 0);
+    double sec;
+    long steps;
+    double ref = acc_run(&m, GP_INTEGRATOR_ARK4, 1e-6, sc[k].T, &sec, &steps);
+    for (size_t q = 0; q < sizeof tols / sizeof tols[0]; q++) {
+      double t[2][5], L[2] = {NAN, NAN};
+      long ns[2] = {0, 0};
+      for (int r = 0; r < reps; r++)
+        for (int w = 0; w < 2; w++)
+          L[w] = acc_run(&m, w ? GP_INTEGRATOR_ARKODE : GP_INTEGRATOR_ARK4, tols[q], sc[k].T, &t[w][r], &ns[w]);
+      double med[2];
+      for (int w = 0; w < 2; w++) {
+        qsort(t[w], (size_t)reps, sizeof(double), cmp_double);
+        med[w] = reps % 2 ? t[w][reps / 2] : 0.5 * (t[w][reps / 2 - 1] + t[w][reps / 2]);
+      }
+      printf("%-17s %-7g %-12.3g %-10.4f %-7ld %-12.3g %-10.4f %-7ld %.2f\n", sc[k].name, tols[q], fabs(L[0] - ref),
+             med[0], ns[0], fabs(L[1] - ref), med[1], ns[1], med[1] / med[0]);
+    }
+  }
+}
+
 int main(int argc, char **argv) {
   int reps = argc > 1 ? atoi(argv[1]) : 11;
   if (reps < 1)
     reps = 1;
+  if (argc > 2 && strcmp(argv[2], "arkode") == 0) {
+    arkode_vs_ark4(reps);
+    return 0;
+  }
   gp_model det = model("sigma_b=0.5", NULL), s1 = model("zeta=2", "kappa=1");
   node_steps("imposed-determinate", &det, reps);
   node_steps("S1 (density)", &s1, reps);
 
   time_to_accuracy("imposed-determinate", &det, 14.9809793554871, 0);
   time_to_accuracy("S1 (density, D = 0.1)", &s1, 15.0888168247836, 1);
+  arkode_vs_ark4(reps);
   return 0;
 }

@@ -39,11 +39,14 @@ typedef enum gp_scheme {
 typedef enum gp_integrator {
   GP_INTEGRATOR_AUTO = 0, /* ARK4 */
   GP_INTEGRATOR_RK8PD,    /* explicit Dormand-Prince 8(5,3), gsl_odeiv2_step_rk8pd */
-  GP_INTEGRATOR_ARK4      /* additive Runge-Kutta ARK4(3)6L[2]SA (Kennedy & Carpenter 2003):
+  GP_INTEGRATOR_ARK4,     /* additive Runge-Kutta ARK4(3)6L[2]SA (Kennedy & Carpenter 2003):
                              diffusion implicit (ESDIRK, one SPD tridiagonal solve per stage),
                              motion and turnover explicit; embedded third-order error estimate */
+  GP_INTEGRATOR_ARKODE    /* the same tableau on SUNDIALS ARKODE's ARKStep (its step control, root
+                             finding for the remeshing instant, ARKStepResize); optional at build
+                             time: gp_stepper_init refuses it with GP_EINVAL when absent */
 } gp_integrator;
-/* "auto", "rk8pd", "ark4"; gp_integrator_parse returns -1 for an unknown name. */
+/* "auto", "rk8pd", "ark4", "arkode"; gp_integrator_parse returns -1 for an unknown name. */
 const char *gp_integrator_name(gp_integrator i);
 int gp_integrator_parse(const char *name);
 /* The ARK4 tableau (row-major s x s explicit and implicit matrices, the weights

@@ -24,7 +24,7 @@
 
 static const char usage_text[] =
     "simulate [SCENE] [name=value ...] [--t-end T] [--scheme paper|accurate] [--dt DT] [--dx DX] [--tol TOL] "
-    "[--integrator auto|rk8pd|ark4] [--every DT_OUT] [--out FILE.csv|-] [--fields FILE.csv] [--json] [--force]";
+    "[--integrator auto|rk8pd|ark4|arkode] [--every DT_OUT] [--out FILE.csv|-] [--fields FILE.csv] [--json] [--force]";
 
 typedef struct fields_writer {
   cli_atomic a;
@@ -202,7 +202,7 @@ int cmd_simulate(int argc, char **argv) {
       const char *nm = argv[++i];
       int k = gp_integrator_parse(nm);
       if (k < 0)
-        return cli_usage_error("simulate: --integrator %s: one of auto, rk8pd, ark4", nm);
+        return cli_usage_error("simulate: --integrator %s: one of auto, rk8pd, ark4, arkode", nm);
       o.integrator = (gp_integrator)k;
     } else if (strcmp(a, "--out") == 0 && more)
       out = argv[++i];
@@ -407,10 +407,13 @@ int cmd_simulate(int argc, char **argv) {
   e |= gp_result_num(&r, "seconds", tr.seconds);
   r.seconds = tr.seconds;
   snprintf(r.method, sizeof r.method, "%s",
-           accurate ? (tr.integrator == GP_INTEGRATOR_ARK4
-                           ? "time-stepper, accurate (ark4: IMEX, diffusion implicit; P1 material mesh halved to tol)"
-                           : "time-stepper, accurate (rk8pd; P1 material mesh halved to tol)")
-                    : "time-stepper, paper (forward Euler, P1 material mesh, implicit diffusion)");
+           accurate
+               ? (tr.integrator == GP_INTEGRATOR_ARK4
+                      ? "time-stepper, accurate (ark4: IMEX, diffusion implicit; P1 material mesh halved to tol)"
+                  : tr.integrator == GP_INTEGRATOR_ARKODE
+                      ? "time-stepper, accurate (arkode: ARKStep IMEX ARK4(3)6L[2]SA; P1 material mesh halved to tol)"
+                      : "time-stepper, accurate (rk8pd; P1 material mesh halved to tol)")
+               : "time-stepper, paper (forward Euler, P1 material mesh, implicit diffusion)");
   snprintf(r.assumptions, sizeof r.assumptions,
            "1-D, initial u = 0, rho = rho0; regime read from the run up to t_end (see relaxation window)");
   gp_stepper_traj_free(&tr);

@@ -341,3 +341,37 @@ void gp_stp_diffusion_rate(gp_stepper *s, const double *x, double *dc) {
   if (s->dirichlet)
     dc[0] = dc[n - 1] = 0.0;
 }
+
+/* Newton correction of an implicit diffusion stage (the ARKODE integrator's
+ * linear solver): with the diffusion rate fi_c = -K(x) rho and rho = c/M(x)
+ * (interior nodes; at Dirichlet ends rho = rho_bc does not depend on c and
+ * fi_c = 0), the c-block of the Newton matrix is I - g dfi_c/dc =
+ * I + g K M^{-1}.  Solves it for bc in place: with dc = M drho,
+ * (M + g K) drho = bc on the unknown nodes, bc = M drho there (the ends keep bc).  The same SPD
+ * tridiagonal system as gp_stp_implicit_diffusion. */
+int gp_stp_diffusion_newton(gp_stepper *s, const double *x, double g, double *bc) {
+  const int n = s->n;
+  const double D = s->m.D;
+  if (!(D > 0))
+    return 0;
+  gp_stp_dual_lengths(n, x, s->M);
+  int lo = s->dirichlet ? 1 : 0, hi = s->dirichlet ? n - 2 : n - 1;
+  int m = hi - lo + 1;
+  double *d = s->d, *e = s->e, *b = s->w1;
+  const double gD = g * D;
+  double gl = lo > 0 ? gD / (x[lo] - x[lo - 1]) : 0.0;
+  for (int i = lo; i <= hi; i++) {
+    double gr = i < n - 1 ? gD / (x[i + 1] - x[i]) : 0.0;
+    d[i - lo] = s->M[i] + gl + gr;
+    if (i < hi)
+      e[i - lo] = -gr;
+    b[i - lo] = bc[i];
+    gl = gr;
+  }
+  int f = spd_tridiag_solve(m, d, e, b, s->lf);
+  if (f)
+    return s->fault = f;
+  for (int i = lo; i <= hi; i++)
+    bc[i] = s->M[i] * b[i - lo];
+  return 0;
+}

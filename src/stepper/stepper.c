@@ -125,12 +125,14 @@ const char *gp_integrator_name(gp_integrator i) {
     return "rk8pd";
   case GP_INTEGRATOR_ARK4:
     return "ark4";
+  case GP_INTEGRATOR_ARKODE:
+    return "arkode";
   }
   return "unknown";
 }
 
 int gp_integrator_parse(const char *name) {
-  for (int i = GP_INTEGRATOR_AUTO; i <= GP_INTEGRATOR_ARK4; i++)
+  for (int i = GP_INTEGRATOR_AUTO; i <= GP_INTEGRATOR_ARKODE; i++)
     if (name && strcmp(name, gp_integrator_name((gp_integrator)i)) == 0)
       return i;
   return -1;
@@ -238,7 +240,14 @@ int gp_stepper_nodes_needed(const gp_model *m, const gp_stepper_opts *o, long *n
 static const gp_stepper_type *type_of(const gp_stepper_opts *o) {
   if (o->scheme == GP_SCHEME_PAPER)
     return &gp_stepper_type_paper;
-  return o->integrator == GP_INTEGRATOR_ARK4 ? &gp_stepper_type_ark4 : &gp_stepper_type_rk8pd;
+  switch (o->integrator) {
+  case GP_INTEGRATOR_RK8PD:
+    return &gp_stepper_type_rk8pd;
+  case GP_INTEGRATOR_ARKODE:
+    return &gp_stepper_type_arkode;
+  default:
+    return &gp_stepper_type_ark4;
+  }
 }
 
 int gp_stepper_init_test(gp_stepper *s, const gp_model *m, const gp_stepper_opts *o, const gp_stepper_test_opts *t) {
@@ -271,8 +280,8 @@ int gp_stepper_init_test(gp_stepper *s, const gp_model *m, const gp_stepper_opts
     op->every = op->t_end / 1000.0;
   if (!(op->every > 0))
     return gp_error(GP_EINVAL, "--every %g must be > 0", op->every);
-  if (op->integrator < GP_INTEGRATOR_AUTO || op->integrator > GP_INTEGRATOR_ARK4)
-    return gp_error(GP_EINVAL, "integrator %d: one of auto, rk8pd, ark4", (int)op->integrator);
+  if (op->integrator < GP_INTEGRATOR_AUTO || op->integrator > GP_INTEGRATOR_ARKODE)
+    return gp_error(GP_EINVAL, "integrator %d: one of auto, rk8pd, ark4, arkode", (int)op->integrator);
   /* ark4 by default: implicit diffusion, and dense output (its rows need no
    * step to end on them); rk8pd is kept as the independent check and for
    * few outputs at tight tolerances (bench_stepper: 3-15x slower than ark4 on

@@ -11,6 +11,7 @@
  *   scheme_paper.c   the paper's forward Euler (diffusion backward Euler);
  *   scheme_ark4.c    the accurate scheme's ARK4(3)6L[2]SA IMEX integrator;
  *   scheme_rk8pd.c   the accurate scheme's GSL rk8pd integrator;
+ *   scheme_arkode.c  the accurate scheme's SUNDIALS ARKODE integrator (optional);
  *   run.c            whole runs and the mesh-halving error control.
  * Each scheme is a gp_stepper_type (in the manner of GSL's gsl_odeiv2_step_type):
  * a const table of its name and functions, which the driver calls.
@@ -42,6 +43,9 @@ typedef struct gp_stepper_type {
 } gp_stepper_type;
 
 extern const gp_stepper_type gp_stepper_type_paper, gp_stepper_type_ark4, gp_stepper_type_rk8pd;
+/* SUNDIALS ARKODE's ARKStep (scheme_arkode.c); its name is "unavailable" without GP_HAVE_ARKODE */
+extern const gp_stepper_type gp_stepper_type_arkode;
+extern const int gp_stepper_have_arkode;
 
 struct gp_stepper {
   int cap;   /* node capacity */
@@ -84,6 +88,7 @@ struct gp_stepper {
   /* dense output: the last accepted step's two ends, at the left end, interface, right end */
   double hm_t0, hm_t1, hm_x0[3], hm_v0[3], hm_x1[3], hm_v1[3];
   int hm_valid;
+  void *ak;  /* accurate, ARKODE: the integrator's state (scheme_arkode.c) */
   int fault; /* last rhs fault: 0 none, 1 lambda <= 0, 2 not finite, 3 rho < 0 */
 };
 
@@ -129,6 +134,8 @@ void gp_stp_density_rate(gp_stepper *s, const double *x, const double *c, const 
 void gp_stp_diffusion_rate(gp_stepper *s, const double *x, double *dc);
 /* Backward-Euler diffusion on the mesh x over dt: c <- M rho with (M + dt K) rho = c. */
 int gp_stp_implicit_diffusion(gp_stepper *s, const double *x, double *c, double dt);
+/* Newton correction of an implicit diffusion stage: bc <- (I + g K M^{-1})^{-1} bc on the c-block. */
+int gp_stp_diffusion_newton(gp_stepper *s, const double *x, double g, double *bc);
 /* 0 if the mesh is monotone and the contents finite and >= 0, else a fault. */
 int gp_stp_check_state(gp_stepper *s, const double *x, const double *c);
 

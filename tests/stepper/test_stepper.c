@@ -838,6 +838,103 @@ static void t_ark(void) {
   }
 }
 
+/* The ARKODE integrator (SUNDIALS ARKStep, the same ARK4(3)6L[2]SA tableau)
+ * against an independent integrator, rk8pd:
+ * (1) on one fixed mesh to t = 1 (dx = 1: no remeshing), both at tol 1e-7
+ *     (per-step absolute tolerance 1e-10 per component): the same
+ *     semi-discrete system, so L(1) and dL/dt(1) agree to the time-integration
+ *     error only; bound 1e-6 (tens of steps of local errors ~1e-10, arkode's
+ *     in the RMS norm, so up to sqrt(nodes) larger per component);
+ *     imposed one and two parts (explicit only), S1 with Dirichlet and
+ *     Neumann density ends and with D = 0 (IMEX: the diffusion implicit by
+ *     ARKODE's Newton iteration on our tridiagonal solve; D = 0 explicit only);
+ * (2) whole accurate-scheme runs at tol 1e-3 to t = 10 with ARKODE's root
+ *     finding at the remeshing and ARKStepResize: both meet tol against the
+ *     exact L(t), so they agree to 2 tol at every row. */
+static void t_arkode(void) {
+  gp_model probe = model(DET);
+  gp_stepper_opts o;
+  gp_stepper_opts_init(&o);
+  o.scheme = GP_SCHEME_ACCURATE;
+  o.integrator = GP_INTEGRATOR_ARKODE;
+  o.t_end = 1;
+  gp_stepper *s = gp_stepper_alloc(1000);
+  int st = gp_stepper_init(s, &probe, &o);
+  if (st == GP_OK)
+    st = gp_stepper_advance(s, 0.5);
+  gp_stepper_free(s);
+  if (st == GP_EINVAL && strstr(gp_last_error(), "without SUNDIALS")) {
+    check_true("arkode unavailable in this build: refused with a message naming SUNDIALS", 1);
+    return;
+  }
+  check_true("arkode runs (built with SUNDIALS ARKODE)", st == GP_OK);
+  const char *two[] = {"E_l=1",     "E_r=1.25",  "eta_l=1.5", "gamma_l=1.5", "eta_r=1",
+                       "gamma_r=1", "sigma_b=2", "L_l0=10",   "L_r0=20",     NULL};
+  const char *two05[] = {"E_l=1",     "E_r=1.25",    "eta_l=1.5", "gamma_l=1.5", "eta_r=1",
+                         "gamma_r=1", "sigma_b=0.5", "L_l0=10",   "L_r0=20",     NULL}; /* slow: no remeshing */
+  const char *neu[] = {"zeta=2", "kappa=1", "rho_bc=neumann", NULL};
+  const char *d0[] = {"zeta=2", "kappa=1", "D=0", NULL};
+  const char *const *models[5] = {DET, two05, S1, neu, d0};
+  const char *names[5] = {"imposed-determinate", "two-part", "S1", "S1 neumann", "S1 D = 0"};
+  for (int k = 0; k < 5; k++) {
+    gp_model m = model(models[k]);
+    double L[2], V[2];
+    long steps[2] = {0, 0}, rem[2] = {0, 0};
+    for (int w = 0; w < 2; w++) {
+      gp_stepper_opts_init(&o);
+      o.scheme = GP_SCHEME_ACCURATE;
+      o.integrator = w ? GP_INTEGRATOR_ARKODE : GP_INTEGRATOR_RK8PD;
+      o.tol = 1e-7;
+      o.dx = 1.0;
+      o.t_end = 1;
+      long cap;
+      gp_stepper_nodes_needed(&m, &o, &cap);
+      s = gp_stepper_alloc((int)cap);
+      gp_stepper_state ss;
+      ss.L = ss.dLdt = NAN;
+      if (gp_stepper_init(s, &m, &o) || gp_stepper_advance(s, 1.0) || gp_stepper_get(s, &ss))
+        printf("note: %s: %s\n", names[k], gp_last_error());
+      L[w] = ss.L;
+      V[w] = ss.dLdt;
+      steps[w] = ss.steps;
+      rem[w] = ss.remeshes;
+      gp_stepper_free(s);
+    }
+    char what[200];
+    snprintf(what, sizeof what, "%s fixed mesh L(1): arkode (%ld steps) vs rk8pd (%ld steps), no remeshing (%ld, %ld)",
+             names[k], steps[1], steps[0], rem[1], rem[0]);
+    check(what, L[1], L[0], 1e-6);
+    check_true("  ... neither remeshed (a fixed semi-discrete system)", rem[0] == 0 && rem[1] == 0);
+    snprintf(what, sizeof what, "%s fixed mesh dL/dt(1): arkode vs rk8pd", names[k]);
+    check(what, V[1], V[0], 1e-6);
+  }
+  const char *const *runs[3] = {DET, two, S1};
+  for (int k = 0; k < 3; k++) {
+    gp_model m = model(runs[k]);
+    gp_stepper_traj tr[2];
+    for (int w = 0; w < 2; w++) {
+      gp_stepper_opts_init(&o);
+      o.scheme = GP_SCHEME_ACCURATE;
+      o.integrator = w ? GP_INTEGRATOR_ARKODE : GP_INTEGRATOR_RK8PD;
+      o.tol = 1e-3;
+      o.t_end = 10;
+      o.every = 0.5;
+      run(&m, &o, &tr[w]);
+    }
+    double dmax = tr[0].n == tr[1].n && tr[0].n > 0 ? 0 : INFINITY;
+    for (size_t i = 0; i < tr[0].n && i < tr[1].n; i++)
+      dmax = fmax(dmax, fabs(tr[1].L[i] - tr[0].L[i]));
+    char what[200];
+    snprintf(what, sizeof what,
+             "%s whole run tol 1e-3: max |L_arkode - L_rk8pd| over %zu rows (arkode: %ld remeshes, %d levels)",
+             names[k], tr[1].n, tr[1].remeshes, tr[1].levels);
+    check(what, dmax, 0.0, 2e-3);
+    check_true("  ... arkode remeshed (root finding and ARKStepResize exercised)", tr[1].remeshes > 0);
+    gp_stepper_traj_free(&tr[0]);
+    gp_stepper_traj_free(&tr[1]);
+  }
+}
+
 int main(int argc, char **argv) {
   static const struct {
     const char *name;
@@ -845,7 +942,8 @@ int main(int argc, char **argv) {
   } groups[] = {{"reference", t_reference}, {"relaxation", t_relaxation}, {"growth", t_growth},
                 {"two_part", t_two_part},   {"mixed", t_mixed},           {"active", t_active},
                 {"order", t_order},         {"properties", t_properties}, {"stability", t_stability},
-                {"moduli", t_moduli},       {"paths", t_paths},           {"ark", t_ark}};
+                {"moduli", t_moduli},       {"paths", t_paths},           {"ark", t_ark},
+                {"arkode", t_arkode}};
   int ran = 0;
   for (size_t g = 0; g < sizeof groups / sizeof groups[0]; g++)
     if (argc < 2 || strcmp(argv[1], groups[g].name) == 0) {
