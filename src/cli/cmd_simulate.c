@@ -137,7 +137,7 @@ static int num_or_null(gp_result *r, const char *name, double v) {
 }
 
 static const char *const scheme_words[] = {"paper", "accurate", NULL};
-static const char *const integrator_words[] = {"auto", "rk8pd", "ark4", NULL};
+static const char *const integrator_words[] = {"auto", "rk8pd", "ark4", "arkode", NULL};
 
 int cmd_simulate(int argc, char **argv) {
   gp_stepper_opts o;
@@ -485,10 +485,13 @@ int cmd_simulate(int argc, char **argv) {
   e |= gp_result_num(&r, "seconds", tr.seconds);
   r.seconds = tr.seconds;
   snprintf(r.method, sizeof r.method, "%s",
-           accurate ? (tr.integrator == GP_INTEGRATOR_ARK4
-                           ? "time-stepper, accurate (ark4: IMEX, diffusion implicit; P1 material mesh halved to tol)"
-                           : "time-stepper, accurate (rk8pd; P1 material mesh halved to tol)")
-                    : "time-stepper, paper (forward Euler, P1 material mesh, implicit diffusion)");
+           accurate
+               ? (tr.integrator == GP_INTEGRATOR_ARK4
+                      ? "time-stepper, accurate (ark4: IMEX, diffusion implicit; P1 material mesh halved to tol)"
+                  : tr.integrator == GP_INTEGRATOR_ARKODE
+                      ? "time-stepper, accurate (arkode: ARKStep IMEX ARK4(3)6L[2]SA; P1 material mesh halved to tol)"
+                      : "time-stepper, accurate (rk8pd; P1 material mesh halved to tol)")
+               : "time-stepper, paper (forward Euler, P1 material mesh, implicit diffusion)");
   snprintf(r.assumptions, sizeof r.assumptions,
            "1-D, initial u = 0, rho = rho0; regime read from the run up to t_end (see relaxation window)");
   gp_stepper_traj_free(&tr);

@@ -340,7 +340,7 @@ static int mpi_chunk(const sweep *sw, long c0, long c1, int rank, int nranks, ch
 static const char *const solver_words[] = {"auto", "dense", "arpack", "exact", NULL};
 static const char *const family_words[] = {"cosine", "poly", NULL};
 static const char *const scheme_words[] = {"paper", "accurate", NULL};
-static const char *const integrator_words[] = {"auto", "rk8pd", "ark4", NULL};
+static const char *const integrator_words[] = {"auto", "rk8pd", "ark4", "arkode", NULL};
 
 int cmd_sweep(int argc, char **argv) {
   const char *out = "-";
