@@ -30,7 +30,10 @@
 #ifndef GP_SCENE_H
 #define GP_SCENE_H
 
+#include "growphase/gp_model.h"
 #include "growphase/gp_params.h"
+#include "growphase/gp_result.h"
+#include "growphase/gp_stepper.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -133,6 +136,60 @@ void gp_answer_opts_init(gp_answer_opts *o);
 /* Answer every question of sc; *n answers.  Returns GP_OK unless the scene
  * itself is invalid (each answer carries its own status). */
 int gp_scene_answer(const gp_scene *sc, const gp_answer_opts *o, gp_answer *out, int *n);
+
+/* ---- what a trajectory should do (src/scene/expect.c) --------------------
+ * The references of gp_stepper_classify for model m: L* and whether it exists
+ * (phase rule) and is stable, the slowest decay rate mu_1 (closed form S3,
+ * the exact 2x2 modes of the active model, or the spectrum), the growing
+ * branch's asymptote of dL/dt.  Unknowns are NAN / -1 (rho_bc = zero with
+ * D > 0: nothing is known).  A failing spectrum leaves mu_1 unknown. */
+int gp_trajectory_expect(const gp_model *m, gp_stepper_expect *ex);
+
+/* ---- validating another solver's trajectory (src/scene/validate.c) -------
+ * Claims about a trajectory L(t) of scene sc (rows t, L, dL/dt, and L_l, L_r
+ * for two parts), each with its verdict: HOLDS or FAILS only with evidence
+ * (FAILS: the difference exceeds the tolerance by more than the error of
+ * what it is compared with), CANNOT_TELL with the reason when the data
+ * cannot judge it (a tail not yet exponential, not yet linear), INFO for
+ * figures shown beside.  Claims and tolerances:
+ *   trajectory L(t)     max |L - L_gp|/L_gp against growphase's accurate
+ *                       time-stepper (tol 1e-5 of the largest L) at the
+ *                       file's times; tol 2e-3 (a first-order scheme at the
+ *                       paper's dt, dx is ~1e-3 off)
+ *   steady size L*      the file's tail extrapolated (L_end + (dL/dt)_end/rate,
+ *                       with the fitted rate and with the model's mu_1; their
+ *                       difference is the extrapolation's error) against the
+ *                       closed form; tol 1e-2
+ *   approach rate       the tail's fitted rate against mu_1, only from the
+ *                       linear regime; tol 10%
+ *   growth rate         (dL/dt)_end against 2(s - E)/Z tanh(L/2 ell) (one
+ *                       imposed part) or growphase's trajectory; tol 2e-2
+ *   fraction L_l/L      at t_end against growphase's trajectory; tol 2e-3
+ *   asymptotic fraction the closed form S6 (info: the drift towards it is slow) */
+typedef struct gp_check {
+  char name[32];
+  gp_verdict verdict;
+  double expected, observed;
+  double difference; /* (observed - expected)/|expected| (NAN if none) */
+  double tolerance;  /* on |difference| */
+  double error;      /* the estimated error of the comparison itself (relative, NAN if none) */
+  char reason[192];  /* how each side was obtained, or why it cannot be told */
+} gp_check;
+
+#define GP_VALIDATE_MAX_CHECKS 8
+typedef struct gp_validation {
+  int n;
+  gp_check check[GP_VALIDATE_MAX_CHECKS];
+  gp_verdict verdict; /* FAILS if one fails; else CANNOT_TELL if one cannot be told; else HOLDS */
+  int fails, untold;
+  size_t rows;
+  double t_first, t_last;
+  double seconds; /* growphase's own run */
+} gp_validation;
+/* Judge trajectory obs (at least 3 rows, t increasing) against scene sc.
+ * GP_EINVAL if sc has two parts and obs lacks L_l, L_r (NAN); the statuses of
+ * growphase's own run otherwise. */
+int gp_validate_trajectory(const gp_scene *sc, const gp_stepper_traj *obs, gp_validation *v);
 
 #ifdef __cplusplus
 }

@@ -148,7 +148,24 @@ typedef int (*gp_stepper_snapshot_fn)(gp_stepper *s, double t, void *user_data);
 int gp_stepper_run(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj *tr, gp_stepper_snapshot_fn snap,
                    void *user_data);
 
-/* ---- classifying a trajectory ------------------------------------------- */
+/* ---- classifying a trajectory -------------------------------------------
+ * A verdict rests on evidence, and the evidence is in the summary:
+ *   REST        the deviation from L* stays within the trajectory's own error
+ *               estimate over its last tenth (accurate scheme), or ln|dL/dt|
+ *               has a linear tail whose rate agrees with the slowest decay
+ *               rate mu_1 of the linearisation and the distance to L* agrees
+ *               with (dL/dt)/mu_1;
+ *   GROWS       dL/dt has settled at its closed-form asymptote, or has settled
+ *               (not falling) with L beyond 3 times any steady size;
+ *   OSCILLATES  dL/dt changes sign at least 3 times: period, and whether the
+ *               swings of L grow, decay or have settled;
+ *   UNDECIDED   otherwise, with the reason and an estimate of the t_end that
+ *               would decide (NAN where none can be given).
+ * The references (L*, mu_1, the asymptote) come from the model: gp_stepper_expect,
+ * filled by gp_trajectory_expect (gp_scene.h).  gp_stepper_analyse without
+ * them classifies from the trajectory alone, more cautiously (REST only when
+ * the remaining change (dL/dt)/rate is below 1e-4 L; GROWS only when dL/dt
+ * has settled, is not falling and L > 3 L(0)). */
 typedef enum gp_outcome {
   GP_OUTCOME_REST = 0, /* "comes to rest" */
   GP_OUTCOME_GROWS,    /* "grows without bound" */
@@ -156,22 +173,75 @@ typedef enum gp_outcome {
   GP_OUTCOME_UNDECIDED /* "undecided by t_end" */
 } gp_outcome;
 const char *gp_outcome_name(gp_outcome o);
+/* "rest", "grows", "oscillates", "undecided": one word, for JSON and CSV. */
+const char *gp_outcome_word(gp_outcome o);
+
+/* The rule a verdict rests on. */
+typedef enum gp_evidence {
+  GP_EVIDENCE_NONE = 0,       /* undecided */
+  GP_EVIDENCE_WITHIN_ERROR,   /* REST: |L - L*| within the trajectory's error estimate */
+  GP_EVIDENCE_TAIL_RATE,      /* REST: exponential tail at the rate mu_1, pointing at L* */
+  GP_EVIDENCE_TAIL_ALONE,     /* REST without references: remaining change < 1e-4 L */
+  GP_EVIDENCE_ASYMPTOTE,      /* GROWS: dL/dt settled at its asymptote */
+  GP_EVIDENCE_BEYOND_STEADY,  /* GROWS: dL/dt settled, L beyond 3 times any steady size */
+  GP_EVIDENCE_SETTLED_RISING, /* GROWS without references: dL/dt settled, not falling, L > 3 L(0) */
+  GP_EVIDENCE_SIGN_CHANGES    /* OSCILLATES: >= 3 sign changes of dL/dt */
+} gp_evidence;
+/* "none", "within_error_estimate", "tail_rate", ... */
+const char *gp_evidence_name(gp_evidence e);
+
+/* Trend of an oscillation's swings (ln of the swing fitted against time). */
+typedef enum gp_amplitude {
+  GP_AMPLITUDE_UNKNOWN = 0, /* fewer than 3 swings */
+  GP_AMPLITUDE_GROWS,       /* more than 5% a period */
+  GP_AMPLITUDE_DECAYS,      /* less than -5% a period */
+  GP_AMPLITUDE_SETTLED      /* within 5% a period */
+} gp_amplitude;
+/* "unknown", "grows", "decays", "settled". */
+const char *gp_amplitude_name(gp_amplitude a);
+
+/* What the model says a trajectory should do (NAN / -1 where unknown). */
+typedef struct gp_stepper_expect {
+  int steady_exists;       /* 1 a uniform steady state exists, 0 none (phase rule), -1 unknown */
+  int steady_stable;       /* 1 linearly stable, 0 unstable, -1 unknown */
+  double L_star;           /* its total length */
+  double mu1;              /* slowest decay rate (> 0) of the linearisation about it */
+  double growth_asymptote; /* limit of dL/dt on the growing branch (> 0) */
+  char mu1_source[96];     /* "closed form (S3)", "2x2 closed form, odd modes", "spectrum (dense, N = 64)" */
+} gp_stepper_expect;
+/* Everything unknown. */
+void gp_stepper_expect_init(gp_stepper_expect *e);
 
 typedef struct gp_stepper_summary {
   gp_outcome regime;
-  double L_final, dLdt_final;
-  double relaxation_rate; /* fitted decay rate of |dL/dt| (REST), else NAN */
+  gp_evidence evidence;
+  char reason[256]; /* the verdict and the numbers it rests on, in words */
+  double t_final, L_final, dLdt_final;
+  double L_err; /* the trajectory's own error estimate of L over its tail (accurate: max(tol, L_err)); NAN if none */
+  /* references used (copied from gp_stepper_expect; NAN if none) */
+  double L_star, mu1, growth_asymptote;
+  double deviation;       /* L_final - L_star */
+  double relaxation_rate; /* fitted decay rate of |dL/dt| (REST, or a decaying tail), else NAN */
   double relaxation_window[2];
   int relaxation_linear;     /* 1 if the window is the linear regime (|dL/dt| <= 1e-4 of its largest)
                                 or the rates of its two halves agree to 3%; 0 otherwise (the rate may
                                 then be biased high by the nonlinear approach: S1 at t = 200, 12%) */
+  double rate_ratio;         /* relaxation_rate / mu1 */
+  double L_extrapolated;     /* L_final + dLdt_final / relaxation_rate (the tail's limit), NAN if no tail */
+  double tail_change;        /* (dL/dt(end) - dL/dt(70% of rows))/|dL/dt(end)|: 0 when settled */
   double growth_rate;        /* dL/dt at the end (GROWS), else NAN */
   double growth_exponent;    /* fitted p of L - L0 ~ t^p over the second half (GROWS/UNDECIDED), else NAN */
   double oscillation_period; /* from the zero crossings of dL/dt, NAN if fewer than 3 */
-  int oscillation_decays;    /* -1 unknown, 0 no, 1 yes */
+  int oscillation_decays;    /* -1 unknown, 0 no, 1 yes (amplitude == DECAYS) */
+  gp_amplitude amplitude;    /* trend of the swings */
+  double amplitude_rate;     /* fitted d ln(swing)/dt, NAN if fewer than 3 swings */
   int crossings;             /* sign changes of dL/dt */
+  double t_end_needed;       /* UNDECIDED: an estimate of the t_end that would decide, NAN if none */
 } gp_stepper_summary;
+/* Classify from the trajectory alone (see above). */
 int gp_stepper_analyse(const gp_stepper_traj *tr, gp_stepper_summary *sum);
+/* Classify against the model's references `ex` (NULL: as gp_stepper_analyse). */
+int gp_stepper_classify(const gp_stepper_traj *tr, const gp_stepper_expect *ex, gp_stepper_summary *sum);
 
 #ifdef __cplusplus
 }

@@ -4,22 +4,9 @@
  * Checks someone else's solver against what growphase predicts for a scene.
  * The trajectory is a CSV with a header naming at least `t` and `L` (and
  * `L_l`, `L_r` for two parts; `dLdt` is optional, else finite differences).
- * Claims, each with its expected value, the observed one, the difference and
- * a stated tolerance:
- *   trajectory    max_t |L_obs - L_gp|/L_gp against growphase's accurate
- *                 time-stepper (tol 1e-6 L0) at the file's times;    tol 2e-3
- *                 (a first-order scheme at the paper's dt, dx is ~1e-3 off)
- *   steady size   L* extrapolated from the exponential tail of the file
- *                 (L_end + (dL/dt)_end/rate) against the closed form;  tol 1e-2
- *   approach rate the tail's fitted rate against mu_1 (closed form S3 or the
- *                 spectrum);      tol 10% (the nonlinear approach is faster)
- *   growth rate   (dL/dt)_end against 2(s - E)/Z tanh(L/2 ell) (imposed, one
- *                 part) or growphase's trajectory at t_end;        tol 2e-2
- *   (steady size and approach rate are "cannot tell", not failures, when the
- *   file ends before its approach is exponential)
- *   fractions     L_l/L at t_end against growphase's trajectory;  tol 2e-3,
- *                 and the asymptotic closed form (informational: the drift
- *                 towards it is slow)
+ * The claims, their tolerances and verdicts are computed in the library
+ * (gp_validate_trajectory, src/scene/validate.c; listed in gp_scene.h); this
+ * file reads the CSV and renders the result.
  * Exit status 0 when every claim holds, 1 when one does not, 2 for bad input.
  */
 #include <cjson/cJSON.h>
@@ -31,16 +18,9 @@
 #include "cli.h"
 #include "growphase/gp_closed.h"
 #include "growphase/gp_model.h"
-#include "growphase/gp_spectrum.h"
+#include "growphase/gp_scene.h"
 #include "growphase/gp_status.h"
 #include "growphase/gp_stepper.h"
-
-typedef struct claim {
-  char name[48];
-  double expected, observed, diff, tol;
-  int verdict; /* 1 holds, 0 fails, -1 informational */
-  char how[160];
-} claim;
 
 /* Read t, L (dLdt, L_l, L_r) columns into tr. */
 static int read_traj(const char *path, gp_stepper_traj *tr, int *has_parts) {
@@ -153,33 +133,77 @@ static int read_traj(const char *path, gp_stepper_traj *tr, int *has_parts) {
   return GP_OK;
 }
 
-/* Linear interpolation of y(t) from a trajectory (t increasing). */
-static double interp(const double *t, const double *y, size_t n, double x) {
-  if (x <= t[0])
-    return y[0];
-  if (x >= t[n - 1])
-    return y[n - 1];
-  size_t lo = 0, hi = n - 1;
-  while (hi - lo > 1) {
-    size_t mid = (lo + hi) / 2;
-    if (t[mid] <= x)
-      lo = mid;
-    else
-      hi = mid;
+/* The table and JSON words of a verdict (validate's wording since it began). */
+static const char *verdict_word(gp_verdict v) {
+  switch (v) {
+  case GP_VERDICT_HOLDS:
+    return "holds";
+  case GP_VERDICT_FAILS:
+    return "FAILS";
+  case GP_VERDICT_CANNOT_TELL:
+    return "cannot tell";
+  case GP_VERDICT_INFO:
+  case GP_VERDICT_COUNT:
+    break;
   }
-  double f = (x - t[lo]) / (t[hi] - t[lo]);
-  return y[lo] + f * (y[hi] - y[lo]);
+  return "info";
 }
 
-static void add(claim *c, int *n, const char *name, double exp, double obs, double tol, int info, const char *how) {
-  claim *k = &c[(*n)++];
-  snprintf(k->name, sizeof k->name, "%s", name);
-  k->expected = exp;
-  k->observed = obs;
-  k->diff = (obs - exp) / (fabs(exp) > 0 ? fabs(exp) : 1.0);
-  k->tol = tol;
-  k->verdict = info ? -1 : (isfinite(k->diff) && fabs(k->diff) <= tol);
-  snprintf(k->how, sizeof k->how, "%s", how);
+static void json_num_or_null(cJSON *o, const char *k, double v) {
+  if (isfinite(v))
+    cJSON_AddNumberToObject(o, k, v);
+  else
+    cJSON_AddNullToObject(o, k);
+}
+
+/* Render the validation (computed in src/scene/validate.c). */
+static void print_validation(const gp_validation *v, const char *scene, const char *path, int json) {
+  if (json) {
+    cJSON *root = cJSON_CreateObject();
+    cJSON_AddStringToObject(root, "scene", scene);
+    cJSON_AddStringToObject(root, "trajectory", path);
+    cJSON_AddNumberToObject(root, "rows", (double)v->rows);
+    cJSON *arr = cJSON_AddArrayToObject(root, "claims");
+    for (int i = 0; i < v->n; i++) {
+      const gp_check *c = &v->check[i];
+      cJSON *o = cJSON_CreateObject();
+      cJSON_AddStringToObject(o, "claim", c->name);
+      json_num_or_null(o, "expected", c->expected);
+      json_num_or_null(o, "observed", c->observed);
+      json_num_or_null(o, "relative_difference", c->difference);
+      cJSON_AddNumberToObject(o, "tolerance", c->tolerance);
+      json_num_or_null(o, "comparison_error", c->error);
+      cJSON_AddStringToObject(o, "verdict", verdict_word(c->verdict));
+      cJSON_AddStringToObject(o, "verdict_code", gp_verdict_name(c->verdict));
+      cJSON_AddStringToObject(o, "how", c->reason);
+      cJSON_AddItemToArray(arr, o);
+    }
+    cJSON_AddBoolToObject(root, "valid", v->fails == 0);
+    cJSON_AddStringToObject(root, "verdict", gp_verdict_name(v->verdict));
+    char *s = cJSON_Print(root);
+    if (s)
+      printf("%s\n", s);
+    free(s);
+    cJSON_Delete(root);
+    return;
+  }
+  printf("validate %s against scene %s (%zu rows, t = %g .. %g)\n", path, scene, v->rows, v->t_first, v->t_last);
+  printf("%-20s %-22s %-22s %-11s %-9s %s\n", "claim", "expected", "observed", "rel. diff", "tolerance", "verdict");
+  for (int i = 0; i < v->n; i++) {
+    const gp_check *c = &v->check[i];
+    char e[32], o[32];
+    cli_num(e, sizeof e, c->expected);
+    cli_num(o, sizeof o, c->observed);
+    printf("%-20s %-22s %-22s %-11.3g %-9.3g %s\n", c->name, e, o, c->difference, c->tolerance,
+           verdict_word(c->verdict));
+    printf("%-20s   (%s)\n", "", c->reason);
+  }
+  if (v->fails)
+    printf("NOT VALID: see the claims that fail\n");
+  else if (v->untold)
+    printf("valid so far: every claim that can be judged holds (%d cannot be told from this trajectory)\n", v->untold);
+  else
+    printf("valid: every claim holds\n");
 }
 
 int cmd_validate(int argc, char **argv) {
@@ -212,176 +236,20 @@ int cmd_validate(int argc, char **argv) {
   for (int i = 0; i < na && !st; i++)
     st = gp_params_assign(&sc.params, assign[i]);
   free(assign);
-  gp_model m;
-  if (!st)
-    st = gp_model_from_params(&sc.params, &m, 1, 0);
-  gp_stepper_traj obs, ref;
-  gp_stepper_traj_init(&ref);
+  gp_stepper_traj obs;
   int parts = 0;
   if (!st)
     st = read_traj(path, &obs, &parts);
   if (st)
     return cli_fail(st);
-  if (m.nparts == 2 && !parts) {
-    gp_stepper_traj_free(&obs);
-    return cli_fail(gp_error(GP_EPARSE, "%s: scene %s is a two-part tissue: the trajectory needs columns L_l and L_r",
-                             path, sc.name));
-  }
-  /* growphase's own prediction: the accurate scheme over the file's time span */
-  double t_end = obs.t[obs.n - 1];
-  gp_stepper_opts so;
-  gp_stepper_opts_init(&so);
-  so.scheme = GP_SCHEME_ACCURATE;
-  so.t_end = t_end;
-  so.every = t_end / 2000;
-  /* 1e-5 of the trajectory's largest L, absolute: 200 times inside the trajectory claim's 2e-3
-   * relative where L is largest (and inside it wherever L > L_max/200); the scheme's default,
-   * 1e-6 L0, made S2 to t = 100 (L = 544) take more than 500 s */
-  double Lmax = 0;
-  for (size_t i = 0; i < obs.n; i++)
-    Lmax = fmax(Lmax, obs.L[i]);
-  so.tol = 1e-5 * fmax(Lmax, m.L0);
-  st = gp_stepper_run(&m, &so, &ref, NULL, NULL);
-  if (st) {
-    gp_stepper_traj_free(&obs);
-    gp_stepper_traj_free(&ref);
-    return cli_fail(st);
-  }
-  claim c[12];
-  int nc = 0;
-  double worst = 0;
-  size_t wi = 0;
-  for (size_t i = 0; i < obs.n; i++) {
-    double Lg = interp(ref.t, ref.L, ref.n, obs.t[i]);
-    double e = fabs(obs.L[i] - Lg) / Lg;
-    if (e > worst) {
-      worst = e;
-      wi = i;
-    }
-  }
-  {
-    char how[160];
-    snprintf(how, sizeof how, "max over %zu rows of |L - L_growphase|/L_growphase (worst at t = %g)", obs.n, obs.t[wi]);
-    add(c, &nc, "trajectory L(t)", interp(ref.t, ref.L, ref.n, obs.t[wi]), obs.L[wi], 2e-3, 0, how);
-  }
-  gp_stepper_summary so_obs;
-  gp_stepper_analyse(&obs, &so_obs);
-  gp_regime g = gp_model_regime(&m, NULL, NULL);
-  if (g == GP_REGIME_DETERMINATE) {
-    double lam = NAN, lr = NAN;
-    gp_model_steady_stretch(&m, 0, &lam);
-    if (m.nparts == 2)
-      gp_model_steady_stretch(&m, 1, &lr);
-    double Ls = m.nparts == 1 ? lam * m.L0 : lam * m.part[0].L0 + lr * m.part[1].L0;
-    double rate = so_obs.relaxation_rate;
-    /* A trajectory that ends before its approach has become exponential cannot say what it relaxes to:
-     * those claims are then "cannot tell", not failures. */
-    int tail = isfinite(rate) && rate > 0 && so_obs.regime == GP_OUTCOME_REST;
-    double Lx = tail ? obs.L[obs.n - 1] + obs.dLdt[obs.n - 1] / rate : obs.L[obs.n - 1];
-    add(c, &nc, "steady size L*", Ls, Lx, 1e-2, !tail,
-        tail ? "closed form; observed: L_end + (dL/dt)_end/rate (tail extrapolation)"
-             : "cannot tell: the trajectory ends before its approach is exponential (run it longer)");
-    double mu = NAN;
-    if (m.drive == GP_DRIVE_IMPOSED && m.nparts == 1) {
-      gp_relaxation rl;
-      if (gp_closed_relaxation(&m.part[0], m.s, m.L0, 1, &rl) == GP_OK)
-        mu = -rl.rate;
-    } else {
-      gp_spectrum_opts spo;
-      gp_spectrum_result spr;
-      gp_spectrum_opts_defaults(&spo);
-      if (gp_spectrum_compute(&m, &spo, &spr) == GP_OK && spr.n > 0)
-        mu = -spr.eig[0].re;
-    }
-    /* the rate only from the linear regime: a tail fitted earlier is biased high by the nonlinear
-     * approach (S1 to its t_end = 200: 0.0138 against 0.0123) */
-    int lin = tail && so_obs.relaxation_linear;
-    add(c, &nc, "approach rate", mu, rate, 0.1, !lin,
-        lin    ? "slowest rate of the spectrum; observed: fitted exponential tail (linear regime)"
-        : tail ? "cannot tell: the tail's rate still drifts (its halves differ by > 3%): not yet linear (run it longer)"
-               : "cannot tell: no exponential tail in the trajectory (run it longer)");
-  } else if (g == GP_REGIME_INDETERMINATE || g == GP_REGIME_THRESHOLD || g == GP_REGIME_MIXED) {
-    double Le = obs.L[obs.n - 1], expct;
-    const char *how;
-    if (m.drive == GP_DRIVE_IMPOSED && m.nparts == 1 && g == GP_REGIME_INDETERMINATE) {
-      expct = 2 * (m.s - m.part[0].E) / m.part[0].Z * tanh(0.5 * Le / m.part[0].ell);
-      how = "2(s - E)/Z tanh(L/2 ell) at the final L (exact on the growing branch)";
-    } else {
-      expct = ref.dLdt[ref.n - 1];
-      how = "growphase's accurate trajectory at t_end";
-    }
-    add(c, &nc, "growth rate", expct, obs.dLdt[obs.n - 1], 2e-2, 0, how);
-  }
-  if (m.nparts == 2) {
-    double fo = obs.L_l[obs.n - 1] / obs.L[obs.n - 1];
-    double fg = ref.L_l[ref.n - 1] / ref.L[ref.n - 1];
-    add(c, &nc, "fraction L_l/L", fg, fo, 2e-3, 0, "growphase's accurate trajectory at t_end");
-    gp_two_part tp;
-    gp_closed_two_part(&m.part[0], &m.part[1], m.s, 1e6, 1e6, NAN, &tp);
-    if (tp.valid)
-      add(c, &nc, "asymptotic fraction", tp.fraction_l, fo, 0, 1,
-          "closed form (S6), reached as L_a/ell_a -> infinity: informational");
-  }
-  int failed = 0;
-  for (int i = 0; i < nc; i++)
-    if (c[i].verdict == 0)
-      failed++;
-  if (json) {
-    cJSON *root = cJSON_CreateObject();
-    cJSON_AddStringToObject(root, "scene", sc.name);
-    cJSON_AddStringToObject(root, "trajectory", path);
-    cJSON_AddNumberToObject(root, "rows", (double)obs.n);
-    cJSON *arr = cJSON_AddArrayToObject(root, "claims");
-    for (int i = 0; i < nc; i++) {
-      cJSON *o = cJSON_CreateObject();
-      cJSON_AddStringToObject(o, "claim", c[i].name);
-      cJSON_AddNumberToObject(o, "expected", c[i].expected);
-      if (isfinite(c[i].observed))
-        cJSON_AddNumberToObject(o, "observed", c[i].observed);
-      else
-        cJSON_AddNullToObject(o, "observed");
-      if (isfinite(c[i].diff))
-        cJSON_AddNumberToObject(o, "relative_difference", c[i].diff);
-      else
-        cJSON_AddNullToObject(o, "relative_difference");
-      cJSON_AddNumberToObject(o, "tolerance", c[i].tol);
-      cJSON_AddStringToObject(o, "verdict",
-                              c[i].verdict < 0 ? (strncmp(c[i].how, "cannot tell", 11) ? "info" : "cannot tell")
-                              : c[i].verdict   ? "holds"
-                                               : "FAILS");
-      cJSON_AddStringToObject(o, "how", c[i].how);
-      cJSON_AddItemToArray(arr, o);
-    }
-    cJSON_AddBoolToObject(root, "valid", failed == 0);
-    char *s = cJSON_Print(root);
-    if (s)
-      printf("%s\n", s);
-    free(s);
-    cJSON_Delete(root);
-  } else {
-    printf("validate %s against scene %s (%zu rows, t = %g .. %g)\n", path, sc.name, obs.n, obs.t[0], t_end);
-    printf("%-20s %-22s %-22s %-11s %-9s %s\n", "claim", "expected", "observed", "rel. diff", "tolerance", "verdict");
-    for (int i = 0; i < nc; i++) {
-      char e[32], o[32];
-      cli_num(e, sizeof e, c[i].expected);
-      cli_num(o, sizeof o, c[i].observed);
-      printf("%-20s %-22s %-22s %-11.3g %-9.3g %s\n", c[i].name, e, o, c[i].diff, c[i].tol,
-             c[i].verdict < 0 ? (strncmp(c[i].how, "cannot tell", 11) ? "info" : "cannot tell")
-             : c[i].verdict   ? "holds"
-                              : "FAILS");
-      printf("%-20s   (%s)\n", "", c[i].how);
-    }
-    int untold = 0;
-    for (int i = 0; i < nc; i++)
-      untold += c[i].verdict < 0 && !strncmp(c[i].how, "cannot tell", 11);
-    if (failed)
-      printf("NOT VALID: see the claims that fail\n");
-    else if (untold)
-      printf("valid so far: every claim that can be judged holds (%d cannot be told from this trajectory)\n", untold);
-    else
-      printf("valid: every claim holds\n");
-  }
+  gp_validation v;
+  st = gp_validate_trajectory(&sc, &obs, &v);
+  if (st == GP_EINVAL && !parts) /* a two-part scene without L_l, L_r: say which file */
+    st = gp_error(GP_EPARSE, "%s: scene %s is a two-part tissue: the trajectory needs columns L_l and L_r", path,
+                  sc.name);
   gp_stepper_traj_free(&obs);
-  gp_stepper_traj_free(&ref);
-  return failed ? 1 : 0;
+  if (st)
+    return cli_fail(st);
+  print_validation(&v, sc.name, path, json);
+  return v.fails ? 1 : 0;
 }

@@ -83,8 +83,11 @@ static void run_sim(const gp_model *m, const gp_answer_opts *o, double t_end, si
   s->dt = tr.dt_used;
   s->dx = tr.dx_used;
   s->tol = tr.tol;
+  gp_stepper_expect ex;
   if (s->status == GP_OK)
-    s->status = gp_stepper_analyse(&tr, &s->sum);
+    s->status = gp_trajectory_expect(m, &ex);
+  if (s->status == GP_OK)
+    s->status = gp_stepper_classify(&tr, &ex, &s->sum);
   s->frac_final = tr.n ? tr.L_l[tr.n - 1] / tr.L[tr.n - 1] : NAN;
   if (s->status)
     snprintf(s->msg, sizeof s->msg, "%s", gp_last_error());

@@ -10,6 +10,7 @@
 
 #include "growphase/gp_closed.h"
 #include "growphase/gp_model.h"
+#include "growphase/gp_scene.h"
 #include "growphase/gp_status.h"
 #include "growphase/gp_stepper.h"
 
@@ -37,8 +38,11 @@ int gp_scene_simulation_quantity(gp_params *p, gp_result *r) {
   gp_stepper_traj_init(&tr);
   st = gp_stepper_run(&m, &so, &tr, NULL, NULL);
   gp_stepper_summary sum;
+  gp_stepper_expect ex;
   if (!st)
-    st = gp_stepper_analyse(&tr, &sum);
+    st = gp_trajectory_expect(&m, &ex);
+  if (!st)
+    st = gp_stepper_classify(&tr, &ex, &sum);
   if (st) {
     gp_stepper_traj_free(&tr);
     return st;
