@@ -120,6 +120,15 @@ typedef struct gp_answer {
   char note[256];    /* assumptions, or the difference explained */
   double seconds;
   int status; /* GP_OK, or the failure of the method (text says what) */
+  /* the answer as data, for front ends (none reads `text` for structure) */
+  char method_name[64]; /* the method without its details: "closed form", "closed form (S6)", "time-stepper", ... */
+  int regime;           /* gp_regime of the scene by the phase rule (every answer) */
+  int steady_unstable;  /* 1: the steady state exists but is linearly unstable (spectrum) */
+  int outcome;          /* gp_outcome of the trajectory for time-stepper answers, -1 otherwise */
+  int amplitude;        /* gp_amplitude of an oscillating trajectory, GP_AMPLITUDE_UNKNOWN otherwise */
+  double period;        /* its period, NAN otherwise */
+  int stable;           /* spectrum answers: 1 stable, 0 unstable, -1 not a spectrum answer */
+  int oscillatory;      /* spectrum answers: complex eigenvalues among the least stable */
 } gp_answer;
 
 #define GP_SCENE_MAX_ANSWERS 8
@@ -136,6 +145,50 @@ void gp_answer_opts_init(gp_answer_opts *o);
 /* Answer every question of sc; *n answers.  Returns GP_OK unless the scene
  * itself is invalid (each answer carries its own status). */
 int gp_scene_answer(const gp_scene *sc, const gp_answer_opts *o, gp_answer *out, int *n);
+
+/* ---- the paper's claim judged (src/scene/judge.c) -------------------------
+ * gp_scene_judge answers the questions that test a scene's claim (the least
+ * model, gp_scene_answer) and says whether growphase agrees, as data: the
+ * agreement, the numbers compared, the tolerance and the reason in words. */
+typedef enum gp_agreement {
+  GP_AGREE_YES = 0,
+  GP_AGREE_NO,
+  GP_AGREE_PARTLY,
+  GP_AGREE_FAILED, /* a method failed: no judgement */
+  GP_AGREE_NONE    /* the scene makes no claim */
+} gp_agreement;
+/* "yes", "no", "partly", "failed", "none". */
+const char *gp_agreement_name(gp_agreement a);
+
+/* How the claim was judged. */
+typedef enum gp_judge_basis {
+  GP_JUDGE_EXACT = 0,   /* closed form against the paper's number, to 1e-13 */
+  GP_JUDGE_FULL_MODEL,  /* the full model's number against the paper's, to 2%: the closed form's assumptions fail */
+  GP_JUDGE_OUTCOME,     /* the trajectory's verdict (threshold: no linear regime) */
+  GP_JUDGE_REGIME,      /* the phase rule and a growth rate (mixed regime) */
+  GP_JUDGE_OSCILLATION, /* the trajectory oscillates, and how */
+  GP_JUDGE_NOTHING      /* no claim, or a failure */
+} gp_judge_basis;
+
+typedef struct gp_judgement {
+  gp_agreement agreement;
+  gp_judge_basis basis;
+  double paper_value; /* the paper's number (NAN if none) */
+  double value;       /* growphase's number compared with it (NAN if none) */
+  double difference;  /* |value - paper_value|/|paper_value| (NAN if none) */
+  double tolerance;   /* on difference (NAN if not a numerical comparison) */
+  char reason[256];   /* why, in words ("" for a plain yes/no) */
+  int main;           /* index of the answer that carries growphase's side */
+  int failed;         /* answers whose method failed */
+  double seconds;     /* of all the answers */
+  char method[64];    /* the method's name for a table */
+  int nans;
+  gp_answer ans[GP_SCENE_MAX_ANSWERS];
+} gp_judgement;
+/* The questions that test claim c (GP_Q_* mask). */
+unsigned gp_claim_questions(gp_claim c);
+/* Answer sc's claim questions and judge the claim.  GP_OK unless the scene is invalid. */
+int gp_scene_judge(const gp_scene *sc, const gp_answer_opts *o, gp_judgement *j);
 
 /* ---- what a trajectory should do (src/scene/expect.c) --------------------
  * The references of gp_stepper_classify for model m: L* and whether it exists

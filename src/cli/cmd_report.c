@@ -21,119 +21,154 @@
 
 typedef struct row {
   char scene[64], paper[256], answer[200], method[128], agree[512];
-  double paper_value, value, seconds;
+  double paper_value, value, seconds, difference, tolerance;
+  gp_agreement agreement;
 } row;
 
-/* The questions that test a claim of the paper. */
-static unsigned claim_questions(gp_claim c) {
-  switch (c) {
-  case GP_CLAIM_STEADY_RATIO:
-    return GP_Q_STEADY_SIZE;
-  case GP_CLAIM_THRESHOLD:
-  case GP_CLAIM_GROWTH_RATE:
-    return GP_Q_GROWTH_RATE;
-  case GP_CLAIM_FRACTION:
-    return GP_Q_FRACTIONS;
-  case GP_CLAIM_MIXED:
-    return GP_Q_STEADY_SIZE | GP_Q_GROWTH_RATE;
-  case GP_CLAIM_OSCILLATES:
-    return GP_Q_SPECTRUM | GP_Q_TRAJECTORY;
-  case GP_CLAIM_NONE:
-    break;
-  }
-  return GP_Q_TRAJECTORY;
+/* The agreement in words, from the judgement's enums and numbers (src/scene/judge.c). */
+static void agreement_text(const gp_judgement *j, char *buf, size_t n) {
+  const char *word = j->agreement == GP_AGREE_YES      ? "yes"
+                     : j->agreement == GP_AGREE_NO     ? "NO"
+                     : j->agreement == GP_AGREE_PARTLY ? "partly"
+                     : j->agreement == GP_AGREE_FAILED ? "FAILED"
+                                                       : "(no claim)";
+  if (j->basis == GP_JUDGE_FULL_MODEL && j->agreement != GP_AGREE_FAILED)
+    snprintf(buf, n, "%s: full model %.4g vs %.4g (%s)", word, j->value, j->paper_value, j->reason);
+  else if (j->basis == GP_JUDGE_REGIME && j->reason[0])
+    snprintf(buf, n, "%s, %s", word, j->reason);
+  else if (j->reason[0])
+    snprintf(buf, n, "%s: %s", word, j->reason);
+  else
+    snprintf(buf, n, "%s", word);
 }
 
-static const gp_answer *find(const gp_answer *a, int n, const char *q) {
-  for (int i = 0; i < n; i++)
-    if (!strcmp(a[i].question, q))
-      return &a[i];
-  return NULL;
-}
-
-/* Answer the claim's questions with the least model (dispatch.c) and judge the claim. */
-static int report_scene(const gp_scene *sc0, const gp_answer_opts *ao, row *rw, int *failed) {
-  gp_scene sc = *sc0;
-  sc.questions = claim_questions(sc.claim);
-  gp_answer ans[GP_SCENE_MAX_ANSWERS];
-  int n = 0;
-  int st = gp_scene_answer(&sc, ao, ans, &n);
+/* Judge the scene's claim in the library and keep what the table shows. */
+static int report_scene(const gp_scene *sc, const gp_answer_opts *ao, row *rw, int *failed) {
+  gp_judgement j;
+  int st = gp_scene_judge(sc, ao, &j);
   if (st)
     return st;
-  snprintf(rw->scene, sizeof rw->scene, "%s", sc.name);
-  snprintf(rw->paper, sizeof rw->paper, "%s", sc.paper);
-  rw->paper_value = sc.value;
-  rw->value = NAN;
-  const gp_answer *main = n > 1 ? &ans[1] : &ans[0], *regime = &ans[0];
-  for (int i = 0; i < n; i++)
-    if (ans[i].status)
-      (*failed)++;
-  double sec = 0;
-  for (int i = 0; i < n; i++)
-    sec += ans[i].seconds;
-  rw->seconds = sec;
-  snprintf(rw->method, sizeof rw->method, "%.60s", main->method);
-  char *paren = strchr(rw->method, '(');
-  if (paren && strncmp(rw->method, "time-stepper", 12) == 0)
-    paren[-1] = '\0'; /* the table keeps the method's name; JSON has the details */
-  switch (sc.claim) {
-  case GP_CLAIM_STEADY_RATIO:
-  case GP_CLAIM_GROWTH_RATE:
-  case GP_CLAIM_FRACTION: {
-    rw->value = main->value;
-    snprintf(rw->answer, sizeof rw->answer, "%s", main->text);
-    double rel = fabs(main->value - sc.value) / fmax(fabs(sc.value), 1e-300);
-    if (main->status)
-      snprintf(rw->agree, sizeof rw->agree, "FAILED: %s", main->text);
-    else if (isnan(main->closed))
-      snprintf(rw->agree, sizeof rw->agree, "%s", rel <= 1e-13 ? "yes" : "NO");
-    else
-      snprintf(rw->agree, sizeof rw->agree, "%s: full model %.4g vs %.4g (%s)", rel <= 0.02 ? "yes" : "NO", main->value,
-               sc.value, main->reason);
-    break;
-  }
-  case GP_CLAIM_THRESHOLD: {
-    rw->value = main->value;
-    snprintf(rw->answer, sizeof rw->answer, "%s", main->text);
-    int no_linear = strstr(main->text, "undecided") || strstr(main->text, "grows");
-    snprintf(rw->agree, sizeof rw->agree, "%s",
-             main->status ? "FAILED"
-             : no_linear  ? "yes: still growing, sublinearly"
-                          : "NO");
-    break;
-  }
-  case GP_CLAIM_MIXED: {
-    const gp_answer *gr = find(ans, n, "growth_rate");
-    rw->value = main->value;
-    snprintf(rw->answer, sizeof rw->answer, "%s", main->text);
-    snprintf(rw->agree, sizeof rw->agree, "%s",
-             strstr(regime->text, "mixed") && gr && gr->value > 0
-                 ? "yes, but the stopped part is dragged: shorter than E/(E - s) says"
-                 : "NO");
-    break;
-  }
-  case GP_CLAIM_OSCILLATES: {
-    const gp_answer *tj = find(ans, n, "trajectory"), *sp = find(ans, n, "spectrum");
-    snprintf(rw->answer, sizeof rw->answer, "%s", tj ? tj->text : main->text);
-    if (tj)
-      snprintf(rw->method, sizeof rw->method, "spectrum + time-stepper");
-    int osc = tj && strstr(tj->text, "oscillates");
-    snprintf(rw->agree, sizeof rw->agree, "%s",
-             osc ? "partly: L oscillates, but growing, from unstable oscillatory modes n > 1 (see spectrum)" : "NO");
-    if (sp && sp->status == GP_OK)
-      rw->value = sp->value;
-    break;
-  }
-  case GP_CLAIM_NONE:
-    snprintf(rw->answer, sizeof rw->answer, "%s", main->text);
-    snprintf(rw->agree, sizeof rw->agree, "(no claim)");
-    break;
-  }
+  snprintf(rw->scene, sizeof rw->scene, "%s", sc->name);
+  snprintf(rw->paper, sizeof rw->paper, "%s", sc->paper);
+  snprintf(rw->answer, sizeof rw->answer, "%s", j.ans[j.main].text);
+  snprintf(rw->method, sizeof rw->method, "%s", j.method);
+  agreement_text(&j, rw->agree, sizeof rw->agree);
+  rw->paper_value = j.paper_value;
+  rw->value = j.value;
+  rw->seconds = j.seconds;
+  rw->difference = j.difference;
+  rw->tolerance = j.tolerance;
+  rw->agreement = j.agreement;
+  *failed += j.failed;
   return GP_OK;
 }
 
+/* Print `text` from column `col` on, wrapped at `width` with continuation lines indented to `indent`
+ * (a word longer than the line is printed whole). */
+static void print_wrapped(const char *text, int col, int indent, int width) {
+  const char *p = text;
+  int at = col, first = 1;
+  for (;;) {
+    while (*p == ' ')
+      p++;
+    if (!*p)
+      break;
+    int w = (int)strcspn(p, " ");
+    if (!first && at + 1 + w > width) {
+      printf("\n%*s", indent, "");
+      at = indent;
+      first = 1;
+    }
+    if (!first) {
+      putchar(' ');
+      at++;
+    }
+    printf("%.*s", w, p);
+    at += w;
+    p += w;
+    first = 0;
+  }
+  putchar('\n');
+}
+
+/* One block per scene, at most 100 columns (the text wrapped). */
+static void print_blocks(const row *rows, int n) {
+  const int width = 100, indent = 14;
+  static const char *const label[4] = {"paper", "growphase", "method", "agreement"};
+  for (int i = 0; i < n; i++) {
+    const char *field[4] = {rows[i].paper, rows[i].answer, rows[i].method, rows[i].agree};
+    printf("%s%s\n", i ? "\n" : "", rows[i].scene);
+    for (int k = 0; k < 4; k++) {
+      printf("  %-*s", indent - 2, label[k]);
+      print_wrapped(field[k], indent, indent, width);
+    }
+  }
+}
+
+/* The one-row-per-scene table (--wide). */
+static void print_wide(const row *rows, int n) {
+  int w[5] = {5, 5, 9, 6, 9};
+  for (int i = 0; i < n; i++) {
+    int l[5] = {(int)strlen(rows[i].scene), (int)strlen(rows[i].paper), (int)strlen(rows[i].answer),
+                (int)strlen(rows[i].method), (int)strlen(rows[i].agree)};
+    for (int k = 0; k < 5; k++)
+      if (l[k] > w[k])
+        w[k] = l[k];
+  }
+  printf("%-*s | %-*s | %-*s | %-*s | %s\n", w[0], "scene", w[1], "paper", w[2], "growphase", w[3], "method",
+         "agreement");
+  for (int k = 0; k < w[0] + w[1] + w[2] + w[3] + w[4] + 12; k++)
+    putchar('-');
+  putchar('\n');
+  for (int i = 0; i < n; i++)
+    printf("%-*s | %-*s | %-*s | %-*s | %s\n", w[0], rows[i].scene, w[1], rows[i].paper, w[2], rows[i].answer, w[3],
+           rows[i].method, rows[i].agree);
+}
+
+static void json_num_or_null(cJSON *o, const char *k, double v) {
+  if (isnan(v))
+    cJSON_AddNullToObject(o, k);
+  else
+    cJSON_AddNumberToObject(o, k, v);
+}
+
+static void print_json(const row *rows, int n) {
+  cJSON *root = cJSON_CreateObject();
+  cJSON *arr = cJSON_AddArrayToObject(root, "scenes");
+  for (int i = 0; i < n; i++) {
+    cJSON *o = cJSON_CreateObject();
+    cJSON_AddStringToObject(o, "scene", rows[i].scene);
+    cJSON_AddStringToObject(o, "paper", rows[i].paper);
+    json_num_or_null(o, "paper_value", rows[i].paper_value);
+    cJSON_AddStringToObject(o, "growphase", rows[i].answer);
+    json_num_or_null(o, "value", rows[i].value);
+    cJSON_AddStringToObject(o, "method", rows[i].method);
+    cJSON_AddStringToObject(o, "agreement", rows[i].agree);
+    cJSON_AddStringToObject(o, "agreement_code", gp_agreement_name(rows[i].agreement));
+    json_num_or_null(o, "relative_difference", rows[i].difference);
+    json_num_or_null(o, "tolerance", rows[i].tolerance);
+    cJSON_AddNumberToObject(o, "seconds", rows[i].seconds);
+    cJSON_AddItemToArray(arr, o);
+  }
+  char *s = cJSON_Print(root);
+  if (s)
+    printf("%s\n", s);
+  free(s);
+  cJSON_Delete(root);
+}
+
+/* Render the rows: JSON, the wide table, or blocks that fit 100 columns. */
+static void print_report(const row *rows, int n, int json, int wide) {
+  if (json)
+    print_json(rows, n);
+  else if (wide)
+    print_wide(rows, n);
+  else
+    print_blocks(rows, n);
+}
+
 int cmd_report(int argc, char **argv) {
-  int json = 0;
+  int json = 0, wide = 0;
   gp_answer_opts ao;
   gp_answer_opts_init(&ao);
   for (int i = 1; i < argc; i++) {
@@ -141,8 +176,10 @@ int cmd_report(int argc, char **argv) {
       json = 1;
     else if (strcmp(argv[i], "--accurate") == 0)
       ao.scheme = 1;
+    else if (strcmp(argv[i], "--wide") == 0)
+      wide = 1;
     else
-      return cli_usage_error("report: unknown argument %s (options: --json, --accurate)", argv[i]);
+      return cli_usage_error("report: unknown argument %s (options: --json, --accurate, --wide)", argv[i]);
   }
   int n = gp_ref_scene_count();
   row *rows = calloc((size_t)n, sizeof *rows);
@@ -159,50 +196,7 @@ int cmd_report(int argc, char **argv) {
       return cli_fail(st);
     }
   }
-  if (json) {
-    cJSON *root = cJSON_CreateObject();
-    cJSON *arr = cJSON_AddArrayToObject(root, "scenes");
-    for (int i = 0; i < n; i++) {
-      cJSON *o = cJSON_CreateObject();
-      cJSON_AddStringToObject(o, "scene", rows[i].scene);
-      cJSON_AddStringToObject(o, "paper", rows[i].paper);
-      if (isnan(rows[i].paper_value))
-        cJSON_AddNullToObject(o, "paper_value");
-      else
-        cJSON_AddNumberToObject(o, "paper_value", rows[i].paper_value);
-      cJSON_AddStringToObject(o, "growphase", rows[i].answer);
-      if (isnan(rows[i].value))
-        cJSON_AddNullToObject(o, "value");
-      else
-        cJSON_AddNumberToObject(o, "value", rows[i].value);
-      cJSON_AddStringToObject(o, "method", rows[i].method);
-      cJSON_AddStringToObject(o, "agreement", rows[i].agree);
-      cJSON_AddNumberToObject(o, "seconds", rows[i].seconds);
-      cJSON_AddItemToArray(arr, o);
-    }
-    char *s = cJSON_Print(root);
-    if (s)
-      printf("%s\n", s);
-    free(s);
-    cJSON_Delete(root);
-  } else {
-    int w[5] = {5, 5, 9, 6, 9};
-    for (int i = 0; i < n; i++) {
-      int l[5] = {(int)strlen(rows[i].scene), (int)strlen(rows[i].paper), (int)strlen(rows[i].answer),
-                  (int)strlen(rows[i].method), (int)strlen(rows[i].agree)};
-      for (int k = 0; k < 5; k++)
-        if (l[k] > w[k])
-          w[k] = l[k];
-    }
-    printf("%-*s | %-*s | %-*s | %-*s | %s\n", w[0], "scene", w[1], "paper", w[2], "growphase", w[3], "method",
-           "agreement");
-    for (int k = 0; k < w[0] + w[1] + w[2] + w[3] + w[4] + 12; k++)
-      putchar('-');
-    putchar('\n');
-    for (int i = 0; i < n; i++)
-      printf("%-*s | %-*s | %-*s | %-*s | %s\n", w[0], rows[i].scene, w[1], rows[i].paper, w[2], rows[i].answer, w[3],
-             rows[i].method, rows[i].agree);
-  }
+  print_report(rows, n, json, wide);
   free(rows);
   if (failed) {
     fprintf(stderr, "growphase: error: %d method(s) failed; see the table\n", failed);

@@ -12,7 +12,10 @@
 #include <string.h>
 
 #include "cli.h"
+#include "growphase/gp_model.h"
+#include "growphase/gp_scene.h"
 #include "growphase/gp_status.h"
+#include "growphase/gp_stepper.h"
 
 static void add_num_or_null(cJSON *o, const char *k, double v) {
   if (isnan(v))
@@ -109,6 +112,18 @@ int cmd_run(int argc, char **argv) {
         cJSON_AddStringToObject(x, "note", ans[i].note);
         cJSON_AddNumberToObject(x, "seconds", ans[i].seconds);
         cJSON_AddStringToObject(x, "status", gp_status_name(ans[i].status));
+        /* the answer as data: the scene's phase, the trajectory's verdict, the spectrum's stability */
+        cJSON_AddStringToObject(x, "regime", gp_regime_name((gp_regime)ans[i].regime));
+        cJSON_AddBoolToObject(x, "steady_state_unstable", ans[i].steady_unstable);
+        if (ans[i].outcome >= 0)
+          cJSON_AddStringToObject(x, "outcome", gp_outcome_word((gp_outcome)ans[i].outcome));
+        else
+          cJSON_AddNullToObject(x, "outcome");
+        if (ans[i].stable >= 0)
+          cJSON_AddBoolToObject(x, "stable", ans[i].stable);
+        else
+          cJSON_AddNullToObject(x, "stable");
+        cJSON_AddStringToObject(x, "method_name", ans[i].method_name);
         cJSON_AddItemToArray(aa, x);
       }
       cJSON_AddItemToArray(arr, o);

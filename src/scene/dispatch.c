@@ -49,7 +49,9 @@ static gp_answer *next(gp_answer *out, int *n, const char *q) {
   gp_answer *a = &out[(*n)++];
   memset(a, 0, sizeof *a);
   snprintf(a->question, sizeof a->question, "%s", q);
-  a->value = a->err = a->closed = NAN;
+  a->value = a->err = a->closed = a->period = NAN;
+  a->outcome = a->stable = -1;
+  a->amplitude = GP_AMPLITUDE_UNKNOWN;
   return a;
 }
 
@@ -103,8 +105,14 @@ static void sim_method(gp_answer *a, const sim *s, const gp_answer_opts *o) {
              s->t_end);
   a->seconds = s->seconds;
   a->status = s->status;
+  snprintf(a->method_name, sizeof a->method_name, "time-stepper");
   if (s->status)
     snprintf(a->text, sizeof a->text, "failed: %.170s", s->msg);
+  else {
+    a->outcome = (int)s->sum.regime;
+    a->amplitude = (int)s->sum.amplitude;
+    a->period = s->sum.oscillation_period;
+  }
 }
 
 typedef struct spec {
@@ -132,8 +140,13 @@ static void spec_method(gp_answer *a, const spec *s) {
            s->r.dim);
   a->seconds = s->seconds;
   a->status = s->status;
+  snprintf(a->method_name, sizeof a->method_name, "spectrum");
   if (s->status)
     snprintf(a->text, sizeof a->text, "failed: %.170s", s->msg);
+  else {
+    a->stable = s->r.stable;
+    a->oscillatory = s->r.oscillatory;
+  }
 }
 
 int gp_scene_answer(const gp_scene *sc, const gp_answer_opts *o, gp_answer *out, int *n) {
@@ -408,12 +421,16 @@ int gp_scene_answer(const gp_scene *sc, const gp_answer_opts *o, gp_answer *out,
       int k = snprintf(a->text, sizeof a->text, "%s; L/L0 = %.6g at t = %g", gp_outcome_name(sm.sum.regime), a->value,
                        t_end);
       if (!isnan(sm.sum.oscillation_period) && k > 0)
-        snprintf(a->text + k, sizeof a->text - (size_t)k, "; period %.4g, %s", sm.sum.oscillation_period,
-                 sm.sum.oscillation_decays == 1   ? "decaying"
-                 : sm.sum.oscillation_decays == 0 ? "not decaying"
-                                                  : "");
+        snprintf(a->text + k, sizeof a->text - (size_t)k, "; period %.4g, amplitude %s", sm.sum.oscillation_period,
+                 gp_amplitude_name(sm.sum.amplitude));
     }
     snprintf(a->reason, sizeof a->reason, "a transient: only the full nonlinear model has it");
+  }
+  for (int i = 0; i < *n; i++) {
+    out[i].regime = (int)g;
+    out[i].steady_unstable = steady_unstable;
+    if (!out[i].method_name[0])
+      snprintf(out[i].method_name, sizeof out[i].method_name, "%.63s", out[i].method);
   }
   return GP_OK;
 }

@@ -68,8 +68,7 @@ int gp_trajectory_expect(const gp_model *m, gp_stepper_expect *ex) {
         ex->steady_stable = sr.stable;
         if (sr.eig[0].re < 0)
           ex->mu1 = -sr.eig[0].re;
-        snprintf(ex->mu1_source, sizeof ex->mu1_source, "spectrum (%s)",
-                 gp_spectrum_solver_name(sr.solver));
+        snprintf(ex->mu1_source, sizeof ex->mu1_source, "spectrum (%s)", gp_spectrum_solver_name(sr.solver));
       } else
         snprintf(ex->mu1_source, sizeof ex->mu1_source, "none: spectrum unresolved");
     }

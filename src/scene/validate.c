@@ -148,12 +148,12 @@ int gp_validate_trajectory(const gp_scene *sc, const gp_stepper_traj *obs, gp_va
       /* the extrapolation's error: the two extrapolations' difference (in the linear regime they agree), or the
        * whole extrapolated step when the tail is not linear and no mu_1 is known */
       double err = isfinite(x_mu) ? fabs(x_fit - x_mu) : s.relaxation_linear ? 0 : fabs(dLe / r);
-      snprintf(how, sizeof how,
-               "closed form; observed: L_end + (dL/dt)_end/rate, rate %s %.4g (the %s tail's fit %.4g): "
-               "extrapolation error %.2g",
-               s.relaxation_linear || !isfinite(x_mu) ? "fitted" : "mu_1 =",
-               s.relaxation_linear || !isfinite(x_mu) ? r : mu, s.relaxation_linear ? "linear" : "not yet linear", r,
-               err);
+      snprintf(
+          how, sizeof how,
+          "closed form; observed: L_end + (dL/dt)_end/rate, rate %s %.4g (the %s tail's fit %.4g): "
+          "extrapolation error %.2g",
+          s.relaxation_linear || !isfinite(x_mu) ? "fitted" : "mu_1 =", s.relaxation_linear || !isfinite(x_mu) ? r : mu,
+          s.relaxation_linear ? "linear" : "not yet linear", r, err);
       gp_check *k = add(v, "steady size L*", Ls, x, 1e-2, err / Ls, how);
       if (k->verdict == GP_VERDICT_CANNOT_TELL) {
         size_t z = strlen(k->reason);

@@ -4,3 +4,4 @@ add_test(NAME scene.files_and_errors COMMAND test_scene ${CMAKE_SOURCE_DIR}/data
 add_executable(test_verdicts test_verdicts.c)
 target_link_libraries(test_verdicts PRIVATE growphase_static)
 add_test(NAME scene.verdicts COMMAND test_verdicts)
+add_test(NAME scene.report_layout COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_report.sh $<TARGET_FILE:growphase_cli>)
