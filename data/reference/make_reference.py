@@ -607,6 +607,10 @@ def gen_growing_length():
             rows.append(base)
     rows.append({'sigma_b': 1.5, 't': 100.0})             # scene, L0 default
     rows.append({'sigma_b': 1.5, 't': 0.0})
+    # issue 12: sinh(L0/2 ell) e^{w t/ell} overflows a double where L does not (L ~ 2000, 3000, 2e5)
+    rows.append({'sigma_b': 1.5, 'L0': 1000.0, 't': 1000.0})
+    rows.append({'sigma_b': 1.5, 'L0': 1e-3, 't': 3000.0})
+    rows.append({'sigma_b': 1.5, 'L0': 1000.0, 't': 2e5})
     table = []
     for r in rows:
         out = growing_length_out(r)
@@ -850,6 +854,16 @@ def gen_two_part():
     rows.append({'sigma_b': 2.0, 'E_l': 2.0, 'E_r': 1.0, 'eta_l': 0.7,
                  'gamma_r': 3.0, 'L_l': 4.0, 'L_r': 6.0, 'L_l0': 3.0,
                  'L_r0': 1.0})                               # s = E_l
+    # issue 12: equal moduli with s near E: the impedance ratio preserving
+    # phi is exactly L_r0/L_l0 (well-conditioned), which the old quadratic
+    # lost up to ~1,200 ulps of
+    for k, (ds, Ll0, Lr0) in enumerate([(1e-8, 10.0, 20.0), (1e-12, 7.0, 3.0),
+                                        (1e-4, 1.0, 1.0), (2e-16, 15.0, 22.5),
+                                        (1e-10, 0.3, 97.0), (3e-6, 123.4, 5.6)]):
+        rows.append({'sigma_b': 1.0 + ds, 'E_l': 1.0, 'E_r': 1.0,
+                     'eta_l': [1.5, 0.4, 2.0, 1.0, 3.3, 0.7][k],
+                     'gamma_l': [1.5, 2.5, 0.5, 1.0, 0.9, 4.0][k],
+                     'L_l': 10.0, 'L_r': 12.0, 'L_l0': Ll0, 'L_r0': Lr0})
     # L_a/ell_a from 1e-6 to 1e4 in each part independently (moduli scene,
     # ell_l = ell_r = 1); and an irrational-ell variant along the diagonal
     G = [1e-6, 1e-4, 1e-2, 1.0, 10.0, 100.0, 1e4]
@@ -1138,7 +1152,10 @@ GENERATORS = [
 
 def main():
     t0 = time.time()
+    only = set(sys.argv[1:])                  # table names to remake (default all)
     for name, gen in GENERATORS:
+        if only and name not in only:
+            continue
         t = time.time()
         n = gen()
         print('%-16s %4d rows  (%.1f s)' % (name + '.csv', n, time.time() - t))

@@ -91,6 +91,13 @@ int gp_closed_relaxation(const gp_part *pt, double s, double L0, double n, gp_re
  * for m < 0 (the bound on sigma/E), NAN otherwise. */
 int gp_closed_seth_hill(double lambda, double m, double *strain, double *threshold);
 
+/* ---- domains ------------------------------------------------------------
+ * What each closed-form quantity assumes, in words ("the growing branch: one
+ * part, s > E, ..."), for `eval --list` and the result's assumptions (which
+ * end "; domain: ...").  A request outside it is GP_EDOM naming the
+ * assumption that fails and what answers instead.  NULL for an unknown name. */
+const char *gp_closed_domain(const char *quantity);
+
 /* ---- the quantity table behind `growphase eval` ------------------------ */
 typedef struct gp_quantity {
   const char *name;

@@ -100,18 +100,18 @@ int gp_closed_growing_length(const gp_part *pt, double s, double L0, double t, d
                     s, pt->E);
   double a0 = 0.5 * L0 / pt->ell;
   double k = (s - pt->E) * t / pt->eta; /* w t/ell, with Z ell = eta */
+  /* asinh(y), y = sinh(a0) e^k, in logarithms where y would overflow: ln y = ln sinh(a0) + k, and
+   * asinh(y) = ln y + ln 2 + 1/(4 y^2) + O(y^-4) for y > e^20 (sigma_b = 1.5, L0 = 1000, t = 1000:
+   * y = e^1000/2, L = 2 ln(2 y) = 2000, where the direct product overflowed) */
   double sh0 = sinh(a0);
+  double lny = a0 < 700.0 && sh0 > 1e-290 ? log(sh0) + k : log_sinh(a0) + k;
   double asn;
-  if (a0 < 700.0 && k < 700.0 && sh0 > 1e-290) {
-    double y = sh0 * exp(k);
-    asn = asinh(y);
-  } else {
-    double lny = log_sinh(a0) + k;
-    if (lny > 20.0)
-      asn = lny + M_LN2 + 0.25 * exp(-2.0 * lny);
-    else
-      asn = asinh(exp(lny));
-  }
+  if (lny < 700.0 && k < 700.0 && a0 < 700.0 && sh0 > 1e-290)
+    asn = asinh(sh0 * exp(k));
+  else if (lny > 20.0)
+    asn = lny + M_LN2 + 0.25 * exp(-2.0 * lny);
+  else
+    asn = asinh(exp(lny));
   *L = 2.0 * pt->ell * asn;
   if (!isfinite(*L))
     return gp_error(GP_EOVERFLOW, "growing_length: L(t) overflows a double at t = %g", t);
@@ -215,13 +215,21 @@ int gp_closed_two_part(const gp_part *pl, const gp_part *pr, double s, double Ll
     o->z_ratio = NAN;
   } else {
     o->residual = o->Delta - (phi * o->w_r - (1.0 - phi) * o->w_l);
-    /* (E_r - E_l)/(z + Z_r) = phi w_r - (1 - phi)(s - E_l)/z, solved for z = Z_l > 0:
-     * phi w_r z^2 + [phi w_r Z_r - (E_r - E_l) - (1 - phi) p_l] z - (1 - phi) p_l Z_r = 0 */
-    double A = phi * o->w_r;
-    double B = phi * o->w_r * Zr - (pr->E - pl->E) - (1.0 - phi) * pL;
-    double C = -(1.0 - phi) * pL * Zr;
-    double z = positive_root(A, B, C);
-    o->z_ratio = z / Zr;
+    /* Z_l/Z_r = x > 0 preserving phi = a/(a + b): (E_r - E_l)/(Z_r (1 + x)) = [a w_r - b (s - E_l)/(x Z_r)]/(a + b),
+     * times Z_r (a + b) x (1 + x):
+     *   a p_r x^2 + (a p_r - b p_l - (a + b)(E_r - E_l)) x - b p_l = 0.
+     * Written in the part lengths a = L_l0, b = L_r0 (not 1 - phi, which rounds) and without Z_r in the
+     * coefficients (w_r Z_r is not p_r in floating point), the equal-moduli case is exactly
+     * (a x - b)(x + 1) p = 0, so x = b/a to a few ulps (it lost up to ~1,200 ulps near s = E). */
+    double a = phi, b = 1.0 - phi;
+    if (pl->L0 > 0 && pr->L0 > 0 && pl->L0 / (pl->L0 + pr->L0) == phi) {
+      a = pl->L0;
+      b = pr->L0;
+    }
+    double A = a * pR;
+    double B = dE == 0.0 ? (a - b) * pL : a * pR - b * pL - (a + b) * dE;
+    double C = -b * pL;
+    o->z_ratio = positive_root(A, B, C);
   }
   return GP_OK;
 }

@@ -21,10 +21,96 @@ int gp_scene_simulation_quantity(gp_params *p, gp_result *r);
       return st_;                                                                                                      \
   } while (0)
 
+/* ---- domains: what each quantity assumes; a request outside it is GP_EDOM naming the assumption that fails
+ * and what answers instead ---- */
+static const struct {
+  const char *name, *domain;
+} gp_domains[] = {
+    {"regime", "any drive stress s and moduli E > 0"},
+    {"steady", "a uniform steady state: s < d E (one part) or s < min(E_l, E_r); active: rho = rho0 throughout "
+               "(rho_bc = rho0 or neumann, or D = 0)"},
+    {"velocity", "the growing branch: one part, s > E, L > 0, |x| <= L/2; active: rho = rho0 throughout (rho_bc "
+                 "!= zero or D = 0)"},
+    {"growth_rate", "the growing branch: s > E, L > 0 (one part) or s > max(E_l, E_r), L_l, L_r > 0 (two parts); "
+                    "active: rho = rho0 throughout (rho_bc != zero or D = 0)"},
+    {"growing_length", "the growing branch: one part, s > E, L0 > 0, t >= 0; active: rho = rho0 throughout"},
+    {"midpoint", "the growing branch: one part, s > E, L, L0 > 0; active: rho = rho0 throughout"},
+    {"two_part", "both parts on the growing branch: s > max(E_l, E_r), L_l, L_r > 0; fractions also need "
+                 "-w_l < Delta < w_r (else null)"},
+    {"fractions", "both parts growing, s > max(E_l, E_r), and -w_l < Delta < w_r"},
+    {"mixed", "the mixed regime: min(E_l, E_r) < s < max(E_l, E_r)"},
+    {"green", "eta, gamma > 0, L > 0, |x|, |y| <= L/2"},
+    {"relaxation", "a steady state to relax to: one part, s < E, L0 > 0; active: rho = rho0 throughout"},
+    {"active_modes", "the active model, one part, rho_bc = rho0, a uniform steady state (s < E)"},
+    {"simulation", "one-dimensional tissues, t > 0"},
+    {"regulation", "rho >= 0"},
+    {"seth_hill", "lambda > 0"},
+    {"spectrum", "a uniform steady state (s below every threshold; active: rho_bc != zero or D = 0)"},
+};
+
+const char *gp_closed_domain(const char *quantity) {
+  for (size_t i = 0; i < sizeof gp_domains / sizeof gp_domains[0]; i++)
+    if (strcmp(gp_domains[i].name, quantity) == 0)
+      return gp_domains[i].domain;
+  return NULL;
+}
+
 static void closed_method(gp_result *r, const char *assumptions) {
   snprintf(r->method, sizeof r->method, "closed form");
   snprintf(r->reason, sizeof r->reason, "an exact expression exists; no discretisation is needed");
-  snprintf(r->assumptions, sizeof r->assumptions, "%s", assumptions);
+  const char *dom = gp_closed_domain(r->quantity);
+  if (dom)
+    snprintf(r->assumptions, sizeof r->assumptions, "%s; domain: %s", assumptions, dom);
+  else
+    snprintf(r->assumptions, sizeof r->assumptions, "%s", assumptions);
+}
+
+/* The active model's closed forms hold the density at rho0; with rho = 0 at the ends and diffusion it is not:
+ * no uniform state, and only the time-stepper answers. */
+static int uniform_density(gp_params *p, const gp_model *m, const char *who) {
+  if (m->drive != GP_DRIVE_ACTIVE)
+    return GP_OK;
+  (void)gp_par(p, GP_P_RHO_BC);
+  (void)gp_par(p, GP_P_D);
+  if (m->D > 0 && m->rho_bc == GP_RHO_BC_ZERO)
+    return gp_error(GP_EDOM,
+                    "%s: assumes rho = rho0 throughout, but rho_bc = zero with D = %.17g > 0 holds the density at 0 "
+                    "at the ends: there is no uniform state; use simulate (the full model), or rho_bc = rho0",
+                    who, m->D);
+  return GP_OK;
+}
+
+/* One part on the growing branch u = x: s > E. */
+static int growing_one(const gp_model *m, const char *who) {
+  if (m->s > m->part[0].E)
+    return GP_OK;
+  if (m->s == m->part[0].E)
+    return gp_error(GP_EDOM,
+                    "%s: the growing branch u = x needs s > E; at the threshold s = E = %.17g it does not hold (L "
+                    "grows sublinearly): use simulate",
+                    who, m->part[0].E);
+  return gp_error(GP_EDOM,
+                  "%s: the growing branch u = x needs s > E (here s = %.17g < E = %.17g): the tissue comes to rest; "
+                  "ask for steady (its size) or relaxation (its rate of approach)",
+                  who, m->s, m->part[0].E);
+}
+
+/* Both parts on the growing branch: s > max(E_l, E_r). */
+static int growing_two(const gp_model *m, const char *who) {
+  double lo = fmin(m->part[0].E, m->part[1].E), hi = fmax(m->part[0].E, m->part[1].E);
+  if (m->s > hi)
+    return GP_OK;
+  if (m->s > lo && m->s < hi)
+    return gp_error(GP_EDOM,
+                    "%s: the growing branch u = x in both parts needs s > max(E_l, E_r) = %.17g (here s = %.17g): "
+                    "the %s part stops (mixed regime); ask for mixed",
+                    who, hi, m->s, m->part[0].E > m->s ? "left" : "right");
+  return gp_error(GP_EDOM,
+                  "%s: the growing branch u = x in both parts needs s > max(E_l, E_r) = %.17g (here s = %.17g): %s; "
+                  "ask for steady",
+                  who, hi, m->s,
+                  m->s == hi ? "at the threshold s = max(E_l, E_r) no closed form holds (use simulate)"
+                             : "both parts come to rest");
 }
 
 static int num_or_null(gp_result *r, const char *name, double v) {
@@ -66,6 +152,7 @@ static int q_regime(gp_params *p, gp_result *r) {
 static int q_steady(gp_params *p, gp_result *r) {
   gp_model m;
   TRY(gp_model_from_params(p, &m, 1, 0));
+  TRY(uniform_density(p, &m, "steady"));
   if (m.nparts == 1) {
     double lam;
     (void)gp_par(p, GP_P_DIM);
@@ -94,6 +181,8 @@ static int q_steady(gp_params *p, gp_result *r) {
 static int q_velocity(gp_params *p, gp_result *r) {
   gp_model m;
   TRY(one_part(p, &m, "velocity"));
+  TRY(uniform_density(p, &m, "velocity"));
+  TRY(growing_one(&m, "velocity"));
   TRY(gp_par_require(p, GP_P_X, "velocity"));
   TRY(gp_par_require(p, GP_P_L, "velocity"));
   double v;
@@ -106,8 +195,11 @@ static int q_velocity(gp_params *p, gp_result *r) {
   return GP_OK;
 }
 
-static int two_part_eval(gp_params *p, gp_model *m, gp_two_part *tp) {
+static int two_part_eval(gp_params *p, gp_model *m, gp_two_part *tp, const char *who) {
   TRY(gp_model_from_params(p, m, 1, 1));
+  TRY(uniform_density(p, m, who));
+  if (strcmp(who, "fractions") != 0) /* fractions says its own */
+    TRY(growing_two(m, who));
   TRY(gp_par_require(p, GP_P_L_L, "two_part"));
   TRY(gp_par_require(p, GP_P_L_R, "two_part"));
   double phi = NAN;
@@ -121,18 +213,15 @@ static int q_growth_rate(gp_params *p, gp_result *r) {
   TRY(gp_model_from_params(p, &m, 1, 0));
   if (m.nparts == 2) {
     gp_two_part tp;
-    TRY(two_part_eval(p, &m, &tp));
+    TRY(two_part_eval(p, &m, &tp, "growth_rate"));
     TRY(gp_result_num(r, "dLdt", tp.dLdt));
     TRY(gp_result_num(r, "dLdt_asymptotic", tp.w_l + tp.w_r));
     closed_method(r, "growing branch u = x in both parts (s > max(E_l, E_r)); asymptote for L_a >> ell_a");
     return GP_OK;
   }
   TRY(gp_par_require(p, GP_P_L, "growth_rate"));
-  if (!(m.s > m.part[0].E))
-    return gp_error(GP_EDOM,
-                    "growth_rate: the growing branch u = x needs s > E (here s = %.17g, E = %.17g); the tissue "
-                    "comes to rest: ask for steady (size) or relaxation (rate of approach)",
-                    m.s, m.part[0].E);
+  TRY(uniform_density(p, &m, "growth_rate"));
+  TRY(growing_one(&m, "growth_rate"));
   double g, a;
   TRY(gp_closed_growth_rate(&m.part[0], m.s, gp_par(p, GP_P_L), &g, &a));
   TRY(gp_result_num(r, "dLdt", g));
@@ -147,6 +236,7 @@ static int q_growth_rate(gp_params *p, gp_result *r) {
 static int q_growing_length(gp_params *p, gp_result *r) {
   gp_model m;
   TRY(one_part(p, &m, "growing_length"));
+  TRY(uniform_density(p, &m, "growing_length"));
   TRY(gp_par_require(p, GP_P_T, "growing_length"));
   double L;
   TRY(gp_closed_growing_length(&m.part[0], m.s, m.L0, gp_par(p, GP_P_T), &L));
@@ -159,6 +249,8 @@ static int q_growing_length(gp_params *p, gp_result *r) {
 static int q_midpoint(gp_params *p, gp_result *r) {
   gp_model m;
   TRY(one_part(p, &m, "midpoint"));
+  TRY(uniform_density(p, &m, "midpoint"));
+  TRY(growing_one(&m, "midpoint"));
   TRY(gp_par_require(p, GP_P_L, "midpoint"));
   double k, ls, f;
   TRY(gp_closed_midpoint(&m.part[0], m.s, gp_par(p, GP_P_L), m.L0, &k, &ls, &f));
@@ -172,7 +264,7 @@ static int q_midpoint(gp_params *p, gp_result *r) {
 static int q_two_part(gp_params *p, gp_result *r) {
   gp_model m;
   gp_two_part tp;
-  TRY(two_part_eval(p, &m, &tp));
+  TRY(two_part_eval(p, &m, &tp, "two_part"));
   TRY(gp_result_num(r, "v_l", tp.v_l));
   TRY(gp_result_num(r, "v_I", tp.v_I));
   TRY(gp_result_num(r, "v_r", tp.v_r));
@@ -197,13 +289,14 @@ static int q_fractions(gp_params *p, gp_result *r) {
     p->v[GP_P_L_L] = 1.0; /* the asymptotic fractions do not depend on the current lengths */
   if (!p->given[GP_P_L_R])
     p->v[GP_P_L_R] = 1.0;
-  TRY(two_part_eval(p, &m, &tp));
+  TRY(two_part_eval(p, &m, &tp, "fractions"));
   p->used[GP_P_L_L] = p->given[GP_P_L_L];
   p->used[GP_P_L_R] = p->given[GP_P_L_R];
   if (!(m.s > m.part[0].E && m.s > m.part[1].E))
     return gp_error(GP_EDOM,
-                    "fractions: both parts must grow, s = %.17g > max(E_l, E_r) = %.17g; otherwise at least one "
-                    "part comes to rest and its length, not a fraction, is the answer (ask for steady)",
+                    "fractions: both parts must grow, s > max(E_l, E_r) (here s = %.17g, max(E_l, E_r) = %.17g); "
+                    "otherwise at least one part comes to rest and its length, not a fraction, is the answer (ask "
+                    "for mixed or steady)",
                     m.s, fmax(m.part[0].E, m.part[1].E));
   if (!tp.valid)
     return gp_error(GP_EDOM,
@@ -222,6 +315,7 @@ static int q_fractions(gp_params *p, gp_result *r) {
 static int q_mixed(gp_params *p, gp_result *r) {
   gp_model m;
   TRY(gp_model_from_params(p, &m, 1, 1));
+  TRY(uniform_density(p, &m, "mixed"));
   gp_mixed mx;
   TRY(gp_closed_mixed(&m.part[0], &m.part[1], m.s, &mx));
   TRY(gp_result_word(r, "stops", mx.stop ? "right" : "left"));
@@ -251,6 +345,7 @@ static int q_green(gp_params *p, gp_result *r) {
 static int q_relaxation(gp_params *p, gp_result *r) {
   gp_model m;
   TRY(one_part(p, &m, "relaxation"));
+  TRY(uniform_density(p, &m, "relaxation"));
   TRY(gp_par_require(p, GP_P_N, "relaxation"));
   gp_relaxation o;
   TRY(gp_closed_relaxation(&m.part[0], m.s, m.L0, gp_par(p, GP_P_N), &o));

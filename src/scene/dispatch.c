@@ -165,7 +165,10 @@ int gp_scene_answer(const gp_scene *sc, const gp_answer_opts *o, gp_answer *out,
     t_end = 60 * tau;
   sim sm = {0};
   spec sp = {0};
-  int has_steady = g == GP_REGIME_DETERMINATE;
+  /* the active closed forms hold rho = rho0 throughout; rho = 0 at the ends with diffusion has no uniform
+   * state: then only the time-stepper answers (the same rule as `eval`, src/closed/quantities.c) */
+  int no_uniform = active && m.D > 0 && m.rho_bc == GP_RHO_BC_ZERO;
+  int has_steady = g == GP_REGIME_DETERMINATE && !no_uniform;
   int steady_unstable = 0;
   if (has_steady && (active || m.nparts == 2)) {
     run_spec(&m, &sp);
@@ -195,7 +198,17 @@ int gp_scene_answer(const gp_scene *sc, const gp_answer_opts *o, gp_answer *out,
   if (sc->questions & GP_Q_STEADY_SIZE) {
     gp_answer *a = next(out, n, "steady_size");
     double t0 = now();
-    if (g == GP_REGIME_DETERMINATE) {
+    if (no_uniform) {
+      run_sim(&m, o, t_end, &sm);
+      sim_method(a, &sm, o);
+      if (!sm.status) {
+        a->value = sm.sum.L_final / m.L0;
+        snprintf(a->text, sizeof a->text, "%s; L/L0 = %.6g at t = %g", gp_outcome_name(sm.sum.regime), a->value, t_end);
+      }
+      snprintf(a->reason, sizeof a->reason,
+               "rho_bc = zero with D > 0 holds the density at 0 at the ends: no uniform steady state, and the "
+               "closed form L*/L0 = E/(E - s) (rho = rho0 throughout) does not apply");
+    } else if (g == GP_REGIME_DETERMINATE) {
       double ll = NAN, lr = NAN;
       gp_model_steady_stretch(&m, 0, &ll);
       if (m.nparts == 2)
@@ -252,7 +265,12 @@ int gp_scene_answer(const gp_scene *sc, const gp_answer_opts *o, gp_answer *out,
   if (sc->questions & GP_Q_RELAXATION_RATE) {
     gp_answer *a = next(out, n, "relaxation_rate");
     double t0 = now();
-    if (g != GP_REGIME_DETERMINATE) {
+    if (no_uniform) {
+      snprintf(a->text, sizeof a->text, "none: no uniform steady state to relax to (rho_bc = zero, D > 0)");
+      snprintf(a->method, sizeof a->method, "closed form");
+      snprintf(a->reason, sizeof a->reason,
+               "the linearisation needs a uniform steady state; the trajectory question shows what happens");
+    } else if (g != GP_REGIME_DETERMINATE) {
       snprintf(a->text, sizeof a->text, "none: no steady state to relax to (%s)", gp_regime_name(g));
       snprintf(a->method, sizeof a->method, "closed form");
       snprintf(a->reason, sizeof a->reason, "the regime has no steady state");
@@ -292,8 +310,8 @@ int gp_scene_answer(const gp_scene *sc, const gp_answer_opts *o, gp_answer *out,
       int grow = m.s > m.part[0].E ? 0 : 1;
       closed = (m.s - m.part[grow].E) / m.part[grow].Z;
     }
-    int closed_ok = !isnan(closed) && (!active || m.kappa * tau >= GP_KAPPA_TAU_CLOSED);
-    if (g == GP_REGIME_DETERMINATE && !steady_unstable) {
+    int closed_ok = !isnan(closed) && (!active || m.kappa * tau >= GP_KAPPA_TAU_CLOSED) && !no_uniform;
+    if (g == GP_REGIME_DETERMINATE && !steady_unstable && !no_uniform) {
       snprintf(a->text, sizeof a->text, "0: the tissue comes to rest");
       a->value = 0;
       snprintf(a->method, sizeof a->method, "closed form");
@@ -322,6 +340,9 @@ int gp_scene_answer(const gp_scene *sc, const gp_answer_opts *o, gp_answer *out,
       if (g == GP_REGIME_THRESHOLD) {
         snprintf(a->reason, sizeof a->reason, "at the threshold neither special solution applies: no closed form");
         snprintf(a->note, sizeof a->note, "the growing-branch rate 2(s - E)/Z is 0 here; L still diverges");
+      } else if (no_uniform) {
+        snprintf(a->reason, sizeof a->reason,
+                 "rho_bc = zero with D > 0: no uniform state, so no closed form holds; the full model answers");
       } else if (steady_unstable) {
         snprintf(a->reason, sizeof a->reason, "the steady state is unstable: only the full model says what happens");
       } else {
@@ -353,7 +374,7 @@ int gp_scene_answer(const gp_scene *sc, const gp_answer_opts *o, gp_answer *out,
                  g == GP_REGIME_INDETERMINATE ? "the interface outruns an edge (-w_l < Delta < w_r fails)"
                                               : "not both parts grow");
         snprintf(a->method, sizeof a->method, "closed form");
-      } else if ((active && m.kappa * tau < GP_KAPPA_TAU_CLOSED) || tp.Delta != 0) {
+      } else if ((active && m.kappa * tau < GP_KAPPA_TAU_CLOSED) || tp.Delta != 0 || no_uniform) {
         /* The closed form's assumptions fail: density gradients (finite kappa tau), or an interface that
          * drifts (Delta != 0: the growing branch u = x cannot hold on the side the interface moves into,
          * and the full model does not reach the shifted fraction).  The full model answers. */
@@ -396,7 +417,8 @@ int gp_scene_answer(const gp_scene *sc, const gp_answer_opts *o, gp_answer *out,
   if (sc->questions & GP_Q_SPECTRUM) {
     gp_answer *a = next(out, n, "spectrum");
     if (!has_steady) {
-      snprintf(a->text, sizeof a->text, "none: no uniform steady state (%s)", gp_regime_name(g));
+      snprintf(a->text, sizeof a->text, "none: no uniform steady state (%s)",
+               no_uniform ? "rho_bc = zero, D > 0" : gp_regime_name(g));
       snprintf(a->method, sizeof a->method, "closed form");
       snprintf(a->reason, sizeof a->reason, "linearisation needs a steady state");
     } else {

@@ -9,7 +9,9 @@
  * error found is printed per output, in units of DBL_EPSILON).  References
  * below 1e-290 (beyond the normal double range once rounded) must come out
  * below 1e-290 too.  A residual whose exact value is 0 (the terms cancel
- * exactly) must come out within 1e-15 absolute (its terms are O(1)).  Strings, booleans and nulls must match exactly.
+ * exactly) must come out within 1e-15 absolute (its terms are O(1)).  Strings, booleans and nulls must match
+ * exactly.  Rows outside a quantity's domain (the growing branch below s = E) must be refused with GP_EDOM
+ * naming the assumption (checked against the phase rule computed from the row).
  *
  * usage: test_reference DIR [QUANTITY...]
  */
@@ -20,6 +22,7 @@
 #include <string.h>
 
 #include "growphase/gp_closed.h"
+#include "growphase/gp_model.h"
 #include "growphase/gp_status.h"
 
 #define TOL 1e-13
@@ -65,7 +68,7 @@ static int check_file(const char *dir, const char *file, const char *quantity, d
   }
   static char line[1 << 16], header[1 << 16];
   char *hcells[MAXCOL], *cells[MAXCOL];
-  int nh = 0, lineno = 0, rows = 0, failures = 0;
+  int nh = 0, lineno = 0, rows = 0, failures = 0, refused = 0;
   worst w[MAXCOL];
   memset(w, 0, sizeof w);
   while (fgets(line, sizeof line, f)) {
@@ -95,6 +98,36 @@ static int check_file(const char *dir, const char *file, const char *quantity, d
     gp_result_init(&r, quantity);
     if (!st)
       st = q->eval(&p, &r);
+    if (st == GP_EDOM) {
+      /* The tables hold rows on both sides of each closed form's domain: a refusal must be a row outside it,
+       * by the phase rule computed here (the growing branch needs s > E, or s > max(E_l, E_r) for two parts),
+       * and the message must name that assumption. */
+      int outside = 0;
+      const char *need = "";
+      gp_params p2;
+      gp_params_init(&p2);
+      for (int i = 0; i < nc; i++)
+        if (strncmp(hcells[i], "out.", 4) != 0 && cells[i][0])
+          (void)gp_params_set(&p2, hcells[i], cells[i]);
+      gp_model m2;
+      if (gp_model_from_params(&p2, &m2, 1, !strcmp(quantity, "two_part")) == GP_OK) {
+        if (m2.nparts == 1 && strcmp(quantity, "relaxation") && strcmp(quantity, "steady")) {
+          outside = !(m2.s > m2.part[0].E);
+          need = "s > E";
+        } else if (m2.nparts == 2) {
+          outside = !(m2.s > fmax(m2.part[0].E, m2.part[1].E));
+          need = "s > max(E_l, E_r)";
+        }
+      }
+      if (!outside || !strstr(gp_last_error(), need)) {
+        printf("FAIL %s:%d: %s refused a row %s its domain (%s): %s\n", file, lineno, quantity,
+               outside ? "outside" : "inside", need, gp_last_error());
+        failures++;
+      } else
+        refused++;
+      gp_result_clear(&r);
+      continue;
+    }
     if (st) {
       printf("FAIL %s:%d: %s returned %s: %s\n", file, lineno, quantity, gp_status_name(st), gp_last_error());
       failures++;
@@ -165,6 +198,8 @@ static int check_file(const char *dir, const char *file, const char *quantity, d
       if (w[i].err > *global_worst)
         *global_worst = w[i].err;
     }
+  if (refused)
+    printf("PASS %-14s %d rows outside the domain refused (GP_EDOM naming the assumption)\n", file, refused);
   if (rows == 0) {
     printf("FAIL %s: no rows\n", file);
     failures++;
