@@ -109,6 +109,13 @@ int gp_closed_quantity_relaxation(gp_params *p, gp_result *r);
 int gp_closed_quantity_regulation(gp_params *p, gp_result *r);
 int gp_closed_quantity_seth_hill(gp_params *p, gp_result *r);
 
+/* ---- domains ------------------------------------------------------------
+ * What each closed-form quantity assumes, in words ("the growing branch: one
+ * part, s > E, ..."), for `eval --list` and the result's assumptions (which
+ * end "; domain: ...").  A request outside it is GP_EDOM naming the
+ * assumption that fails and what answers instead.  NULL for an unknown name. */
+const char *gp_closed_domain(const char *quantity);
+
 #ifdef __cplusplus
 }
 #endif

@@ -30,8 +30,10 @@
 #ifndef GP_SCENE_H
 #define GP_SCENE_H
 
+#include "growphase/gp_model.h"
 #include "growphase/gp_params.h"
 #include "growphase/gp_result.h"
+#include "growphase/gp_stepper.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -118,6 +120,15 @@ typedef struct gp_answer {
   char note[256];    /* assumptions, or the difference explained */
   double seconds;
   int status; /* GP_OK, or the failure of the method (text says what) */
+  /* the answer as data, for front ends (none reads `text` for structure) */
+  char method_name[64]; /* the method without its details: "closed form", "closed form (S6)", "time-stepper", ... */
+  int regime;           /* gp_regime of the scene by the phase rule (every answer) */
+  int steady_unstable;  /* 1: the steady state exists but is linearly unstable (spectrum) */
+  int outcome;          /* gp_outcome of the trajectory for time-stepper answers, -1 otherwise */
+  int amplitude;        /* gp_amplitude of an oscillating trajectory, GP_AMPLITUDE_UNKNOWN otherwise */
+  double period;        /* its period, NAN otherwise */
+  int stable;           /* spectrum answers: 1 stable, 0 unstable, -1 not a spectrum answer */
+  int oscillatory;      /* spectrum answers: complex eigenvalues among the least stable */
 } gp_answer;
 
 #define GP_SCENE_MAX_ANSWERS 8
@@ -142,6 +153,103 @@ int gp_scene_answer(const gp_scene *sc, const gp_answer_opts *o, gp_answer *out,
 struct gp_stepper_opts;
 int gp_scene_simulation_quantity(gp_params *p, gp_result *r);
 int gp_scene_simulation_quantity_opts(gp_params *p, const struct gp_stepper_opts *o, gp_result *r);
+/* ---- the paper's claim judged (src/scene/judge.c) -------------------------
+ * gp_scene_judge answers the questions that test a scene's claim (the least
+ * model, gp_scene_answer) and says whether growphase agrees, as data: the
+ * agreement, the numbers compared, the tolerance and the reason in words. */
+typedef enum gp_agreement {
+  GP_AGREE_YES = 0,
+  GP_AGREE_NO,
+  GP_AGREE_PARTLY,
+  GP_AGREE_FAILED, /* a method failed: no judgement */
+  GP_AGREE_NONE    /* the scene makes no claim */
+} gp_agreement;
+/* "yes", "no", "partly", "failed", "none". */
+const char *gp_agreement_name(gp_agreement a);
+
+/* How the claim was judged. */
+typedef enum gp_judge_basis {
+  GP_JUDGE_EXACT = 0,   /* closed form against the paper's number, to 1e-13 */
+  GP_JUDGE_FULL_MODEL,  /* the full model's number against the paper's, to 2%: the closed form's assumptions fail */
+  GP_JUDGE_OUTCOME,     /* the trajectory's verdict (threshold: no linear regime) */
+  GP_JUDGE_REGIME,      /* the phase rule and a growth rate (mixed regime) */
+  GP_JUDGE_OSCILLATION, /* the trajectory oscillates, and how */
+  GP_JUDGE_NOTHING      /* no claim, or a failure */
+} gp_judge_basis;
+
+typedef struct gp_judgement {
+  gp_agreement agreement;
+  gp_judge_basis basis;
+  double paper_value; /* the paper's number (NAN if none) */
+  double value;       /* growphase's number compared with it (NAN if none) */
+  double difference;  /* |value - paper_value|/|paper_value| (NAN if none) */
+  double tolerance;   /* on difference (NAN if not a numerical comparison) */
+  char reason[256];   /* why, in words ("" for a plain yes/no) */
+  int main;           /* index of the answer that carries growphase's side */
+  int failed;         /* answers whose method failed */
+  double seconds;     /* of all the answers */
+  char method[64];    /* the method's name for a table */
+  int nans;
+  gp_answer ans[GP_SCENE_MAX_ANSWERS];
+} gp_judgement;
+/* The questions that test claim c (GP_Q_* mask). */
+unsigned gp_claim_questions(gp_claim c);
+/* Answer sc's claim questions and judge the claim.  GP_OK unless the scene is invalid. */
+int gp_scene_judge(const gp_scene *sc, const gp_answer_opts *o, gp_judgement *j);
+
+/* ---- what a trajectory should do (src/scene/expect.c) --------------------
+ * The references of gp_stepper_classify for model m: L* and whether it exists
+ * (phase rule) and is stable, the slowest decay rate mu_1 (closed form S3,
+ * the exact 2x2 modes of the active model, or the spectrum), the growing
+ * branch's asymptote of dL/dt.  Unknowns are NAN / -1 (rho_bc = zero with
+ * D > 0: nothing is known).  A failing spectrum leaves mu_1 unknown. */
+int gp_trajectory_expect(const gp_model *m, gp_stepper_expect *ex);
+
+/* ---- validating another solver's trajectory (src/scene/validate.c) -------
+ * Claims about a trajectory L(t) of scene sc (rows t, L, dL/dt, and L_l, L_r
+ * for two parts), each with its verdict: HOLDS or FAILS only with evidence
+ * (FAILS: the difference exceeds the tolerance by more than the error of
+ * what it is compared with), CANNOT_TELL with the reason when the data
+ * cannot judge it (a tail not yet exponential, not yet linear), INFO for
+ * figures shown beside.  Claims and tolerances:
+ *   trajectory L(t)     max |L - L_gp|/L_gp against growphase's accurate
+ *                       time-stepper (tol 1e-5 of the largest L) at the
+ *                       file's times; tol 2e-3 (a first-order scheme at the
+ *                       paper's dt, dx is ~1e-3 off)
+ *   steady size L*      the file's tail extrapolated (L_end + (dL/dt)_end/rate,
+ *                       with the fitted rate and with the model's mu_1; their
+ *                       difference is the extrapolation's error) against the
+ *                       closed form; tol 1e-2
+ *   approach rate       the tail's fitted rate against mu_1, only from the
+ *                       linear regime; tol 10%
+ *   growth rate         (dL/dt)_end against 2(s - E)/Z tanh(L/2 ell) (one
+ *                       imposed part) or growphase's trajectory; tol 2e-2
+ *   fraction L_l/L      at t_end against growphase's trajectory; tol 2e-3
+ *   asymptotic fraction the closed form S6 (info: the drift towards it is slow) */
+typedef struct gp_check {
+  char name[32];
+  gp_verdict verdict;
+  double expected, observed;
+  double difference; /* (observed - expected)/|expected| (NAN if none) */
+  double tolerance;  /* on |difference| */
+  double error;      /* the estimated error of the comparison itself (relative, NAN if none) */
+  char reason[192];  /* how each side was obtained, or why it cannot be told */
+} gp_check;
+
+#define GP_VALIDATE_MAX_CHECKS 8
+typedef struct gp_validation {
+  int n;
+  gp_check check[GP_VALIDATE_MAX_CHECKS];
+  gp_verdict verdict; /* FAILS if one fails; else CANNOT_TELL if one cannot be told; else HOLDS */
+  int fails, untold;
+  size_t rows;
+  double t_first, t_last;
+  double seconds; /* growphase's own run */
+} gp_validation;
+/* Judge trajectory obs (at least 3 rows, t increasing) against scene sc.
+ * GP_EINVAL if sc has two parts and obs lacks L_l, L_r (NAN); the statuses of
+ * growphase's own run otherwise. */
+int gp_validate_trajectory(const gp_scene *sc, const gp_stepper_traj *obs, gp_validation *v);
 
 #ifdef __cplusplus
 }

@@ -40,8 +40,11 @@ int gp_scene_simulation_quantity_opts(gp_params *p, const gp_stepper_opts *given
   gp_stepper_traj_init(&tr);
   st = gp_stepper_run(&m, &so, &tr, NULL, NULL);
   gp_stepper_summary sum;
+  gp_stepper_expect ex;
   if (!st)
-    st = gp_stepper_analyse(&tr, &sum);
+    st = gp_trajectory_expect(&m, &ex);
+  if (!st)
+    st = gp_stepper_classify(&tr, &ex, &sum);
   if (st) {
     gp_stepper_traj_free(&tr);
     return st;
