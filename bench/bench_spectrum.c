@@ -87,11 +87,12 @@ static int table(const gp_model *m, const char *name, int nmax, double *ratio204
         return fprintf(stderr, "%s\n", gp_last_error()), 1;
       double t2 = now();
       gp_spectrum_arpack_opts ao;
+      gp_spectrum_arpack_stat ast;
       gp_spectrum_arpack_defaults(&ao);
-      if (gp_spectrum_solve_arpack(s, 6, &ao, e, &ne))
+      if (gp_spectrum_solve_arpack(s, 6, &ao, &ast, e, &ne))
         return fprintf(stderr, "%s\n", gp_last_error()), 1;
       double t3 = now();
-      band = ao.banded ? ao.bandwidth : -1;
+      band = ast.banded ? ast.bandwidth : -1;
       ta[r] = t1 - t0, td[r] = t2 - t1, tr[r] = t3 - t2;
       for (int j = 0; j < 6; j++)
         diff = fmax(diff, fabs(d[j].re - e[j].re) / fabs(d[j].re));
@@ -133,8 +134,9 @@ static int scipy_peer(const gp_model *m, const char *script, int nmax) {
         return fprintf(stderr, "%s\n", gp_last_error()), 1;
       double t1 = now();
       gp_spectrum_arpack_opts ao;
+      gp_spectrum_arpack_stat ast;
       gp_spectrum_arpack_defaults(&ao);
-      if (gp_spectrum_solve_arpack(s, 6, &ao, e, &ne))
+      if (gp_spectrum_solve_arpack(s, 6, &ao, &ast, e, &ne))
         return fprintf(stderr, "%s\n", gp_last_error()), 1;
       td[r] = t1 - t0, tr[r] = now() - t1;
     }

@@ -115,6 +115,8 @@ typedef struct gp_spectrum_eig {
                     * The componentwise condition of mu under relative perturbations of the entries
                     * of A and B, (|x|'|A||x|/|x'Ax| + |x|'|B||x|/|x'Bx|), plus, for a solver whose
                     * error is absolute in the spectral radius rho (dense on A x = mu B x), rho/|mu|. */
+  double err;      /* bound on the relative error |mu - mu_exact|/|mu| of the value reported (see
+                    * gp_spectrum_compute for how each method bounds it; NAN if not bounded) */
 } gp_spectrum_eig;
 
 typedef enum gp_spectrum_solver {
@@ -147,23 +149,28 @@ int gp_spectrum_solve_dense_form(const gp_spectrum_system *s, int K, gp_dense_fo
 
 /* ARPACK options; gp_spectrum_arpack_defaults fills them. */
 typedef struct gp_spectrum_arpack_opts {
-  int ncv;       /* Lanczos/Arnoldi basis size (0: min(dim, max(2 nev + 1, 20))) */
-  int maxiter;   /* restarts (default 500) */
-  double tol;    /* relative accuracy of the Ritz values (0: machine precision) */
-  double sigma;  /* real shift (default 0; the translation is deflated) */
-  int nev;       /* Ritz values wanted (0: K for symmetric pencils, K + 1 otherwise) */
-  int nconv;     /* out: Ritz values that converged */
-  int iters;     /* out: restarts used */
-  int banded;    /* out: 1 if A - sigma B was factored in band storage (dpbtrf/dgbtrf) */
-  int bandwidth; /* out: its bandwidth (symmetric: superdiagonals; general: kl + ku) */
+  int ncv;      /* Lanczos/Arnoldi basis size (0: min(dim, max(2 nev + 1, 20))) */
+  int maxiter;  /* restarts (default 500) */
+  double tol;   /* relative accuracy of the Ritz values (0: machine precision) */
+  double sigma; /* real shift (default 0; the translation is deflated) */
+  int nev;      /* Ritz values wanted (0: K for symmetric pencils, K + 1 otherwise) */
 } gp_spectrum_arpack_opts;
 void gp_spectrum_arpack_defaults(gp_spectrum_arpack_opts *o);
+/* What an ARPACK solve did (outputs only; the options above are inputs). */
+typedef struct gp_spectrum_arpack_stat {
+  int nconv;     /* Ritz values that converged */
+  int iters;     /* restarts used */
+  int banded;    /* 1 if A - sigma B was factored in band storage (dpbtrf/dgbtrf) */
+  int bandwidth; /* its bandwidth (symmetric: superdiagonals; general: kl + ku) */
+  int nev;       /* Ritz values asked for */
+  double sigma;  /* the shift used (moved off 0 when the pencil has an extra neutral mode) */
+} gp_spectrum_arpack_stat;
 /* ARPACK shift-invert solve for the K eigenvalues nearest sigma, returned
  * least stable first, with residuals against the original pencil.
  * GP_EARPACK (with the number converged and what to raise) on failure.
  * Not reentrant: ARPACK keeps Fortran SAVE state. */
-int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, gp_spectrum_arpack_opts *o, gp_spectrum_eig *out,
-                             int *nout);
+int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, const gp_spectrum_arpack_opts *o,
+                             gp_spectrum_arpack_stat *stat, gp_spectrum_eig *out, int *nout);
 
 /* Exact references, least stable first, K >= 1 modes (translation excluded):
  *   imposed stress, one part: -(1 - s/E) alpha_n^2 (S3);
@@ -191,39 +198,117 @@ int gp_spectrum_exact_base(const gp_model *m, const gp_spectrum_base *b, int K, 
 /* Sort eigenvalues least stable first (re descending, then im descending). */
 void gp_spectrum_sort(gp_spectrum_eig *e, int n);
 
-/* ---- the whole computation: N and 2N, drift, flags ---------------------- */
+/* ---- the whole computation: a method that certifies to tol -------------- *
+ *
+ * With solver AUTO (and neither fixed_basis nor fixed_family set) the least
+ * costly method that certifies every requested eigenvalue to o->tol:
+ *   1. the exact relation where one exists (GP_METHOD_CLOSED_FORM: imposed
+ *      stress, one part, and the active model with rho_bc = rho0, one part;
+ *      GP_METHOD_DISPERSION: imposed stress, two parts, and the active model
+ *      with rho_bc = neumann, one part);
+ *   2. otherwise, or where it cannot certify, the Galerkin pencil with the
+ *      per-part polynomial family, N = 24, 48, 96, ... (each level reuses
+ *      the previous solve) until every err <= tol or the pencil at 2N would
+ *      pass dimension 512.
+ * The method with the smaller largest err is kept when none certifies; the
+ * eigenvalues with err > tol are then flagged unresolved and `tried` lists
+ * each method tried with its outcome.  A forced solver (DENSE, ARPACK),
+ * fixed_family or fixed_basis give the Galerkin pencil at N (escalated from
+ * N only with fixed_family and not fixed_basis); EXACT the exact relation.
+ *
+ * Error bounds (eig.err, relative to |mu|):
+ *   closed forms: rounding of the formula (8 DBL_EPSILON; for the 2x2 roots
+ *   near a double root, the root error of the perturbed discriminant);
+ *   dispersion relations: the final bracket width (or Newton step) plus the
+ *   rounding noise of the relation divided by its derivative there (the
+ *   square root form near a double root);
+ *   Galerkin: the value reported is the one of the finer level 2N, and
+ *   err = c |mu(2N) - mu(N)|/|mu(2N)| + 16 DBL_EPSILON (1 + cond), c = 1
+ *   (poly: exponential convergence, so the error of mu(2N) is far below the
+ *   drift) or c = 2 (cosine: order 1 at the interface kink, where
+ *   err(2N) ~ drift; the factor 2 is the margin).  Matching between N and 2N
+ *   is by rank for symmetric pencils (Ritz values of nested spaces converge
+ *   monotonically, Poincare separation) and by nearest eigenvalue (mutual,
+ *   conjugates included) otherwise; an eigenvalue without a mutual match has
+ *   err = INFINITY, except in a cluster (another fine eigenvalue nearer its
+ *   match but within twice the drift of it: the drift plus the cluster's
+ *   width is then the drift used).  With check = 0, err is NAN. */
 typedef struct gp_spectrum_opts {
   int nmodes; /* K (default 6) */
   int nbasis; /* N (default 64) */
   gp_spectrum_solver solver;
   gp_spectrum_basis basis;
   int check;          /* solve again at 2N for the drift (default 1) */
-  double drift_tol;   /* resolved when drift <= drift_tol (default 1e-8) */
+  double drift_tol;   /* forced Galerkin paths: resolved when err <= max(tol, drift_tol) (default 0: tol) */
   double tol;         /* target relative accuracy of every requested eigenvalue (default 1e-10) */
   int eigenfunctions; /* 1: return each eigenfunction (delta u, delta rho on a grid of X) (default 0) */
+  int fixed_basis;    /* 1: N = nbasis as given (the CLI's --basis): no exact solver, no escalation */
+  int fixed_family;   /* 1: the family `basis` as given (the CLI's --family): no exact solver */
 } gp_spectrum_opts;
 void gp_spectrum_opts_defaults(gp_spectrum_opts *o);
+
+typedef enum gp_spectrum_method {
+  GP_METHOD_NONE = 0,
+  GP_METHOD_CLOSED_FORM, /* S3 closed form, or the 2x2 mode systems of rho_bc = rho0 */
+  GP_METHOD_DISPERSION,  /* the two-part or the neumann dispersion relation */
+  GP_METHOD_GALERKIN     /* the pencil, family and N in the result */
+} gp_spectrum_method;
+/* "none", "closed_form", "dispersion", "galerkin". */
+const char *gp_spectrum_method_name(gp_spectrum_method m);
+
+/* Points of the eigenfunction grid: X' = i L0/(GP_SPECTRUM_EF_POINTS - 1). */
+#define GP_SPECTRUM_EF_POINTS 101
 
 typedef struct gp_spectrum_result {
   int n;                   /* eigenvalues in eig[] */
   gp_spectrum_eig eig[64]; /* least stable first */
   int neutral_modes;
-  int stable;                /* every reported (resolved) real part < 0 */
+  int stable;                /* the least-stable eigenvalue of the whole spectrum (eig[0]) has re < 0 */
   int oscillatory;           /* a reported resolved eigenvalue has im != 0 */
-  int unresolved;            /* reported modes that failed the drift test */
+  int unresolved;            /* reported modes whose err exceeds the tolerance */
   gp_spectrum_solver solver; /* the solver that ran (auto resolved) */
-  int dim;                   /* pencil dimension at N */
+  int dim;                   /* pencil dimension of the values reported (Galerkin) */
   int roots_counted;         /* exact solver: roots the phase count found */
   int checked;               /* drift computed (solve at 2N ran) */
   double sigma;              /* ARPACK: the shift used */
   int nev;                   /* ARPACK: Ritz values asked for */
   double seconds;
+  gp_spectrum_method method;      /* the method whose values are reported */
+  gp_spectrum_basis family;       /* Galerkin: the basis family */
+  int nbasis;                     /* Galerkin: N of the values reported (the finer level of the check) */
+  double tol;                     /* the tolerance applied */
+  char tried[400];                /* the methods tried, in order, with their outcome */
+  gp_spectrum_arpack_stat arpack; /* ARPACK: what the last solve did */
+  /* Eigenfunctions (opts.eigenfunctions): for eigenvalue j, delta u and
+   * delta rho at X'_i = i L0/(GP_SPECTRUM_EF_POINTS - 1), i = 0..100,
+   * real and imaginary parts, ef_u_re[j * GP_SPECTRUM_EF_POINTS + i], ...
+   * Normalised so that max_i |delta u_i| = 1 with delta u real and
+   * positive where |delta u| is largest (imposed stress: delta rho = 0).
+   * Owned by the result: gp_spectrum_result_free (NULL when not asked). */
+  double *ef_u_re, *ef_u_im, *ef_r_re, *ef_r_im;
 } gp_spectrum_result;
 #define GP_SPECTRUM_MODES_MAX 64
 /* Linear stability of model m: GP_EDOM without a uniform steady state,
  * GP_EINVAL for K < 1, K > GP_SPECTRUM_MODES_MAX, N < K + 1 or N too large,
- * GP_ENOMEM if the pencil would not fit (refused before allocating). */
+ * GP_ENOMEM if the pencil would not fit (refused before allocating).
+ * Every eigenvalue carries its mode index (gp_spectrum_mode_index). */
 int gp_spectrum_compute(const gp_model *m, const gp_spectrum_opts *o, gp_spectrum_result *r);
+/* Frees the eigenfunction arrays of r (safe on a result without them). */
+void gp_spectrum_result_free(gp_spectrum_result *r);
+
+/* ---- mode index: one definition ------------------------------------------
+ *
+ * The mode index n of an eigenfunction is the dominant cosine index of its
+ * displacement perturbation delta u = q over the material interval
+ * X' in [0, L0]: the n >= 1 that maximises |int_0^L0 q(X') cos(n pi X'/L0) dX'|
+ * (q complex for an oscillatory mode; the translation, n = 0, is deflated).
+ * For the closed forms q = cos(n pi X'/L0) exactly, so n is the n of
+ * k = n pi/L0 in MODEL.md and of `eval active_modes` (S3's unstable pair is
+ * n = 7); both eigenvalues of one 2x2 mode system share n.  For the other
+ * methods the eigenfunction comes from the polynomial Galerkin pencil at
+ * the eigenvalue (inverse iteration), projected on a 1025-point grid with the
+ * trapezoidal rule.  0 when it could not be determined. */
+int gp_spectrum_mode_index(const gp_model *m, double re, double im, int *mode);
 
 /* ---- near the threshold (src/spectrum/scaling.c) -------------------------
  *

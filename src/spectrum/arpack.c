@@ -84,8 +84,10 @@ static void start_vector(double *r, int n) {
   }
 }
 
-int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, gp_spectrum_arpack_opts *o, gp_spectrum_eig *out,
-                             int *nout) {
+int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, const gp_spectrum_arpack_opts *o,
+                             gp_spectrum_arpack_stat *stat_out, gp_spectrum_eig *out, int *nout) {
+  gp_spectrum_arpack_stat stat_local, *stat = stat_out ? stat_out : &stat_local;
+  memset(stat, 0, sizeof *stat);
   int n = s->dim;
   size_t nn = (size_t)n * (size_t)n;
   int extra = s->extra_neutral;
@@ -100,10 +102,10 @@ int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, gp_spectrum_arp
                     "spectrum: ARPACK needs %s nev = %d (pencil dimension %d); raise --basis or use --solver dense",
                     s->symmetric ? "ncv > nev for" : "ncv >= nev + 2 for", nev, n);
   double sigma = o->sigma;
-  o->nev = nev;
+  stat->nev = nev;
   if (extra && sigma == 0) /* A is singular: shift off the neutral mode, which is then dropped */
     sigma = -1e-6 * gp_spectrum_fnorm(s->A, n) / gp_spectrum_fnorm(s->B, n);
-  o->sigma = sigma;
+  stat->sigma = sigma;
   if (s->symmetric && sigma < 0)
     return gp_error(GP_EINVAL, "spectrum: ARPACK shift sigma = %g must be >= 0 for the symmetric pencil", sigma);
 
@@ -154,8 +156,8 @@ int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, gp_spectrum_arp
                   s->symmetric ? (band ? "dpbtrf" : "dpotrf") : (band ? "dgbtrf" : "dgetrf"), (int)info, sigma);
     goto done;
   }
-  o->bandwidth = s->symmetric ? ku : kl + ku;
-  o->banded = band;
+  stat->bandwidth = s->symmetric ? ku : kl + ku;
+  stat->banded = band;
   a_int iparam[11] = {0}, ipntr[14] = {0};
   iparam[IP_ISHIFT] = 1;
   iparam[IP_MAXITER] = o->maxiter;
@@ -201,8 +203,8 @@ int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, gp_spectrum_arp
       goto done;
     }
   }
-  o->iters = iparam[IP_MAXITER];
-  o->nconv = iparam[IP_NCONV];
+  stat->iters = iparam[IP_MAXITER];
+  stat->nconv = iparam[IP_NCONV];
   if (ainfo < 0 || (ainfo == 1 && iparam[IP_NCONV] < nev)) {
     st = gp_error(GP_EARPACK,
                   "spectrum: ARPACK %s: info = %d: %s (%d of %d wanted Ritz values converged after %d restarts, "
@@ -225,7 +227,7 @@ int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, gp_spectrum_arp
     goto done;
   }
   int nconv = iparam[IP_NCONV];
-  o->nconv = nconv;
+  stat->nconv = nconv;
   if (nconv > nev + 1)
     nconv = nev + 1;
   /* Collect (mu, vector) pairs. */

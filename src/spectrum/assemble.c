@@ -466,3 +466,51 @@ int gp_spectrum_assemble_base(const gp_model *m, const gp_spectrum_base *b, gp_s
   s->nbasis = nbasis;
   return GP_OK;
 }
+
+int gp_spectrum_eval(const gp_model *m, const gp_spectrum_system *s, const double *xr, const double *xi, int npts,
+                     double *qr, double *qi, double *rr, double *ri) {
+  double lam[2];
+  int st = gp_spectrum_check_model(m, lam);
+  if (st)
+    return st;
+  int np = m->nparts, p = s->nbasis, neu = m->rho_bc == GP_RHO_BC_NEUMANN, active = m->drive == GP_DRIVE_ACTIVE;
+  double L0 = m->L0, x0[2] = {0, m->nparts == 2 ? m->part[0].L0 : m->L0}, x1[2] = {x0[1], m->L0};
+  double *buf = malloc(3 * (size_t)(p + 1) * sizeof *buf);
+  if (!buf)
+    return gp_error(GP_ENOMEM, "spectrum: no memory to evaluate an eigenfunction");
+  double *v = buf, *d = buf + (p + 1), *P = buf + 2 * (p + 1), wsum = 0, mr = 0, mi = 0;
+  for (int k = 0; k < npts; k++) {
+    double X = L0 * k / (npts - 1);
+    int a = np == 2 && X > x0[1] ? 1 : 0;
+    double h = x1[a] - x0[a], t = 2 * (X - x0[a]) / h - 1;
+    double sq_r = 0, sq_i = 0, sr_r = 0, sr_i = 0;
+    if (s->basis == GP_BASIS_COSINE) {
+      for (int n = 1; n < p; n++) {
+        double c = cos(n * M_PI * X / L0);
+        sq_r += xr[n - 1] * c, sq_i += xi ? xi[n - 1] * c : 0;
+      }
+      for (int n = 0; n < s->nr && active; n++) {
+        double c = neu ? cos(n * M_PI * X / L0) : sin((n + 1) * M_PI * X / L0);
+        sr_r += xr[s->nq + n] * c, sr_i += xi ? xi[s->nq + n] * c : 0;
+      }
+    } else {
+      shape(p, t, v, d, P);
+      for (int l = 0; l <= p; l++) {
+        int gq = qmap(np, p, a, l);
+        if (gq > 0)
+          sq_r += xr[gq - 1] * v[l], sq_i += xi ? xi[gq - 1] * v[l] : 0;
+        int gr = active ? rmap(np, p, a, l, neu) : -1;
+        if (gr >= 0)
+          sr_r += xr[s->nq + gr] * v[l], sr_i += xi ? xi[s->nq + gr] * v[l] : 0;
+      }
+    }
+    qr[k] = sq_r, qi[k] = sq_i, rr[k] = sr_r, ri[k] = sr_i;
+    double w = (k == 0 || k == npts - 1 ? 0.5 : 1.0) * m->part[a].gamma * lam[a];
+    wsum += w, mr += w * sq_r, mi += w * sq_i;
+  }
+  /* the constant part of q: int gamma lambda* q = 0 (the deflated translation) */
+  for (int k = 0; k < npts; k++)
+    qr[k] -= mr / wsum, qi[k] -= mi / wsum;
+  free(buf);
+  return GP_OK;
+}

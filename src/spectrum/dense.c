@@ -298,6 +298,11 @@ static int inverse_vector(const gp_spectrum_system *s, double mr, double mi, dou
   return gp_error(GP_ELAPACK, "spectrum: A - mu B is exactly singular for mu = %g%+gi and its neighbours", mr, mi);
 }
 
+int gp_spectrum_inverse_vector(const gp_spectrum_system *s, double mr, double mi, void *C, void *piv, double *xr,
+                               double *xi, double *work) {
+  return inverse_vector(s, mr, mi, C, piv, xr, xi, work);
+}
+
 int gp_spectrum_solve_dense(const gp_spectrum_system *s, int K, gp_spectrum_eig *out, int *nout) {
   return gp_spectrum_solve_dense_form(s, K, GP_DENSE_INVERTED, out, nout);
 }

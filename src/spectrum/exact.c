@@ -27,7 +27,9 @@
 #include <gsl/gsl_poly.h>
 #include <gsl/gsl_roots.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "growphase/gp_spectrum.h"
 #include "growphase/gp_status.h"
@@ -118,6 +120,14 @@ static int exact_two_part(const gp_model *m, const double lam[2], int K, gp_spec
     out[n - 1].drift = NAN;
     out[n - 1].cond = NAN;
     out[n - 1].resolved = 1;
+    out[n - 1].mode = 0;
+    {
+      /* Error bound: the bracket, plus the rounding of the phase (~ 16
+       * DBL_EPSILON (|Phi| + 1), its inputs included) over its slope. */
+      double h = 1e-6 * r, dphi = (phase(r + h, &t) - phase(r - h, &t)) / (2 * h);
+      double noise = 16 * DBL_EPSILON * (fabs(phase(r, &t)) + 1);
+      out[n - 1].err = (x1 - x0) / r + (dphi > 0 ? 2 * noise / (dphi * r) : INFINITY);
+    }
     lo = r;
   }
   gsl_set_error_handler(old);
@@ -190,7 +200,14 @@ static double complex tanc(double complex z, double L) {
  * is analytic in mu away from G = 0 and from the poles c1 c2 = 0; its extra
  * zeros are those of (nu1 - nu2)^2.  Roots are sought on Dh; the counting
  * in neu_count corrects for its poles and extra zeros. */
-static double complex neu_det(double complex mu, const neu_par *p) {
+/* log cosh(w) without overflow (any branch). */
+static double complex log_cosh(double complex w) {
+  return creal(w) >= 0 ? w + clog(0.5 * (1 + cexp(-2 * w))) : -w + clog(0.5 * (1 + cexp(2 * w)));
+}
+
+/* Dh; *terms (may be NULL) the size of its terms; *logfac (may be NULL)
+ * log(c1 c2) - 2 log(nu1 - nu2), so that log D = log Dh + *logfac. */
+static double complex neu_det_t(double complex mu, const neu_par *p, double *terms, double complex *logfac) {
   double complex m[4];
   neu_M(mu, p, m);
   double complex half = 0.5 * (m[0] - m[3]), delta = csqrt(half * half + m[1] * m[2]), mid = 0.5 * (m[0] + m[3]);
@@ -202,7 +219,23 @@ static double complex neu_det(double complex mu, const neu_par *p) {
   if (!isfinite(cabs(sech12)))
     sech12 = 0;
   double complex tz1 = tanc(z1, L), tz2 = tanc(z2, L);
-  return 2 * A * B * (1 - sech12) - A * A * tz1 * (nu2 * tz2) - B * B * (nu1 * tz1) * tz2;
+  double complex t0 = 2 * A * B * (1 - sech12), t1 = A * A * tz1 * (nu2 * tz2), t2 = B * B * (nu1 * tz1) * tz2;
+  if (terms) /* the size of the terms: the rounding noise of Dh is ~ DBL_EPSILON times it */
+    *terms = cabs(t0) + cabs(t1) + cabs(t2) + 2 * cabs(A * B) * (1 + cabs(sech12));
+  if (logfac)
+    *logfac = log_cosh(z1 * L) + log_cosh(z2 * L) - 2 * clog(nu1 - nu2);
+  return t0 - t1 - t2;
+}
+
+static double complex neu_det(double complex mu, const neu_par *p) { return neu_det_t(mu, p, NULL, NULL); }
+
+/* |nu1 - nu2|/(|nu1| + |nu2|) at mu: near 0 at the zeros of (nu1 - nu2)^2,
+ * which are zeros of Dh but not of D. */
+static double neu_split(double complex mu, const neu_par *p) {
+  double complex m[4];
+  neu_M(mu, p, m);
+  double complex half = 0.5 * (m[0] - m[3]), delta = csqrt(half * half + m[1] * m[2]), mid = 0.5 * (m[0] + m[3]);
+  return 2 * cabs(delta) / (cabs(mid + delta) + cabs(mid - delta) + 1e-300);
 }
 
 /* Roots mu of G det(M(mu) - nu I) = 0 (a quadratic in mu): G det = (gl lam^2/D) mu (mu + kappa)
@@ -225,54 +258,91 @@ static int neu_nu_roots(const neu_par *p, double nu, double complex r[2]) {
 
 static double neu_det_real(double x, void *p) { return creal(neu_det(x, p)); }
 
-/* Change of arg D from a to b, subdividing until each piece turns < pi/4. */
-static double arg_change(double complex a, double complex fa, double complex b, double complex fb, const neu_par *p,
+/* log D = log Dh + log(c1 c2) - 2 log(nu1 - nu2) (imaginary part modulo 2 pi):
+ * D itself has no poles off the accumulation point, so its winding number
+ * counts its zeros directly; its modulus (~ e^{(z1 + z2) L}) stays in
+ * logarithms.  Dh, in contrast, has poles (c1 c2 = 0) and zeros interlaced
+ * densely along the real axis once lambda* L0 is long, and its winding is
+ * unreliable there. */
+static int neu_form; /* 0: wind log D; 1: wind log Dh (then poles and extra zeros are corrected for) */
+static double complex neu_logD(double complex mu, const neu_par *p, int *bad) {
+  double complex lf;
+  double T;
+  double complex dh = neu_det_t(mu, p, &T, &lf);
+  /* a sample where Dh is at its rounding noise has no reliable argument */
+  if (!(cabs(dh) > 1e3 * DBL_EPSILON * T) || !isfinite(cabs(dh)) || !isfinite(cabs(lf))) {
+    *bad = 1;
+    return 0;
+  }
+  return neu_form ? clog(dh) : clog(dh) + lf;
+}
+
+static double wrap_pi(double d) { return d - 2 * M_PI * nearbyint(d / (2 * M_PI)); }
+
+/* Change of arg D from a to b, subdividing until each piece turns by less
+ * than pi/4 and |D| changes by less than a factor 4. */
+static double arg_change(double complex a, double complex la, double complex b, double complex lb, const neu_par *p,
                          int depth, int *bad) {
-  double dphi = carg(fb / fa);
-  if (fabs(dphi) < M_PI / 4 || depth > 40) {
+  double dphi = wrap_pi(cimag(lb) - cimag(la)), lr = fabs(creal(lb) - creal(la));
+  if ((fabs(dphi) < M_PI / 4 && lr < 1.4) || depth > 40) {
     if (depth > 40)
       *bad = 1;
     return dphi;
   }
-  double complex m = 0.5 * (a + b), fm = neu_det(m, p);
-  if (!(cabs(fm) > 0) || !isfinite(cabs(fm))) {
-    *bad = 1;
+  double complex m = 0.5 * (a + b), lm = neu_logD(m, p, bad);
+  if (*bad)
     return 0;
-  }
-  return arg_change(a, fa, m, fm, p, depth + 1, bad) + arg_change(m, fm, b, fb, p, depth + 1, bad);
+  return arg_change(a, la, m, lm, p, depth + 1, bad) + arg_change(m, lm, b, lb, p, depth + 1, bad);
 }
 
-static int neu_count(const neu_par *p, double x0, double x1, double y0, double y1, int *count) {
+/* (1/2 pi) times the change of arg D along the rectangle, M samples per edge. */
+static int neu_winding(const neu_par *p, double x0, double x1, double y0, double y1, int M, double *wind) {
   double complex corner[5] = {x0 + I * y0, x1 + I * y0, x1 + I * y1, x0 + I * y1, x0 + I * y0};
   double total = 0;
-  int bad = 0, M = 64;
-  for (int e = 0; e < 4; e++)
-    for (int i = 0; i < M; i++) {
-      double complex a = corner[e] + (corner[e + 1] - corner[e]) * i / M;
-      double complex b = corner[e] + (corner[e + 1] - corner[e]) * (i + 1) / M;
-      double complex fa = neu_det(a, p), fb = neu_det(b, p);
-      if (!(cabs(fa) > 0) || !(cabs(fb) > 0) || !isfinite(cabs(fa)) || !isfinite(cabs(fb)))
-        return gp_error(GP_ENOCONV, "spectrum exact: the dispersion function vanishes or overflows on the counting "
-                                    "contour");
-      total += arg_change(a, fa, b, fb, p, 0, &bad);
+  int bad = 0;
+  for (int e = 0; e < 4 && !bad; e++) {
+    double complex a = corner[e], la = neu_logD(a, p, &bad);
+    for (int i = 0; i < M && !bad; i++) {
+      double complex b = corner[e] + (corner[e + 1] - corner[e]) * (i + 1) / M, lb = neu_logD(b, p, &bad);
+      if (bad)
+        break;
+      total += arg_change(a, la, b, lb, p, 0, &bad);
+      a = b, la = lb;
     }
-  if (bad)
-    return gp_error(GP_ENOCONV, "spectrum exact: the argument-principle contour passes too close to a root");
-  /* Zeros of Dh = zeros of D + zeros of (nu1 - nu2)^2 - poles (c1 c2 = 0,
-   * i.e. nu_j = -((n + 1/2) pi/L)^2).  Both are roots of polynomials in mu:
-   * G^2 (nu1 - nu2)^2 = (gl mu - G m22)^2 + 4 G m12 G m21 (a quartic), and
-   * the quadratics of neu_nu_roots. */
-  int poles = 0, extra = 0;
-#define INSIDE(z) (creal(z) > x0 && creal(z) < x1 && cimag(z) > y0 && cimag(z) < y1)
-  for (int n = 0; n < 20000; n++) {
-    double nu = -((n + 0.5) * M_PI / p->L) * ((n + 0.5) * M_PI / p->L);
-    double complex r[2];
-    int nr = neu_nu_roots(p, nu, r);
-    for (int j = 0; j < nr; j++)
-      poles += INSIDE(r[j]);
   }
-  {
-    /* G m22 = k2 mu^2 + k1 mu + k0; gl mu - G m22; G m12 G m21 = gl Cz lam rho0 mu^2 / D. */
+  *wind = total / (2 * M_PI);
+  return bad;
+}
+
+/* Zeros of D in the rectangle by the argument principle: the winding number
+ * is computed with M and 2M samples per edge, M doubled from 64 until both
+ * agree and are integers (up to 8192 samples per edge). */
+static int neu_count_form(const neu_par *p, int form, double x0, double x1, double y0, double y1, int *count) {
+  double w1 = NAN, w2 = NAN;
+  int ok = 0;
+  neu_form = form;
+  for (int M = 64; M <= 4096 && !ok; M *= 2) {
+    if (neu_winding(p, x0, x1, y0, y1, M, &w2))
+      return 1; /* a sample at the noise floor: this contour cannot be used */
+    ok = isfinite(w1) && fabs(w1 - w2) < 0.25 && fabs(w2 - nearbyint(w2)) < 0.1;
+    w1 = w2;
+  }
+  if (!ok)
+    return 1;
+  int poles = 0, extra = 0;
+  if (form == 1) {
+    /* Zeros of Dh = zeros of D + zeros of (nu1 - nu2)^2 - poles (c1 c2 = 0,
+     * i.e. nu_j = -((n + 1/2) pi/L)^2).  Both are roots of polynomials in mu:
+     * G^2 (nu1 - nu2)^2 = (gl mu - G m22)^2 + 4 G m12 G m21 (a quartic), and
+     * the quadratics of neu_nu_roots. */
+#define INSIDE(z) (creal(z) > x0 && creal(z) < x1 && cimag(z) > y0 && cimag(z) < y1)
+    for (int n = 0; n < 20000; n++) {
+      double nu = -((n + 0.5) * M_PI / p->L) * ((n + 0.5) * M_PI / p->L);
+      double complex r[2];
+      int nr = neu_nu_roots(p, nu, r);
+      for (int j = 0; j < nr; j++)
+        poles += INSIDE(r[j]);
+    }
     double k = p->lam / p->D;
     double k2 = k * p->lam * p->Ge, k1 = k * (p->lam * p->P0 + p->lam * p->kappa * p->Ge + p->rho0 * p->Cz),
            k0 = k * p->lam * p->kappa * p->P0;
@@ -283,27 +353,70 @@ static int neu_count(const neu_par *p, double x0, double x1, double y0, double y
     gsl_poly_complex_workspace *w = gsl_poly_complex_workspace_alloc(5);
     if (!w || gsl_poly_complex_solve(cf, 5, w, zr) != GSL_SUCCESS) {
       gsl_poly_complex_workspace_free(w);
-      return gp_error(GP_ENOCONV, "spectrum exact: the double eigenvalues of M(mu) could not be located");
+      return 1;
     }
     gsl_poly_complex_workspace_free(w);
     for (int j = 0; j < 4; j++)
       extra += INSIDE(zr[2 * j] + I * zr[2 * j + 1]);
-  }
 #undef INSIDE
-  *count = (int)lround(total / (2 * M_PI)) + poles - extra;
+  }
+  *count = (int)lround(w2) + poles - extra;
   return GP_OK;
 }
 
-static int neu_refine_real(const neu_par *p, double mu0, double *mu, double *width) {
-  /* Bracket by expanding about the estimate, then Brent to 2e-16 relative. */
+/* Roots of D in the rectangle by the argument principle, on log D (no
+ * poles) or on Dh (poles and the zeros of (nu1 - nu2)^2 corrected for),
+ * each on the rectangle and on two enlarged ones; a count is used only if
+ * no sample on its contour lies at the noise floor of Dh and the winding
+ * number has settled (M and 2M samples per edge agree).  *count: -1 when
+ * no contour gave a reliable count; *disagree: a reliable count other than
+ * `found`. */
+static void neu_count(const neu_par *p, double x0, double x1, double y0, double y1, int found, int offset, int *count,
+                      int *disagree) {
+  *count = -1, *disagree = 0;
+  for (int v = 0; v < 3; v++) {
+    double xx1 = x1 * (1 + 0.37 * v) + 0.05 * v, yy0 = y0 * (1 + 0.41 * v) - 0.05 * v, yy1 = -yy0;
+    (void)y1;
+    for (int form = 0; form < 2; form++) {
+      int c;
+      if (neu_count_form(p, form, x0, xx1, yy0, yy1, &c))
+        continue;
+      c -= offset;
+      if (c == found) {
+        *count = c;
+        return;
+      }
+      *disagree = 1, *count = c;
+    }
+  }
+}
+
+/* Error bound of a computed root x of Dh: the rounding noise of Dh there
+ * (32 DBL_EPSILON times the size of its terms, plus |Dh(x)|) divided by
+ * |Dh'(x)| (a simple root), or, where that exceeds sqrt(2 noise/|Dh''|),
+ * the latter (a double or nearly double root, whose error is ~ sqrt of the
+ * noise); a factor 2 for the finite-difference derivatives.  Absolute. */
+static double neu_err(const neu_par *p, double complex x) {
+  double T;
+  double complex f = neu_det_t(x, p, &T, NULL);
+  double ax = cabs(x) > 0 ? cabs(x) : 1e-300, h1 = 1e-6 * ax, h2 = 1e-3 * ax;
+  double complex d1 = (neu_det(x + h1, p) - neu_det(x - h1, p)) / (2 * h1);
+  double complex d2 = (neu_det(x + h2, p) - 2 * f + neu_det(x - h2, p)) / (h2 * h2);
+  double noise = 32 * DBL_EPSILON * T + cabs(f);
+  double e1 = cabs(d1) > 0 ? noise / cabs(d1) : INFINITY, e2 = cabs(d2) > 0 ? sqrt(2 * noise / cabs(d2)) : INFINITY;
+  return 2 * (e1 <= e2 ? e1 : e2);
+}
+
+static int neu_refine_real(const neu_par *p, double mu0, double hmax, double *mu, double *width) {
+  /* Bracket by expanding about the estimate (no further than hmax: half the
+   * distance to the nearest other estimate), then Brent to 2e-16 relative;
+   * a sign change through a pole of Dh is rejected (1: fall back to Newton). */
   double h = 1e-9 * fabs(mu0) + 1e-300, a = mu0 - h, b = mu0 + h;
   double fa = neu_det_real(a, (void *)p), fb = neu_det_real(b, (void *)p);
-  for (int it = 0; it < 60 && (fa > 0) == (fb > 0); it++) {
+  for (int it = 0; it < 60 && (fa > 0) == (fb > 0) && 2 * h <= hmax; it++) {
     h *= 2;
     a = mu0 - h, b = mu0 + h;
     fa = neu_det_real(a, (void *)p), fb = neu_det_real(b, (void *)p);
-    if (h > 1e-3 * fabs(mu0))
-      break;
   }
   if ((fa > 0) == (fb > 0))
     return 1; /* no sign change near the estimate */
@@ -321,25 +434,33 @@ static int neu_refine_real(const neu_par *p, double mu0, double *mu, double *wid
   *mu = gsl_root_fsolver_root(sv);
   *width = (gsl_root_fsolver_x_upper(sv) - gsl_root_fsolver_x_lower(sv)) / fabs(*mu);
   gsl_root_fsolver_free(sv);
-  return *width < 1e-13 ? GP_OK : gp_error(GP_ENOCONV, "spectrum exact: Brent did not converge at mu = %g", *mu);
+  double T, f = cabs(neu_det_t(*mu, p, &T, NULL));
+  if (!(f <= 1e6 * DBL_EPSILON * T))
+    return 1; /* a pole, not a root */
+  return *width < 1e-13 ? GP_OK : 1;
 }
 
 static int neu_refine_complex(const neu_par *p, double complex mu0, double complex *mu, double *step) {
-  /* Newton until the relative step is at rounding level: below 4 eps, or no
-   * longer decreasing once below 1e-12 (the noise floor of Dh there). */
+  /* Newton until the relative step is at rounding level (below 4 eps, or no
+   * longer decreasing once below 1e-7); steps that shrink only linearly
+   * (ratio ~ 1/2: a double root) switch to the doubled step, which
+   * converges quadratically to a double root. */
   double complex x = mu0;
   double last = INFINITY;
-  for (int it = 0; it < 80; it++) {
+  double mult = 1;
+  for (int it = 0; it < 120; it++) {
     double complex h = 1e-7 * cabs(x);
     double complex f = neu_det(x, p), df = (neu_det(x + h, p) - neu_det(x - h, p)) / (2 * h);
-    double complex dx = f / df;
+    double complex dx = mult * f / df;
     double rel = cabs(dx) / cabs(x);
     if (!isfinite(rel))
       break;
-    if (rel >= last && last < 1e-12) {
+    if (rel >= last && last < 1e-7) {
       *mu = x, *step = last;
       return GP_OK;
     }
+    if (it > 3 && mult == 1 && rel > 0.35 * last && rel < 0.65 * last && last < 1e-2)
+      mult = 2, dx *= 2;
     x -= dx;
     last = rel;
     if (last < 4 * DBL_EPSILON) {
@@ -347,10 +468,154 @@ static int neu_refine_complex(const neu_par *p, double complex mu0, double compl
       return GP_OK;
     }
   }
-  return gp_error(GP_ENOCONV,
-                  "spectrum exact: Newton on the dispersion relation did not converge from %g%+gi (last "
-                  "relative step %.1e)",
-                  creal(mu0), cimag(mu0), last);
+  return 1;
+}
+
+typedef struct neu_root {
+  double complex mu;
+  double res, err; /* bracket width or last step; error bound (absolute) */
+  int mult;
+} neu_root;
+
+static int cmp_root(const void *pa, const void *pb) {
+  const neu_root *a = pa, *b = pb;
+  if (creal(a->mu) != creal(b->mu))
+    return creal(a->mu) > creal(b->mu) ? -1 : 1;
+  return cimag(a->mu) > cimag(b->mu) ? -1 : cimag(a->mu) < cimag(b->mu) ? 1 : 0;
+}
+
+/* One attempt: Galerkin estimates at degree P (Kx of them), refined on Dh,
+ * then counted.  Returns GP_OK with the roots when the count agrees, 1 when
+ * it does not (*why says how), another status on a hard failure. */
+static int neu_attempt(const gp_model *m, const neu_par *p, int K, int P, int Kx, neu_root *root, int *nroot,
+                       int *count, char *why, size_t whylen) {
+  int dim, ne = 0, st;
+  if ((st = gp_spectrum_system_dim(m, GP_BASIS_POLY, P, &dim)))
+    return st;
+  if (Kx > dim)
+    Kx = dim;
+  gp_spectrum_system *s = gp_spectrum_system_alloc(dim);
+  gp_spectrum_eig *est = malloc((size_t)Kx * sizeof *est);
+  if (!s || !est) {
+    gp_spectrum_system_free(s), free(est);
+    return gp_error(GP_ENOMEM, "spectrum exact: no memory for the Galerkin estimates");
+  }
+  st = gp_spectrum_assemble(m, GP_BASIS_POLY, P, s);
+  if (!st)
+    st = gp_spectrum_solve_dense(s, Kx, est, &ne);
+  gp_spectrum_system_free(s);
+  if (st) {
+    free(est);
+    return st;
+  }
+  int nr = 0;
+  for (int j = 0; j < ne; j++) {
+    if (est[j].im < 0) /* conjugate of the previous root */
+      continue;
+    double complex e0 = est[j].re + I * est[j].im, mu = e0;
+    double dmin = INFINITY, res = 0;
+    for (int k = 0; k < ne; k++)
+      if (k != j)
+        dmin = fmin(dmin, hypot(est[k].re - est[j].re, est[k].im - est[j].im));
+    int rst = 1;
+    if (est[j].im == 0) {
+      double x = est[j].re;
+      rst = neu_refine_real(p, est[j].re, isfinite(dmin) ? 0.5 * dmin : 1e-3 * fabs(x), &x, &res);
+      if (rst == GP_OK)
+        mu = x;
+      else if (rst != 1) {
+        free(est);
+        return rst;
+      }
+    }
+    if (rst == 1) /* complex estimate, or a real one without a sign change: Newton in the plane */
+      rst = neu_refine_complex(p, e0, &mu, &res);
+    if (rst)
+      continue; /* not refined: the count below decides whether it mattered */
+    if (fabs(cimag(mu)) <= 1e-13 * cabs(mu))
+      mu = creal(mu);
+    if (cabs(mu - e0) > 1e-3 * cabs(e0) + 1e-12)
+      continue; /* converged to some other root: the estimate of that root refines it */
+    if (neu_split(mu, p) < 1e-6)
+      continue; /* a zero of (nu1 - nu2)^2, not of D */
+    double err = neu_err(p, mu);
+    int dup = -1;
+    for (int k = 0; k < nr && dup < 0; k++) {
+      double d = fmin(cabs(root[k].mu - mu), cabs(conj(root[k].mu) - mu));
+      if (d <= 1e-10 * cabs(mu) || d <= fmax(err, root[k].err))
+        dup = k;
+    }
+    if (dup >= 0) { /* two estimates, one root: a double root when they were apart */
+      root[dup].mult++;
+      root[dup].err = fmax(root[dup].err, fmax(err, cabs(root[dup].mu - mu)));
+      continue;
+    }
+    root[nr++] = (neu_root){.mu = creal(mu) + I * fabs(cimag(mu)), .res = res, .err = err, .mult = 1};
+    if (cimag(mu) != 0)
+      root[nr] = root[nr - 1], root[nr].mu = conj(root[nr].mu), nr++;
+  }
+  free(est);
+  /* the conjugate copies carry the multiplicity of their pair */
+  for (int k = 0; k < nr; k++)
+    if (cimag(root[k].mu) < 0)
+      for (int q = 0; q < nr; q++)
+        if (root[q].mu == conj(root[k].mu))
+          root[k].mult = root[q].mult, root[k].err = root[q].err;
+  qsort(root, (size_t)nr, sizeof *root, cmp_root);
+  if (m->kappa == 0) /* the extra neutral mode mu = 0: drop it */
+    for (int j = 0; j < nr; j++)
+      if (cabs(root[j].mu) <= 1e-12 * (cabs(root[0].mu) + 1e-300) || root[j].mu == 0) {
+        memmove(root + j, root + j + 1, (size_t)(nr - j - 1) * sizeof *root);
+        nr--;
+        break;
+      }
+  /* The first Kp roots (with multiplicity) hold the K wanted; a pair is not
+   * split and the vertical side of the contour is put in a gap of real parts
+   * of at least 1e-3 of the scale (never next to a root). */
+  int Kp = 0, have = 0;
+  while (Kp < nr && have < K)
+    have += root[Kp++].mult;
+  while (Kp < nr && cimag(root[Kp - 1].mu) > 0)
+    Kp++;
+  double scale = 0, acc = -p->P0 / p->Ge;
+  for (int j = 0; j < nr; j++)
+    scale = fmax(scale, cabs(root[j].mu));
+  while (Kp < nr && creal(root[Kp - 1].mu) - creal(root[Kp].mu) < 1e-3 * scale)
+    Kp++;
+  if (Kp >= nr) {
+    snprintf(why, whylen, "only %d distinct roots were refined from %d Galerkin estimates at p = %d", nr, ne, P);
+    return 1;
+  }
+  double maxim = 0, sc = 0;
+  for (int j = 0; j < Kp; j++)
+    maxim = fmax(maxim, fabs(cimag(root[j].mu))), sc = fmax(sc, cabs(root[j].mu));
+  double x0 = 0.5 * (creal(root[Kp - 1].mu) + creal(root[Kp].mu)), x1 = fmax(creal(root[0].mu), 0) + 0.5 * sc + 0.1;
+  double y1 = 2 * maxim + sc + 0.1;
+  if (!(x0 > acc)) {
+    snprintf(why, whylen, "the first %d roots reach the accumulation point %g", Kp, acc);
+    return 1;
+  }
+  int inside = 0, cnt = -1, disagree = 0;
+  for (int j = 0; j < nr; j++)
+    inside += creal(root[j].mu) > x0 ? root[j].mult : 0;
+  /* mu = 0 (kappa = 0) is inside and not among the roots */
+  neu_count(p, x0, x1, -y1, y1, inside, m->kappa == 0 && x0 < 0, &cnt, &disagree);
+  if (cnt != inside) {
+    if (cnt < 0)
+      snprintf(why, whylen,
+               "no contour about [%g, %g] x [%g, %g] gave a reliable argument-principle count (the dispersion "
+               "function is at its rounding noise there)",
+               x0, x1, -y1, y1);
+    else
+      snprintf(why, whylen,
+               "the argument principle counts %d roots in [%g, %g] x [%g, %g] but %d were refined from the "
+               "Galerkin estimates at p = %d",
+               cnt, x0, x1, -y1, y1, inside, P);
+    return 1;
+  }
+  *count = cnt;
+  *nroot = nr;
+  return GP_OK;
 }
 
 static int exact_neumann(const gp_model *m, const double lam[2], int K, gp_spectrum_eig *out, int *count) {
@@ -366,96 +631,42 @@ static int exact_neumann(const gp_model *m, const double lam[2], int K, gp_spect
                .L = m->L0};
   if (!(m->D > 0))
     return gp_error(GP_EDOM, "spectrum exact: the neumann dispersion relation needs D > 0 (D = %g)", m->D);
-  /* Galerkin estimates: poly basis, p = 40 (converged to ~1e-11 on S1/S3). */
-  int P = 40, dim, ne = 0, Kx = K + 8, st;
-  if ((st = gp_spectrum_system_dim(m, GP_BASIS_POLY, P, &dim)))
-    return st;
-  gp_spectrum_system *s = gp_spectrum_system_alloc(dim);
-  gp_spectrum_eig *est = malloc((size_t)Kx * sizeof *est), *root = malloc((size_t)Kx * sizeof *root);
-  if (!s || !est || !root) {
-    gp_spectrum_system_free(s), free(est), free(root);
-    return gp_error(GP_ENOMEM, "spectrum exact: no memory for the Galerkin estimates");
-  }
-  st = gp_spectrum_assemble(m, GP_BASIS_POLY, P, s);
-  if (!st)
-    st = gp_spectrum_solve_dense(s, Kx, est, &ne);
-  gp_spectrum_system_free(s);
+  /* Galerkin estimates (per-part polynomial basis), refined on Dh; if the
+   * count disagrees, more estimates at a higher degree. */
+  static const int Ps[3] = {40, 64, 96};
+  int st = 1, nr = 0, cnt = 0, Kmax = 4 * K + 40;
+  neu_root *root = malloc(2 * (size_t)Kmax * sizeof *root);
+  if (!root)
+    return gp_error(GP_ENOMEM, "spectrum exact: no memory");
+  char why[400] = "";
   gsl_error_handler_t *old = gsl_set_error_handler_off();
-  int nr = 0;
-  for (int j = 0; j < ne && !st; j++) {
-    if (est[j].im < 0) /* conjugate of the previous root */
-      continue;
-    double complex mu = est[j].re + I * est[j].im;
-    double res = 0;
-    int rst = 1;
-    if (est[j].im == 0) {
-      double x = est[j].re;
-      rst = neu_refine_real(&p, est[j].re, &x, &res);
-      if (rst == GP_OK)
-        mu = x;
-    }
-    if (rst == 1) /* complex estimate, or a real one without a sign change: Newton in the plane */
-      rst = neu_refine_complex(&p, est[j].re + I * est[j].im, &mu, &res);
-    if (rst) {
-      st = rst;
-      break;
-    }
-    if (fabs(cimag(mu)) <= 1e-13 * cabs(mu))
-      mu = creal(mu);
-    root[nr++] = (gp_spectrum_eig){
-        .re = creal(mu), .im = fabs(cimag(mu)), .residual = res, .drift = NAN, .cond = NAN, .resolved = 1};
-    if (cimag(mu) != 0 && nr < Kx)
-      root[nr] = root[nr - 1], root[nr].im = -root[nr].im, nr++;
-  }
+  for (int a = 0; a < 3 && st == 1; a++)
+    st = neu_attempt(m, &p, K, Ps[a], a == 0 ? K + 8 : (a == 1 ? 2 * K + 16 : Kmax), root, &nr, &cnt, why, sizeof why);
   gsl_set_error_handler(old);
+  if (st == 1)
+    st = gp_error(GP_ENOCONV,
+                  "spectrum exact: %s; the neumann dispersion relation could not certify the roots here: use "
+                  "--family poly (the Galerkin path, certified by its N-to-2N drift)",
+                  why);
   if (!st) {
-    gp_spectrum_sort(root, nr);
-    /* Distinct roots (two estimates may converge to one root). */
-    for (int j = 1; j < nr; j++)
-      if (hypot(root[j].re - root[j - 1].re, root[j].im - root[j - 1].im) <= 1e-10 * hypot(root[j].re, root[j].im))
-        st = gp_error(GP_ENOCONV, "spectrum exact: two Galerkin estimates converged to the same root %g%+gi",
-                      root[j].re, root[j].im);
+    if (count)
+      *count = cnt;
+    int k = 0;
+    for (int j = 0; j < nr && k < K; j++)
+      for (int c = 0; c < root[j].mult && k < K; c++, k++) {
+        double a = cabs(root[j].mu);
+        out[k] = (gp_spectrum_eig){.re = creal(root[j].mu),
+                                   .im = cimag(root[j].mu),
+                                   .residual = root[j].res,
+                                   .drift = NAN,
+                                   .cond = NAN,
+                                   .err = a > 0 ? root[j].err / a : root[j].err,
+                                   .resolved = 1};
+      }
+    if (k < K)
+      st = gp_error(GP_ENOCONV, "spectrum exact: only %d of the %d roots asked for were found", k, K);
   }
-  if (!st && m->kappa == 0) /* the extra neutral mode mu = 0: drop it */
-    for (int j = 0; j < nr; j++)
-      if (root[j].re == 0 && root[j].im == 0)
-        root[j] = root[--nr], gp_spectrum_sort(root, nr);
-  if (!st) {
-    int Kp = K; /* a conjugate pair is not split */
-    if (Kp < nr && root[Kp - 1].im > 0)
-      Kp++;
-    if (Kp >= nr)
-      st = gp_error(GP_ENOCONV, "spectrum exact: too few roots (%d) to place the counting contour for %d", nr, K);
-    else {
-      double acc = -p.P0 / p.Ge, maxim = 0, scale = 0;
-      for (int j = 0; j < Kp; j++)
-        maxim = fmax(maxim, fabs(root[j].im)), scale = fmax(scale, hypot(root[j].re, root[j].im));
-      double x0 = 0.5 * (root[Kp - 1].re + root[Kp].re), x1 = fmax(root[0].re, 0) + 0.5 * scale + 0.1;
-      double y1 = 2 * maxim + scale + 0.1;
-      if (!(root[Kp].re < root[Kp - 1].re) || !(x0 > acc))
-        st = gp_error(GP_ENOCONV,
-                      "spectrum exact: cannot separate the first %d roots from the rest (or from the "
-                      "accumulation point %g) by a vertical line",
-                      Kp, acc);
-      int inside = 0, cnt = -1;
-      for (int j = 0; j < nr && !st; j++)
-        inside += root[j].re > x0 && fabs(root[j].im) < y1;
-      if (!st)
-        st = neu_count(&p, x0, x1, -y1, y1, &cnt);
-      if (!st && m->kappa == 0)
-        cnt--; /* mu = 0 is inside */
-      if (!st && cnt != inside)
-        st = gp_error(GP_ENOCONV,
-                      "spectrum exact: the argument principle counts %d roots in [%g, %g] x [%g, %g] but "
-                      "%d were found from the Galerkin estimates",
-                      cnt, x0, x1, -y1, y1, inside);
-      if (!st && count)
-        *count = cnt;
-      for (int j = 0; j < K && !st; j++)
-        out[j] = root[j];
-    }
-  }
-  free(est), free(root);
+  free(root);
   return st;
 }
 
@@ -481,7 +692,14 @@ int gp_spectrum_exact_base(const gp_model *m, const gp_spectrum_base *b, int K, 
     for (int n = 1; n <= K; n++) {
       double k2 = (double)n * n * M_PI * M_PI;
       double a2 = pt->E * k2 * eps * eps / (pt->gamma * m->L0 * m->L0 + pt->eta * k2 * eps * eps);
-      out[n - 1] = (gp_spectrum_eig){.re = -eps * a2, .im = 0, .residual = 0, .drift = NAN, .resolved = 1, .cond = NAN};
+      out[n - 1] = (gp_spectrum_eig){.re = -eps * a2,
+                                     .im = 0,
+                                     .residual = 0,
+                                     .drift = NAN,
+                                     .resolved = 1,
+                                     .cond = NAN,
+                                     .err = 8 * DBL_EPSILON,
+                                     .mode = n};
     }
     return GP_OK;
   }
@@ -496,9 +714,25 @@ int gp_spectrum_exact_base(const gp_model *m, const gp_spectrum_base *b, int K, 
     for (int n = 1; n <= nmax && !st; n++) {
       double re[2], im[2];
       st = gp_spectrum_active_mode(m, n, re, im);
-      for (int j = 0; j < 2; j++)
-        all[2 * (n - 1) + j] =
-            (gp_spectrum_eig){.re = re[j], .im = im[j], .residual = 0, .drift = NAN, .resolved = 1, .cond = NAN};
+      /* Rounding of the 2x2 roots h +- sqrt(h^2 - det): the discriminant is
+       * perturbed by ~ 8 DBL_EPSILON (h^2 + |det|), which moves a root by
+       * that over 2 sqrt|disc| (or its square root at a double root). */
+      double h = 0.5 * (re[0] + re[1]), det = re[0] * re[1] + im[0] * im[0];
+      double disc = im[0] != 0 ? im[0] * im[0] : 0.25 * (re[0] - re[1]) * (re[0] - re[1]);
+      double dd = 8 * DBL_EPSILON * (h * h + fabs(det));
+      double eabs =
+          8 * DBL_EPSILON * (fabs(h) + sqrt(disc)) + (disc > 0 ? fmin(dd / (2 * sqrt(disc)), sqrt(dd)) : sqrt(dd));
+      for (int j = 0; j < 2; j++) {
+        double a = hypot(re[j], im[j]);
+        all[2 * (n - 1) + j] = (gp_spectrum_eig){.re = re[j],
+                                                 .im = im[j],
+                                                 .residual = 0,
+                                                 .drift = NAN,
+                                                 .resolved = 1,
+                                                 .cond = NAN,
+                                                 .err = a > 0 ? eabs / a : INFINITY,
+                                                 .mode = n};
+      }
     }
     if (!st) {
       gp_spectrum_sort(all, 2 * nmax);

@@ -98,7 +98,7 @@ static int galerkin_mu1(const gp_model *m, const gp_spectrum_base *b, const gp_s
     if (which == GP_SCALING_ARPACK) {
       gp_spectrum_arpack_opts ao;
       gp_spectrum_arpack_defaults(&ao);
-      st = gp_spectrum_solve_arpack(s, 1, &ao, e, &n);
+      st = gp_spectrum_solve_arpack(s, 1, &ao, NULL, e, &n);
     } else {
       st = gp_spectrum_solve_dense_form(s, 1, which == GP_SCALING_DENSE ? GP_DENSE_INVERTED : GP_DENSE_DIRECT, e, &n);
     }

@@ -5,7 +5,12 @@
  * reported as resolved only if it survives doubling the basis; Boyd,
  * Chebyshev and Fourier Spectral Methods, 2nd ed., Sec. 7.5).
  */
+#include <complex.h>
+#include <float.h>
+#include <lapacke.h>
 #include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -44,7 +49,9 @@ void gp_spectrum_opts_defaults(gp_spectrum_opts *o) {
   o->solver = GP_SOLVER_AUTO;
   o->basis = GP_BASIS_COSINE;
   o->check = 1;
-  o->drift_tol = 1e-8;
+  o->drift_tol = 0;
+  o->fixed_basis = 0;
+  o->fixed_family = 0;
   o->tol = 1e-10;
   o->eigenfunctions = 0;
 }
@@ -68,9 +75,29 @@ static double bytes_needed(int n, gp_spectrum_solver s) {
  * least-stable modes; sigma is put just right of them and nev is the
  * number of coarse eigenvalues in the disc about sigma that holds them,
  * so that the K least-stable modes are among the Ritz values returned. */
-static int plan_shift(const gp_model *m, const gp_spectrum_opts *o, int N, int K, gp_spectrum_arpack_opts *ao) {
+const char *gp_spectrum_method_name(gp_spectrum_method m) {
+  switch (m) {
+  case GP_METHOD_CLOSED_FORM:
+    return "closed_form";
+  case GP_METHOD_DISPERSION:
+    return "dispersion";
+  case GP_METHOD_GALERKIN:
+    return "galerkin";
+  default:
+    return "none";
+  }
+}
+
+/* Shift for the non-symmetric ARPACK solve.  Shift-invert finds the
+ * eigenvalues nearest sigma, which need not be the least stable (the
+ * oscillatory instability of the active model lies further from 0 than
+ * stable real modes).  A coarse dense solve (N = 48 at most) locates the K
+ * least-stable modes; sigma is put just right of them and nev is the
+ * number of coarse eigenvalues in the disc about sigma that holds them,
+ * so that the K least-stable modes are among the Ritz values returned. */
+static int plan_shift(const gp_model *m, gp_spectrum_basis fam, int N, int K, gp_spectrum_arpack_opts *ao) {
   int Nc = N < 48 ? N : 48, dc, st, nc = 0;
-  if ((st = gp_spectrum_system_dim(m, o->basis, Nc, &dc)))
+  if ((st = gp_spectrum_system_dim(m, fam, Nc, &dc)))
     return st;
   gp_spectrum_system *c = gp_spectrum_system_alloc(dc);
   gp_spectrum_eig *e = malloc((size_t)dc * sizeof *e);
@@ -79,7 +106,7 @@ static int plan_shift(const gp_model *m, const gp_spectrum_opts *o, int N, int K
     free(e);
     return gp_error(GP_ENOMEM, "spectrum: no memory for the coarse solve that places the ARPACK shift");
   }
-  st = gp_spectrum_assemble(m, o->basis, Nc, c);
+  st = gp_spectrum_assemble(m, fam, Nc, c);
   if (!st)
     st = gp_spectrum_solve_dense(c, dc, e, &nc);
   if (!st && nc < K)
@@ -102,18 +129,17 @@ static int plan_shift(const gp_model *m, const gp_spectrum_opts *o, int N, int K
   return st;
 }
 
-static int solve_at(const gp_model *m, const gp_spectrum_opts *o, gp_spectrum_solver solver, int N, int K,
-                    gp_spectrum_eig *out, int *nout, int *dim, double *sigma_out, int *nev_out) {
+static int solve_at(const gp_model *m, gp_spectrum_basis fam, gp_spectrum_solver solver, int N, int K,
+                    gp_spectrum_eig *out, int *nout, int *dim, double *sigma_out, gp_spectrum_arpack_stat *ast) {
   int st, d;
-  if ((st = gp_spectrum_system_dim(m, o->basis, N, &d)))
+  if ((st = gp_spectrum_system_dim(m, fam, N, &d)))
     return st;
   *dim = d;
   if (bytes_needed(d, solver) > GP_SPECTRUM_MEM_LIMIT)
     return gp_error(GP_ENOMEM,
                     "spectrum: N = %d gives a pencil of dimension %d that needs %.3g GB with the %s solver; the "
-                    "limit is %.3g GB: lower --basis%s",
-                    N, d, bytes_needed(d, solver) / 1e9, gp_spectrum_solver_name(solver), GP_SPECTRUM_MEM_LIMIT / 1e9,
-                    o->check ? " (the drift check also solves at 2N)" : "");
+                    "limit is %.3g GB: lower --basis",
+                    N, d, bytes_needed(d, solver) / 1e9, gp_spectrum_solver_name(solver), GP_SPECTRUM_MEM_LIMIT / 1e9);
   gp_spectrum_system *s = gp_spectrum_system_alloc(d);
   if (!s)
     return gp_error(GP_ENOMEM, "spectrum: no memory for a pencil of dimension %d", d);
@@ -125,24 +151,277 @@ static int solve_at(const gp_model *m, const gp_spectrum_opts *o, gp_spectrum_so
   gp_spectrum_arpack_opts ao;
   gp_spectrum_arpack_defaults(&ao);
   if (solver == GP_SOLVER_ARPACK && m->drive == GP_DRIVE_ACTIVE)
-    st = plan_shift(m, o, N, K, &ao);
+    st = plan_shift(m, fam, N, K, &ao);
   if (!st)
-    st = gp_spectrum_assemble(m, o->basis, N, s);
+    st = gp_spectrum_assemble(m, fam, N, s);
   if (!st) {
     if (solver == GP_SOLVER_ARPACK) {
-      st = gp_spectrum_solve_arpack(s, K, &ao, out, nout);
+      st = gp_spectrum_solve_arpack(s, K, &ao, ast, out, nout);
       if (sigma_out)
-        *sigma_out = ao.sigma, *nev_out = ao.nev;
+        *sigma_out = ast->sigma;
     } else {
       st = gp_spectrum_solve_dense(s, K, out, nout);
     }
   }
   gp_spectrum_system_free(s);
   if (!st) /* never a partial or NaN spectrum */
-    for (int j = 0; j < *nout; j++)
+    for (int j = 0; j < *nout; j++) {
       if (!isfinite(out[j].re) || !isfinite(out[j].im))
         return gp_error(GP_EOVERFLOW, "spectrum: eigenvalue %d is not finite", j + 1);
+      out[j].mode = 0;
+      out[j].err = NAN;
+    }
   return st;
+}
+
+static double dist_conj(const gp_spectrum_eig *a, const gp_spectrum_eig *b) {
+  return fmin(hypot(a->re - b->re, a->im - b->im), hypot(a->re - b->re, a->im + b->im));
+}
+
+/* Relative drift of fine eigenvalue j against the coarse level: by rank for
+ * symmetric pencils, else by the nearest coarse eigenvalue (conjugates
+ * alike), which must in turn have fine j (or its conjugate) as its nearest
+ * fine eigenvalue; INFINITY without such a match. */
+static double drift_of(const gp_spectrum_eig *f, int nf, int j, const gp_spectrum_eig *c, int nc, int symmetric) {
+  double a = hypot(f[j].re, f[j].im);
+  if (symmetric)
+    return j < nc ? fabs(f[j].re - c[j].re) / (a > 0 ? a : 1) : INFINITY;
+  int k = -1;
+  double best = INFINITY;
+  for (int i = 0; i < nc; i++) {
+    double d = dist_conj(&f[j], &c[i]);
+    if (d < best)
+      best = d, k = i;
+  }
+  if (k < 0)
+    return INFINITY;
+  /* Another fine eigenvalue nearer to c[k]: j has no match of its own,
+   * unless the two are within the drift of each other (a cluster, whose
+   * members move by at most the drift plus the cluster's width). */
+  double width = 0;
+  for (int i = 0; i < nf; i++) {
+    int same = i == j || (f[i].re == f[j].re && f[i].im == -f[j].im);
+    if (same || !(dist_conj(&f[i], &c[k]) < best))
+      continue;
+    double sep = dist_conj(&f[i], &f[j]);
+    if (sep > 2 * best)
+      return INFINITY;
+    width = fmax(width, sep);
+  }
+  return (best + width) / (a > 0 ? a : 1);
+}
+
+static void note(char *buf, size_t len, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+static void note(char *buf, size_t len, const char *fmt, ...) {
+  size_t u = strlen(buf);
+  if (u + 1 >= len)
+    return;
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(buf + u, len - u, fmt, ap);
+  va_end(ap);
+}
+
+/* The Galerkin path: levels N0, 2 N0, ... (escalate) until every err <= tol
+ * or the next pencil would pass dim_cap; a single pair N0, 2 N0 otherwise. */
+static int galerkin(const gp_model *m, const gp_spectrum_opts *o, gp_spectrum_solver solver, gp_spectrum_basis fam,
+                    int N0, int escalate, int dim_cap, double tol, gp_spectrum_result *r) {
+  int K = o->nmodes, st, dA = 0, dB = 0, nA = 0, nB = 0, N = N0;
+  int KX = solver == GP_SOLVER_ARPACK ? K + 2 : 2 * K + 4;
+  gp_spectrum_eig *eA = malloc((size_t)KX * sizeof *eA), *eB = malloc((size_t)KX * sizeof *eB);
+  if (!eA || !eB) {
+    free(eA), free(eB);
+    return gp_error(GP_ENOMEM, "spectrum: no memory");
+  }
+  int d0;
+  if ((st = gp_spectrum_system_dim(m, fam, N, &d0)))
+    goto out;
+  int kx = KX > d0 - (solver == GP_SOLVER_ARPACK ? 3 : 0) ? (d0 - (solver == GP_SOLVER_ARPACK ? 3 : 0)) : KX;
+  if (kx < K)
+    kx = K;
+  if ((st = solve_at(m, fam, solver, N, kx, eA, &nA, &dA, &r->sigma, &r->arpack)))
+    goto out;
+  r->nev = r->arpack.nev;
+  if (nA < K) {
+    st = gp_error(GP_ENOCONV, "spectrum: only %d of the %d modes were found at N = %d", nA, K, N);
+    goto out;
+  }
+  if (!o->check) {
+    memcpy(r->eig, eA, (size_t)K * sizeof *eA);
+    r->n = K, r->dim = dA, r->nbasis = N;
+    note(r->tried, sizeof r->tried, "galerkin %s N = %d (unchecked); ", gp_spectrum_basis_name(fam), N);
+    goto out;
+  }
+  double cfac = 2.0, worst = INFINITY;
+  int first = N;
+  for (;;) {
+    int d2;
+    if ((st = gp_spectrum_system_dim(m, fam, 2 * N, &d2)))
+      goto out;
+    if (bytes_needed(d2, solver) > GP_SPECTRUM_MEM_LIMIT) {
+      st = gp_error(GP_ENOMEM,
+                    "spectrum: the drift check at 2N = %d needs %.3g GB (limit %.3g GB); lower --basis or "
+                    "give --no-check",
+                    2 * N, bytes_needed(d2, solver) / 1e9, GP_SPECTRUM_MEM_LIMIT / 1e9);
+      goto out;
+    }
+    kx = KX > d2 - (solver == GP_SOLVER_ARPACK ? 3 : 0) ? (d2 - (solver == GP_SOLVER_ARPACK ? 3 : 0)) : KX;
+    if (kx < K)
+      kx = K;
+    if ((st = solve_at(m, fam, solver, 2 * N, kx, eB, &nB, &dB, &r->sigma, &r->arpack)))
+      goto out;
+    if (nB < K) {
+      st = gp_error(GP_ENOCONV, "spectrum: only %d of the %d modes were found at N = %d", nB, K, 2 * N);
+      goto out;
+    }
+    worst = 0;
+    for (int j = 0; j < K; j++) {
+      double dr = drift_of(eB, nB, j, eA, nA, m->drive != GP_DRIVE_ACTIVE);
+      double cond = isfinite(eB[j].cond) ? eB[j].cond : 0;
+      eB[j].drift = dr;
+      eB[j].err = cfac * dr + 16 * DBL_EPSILON * (1 + cond);
+      worst = fmax(worst, eB[j].err);
+    }
+    int d4 = 0;
+    if (!(worst <= tol) && escalate && !gp_spectrum_system_dim(m, fam, 4 * N, &d4) && d4 <= dim_cap &&
+        4 * N <= GP_SPECTRUM_NBASIS_MAX) {
+      gp_spectrum_eig *t = eA;
+      eA = eB, eB = t, nA = nB, dA = dB, N *= 2;
+      continue;
+    }
+    break;
+  }
+  memcpy(r->eig, eB, (size_t)K * sizeof *eB);
+  r->n = K, r->dim = dB, r->nbasis = 2 * N;
+  r->checked = 1;
+  note(r->tried, sizeof r->tried, "galerkin %s N = %d..%d (%s): largest err %.1e; ", gp_spectrum_basis_name(fam), first,
+       2 * N, gp_spectrum_solver_name(solver), worst);
+out:
+  free(eA), free(eB);
+  return st;
+}
+
+static int exact_kind(const gp_model *m) {
+  if (m->drive == GP_DRIVE_IMPOSED)
+    return m->nparts == 1 ? GP_METHOD_CLOSED_FORM : GP_METHOD_DISPERSION;
+  if (m->drive == GP_DRIVE_ACTIVE && m->nparts == 1 && m->rho_bc == GP_RHO_BC_RHO0)
+    return GP_METHOD_CLOSED_FORM;
+  if (m->drive == GP_DRIVE_ACTIVE && m->nparts == 1 && m->rho_bc == GP_RHO_BC_NEUMANN && m->D > 0)
+    return GP_METHOD_DISPERSION;
+  return GP_METHOD_NONE;
+}
+
+static double worst_err(const gp_spectrum_eig *e, int n) {
+  double w = 0;
+  for (int j = 0; j < n; j++)
+    w = isnan(e[j].err) ? INFINITY : fmax(w, e[j].err);
+  return w;
+}
+
+/* Mode index (and, if asked, the eigenfunction) of every eigenvalue from
+ * the polynomial Galerkin pencil at degree P (inverse iteration at the
+ * eigenvalue); see gp_spectrum_mode_index. */
+static int modes_and_functions(const gp_model *m, gp_spectrum_result *r, int want_ef) {
+  int need = 0;
+  for (int j = 0; j < r->n; j++)
+    need |= r->eig[j].mode == 0;
+  if (!need && !want_ef)
+    return GP_OK;
+  int P = 48, dim, st, npg = 8 * P + 1, nmax = 2 * P, npe = GP_SPECTRUM_EF_POINTS;
+  if ((st = gp_spectrum_system_dim(m, GP_BASIS_POLY, P, &dim)))
+    return st;
+  gp_spectrum_system *s = gp_spectrum_system_alloc(dim);
+  double complex *C = malloc((size_t)dim * dim * sizeof *C);
+  lapack_int *piv = malloc((size_t)dim * sizeof *piv);
+  double *w = malloc((6 * (size_t)dim + 4 * (size_t)npg) * sizeof *w);
+  size_t nef = (size_t)r->n * npe;
+  if (want_ef) {
+    r->ef_u_re = calloc(4 * nef, sizeof *r->ef_u_re);
+    if (r->ef_u_re)
+      r->ef_u_im = r->ef_u_re + nef, r->ef_r_re = r->ef_u_re + 2 * nef, r->ef_r_im = r->ef_u_re + 3 * nef;
+  }
+  if (!s || !C || !piv || !w || (want_ef && !r->ef_u_re)) {
+    st = gp_error(GP_ENOMEM, "spectrum: no memory for the eigenfunctions");
+    goto out;
+  }
+  if ((st = gp_spectrum_assemble(m, GP_BASIS_POLY, P, s)))
+    goto out;
+  double *xr = w, *xi = w + dim, *work = w + 2 * dim, *g = w + 6 * dim;
+  double *qr = g, *qi = g + npg, *rr = g + 2 * npg, *ri = g + 3 * npg;
+  for (int j = 0; j < r->n; j++) {
+    gp_spectrum_eig *e = &r->eig[j];
+    int conj_prev = j > 0 && e->im != 0 && e->re == r->eig[j - 1].re && e->im == -r->eig[j - 1].im;
+    if (conj_prev) { /* the conjugate mode: conjugate eigenfunction, same index */
+      if (!e->mode)
+        e->mode = r->eig[j - 1].mode;
+      if (want_ef)
+        for (int i = 0; i < npe; i++) {
+          size_t a = (size_t)j * npe + i, b = (size_t)(j - 1) * npe + i;
+          r->ef_u_re[a] = r->ef_u_re[b], r->ef_u_im[a] = -r->ef_u_im[b];
+          r->ef_r_re[a] = r->ef_r_re[b], r->ef_r_im[a] = -r->ef_r_im[b];
+        }
+      continue;
+    }
+    if (e->mode && !want_ef)
+      continue;
+    if ((st = gp_spectrum_inverse_vector(s, e->re, e->im, C, piv, xr, xi, work)))
+      goto out;
+    if (!e->mode) {
+      if ((st = gp_spectrum_eval(m, s, xr, e->im != 0 ? xi : NULL, npg, qr, qi, rr, ri)))
+        goto out;
+      /* c_n = int q cos(n pi X'/L0) (trapezoidal), cos(n t) by the Chebyshev recurrence */
+      double best = -1;
+      for (int n = 1; n <= nmax; n++) {
+        double cr = 0, ci = 0;
+        for (int k = 0; k < npg; k++) {
+          double c = cos(n * M_PI * k / (npg - 1)), wk = (k == 0 || k == npg - 1) ? 0.5 : 1.0;
+          cr += wk * c * qr[k], ci += wk * c * qi[k];
+        }
+        double a = hypot(cr, ci);
+        if (a > best)
+          best = a, e->mode = n;
+      }
+    }
+    if (want_ef) {
+      double *ur = r->ef_u_re + (size_t)j * npe, *ui = r->ef_u_im + (size_t)j * npe;
+      double *vr = r->ef_r_re + (size_t)j * npe, *vi = r->ef_r_im + (size_t)j * npe;
+      if ((st = gp_spectrum_eval(m, s, xr, e->im != 0 ? xi : NULL, npe, ur, ui, vr, vi)))
+        goto out;
+      int kmax = 0;
+      for (int k = 1; k < npe; k++)
+        if (hypot(ur[k], ui[k]) > hypot(ur[kmax], ui[kmax]))
+          kmax = k;
+      double complex ph = (ur[kmax] - I * ui[kmax]) / (hypot(ur[kmax], ui[kmax]) * hypot(ur[kmax], ui[kmax]));
+      for (int k = 0; k < npe; k++) {
+        double complex u = (ur[k] + I * ui[k]) * ph, v = (vr[k] + I * vi[k]) * ph;
+        ur[k] = creal(u), ui[k] = cimag(u), vr[k] = creal(v), vi[k] = cimag(v);
+        if (m->drive != GP_DRIVE_ACTIVE)
+          vr[k] = vi[k] = 0;
+      }
+      ui[kmax] = 0;
+    }
+  }
+out:
+  gp_spectrum_system_free(s);
+  free(C), free(piv), free(w);
+  return st;
+}
+
+int gp_spectrum_mode_index(const gp_model *m, double re, double im, int *mode) {
+  gp_spectrum_result r;
+  memset(&r, 0, sizeof r);
+  r.n = 1;
+  r.eig[0].re = re, r.eig[0].im = im;
+  int st = modes_and_functions(m, &r, 0);
+  *mode = st ? 0 : r.eig[0].mode;
+  return st;
+}
+
+void gp_spectrum_result_free(gp_spectrum_result *r) {
+  if (!r)
+    return;
+  free(r->ef_u_re);
+  r->ef_u_re = r->ef_u_im = r->ef_r_re = r->ef_r_im = NULL;
 }
 
 int gp_spectrum_compute(const gp_model *m, const gp_spectrum_opts *o, gp_spectrum_result *r) {
@@ -156,74 +435,82 @@ int gp_spectrum_compute(const gp_model *m, const gp_spectrum_opts *o, gp_spectru
   if (N < K + 1 || N > GP_SPECTRUM_NBASIS_MAX)
     return gp_error(GP_EINVAL, "spectrum: --basis N = %d must be an integer from K + 1 = %d to %d", N, K + 1,
                     GP_SPECTRUM_NBASIS_MAX);
+  if (!(o->tol > 0 && o->tol < 1))
+    return gp_error(GP_EINVAL, "spectrum: --tol %g must be in (0, 1)", o->tol);
   double t0 = now();
   gp_spectrum_solver solver = o->solver;
   r->neutral_modes = 1 + (m->drive == GP_DRIVE_ACTIVE && m->kappa == 0 && m->rho_bc == GP_RHO_BC_NEUMANN);
-  if (solver == GP_SOLVER_EXACT) {
+  int kind = exact_kind(m);
+  int forced_galerkin = solver == GP_SOLVER_DENSE || solver == GP_SOLVER_ARPACK || o->fixed_basis || o->fixed_family;
+  /* forced Galerkin paths keep the legacy drift threshold if one was given */
+  double tol = forced_galerkin && o->drift_tol > 0 ? fmax(o->tol, o->drift_tol) : o->tol;
+  r->tol = tol;
+  gp_spectrum_result cand; /* the exact result kept when the Galerkin path does no better */
+  int have_cand = 0;
+  if (solver == GP_SOLVER_EXACT || (solver == GP_SOLVER_AUTO && !forced_galerkin && kind != GP_METHOD_NONE)) {
     st = gp_spectrum_exact(m, K, r->eig, &r->roots_counted);
-    if (st)
+    if (st && solver == GP_SOLVER_EXACT)
       return st;
-    r->n = K;
-  } else {
-    int d;
-    if ((st = gp_spectrum_system_dim(m, o->basis, N, &d)))
-      return st;
-    if (solver == GP_SOLVER_AUTO)
-      solver = d <= 1200 ? GP_SOLVER_DENSE : GP_SOLVER_ARPACK;
-    if (o->check) { /* refuse before allocating anything */
-      int d2;
-      if ((st = gp_spectrum_system_dim(m, o->basis, 2 * N, &d2)))
-        return st;
-      if (bytes_needed(d2, solver) > GP_SPECTRUM_MEM_LIMIT)
-        return gp_error(GP_ENOMEM,
-                        "spectrum: the drift check at 2N = %d needs %.3g GB (limit %.3g GB); lower --basis or "
-                        "give --no-check",
-                        2 * N, bytes_needed(d2, solver) / 1e9, GP_SPECTRUM_MEM_LIMIT / 1e9);
+    if (!st) {
+      r->n = K, r->method = kind == GP_METHOD_NONE ? GP_METHOD_DISPERSION : (gp_spectrum_method)kind;
+      r->solver = GP_SOLVER_EXACT, r->checked = 1;
+      double w = worst_err(r->eig, K);
+      note(r->tried, sizeof r->tried, "%s: largest err %.1e; ", gp_spectrum_method_name(r->method), w);
+      if (!(w <= tol) && solver == GP_SOLVER_AUTO)
+        cand = *r, have_cand = 1;
+    } else {
+      note(r->tried, sizeof r->tried, "%s: failed (%s); ", gp_spectrum_method_name((gp_spectrum_method)kind),
+           gp_last_error());
     }
-    int nout = 0;
-    if ((st = solve_at(m, o, solver, N, K, r->eig, &nout, &r->dim, &r->sigma, &r->nev)))
+    if (st == GP_ENOMEM || st == GP_EDOM || st == GP_EINVAL)
       return st;
-    r->n = nout;
-    if (o->check) {
-      int K2 = solver == GP_SOLVER_ARPACK ? K + 2 : 2 * K + 4, n2 = 0, d2;
-      /* no more modes than the 2N pencil has (small bases: two parts at N = 8 give 15) */
-      if ((st = gp_spectrum_system_dim(m, o->basis, 2 * N, &d2)))
+  } else if (solver == GP_SOLVER_AUTO && !forced_galerkin) {
+    note(r->tried, sizeof r->tried, "no exact relation for this case; ");
+  }
+  if (r->method == GP_METHOD_NONE || have_cand) {
+    gp_spectrum_basis fam = o->fixed_family || forced_galerkin ? o->basis : GP_BASIS_POLY;
+    int escalate = solver == GP_SOLVER_AUTO && !o->fixed_basis;
+    int N0 = o->fixed_basis || !escalate ? N : (fam == GP_BASIS_POLY ? (K + 2 > 24 ? K + 2 : 24) : N);
+    if (solver == GP_SOLVER_AUTO) {
+      int d;
+      if ((st = gp_spectrum_system_dim(m, fam, 2 * N0, &d)))
         return st;
-      int kmax = d2 - (solver == GP_SOLVER_ARPACK ? 3 : 0);
-      if (K2 > kmax)
-        K2 = kmax > K ? kmax : K;
-      gp_spectrum_eig *e2 = malloc((size_t)K2 * sizeof *e2);
-      if (!e2)
-        return gp_error(GP_ENOMEM, "spectrum: no memory");
-      st = solve_at(m, o, solver, 2 * N, K2, e2, &n2, &d2, NULL, NULL);
-      if (st) {
-        free(e2);
-        return st;
-      }
-      for (int j = 0; j < r->n; j++) {
-        double best = INFINITY, ref = 0;
-        for (int k = 0; k < n2; k++) {
-          double dd = hypot(r->eig[j].re - e2[k].re, r->eig[j].im - e2[k].im);
-          if (dd < best)
-            best = dd, ref = hypot(e2[k].re, e2[k].im);
-        }
-        r->eig[j].drift = ref > 0 ? best / ref : best;
-      }
-      free(e2);
+      /* ARPACK where it wins: on large pencils (README: 2.4x at dimension 1023, 4.6x at 4095) */
+      solver = d <= 1200 ? GP_SOLVER_DENSE : GP_SOLVER_ARPACK;
+    }
+    gp_spectrum_result g;
+    memset(&g, 0, sizeof g);
+    memcpy(g.tried, r->tried, sizeof g.tried);
+    st = galerkin(m, o, solver, fam, N0, escalate, 512, tol, &g);
+    if (st && !have_cand)
+      return st;
+    if (!st && (!have_cand || worst_err(g.eig, K) < worst_err(cand.eig, K))) {
+      g.method = GP_METHOD_GALERKIN, g.family = fam, g.solver = solver, g.neutral_modes = r->neutral_modes;
+      g.tol = tol;
+      *r = g;
+    } else {
+      if (st)
+        note(cand.tried, sizeof cand.tried, "galerkin: failed (%s); ", gp_last_error());
+      else
+        memcpy(cand.tried, g.tried, sizeof cand.tried);
+      *r = cand;
     }
   }
-  r->solver = solver;
-  r->checked = solver == GP_SOLVER_EXACT || o->check;
-  r->stable = 1;
+  r->stable = r->n > 0 && r->eig[0].re < 0;
+  r->unresolved = 0;
   for (int j = 0; j < r->n; j++) {
     gp_spectrum_eig *e = &r->eig[j];
-    e->resolved = solver == GP_SOLVER_EXACT ? 1 : (o->check ? e->drift <= o->drift_tol : 0);
+    e->resolved = r->checked && e->err <= tol;
     if (!e->resolved && r->checked)
       r->unresolved++;
-    if (e->re >= 0)
-      r->stable = 0;
-    if (e->im != 0)
+    if (e->im != 0 && e->resolved)
       r->oscillatory = 1;
+  }
+  if (r->unresolved)
+    note(r->tried, sizeof r->tried, "%d of %d above tol %.1e", r->unresolved, r->n, tol);
+  if ((st = modes_and_functions(m, r, o->eigenfunctions))) {
+    gp_spectrum_result_free(r);
+    return st;
   }
   r->seconds = now() - t0;
   return GP_OK;

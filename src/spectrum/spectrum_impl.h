@@ -43,4 +43,16 @@ void gp_spectrum_gemv(int n, const double *M, const double *x, double *y);
  * outside the band). */
 void gp_spectrum_bandwidth(const double *M, int n, int *kl, int *ku);
 
+/* delta u = q and delta rho = r of the eigenvector x = xr + i xi (xi may be
+ * NULL) of the pencil s (assembled for m) at npts equispaced points
+ * X'_k = k L0/(npts - 1), the constant part of q restored from
+ * int gamma lambda* q = 0 (trapezoidal rule on the grid). */
+int gp_spectrum_eval(const gp_model *m, const gp_spectrum_system *s, const double *xr, const double *xi, int npts,
+                     double *qr, double *qi, double *rr, double *ri);
+
+/* Eigenvector of the pencil for a known eigenvalue mr + i mi by inverse
+ * iteration (dense.c); C n x n complex scratch, piv n, work 4 n; xr, xi n. */
+int gp_spectrum_inverse_vector(const gp_spectrum_system *s, double mr, double mi, void *C, void *piv, double *xr,
+                               double *xi, double *work);
+
 #endif

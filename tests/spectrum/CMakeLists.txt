@@ -8,7 +8,7 @@ endforeach()
 # The CLI: JSON shape, exit codes of refusals.
 add_test(NAME spectrum_cli_json COMMAND growphase_cli spectrum sigma_b=0.5 --modes 3 --json)
 set_tests_properties(spectrum_cli_json PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"eigenvalues\":.*\"re\":.*-0\\.01203993208463.*\"neutral_modes\":.1.*\"stable\":.true.*\"oscillatory\":.false.*\"solver\":.\"dense\".*\"basis\":.64")
+  PASS_REGULAR_EXPRESSION "\"eigenvalues\":.*\"re\":.*-0\\.01203993208463.*\"err\":.*\"mode_index\":.1.*\"neutral_modes\":.1.*\"stable\":.true.*\"oscillatory\":.false.*\"solver\":.\"exact\".*\"method\":.\"closed_form\"")
 add_test(NAME spectrum_cli_s3_oscillatory COMMAND growphase_cli spectrum zeta=2 kappa=0.1 --json)
 set_tests_properties(spectrum_cli_s3_oscillatory PROPERTIES
   PASS_REGULAR_EXPRESSION "\"stable\":.false,.*\"oscillatory\":.true")
@@ -25,6 +25,12 @@ add_test(NAME spectrum_cli_small_basis_two_part COMMAND growphase_cli spectrum s
 set_tests_properties(spectrum_cli_small_basis_two_part PROPERTIES PASS_REGULAR_EXPRESSION "\"resolved\":.false")
 add_test(NAME spectrum_cli_scaling COMMAND growphase_cli scaling --eps 0.5:1e-8:8 --json)
 set_tests_properties(spectrum_cli_scaling PROPERTIES PASS_REGULAR_EXPRESSION "\"coefficient\":.*\"points\":")
+# spectrum.certificates, spectrum.neumann_plane: error bounds and the exact relation on the plane
+foreach(t certificates neumann_plane)
+  add_executable(test_spectrum_${t} test_${t}.c)
+  target_link_libraries(test_spectrum_${t} PRIVATE growphase_static)
+  add_test(NAME spectrum.${t} COMMAND test_spectrum_${t})
+endforeach()
 add_executable(test_faults test_faults.c)
 target_link_libraries(test_faults PRIVATE growphase_static)
 add_test(NAME spectrum_faults COMMAND test_faults)

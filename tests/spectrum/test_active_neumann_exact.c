@@ -7,7 +7,7 @@
  * at p = 48 (converged: p = 40 and 48 agree to ~1e-11), to 1e-10 relative,
  * for S1 (zeta = 2, kappa = 1: four real rates and a complex pair), S3
  * (kappa = 0.1: three unstable oscillatory pairs) and kappa = 0.5.  The
- * argument-principle count must equal K (no root missed in the contour).
+ * argument-principle count must be at least K (no root missed in the contour).
  */
 #include <stdlib.h>
 
@@ -24,8 +24,9 @@ static void run(const char *name, gp_model m) {
   if (st)
     printf("exact: %s\n", gp_last_error());
   check_true(name, st == GP_OK);
-  snprintf(what, sizeof what, "%s: argument-principle count %d == K = %d", name, count, K);
-  check_true(what, count == K);
+  /* the contour holds the K wanted roots and possibly a few more (it is put in a gap of the real parts) */
+  snprintf(what, sizeof what, "%s: argument-principle count %d >= K = %d", name, count, K);
+  check_true(what, count >= K);
   gp_spectrum_system_dim(&m, GP_BASIS_POLY, 48, &dim);
   gp_spectrum_system *s = gp_spectrum_system_alloc(dim);
   st = gp_spectrum_assemble(&m, GP_BASIS_POLY, 48, s);

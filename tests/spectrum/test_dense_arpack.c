@@ -27,7 +27,7 @@ static int solve(const gp_model *m, gp_spectrum_basis b, int N, int K, int arpac
     if (arpack) {
       gp_spectrum_arpack_opts ao;
       gp_spectrum_arpack_defaults(&ao);
-      st = gp_spectrum_solve_arpack(s, K, &ao, e, &n);
+      st = gp_spectrum_solve_arpack(s, K, &ao, NULL, e, &n);
     } else {
       st = gp_spectrum_solve_dense(s, K, e, &n);
     }

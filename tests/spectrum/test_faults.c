@@ -62,7 +62,7 @@ int main(void) {
   ao.ncv = 8;
   gp_spectrum_eig ee[12];
   n = -1;
-  st = gp_spectrum_solve_arpack(s, 6, &ao, ee, &n);
+  st = gp_spectrum_solve_arpack(s, 6, &ao, NULL, ee, &n);
   check(st == GP_EARPACK && strstr(gp_last_error(), "converged") &&
             (strstr(gp_last_error(), "raise") || strstr(gp_last_error(), "increase")),
         "ARPACK with maxiter = 1: GP_EARPACK saying how many converged and what to raise");

@@ -47,7 +47,7 @@ static void run(const char *sb, double sbv, const char *E, double Ev, int N) {
   gp_spectrum_arpack_opts ao;
   gp_spectrum_arpack_defaults(&ao);
   int K = 6;
-  st = gp_spectrum_solve_arpack(s, K, &ao, e, &n);
+  st = gp_spectrum_solve_arpack(s, K, &ao, NULL, e, &n);
   check_true("arpack ok", st == GP_OK && n == K);
   for (int j = 0; j < n && !st; j++) {
     snprintf(what, sizeof what, "%s %s N=%d arpack mode %d", sb, E, N, j + 1);
