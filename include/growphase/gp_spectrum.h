@@ -383,16 +383,30 @@ int gp_spectrum_scaling(const gp_model *m, const double *eps, int n, const gp_sc
  * xtol in the parameter, evaluating at p the eigenvalue nearest the value
  * predicted by linear interpolation from the bracket's ends (warm start),
  * with g(p) = -(2 im)^2 (complex) or +(distance to the nearest other real
- * eigenvalue)^2 (real) for a merge, and g(p) = re for a crossing. */
+ * eigenvalue)^2 (real) for a merge, and g(p) = re for a crossing.
+ *
+ * Whole-spectrum counts (nothing is missed by following only K modes): at
+ * every step the number of eigenvalues with re > 0 and of complex pairs
+ * (im > 0) over the whole resolved spectrum (the eigenvalues whose
+ * eigenvector has less than 1% of its weight in the upper half of the
+ * cosine basis; every eigenvalue for the poly family) is counted; where a count
+ * changes between steps the change is located by bisection to xtol in the
+ * parameter (several changes in one interval one after the other), reported
+ * as an event with the eigenvalue that causes it, its mode index and
+ * frequency |im|, and that mode is added to the tracked set (its column is
+ * NAN before the step it joins). */
 #define GP_TRACK_EVENTS_MAX 256
 typedef enum gp_track_event_type { GP_TRACK_MERGE = 0, GP_TRACK_CROSSING = 1 } gp_track_event_type;
 typedef struct gp_track_event {
   gp_track_event_type type;
   double param;   /* located value */
-  double bracket; /* width of the final Brent bracket */
-  double re, im;  /* the tracked eigenvalue there */
-  int mode;       /* index of the tracked mode (0-based) */
+  double bracket; /* width of the final Brent (or bisection) bracket */
+  double re, im;  /* the eigenvalue there */
+  int mode;       /* index of the tracked mode (0-based column) */
   int to_complex; /* merge: 1 real -> complex along the grid; crossing: 1 re goes - -> + */
+  int mode_index; /* n of the eigenvalue's eigenfunction (0 if not determined) */
+  double freq;    /* |im| there */
+  int counted;    /* 1: found by the whole-spectrum count; 0: by a tracked mode */
 } gp_track_event;
 typedef struct gp_track_opts {
   int nmodes;              /* K (default 6) */
@@ -402,10 +416,13 @@ typedef struct gp_track_opts {
 } gp_track_opts;
 void gp_track_opts_defaults(gp_track_opts *o);
 typedef struct gp_track_result {
-  int nsteps, K;
+  int nsteps, K;   /* K: tracked columns (the K asked for plus the modes events added) */
   double *param;   /* nsteps */
   double *re, *im; /* nsteps x K, row-major by step */
-  double *overlap; /* nsteps x K: overlap of the match (1 at step 0) */
+  double *overlap; /* nsteps x K: overlap of the match (1 at step 0; NAN before a column joins) */
+  int *mode_index; /* nsteps x K: mode index n of the tracked eigenvalue (0: not determined) */
+  int *unstable;   /* nsteps: eigenvalues with re > 0 over the whole resolved spectrum */
+  int *pairs;      /* nsteps: complex pairs over the whole resolved spectrum */
   int nevents;
   gp_track_event ev[GP_TRACK_EVENTS_MAX];
 } gp_track_result;

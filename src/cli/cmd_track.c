@@ -133,8 +133,15 @@ int cmd_track(int argc, char **argv) {
         cJSON_AddNumberToObject(x, "re", r.re[(size_t)i * K + j]);
         cJSON_AddNumberToObject(x, "im", r.im[(size_t)i * K + j]);
         cJSON_AddNumberToObject(x, "overlap", r.overlap[(size_t)i * K + j]);
+        if (r.mode_index[(size_t)i * K + j] > 0)
+          cJSON_AddNumberToObject(x, "mode_index", r.mode_index[(size_t)i * K + j]);
+        else
+          cJSON_AddNullToObject(x, "mode_index");
         cJSON_AddItemToArray(ev, x);
       }
+      cJSON_AddNumberToObject(s, "unstable", r.unstable[i]);
+      cJSON_AddNumberToObject(s, "complex_pairs", r.pairs[i]);
+      cJSON_AddBoolToObject(s, "stable", r.unstable[i] == 0);
       cJSON_AddItemToArray(steps, s);
     }
     cJSON *evs = cJSON_AddArrayToObject(root, "events");
@@ -148,6 +155,12 @@ int cmd_track(int argc, char **argv) {
       cJSON_AddNumberToObject(x, "mode", e->mode + 1);
       cJSON_AddNumberToObject(x, "re", e->re);
       cJSON_AddNumberToObject(x, "im", e->im);
+      if (e->mode_index > 0)
+        cJSON_AddNumberToObject(x, "mode_index", e->mode_index);
+      else
+        cJSON_AddNullToObject(x, "mode_index");
+      cJSON_AddNumberToObject(x, "frequency", e->freq);
+      cJSON_AddStringToObject(x, "found_by", e->counted ? "whole-spectrum count" : "tracked mode");
       cJSON_AddItemToArray(evs, x);
     }
     char *txt = cJSON_Print(root);
@@ -158,24 +171,25 @@ int cmd_track(int argc, char **argv) {
   } else {
     printf("%-14s", pname);
     for (int j = 0; j < K; j++)
-      printf("  mode %-2d (re, im)%13s", j + 1, "");
-    printf("  min overlap\n");
+      printf("  col %-2d n = %-3d (re, im)%6s", j + 1, r.mode_index[j] > 0 ? r.mode_index[j] : 0, "");
+    printf("  min overlap  unstable  pairs\n");
     for (int i = 0; i < r.nsteps; i++) {
       double mo = 1;
       printf("%-14.8g", r.param[i]);
       for (int j = 0; j < K; j++) {
         printf("  %+.6e %+.6e", r.re[(size_t)i * K + j], r.im[(size_t)i * K + j]);
-        mo = fmin(mo, r.overlap[(size_t)i * K + j]);
+        if (!isnan(r.overlap[(size_t)i * K + j]))
+          mo = fmin(mo, r.overlap[(size_t)i * K + j]);
       }
-      printf("  %.4f\n", mo);
+      printf("  %.4f       %-8d  %d\n", mo, r.unstable[i], r.pairs[i]);
     }
     printf("\nevents (%d):\n", r.nevents);
     for (int q = 0; q < r.nevents; q++) {
       const gp_track_event *e = &r.ev[q];
       char b[40];
       cli_num(b, sizeof b, e->param);
-      printf("  %s = %-22s mode %-2d %-46s mu = %+.10e %+.10ei (bracket %.1e)\n", pname, b, e->mode + 1, event_text(e),
-             e->re, e->im, e->bracket);
+      printf("  %s = %-22s col %-2d n = %-3d %-46s mu = %+.10e %+.10ei (bracket %.1e)\n", pname, b, e->mode + 1,
+             e->mode_index, event_text(e), e->re, e->im, e->bracket);
     }
   }
   gp_track_result_free(&r);

@@ -1,9 +1,11 @@
 /*
  * quantity.c - the `spectrum` quantity of `growphase eval` (and so of
  * `growphase sweep`): the K least-stable eigenvalues of the linearisation
- * about the steady state, as gp_spectrum_compute finds them (auto solver,
- * cosine basis N = max(64, 2K + 2), drift check at 2N).  Each rate carries
- * its error estimate drift |mu|.  Registered with GP_QUANTITY_SERIAL: the
+ * about the steady state, as gp_spectrum_compute finds them by default (the
+ * method that certifies every rate to 1e-10: the exact relation where one
+ * exists, else the poly Galerkin family raised until it certifies).  Each
+ * rate carries its error bound err |mu|; `stable` is that of the whole
+ * spectrum (the least-stable eigenvalue of the method).  Registered with GP_QUANTITY_SERIAL: the
  * ARPACK path is not reentrant.  No timing is reported, so a sweep's CSV
  * does not depend on the number of threads.
  */
@@ -13,8 +15,8 @@
 #include "growphase/gp_spectrum.h"
 #include "growphase/gp_status.h"
 
-/* Outputs per mode (re, im) and the five summary outputs must fit a gp_result. */
-#define QUANTITY_MODES_MAX ((GP_RESULT_MAX_OUT - 5) / 2)
+/* Outputs per mode (re, im, mode) and the six summary outputs must fit a gp_result. */
+#define QUANTITY_MODES_MAX ((GP_RESULT_MAX_OUT - 6) / 3)
 
 int gp_spectrum_quantity(gp_params *p, gp_result *r) {
   gp_model m;
@@ -37,7 +39,7 @@ int gp_spectrum_quantity(gp_params *p, gp_result *r) {
   gp_spectrum_opts o;
   gp_spectrum_opts_defaults(&o);
   o.nmodes = K;
-  o.nbasis = 2 * K + 2 > 64 ? 2 * K + 2 : 64;
+  o.nbasis = 2 * K + 2 > 64 ? 2 * K + 2 : 64; /* only bounds K; the default path chooses its own size */
   gp_spectrum_result res;
   if ((st = gp_spectrum_compute(&m, &o, &res)))
     return st;
@@ -46,7 +48,7 @@ int gp_spectrum_quantity(gp_params *p, gp_result *r) {
   char name[GP_NAME_MAX];
   for (int j = 0; j < K && !st; j++) {
     const gp_spectrum_eig *e = &res.eig[j];
-    double err = isfinite(e->drift) ? e->drift * hypot(e->re, e->im) : NAN;
+    double err = isfinite(e->err) ? e->err * hypot(e->re, e->im) : NAN;
     snprintf(name, sizeof name, "mu%d_re", j + 1);
     st = gp_result_num_err(r, name, e->re, err);
     snprintf(name, sizeof name, "mu%d_im", j + 1);
@@ -63,15 +65,25 @@ int gp_spectrum_quantity(gp_params *p, gp_result *r) {
     st = gp_result_num(r, "unresolved", res.unresolved);
   if (!st)
     st = gp_result_word(r, "solver", gp_spectrum_solver_name(res.solver));
-  snprintf(r->method, sizeof r->method, "spectrum (%s, cosine basis N = %d, drift vs 2N)",
-           gp_spectrum_solver_name(res.solver), o.nbasis);
+  if (!st)
+    st = gp_result_word(r, "spectrum_method", gp_spectrum_method_name(res.method));
+  for (int j = 0; j < K && !st; j++) {
+    snprintf(name, sizeof name, "mu%d_mode", j + 1);
+    st = gp_result_num(r, name, res.eig[j].mode);
+  }
+  if (res.method == GP_METHOD_GALERKIN)
+    snprintf(r->method, sizeof r->method, "spectrum (galerkin, %s basis N = %d, certified by the drift from N/2)",
+             gp_spectrum_basis_name(res.family), res.nbasis);
+  else
+    snprintf(r->method, sizeof r->method, "spectrum (%s)", gp_spectrum_method_name(res.method));
   snprintf(r->reason, sizeof r->reason,
-           "Galerkin linearisation about the uniform steady state; the K = %d "
-           "least-stable eigenvalues, each certified by its drift between N and 2N",
-           K);
+           "linearisation about the uniform steady state; the K = %d least-stable eigenvalues, each with an error "
+           "bound, certified to tol = %g by the least costly method (tried: %.60s)",
+           K, res.tol, res.tried);
   snprintf(r->assumptions, sizeof r->assumptions,
            "linear, about rho = rho0, lambda = lambda*; the translation (and, for kappa = 0 with neumann, the "
-           "density dilation) excluded as neutral_modes; sorted by real part, least stable first; errors are the "
-           "N-to-2N drift");
+           "density dilation) excluded as neutral_modes; sorted by real part, least stable first; errors are bounds "
+           "(exact relations: bracket and rounding; Galerkin: twice the drift of the finer value); stable is that of "
+           "the whole spectrum; muK_mode is the mode index n (dominant cosine of delta u)");
   return st;
 }

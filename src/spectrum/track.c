@@ -25,15 +25,17 @@ void gp_track_opts_defaults(gp_track_opts *o) {
 void gp_track_result_free(gp_track_result *r) {
   if (!r)
     return;
-  free(r->param), free(r->re), free(r->im), free(r->overlap);
+  free(r->param), free(r->re), free(r->im), free(r->overlap), free(r->mode_index), free(r->unstable), free(r->pairs);
   r->param = r->re = r->im = r->overlap = NULL;
+  r->mode_index = r->unstable = r->pairs = NULL;
 }
 
 /* All eigenpairs of the pencil at one parameter value: m eigenvalues
  * (infinite ones and the exact neutral modes dropped), unit complex vectors
  * vr + i vi (columns of length dim). */
 typedef struct eigs {
-  int dim, m;
+  int dim, m, nq, N, cosine;
+  int *n; /* mode index of each eigenvalue (cosine basis: the dominant q coefficient; else 0) */
   double *re, *im, *vr, *vi;
   gp_spectrum_system *sys;
   double *a, *b, *ar, *ai, *be, *V; /* dggev workspace */
@@ -41,7 +43,7 @@ typedef struct eigs {
 
 static void eigs_free(eigs *e) {
   gp_spectrum_system_free(e->sys);
-  free(e->re), free(e->vr), free(e->a), free(e->ar), free(e->V);
+  free(e->re), free(e->vr), free(e->a), free(e->ar), free(e->V), free(e->n);
   memset(e, 0, sizeof *e);
 }
 
@@ -55,7 +57,8 @@ static int eigs_alloc(eigs *e, int dim) {
   e->a = malloc(2 * nn * sizeof *e->a);
   e->ar = malloc(3 * n * sizeof *e->ar);
   e->V = malloc(nn * sizeof *e->V);
-  if (!e->sys || !e->re || !e->vr || !e->a || !e->ar || !e->V) {
+  e->n = malloc(n * sizeof *e->n);
+  if (!e->sys || !e->re || !e->vr || !e->a || !e->ar || !e->V || !e->n) {
     eigs_free(e);
     return gp_error(GP_ENOMEM, "track: no memory for pencils of dimension %d", dim);
   }
@@ -135,7 +138,40 @@ static int solve_at(const gp_params *p0, int id, double v, const gp_track_opts *
     memcpy(e->vr + (size_t)jm * n, e->vr + (size_t)k * n, (size_t)n * sizeof *e->vr);
     memcpy(e->vi + (size_t)jm * n, e->vi + (size_t)k * n, (size_t)n * sizeof *e->vi);
   }
+  /* Mode index: the dominant cosine of delta u (q coefficient i is cos((i + 1) pi X'/L0)). */
+  e->nq = e->sys->nq, e->N = o->nbasis, e->cosine = o->basis == GP_BASIS_COSINE;
+  for (int j = 0; j < e->m; j++) {
+    int b = 0;
+    double best = -1, tail = 0, all = 0;
+    for (int i = 0; i < n && e->cosine; i++) {
+      double a = hypot(e->vr[(size_t)j * n + i], e->vi[(size_t)j * n + i]);
+      int idx = i < e->nq ? i + 1 : i - e->nq + 1; /* q: cos(idx ...); r: the idx-th density function */
+      all += a * a;
+      if (idx > e->N / 2)
+        tail += a * a;
+      if (i < e->nq && a > best)
+        best = a, b = i + 1;
+    }
+    /* resolved: less than 1% of the eigenvector's weight in the upper half of the basis (else n = 0) */
+    e->n[j] = tail <= 1e-2 * all ? b : 0;
+  }
   return GP_OK;
+}
+
+/* Whole-spectrum counts: eigenvalues with re > 0 and complex pairs among the
+ * resolved ones (mode index <= N/2; all for the poly family). */
+typedef struct counts {
+  int unstable, pairs;
+} counts;
+static int resolved_eig(const eigs *e, int k) { return !e->cosine || e->n[k] > 0; }
+static counts count_of(const eigs *e) {
+  counts c = {0, 0};
+  for (int k = 0; k < e->m; k++)
+    if (resolved_eig(e, k)) {
+      c.unstable += e->re[k] > 0;
+      c.pairs += e->im[k] > 0;
+    }
+  return c;
 }
 
 /* |v^H w| for unit vectors. */
@@ -220,6 +256,82 @@ static int locate(refine *c, gsl_root_fsolver *sv, gp_track_event *ev) {
   return GP_OK;
 }
 
+/* The eigenvalue that a change of counts from ca (at x0, eigenpairs e0) to
+ * cb (at x1, e1) is due to: the resolved eigenvalue with re > 0 nearest the
+ * axis on the unstable side (crossing), or the complex pair with the
+ * smallest im on the complex side (merge). */
+static int culprit(const eigs *e, int type) {
+  int b = -1;
+  for (int k = 0; k < e->m; k++) {
+    if (!resolved_eig(e, k))
+      continue;
+    if (type == GP_TRACK_CROSSING && e->re[k] > 0 && e->im[k] >= 0 && (b < 0 || e->re[k] < e->re[b]))
+      b = k;
+    if (type == GP_TRACK_MERGE && e->im[k] > 0 && (b < 0 || e->im[k] < e->im[b]))
+      b = k;
+  }
+  return b;
+}
+
+static int add_event(gp_track_result *r, const gp_track_event *ev, double xtol) {
+  for (int q = 0; q < r->nevents; q++)
+    if (r->ev[q].type == ev->type && fabs(r->ev[q].param - ev->param) <= 1e4 * xtol * fmax(1, fabs(ev->param)))
+      return 0; /* the same event (a tracked mode and the count, or the two members of a pair) */
+  if (r->nevents < GP_TRACK_EVENTS_MAX)
+    r->ev[r->nevents++] = *ev;
+  return 1;
+}
+
+/* Changes of the whole-spectrum counts in (x0, x1]: bisection on "counts
+ * differ from those at the left end" to xtol, one change after the other.
+ * Each event's eigenvalue (re, im, index) is stored in ev[] (up to 64);
+ * *nev their number. */
+static int count_events(const gp_params *p, int id, const gp_track_opts *o, eigs *w, double x0, counts c0, double x1,
+                        counts c1, gp_track_event *ev, int *nev) {
+  *nev = 0;
+  int st;
+  for (int guard = 0; guard < 64 && (c0.unstable != c1.unstable || c0.pairs != c1.pairs); guard++) {
+    double lo = x0, hi = x1;
+    counts chi = c1;
+    while (fabs(hi - lo) > o->xtol * fmax(1.0, fabs(lo))) {
+      double mid = 0.5 * (lo + hi);
+      if (mid == lo || mid == hi)
+        break;
+      if ((st = solve_at(p, id, mid, o, w)))
+        return st;
+      counts cm = count_of(w);
+      if (cm.unstable == c0.unstable && cm.pairs == c0.pairs)
+        lo = mid;
+      else
+        hi = mid, chi = cm;
+    }
+    for (int type = 0; type < 2; type++) {
+      int changed = type == GP_TRACK_CROSSING ? chi.unstable != c0.unstable : chi.pairs != c0.pairs;
+      if (!changed)
+        continue;
+      int up = type == GP_TRACK_CROSSING ? chi.unstable > c0.unstable : chi.pairs > c0.pairs;
+      /* the eigenvalue is read on the side where it exists (unstable, or complex) */
+      if ((st = solve_at(p, id, up ? hi : lo, o, w)))
+        return st;
+      int k = culprit(w, type);
+      gp_track_event e = {.type = (gp_track_event_type)type,
+                          .param = 0.5 * (lo + hi),
+                          .bracket = fabs(hi - lo),
+                          .re = k >= 0 ? w->re[k] : NAN,
+                          .im = k >= 0 ? fabs(w->im[k]) : NAN,
+                          .mode = -1,
+                          .to_complex = up,
+                          .mode_index = k >= 0 ? w->n[k] : 0,
+                          .freq = k >= 0 ? fabs(w->im[k]) : NAN,
+                          .counted = 1};
+      if (*nev < 64)
+        ev[(*nev)++] = e;
+    }
+    x0 = hi, c0 = chi;
+  }
+  return GP_OK;
+}
+
 int gp_spectrum_track(const gp_params *p, int id, const double *values, int n, const gp_track_opts *o,
                       gp_track_result *r) {
   memset(r, 0, sizeof *r);
@@ -249,37 +361,46 @@ int gp_spectrum_track(const gp_params *p, int id, const double *values, int n, c
                     o->nbasis, dim);
   if (K > dim - 1)
     return gp_error(GP_EINVAL, "track: %d modes asked for but the pencil has dimension %d; raise --basis", K, dim);
+  int KC = K + 32 < dim ? K + 32 : dim; /* column capacity: the K asked for plus modes added by events */
   eigs e;
   if ((st = eigs_alloc(&e, dim)))
     return st;
-  size_t nk = (size_t)n * (size_t)K;
+  size_t nk = (size_t)n * (size_t)KC;
   r->param = malloc((size_t)n * sizeof *r->param);
   r->re = malloc(nk * sizeof *r->re);
   r->im = malloc(nk * sizeof *r->im);
   r->overlap = malloc(nk * sizeof *r->overlap);
-  double *pv = malloc(2 * (size_t)K * dim * sizeof *pv); /* previous vectors: re then im */
-  double *score = malloc((size_t)K * dim * sizeof *score);
-  int *used = malloc((size_t)dim * sizeof *used), *done = malloc((size_t)K * sizeof *done);
+  r->mode_index = malloc(nk * sizeof *r->mode_index);
+  r->unstable = malloc((size_t)n * sizeof *r->unstable);
+  r->pairs = malloc((size_t)n * sizeof *r->pairs);
+  double *pv = malloc(2 * (size_t)KC * dim * sizeof *pv); /* previous vectors: re then im */
+  double *score = malloc((size_t)KC * dim * sizeof *score);
+  int *used = malloc((size_t)dim * sizeof *used), *pick = malloc((size_t)KC * sizeof *pick);
   gsl_root_fsolver *sv = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
   eigs e2;
   memset(&e2, 0, sizeof e2);
-  if (!r->param || !r->re || !r->im || !r->overlap || !pv || !score || !used || !done || !sv || eigs_alloc(&e2, dim)) {
+  if (!r->param || !r->re || !r->im || !r->overlap || !r->mode_index || !r->unstable || !r->pairs || !pv || !score ||
+      !used || !pick || !sv || eigs_alloc(&e2, dim)) {
     st = gp_error(GP_ENOMEM, "track: no memory for %d steps of %d modes", n, K);
     goto out;
   }
-  r->K = K;
+  for (size_t q = 0; q < nk; q++)
+    r->re[q] = r->im[q] = r->overlap[q] = NAN, r->mode_index[q] = 0;
+  int Kc = K; /* columns in use */
   gsl_error_handler_t *old = gsl_set_error_handler_off();
   for (int i = 0; i < n && !st; i++) {
     if ((st = solve_at(p, id, values[i], o, &e)))
       break;
     r->param[i] = values[i];
-    double *re = r->re + (size_t)i * K, *im = r->im + (size_t)i * K, *ov = r->overlap + (size_t)i * K;
+    counts ci = count_of(&e);
+    r->unstable[i] = ci.unstable, r->pairs[i] = ci.pairs;
+    double *re = r->re + (size_t)i * KC, *im = r->im + (size_t)i * KC, *ov = r->overlap + (size_t)i * KC;
+    int *mi = r->mode_index + (size_t)i * KC;
     if (e.m < K) {
       st = gp_error(GP_EINVAL, "track: only %d finite eigenvalues at %s = %.17g, fewer than K = %d", e.m, pname,
                     values[i], K);
       break;
     }
-    int *pick = done; /* reuse: index chosen per tracked mode */
     if (i == 0) {
       /* K least stable (re descending, im descending) by selection. */
       for (int k = 0; k < e.m; k++)
@@ -294,21 +415,21 @@ int gp_spectrum_track(const gp_params *p, int id, const double *values, int n, c
     } else {
       /* Greedy assignment by overlap; a tie between conjugates goes to the
        * one whose imaginary part keeps its sign. */
-      for (int j = 0; j < K; j++)
+      for (int j = 0; j < Kc; j++)
         for (int k = 0; k < e.m; k++) {
-          double prev_im = r->im[(size_t)(i - 1) * K + j];
+          double prev_im = r->im[(size_t)(i - 1) * KC + j];
           double sgn = (e.im[k] > 0) == (prev_im > 0) ? 1e-9 : 0;
-          score[(size_t)j * dim + k] = overlap(pv + (size_t)j * dim, pv + (size_t)(K + j) * dim, e.vr + (size_t)k * dim,
-                                               e.vi + (size_t)k * dim, dim) +
+          score[(size_t)j * dim + k] = overlap(pv + (size_t)j * dim, pv + (size_t)(KC + j) * dim,
+                                               e.vr + (size_t)k * dim, e.vi + (size_t)k * dim, dim) +
                                        sgn;
         }
       for (int k = 0; k < e.m; k++)
         used[k] = 0;
-      for (int j = 0; j < K; j++)
+      for (int j = 0; j < Kc; j++)
         pick[j] = -1;
-      for (int step = 0; step < K; step++) {
+      for (int step = 0; step < Kc && step < e.m; step++) {
         int bj = -1, bk = -1;
-        for (int j = 0; j < K; j++)
+        for (int j = 0; j < Kc; j++)
           if (pick[j] < 0)
             for (int k = 0; k < e.m; k++)
               if (!used[k] && (bj < 0 || score[(size_t)j * dim + k] > score[(size_t)bj * dim + bk]))
@@ -316,41 +437,87 @@ int gp_spectrum_track(const gp_params *p, int id, const double *values, int n, c
         pick[bj] = bk, used[bk] = 1, ov[bj] = fmin(1.0, score[(size_t)bj * dim + bk]);
       }
     }
-    for (int j = 0; j < K; j++) {
+    /* Whole-spectrum counts changed since the previous step: locate, report, and track the mode. */
+    if (i > 0 && (ci.unstable != r->unstable[i - 1] || ci.pairs != r->pairs[i - 1])) {
+      gp_track_event cev[64];
+      int nce = 0;
+      counts cp = {r->unstable[i - 1], r->pairs[i - 1]};
+      if ((st = count_events(p, id, o, &e2, values[i - 1], cp, values[i], ci, cev, &nce)))
+        break;
+      for (int q = 0; q < nce; q++) {
+        /* the tracked column holding the culprit at step i, or a new one */
+        int col = -1, kbest = -1;
+        double dbest = INFINITY;
+        for (int k = 0; k < e.m; k++) {
+          double d =
+              fmin(hypot(e.re[k] - cev[q].re, e.im[k] - cev[q].im), hypot(e.re[k] - cev[q].re, e.im[k] + cev[q].im));
+          if (isfinite(cev[q].re) && d < dbest)
+            dbest = d, kbest = k;
+        }
+        for (int j = 0; j < Kc && kbest >= 0; j++) {
+          int k = pick[j];
+          if (k >= 0 && e.re[k] == e.re[kbest] && fabs(e.im[k]) == fabs(e.im[kbest]))
+            col = j;
+        }
+        if (col < 0 && kbest >= 0 && Kc < KC && !used[kbest]) {
+          col = Kc++;
+          pick[col] = kbest, used[kbest] = 1, ov[col] = 1;
+        }
+        cev[q].mode = col;
+        add_event(r, &cev[q], o->xtol);
+      }
+    }
+    for (int j = 0; j < Kc; j++) {
       int k = pick[j];
-      re[j] = e.re[k], im[j] = e.im[k];
+      if (k < 0)
+        continue;
+      re[j] = e.re[k], im[j] = e.im[k], mi[j] = e.n[k];
       memcpy(pv + (size_t)j * dim, e.vr + (size_t)k * dim, (size_t)dim * sizeof *pv);
-      memcpy(pv + (size_t)(K + j) * dim, e.vi + (size_t)k * dim, (size_t)dim * sizeof *pv);
+      memcpy(pv + (size_t)(KC + j) * dim, e.vi + (size_t)k * dim, (size_t)dim * sizeof *pv);
     }
     r->nsteps = i + 1;
     if (i == 0)
       continue;
-    /* Events in (values[i-1], values[i]). */
-    const double *re0 = r->re + (size_t)(i - 1) * K, *im0 = r->im + (size_t)(i - 1) * K;
-    for (int j = 0; j < K && !st; j++)
+    /* Events of the tracked modes in (values[i-1], values[i]). */
+    const double *re0 = r->re + (size_t)(i - 1) * KC, *im0 = r->im + (size_t)(i - 1) * KC;
+    for (int j = 0; j < Kc && !st; j++)
       for (int type = 0; type < 2 && !st; type++) {
+        if (isnan(re0[j]))
+          continue; /* a column that joined at this step */
         int hit = type == GP_TRACK_MERGE ? (im0[j] == 0) != (im[j] == 0) : (re0[j] < 0) != (re[j] < 0);
         if (!hit)
           continue;
         refine c = {p, id, o, &e2, values[i - 1], values[i], re0[j], im0[j], re[j], im[j], type, 0, 0, 0};
-        gp_track_event ev = {
-            (gp_track_event_type)type, 0, 0, 0, 0, j, type == GP_TRACK_MERGE ? im0[j] == 0 : re0[j] < 0};
+        gp_track_event ev = {.type = (gp_track_event_type)type,
+                             .mode = j,
+                             .to_complex = type == GP_TRACK_MERGE ? im0[j] == 0 : re0[j] < 0,
+                             .mode_index = mi[j],
+                             .counted = 0};
         if ((st = locate(&c, sv, &ev)))
           break;
-        int dup = 0; /* the conjugate of a tracked pair gives the same event */
-        for (int q = 0; q < r->nevents; q++)
-          if (r->ev[q].type == ev.type && fabs(r->ev[q].param - ev.param) <= 1e3 * o->xtol * fmax(1, fabs(ev.param)) &&
-              fabs(r->ev[q].re - ev.re) <= 1e-8 * fmax(1e-300, fabs(ev.re)) + 1e-14)
-            dup = 1;
-        if (!dup && r->nevents < GP_TRACK_EVENTS_MAX)
-          r->ev[r->nevents++] = ev;
+        ev.freq = fabs(ev.im);
+        add_event(r, &ev, o->xtol);
       }
   }
   gsl_set_error_handler(old);
+  if (!st) { /* compact the columns to stride Kc */
+    for (int i = 0; i < r->nsteps; i++)
+      for (int j = 0; j < Kc; j++) {
+        size_t a = (size_t)i * Kc + j, b = (size_t)i * KC + j;
+        r->re[a] = r->re[b], r->im[a] = r->im[b], r->overlap[a] = r->overlap[b], r->mode_index[a] = r->mode_index[b];
+      }
+    r->K = Kc;
+    /* events in parameter order */
+    for (int a = 1; a < r->nevents; a++)
+      for (int b = a; b > 0 && (r->ev[b].param - r->ev[b - 1].param) * (values[1] - values[0]) < 0; b--) {
+        gp_track_event t = r->ev[b];
+        r->ev[b] = r->ev[b - 1], r->ev[b - 1] = t;
+      }
+  }
 out:
   if (st)
     gp_track_result_free(r);
-  free(pv), free(score), free(used), free(done);
+  free(pv), free(score), free(used), free(pick);
   gsl_root_fsolver_free(sv);
   eigs_free(&e);
   eigs_free(&e2);

@@ -44,8 +44,8 @@ static void run(const char *name, gp_model m) {
   static const struct {
     gp_spectrum_basis fam;
     int N;
-  } cfg[] = {{GP_BASIS_COSINE, 32},  {GP_BASIS_COSINE, 64}, {GP_BASIS_COSINE, 256}, {GP_BASIS_POLY, 6},
-             {GP_BASIS_POLY, 8},     {GP_BASIS_POLY, 12},   {GP_BASIS_POLY, 24}};
+  } cfg[] = {{GP_BASIS_COSINE, 32}, {GP_BASIS_COSINE, 64}, {GP_BASIS_COSINE, 256}, {GP_BASIS_POLY, 6},
+             {GP_BASIS_POLY, 8},    {GP_BASIS_POLY, 12},   {GP_BASIS_POLY, 24}};
   int bad = 0, tested = 0;
   double worst_ratio = 0;
   for (size_t c = 0; c < sizeof cfg / sizeof cfg[0]; c++) {
@@ -70,8 +70,8 @@ static void run(const char *name, gp_model m) {
     }
     gp_spectrum_result_free(&r);
   }
-  snprintf(what, sizeof what, "%s: %d Galerkin eigenvalues, none above its err (largest actual/err %.2f)", name,
-           tested, worst_ratio);
+  snprintf(what, sizeof what, "%s: %d Galerkin eigenvalues, none above its err (largest actual/err %.2f)", name, tested,
+           worst_ratio);
   check_true(what, bad == 0 && tested > 0);
   /* the default: within 1e-10 and certified */
   gp_spectrum_opts o;
@@ -87,13 +87,15 @@ static void run(const char *name, gp_model m) {
 }
 
 int main(void) {
-  run("untuned 15/15", make_model("sigma_b=0.5", "E_l=1", "E_r=1", "eta_l=1.5", "gamma_l=1.5", "L_l0=15", "L_r0=15", NULL));
+  run("untuned 15/15",
+      make_model("sigma_b=0.5", "E_l=1", "E_r=1", "eta_l=1.5", "gamma_l=1.5", "L_l0=15", "L_r0=15", NULL));
   run("moduli 1/2.5", make_model("sigma_b=0.5", "E_l=1", "E_r=2.5", "L_l0=10", "L_r0=20", NULL));
   run("long parts 40/60", make_model("sigma_b=0.5", "E_l=1", "E_r=1.5", "eta_l=2", "L_l0=40", "L_r0=60", NULL));
   run("length ratio 2/58", make_model("sigma_b=0.5", "E_l=1", "E_r=1", "gamma_l=3", "L_l0=2", "L_r0=58", NULL));
   run("near threshold", make_model("sigma_b=0.99", "E_l=1", "E_r=1.5", "L_l0=10", "L_r0=10", NULL));
   /* gamma_l = 100 with L_l0 = L_r0/10: k_l L_l0 ~ k_r L_r0, the two parts weakly coupled (impedance ratio 10):
    * near-coincident pairs of roots */
-  run("near-coincident", make_model("sigma_b=0.5", "E_l=1", "E_r=1", "gamma_l=100", "gamma_r=1", "L_l0=2", "L_r0=20", NULL));
+  run("near-coincident",
+      make_model("sigma_b=0.5", "E_l=1", "E_r=1", "gamma_l=100", "gamma_r=1", "L_l0=2", "L_r0=20", NULL));
   return check_summary();
 }

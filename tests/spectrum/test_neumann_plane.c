@@ -55,8 +55,8 @@ static void point(const char *extra1, const char *extra2, double zeta, double ka
     /* A known limitation (README): the relation then refuses with a message;
      * the default path must still certify every root by the Galerkin pencil. */
     fails++;
-    printf("note: zeta %g kappa %g %s %s: exact refused: %s\n", zeta, kappa, extra1 ? extra1 : "",
-           extra2 ? extra2 : "", gp_last_error());
+    printf("note: zeta %g kappa %g %s %s: exact refused: %s\n", zeta, kappa, extra1 ? extra1 : "", extra2 ? extra2 : "",
+           gp_last_error());
     gp_spectrum_opts o;
     gp_spectrum_opts_defaults(&o);
     gp_spectrum_result r;

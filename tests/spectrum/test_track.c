@@ -78,7 +78,7 @@ int main(void) {
       char kv[40];
       snprintf(kv, sizeof kv, "kappa=%.17g", v[i]);
       gp_model mm = make_model("zeta=2", kv, NULL);
-      int n = branch_of(&mm, r.re[i * 6 + j], r.im[i * 6 + j], &b);
+      int n = branch_of(&mm, r.re[i * r.K + j], r.im[i * r.K + j], &b);
       if (i == 0)
         n0 = n;
       if (n != n0 || n < 0)
