@@ -208,8 +208,12 @@ int cmd_spectrum(int argc, char **argv) {
   if (r.unresolved)
     fprintf(stderr,
             "growphase: note: %d of %d eigenvalues are not certified to tol = %g; they are flagged unresolved "
-            "(tried: %s)\n",
-            r.unresolved, r.n, r.tol, r.tried);
+            "(tried: %s)%s\n",
+            r.unresolved, r.n, r.tol, r.tried,
+            o.solver != GP_SOLVER_AUTO || o.fixed_basis || o.fixed_family
+                ? "; a method was forced: without --solver/--family/--basis, spectrum uses the exact relation "
+                  "where one exists, else the poly family raised until it certifies"
+                : "");
   if (json)
     st = print_json(&r, &o, &p);
   else

@@ -95,7 +95,8 @@ const char *gp_spectrum_method_name(gp_spectrum_method m) {
  * least-stable modes; sigma is put just right of them and nev is the
  * number of coarse eigenvalues in the disc about sigma that holds them,
  * so that the K least-stable modes are among the Ritz values returned. */
-static int plan_shift(const gp_model *m, gp_spectrum_basis fam, int N, int K, gp_spectrum_arpack_opts *ao) {
+static int plan_shift(const gp_model *m, gp_spectrum_basis fam, int N, int K, gp_spectrum_arpack_opts *ao,
+                      gp_spectrum_eig *coarse) {
   int Nc = N < 48 ? N : 48, dc, st, nc = 0;
   if ((st = gp_spectrum_system_dim(m, fam, Nc, &dc)))
     return st;
@@ -123,10 +124,15 @@ static int plan_shift(const gp_model *m, gp_spectrum_basis fam, int N, int K, gp
         cnt++;
     ao->sigma = sigma;
     ao->nev = cnt + 2 + (m->kappa == 0 && m->rho_bc == GP_RHO_BC_NEUMANN);
+    memcpy(coarse, e, (size_t)K * sizeof *e);
   }
   gp_spectrum_system_free(c);
   free(e);
   return st;
+}
+
+static double dist_conj(const gp_spectrum_eig *a, const gp_spectrum_eig *b) {
+  return fmin(hypot(a->re - b->re, a->im - b->im), hypot(a->re - b->re, a->im + b->im));
 }
 
 static int solve_at(const gp_model *m, gp_spectrum_basis fam, gp_spectrum_solver solver, int N, int K,
@@ -150,8 +156,11 @@ static int solve_at(const gp_model *m, gp_spectrum_basis fam, gp_spectrum_solver
   }
   gp_spectrum_arpack_opts ao;
   gp_spectrum_arpack_defaults(&ao);
-  if (solver == GP_SOLVER_ARPACK && m->drive == GP_DRIVE_ACTIVE)
-    st = plan_shift(m, fam, N, K, &ao);
+  gp_spectrum_eig *coarse = NULL;
+  if (solver == GP_SOLVER_ARPACK && m->drive == GP_DRIVE_ACTIVE) {
+    coarse = malloc((size_t)K * sizeof *coarse);
+    st = coarse ? plan_shift(m, fam, N, K, &ao, coarse) : gp_error(GP_ENOMEM, "spectrum: no memory");
+  }
   if (!st)
     st = gp_spectrum_assemble(m, fam, N, s);
   if (!st) {
@@ -166,16 +175,31 @@ static int solve_at(const gp_model *m, gp_spectrum_basis fam, gp_spectrum_solver
   gp_spectrum_system_free(s);
   if (!st) /* never a partial or NaN spectrum */
     for (int j = 0; j < *nout; j++) {
-      if (!isfinite(out[j].re) || !isfinite(out[j].im))
+      if (!isfinite(out[j].re) || !isfinite(out[j].im)) {
+        free(coarse);
         return gp_error(GP_EOVERFLOW, "spectrum: eigenvalue %d is not finite", j + 1);
+      }
       out[j].mode = 0;
       out[j].err = NAN;
+      out[j].cond = NAN;
     }
+  /* Completeness of the shift-invert solve: every one of the K least-stable
+   * eigenvalues of the coarse dense solve needs an ARPACK eigenvalue within
+   * 5% of it; where one is missing, the ARPACK values below its real part
+   * cannot be trusted to be the least stable (cond = INFINITY marks
+   * them, and the caller's err becomes INFINITY). */
+  if (!st && coarse)
+    for (int c = 0; c < K - 2; c++) { /* the K - 2 wanted (the caller asks for 2 spare) */
+      double best = INFINITY;
+      for (int j = 0; j < *nout; j++)
+        best = fmin(best, dist_conj(&out[j], &coarse[c]));
+      if (best > 0.05 * hypot(coarse[c].re, coarse[c].im))
+        for (int j = 0; j < *nout; j++)
+          if (out[j].re < coarse[c].re)
+            out[j].cond = INFINITY;
+    }
+  free(coarse);
   return st;
-}
-
-static double dist_conj(const gp_spectrum_eig *a, const gp_spectrum_eig *b) {
-  return fmin(hypot(a->re - b->re, a->im - b->im), hypot(a->re - b->re, a->im + b->im));
 }
 
 /* Relative drift of fine eigenvalue j against the coarse level: by rank for
@@ -277,7 +301,7 @@ static int galerkin(const gp_model *m, const gp_spectrum_opts *o, gp_spectrum_so
     worst = 0;
     for (int j = 0; j < K; j++) {
       double dr = drift_of(eB, nB, j, eA, nA, m->drive != GP_DRIVE_ACTIVE);
-      double cond = isfinite(eB[j].cond) ? eB[j].cond : 0;
+      double cond = isnan(eB[j].cond) ? 0 : eB[j].cond; /* INFINITY: ARPACK missed a least-stable mode */
       eB[j].drift = dr;
       eB[j].err = cfac * dr + 16 * DBL_EPSILON * (1 + cond);
       worst = fmax(worst, eB[j].err);

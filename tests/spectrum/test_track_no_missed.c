@@ -19,7 +19,6 @@
 #include "growphase/gp_status.h"
 #include "growphase/gp_spectrum.h"
 
-
 enum { NF = 200 };
 
 static int count_rho0(const gp_model *m) {
