@@ -29,10 +29,14 @@ static int spectrum_opts(gp_params *p, const gp_quantity_opts *q, gp_result *r) 
   o.nbasis = 0; /* max(64, 2K + 2) */
   if (q->given & GP_QOPT_SOLVER)
     o.solver = q->solver;
-  if (q->given & GP_QOPT_BASIS)
+  if (q->given & GP_QOPT_BASIS) {
     o.nbasis = q->nbasis;
-  if (q->given & GP_QOPT_FAMILY)
+    o.fixed_basis = 1; /* as spectrum --basis: that N, no exact solver */
+  }
+  if (q->given & GP_QOPT_FAMILY) {
     o.basis = q->family;
+    o.fixed_family = 1; /* as spectrum --family */
+  }
   if (q->given & GP_QOPT_MODES)
     o.nmodes = q->nmodes;
   if (q->given & GP_QOPT_TOL)
