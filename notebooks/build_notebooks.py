@@ -1,9 +1,14 @@
 #!/usr/bin/python3
 """build_notebooks.py - write notebooks/*.ipynb with nbformat (run it after editing the cells here).
 
-The notebooks read the CSVs that notebooks/make_figure_data.sh writes under
-data/figures/ (or $GP_FIGURE_DATA) and save PNG/GIF under notebooks/figures/
-(or $GP_FIGURE_OUT).  They plot; they compute nothing the CLI did not.
+The notebooks call the Python package `growphase` (python/, built into build/python) where it offers
+the call: closed forms (gp.eval), time-stepper runs (gp.simulate, fields=True for the movies).  Long
+runs, sweeps and timings stay in the CSVs that notebooks/make_figure_data.sh writes under data/figures/
+(or $GP_FIGURE_DATA).  Figures go to notebooks/figures/ (or $GP_FIGURE_OUT).  Each figure has a caption
+in words and, in a smaller line under it, the call or command that made its data.
+
+TODO (not in the committed notebooks): the eigenfunctions of the least-stable modes of S1 and S3, once
+gp.spectrum(..., eigenfunctions=True) exists (the library's eigenfunction output is being added).
 """
 import os
 
@@ -12,7 +17,7 @@ import nbformat as nbf
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 COMMON = r'''
-import csv, glob, os
+import csv, glob, os, sys
 import numpy as np
 import matplotlib
 matplotlib.use("Agg")
@@ -27,6 +32,11 @@ def _root():
     raise RuntimeError("run the notebook from inside the growphase tree")
 
 ROOT = _root()
+try:
+    import growphase as gp
+except ImportError:  # interactive use from the source tree after `cmake --build build`
+    sys.path.insert(0, os.path.join(ROOT, "build", "python"))
+    import growphase as gp
 DATA = os.environ.get("GP_FIGURE_DATA", os.path.join(ROOT, "data", "figures"))
 FIGS = os.environ.get("GP_FIGURE_OUT", os.path.join(ROOT, "notebooks", "figures"))
 os.makedirs(FIGS, exist_ok=True)
@@ -64,6 +74,22 @@ def save(fig, name):
     plt.close(fig)
     print("wrote", path)
 
+def caption(fig, words, source, width=110):
+    """the figure's caption in words under everything drawn so far (legends below the axes included), and
+    under it, in a smaller line, the call or command that made the data (call it last, before save)"""
+    fig.canvas.draw()
+    r = fig.canvas.get_renderer()
+    y = fig.get_tightbbox(r).y0 / fig.get_figheight() - 0.02
+    t = fig.text(0.01, y, wrap(words, width), fontsize=8.5, va="top")
+    fig.canvas.draw()
+    y = t.get_window_extent(r).y0 / fig.bbox.height - 0.01
+    fig.text(0.01, y, wrap("Data: " + source, int(width * 1.35)), fontsize=6, family="monospace", va="top",
+             color="0.25")
+
+def legend_below(ax, ncol=3, **kw):
+    """a legend under the axes, where it cannot cover a curve"""
+    return ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=ncol, fontsize=6.5, frameon=False, **kw)
+
 def wrap(s, n=110):
     out, line = [], ""
     for w in s.split():
@@ -75,7 +101,7 @@ def wrap(s, n=110):
     out.append(line)
     return "\n".join(out)
 
-print("data from", DATA, "; figures to", FIGS)
+print("growphase", gp.__version__, "from", os.path.dirname(gp.__file__), "; data from", DATA, "; figures to", FIGS)
 '''
 
 
@@ -93,10 +119,12 @@ def nb(cells):
 PAPER = [
     ("md", """# The paper's figures, numerics beside analytics
 
-Every panel below is read from `data/figures/*.csv`, written by `notebooks/make_figure_data.sh`
-(which calls only the `growphase` CLI); each figure's title names the command. Units: times in
+The closed forms and the shorter runs are computed here with the Python package (`gp.eval`,
+`gp.simulate`); the long runs and sweeps are read from `data/figures/*.csv`, written by
+`notebooks/make_figure_data.sh`. Each caption says in words what is shown; the smaller line under
+it gives the call or command that made the data. Units: times in
 tau = eta/E, lengths in ell = sqrt(eta/gamma), L0 = 10 ell, c = zeta f(rho0)/E.
-The numbers are plotted as the CLI wrote them; the notebook only rescales (L/L0, t/tau_l)."""),
+The notebook only rescales (L/L0, t/tau_l)."""),
     ("code", COMMON),
     ("md", """## Fig. 2(a): phase diagram in the c - kappa tau plane
 
@@ -124,7 +152,9 @@ for lv in lv_L:      # analytic: L*/L0 = 1/(1-c), independent of kappa
 lv_r = [0.05, 0.1, 0.2, 0.3]
 cr = ax.contour(C[:, above], K[:, above], rate[:, above], levels=lv_r, colors="tab:blue")
 ax.clabel(cr, fmt="%.2g", fontsize=7)
-cl_rate = read_csv("fig2_closed_rate.csv")
+# closed forms from the package: the asymptotic rate 2(c - 1)E/Z on a fine grid of zeta (c = zeta/4)
+zeta_r = np.linspace(4.04, 12, 100)
+cl_rate = {"zeta": zeta_r, "dLdt_asymptotic": np.array([gp.eval("growth_rate", zeta=z, L=1000).dLdt_asymptotic for z in zeta_r])}
 for lv in lv_r:      # analytic: (tau/L0) dL/dt = 2(c-1)E/Z tau/L0, at the c where dLdt_asymptotic/L0 = lv
     cc = np.interp(lv, cl_rate["dLdt_asymptotic"] / 10.0, cl_rate["zeta"] * f_over_E)
     ax.axvline(cc, color="tab:blue", ls="--", lw=0.8)
@@ -140,8 +170,10 @@ ax.set_ylabel(r"$\kappa\tau$")
 ax.legend(fontsize=7, loc="upper right", framealpha=0.9)
 ax.text(0.45, 0.012, "L/L0 (t=100)", color="green")
 ax.text(1.9, 0.012, r"$(\tau/L_0)\,dL/dt$ (t=100)", color="tab:blue")
-ax.set_title(wrap("Fig. 2(a). solid: numerics, dashed: analytics 1/(1-c) and 2(c-1)E/Z tau/L0 (numerics at t = 100 tau: below c = 1 not yet at rest near the threshold). Data: growphase sweep S1 "
-                  "--vary zeta=0.4:12:15 --vary kappa=0.01:100:9:log t=100 --quantity simulation (fig2a.csv)"))
+caption(fig, "Fig. 2(a). Phase diagram: solid contours from the time-stepper at t = 100 tau, dashed lines the closed forms "
+             "L*/L0 = 1/(1-c) and (tau/L0) dL/dt = 2(c-1)E/Z tau/L0; below c = 1 the runs near the threshold are not yet at rest.",
+        "growphase sweep S1 --vary zeta=0.4:12:15 --vary kappa=0.01:100:9:log t=100 --quantity simulation (fig2a.csv); "
+        "gp.eval('growth_rate', zeta=Z, L=1000)")
 save(fig, "fig2a_phase_diagram.png")
 '''),
     ("md", "## Fig. 2(b): L(t) for three values of c (kappa tau = 1)"),
@@ -154,25 +186,29 @@ for z, c, col in [(2, 0.5, "green"), (4, 1.0, "k"), (10, 2.5, "tab:blue")]:
     ax.plot(d["t"], d["L"] / 10.0, color=col, label="c = %g: %s (L/L0 = %.3g at t = %g)" % (c, runs["regime"][i], d["L"][-1] / 10, d["t"][-1]))
 i = list(runs["zeta"]).index(2)
 ax.axhline(runs["L_star"][i] / 10.0, color="green", ls="--", lw=0.8, label="analytic L*/L0 = 1/(1-c) = %.3g" % (runs["L_star"][i] / 10))
-g = read_csv("fig2b_closed_growing.csv")
+tg = np.linspace(0, 300, 61)
+g = {"t": tg, "L": np.array([gp.eval("growing_length", zeta=10, t=t).L for t in tg])}
 ax.plot(g["t"], g["L"] / 10.0, color="tab:blue", ls="--", lw=0.8, label="analytic growing solution, c = 2.5 (dL/dt -> 2(c-1)E/Z = 3)")
 ax.set_yscale("log")
 ax.set_xlabel(r"$t/\tau$")
 ax.set_ylabel(r"$L/L_0$")
 ax.legend(fontsize=7)
-ax.set_title(wrap("Fig. 2(b). Data: growphase simulate zeta=Z kappa=1 --t-end T --every 1 (fig2b_zeta*.csv); "
-                  "dashed: eval steady / sweep S2 --quantity growing_length"))
+caption(fig, "Fig. 2(b). The length against time at kappa tau = 1: c = 0.5 comes to rest at L*/L0 = 2, c = 2.5 grows "
+             "(faster than the closed form's 3 ell/tau at this finite kappa tau), c = 1 still diverges slowly. Dashed: closed forms.",
+        "growphase simulate zeta=Z kappa=1 --t-end 300 --every 1 (fig2b_zeta*.csv: 200 s of runs); "
+        "gp.eval('growing_length', zeta=10, t=T), L_star of the run's summary")
 save(fig, "fig2b_length_vs_time.png")
 '''),
     ("md", """## Fig. 2(c): L*/L0 and the growth rate against c, for several kappa tau
 
 L*/L0 symbols come from long runs (t = 1000 tau, `fig2c_steady.csv`); growth-rate symbols from the
-Fig. 2(a) sweep (t = 100 tau). Inset: the growth rate against kappa tau at fixed c approaches the
+Fig. 2(a) sweep (t = 100 tau). Right: the growth rate against kappa tau at fixed c approaches the
 analytic value (horizontal lines) as kappa tau grows."""),
     ("code", r'''
 st = read_csv("fig2c_steady.csv")
-cs_ = read_csv("fig2_closed_steady.csv")
-fig, ax = plt.subplots(figsize=(7, 4.4))
+zeta_s = np.linspace(0, 3.96, 100)
+cs_ = {"zeta": zeta_s, "length_ratio": np.array([gp.eval("steady", zeta=z).length_ratio for z in zeta_s])}
+fig, (ax, ins) = plt.subplots(1, 2, figsize=(10, 4.4), gridspec_kw={"width_ratios": [2.2, 1]})
 ax.plot(cs_["zeta"] * f_over_E, cs_["length_ratio"], "g-", lw=1, label="analytic L*/L0 = 1/(1-c)")
 kcols = {0.1: "tab:orange", 1.0: "tab:purple", 10.0: "tab:cyan", 100.0: "tab:brown"}
 for k, col in kcols.items():
@@ -190,17 +226,21 @@ for k, col in kcols.items():
 ax2.set_ylabel(r"$(\tau/L_0)\,(dL/dt)^*$ at t = 100", color="tab:blue")
 ax.axvline(1, color="k", lw=0.8)
 h1, l1 = ax.get_legend_handles_labels(); h2, l2 = ax2.get_legend_handles_labels()
-ax.legend(h1 + h2, l1 + l2, fontsize=6.5, loc="upper left")
-ins = fig.add_axes([0.33, 0.58, 0.2, 0.2])
+legend_below(ax, 2, handles=h1 + h2, labels=l1 + l2)
+# beside, not inset: the rate against kappa tau at three values of c
 c_up = cs[cs > 1]
 for c0, col in zip(c_up[np.linspace(0, len(c_up) - 1, 3).round().astype(int)[::-1]][::-1][-3:] if len(c_up) < 5 else c_up[[2, len(c_up) // 2, -1]], ["tab:red", "tab:green", "k"]):
     s = np.isclose(a["control"], c0)
     ins.semilogx(a["kappa_tau"][s], a["rate_scaled"][s], "o-", color=col, ms=3, lw=0.8)
     ins.axhline(a["rate_scaled_closed"][s][0], color=col, ls="--", lw=0.8)
     ins.text(0.012, a["rate_scaled_closed"][s][0] * 1.02, "c=%.2f" % c0, fontsize=6, color=col)
-ins.set_xlabel(r"$\kappa\tau$", fontsize=7); ins.set_ylabel("rate", fontsize=7); ins.tick_params(labelsize=6)
-ax.set_title(wrap("Fig. 2(c). Data: growphase sweep S1 --vary zeta=0.4:2.8:7 --vary kappa=0.1:10:3:log t=1000 "
-                  "--quantity simulation (fig2c_steady.csv), fig2a.csv, sweep ... --quantity steady / growth_rate (analytic)"))
+ins.set_xlabel(r"$\kappa\tau$"); ins.set_ylabel(r"$(\tau/L_0)\,dL/dt$ at t = 100")
+ins.set_title("rate against kappa tau (dashed: closed form)", fontsize=8)
+fig.subplots_adjust(wspace=0.45)
+caption(fig, "Fig. 2(c). Steady size (left axis) and growth rate (right axis) against c for several kappa tau: the size follows "
+             "1/(1-c) at every kappa tau while the steady state is stable; the rate approaches the closed form only as kappa tau grows (right panel).",
+        "growphase sweep S1 --vary zeta=0.4:2.8:7 --vary kappa=0.1:10:3:log t=1000 --quantity simulation (fig2c_steady.csv), "
+        "fig2a.csv; gp.eval('steady', zeta=Z), gp.eval('growth_rate', zeta=Z, L=1000)")
 save(fig, "fig2c_size_and_rate.png")
 '''),
     ("md", """## Fig. 3: length fractions of a two-part tissue against log t
@@ -208,8 +248,12 @@ save(fig, "fig2c_size_and_rate.png")
 Untuned (Z_l = 1.5, Z_r = 1, sigma_b = 2): all three initial ratios drift to L_l/L = Z_r/(Z_l+Z_r) = 0.4;
 impedance-matched (Z_l/Z_r = 2 = L_r0/L_l0): stays at 1/3, 2/3. Time in tau_l = eta_l/E_l."""),
     ("code", r'''
-clo = read_csv("fig3_closed.csv")
-fig, ax = plt.subplots(figsize=(6.8, 4.2))
+# closed-form asymptotic fractions (gp.eval fractions), untuned and impedance-matched
+fr_u = gp.eval("fractions", sigma_b=2, E_l=1, E_r=1, eta_l=1.5, gamma_l=1.5, eta_r=1, gamma_r=1)
+fr_m = gp.eval("fractions", sigma_b=2, E_l=1, E_r=1, eta_l=2, gamma_l=2, eta_r=1, gamma_r=1)
+clo = {"case": ["untuned", "matched"], "fraction_l": [fr_u.fraction_l, fr_m.fraction_l],
+       "fraction_r": [fr_u.fraction_r, fr_m.fraction_r]}
+fig, (ax, ins) = plt.subplots(1, 2, figsize=(10, 4.2), gridspec_kw={"width_ratios": [2.2, 1]})
 tau_l = {"1to1": 1.5, "1to2": 1.5, "1to3": 1.5, "matched": 2.0}
 for case, col, lab in [("1to1", "tab:blue", "1:1"), ("1to2", "tab:orange", "1:2"), ("1to3", "tab:green", "1:3"), ("matched", "0.3", "matched 1:2")]:
     d = read_csv("fig3_%s.csv" % case)
@@ -224,38 +268,40 @@ for case, col in [("untuned", "r"), ("matched", "0.3")]:
 ax.set_xlabel(r"$t/\tau_l$")
 ax.set_ylabel(r"$L_\alpha/L$")
 ax.set_ylim(0.15, 0.85)
-ax.legend(fontsize=6.5, ncol=2, loc="upper left")
+legend_below(ax, 4)
 runs3 = read_csv("fig3_runs.csv")
 ax.text(0.02, 0.03, "t = %g: fraction_l = %s (closed form 0.4; matched 1/3)" % (runs3["t_end"][0], ", ".join("%.4f" % v for v in runs3["fraction_l_final"])),
         transform=ax.transAxes, fontsize=6.5)
-ins = fig.add_axes([0.66, 0.52, 0.2, 0.2])
 d = read_csv("fig3_1to1.csv")
-ins.plot(d["t"] / 1.5, d["L_l"], "tab:blue", lw=0.8); ins.plot(d["t"] / 1.5, d["L_r"], "tab:blue", ls="--", lw=0.8)
-ins.set_title("1:1, L_l and L_r", fontsize=6); ins.tick_params(labelsize=5)
-ax.set_title(wrap("Fig. 3. Data: growphase simulate E_l=1 E_r=1 eta_l=1.5 gamma_l=1.5 eta_r=1 gamma_r=1 sigma_b=2 "
-                  "L_l0=.. L_r0=.. --t-end 400 --every 0.25 (fig3_*.csv); dotted: eval fractions"))
+ins.plot(d["t"] / 1.5, d["L_l"], "tab:blue", lw=0.8, label="L_l"); ins.plot(d["t"] / 1.5, d["L_r"], "tab:blue", ls="--", lw=0.8, label="L_r")
+ins.set_title("1:1: the part lengths", fontsize=8); ins.set_xlabel(r"$t/\tau_l$"); ins.set_ylabel(r"$L_\alpha/\ell$"); legend_below(ins, 2)
+fig.subplots_adjust(wspace=0.3)
+caption(fig, "Fig. 3. Length fractions of a two-part tissue: every untuned initial ratio drifts towards Z_r/(Z_l+Z_r) = 0.4, "
+             "the impedance-matched tissue keeps 1/3 : 2/3 (dotted: closed forms). Right: the part lengths of the 1:1 case.",
+        "growphase simulate E_l=1 E_r=1 eta_l=1.5 gamma_l=1.5 eta_r=1 gamma_r=1 sigma_b=2 L_l0=.. L_r0=.. --t-end 400 --every 0.25 "
+        "(fig3_*.csv: four long runs); gp.eval('fractions', ...)")
 save(fig, "fig3_two_part_fractions.png")
 '''),
-    ("md", "## Fig. S1: imposed stress, sigma_b/E = 0.5, 1, 1.5, with the growth-rate inset"),
+    ("md", "## Fig. S1: imposed stress, sigma_b/E = 0.5, 1, 1.5, with the growth rate beside"),
     ("code", r'''
-r1 = read_csv("figS1_runs.csv")
-fig, ax = plt.subplots(figsize=(6, 4))
-ins = fig.add_axes([0.2, 0.5, 0.3, 0.3])
-for sb, col, tag in [(0.5, "green", "0.5"), (1.0, "k", "1"), (1.5, "tab:blue", "1.5")]:
-    d = read_csv("figS1_sb%s.csv" % tag)
-    i = list(r1["sigma_b"]).index(sb)
-    ax.plot(d["t"], d["L"] / 10.0, color=col, label=r"$\sigma_b/E$ = %s: %s" % (tag, r1["regime"][i]))
-    ins.plot(d["t"], d["dLdt"] / 10.0, color=col, lw=0.8)
-    if np.isfinite(r1["L_star"][i]):
-        ax.axhline(r1["L_star"][i] / 10.0, color=col, ls="--", lw=0.8, label="analytic L*/L0 = %g" % (r1["L_star"][i] / 10))
-    if np.isfinite(r1["growth_rate_asymptotic"][i]):
-        ins.axhline(r1["growth_rate_asymptotic"][i] / 10.0, color=col, ls="--", lw=0.8)
-        ax.text(0.55, 0.05, "dL/dt at t=%g: %.4f (analytic 2(sigma_b-E)/Z = %g)" % (r1["t_end"][i], r1["dLdt_final"][i], r1["growth_rate_asymptotic"][i]),
-                transform=ax.transAxes, fontsize=6.5, ha="center")
-ins.set_ylim(0, 0.2); ins.set_xlabel(r"$t/\tau$", fontsize=6); ins.set_ylabel(r"$(\tau/L_0)dL/dt$", fontsize=6); ins.tick_params(labelsize=6)
+fig, (ax, ins) = plt.subplots(1, 2, figsize=(10, 4), gridspec_kw={"width_ratios": [1.6, 1]})
+for sb, col in [(0.5, "green"), (1.0, "k"), (1.5, "tab:blue")]:
+    r = gp.simulate(sigma_b=sb, t_end=400, every=0.5)          # the package: arrays and summary in-process
+    ax.plot(r.t, r.L / 10.0, color=col, label=r"$\sigma_b/E$ = %g: %s" % (sb, r.regime))
+    ins.plot(r.t, r.dLdt / 10.0, color=col, lw=0.8, label=r"$\sigma_b/E$ = %g" % sb)
+    if "L_star" in r.outputs:
+        ax.axhline(r.L_star / 10.0, color=col, ls="--", lw=0.8, label="closed form L*/L0 = %g" % (r.L_star / 10))
+    if "growth_rate_asymptotic" in r.outputs:
+        ins.axhline(r.growth_rate_asymptotic / 10.0, color=col, ls="--", lw=0.8, label="closed form 2(sigma_b-E)/Z tau/L0")
+        print("sigma_b = %g: dL/dt at t = %g: %.4f (closed form 2(sigma_b - E)/Z = %g)" % (sb, r.t_end, r.dLdt_final, r.growth_rate_asymptotic))
+ins.set_ylim(0, 0.2); ins.set_xlabel(r"$t/\tau$"); ins.set_ylabel(r"$(\tau/L_0)\,dL/dt$"); legend_below(ins, 2)
+ins.set_title("growth rate", fontsize=8)
 ax.set_xlabel(r"$t/\tau$"); ax.set_ylabel(r"$L/L_0$"); ax.set_yscale("log")
-ax.legend(fontsize=6.5, loc="lower right", bbox_to_anchor=(1, 0.1))
-ax.set_title(wrap("Fig. S1. Data: growphase simulate sigma_b=S --t-end 400 --every 0.5 (figS1_sb*.csv); dashed: closed forms in the --json summary"))
+legend_below(ax, 2)
+fig.subplots_adjust(wspace=0.3)
+caption(fig, "Fig. S1. Imposed stress: sigma_b/E = 0.5 comes to rest at L*/L0 = 2, sigma_b/E = 1.5 grows with (tau/L0) dL/dt -> "
+             "2(sigma_b-E)/Z tau/L0 = 0.1 (right), sigma_b/E = 1 still diverges at t = 400 (undecided). Dashed: closed forms.",
+        "gp.simulate(sigma_b=S, t_end=400, every=0.5) (= growphase simulate sigma_b=S --t-end 400 --every 0.5); closed forms from its summary")
 save(fig, "figS1_imposed_stress.png")
 '''),
     ("md", """## The eps^3 law near the threshold
@@ -306,9 +352,11 @@ axs[2].set_title("accuracy limit (rel. err 1e-8 lost at): " + ("; ".join(lost) i
 print("solvers run:", sorted(set(zip(sc["family"][ran], sc["solver"][ran]))))
 print("max relative error of mu_1 over all eps, per solver:", {"%s/%s/L0=%g" % k: float(np.nanmax(sc["rel_err"][(sc["family"] == k[0]) & (sc["solver"] == k[1]) & (sc["L0"] == k[2])]))
       for k in sorted(set(zip(sc["family"][ran], sc["solver"][ran], sc["L0"][ran])))})
-fig.suptitle(wrap("eps^3 law. Data: growphase scaling [L0=1] --eps 0.9:1e-8:41 --solver all --json (eps3_scaling.csv); "
-                  "stars: growphase simulate sigma_b=S --t-end 1500 relaxation_rate (eps3_stepper.csv)", 160), fontsize=8)
 fig.subplots_adjust(wspace=0.3, top=0.84)
+caption(fig, "The eps^3 law near the threshold: the slowest rate |mu_1| against eps = 1 - sigma_b/E by every solver, with the asymptote "
+             "(E pi^2/gamma L0^2) eps^3 (left), its local exponent (middle) and each solver's error against the exact rate (right).",
+        "growphase scaling [L0=1] --eps 0.9:1e-8:41 --solver all --json (eps3_scaling.csv; gp.scaling gives the same); "
+        "stars: growphase simulate sigma_b=S --t-end 1500 relaxation_rate (eps3_stepper.csv: long runs)", 160)
 save(fig, "eps3_law.png")
 '''),
 ]
@@ -316,24 +364,31 @@ save(fig, "eps3_law.png")
 MOVIES = [
     ("md", """# Movies S1-S3: u, v, rho on the moving domain
 
-Animated GIFs (matplotlib's pillow writer) from `growphase simulate ... --fields`, plus a PNG strip
-of snapshots for each."""),
+The fields come straight from the Python package: `gp.simulate(..., fields=True)` returns them as an
+xarray Dataset (dims time and material coordinate X, the same variables and attributes as
+`growphase simulate --fields FILE.nc`). Animated GIFs (matplotlib's pillow writer) and a PNG strip of
+snapshots for each."""),
     ("code", COMMON),
     ("code", r'''
 from matplotlib import animation
-mr = read_csv("movies_runs.csv")
-def frames_of(name):
-    d = read_csv(name)
-    ts = np.unique(d["t"])
-    return d, ts
+RUNS = {"S1": dict(zeta=2, kappa=1, t_end=300, every=5, dx=0.2),
+        "S2": dict(zeta=10, kappa=1, t_end=30, every=1, dx=0.2),
+        "S3": dict(zeta=2, kappa=0.1, t_end=400, every=4, dx=0.2)}
+def call_text(kw):
+    return "gp.simulate(%s, fields=True)" % ", ".join("%s=%g" % kv for kv in kw.items())
 def movie(tag, title, max_frames=40):
-    name = "movie%s_fields.csv" % tag
-    d, ts = frames_of(name)
-    if len(ts) > max_frames:
-        ts = ts[np.linspace(0, len(ts) - 1, max_frames).round().astype(int)]
-    xmax = np.nanmax(np.abs(d["x"])) * 1.05
-    lims = [(np.nanmin(d[k]), np.nanmax(d[k])) for k in ("u", "v", "rho")]
-    fig, axs = plt.subplots(3, 1, figsize=(5, 4.4), sharex=True)
+    kw = RUNS[tag]
+    r = gp.simulate(**kw, fields=True)
+    ds = r.fields
+    print(tag, r.regime, "L_final/L0 = %.4g" % (r.L_final / 10), "oscillation period", r.oscillation_period,
+          "fields:", dict(ds.sizes))
+    ts = ds.time.values
+    idx = np.arange(len(ts))
+    if len(idx) > max_frames:
+        idx = idx[np.linspace(0, len(idx) - 1, max_frames).round().astype(int)]
+    xmax = float(np.abs(ds.x).max()) * 1.05
+    lims = [(float(ds[k].min()), float(ds[k].max())) for k in ("u", "v", "rho")]
+    fig, axs = plt.subplots(3, 1, figsize=(5, 4.8), sharex=True)
     lines = []
     for axx, k, (lo, hi) in zip(axs, ("u", "v", "rho"), lims):
         pad = 0.05 * (hi - lo + 1e-12)
@@ -341,40 +396,37 @@ def movie(tag, title, max_frames=40):
         lines.append(axx.plot([], [], lw=1.2)[0])
         axx.axhline(0, color="0.8", lw=0.5)
     axs[-1].set_xlabel(r"$x/\ell$ (current configuration)")
-    head = fig.suptitle("")
-    def draw(t):
-        s = d["t"] == t
+    head = fig.suptitle("", fontsize=8)
+    fig.text(0.01, 0.005, wrap("Data: " + call_text(kw), 90), fontsize=5.5, family="monospace", color="0.25")
+    def draw(i):
+        x = ds.x.values[i]
         for ln, k in zip(lines, ("u", "v", "rho")):
-            ln.set_data(d["x"][s], d[k][s])
-        L = d["x"][s].max() - d["x"][s].min()
-        head.set_text("%s: t = %.1f tau, L/L0 = %.3f\n%s" % (tag, t, L / 10, wrap(command_of(name), 80)))
-        head.set_fontsize(7)
+            ln.set_data(x, ds[k].values[i])
+        head.set_text("Movie %s (%s)\nt = %.1f tau, L/L0 = %.3f" % (tag, title, ts[i], float(ds.L.values[i]) / 10))
         return lines
-    anim = animation.FuncAnimation(fig, draw, frames=list(ts), blit=False)
+    anim = animation.FuncAnimation(fig, draw, frames=list(idx), blit=False)
     gif = os.path.join(FIGS, "movie%s.gif" % tag)
     anim.save(gif, writer=animation.PillowWriter(fps=10), dpi=60)
     plt.close(fig)
-    print("wrote", gif, len(ts), "frames")
+    print("wrote", gif, len(idx), "frames")
     # a strip of snapshots as PNG
     fig, axs = plt.subplots(1, 3, figsize=(10, 2.8))
-    pick = ts[np.linspace(0, len(ts) - 1, 6).round().astype(int)]
+    pick = idx[np.linspace(0, len(idx) - 1, 6).round().astype(int)]
     cmap = plt.get_cmap("viridis")
-    for j, t in enumerate(pick):
-        s = d["t"] == t
+    for j, i in enumerate(pick):
         for axx, k in zip(axs, ("u", "v", "rho")):
-            axx.plot(d["x"][s], d[k][s], color=cmap(j / 5), lw=1, label="t = %.0f" % t)
+            axx.plot(ds.x.values[i], ds[k].values[i], color=cmap(j / 5), lw=1, label="t = %.0f" % ts[i])
     for axx, k in zip(axs, ("u", "v", "rho")):
         axx.set_xlabel(r"$x/\ell$"); axx.set_title(k)
-    axs[2].legend(fontsize=6)
-    fig.suptitle(wrap("Movie %s (%s), snapshots. Data: %s" % (tag, title, command_of(name)), 150), fontsize=7)
     fig.tight_layout()
+    legend_below(axs[1], 6)
+    caption(fig, "Movie %s (%s): displacement u, velocity v and density rho against the current position, six times "
+                 "(colour: early dark, late yellow)." % (tag, title), call_text(kw), 150)
     save(fig, "movie%s_snapshots.png" % tag)
-movie("S1", "c = 0.5, kappa tau = 1: comes to rest")
-movie("S2", "c = 2.5, kappa tau = 1: grows at the edges")
-movie("S3", "c = 0.5, kappa tau = 0.1: oscillates")
-for i in range(len(mr["movie"])):
-    print(mr["movie"][i], mr["regime"][i], "L_final/L0 = %.4g" % (mr["L_final"][i] / 10), "period", mr["oscillation_period"][i])
 '''),
+    ("code", 'movie("S1", "c = 0.5, kappa tau = 1: comes to rest")'),
+    ("code", 'movie("S2", "c = 2.5, kappa tau = 1: grows at the edges")'),
+    ("code", 'movie("S3", "c = 0.5, kappa tau = 0.1: oscillates")'),
 ]
 
 WP = [
@@ -405,8 +457,10 @@ ax.loglog([sp["seconds"][ex]], [1e-16], "k*", ms=10, label="exact (the reference
 ax.set_xlabel("wall time [s] (as reported; includes the N vs 2N drift check)")
 ax.set_ylabel("max relative error, 6 least-stable rates")
 ax.legend(fontsize=7)
-ax.set_title(wrap("Spectra. Data: growphase spectrum E_l=1 E_r=1 eta_l=1.5 gamma_l=1.5 eta_r=1 gamma_r=1 sigma_b=0.5 "
-                  "L_l0=10 L_r0=20 --modes 6 [--solver dense|arpack|exact] [--family cosine|poly] --basis N --json (wp_spectrum.csv); labels: N", 100))
+caption(fig, "Spectra, work against precision: the cosine basis converges like 1/N (the interface kink), the per-part polynomial "
+             "family reaches rounding by N ~ 16, the exact dispersion relation is the reference. Labels: N.",
+        "growphase spectrum E_l=1 E_r=1 eta_l=1.5 gamma_l=1.5 eta_r=1 gamma_r=1 sigma_b=0.5 L_l0=10 L_r0=20 --modes 6 "
+        "[--solver dense|arpack|exact] [--family cosine|poly] --basis N --json (wp_spectrum.csv: timings)", 100)
 save(fig, "wp_spectrum.png")
 for m in ["cosine-dense", "cosine-arpack", "poly-dense", "poly-arpack"]:
     s = sp["method"] == m
@@ -456,8 +510,10 @@ ax.text(0.98, 0.97, peer_note + "\nreference: accurate, tol = %g, L = %.12g (its
         transform=ax.transAxes, fontsize=6.5, ha="right", va="top")
 ax.set_xlabel("wall time [s]"); ax.set_ylabel(r"$|L(20) - L_{ref}(20)|\ /\ \ell$")
 ax.legend(fontsize=7, loc="lower left")
-ax.set_title(wrap("Time-stepper. Data: growphase simulate sigma_b=0.5 --t-end 20 [--scheme paper --dt DT --dx DX | "
-                  "--scheme accurate --tol TOL] --json (wp_stepper.csv); labels: dt, dx or tol", 100))
+caption(fig, "Time-stepper, work against precision for L(20) of imposed-determinate: the paper scheme is first order in dt, "
+             "the accurate scheme meets its tolerance. Labels: dt, dx or tol.",
+        "growphase simulate sigma_b=0.5 --t-end 20 [--scheme paper --dt DT --dx DX | --scheme accurate --tol TOL] --json "
+        "(wp_stepper.csv: timings)", 100)
 save(fig, "wp_stepper.png")
 print(peer_note)
 '''),
@@ -475,8 +531,10 @@ fig, ax = plt.subplots(figsize=(6.4, 4.4))
 best = wp_curves(ax, wa, Lref_a, [("paper-dt", "o-", "dt"), ("accurate-ark4", "^-", "tol"), ("accurate-rk8pd", "v--", "tol")])
 ax.set_xlabel("wall time [s]"); ax.set_ylabel(r"$|L(20) - L_{ref}(20)|\ /\ \ell$")
 ax.legend(fontsize=7, loc="lower left")
-ax.set_title(wrap("Time-stepper with the density. Data: growphase simulate S1 --t-end 20 [--scheme paper --dt DT | "
-                  "--scheme accurate --tol TOL --integrator ark4|rk8pd] --json (wp_stepper_active.csv); labels: dt or tol", 100))
+caption(fig, "Time-stepper with the density (S1), work against precision for L(20) against an independent Chebyshev reference: "
+             "the IMEX ark4 integrator beats both the paper scheme and the explicit rk8pd. Labels: dt or tol.",
+        "growphase simulate S1 --t-end 20 [--scheme paper --dt DT | --scheme accurate --tol TOL --integrator ark4|rk8pd] --json "
+        "(wp_stepper_active.csv: timings)", 100)
 save(fig, "wp_stepper_active.png")
 # the cheapest accurate run whose error is at most the paper scheme's at its default dt = 0.01
 pt, pe, pdt = best["paper-dt"]
@@ -520,8 +578,10 @@ for (key, lab, scene, q, errf), col in zip(items, ["tab:green", "tab:blue", "tab
                  (lab, sec, d["seconds"][-1], e[-1], d["t_end"][-1], d["seconds"][-1] / sec))
 ax.set_xlabel("wall time [s]"); ax.set_ylabel("error (closed forms: own estimate, or 1e-16)")
 ax.legend(fontsize=6.5, loc="center right")
-ax.set_title(wrap("Model no more than a scene needs. Data: growphase simulate ... --t-end T --json (wp_closed_stepper.csv) "
-                  "and growphase run imposed-determinate imposed-indeterminate two-part-untuned-1to1 --json (wp_closed_run.csv)", 100))
+caption(fig, "Model no more than a scene needs: a closed form answers in microseconds what the time-stepper approaches only as it "
+             "integrates longer (labels: t_end).",
+        "growphase simulate ... --t-end T --json (wp_closed_stepper.csv) and growphase run imposed-determinate "
+        "imposed-indeterminate two-part-untuned-1to1 --json (wp_closed_run.csv: timings)", 100)
 save(fig, "wp_closed_vs_stepper.png")
 print("\n".join(lines))
 '''),
@@ -579,9 +639,10 @@ ax.legend(handles=hs + h2, fontsize=6, loc="upper right", framealpha=0.92)
 ax.text(1.5, 0.02, "c > 1: no steady state\n(perennial growth)", fontsize=7)
 ax.set_yscale("log"); ax.set_xlim(0, 3.1); ax.set_ylim(ks.min() / 1.3, ks.max() * 1.3)
 ax.set_xlabel(r"$c = \zeta f(\rho_0)/E$"); ax.set_ylabel(r"$\kappa\tau$")
-ax.set_title(wrap("Stability map. Data: growphase sweep S1 --vary zeta=0.1:3.9:25 --vary kappa=0.01:100:21:log "
-                  "--quantity spectrum n=2 (stability_spectrum.csv), --quantity active_modes n=40 (dashed), "
-                  "markers: fig2a.csv outcome (sweep ... --quantity simulation t=100)", 105))
+caption(fig, "Stability map of the active steady state: colour, the least-stable Galerkin eigenvalue (stable or not, real or "
+             "complex); dashed, the boundary of the closed-form 2x2-per-mode spectrum; markers, the time-stepper's verdicts at t = 100 tau.",
+        "growphase sweep S1 --vary zeta=0.1:3.9:25 --vary kappa=0.01:100:21:log --quantity spectrum n=2 (stability_spectrum.csv), "
+        "--quantity active_modes n=40 (dashed), markers: fig2a.csv (sweep ... --quantity simulation t=100)", 105)
 save(fig, "stability_map.png")
 # where the boundaries sit, per kappa
 for j, k in enumerate(ks):
