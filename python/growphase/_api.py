@@ -504,6 +504,9 @@ def simulate(scene=None, params=None, *, t_end=None, scheme="paper", dt=None, dx
     ------
     InputError, NumericalError (a blow-up: GP_EUNSTABLE with the last good time)
 
+    Ctrl-C: with fields=True the run stops at the next output time and KeyboardInterrupt is raised; without
+    fields the C call returns only when the run ends.
+
     The summary outputs are assembled here from the library's gp_stepper_summary as
     src/cli/cmd_simulate.c does (the lead is moving that assembly into the library).
 

@@ -89,23 +89,14 @@ def new_params():
     return p
 
 
-def assign(p, params, given=None):
-    """Assign {name: value} through gp_params_assign("name=value"), as the CLI does.
-    `given` (a set) refuses a name given twice, with the CLI's message."""
+def assign(p, params):
+    """Assign {name: value} through gp_params_assign("name=value"), as the CLI does (a scene's values may
+    be overridden; keyword names cannot repeat)."""
     for key, val in params.items():
         if val is None:
             continue
         name = param_name(key)
-        if given is not None:
-            if name in given:
-                check(_einval("parameter %s is given twice" % name))
-            given.add(name)
         check(lib.gp_params_assign(p, ("%s=%s" % (name, _text(val))).encode()))
-
-
-def _einval(msg):
-    # record the message on this thread the way the library does, through the Python side
-    raise InputError(msg, "invalid-input")
 
 
 def inputs_dict(p):
