@@ -1,9 +1,9 @@
 # pytest on the Python package (Debian's python3-pytest), from the build tree, against the CLI.
 if(GP_PYTHON)
-  foreach(case eval spectrum simulate bad_input threads readme docstrings)
+  foreach(case eval spectrum simulate bad_input threads readme docstrings install)
     add_test(NAME python.${case}
              COMMAND ${GP_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${case}.py)
     set_tests_properties(python.${case} PROPERTIES TIMEOUT 300
-      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;GROWPHASE_CLI=$<TARGET_FILE:growphase_cli>;PYTHONDONTWRITEBYTECODE=1")
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;GROWPHASE_CLI=$<TARGET_FILE:growphase_cli>;GP_BUILD_DIR=${CMAKE_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
   endforeach()
 endif()
