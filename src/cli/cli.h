@@ -52,5 +52,7 @@ int cmd_spectrum(int argc, char **argv);
 int cmd_scaling(int argc, char **argv);
 int cmd_track(int argc, char **argv);
 int cmd_simulate(int argc, char **argv);
+int cmd_orbit(int argc, char **argv);
+int cmd_boundary(int argc, char **argv);
 
 #endif

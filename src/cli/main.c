@@ -29,6 +29,10 @@ static const command commands[] = {
     {"sweep", cmd_sweep,
      "a quantity over a grid of one or two parameters: sweep SCENE --vary NAME=FROM:TO:COUNT[:log] --quantity Q [--out "
      "FILE.csv] [--resume] [--jobs J]"},
+    {"orbit", cmd_orbit,
+     "the limit cycle by shooting: orbit [SCENE] [name=value ...] [--vary NAME=FROM:TO:COUNT] [--json]"},
+    {"boundary", cmd_boundary,
+     "the stability boundary: boundary name=value ... --vary NAME=FROM:TO:COUNT --along NAME2 [--json]"},
     {"profile", cmd_profile, "a closed form on a grid as CSV: profile QUANTITY ... --points N [--out FILE.csv]"},
 };
 

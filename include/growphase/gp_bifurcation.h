@@ -1,0 +1,217 @@
+/*
+ * gp_bifurcation.h - beyond linear stability: the semi-discrete model as an
+ * ODE system, Hopf points and their first Lyapunov coefficient, periodic
+ * orbits by shooting, and the stability boundary as a curve.
+ *
+ * The semi-discrete model (src/bifurcation/tissue.c): the active model, one
+ * homogeneous part, in the material coordinate X in [0, L0], by Chebyshev
+ * collocation on the N + 1 Lobatto points.  State y = (lambda_0..lambda_N,
+ * rho_1..rho_{N-1}), n = 2N: the stretch at every node and the density at the
+ * interior nodes; the end densities follow from the boundary condition
+ * (rho = rho0, or rho_X = 0 eliminated exactly).  Per evaluation the velocity
+ * solves d_X((eta/lambda) v_X) - gamma lambda v = -d_X sigma_e,
+ * sigma_e = E (1 - 1/lambda) - zeta f(rho), with eta v_X/lambda = -sigma_e at
+ * both ends (stress-free), by one dense LU; then lambda_t = v_X and
+ * rho_t = -rho v_X/lambda + kappa rho (1 - rho/rho0) + (D/lambda) d_X(rho_X/lambda).
+ * The rigid translation is not in the state (x = x(0) + int lambda dX), so
+ * the Jacobian has no exact zero eigenvalue.  The Jacobian is analytic
+ * (forward-mode derivatives of every step, the LU reused): exact to rounding.
+ */
+#ifndef GP_BIFURCATION_H
+#define GP_BIFURCATION_H
+
+#include "growphase/gp_model.h"
+#include "growphase/gp_params.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* An autonomous ODE y' = F(y; par) with its Jacobian, the common interface of
+ * the tissue model and the reference systems (Hopf normal form, Brusselator),
+ * so that every test runs the same code path as the tissue.
+ *   rhs: F(y) into f (may be NULL), and J(y) V into JV for m >= 0 directions
+ *        V (n x m, column-major); returns a status.
+ *   set_param: set the continuation parameter (GP_EINVAL/GP_EDOM if refused).
+ *   steady: the steady state at the current parameter into y.
+ *   weights: n positive weights of the inner product <u, v> = sum w u v used
+ *        to normalise the Hopf eigenvector (quadrature weights for the tissue,
+ *        so that l1 converges with the mesh); NULL = Euclidean.
+ *   observe: the scalar recorded along orbits (the tissue: L = int lambda dX),
+ *        its gradient into g (n values). */
+typedef struct gp_bif_ode {
+  int n;
+  void *ctx;
+  int (*rhs)(void *ctx, const double *y, double *f, int m, const double *V, double *JV);
+  int (*set_param)(void *ctx, double value);
+  int (*steady)(void *ctx, double *y);
+  const double *weights;
+  double (*observe)(void *ctx, const double *y, double *g);
+} gp_bif_ode;
+
+/* ---- the tissue ---------------------------------------------------------- */
+typedef struct gp_bif_tissue gp_bif_tissue;
+#define GP_BIF_NMAX 256
+/* The semi-discrete model of p with N Chebyshev intervals (8 <= N <= GP_BIF_NMAX),
+ * continued in parameter `param_id` (-1: none).  GP_EINVAL unless the model is
+ * active (zeta given), one part, d = 1, rho_bc = rho0 or neumann (rho_bc = zero
+ * has no uniform steady state: GP_EDOM).  *out owns its workspace. */
+int gp_bif_tissue_alloc(const gp_params *p, int N, int param_id, gp_bif_tissue **out);
+void gp_bif_tissue_free(gp_bif_tissue *t);
+/* The ODE view of the tissue (pointers into t). */
+void gp_bif_tissue_ode(gp_bif_tissue *t, gp_bif_ode *ode);
+/* Current model, nodes X (N + 1) and mesh size N. */
+const gp_model *gp_bif_tissue_model(const gp_bif_tissue *t);
+const double *gp_bif_tissue_nodes(const gp_bif_tissue *t);
+int gp_bif_tissue_N(const gp_bif_tissue *t);
+/* Mode index of a (complex) eigenvector: the n >= 1 whose sin(n pi X/L0)
+ * (rho0) or cos(n pi X/L0) (neumann) carries the largest share of its
+ * density part (the lambda part if the density part vanishes). */
+int gp_bif_tissue_mode_index(const gp_bif_tissue *t, const double *vre, const double *vim);
+
+/* The state y_from of `from` interpolated (Chebyshev, barycentric) onto the mesh of `to`
+ * (same L0 and boundary condition): to continue an orbit from one mesh to another. */
+int gp_bif_tissue_interpolate(const gp_bif_tissue *from, const double *y_from, const gp_bif_tissue *to, double *y_to);
+
+/* ---- reference systems with known Lyapunov coefficients ------------------ */
+/* Hopf normal form x' = mu x - w y + (a x - b y)(x^2 + y^2),
+ * y' = w x + mu y + (b x + a y)(x^2 + y^2); parameter mu; Hopf at mu = 0
+ * with l1 = 2a/w for the Euclidean normalisation <q, q> = 1. */
+typedef struct gp_bif_normal_form {
+  double mu, w, a, b;
+} gp_bif_normal_form;
+void gp_bif_normal_form_ode(gp_bif_normal_form *s, gp_bif_ode *ode);
+/* Brusselator x' = A - (B + 1) x + x^2 y, y' = B x - x^2 y; parameter B;
+ * steady (A, B/A), Hopf at B = 1 + A^2, omega = A. */
+typedef struct gp_bif_brusselator {
+  double A, B;
+} gp_bif_brusselator;
+void gp_bif_brusselator_ode(gp_bif_brusselator *s, gp_bif_ode *ode);
+
+/* ---- linearisation -------------------------------------------------------- */
+/* Dense Jacobian at y (n x n, column-major). */
+int gp_bif_jacobian(const gp_bif_ode *ode, const double *y, double *J);
+/* Eigenvalues of the Jacobian at the steady state, largest real part first
+ * (of a pair the one with im > 0 first); re, im have n entries. */
+int gp_bif_steady_eigs(const gp_bif_ode *ode, double *re, double *im);
+
+/* ---- Hopf points ------------------------------------------------------------
+ * The spectral abscissa a(par) = max Re mu of the steady state's Jacobian is
+ * bracketed on [lo, hi] (a sign change required, GP_ENOCONV otherwise) and
+ * its root found by Brent to xtol; there the critical eigenvalue must be a
+ * complex pair (im > 1e-8: a Hopf point; otherwise `real_crossing`).
+ * First Lyapunov coefficient (Kuznetsov, Elements of Applied Bifurcation
+ * Theory, 3rd ed., eq. 10.52):
+ *   l1 = 1/(2 w) Re[<p, C(q,q,qb)> - 2 <p, B(q, A^-1 B(q,qb))> + <p, B(qb, (2iw - A)^-1 B(q,q))>],
+ * A q = i w q with <q, q>_W = 1 (the ODE's weights), A^T p = -i w p,
+ * sum conj(p) q = 1.  B(u, v) = [J(y + h u) - J(y - h u)] v/(2h) and
+ * C(u, v, w) by the second mixed central difference of J v in u and w
+ * (h = 2e-5 and 2e-4 times |y| + 1 over |u|: truncation O(h^2) ~ 1e-10 and
+ * 1e-8, rounding eps/h and eps/h^2); l1_err is |l1(h) - l1(2h)| (exact for
+ * polynomial F, whose J is a polynomial of degree <= 2). */
+typedef struct gp_bif_hopf {
+  double param;     /* located parameter */
+  double bracket;   /* final Brent bracket width */
+  double omega;     /* imaginary part of the critical eigenvalue */
+  double dmu;       /* d Re mu/d par at the Hopf point (central difference) */
+  double l1;        /* first Lyapunov coefficient */
+  double l1_err;    /* its finite-difference error estimate */
+  int hopf;         /* 1: complex pair; 0: a real eigenvalue crosses */
+  int mode;         /* tissue: mode index of the critical eigenvector (0 otherwise) */
+  double L_coef;    /* |L amplitude| ~ L_coef sqrt(|par - param|) on the side where the orbit exists */
+  double *qre, *qim; /* critical eigenvector (n each, owned; gp_bif_hopf_clear) */
+} gp_bif_hopf;
+int gp_bif_hopf_locate(const gp_bif_ode *ode, double lo, double hi, double xtol, gp_bif_hopf *h);
+/* l1 (and omega, q, mode left as is) at the current parameter, which must be a
+ * Hopf point: the critical pair's real part |re| <= 1e-6 (GP_EDOM otherwise). */
+int gp_bif_lyapunov(const gp_bif_ode *ode, gp_bif_hopf *h);
+void gp_bif_hopf_clear(gp_bif_hopf *h);
+/* The change of stability nearest `value` (scanning value * factor^k and value / factor^k,
+ * k = 1..maxsteps, for a sign change of the spectral abscissa), then gp_bif_hopf_locate
+ * on that step.  The ODE's parameter must be positive along the scan. */
+int gp_bif_hopf_near(const gp_bif_ode *ode, double value, double factor, int maxsteps, double xtol, gp_bif_hopf *h);
+
+/* ---- time integration and periodic orbits -------------------------------- */
+/* Integrate y' = F over [0, T] (rk8pd, GSL, relative and absolute tolerance
+ * tol); if Phi is not NULL, the variational equation Phi' = J Phi from
+ * Phi(0) = I alongside (n x n, column-major, out: the monodromy for T = period).
+ * If obs_min/max/mean are not NULL, the observable's extremes and time mean
+ * over the interval (sampled at every step and at nsample equispaced times). */
+int gp_bif_integrate(const gp_bif_ode *ode, double *y, double T, double tol, double *Phi, double *obs_min,
+                     double *obs_max, double *obs_mean);
+
+typedef struct gp_bif_orbit {
+  double period;
+  double L_min, L_max, L_mean;
+  int nmult;
+  double *mre, *mim;    /* Floquet multipliers (n), largest modulus first; owned */
+  double trivial_dist;  /* |m - 1| of the multiplier nearest 1 */
+  int trivial_index;
+  double max_nontrivial; /* largest |m| among the others */
+  int stable;           /* 1 stable, 0 unstable, -1 cannot tell (within 1e-6 of 1) */
+  int newton_iters;     /* Newton (or chord) iterations */
+  int monodromies;      /* variational integrations (Newton matrices + the final multipliers) */
+  double residual;      /* ||phi_T(y0) - y0||_inf / (||y0||_inf) at the end */
+  double *y0;           /* a point on the orbit (n), owned */
+} gp_bif_orbit;
+/* Newton shooting for (y0, T) with the phase condition F(y_ref).(y0 - y_ref) = 0,
+ * y_ref the initial guess; the monodromy by the variational equations.
+ * Converged when the step and the residual are below 1e-9 relative.  GP_ENOCONV
+ * (with the residual reached) otherwise, or if the orbit collapses onto the
+ * steady state. */
+int gp_bif_orbit_shoot(const gp_bif_ode *ode, const double *y_guess, double T_guess, double tol, gp_bif_orbit *o);
+/* Initial guess on the Hopf branch at parameter par: y* + 2 Re(z q), |z| from
+ * the square-root law (requires l1 and dmu; GP_EDOM if the orbit is on the
+ * other side). */
+int gp_bif_orbit_guess_hopf(const gp_bif_ode *ode, const gp_bif_hopf *h, double par, double *y, double *T);
+void gp_bif_orbit_clear(gp_bif_orbit *o);
+/* The orbit a run settles onto: from the steady state perturbed by 1e-4, integrate
+ * t_skip, estimate the period from the crossings over the next max(200, t_skip/10),
+ * and shoot from there (run_period, run_amplitude: the run's estimates; may be NULL).
+ * GP_ENOCONV if the run comes to rest or the shooting fails (an irregular run). */
+int gp_bif_orbit_from_run(const gp_bif_ode *ode, double t_skip, double tol, gp_bif_orbit *o, double *run_period,
+                          double *run_amplitude);
+/* A long run of the same ODE from y: t_skip discarded (transient), then t_measure
+ * sampled every 0.01 (at most 2e6 samples): the observable's extremes (parabola-
+ * refined) and mean, and the period from the mean of the intervals between upward
+ * crossings of the mean (each located on the cubic through four samples).
+ * GP_ENOCONV if fewer than two crossings. */
+int gp_bif_long_run(const gp_bif_ode *ode, double *y, double t_skip, double t_measure, double tol, double *period,
+                    double *L_min, double *L_max, double *L_mean, int *ncross);
+
+/* ---- the stability boundary as a curve (src/bifurcation/boundary.c) --------
+ * For each values[i] of parameter vid, the value of parameter aid at which
+ * the steady state first loses stability going from `from` to `to` (the
+ * state must be stable at `from` for the first point; later points continue
+ * from the secant prediction), located by Brent to xtol, with the mode index,
+ * omega and l1 there.  Events between neighbouring points, located by
+ * bisection in vid to 1e-9 relative: "double_hopf" (the critical mode changes:
+ * two pairs on the imaginary axis at once), "hopf_meets_real" (the critical
+ * eigenvalue becomes real), "generalized_hopf" (l1 changes sign). */
+typedef struct gp_bif_boundary_point {
+  double value, along; /* NAME, NAME2 */
+  double bracket;      /* Brent bracket in NAME2 */
+  double omega, l1, l1_err;
+  int mode, hopf;
+} gp_bif_boundary_point;
+typedef struct gp_bif_boundary_event {
+  char type[24];
+  double value, along;
+  int mode_a, mode_b; /* the critical modes on either side */
+  double bracket;     /* bisection width in NAME */
+} gp_bif_boundary_event;
+#define GP_BIF_EVENTS_MAX 64
+typedef struct gp_bif_boundary_result {
+  int n;
+  gp_bif_boundary_point *points; /* owned: gp_bif_boundary_free */
+  int nevents;
+  gp_bif_boundary_event ev[GP_BIF_EVENTS_MAX];
+} gp_bif_boundary_result;
+int gp_bif_boundary(const gp_params *p, int N, int vid, const double *values, int count, int aid, double from,
+                    double to, double xtol, gp_bif_boundary_result *r);
+void gp_bif_boundary_free(gp_bif_boundary_result *r);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* GP_BIFURCATION_H */

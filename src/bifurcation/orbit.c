@@ -1,0 +1,405 @@
+/*
+ * orbit.c - time integration of a gp_bif_ode (with its variational equation)
+ * and periodic orbits by Newton shooting with the period as an unknown.
+ *
+ * Integrator: GSL's rk8pd (explicit Dormand-Prince 8(5,3)) with relative and
+ * absolute tolerance tol on the state and on the variational matrix.  The
+ * tissue's semi-discrete system is mildly stiff only (its largest rate is the
+ * density diffusion, ~0.048 N^4 (2/L0)^2 D/lambda*^2 ~ 50 at N = 32), so an
+ * explicit method is efficient here.  Observables are sampled at nsample
+ * equispaced times per interval, and extremes refined by a parabola through
+ * the three samples around the discrete extreme (error O(h^3)).
+ */
+#include <float.h>
+#include <lapacke.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
+
+#include "bifurcation/bif_impl.h"
+#include "growphase/gp_bifurcation.h"
+#include "growphase/gp_status.h"
+
+typedef struct ivp {
+  const gp_bif_ode *ode;
+  int var; /* integrate Phi too */
+  int st;
+} ivp;
+
+static int ivp_fn(double t, const double *y, double *f, void *vp) {
+  (void)t;
+  ivp *c = vp;
+  int n = c->ode->n;
+  int st = c->ode->rhs(c->ode->ctx, y, f, c->var ? n : 0, c->var ? y + n : NULL, c->var ? f + n : NULL);
+  if (st) {
+    if (!c->st)
+      c->st = st;
+    return GSL_EBADFUNC;
+  }
+  return GSL_SUCCESS;
+}
+
+#define NSAMPLE 2048
+
+static double parabola_extreme(double a, double b, double c, int want_max) {
+  /* values at -1, 0, 1; the extreme of the interpolating parabola if inside [-1, 1] */
+  double den = a - 2 * b + c;
+  if (den == 0)
+    return b;
+  double x = 0.5 * (a - c) / den;
+  if (!(fabs(x) <= 1))
+    return b;
+  double v = b - 0.25 * (a - c) * x;
+  return want_max ? fmax(v, b) : fmin(v, b);
+}
+
+/* integrate over [0, T] in nseg equal pieces, recording the observable at the ends of each piece */
+static int integrate_sampled(const gp_bif_ode *ode, double *y, double T, double tol, double *Phi, double *obs,
+                             int nseg) {
+  int n = ode->n, var = Phi != NULL;
+  size_t dim = (size_t)n * (var ? (size_t)n + 1 : 1);
+  double *u = malloc(dim * sizeof *u);
+  if (!u)
+    return gp_error(GP_ENOMEM, "bifurcation: no memory for the integration (dimension %zu)", dim);
+  memcpy(u, y, (size_t)n * sizeof *u);
+  if (var) {
+    memset(u + n, 0, (size_t)n * n * sizeof *u);
+    for (int i = 0; i < n; i++)
+      u[n + i + (size_t)i * n] = 1;
+  }
+  ivp c = {ode, var, GP_OK};
+  gsl_odeiv2_system sys = {ivp_fn, NULL, dim, &c};
+  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  gsl_odeiv2_driver *d = gsl_odeiv2_driver_alloc_standard_new(&sys, gsl_odeiv2_step_rk8pd, 1e-3, tol, tol, 1, 0);
+  int st = GP_OK;
+  if (!d)
+    st = gp_error(GP_ENOMEM, "bifurcation: no memory for the GSL driver");
+  if (!st)
+    gsl_odeiv2_driver_set_nmax(d, 10000000);
+  double t = 0;
+  if (!st && obs)
+    obs[0] = ode->observe ? ode->observe(ode->ctx, u, NULL) : u[0];
+  for (int k = 1; !st && k <= nseg; k++) {
+    double tk = k == nseg ? T : T * k / nseg;
+    int g = gsl_odeiv2_driver_apply(d, &t, tk, u);
+    if (c.st)
+      st = c.st;
+    else if (g != GSL_SUCCESS)
+      st = gp_error(GP_ENOCONV, "bifurcation: rk8pd failed at t = %g (GSL status %d)", t, g);
+    else if (obs)
+      obs[k] = ode->observe ? ode->observe(ode->ctx, u, NULL) : u[0];
+  }
+  for (int i = 0; !st && i < n; i++)
+    if (!isfinite(u[i]))
+      st = gp_error(GP_EOVERFLOW, "bifurcation: the state is not finite at t = %g", t);
+  if (!st) {
+    memcpy(y, u, (size_t)n * sizeof *u);
+    if (var)
+      memcpy(Phi, u + n, (size_t)n * n * sizeof *u);
+  }
+  if (d)
+    gsl_odeiv2_driver_free(d);
+  gsl_set_error_handler(old);
+  free(u);
+  return st;
+}
+
+static void obs_stats(const double *o, int nseg, double *mn, double *mx, double *mean) {
+  int imin = 0, imax = 0;
+  double s = 0;
+  for (int k = 0; k <= nseg; k++) {
+    if (o[k] < o[imin])
+      imin = k;
+    if (o[k] > o[imax])
+      imax = k;
+    s += (k == 0 || k == nseg) ? 0.5 * o[k] : o[k];
+  }
+  if (mean)
+    *mean = s / nseg;
+  if (mn)
+    *mn = (imin > 0 && imin < nseg) ? parabola_extreme(o[imin - 1], o[imin], o[imin + 1], 0) : o[imin];
+  if (mx)
+    *mx = (imax > 0 && imax < nseg) ? parabola_extreme(o[imax - 1], o[imax], o[imax + 1], 1) : o[imax];
+}
+
+int gp_bif_integrate(const gp_bif_ode *ode, double *y, double T, double tol, double *Phi, double *obs_min,
+                     double *obs_max, double *obs_mean) {
+  if (!(T >= 0) || !isfinite(T))
+    return gp_error(GP_EINVAL, "bifurcation: integration time %g must be finite and >= 0", T);
+  if (!(tol > 0 && tol < 1e-2))
+    return gp_error(GP_EINVAL, "bifurcation: tolerance %g must be in (0, 0.01)", tol);
+  int want = obs_min || obs_max || obs_mean;
+  double *o = want ? malloc((NSAMPLE + 1) * sizeof *o) : NULL;
+  if (want && !o)
+    return gp_error(GP_ENOMEM, "bifurcation: no memory");
+  int st = integrate_sampled(ode, y, T, tol, Phi, o, want ? NSAMPLE : 1);
+  if (!st && want)
+    obs_stats(o, NSAMPLE, obs_min, obs_max, obs_mean);
+  free(o);
+  return st;
+}
+
+void gp_bif_orbit_clear(gp_bif_orbit *o) {
+  free(o->mre);
+  free(o->mim);
+  free(o->y0);
+  memset(o, 0, sizeof *o);
+}
+
+int gp_bif_orbit_shoot(const gp_bif_ode *ode, const double *y_guess, double T_guess, double tol, gp_bif_orbit *o) {
+  int n = ode->n, st = GP_OK;
+  memset(o, 0, sizeof *o);
+  if (!(T_guess > 0) || !isfinite(T_guess))
+    return gp_error(GP_EINVAL, "orbit: period guess %g must be > 0", T_guess);
+  size_t nn = (size_t)n * n, n1 = (size_t)n + 1;
+  double *y = malloc((size_t)n * 8), *yT = malloc((size_t)n * 8), *Phi = malloc(nn * 8), *fr = malloc((size_t)n * 8),
+         *fT = malloc((size_t)n * 8), *K = malloc(n1 * n1 * 8), *rhs = malloc(n1 * 8), *ys = malloc((size_t)n * 8);
+  lapack_int *piv = malloc(n1 * sizeof *piv);
+  if (!y || !yT || !Phi || !fr || !fT || !K || !rhs || !ys || !piv)
+    st = gp_error(GP_ENOMEM, "orbit: no memory (n = %d)", n);
+  double T = T_guess, res = INFINITY, step = INFINITY;
+  int it = 0, conv = 0;
+  if (!st) {
+    memcpy(y, y_guess, (size_t)n * 8);
+    st = ode->steady(ode->ctx, ys);
+  }
+  /* Newton with the monodromy (variational equations at the looser tolerance
+   * tol_phi: the Newton direction needs it only to a few digits) recomputed only
+   * when the residual did not fall by 3x (a chord iteration otherwise); the
+   * residual itself always from a plain integration at tol. */
+  double tol_phi = fmax(tol, 1e-8), res_prev = INFINITY;
+  int need_phi = 1;
+  for (it = 1; !st && it <= 40; it++) {
+    memcpy(yT, y, (size_t)n * 8);
+    st = gp_bif_integrate(ode, yT, T, tol, NULL, NULL, NULL, NULL);
+    GP_TRY(st, ode->rhs(ode->ctx, y, fr, 0, NULL, NULL));
+    GP_TRY(st, ode->rhs(ode->ctx, yT, fT, 0, NULL, NULL));
+    if (st)
+      break;
+    double ny = 0;
+    res = 0;
+    for (int i = 0; i < n; i++) {
+      ny = fmax(ny, fabs(y[i]));
+      res = fmax(res, fabs(yT[i] - y[i]));
+    }
+    res /= fmax(ny, 1e-300);
+    if (!(res < res_prev / 3))
+      need_phi = 1;
+    res_prev = res;
+    if (need_phi) {
+      double *tmpy = malloc((size_t)n * 8);
+      if (!tmpy) {
+        st = gp_error(GP_ENOMEM, "orbit: no memory");
+        break;
+      }
+      memcpy(tmpy, y, (size_t)n * 8);
+      st = gp_bif_integrate(ode, tmpy, T, tol_phi, Phi, NULL, NULL, NULL);
+      free(tmpy);
+      if (st)
+        break;
+      need_phi = 0;
+      o->newton_iters++; /* counts monodromy evaluations until the end */
+    }
+    /* [[Phi - I, fT], [fr^T, 0]] (dy, dT) = -(yT - y, 0) */
+    for (int j = 0; j < n; j++) {
+      for (int i = 0; i < n; i++)
+        K[i + j * n1] = Phi[i + (size_t)j * n] - (i == j);
+      K[n + j * n1] = fr[j];
+    }
+    for (int i = 0; i < n; i++) {
+      K[i + (size_t)n * n1] = fT[i];
+      rhs[i] = -(yT[i] - y[i]);
+    }
+    K[n + (size_t)n * n1] = 0;
+    rhs[n] = 0;
+    lapack_int info = LAPACKE_dgesv(LAPACK_COL_MAJOR, (lapack_int)n1, 1, K, (lapack_int)n1, piv, rhs, (lapack_int)n1);
+    if (info != 0) {
+      st = gp_error(GP_ENOCONV, "orbit: the shooting Newton matrix is singular (dgesv info %d)", (int)info);
+      break;
+    }
+    step = 0;
+    for (int i = 0; i < n; i++)
+      step = fmax(step, fabs(rhs[i]));
+    step /= fmax(ny, 1e-300);
+    double dT = rhs[n];
+    /* damp steps that would change the period by more than 20% */
+    double lam = fabs(dT) > 0.2 * T ? 0.2 * T / fabs(dT) : 1;
+    for (int i = 0; i < n; i++)
+      y[i] += lam * rhs[i];
+    T += lam * dT;
+    if (!(T > 0)) {
+      st = gp_error(GP_ENOCONV, "orbit: Newton drove the period to %g", T);
+      break;
+    }
+    double dist = 0, scale = 0;
+    for (int i = 0; i < n; i++) {
+      dist = fmax(dist, fabs(y[i] - ys[i]));
+      scale = fmax(scale, fabs(ys[i]));
+    }
+    if (dist < 1e-7 * fmax(scale, 1)) {
+      st = gp_error(GP_ENOCONV, "orbit: Newton collapsed onto the steady state (distance %g)", dist);
+      break;
+    }
+    if (lam == 1 && step < 1e-9 && res < 1e-7) {
+      conv = 1;
+      break;
+    }
+  }
+  if (!st && !conv)
+    st = gp_error(GP_ENOCONV, "orbit: Newton shooting did not converge in 40 iterations (residual %.2e, step %.2e)",
+                  res, step);
+  if (!st) {
+    /* final: monodromy, multipliers and the observable along the converged orbit */
+    o->mre = malloc((size_t)n * 8);
+    o->mim = malloc((size_t)n * 8);
+    o->y0 = malloc((size_t)n * 8);
+    if (!o->mre || !o->mim || !o->y0)
+      st = gp_error(GP_ENOMEM, "orbit: no memory");
+    memcpy(yT, y, (size_t)n * 8);
+    GP_TRY(st, gp_bif_integrate(ode, yT, T, tol, NULL, &o->L_min, &o->L_max, &o->L_mean));
+    memcpy(yT, y, (size_t)n * 8);
+    GP_TRY(st, gp_bif_integrate(ode, yT, T, tol, Phi, NULL, NULL, NULL));
+    if (!st) {
+      double ny = 0, r = 0;
+      for (int i = 0; i < n; i++) {
+        ny = fmax(ny, fabs(y[i]));
+        r = fmax(r, fabs(yT[i] - y[i]));
+      }
+      o->residual = r / ny;
+      memcpy(o->y0, y, (size_t)n * 8);
+      o->period = T;
+      o->monodromies = o->newton_iters + 1;
+      o->newton_iters = it;
+      lapack_int info = LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', n, Phi, n, o->mre, o->mim, NULL, n, NULL, n);
+      if (info != 0)
+        st = gp_error(GP_ELAPACK, "orbit: dgeev on the monodromy failed (info %d)", (int)info);
+    }
+    if (!st) {
+      o->nmult = n;
+      /* sort by modulus, largest first */
+      for (int i = 1; i < n; i++)
+        for (int j = i; j > 0 && hypot(o->mre[j], o->mim[j]) > hypot(o->mre[j - 1], o->mim[j - 1]); j--) {
+          double a = o->mre[j], b = o->mim[j];
+          o->mre[j] = o->mre[j - 1];
+          o->mim[j] = o->mim[j - 1];
+          o->mre[j - 1] = a;
+          o->mim[j - 1] = b;
+        }
+      int ti = 0;
+      for (int i = 1; i < n; i++)
+        if (hypot(o->mre[i] - 1, o->mim[i]) < hypot(o->mre[ti] - 1, o->mim[ti]))
+          ti = i;
+      o->trivial_index = ti;
+      o->trivial_dist = hypot(o->mre[ti] - 1, o->mim[ti]);
+      o->max_nontrivial = 0;
+      for (int i = 0; i < n; i++)
+        if (i != ti)
+          o->max_nontrivial = fmax(o->max_nontrivial, hypot(o->mre[i], o->mim[i]));
+      double margin = fmax(1e-6, 10 * o->trivial_dist);
+      o->stable = o->max_nontrivial < 1 - margin ? 1 : (o->max_nontrivial > 1 + margin ? 0 : -1);
+    }
+  }
+  if (st)
+    gp_bif_orbit_clear(o);
+  free(y);
+  free(yT);
+  free(Phi);
+  free(fr);
+  free(fT);
+  free(K);
+  free(rhs);
+  free(ys);
+  free(piv);
+  return st;
+}
+
+int gp_bif_long_run(const gp_bif_ode *ode, double *y, double t_skip, double t_measure, double tol, double *period,
+                    double *L_min, double *L_max, double *L_mean, int *ncross) {
+  int st = gp_bif_integrate(ode, y, t_skip, tol, NULL, NULL, NULL, NULL);
+  if (st)
+    return st;
+  int nseg = (int)fmin(2e6, fmax(NSAMPLE, ceil(t_measure / 0.01)));
+  double *o = malloc(((size_t)nseg + 1) * sizeof *o);
+  if (!o)
+    return gp_error(GP_ENOMEM, "bifurcation: no memory");
+  st = integrate_sampled(ode, y, t_measure, tol, NULL, o, nseg);
+  if (!st) {
+    double mean;
+    obs_stats(o, nseg, L_min, L_max, &mean);
+    *L_mean = mean;
+    /* upward crossings of the mean, located by cubic interpolation through 4 samples */
+    double h = t_measure / nseg, first = NAN, last = NAN;
+    int nc = 0;
+    for (int k = 1; k + 1 < nseg; k++) {
+      if (o[k] - mean < 0 && o[k + 1] - mean >= 0) {
+        /* Newton on the cubic through k-1..k+2, from the linear root */
+        double f0 = o[k - 1] - mean, f1 = o[k] - mean, f2 = o[k + 1] - mean, f3 = o[k + 2] - mean;
+        double s = f1 / (f1 - f2);
+        for (int itn = 0; itn < 8; itn++) {
+          /* Lagrange cubic on nodes -1, 0, 1, 2 at s */
+          double l0 = -s * (s - 1) * (s - 2) / 6, l1 = (s + 1) * (s - 1) * (s - 2) / 2,
+                 l2 = -(s + 1) * s * (s - 2) / 2, l3 = (s + 1) * s * (s - 1) / 6;
+          double p = f0 * l0 + f1 * l1 + f2 * l2 + f3 * l3;
+          double d0 = -(3 * s * s - 6 * s + 2) / 6, d1 = (3 * s * s - 4 * s - 1) / 2, d2 = -(3 * s * s - 2 * s - 2) / 2,
+                 d3 = (3 * s * s - 1) / 6;
+          double dp = f0 * d0 + f1 * d1 + f2 * d2 + f3 * d3;
+          if (dp == 0)
+            break;
+          s -= p / dp;
+        }
+        double tc = (k + s) * h;
+        if (nc == 0)
+          first = tc;
+        last = tc;
+        nc++;
+      }
+    }
+    *ncross = nc;
+    if (nc >= 2) {
+      /* the mean over the whole periods between the first and last crossing */
+      int k0 = (int)ceil(first / h), k1 = (int)floor(last / h);
+      double sm = 0;
+      for (int k = k0; k <= k1; k++)
+        sm += (k == k0 || k == k1) ? 0.5 * o[k] : o[k];
+      if (k1 > k0)
+        *L_mean = sm / (k1 - k0);
+    }
+    *period = nc >= 2 ? (last - first) / (nc - 1) : NAN;
+    if (nc < 2)
+      st = gp_error(GP_ENOCONV, "bifurcation: fewer than two oscillations in the measured interval (%g)", t_measure);
+  }
+  free(o);
+  return st;
+}
+
+int gp_bif_orbit_from_run(const gp_bif_ode *ode, double t_skip, double tol, gp_bif_orbit *o, double *run_period,
+                          double *run_amplitude) {
+  int n = ode->n;
+  double *y = malloc((size_t)n * 8);
+  if (!y)
+    return gp_error(GP_ENOMEM, "orbit: no memory");
+  int st = ode->steady(ode->ctx, y);
+  /* a small deterministic perturbation of every component */
+  for (int i = 0; i < n; i++)
+    y[i] += 1e-4 * (1 + fabs(y[i])) * sin(1.7 * i + 0.3);
+  double T = NAN, mn = NAN, mx = NAN, mean = NAN;
+  int nc = 0;
+  /* the period estimate from the oscillation after the transient; measured over
+   * 0.1 t_skip (at least 200 time units) */
+  GP_TRY(st, gp_bif_long_run(ode, y, t_skip, fmax(200, 0.1 * t_skip), tol, &T, &mn, &mx, &mean, &nc));
+  if (!st) {
+    if (run_period)
+      *run_period = T;
+    if (run_amplitude)
+      *run_amplitude = 0.5 * (mx - mn);
+    if (!(0.5 * (mx - mn) > 1e-6 * fabs(mean)))
+      st = gp_error(GP_ENOCONV, "orbit: the run came to rest (L amplitude %g after t = %g): no orbit to follow",
+                    0.5 * (mx - mn), t_skip);
+  }
+  GP_TRY(st, gp_bif_orbit_shoot(ode, y, T, tol, o));
+  free(y);
+  return st;
+}

@@ -1,0 +1,225 @@
+/*
+ * cmd_boundary.c - `growphase boundary [SCENE] [name=value ...] --vary NAME=FROM:TO:COUNT
+ *                  --along NAME2[=FROM:TO] [--mesh N] [--xtol T] [--json]`
+ *
+ * The stability boundary of the uniform state as a curve: for each value of
+ * NAME, the value of NAME2 at which the steady state first loses stability
+ * going from FROM to TO along NAME2 (default for NAME2 = kappa: 10 down to
+ * 1e-3, for other names 100x the given value down to 1/100 of it), with the
+ * critical mode, omega and the first Lyapunov coefficient; codimension-2
+ * points between grid points (gp_bifurcation.h: double_hopf,
+ * hopf_meets_real, generalized_hopf).
+ */
+#include <cjson/cJSON.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "cli.h"
+#include "growphase/gp_bifurcation.h"
+#include "growphase/gp_status.h"
+
+static const char *event_what(const char *type) {
+  if (!strcmp(type, "double_hopf"))
+    return "double Hopf: two complex pairs on the imaginary axis at once (the critical mode changes)";
+  if (!strcmp(type, "hopf_meets_real"))
+    return "a Hopf crossing meets a real crossing (the critical eigenvalue becomes real)";
+  return "generalized Hopf (Bautin): the first Lyapunov coefficient changes sign";
+}
+
+int cmd_boundary(int argc, char **argv) {
+  const char *usage = "boundary [SCENE] [name=value ...] --vary NAME=FROM:TO:COUNT --along NAME2[=FROM:TO] [--mesh "
+                      "N] [--xtol T] [--json]";
+  gp_params p;
+  gp_params_init(&p);
+  int json = 0, N = 48, vid = -1, aid = -1, count = 0, have_range = 0;
+  double from = 0, to = 0, afrom = 0, ato = 0, xtol = 1e-12;
+  const char *scene_arg = NULL;
+  for (int i = 1; i < argc; i++) {
+    const char *a = argv[i];
+    if (a[0] == '-' && a[1] == '-') {
+      if (strcmp(a, "--json") && i + 1 < argc)
+        i++;
+      continue;
+    }
+    if (!strchr(a, '=')) {
+      if (scene_arg)
+        return cli_usage_error("boundary: more than one scene given ('%s' and '%s')\nusage: growphase %s", scene_arg,
+                               a, usage);
+      scene_arg = a;
+    }
+  }
+  if (scene_arg) {
+    gp_scene sc;
+    int st = cli_load_scene(scene_arg, &sc);
+    if (st)
+      return cli_fail(st);
+    p = sc.params;
+  }
+  for (int i = 1; i < argc; i++) {
+    const char *a = argv[i];
+    int more = i + 1 < argc;
+    char *end;
+    if (!strcmp(a, "--json"))
+      json = 1;
+    else if (!strcmp(a, "--mesh") && more) {
+      long v = strtol(argv[++i], &end, 10);
+      if (*end || v < 8 || v > GP_BIF_NMAX)
+        return cli_usage_error("boundary: --mesh %s must be an integer from 8 to %d", argv[i], GP_BIF_NMAX);
+      N = (int)v;
+    } else if (!strcmp(a, "--xtol") && more) {
+      xtol = strtod(argv[++i], &end);
+      if (*end || !(xtol >= 1e-15 && xtol <= 1e-3))
+        return cli_usage_error("boundary: --xtol %s must be a number in [1e-15, 1e-3]", argv[i]);
+    } else if ((!strcmp(a, "--vary") || !strcmp(a, "--along")) && more) {
+      int vary = !strcmp(a, "--vary");
+      const char *v = argv[++i], *eq = strchr(v, '=');
+      char name[64];
+      size_t len = eq ? (size_t)(eq - v) : strlen(v);
+      if (len == 0 || len >= sizeof name || (vary && !eq))
+        return cli_usage_error("boundary: %s %s must be %s", a, v, vary ? "NAME=FROM:TO:COUNT" : "NAME2[=FROM:TO]");
+      memcpy(name, v, len);
+      name[len] = '\0';
+      int id = gp_param_lookup(name);
+      if (id < 0)
+        return cli_usage_error("boundary: %s: unknown parameter %s (known: %s)", a, name, gp_param_names());
+      if (vary) {
+        vid = id;
+        from = strtod(eq + 1, &end);
+        if (*end != ':')
+          return cli_usage_error("boundary: --vary %s must be NAME=FROM:TO:COUNT", v);
+        to = strtod(end + 1, &end);
+        if (*end != ':')
+          return cli_usage_error("boundary: --vary %s must be NAME=FROM:TO:COUNT", v);
+        long c = strtol(end + 1, &end, 10);
+        if (*end || c < 1 || c > 10000 || !isfinite(from) || !isfinite(to) || (c > 1 && !(from != to)))
+          return cli_usage_error("boundary: --vary %s: COUNT must be an integer from 1 to 10000, FROM != TO", v);
+        count = (int)c;
+      } else {
+        aid = id;
+        if (eq) {
+          afrom = strtod(eq + 1, &end);
+          if (*end != ':')
+            return cli_usage_error("boundary: --along %s must be NAME2=FROM:TO", v);
+          ato = strtod(end + 1, &end);
+          if (*end || !isfinite(afrom) || !isfinite(ato) || !(afrom != ato))
+            return cli_usage_error("boundary: --along %s must be NAME2=FROM:TO with FROM != TO", v);
+          have_range = 1;
+        }
+      }
+    } else if (a[0] == '-' && a[1] == '-') {
+      return cli_usage_error("boundary: unknown or incomplete option %s\nusage: growphase %s", a, usage);
+    } else if (strchr(a, '=')) {
+      int st = gp_params_assign(&p, a);
+      if (st)
+        return cli_fail(st);
+    }
+  }
+  if (vid < 0 || aid < 0)
+    return cli_usage_error("boundary: --vary NAME=FROM:TO:COUNT and --along NAME2 are required\nusage: growphase %s",
+                           usage);
+  if (!have_range) {
+    if (!strcmp(gp_param_info_of(aid)->name, "kappa")) {
+      afrom = 10;
+      ato = 1e-3;
+    } else {
+      double v = gp_par(&p, aid);
+      if (!(v > 0))
+        return cli_usage_error("boundary: give --along %s=FROM:TO (no positive value to scan around)",
+                               gp_param_info_of(aid)->name);
+      afrom = 100 * v;
+      ato = v / 100;
+    }
+  }
+  double *vals = malloc((size_t)count * sizeof *vals);
+  if (!vals)
+    return cli_fail(gp_error(GP_ENOMEM, "boundary: no memory"));
+  for (int i = 0; i < count; i++)
+    vals[i] = count == 1 ? from : (i == count - 1 ? to : from + (to - from) * i / (count - 1));
+  struct timespec t0, t1;
+  clock_gettime(CLOCK_MONOTONIC, &t0);
+  gp_bif_boundary_result r;
+  int st = gp_bif_boundary(&p, N, vid, vals, count, aid, afrom, ato, xtol, &r);
+  clock_gettime(CLOCK_MONOTONIC, &t1);
+  free(vals);
+  double secs = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
+  if (st && r.n == 0)
+    return cli_fail(st);
+  const char *vn = gp_param_info_of(vid)->name, *an = gp_param_info_of(aid)->name;
+  if (json) {
+    cJSON *root = cJSON_CreateObject();
+    cJSON_AddStringToObject(root, "command", "boundary");
+    cJSON_AddStringToObject(root, "vary", vn);
+    cJSON_AddStringToObject(root, "along", an);
+    cJSON_AddNumberToObject(root, "along_from", afrom);
+    cJSON_AddNumberToObject(root, "along_to", ato);
+    cJSON_AddNumberToObject(root, "mesh", N);
+    cJSON_AddNumberToObject(root, "xtol", xtol);
+    cJSON *pts = cJSON_AddArrayToObject(root, "points");
+    for (int i = 0; i < r.n; i++) {
+      const gp_bif_boundary_point *q = &r.points[i];
+      cJSON *x = cJSON_CreateObject();
+      cJSON_AddNumberToObject(x, vn, q->value);
+      cJSON_AddNumberToObject(x, an, q->along);
+      cJSON_AddNumberToObject(x, "bracket", q->bracket);
+      cJSON_AddNumberToObject(x, "mode_index", q->mode);
+      cJSON_AddNumberToObject(x, "omega", q->omega);
+      if (q->hopf) {
+        cJSON_AddNumberToObject(x, "lyapunov", q->l1);
+        cJSON_AddNumberToObject(x, "lyapunov_err", q->l1_err);
+        cJSON_AddStringToObject(x, "criticality",
+                                fabs(q->l1) <= 10 * q->l1_err ? "undecided"
+                                                              : (q->l1 < 0 ? "supercritical" : "subcritical"));
+      } else {
+        cJSON_AddNullToObject(x, "lyapunov");
+        cJSON_AddStringToObject(x, "criticality", "real crossing (no Hopf point)");
+      }
+      cJSON_AddItemToArray(pts, x);
+    }
+    cJSON *evs = cJSON_AddArrayToObject(root, "events");
+    for (int i = 0; i < r.nevents; i++) {
+      const gp_bif_boundary_event *e = &r.ev[i];
+      cJSON *x = cJSON_CreateObject();
+      cJSON_AddStringToObject(x, "type", e->type);
+      cJSON_AddStringToObject(x, "what", event_what(e->type));
+      cJSON_AddNumberToObject(x, vn, e->value);
+      cJSON_AddNumberToObject(x, an, e->along);
+      cJSON_AddNumberToObject(x, "mode_before", e->mode_a);
+      cJSON_AddNumberToObject(x, "mode_after", e->mode_b);
+      cJSON_AddNumberToObject(x, "bracket", e->bracket);
+      cJSON_AddItemToArray(evs, x);
+    }
+    if (st)
+      cJSON_AddStringToObject(root, "stopped", gp_last_error());
+    cJSON_AddNumberToObject(root, "seconds", secs);
+    cli_json_add_inputs(root, &p);
+    char *txt = cJSON_Print(root);
+    if (txt)
+      printf("%s\n", txt);
+    free(txt);
+    cJSON_Delete(root);
+  } else {
+    printf("%-14s %-22s %-5s %-18s %-18s %s\n", vn, an, "mode", "omega", "l1", "criticality");
+    for (int i = 0; i < r.n; i++) {
+      const gp_bif_boundary_point *q = &r.points[i];
+      char b[40];
+      cli_num(b, sizeof b, q->along);
+      printf("%-14.10g %-22s %-5d %-18.12g %-18.10g %s\n", q->value, b, q->mode, q->omega, q->hopf ? q->l1 : NAN,
+             !q->hopf ? "real crossing"
+                      : (fabs(q->l1) <= 10 * q->l1_err ? "undecided" : (q->l1 < 0 ? "supercritical" : "subcritical")));
+    }
+    printf("\nevents (%d):\n", r.nevents);
+    for (int i = 0; i < r.nevents; i++) {
+      const gp_bif_boundary_event *e = &r.ev[i];
+      printf("  %s = %.12g, %s = %.12g: %s (modes %d -> %d; located to %.1e in %s)\n", vn, e->value, an, e->along,
+             event_what(e->type), e->mode_a, e->mode_b, e->bracket, vn);
+    }
+    if (st)
+      printf("stopped early: %s\n", gp_last_error());
+    printf("mesh N = %d, %.2f s\n", N, secs);
+  }
+  gp_bif_boundary_free(&r);
+  return st ? cli_fail(st) : 0;
+}

@@ -1,0 +1,384 @@
+/*
+ * cmd_orbit.c - `growphase orbit [SCENE] [name=value ...] [--mesh N] [--start run|hopf]
+ *               [--hopf-param NAME] [--t-skip T] [--tol TOL] [--vary NAME=FROM:TO:COUNT] [--json]`
+ *
+ * The limit cycle of the semi-discrete model (Chebyshev collocation with N
+ * intervals, gp_bifurcation.h) by Newton shooting with the period as an
+ * unknown: started from a run's late state (--start run, the default) or from
+ * the Hopf point's eigenvector with the square-root law's amplitude
+ * (--start hopf, the Hopf point located along --hopf-param, default kappa).
+ * With --vary the branch is continued from its Hopf point in NAME over the
+ * grid values on the side where the orbit exists (natural continuation with a
+ * secant predictor; a failed Newton solve ends the branch and is reported, as
+ * a fold cannot be passed this way), each point with the amplitude the
+ * square-root law predicts.
+ */
+#include <cjson/cJSON.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "cli.h"
+#include "growphase/gp_bifurcation.h"
+#include "growphase/gp_status.h"
+
+static double orbit_now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static cJSON *orbit_json(const gp_bif_orbit *o, cJSON *x) {
+  cJSON_AddNumberToObject(x, "period", o->period);
+  cJSON_AddNumberToObject(x, "L_min", o->L_min);
+  cJSON_AddNumberToObject(x, "L_mean", o->L_mean);
+  cJSON_AddNumberToObject(x, "L_max", o->L_max);
+  cJSON *m = cJSON_AddArrayToObject(x, "floquet_multipliers");
+  for (int i = 0; i < o->nmult; i++) {
+    cJSON *e = cJSON_CreateObject();
+    cJSON_AddNumberToObject(e, "re", o->mre[i]);
+    cJSON_AddNumberToObject(e, "im", o->mim[i]);
+    cJSON_AddItemToArray(m, e);
+  }
+  cJSON_AddNumberToObject(x, "trivial_multiplier_distance", o->trivial_dist);
+  cJSON_AddNumberToObject(x, "largest_nontrivial_multiplier", o->max_nontrivial);
+  if (o->stable < 0)
+    cJSON_AddNullToObject(x, "stable");
+  else
+    cJSON_AddBoolToObject(x, "stable", o->stable);
+  cJSON_AddNumberToObject(x, "newton_iterations", o->newton_iters);
+  cJSON_AddNumberToObject(x, "monodromy_evaluations", o->monodromies);
+  cJSON_AddNumberToObject(x, "residual", o->residual);
+  return x;
+}
+
+static const char *stable_word(int s) { return s < 0 ? "cannot tell (a multiplier within 1e-6 of the unit circle)" : (s ? "yes" : "no"); }
+
+int cmd_orbit(int argc, char **argv) {
+  const char *usage = "orbit [SCENE] [name=value ...] [--mesh N] [--start run|hopf] [--hopf-param NAME] [--t-skip T] "
+                      "[--tol TOL] [--check-mesh N2] [--vary NAME=FROM:TO:COUNT] [--json]";
+  gp_params p;
+  gp_params_init(&p);
+  int json = 0, N = 32, N2 = 0, start_hopf = -1, hid = gp_param_lookup("kappa"), vid = -1, count = 0;
+  double t_skip = 3000, tol = 1e-10, from = 0, to = 0;
+  const char *scene_arg = NULL;
+  for (int i = 1; i < argc; i++) {
+    const char *a = argv[i];
+    if (a[0] == '-' && a[1] == '-') {
+      if (strcmp(a, "--json") && i + 1 < argc)
+        i++;
+      continue;
+    }
+    if (!strchr(a, '=')) {
+      if (scene_arg)
+        return cli_usage_error("orbit: more than one scene given ('%s' and '%s')\nusage: growphase %s", scene_arg, a,
+                               usage);
+      scene_arg = a;
+    }
+  }
+  if (scene_arg) {
+    gp_scene sc;
+    int st = cli_load_scene(scene_arg, &sc);
+    if (st)
+      return cli_fail(st);
+    p = sc.params;
+  }
+  for (int i = 1; i < argc; i++) {
+    const char *a = argv[i];
+    int more = i + 1 < argc;
+    char *end;
+    if (!strcmp(a, "--json"))
+      json = 1;
+    else if (!strcmp(a, "--mesh") && more) {
+      long v = strtol(argv[++i], &end, 10);
+      if (*end || v < 8 || v > GP_BIF_NMAX)
+        return cli_usage_error("orbit: --mesh %s must be an integer from 8 to %d", argv[i], GP_BIF_NMAX);
+      N = (int)v;
+    } else if (!strcmp(a, "--check-mesh") && more) {
+      long v = strtol(argv[++i], &end, 10);
+      if (*end || v < 8 || v > GP_BIF_NMAX)
+        return cli_usage_error("orbit: --check-mesh %s must be an integer from 8 to %d", argv[i], GP_BIF_NMAX);
+      N2 = (int)v;
+    } else if (!strcmp(a, "--start") && more) {
+      const char *v = argv[++i];
+      if (!strcmp(v, "run"))
+        start_hopf = 0;
+      else if (!strcmp(v, "hopf"))
+        start_hopf = 1;
+      else
+        return cli_usage_error("orbit: --start %s must be run or hopf", v);
+    } else if (!strcmp(a, "--hopf-param") && more) {
+      hid = gp_param_lookup(argv[++i]);
+      if (hid < 0)
+        return cli_usage_error("orbit: --hopf-param: unknown parameter %s (known: %s)", argv[i], gp_param_names());
+    } else if (!strcmp(a, "--t-skip") && more) {
+      t_skip = strtod(argv[++i], &end);
+      if (*end || !(t_skip >= 0 && t_skip <= 1e6))
+        return cli_usage_error("orbit: --t-skip %s must be a number in [0, 1e6]", argv[i]);
+    } else if (!strcmp(a, "--tol") && more) {
+      tol = strtod(argv[++i], &end);
+      if (*end || !(tol >= 1e-13 && tol <= 1e-4))
+        return cli_usage_error("orbit: --tol %s must be a number in [1e-13, 1e-4]", argv[i]);
+    } else if (!strcmp(a, "--vary") && more) {
+      const char *v = argv[++i], *eq = strchr(v, '=');
+      char name[64];
+      if (!eq || (size_t)(eq - v) >= sizeof name)
+        return cli_usage_error("orbit: --vary %s must be NAME=FROM:TO:COUNT", v);
+      memcpy(name, v, (size_t)(eq - v));
+      name[eq - v] = '\0';
+      vid = gp_param_lookup(name);
+      if (vid < 0)
+        return cli_usage_error("orbit: --vary: unknown parameter %s (known: %s)", name, gp_param_names());
+      from = strtod(eq + 1, &end);
+      if (*end != ':')
+        return cli_usage_error("orbit: --vary %s must be NAME=FROM:TO:COUNT", v);
+      to = strtod(end + 1, &end);
+      if (*end != ':')
+        return cli_usage_error("orbit: --vary %s must be NAME=FROM:TO:COUNT", v);
+      long c = strtol(end + 1, &end, 10);
+      if (*end || c < 2 || c > 1000 || !(from != to) || !isfinite(from) || !isfinite(to))
+        return cli_usage_error("orbit: --vary %s: COUNT must be an integer from 2 to 1000 and FROM != TO", v);
+      count = (int)c;
+    } else if (a[0] == '-' && a[1] == '-') {
+      return cli_usage_error("orbit: unknown or incomplete option %s\nusage: growphase %s", a, usage);
+    } else if (strchr(a, '=')) {
+      int st = gp_params_assign(&p, a);
+      if (st)
+        return cli_fail(st);
+    }
+  }
+  if (vid >= 0)
+    hid = vid;
+  if (start_hopf < 0)
+    start_hopf = vid >= 0;
+  double t0 = orbit_now();
+  gp_bif_tissue *t = NULL;
+  int st = gp_bif_tissue_alloc(&p, N, hid, &t);
+  if (st)
+    return cli_fail(st);
+  gp_bif_ode ode;
+  gp_bif_tissue_ode(t, &ode);
+  const char *hname = gp_param_info_of(hid)->name;
+  double hval = gp_par(&p, hid);
+  gp_bif_hopf h;
+  memset(&h, 0, sizeof h);
+  int have_hopf = 0;
+  gp_bif_orbit o;
+  memset(&o, 0, sizeof o);
+  double run_T = NAN, run_A = NAN;
+  cJSON *root = cJSON_CreateObject(), *branch = NULL, *events = NULL;
+  cJSON_AddStringToObject(root, "command", "orbit");
+  cJSON_AddNumberToObject(root, "mesh", N);
+  /* the Hopf point: along the varied parameter in [from, to], else near the given value */
+  if (vid >= 0)
+    st = gp_bif_hopf_locate(&ode, from, to, 1e-12 * fmax(1, fabs(hval)), &h);
+  else if (start_hopf)
+    st = gp_bif_hopf_near(&ode, hval, 1.1, 40, 1e-12 * fmax(1, fabs(hval)), &h);
+  if ((vid >= 0 || start_hopf) && !st && !h.hopf)
+    st = gp_error(GP_EDOM, "orbit: the steady state loses stability at %s = %.10g through a real eigenvalue: no Hopf "
+                           "point, no orbit born there",
+                  hname, h.param);
+  have_hopf = !st && (vid >= 0 || start_hopf);
+  if (have_hopf) {
+    cJSON *hj = cJSON_AddObjectToObject(root, "hopf");
+    cJSON_AddStringToObject(hj, "parameter", hname);
+    cJSON_AddNumberToObject(hj, hname, h.param);
+    cJSON_AddNumberToObject(hj, "omega", h.omega);
+    cJSON_AddNumberToObject(hj, "mode_index", gp_bif_tissue_mode_index(t, h.qre, h.qim));
+    cJSON_AddNumberToObject(hj, "lyapunov", h.l1);
+    cJSON_AddNumberToObject(hj, "lyapunov_err", h.l1_err);
+    cJSON_AddStringToObject(hj, "criticality",
+                            fabs(h.l1) <= 10 * h.l1_err ? "undecided" : (h.l1 < 0 ? "supercritical" : "subcritical"));
+    cJSON_AddNumberToObject(hj, "dmu_dparam", h.dmu);
+    cJSON_AddNumberToObject(hj, "L_amplitude_coefficient", h.L_coef);
+  }
+  if (!st && vid < 0) {
+    int n = ode.n;
+    st = ode.set_param(ode.ctx, hval);
+    if (!st && start_hopf) {
+      double *y = malloc((size_t)n * sizeof *y), T = 0;
+      if (!y)
+        st = gp_error(GP_ENOMEM, "orbit: no memory");
+      GP_TRY(st, gp_bif_orbit_guess_hopf(&ode, &h, hval, y, &T));
+      GP_TRY(st, gp_bif_orbit_shoot(&ode, y, T, tol, &o));
+      free(y);
+    } else if (!st) {
+      st = gp_bif_orbit_from_run(&ode, t_skip, tol, &o, &run_T, &run_A);
+    }
+    if (!st) {
+      orbit_json(&o, root);
+      cJSON_AddStringToObject(root, "start", start_hopf ? "hopf" : "run");
+      if (N2 > 0) {
+        /* the same orbit on a second mesh, shot from the first one interpolated */
+        gp_bif_tissue *t2 = NULL;
+        gp_bif_orbit o2;
+        memset(&o2, 0, sizeof o2);
+        st = gp_bif_tissue_alloc(&p, N2, hid, &t2);
+        gp_bif_ode ode2;
+        if (!st)
+          gp_bif_tissue_ode(t2, &ode2);
+        double *y2 = !st ? malloc((size_t)ode2.n * sizeof *y2) : NULL;
+        if (!st && !y2)
+          st = gp_error(GP_ENOMEM, "orbit: no memory");
+        GP_TRY(st, gp_bif_tissue_interpolate(t, o.y0, t2, y2));
+        GP_TRY(st, gp_bif_orbit_shoot(&ode2, y2, o.period, tol, &o2));
+        if (!st) {
+          cJSON *mc = cJSON_AddObjectToObject(root, "mesh_check");
+          cJSON_AddNumberToObject(mc, "mesh", N2);
+          orbit_json(&o2, mc);
+          cJSON_AddNumberToObject(mc, "period_difference", o2.period - o.period);
+          cJSON_AddNumberToObject(mc, "L_min_difference", o2.L_min - o.L_min);
+          cJSON_AddNumberToObject(mc, "L_max_difference", o2.L_max - o.L_max);
+          if (!json)
+            printf("mesh check N = %d: period %.12g (diff %+.2e), L_min %.12g (%+.2e), L_mean %.12g, L_max %.12g "
+                   "(%+.2e), stable %s (|m|max %.8f, |m_trivial - 1| %.1e)\n",
+                   N2, o2.period, o2.period - o.period, o2.L_min, o2.L_min - o.L_min, o2.L_mean, o2.L_max,
+                   o2.L_max - o.L_max, stable_word(o2.stable), o2.max_nontrivial, o2.trivial_dist);
+        }
+        free(y2);
+        gp_bif_orbit_clear(&o2);
+        gp_bif_tissue_free(t2);
+      }
+      if (!start_hopf) {
+        cJSON_AddNumberToObject(root, "run_period", run_T);
+        cJSON_AddNumberToObject(root, "run_L_amplitude", run_A);
+        cJSON_AddNumberToObject(root, "t_skip", t_skip);
+      }
+    }
+  } else if (!st) {
+    /* the branch from the Hopf point over the grid values where the orbit exists */
+    branch = cJSON_AddArrayToObject(root, "branch");
+    events = cJSON_AddArrayToObject(root, "events");
+    int n = ode.n, k = 0, prev_stable = -2;
+    double *grid = malloc((size_t)count * sizeof *grid), *y = malloc((size_t)n * 8), *y1 = malloc((size_t)n * 8),
+           *y2 = malloc((size_t)n * 8);
+    double T1 = 0, T2 = 0, v1 = 0, v2 = 0;
+    if (!grid || !y || !y1 || !y2)
+      st = gp_error(GP_ENOMEM, "orbit: no memory");
+    for (int i = 0; !st && i < count; i++) {
+      double v = from + (to - from) * i / (count - 1);
+      if (h.dmu * (v - h.param) * h.l1 < 0)
+        grid[k++] = v;
+    }
+    /* nearest the Hopf point first */
+    for (int i = 1; i < k; i++)
+      for (int j = i; j > 0 && fabs(grid[j] - h.param) < fabs(grid[j - 1] - h.param); j--) {
+        double s = grid[j];
+        grid[j] = grid[j - 1];
+        grid[j - 1] = s;
+      }
+    int done = 0;
+    for (int i = 0; !st && i < k; i++) {
+      double v = grid[i], T = 0;
+      int gs;
+      if (done == 0) {
+        gs = gp_bif_orbit_guess_hopf(&ode, &h, v, y, &T);
+      } else {
+        gs = ode.set_param(ode.ctx, v);
+        double s = done >= 2 ? (v - v1) / (v1 - v2) : 0;
+        for (int j = 0; j < n; j++)
+          y[j] = y1[j] + s * (y1[j] - y2[j]);
+        T = T1 + s * (T1 - T2);
+      }
+      gp_bif_orbit ob;
+      if (!gs)
+        gs = gp_bif_orbit_shoot(&ode, y, T, tol, &ob);
+      if (gs) {
+        cJSON *e = cJSON_CreateObject();
+        cJSON_AddStringToObject(e, "type", "branch_end");
+        cJSON_AddNumberToObject(e, hname, v);
+        cJSON_AddStringToObject(e, "what",
+                                "Newton shooting failed here: a fold or the end of the branch between the last "
+                                "point and this one (natural continuation cannot pass a fold)");
+        cJSON_AddStringToObject(e, "reason", gp_last_error());
+        cJSON_AddItemToArray(events, e);
+        break;
+      }
+      double amp = 0.5 * (ob.L_max - ob.L_min), law = h.L_coef * sqrt(fabs(v - h.param));
+      cJSON *x = orbit_json(&ob, cJSON_CreateObject());
+      cJSON_AddNumberToObject(x, hname, v);
+      cJSON_AddNumberToObject(x, "L_amplitude", amp);
+      cJSON_AddNumberToObject(x, "sqrt_law_L_amplitude", law);
+      cJSON_AddItemToArray(branch, x);
+      if (prev_stable >= 0 && ob.stable >= 0 && ob.stable != prev_stable) {
+        cJSON *e = cJSON_CreateObject();
+        cJSON_AddStringToObject(e, "type", "stability_change");
+        cJSON_AddNumberToObject(e, "between", v1);
+        cJSON_AddNumberToObject(e, "and", v);
+        cJSON_AddStringToObject(e, "what", "a Floquet multiplier crosses the unit circle (not located)");
+        cJSON_AddItemToArray(events, e);
+      }
+      if (ob.stable >= 0)
+        prev_stable = ob.stable;
+      memcpy(y2, y1, (size_t)n * 8);
+      memcpy(y1, ob.y0, (size_t)n * 8);
+      T2 = T1;
+      T1 = ob.period;
+      v2 = v1;
+      v1 = v;
+      done++;
+      if (!json)
+        printf("%s = %-12.8g period %-14.10g L %.8g .. %.8g  amplitude %-12.6g sqrt law %-12.6g stable %s "
+               "(|m|max %.6f, |m_trivial - 1| %.1e)\n",
+               hname, v, ob.period, ob.L_min, ob.L_max, amp, law, stable_word(ob.stable), ob.max_nontrivial,
+               ob.trivial_dist);
+      gp_bif_orbit_clear(&ob);
+    }
+    free(grid);
+    free(y);
+    free(y1);
+    free(y2);
+  }
+  double secs = orbit_now() - t0;
+  if (st) {
+    cJSON_Delete(root);
+    gp_bif_hopf_clear(&h);
+    gp_bif_orbit_clear(&o);
+    gp_bif_tissue_free(t);
+    return cli_fail(st);
+  }
+  cJSON_AddNumberToObject(root, "seconds", secs);
+  cJSON_AddStringToObject(root, "method",
+                          "Chebyshev collocation in X (N intervals), Newton shooting on rk8pd, monodromy by the "
+                          "variational equations");
+  if (json) {
+    cli_json_add_inputs(root, &p);
+    char *txt = cJSON_Print(root);
+    if (txt)
+      printf("%s\n", txt);
+    free(txt);
+  } else {
+    if (have_hopf)
+      printf("Hopf point: %s = %.12g, omega = %.10g, mode %d, l1 = %.8g +- %.1e (%s); L amplitude ~ %.6g sqrt(|%s - "
+             "%.8g|)\n",
+             hname, h.param, h.omega, gp_bif_tissue_mode_index(t, h.qre, h.qim), h.l1, h.l1_err,
+             fabs(h.l1) <= 10 * h.l1_err ? "undecided" : (h.l1 < 0 ? "supercritical" : "subcritical"), h.L_coef,
+             hname, h.param);
+    if (vid < 0) {
+      printf("period    %.12g\nL_min     %.12g\nL_mean    %.12g\nL_max     %.12g\nstable    %s\n", o.period, o.L_min,
+             o.L_mean, o.L_max, stable_word(o.stable));
+      printf("trivial multiplier: |m - 1| = %.2e; largest other |m| = %.10g\n", o.trivial_dist, o.max_nontrivial);
+      printf("Floquet multipliers (largest |m| first, 8 of %d):\n", o.nmult);
+      for (int i = 0; i < o.nmult && i < 8; i++)
+        printf("  %+.12f %+.12fi  |m| = %.12f\n", o.mre[i], o.mim[i], hypot(o.mre[i], o.mim[i]));
+      if (!start_hopf)
+        printf("run (t_skip = %g): period %.10g, L amplitude %.8g\n", t_skip, run_T, run_A);
+      printf("Newton iterations %d, monodromies %d, residual %.1e\n", o.newton_iters, o.monodromies, o.residual);
+    } else {
+      cJSON *e;
+      cJSON_ArrayForEach(e, events) {
+        char *s = cJSON_PrintUnformatted(e);
+        printf("event: %s\n", s ? s : "");
+        free(s);
+      }
+    }
+    printf("mesh N = %d, %.2f s\n", N, secs);
+  }
+  cJSON_Delete(root);
+  gp_bif_hopf_clear(&h);
+  gp_bif_orbit_clear(&o);
+  gp_bif_tissue_free(t);
+  return 0;
+}

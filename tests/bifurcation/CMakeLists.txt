@@ -1,0 +1,20 @@
+# Bifurcation tests: the semi-discrete model against the spectrum's closed forms,
+# Lyapunov coefficients against the Hopf normal form and the Brusselator, orbits
+# against long runs of the same ODE.
+add_executable(test_bifurcation test_bifurcation.c)
+target_link_libraries(test_bifurcation PRIVATE growphase_static)
+foreach(c model neumann jacobian normal_form brusselator lyapunov_s3 orbit_brusselator orbit_tissue boundary bad_input)
+  add_test(NAME bifurcation.${c} COMMAND test_bifurcation ${c})
+  set_tests_properties(bifurcation.${c} PROPERTIES TIMEOUT 600 LABELS bifurcation)
+endforeach()
+# The CLI: JSON shapes of orbit and boundary (orbit near onset from the Hopf guess, N = 24).
+add_test(NAME bifurcation.cli_orbit_json COMMAND growphase_cli orbit zeta=2 kappa=0.15 --start hopf --mesh 24 --json)
+set_tests_properties(bifurcation.cli_orbit_json PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION
+  "\"hopf\":.*\"criticality\":.\"supercritical\".*\"period\":.*\"floquet_multipliers\":.*\"re\":.*\"im\":.*\"trivial_multiplier_distance\":.*\"stable\":.true")
+add_test(NAME bifurcation.cli_boundary_json COMMAND growphase_cli boundary --vary zeta=1.9:2:2 --along kappa --mesh 32 --json)
+set_tests_properties(bifurcation.cli_boundary_json PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION
+  "\"points\":.*\"zeta\":.*\"kappa\":.*\"mode_index\":.*\"omega\":.*\"lyapunov\":.*\"events\":.*\"double_hopf\"")
+add_test(NAME bifurcation.cli_orbit_imposed_refused COMMAND growphase_cli orbit sigma_b=0.5)
+set_tests_properties(bifurcation.cli_orbit_imposed_refused PROPERTIES WILL_FAIL TRUE)
+add_test(NAME bifurcation.cli_boundary_missing_along COMMAND growphase_cli boundary zeta=2 --vary zeta=1:2:3)
+set_tests_properties(bifurcation.cli_boundary_missing_along PROPERTIES WILL_FAIL TRUE)

@@ -1,0 +1,508 @@
+/*
+ * test_bifurcation.c - the semi-discrete model, Hopf points, Lyapunov
+ * coefficients and periodic orbits against independent references:
+ * the 2x2 closed form of the active model (rho_bc = rho0), the exact neumann
+ * dispersion relation (gp_spectrum_exact), the Hopf normal form (l1 = 2a/w),
+ * the Brusselator (l1 from Guckenheimer-Holmes' planar formula,
+ * tests/bifurcation/brusselator_l1.py), finite differences of F, and long
+ * runs of the same ODE with the transient discarded.
+ *
+ * Usage: test_bifurcation CASE (one ctest per case).
+ */
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "growphase/gp_bifurcation.h"
+#include "growphase/gp_spectrum.h"
+#include "growphase/gp_status.h"
+
+static int fails, checks;
+static void check(const char *what, double got, double want, double tol) {
+  double err = fabs(got - want) / (want != 0 ? fabs(want) : 1.0);
+  int ok = err <= tol && isfinite(got);
+  checks++;
+  fails += !ok;
+  printf("%s: %s: got %.17g want %.17g rel err %.2e (tol %.1e)\n", ok ? "PASS" : "FAIL", what, got, want, err, tol);
+}
+static void check_true(const char *what, int c) {
+  checks++;
+  fails += !c;
+  printf("%s: %s\n", c ? "PASS" : "FAIL", what);
+}
+static void check_st(const char *what, int st) {
+  checks++;
+  fails += st != GP_OK;
+  printf("%s: %s (status %d %s)\n", st ? "FAIL" : "PASS", what, st, st ? gp_last_error() : "");
+}
+
+static void set(gp_params *p, const char *name, double v) {
+  if (gp_params_set_value(p, gp_param_lookup(name), v)) {
+    printf("FAIL: set %s = %g: %s\n", name, v, gp_last_error());
+    exit(1);
+  }
+}
+
+static gp_bif_tissue *tissue(gp_params *p, int N, const char *param) {
+  gp_bif_tissue *t = NULL;
+  int st = gp_bif_tissue_alloc(p, N, param ? gp_param_lookup(param) : -1, &t);
+  if (st) {
+    printf("FAIL: tissue N = %d: %s\n", N, gp_last_error());
+    exit(1);
+  }
+  return t;
+}
+
+/* the closed-form kappa at which mode n's 2x2 trace vanishes (rho_bc = rho0):
+ * trace = -P/G - rho0 k Q/(lambda G) - kappa - D k^2/lambda^2 = 0; det = P kD/G > 0 there,
+ * so the crossing is a Hopf point with omega^2 = det */
+static double kappa_mode(const gp_model *m, int n, double *omega) {
+  double lam = m->part[0].E / (m->part[0].E - m->s), k = n * 3.14159265358979323846 / m->L0;
+  double G = m->part[0].gamma * lam + m->part[0].eta * k * k / lam, P = m->part[0].E * k * k / (lam * lam);
+  double Q = m->zeta * m->df0 * k;
+  double kap = -P / G - m->rho0 * k * Q / (lam * G) - m->D * k * k / (lam * lam);
+  if (omega)
+    *omega = sqrt(P * (kap + m->D * k * k / (lam * lam)) / G);
+  return kap;
+}
+
+/* every closed-form eigenvalue of modes 1..nmodes is matched by one of the discrete spectrum */
+static double match_closed_form(gp_params *p, int N, int nmodes) {
+  gp_bif_tissue *t = tissue(p, N, NULL);
+  gp_bif_ode ode;
+  gp_bif_tissue_ode(t, &ode);
+  int n = ode.n;
+  double *re = malloc((size_t)n * 8), *im = malloc((size_t)n * 8), worst = 0;
+  int st = gp_bif_steady_eigs(&ode, re, im);
+  if (st) {
+    printf("FAIL: eigs: %s\n", gp_last_error());
+    exit(1);
+  }
+  for (int k = 1; k <= nmodes; k++) {
+    double r[2], i2[2];
+    gp_spectrum_active_mode(gp_bif_tissue_model(t), k, r, i2);
+    for (int a = 0; a < 2; a++) {
+      double best = INFINITY;
+      for (int j = 0; j < n; j++)
+        best = fmin(best, hypot(re[j] - r[a], im[j] - i2[a]));
+      worst = fmax(worst, best / hypot(r[a], i2[a]));
+    }
+  }
+  free(re);
+  free(im);
+  gp_bif_tissue_free(t);
+  return worst;
+}
+
+static int case_model(void) {
+  gp_params p;
+  gp_params_init(&p);
+  set(&p, "zeta", 2);
+  set(&p, "kappa", 0.1);
+  /* steady state: F(y*) is the rounding of E(1 - 1/lambda*) - zeta f(rho0) and of D applied to
+   * lambda* X (|D| ~ N^2/L0): 1e-12 at N = 48 is 100x the measured 7e-15 */
+  gp_bif_tissue *t = tissue(&p, 48, NULL);
+  gp_bif_ode ode;
+  gp_bif_tissue_ode(t, &ode);
+  double *y = malloc((size_t)ode.n * 8), *f = malloc((size_t)ode.n * 8), mx = 0;
+  ode.steady(ode.ctx, y);
+  check_st("F(y*)", ode.rhs(ode.ctx, y, f, 0, NULL, NULL));
+  for (int i = 0; i < ode.n; i++)
+    mx = fmax(mx, fabs(f[i]));
+  check("|F(y*)|_inf (x = lambda* X, rho = rho0)", mx, 0, 1e-12);
+  check("L* = lambda* L0 (observable)", ode.observe(ode.ctx, y, NULL), 20, 1e-14);
+  free(y);
+  free(f);
+  gp_bif_tissue_free(t);
+  /* spectrum against the 2x2 closed form, modes 1..10 (the smooth eigenfunctions cos, sin
+   * converge spectrally: measured 1e-13 at N = 48; tolerance 1e-10) */
+  check("S3: Chebyshev N = 48 vs 2x2 closed form, modes 1..10", match_closed_form(&p, 48, 10), 0, 1e-10);
+  set(&p, "kappa", 1);
+  check("S1: Chebyshev N = 48 vs 2x2 closed form, modes 1..10", match_closed_form(&p, 48, 10), 0, 1e-10);
+  gp_params q;
+  gp_params_init(&q);
+  set(&q, "zeta", 3);
+  set(&q, "kappa", 0.3);
+  set(&q, "L0", 7);
+  set(&q, "D", 0.05);
+  set(&q, "eta", 1.7);
+  set(&q, "gamma", 0.6);
+  check("zeta 3, kappa 0.3, L0 7, D 0.05, eta 1.7, gamma 0.6: N = 48 vs closed form, modes 1..8",
+        match_closed_form(&q, 48, 8), 0, 1e-10);
+  /* convergence in the mesh: spectral (geometric) on modes 1..7 of S3 */
+  set(&p, "kappa", 0.1);
+  double e16 = match_closed_form(&p, 16, 7), e24 = match_closed_form(&p, 24, 7), e32 = match_closed_form(&p, 32, 7);
+  printf("S3 modes 1..7: max rel err N = 16: %.2e, 24: %.2e, 32: %.2e\n", e16, e24, e32);
+  check_true("spectral convergence: err(24) < err(16)/100 and err(32) < err(24)/100 (or at rounding)",
+             e24 < e16 / 100 && (e32 < e24 / 100 || e32 < 1e-13));
+  return 0;
+}
+
+static int case_neumann(void) {
+  gp_params p;
+  gp_params_init(&p);
+  set(&p, "zeta", 2);
+  set(&p, "kappa", 0.1);
+  gp_params_set(&p, "rho_bc", "neumann");
+  gp_model m;
+  gp_params q = p;
+  gp_model_from_params(&q, &m, 1, 0);
+  gp_spectrum_eig ex[6];
+  int cnt = 0;
+  check_st("exact neumann dispersion relation", gp_spectrum_exact(&m, 6, ex, &cnt));
+  gp_bif_tissue *t = tissue(&p, 48, NULL);
+  gp_bif_ode ode;
+  gp_bif_tissue_ode(t, &ode);
+  double *re = malloc((size_t)ode.n * 8), *im = malloc((size_t)ode.n * 8);
+  check_st("eigs", gp_bif_steady_eigs(&ode, re, im));
+  /* the exact solver agrees with the converged poly Galerkin to a few 1e-12; the Chebyshev
+   * collocation's end rows (rho_X = 0 eliminated) converge spectrally: tolerance 1e-9 */
+  for (int k = 0; k < 6; k++) {
+    char w[80];
+    snprintf(w, sizeof w, "neumann eigenvalue %d (both sorted least stable first): re", k + 1);
+    check(w, re[k], ex[k].re, 1e-9);
+    snprintf(w, sizeof w, "neumann eigenvalue %d: im", k + 1);
+    check(w, im[k], ex[k].im, 1e-9);
+  }
+  free(re);
+  free(im);
+  gp_bif_tissue_free(t);
+  return 0;
+}
+
+static int case_jacobian(void) {
+  /* the forward-mode Jacobian against central differences of F at a state far from the steady
+   * one; h = 1e-5: truncation h^2 |F'''| ~ 1e-10, rounding eps |F|/h ~ 1e-11; tolerance 1e-7 */
+  for (int bc = 0; bc < 2; bc++) {
+    gp_params p;
+    gp_params_init(&p);
+    set(&p, "zeta", 2);
+    set(&p, "kappa", 0.1);
+    if (bc)
+      gp_params_set(&p, "rho_bc", "neumann");
+    gp_bif_tissue *t = tissue(&p, 24, NULL);
+    gp_bif_ode ode;
+    gp_bif_tissue_ode(t, &ode);
+    int n = ode.n;
+    double *y = malloc((size_t)n * 8), *v = malloc((size_t)n * 8), *Jv = malloc((size_t)n * 8),
+           *yp = malloc((size_t)n * 8), *fp = malloc((size_t)n * 8), *fm = malloc((size_t)n * 8);
+    ode.steady(ode.ctx, y);
+    const double *X = gp_bif_tissue_nodes(t);
+    for (int j = 1; j <= 24; j++)
+      y[j - 1] += 0.3 * sin(3.1 * X[j] / 10) + 0.1 * X[j] / 10;
+    for (int j = 1; j < 24; j++)
+      y[24 + j - 1] += 0.2 * sin(2 * 3.14159265358979 * X[j] / 10);
+    for (int i = 0; i < n; i++)
+      v[i] = cos(0.7 * i + 0.2);
+    check_st("J v", ode.rhs(ode.ctx, y, NULL, 1, v, Jv));
+    double h = 1e-5, err = 0, nrm = 0;
+    for (int i = 0; i < n; i++)
+      yp[i] = y[i] + h * v[i];
+    ode.rhs(ode.ctx, yp, fp, 0, NULL, NULL);
+    for (int i = 0; i < n; i++)
+      yp[i] = y[i] - h * v[i];
+    ode.rhs(ode.ctx, yp, fm, 0, NULL, NULL);
+    for (int i = 0; i < n; i++) {
+      err = fmax(err, fabs(Jv[i] - (fp[i] - fm[i]) / (2 * h)));
+      nrm = fmax(nrm, fabs(Jv[i]));
+    }
+    check(bc ? "neumann: J v vs central difference (rel. to |J v|)" : "rho0: J v vs central difference", err / nrm, 0,
+          1e-7);
+    free(y);
+    free(v);
+    free(Jv);
+    free(yp);
+    free(fp);
+    free(fm);
+    gp_bif_tissue_free(t);
+  }
+  return 0;
+}
+
+static int case_normal_form(void) {
+  /* x' = mu x - w y + (a x - b y) r^2, y' = w x + mu y + (b x + a y) r^2: Hopf at mu = 0,
+   * omega = w, l1 = 2a/w with <q, q> = 1 (the derivation is in gp_bifurcation.h's reference
+   * and brusselator_l1.py).  F is cubic, so J is quadratic and the central differences for B
+   * and C are exact up to rounding (eps/h^2 ~ 6e-9 for C): tolerance 1e-7 */
+  double as[2] = {-0.7, 0.4};
+  for (int k = 0; k < 2; k++) {
+    gp_bif_normal_form s = {0, 1.3, as[k], 0.3};
+    gp_bif_ode ode;
+    gp_bif_normal_form_ode(&s, &ode);
+    gp_bif_hopf h;
+    check_st("locate", gp_bif_hopf_locate(&ode, -0.5, 0.4, 1e-13, &h));
+    check("normal form: mu_c", h.param, 0, 1e-12);
+    check("normal form: omega", h.omega, 1.3, 1e-12);
+    check("normal form: d re mu/d mu", h.dmu, 1, 1e-9);
+    check(k ? "normal form (subcritical a = 0.4): l1 = 2a/w" : "normal form (supercritical a = -0.7): l1 = 2a/w", h.l1,
+          2 * as[k] / 1.3, 1e-7);
+    check_true("l1 error estimate below 1e-7 |l1|", h.l1_err < 1e-7 * fabs(h.l1));
+    gp_bif_hopf_clear(&h);
+  }
+  return 0;
+}
+
+static int case_brusselator(void) {
+  /* l1 = -(A^2 + 2)/(2 A (2 A^2 + 1)) (brusselator_l1.py: Guckenheimer-Holmes' planar formula in
+   * rotation coordinates, converted to <q, q> = 1): -1/2 at A = 1, -1/6 at A = 2.  F is cubic:
+   * the differences are exact up to rounding; tolerance 1e-7 */
+  double As[2] = {1, 2};
+  for (int k = 0; k < 2; k++) {
+    double A = As[k];
+    gp_bif_brusselator s = {A, 1.5};
+    gp_bif_ode ode;
+    gp_bif_brusselator_ode(&s, &ode);
+    gp_bif_hopf h;
+    check_st("locate", gp_bif_hopf_locate(&ode, 0.5 + A * A, 1.7 + A * A, 1e-13, &h));
+    check("Brusselator: B_c = 1 + A^2", h.param, 1 + A * A, 1e-12);
+    check("Brusselator: omega = A", h.omega, A, 1e-10);
+    check("Brusselator: l1", h.l1, -(A * A + 2) / (2 * A * (2 * A * A + 1)), 1e-7);
+    gp_bif_hopf_clear(&h);
+  }
+  return 0;
+}
+
+static int case_lyapunov_s3(void) {
+  /* S3's family: zeta = 2, rho_bc = rho0, kappa varied.  The Hopf point of the first unstable
+   * mode against the closed form (max over n of the trace root; 1e-10), and l1 converged in the
+   * mesh: N = 48 vs 64 (measured 1.0e-6 relative; goal 1e-4) */
+  gp_params p;
+  gp_params_init(&p);
+  set(&p, "zeta", 2);
+  set(&p, "kappa", 0.1);
+  gp_model m;
+  gp_params q = p;
+  gp_model_from_params(&q, &m, 1, 0);
+  double kc = -INFINITY, om = 0;
+  int nc = 0;
+  for (int n = 1; n <= 40; n++) {
+    double o, k = kappa_mode(&m, n, &o);
+    if (k > kc) {
+      kc = k;
+      om = o;
+      nc = n;
+    }
+  }
+  double l1[2];
+  int Ns[2] = {48, 64};
+  for (int i = 0; i < 2; i++) {
+    gp_bif_tissue *t = tissue(&p, Ns[i], "kappa");
+    gp_bif_ode ode;
+    gp_bif_tissue_ode(t, &ode);
+    gp_bif_hopf h;
+    check_st("locate", gp_bif_hopf_locate(&ode, 0.1, 1.0, 1e-13, &h));
+    check("kappa_c vs the closed form (1e-10 absolute)", h.param, kc, 1e-10 / kc);
+    check("omega vs sqrt(det) of the closed form", h.omega, om, 1e-10);
+    check("d re mu/d kappa = -1/2 (the trace falls by 1)", h.dmu, -0.5, 1e-6);
+    check_true("mode index = the closed form's", gp_bif_tissue_mode_index(t, h.qre, h.qim) == nc);
+    check_true("finite-difference error of l1 below 1e-6 |l1|", h.l1_err < 1e-6 * fabs(h.l1));
+    printf("N = %d: kappa_c = %.16g (closed form %.16g, mode %d), l1 = %.10g +- %.1e\n", Ns[i], h.param, kc, nc, h.l1,
+           h.l1_err);
+    l1[i] = h.l1;
+    gp_bif_hopf_clear(&h);
+    gp_bif_tissue_free(t);
+  }
+  check("l1 mesh-converged: N = 48 vs 64", l1[0], l1[1], 1e-4);
+  check_true("supercritical (l1 < 0)", l1[1] < 0);
+  return 0;
+}
+
+static int case_orbit_brusselator(void) {
+  /* Brusselator A = 1 near and away from onset: the shot orbit against a long run of the same
+   * ODE (transient 4000 discarded: the deviation decays like exp(-2 mu t), mu = (B - B_c)/2,
+   * e^-40 by then at B = 2.01).
+   * Period and amplitude to 1e-7 (crossing times and extremes interpolated on 0.01 samples);
+   * the trivial multiplier to 1e-8 (integration tolerance 1e-11) */
+  gp_bif_brusselator s = {1, 1.5};
+  gp_bif_ode ode;
+  gp_bif_brusselator_ode(&s, &ode);
+  gp_bif_hopf h;
+  check_st("locate", gp_bif_hopf_locate(&ode, 1.5, 2.7, 1e-13, &h));
+  double dev[2], Bs[2] = {2.01, 2.04};
+  for (int k = 0; k < 2; k++) {
+    double y[2], T;
+    check_st("guess", gp_bif_orbit_guess_hopf(&ode, &h, Bs[k], y, &T));
+    gp_bif_orbit o;
+    check_st("shoot", gp_bif_orbit_shoot(&ode, y, T, 1e-11, &o));
+    double per, mn, mx, mean;
+    int nc;
+    check_st("long run", gp_bif_long_run(&ode, y, 4000, 200, 1e-11, &per, &mn, &mx, &mean, &nc));
+    check("Brusselator orbit: period vs long run", o.period, per, 1e-7);
+    check("Brusselator orbit: x amplitude vs long run", o.L_max - o.L_min, mx - mn, 1e-7);
+    check("Brusselator orbit: trivial multiplier |m - 1|", o.trivial_dist, 0, 1e-8);
+    check_true("Brusselator orbit stable (supercritical)", o.stable == 1);
+    double amp = 0.5 * (o.L_max - o.L_min), law = h.L_coef * sqrt(Bs[k] - h.param);
+    dev[k] = fabs(amp / law - 1);
+    printf("B = %g: amplitude %.10g, square-root law %.10g, deviation %.2e\n", Bs[k], amp, law, dev[k]);
+    gp_bif_orbit_clear(&o);
+  }
+  /* the square-root law holds to O(B - B_c): the deviation falls at least 2x from 0.04 to 0.01 */
+  check_true("square-root law: deviation shrinks toward onset", dev[0] < dev[1] / 2 && dev[0] < 0.05);
+  gp_bif_hopf_clear(&h);
+  return 0;
+}
+
+static int case_orbit_tissue(void) {
+  /* S3's family at N = 32, kappa = kappa_c - 0.005: shooting from the Hopf guess vs a long run
+   * of the same ODE from the same guess (3000 discarded: the slowest multiplier 0.934 per period
+   * leaves 1e-4 of the initial 2e-3 deviation, 3e-7 absolute on an amplitude 0.25).
+   * Period to 1e-7, amplitude to 1e-5, trivial multiplier to 1e-8 */
+  gp_params p;
+  gp_params_init(&p);
+  set(&p, "zeta", 2);
+  set(&p, "kappa", 0.1);
+  gp_bif_tissue *t = tissue(&p, 32, "kappa");
+  gp_bif_ode ode;
+  gp_bif_tissue_ode(t, &ode);
+  gp_bif_hopf h;
+  check_st("locate", gp_bif_hopf_locate(&ode, 0.1, 1.0, 1e-13, &h));
+  double kap = h.param - 0.005, T;
+  double *y = malloc((size_t)ode.n * 8);
+  check_st("guess", gp_bif_orbit_guess_hopf(&ode, &h, kap, y, &T));
+  gp_bif_orbit o;
+  check_st("shoot", gp_bif_orbit_shoot(&ode, y, T, 1e-10, &o));
+  double per, mn, mx, mean;
+  int nc;
+  check_st("guess", gp_bif_orbit_guess_hopf(&ode, &h, kap, y, &T));
+  check_st("long run", gp_bif_long_run(&ode, y, 3000, 20 * T, 1e-10, &per, &mn, &mx, &mean, &nc));
+  check("tissue orbit: period vs long run", o.period, per, 1e-7);
+  check("tissue orbit: L amplitude vs long run", o.L_max - o.L_min, mx - mn, 1e-5);
+  check("tissue orbit: L_mean vs long run", o.L_mean, mean, 1e-6);
+  check("tissue orbit: trivial multiplier |m - 1|", o.trivial_dist, 0, 1e-8);
+  check_true("tissue orbit stable", o.stable == 1);
+  printf("kappa = %.10g: period %.12g, L %.10g .. %.10g, amplitude %.8g, square-root law %.8g\n", kap, o.period,
+         o.L_min, o.L_max, 0.5 * (o.L_max - o.L_min), h.L_coef * sqrt(0.005));
+  free(y);
+  gp_bif_orbit_clear(&o);
+  gp_bif_hopf_clear(&h);
+  gp_bif_tissue_free(t);
+  return 0;
+}
+
+static double kappa_c_closed(double zeta, int *mode) {
+  gp_params p;
+  gp_params_init(&p);
+  set(&p, "zeta", zeta);
+  gp_model m;
+  gp_model_from_params(&p, &m, 1, 0);
+  double kc = -INFINITY;
+  for (int n = 1; n <= 60; n++) {
+    double k = kappa_mode(&m, n, NULL);
+    if (k > kc) {
+      kc = k;
+      *mode = n;
+    }
+  }
+  return kc;
+}
+
+static double kappa_n_closed(double zeta, int n) {
+  gp_params p;
+  gp_params_init(&p);
+  set(&p, "zeta", zeta);
+  gp_model m;
+  gp_model_from_params(&p, &m, 1, 0);
+  return kappa_mode(&m, n, NULL);
+}
+
+static int case_boundary(void) {
+  /* the boundary kappa_c(zeta) against the closed form max_n kappa_n (the 2x2 trace root per
+   * mode, rho_bc = rho0) within 1e-10 absolute, the mode index, and the double-Hopf points
+   * (kappa_n = kappa_{n+1}, by bisection on the closed form to 1e-14) within 1e-8 in zeta
+   * (the events are bisected to 1e-9 relative) */
+  gp_params p;
+  gp_params_init(&p);
+  set(&p, "zeta", 2);
+  double vals[5] = {1.8, 1.9, 2.0, 2.1, 2.2};
+  gp_bif_boundary_result r;
+  check_st("boundary", gp_bif_boundary(&p, 48, gp_param_lookup("zeta"), vals, 5, gp_param_lookup("kappa"), 10, 1e-3,
+                                       1e-12, &r));
+  check_true("five points", r.n == 5);
+  for (int i = 0; i < r.n; i++) {
+    int mode = 0;
+    double kc = kappa_c_closed(vals[i], &mode);
+    char w[96];
+    snprintf(w, sizeof w, "zeta = %g: kappa_c vs closed form (abs 1e-10)", vals[i]);
+    check(w, r.points[i].along, kc, 1e-10 / kc);
+    snprintf(w, sizeof w, "zeta = %g: mode %d = closed form's %d", vals[i], r.points[i].mode, mode);
+    check_true(w, r.points[i].mode == mode);
+    check_true("supercritical (l1 < 0, beyond its error)", r.points[i].l1 < -10 * r.points[i].l1_err);
+  }
+  int ndh = 0;
+  for (int i = 0; i < r.nevents; i++) {
+    const gp_bif_boundary_event *e = &r.ev[i];
+    if (strcmp(e->type, "double_hopf"))
+      continue;
+    ndh++;
+    int n = e->mode_a;
+    double a = 1.6, b = 2.4;
+    /* kappa_n - kappa_{n+1} changes sign at the switch */
+    double ga = kappa_n_closed(a, n) - kappa_n_closed(a, n + 1);
+    for (int it = 0; it < 200 && b - a > 1e-14; it++) {
+      double mid = 0.5 * (a + b), gm = kappa_n_closed(mid, n) - kappa_n_closed(mid, n + 1);
+      if ((gm > 0) == (ga > 0)) {
+        a = mid;
+        ga = gm;
+      } else {
+        b = mid;
+      }
+    }
+    char w[96];
+    snprintf(w, sizeof w, "double Hopf %d -> %d: zeta vs closed form", n, e->mode_b);
+    check(w, e->value, 0.5 * (a + b), 1e-8);
+    check_true("the critical mode steps by one", e->mode_b == n + 1);
+  }
+  check_true("double Hopf points 6 -> 7, 7 -> 8, 8 -> 9 found (zeta 1.8 .. 2.2)", ndh >= 3);
+  gp_bif_boundary_free(&r);
+  return 0;
+}
+
+static int case_bad_input(void) {
+  gp_params p;
+  gp_params_init(&p);
+  gp_bif_tissue *t = NULL;
+  set(&p, "sigma_b", 0.5);
+  check_true("imposed stress refused (EINVAL)", gp_bif_tissue_alloc(&p, 32, -1, &t) == GP_EINVAL && !t);
+  gp_params_init(&p);
+  set(&p, "zeta", 2);
+  gp_params_set(&p, "rho_bc", "zero");
+  check_true("rho_bc = zero refused (EDOM)", gp_bif_tissue_alloc(&p, 32, -1, &t) == GP_EDOM && !t);
+  gp_params_init(&p);
+  set(&p, "zeta", 2);
+  check_true("N = 4 refused (EINVAL)", gp_bif_tissue_alloc(&p, 4, -1, &t) == GP_EINVAL && !t);
+  set(&p, "zeta", 10); /* s = 2.5 > E: no steady state */
+  check_true("zeta = 10 (s > E) refused (EDOM)", gp_bif_tissue_alloc(&p, 32, -1, &t) == GP_EDOM && !t);
+  gp_bif_normal_form s = {0, 1, -1, 0};
+  gp_bif_ode ode;
+  gp_bif_normal_form_ode(&s, &ode);
+  gp_bif_hopf h;
+  check_true("no sign change: ENOCONV", gp_bif_hopf_locate(&ode, 0.1, 0.2, 1e-12, &h) == GP_ENOCONV);
+  return 0;
+}
+
+int main(int argc, char **argv) {
+  const char *c = argc > 1 ? argv[1] : "";
+  static const struct {
+    const char *name;
+    int (*fn)(void);
+  } cases[] = {{"model", case_model},
+               {"neumann", case_neumann},
+               {"jacobian", case_jacobian},
+               {"normal_form", case_normal_form},
+               {"brusselator", case_brusselator},
+               {"lyapunov_s3", case_lyapunov_s3},
+               {"orbit_brusselator", case_orbit_brusselator},
+               {"orbit_tissue", case_orbit_tissue},
+               {"boundary", case_boundary},
+               {"bad_input", case_bad_input}};
+  for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
+    if (!strcmp(c, cases[i].name)) {
+      cases[i].fn();
+      printf("%d of %d checks failed\n", fails, checks);
+      return fails ? 1 : 0;
+    }
+  fprintf(stderr, "unknown case '%s'\n", c);
+  return 2;
+}
