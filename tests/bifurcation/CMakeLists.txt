@@ -18,3 +18,7 @@ add_test(NAME bifurcation.cli_orbit_imposed_refused COMMAND growphase_cli orbit 
 set_tests_properties(bifurcation.cli_orbit_imposed_refused PROPERTIES WILL_FAIL TRUE)
 add_test(NAME bifurcation.cli_boundary_missing_along COMMAND growphase_cli boundary zeta=2 --vary zeta=1:2:3)
 set_tests_properties(bifurcation.cli_boundary_missing_along PROPERTIES WILL_FAIL TRUE)
+# the branch from the Hopf point over kappa (N = 24: four orbits, each with the square-root law beside it)
+add_test(NAME bifurcation.cli_orbit_vary COMMAND growphase_cli orbit zeta=2 --vary kappa=0.13:0.16:4 --mesh 24 --json)
+set_tests_properties(bifurcation.cli_orbit_vary PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION
+  "\"branch\":.*\"kappa\":.*\"L_amplitude\":.*\"sqrt_law_L_amplitude\":.*\"events\":")
