@@ -110,15 +110,15 @@ int gp_bif_steady_eigs(const gp_bif_ode *ode, double *re, double *im);
  * 1e-8, rounding eps/h and eps/h^2); l1_err is |l1(h) - l1(2h)| (exact for
  * polynomial F, whose J is a polynomial of degree <= 2). */
 typedef struct gp_bif_hopf {
-  double param;     /* located parameter */
-  double bracket;   /* final Brent bracket width */
-  double omega;     /* imaginary part of the critical eigenvalue */
-  double dmu;       /* d Re mu/d par at the Hopf point (central difference) */
-  double l1;        /* first Lyapunov coefficient */
-  double l1_err;    /* its finite-difference error estimate */
-  int hopf;         /* 1: complex pair; 0: a real eigenvalue crosses */
-  int mode;         /* tissue: mode index of the critical eigenvector (0 otherwise) */
-  double L_coef;    /* |L amplitude| ~ L_coef sqrt(|par - param|) on the side where the orbit exists */
+  double param;      /* located parameter */
+  double bracket;    /* final Brent bracket width */
+  double omega;      /* imaginary part of the critical eigenvalue */
+  double dmu;        /* d Re mu/d par at the Hopf point (central difference) */
+  double l1;         /* first Lyapunov coefficient */
+  double l1_err;     /* its finite-difference error estimate */
+  int hopf;          /* 1: complex pair; 0: a real eigenvalue crosses */
+  int mode;          /* tissue: mode index of the critical eigenvector (0 otherwise) */
+  double L_coef;     /* |L amplitude| ~ L_coef sqrt(|par - param|) on the side where the orbit exists */
   double *qre, *qim; /* critical eigenvector (n each, owned; gp_bif_hopf_clear) */
 } gp_bif_hopf;
 int gp_bif_hopf_locate(const gp_bif_ode *ode, double lo, double hi, double xtol, gp_bif_hopf *h);
@@ -144,15 +144,15 @@ typedef struct gp_bif_orbit {
   double period;
   double L_min, L_max, L_mean;
   int nmult;
-  double *mre, *mim;    /* Floquet multipliers (n), largest modulus first; owned */
-  double trivial_dist;  /* |m - 1| of the multiplier nearest 1 */
+  double *mre, *mim;   /* Floquet multipliers (n), largest modulus first; owned */
+  double trivial_dist; /* |m - 1| of the multiplier nearest 1 */
   int trivial_index;
   double max_nontrivial; /* largest |m| among the others */
-  int stable;           /* 1 stable, 0 unstable, -1 cannot tell (within 1e-6 of 1) */
-  int newton_iters;     /* Newton (or chord) iterations */
-  int monodromies;      /* variational integrations (Newton matrices + the final multipliers) */
-  double residual;      /* ||phi_T(y0) - y0||_inf / (||y0||_inf) at the end */
-  double *y0;           /* a point on the orbit (n), owned */
+  int stable;            /* 1 stable, 0 unstable, -1 cannot tell (within 1e-6 of 1) */
+  int newton_iters;      /* Newton (or chord) iterations */
+  int monodromies;       /* variational integrations (Newton matrices + the final multipliers) */
+  double residual;       /* ||phi_T(y0) - y0||_inf / (||y0||_inf) at the end */
+  double *y0;            /* a point on the orbit (n), owned */
 } gp_bif_orbit;
 /* Newton shooting for (y0, T) with the phase condition F(y_ref).(y0 - y_ref) = 0,
  * y_ref the initial guess; the monodromy by the variational equations.

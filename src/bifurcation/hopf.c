@@ -71,8 +71,8 @@ static int eigsys_compute(const gp_bif_ode *ode, const double *y, int vectors, e
     return gp_error(GP_ENOMEM, "bifurcation: no memory");
   }
   memcpy(Acopy, e->A, (size_t)n * n * sizeof(double));
-  lapack_int info = LAPACKE_dgeev(LAPACK_COL_MAJOR, vectors ? 'V' : 'N', vectors ? 'V' : 'N', n, Acopy, n, e->wr,
-                                  e->wi, e->VL, n, e->VR, n);
+  lapack_int info = LAPACKE_dgeev(LAPACK_COL_MAJOR, vectors ? 'V' : 'N', vectors ? 'V' : 'N', n, Acopy, n, e->wr, e->wi,
+                                  e->VL, n, e->VR, n);
   free(Acopy);
   if (info != 0) {
     eigsys_free(e);
@@ -336,8 +336,8 @@ static double complex pair(const double complex *p, const double complex *v, int
 }
 
 /* l1 with steps (hB, hC) given q, p, A (n x n), omega */
-static int l1_with_steps(const gp_bif_ode *ode, const double *y, const double *A, double omega,
-                         const double complex *q, const double complex *p, double hB, double hC, double *l1) {
+static int l1_with_steps(const gp_bif_ode *ode, const double *y, const double *A, double omega, const double complex *q,
+                         const double complex *p, double hB, double hC, double *l1) {
   int n = ode->n;
   dctx d = {ode, y, n, 1.0, hB, hC, NULL, NULL, NULL, NULL, NULL};
   d.yp = malloc((size_t)n * 8);

@@ -340,8 +340,8 @@ int gp_bif_long_run(const gp_bif_ode *ode, double *y, double t_skip, double t_me
         double s = f1 / (f1 - f2);
         for (int itn = 0; itn < 8; itn++) {
           /* Lagrange cubic on nodes -1, 0, 1, 2 at s */
-          double l0 = -s * (s - 1) * (s - 2) / 6, l1 = (s + 1) * (s - 1) * (s - 2) / 2,
-                 l2 = -(s + 1) * s * (s - 2) / 2, l3 = (s + 1) * s * (s - 1) / 6;
+          double l0 = -s * (s - 1) * (s - 2) / 6, l1 = (s + 1) * (s - 1) * (s - 2) / 2, l2 = -(s + 1) * s * (s - 2) / 2,
+                 l3 = (s + 1) * s * (s - 1) / 6;
           double p = f0 * l0 + f1 * l1 + f2 * l2 + f3 * l3;
           double d0 = -(3 * s * s - 6 * s + 2) / 6, d1 = (3 * s * s - 4 * s - 1) / 2, d2 = -(3 * s * s - 2 * s - 2) / 2,
                  d3 = (3 * s * s - 1) / 6;

@@ -329,7 +329,7 @@ static int tissue_rhs(void *ctx, const double *y, double *f, int m, const double
       double drj = dr[j + k * ld], dlj = dl[j + k * ld], dwj = S[j + k * ld];
       double dT = -Dd * dlj / (lam[j] * lam[j]) * Dg[j] + Dd / lam[j] * t->tmp[j];
       JVk[N + j - 1] = -drj * w[j] / lam[j] - rho[j] * dwj / lam[j] + rho[j] * w[j] * dlj / (lam[j] * lam[j]) +
-                         kap * drj * (1 - 2 * rho[j] / rho0) + dT;
+                       kap * drj * (1 - 2 * rho[j] / rho0) + dT;
     }
   }
   return GP_OK;

@@ -46,8 +46,8 @@ int cmd_boundary(int argc, char **argv) {
     }
     if (!strchr(a, '=')) {
       if (scene_arg)
-        return cli_usage_error("boundary: more than one scene given ('%s' and '%s')\nusage: growphase %s", scene_arg,
-                               a, usage);
+        return cli_usage_error("boundary: more than one scene given ('%s' and '%s')\nusage: growphase %s", scene_arg, a,
+                               usage);
       scene_arg = a;
     }
   }

@@ -54,7 +54,9 @@ static cJSON *orbit_json(const gp_bif_orbit *o, cJSON *x) {
   return x;
 }
 
-static const char *stable_word(int s) { return s < 0 ? "cannot tell (a multiplier within 1e-6 of the unit circle)" : (s ? "yes" : "no"); }
+static const char *stable_word(int s) {
+  return s < 0 ? "cannot tell (a multiplier within 1e-6 of the unit circle)" : (s ? "yes" : "no");
+}
 
 int cmd_orbit(int argc, char **argv) {
   const char *usage = "orbit [SCENE] [name=value ...] [--mesh N] [--start run|hopf] [--hopf-param NAME] [--t-skip T] "
@@ -177,8 +179,9 @@ int cmd_orbit(int argc, char **argv) {
   else if (start_hopf)
     st = gp_bif_hopf_near(&ode, hval, 1.1, 40, 1e-12 * fmax(1, fabs(hval)), &h);
   if ((vid >= 0 || start_hopf) && !st && !h.hopf)
-    st = gp_error(GP_EDOM, "orbit: the steady state loses stability at %s = %.10g through a real eigenvalue: no Hopf "
-                           "point, no orbit born there",
+    st = gp_error(GP_EDOM,
+                  "orbit: the steady state loses stability at %s = %.10g through a real eigenvalue: no Hopf "
+                  "point, no orbit born there",
                   hname, h.param);
   have_hopf = !st && (vid >= 0 || start_hopf);
   if (have_hopf) {
@@ -354,8 +357,8 @@ int cmd_orbit(int argc, char **argv) {
       printf("Hopf point: %s = %.12g, omega = %.10g, mode %d, l1 = %.8g +- %.1e (%s); L amplitude ~ %.6g sqrt(|%s - "
              "%.8g|)\n",
              hname, h.param, h.omega, gp_bif_tissue_mode_index(t, h.qre, h.qim), h.l1, h.l1_err,
-             fabs(h.l1) <= 10 * h.l1_err ? "undecided" : (h.l1 < 0 ? "supercritical" : "subcritical"), h.L_coef,
-             hname, h.param);
+             fabs(h.l1) <= 10 * h.l1_err ? "undecided" : (h.l1 < 0 ? "supercritical" : "subcritical"), h.L_coef, hname,
+             h.param);
     if (vid < 0) {
       printf("period    %.12g\nL_min     %.12g\nL_mean    %.12g\nL_max     %.12g\nstable    %s\n", o.period, o.L_min,
              o.L_mean, o.L_max, stable_word(o.stable));

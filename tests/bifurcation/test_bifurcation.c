@@ -417,8 +417,8 @@ static int case_boundary(void) {
   set(&p, "zeta", 2);
   double vals[5] = {1.8, 1.9, 2.0, 2.1, 2.2};
   gp_bif_boundary_result r;
-  check_st("boundary", gp_bif_boundary(&p, 48, gp_param_lookup("zeta"), vals, 5, gp_param_lookup("kappa"), 10, 1e-3,
-                                       1e-12, &r));
+  check_st("boundary",
+           gp_bif_boundary(&p, 48, gp_param_lookup("zeta"), vals, 5, gp_param_lookup("kappa"), 10, 1e-3, 1e-12, &r));
   check_true("five points", r.n == 5);
   for (int i = 0; i < r.n; i++) {
     int mode = 0;
