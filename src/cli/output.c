@@ -106,6 +106,31 @@ void cli_json_add_inputs(cJSON *root, const gp_params *p) {
   }
 }
 
+/* cJSON prints a number with 15 digits whenever they read back to within a relative DBL_EPSILON, not
+ * exactly (0.026376651081984597 came out as 0.0263766510819846, one ulp off): every number becomes a raw
+ * token printed by gp_format_double, which reads back to the same double. */
+static int exact_numbers(cJSON *node) {
+  for (cJSON *c = node->child; c;) {
+    cJSON *next = c->next;
+    if (cJSON_IsNumber(c)) {
+      char buf[40];
+      gp_format_double(buf, sizeof buf, c->valuedouble);
+      /* a non-finite number stays what cJSON makes of it, null (a value not there, never "nan") */
+      cJSON *raw = isfinite(c->valuedouble) ? cJSON_CreateRaw(buf) : cJSON_CreateNull();
+      int ok = raw && (cJSON_IsObject(node) ? cJSON_ReplaceItemInObjectCaseSensitive(node, c->string, raw)
+                                            : cJSON_ReplaceItemViaPointer(node, c, raw));
+      if (!ok) {
+        cJSON_Delete(raw);
+        return GP_ENOMEM;
+      }
+    } else if ((cJSON_IsObject(c) || cJSON_IsArray(c)) && exact_numbers(c)) {
+      return GP_ENOMEM;
+    }
+    c = next;
+  }
+  return GP_OK;
+}
+
 int cli_json_write(FILE *f, cJSON *root, const char *command) {
   if (!root)
     return gp_error(GP_ENOMEM, "JSON output failed (out of memory)");
@@ -124,6 +149,10 @@ int cli_json_write(FILE *f, cJSON *root, const char *command) {
     cJSON_AddItemToObject(env, c->string, c); /* the key string is copied */
   }
   cJSON_Delete(root);
+  if (exact_numbers(env)) {
+    cJSON_Delete(env);
+    return gp_error(GP_ENOMEM, "JSON output failed (out of memory)");
+  }
   char *s = cJSON_Print(env);
   cJSON_Delete(env);
   if (!s)

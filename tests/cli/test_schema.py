@@ -67,6 +67,8 @@ cases = [
     ("scaling", ["scaling", "--eps", "0.5:1e-3:4", "--json"], "scaling"),
     ("track", ["track", "zeta=2", "--vary", "kappa=1:0.1:4", "--modes", "2", "--json"], "track"),
     ("run", ["run", "imposed-determinate", "two-part-matched", "--json"], "run"),
+    ("orbit near onset", ["orbit", "zeta=2", "kappa=0.1478", "--start", "hopf", "--json"], "orbit"),
+    ("boundary", ["boundary", "zeta=2", "--vary", "zeta=1.8:2:2", "--along", "kappa", "--json"], "boundary"),
     ("validate", ["validate", "S1", "--trajectory", traj, "--json"], "validate"),
 ]
 if os.environ.get("GP_SCHEMA_REPORT", "1") == "1":

@@ -48,7 +48,8 @@ def check(ok, what):
         print("FAIL", what)
 
 
-COMMANDS = ["report", "run", "validate", "eval", "simulate", "spectrum", "scaling", "track", "sweep", "profile"]
+COMMANDS = ["report", "run", "validate", "eval", "simulate", "spectrum", "scaling", "track", "orbit", "boundary",
+            "sweep", "profile"]
 
 
 def usage_lines():
@@ -103,6 +104,8 @@ REPEATED = [
     (["track", "sigma_b=0.5", "gamma=1", "gamma=2", "--vary", "L0=5:10:3"], "gamma"),
     (["sweep", "S1", "--vary", "zeta=1:2:3", "--quantity", "steady", "zeta=3", "zeta=4"], "zeta"),
     (["profile", "steady", "--vary", "sigma_b=0.1:0.9:3", "L0=1", "L0=2"], "L0"),
+    (["orbit", "zeta=2", "kappa=0.14", "kappa=0.15"], "kappa"),
+    (["boundary", "zeta=2", "zeta=3", "--vary", "zeta=1.8:2:2", "--along", "kappa"], "zeta"),
     (["simulate", "sigma_b=0.5", "--t-end", "1", "--t-end", "2"], "--t-end"),
     (["sweep", "S1", "--vary", "zeta=1:2:3", "--vary", "kappa=1:2:3", "--vary", "D=1:2:3", "--quantity", "steady"],
      "--vary"),
@@ -145,6 +148,8 @@ INAPPLICABLE = [
      ["--basis", "--solver exact"]),
     (["sweep", "S1", "--vary", "zeta=1:2:3", "--quantity", "steady", "--resume"], ["--resume", "--out"]),
     (["profile", "steady", "--vary", "sigma_b=0.1:0.9:3", "--points", "5"], ["--points", "--vary", "COUNT"]),
+    (["orbit", "zeta=2", "kappa=0.14", "--solver", "dense"], ["unknown option", "--mesh"]),
+    (["boundary", "zeta=2", "--vary", "zeta=1.8:2:2", "--along", "kappa", "--tol", "1e-3"], ["unknown option", "--xtol"]),
 ]
 
 

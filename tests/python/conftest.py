@@ -58,12 +58,10 @@ EPS = 2.220446049250313e-16
 
 
 def cjson_number(v):
-    """The double the CLI's JSON gives back for v.  cJSON (print_number) prints "%1.15g" and keeps it when
-    it reads back within max(|a|, |b|) DBL_EPSILON of v (compare_double), else "%1.17g": so a JSON number
-    can be 1 ulp off the library's double (0.026376651081984597 prints as 0.0263766510819846).  The package
-    returns the exact double; the comparison applies cJSON's rule to it."""
-    t = float("%1.15g" % v)
-    return t if abs(t - v) <= max(abs(t), abs(v)) * EPS else float("%1.17g" % v)
+    """The double the CLI's JSON gives back for v: v itself.  The CLI prints every JSON number with
+    gp_format_double, which reads back exactly (src/cli/output.c, exact_numbers; cJSON's own printing
+    could be 1 ulp off), so the package's doubles must equal the CLI's to the last bit."""
+    return v
 
 
 def as_cli_json(x):
