@@ -2,29 +2,29 @@
 foreach(t imposed_homogeneous active_rho0 active_neumann_exact two_part_exact dense_arpack bad_input scaling track)
   add_executable(test_spectrum_${t} test_${t}.c)
   target_link_libraries(test_spectrum_${t} PRIVATE growphase_static)
-  add_test(NAME spectrum_${t} COMMAND test_spectrum_${t})
+  add_test(NAME spectrum.${t} COMMAND test_spectrum_${t})
 endforeach()
 
 # The CLI: JSON shape, exit codes of refusals.
-add_test(NAME spectrum_cli_json COMMAND growphase_cli spectrum sigma_b=0.5 --modes 3 --json)
-set_tests_properties(spectrum_cli_json PROPERTIES
+add_test(NAME spectrum.cli_json COMMAND growphase_cli spectrum sigma_b=0.5 --modes 3 --json)
+set_tests_properties(spectrum.cli_json PROPERTIES
   PASS_REGULAR_EXPRESSION "\"eigenvalues\":.*\"re\":.*-0\\.01203993208463.*\"err\":.*\"mode_index\":.1.*\"neutral_modes\":.1.*\"stable\":.true.*\"oscillatory\":.false.*\"solver\":.\"exact\".*\"method\":.\"closed_form\"")
-add_test(NAME spectrum_cli_s3_oscillatory COMMAND growphase_cli spectrum zeta=2 kappa=0.1 --json)
-set_tests_properties(spectrum_cli_s3_oscillatory PROPERTIES
+add_test(NAME spectrum.cli_s3_oscillatory COMMAND growphase_cli spectrum zeta=2 kappa=0.1 --json)
+set_tests_properties(spectrum.cli_s3_oscillatory PROPERTIES
   PASS_REGULAR_EXPRESSION "\"stable\":.false,.*\"oscillatory\":.true")
-add_test(NAME spectrum_cli_rho_bc_zero_refused COMMAND growphase_cli spectrum zeta=2 rho_bc=zero)
-set_tests_properties(spectrum_cli_rho_bc_zero_refused PROPERTIES WILL_FAIL TRUE)
-add_test(NAME spectrum_cli_bad_modes_refused COMMAND growphase_cli spectrum sigma_b=0.5 --modes 0)
-set_tests_properties(spectrum_cli_bad_modes_refused PROPERTIES WILL_FAIL TRUE)
-add_test(NAME spectrum_cli_exact_two_part COMMAND growphase_cli spectrum sigma_b=0.5 E_l=1 E_r=1 eta_l=1.5 gamma_l=1.5 eta_r=1 gamma_r=1 L_l0=10 L_r0=20 --solver exact --json)
-set_tests_properties(spectrum_cli_exact_two_part PROPERTIES
+add_test(NAME spectrum.cli_rho_bc_zero_refused COMMAND growphase_cli spectrum zeta=2 rho_bc=zero)
+set_tests_properties(spectrum.cli_rho_bc_zero_refused PROPERTIES WILL_FAIL TRUE)
+add_test(NAME spectrum.cli_bad_modes_refused COMMAND growphase_cli spectrum sigma_b=0.5 --modes 0)
+set_tests_properties(spectrum.cli_bad_modes_refused PROPERTIES WILL_FAIL TRUE)
+add_test(NAME spectrum.cli_exact_two_part COMMAND growphase_cli spectrum sigma_b=0.5 E_l=1 E_r=1 eta_l=1.5 gamma_l=1.5 eta_r=1 gamma_r=1 L_l0=10 L_r0=20 --solver exact --json)
+set_tests_properties(spectrum.cli_exact_two_part PROPERTIES
   PASS_REGULAR_EXPRESSION "-0\\.00113262132378098.*\"roots_counted\"")
 # a small basis on two parts: the drift check at 2N asks for no more modes than that pencil has
 # (it asked for 16 of 15 and failed); the modes are then flagged unresolved, as they should be
-add_test(NAME spectrum_cli_small_basis_two_part COMMAND growphase_cli spectrum sigma_b=0.5 E_l=1 E_r=1 eta_l=1.5 gamma_l=1.5 L_l0=10 L_r0=20 --basis 8 --json)
-set_tests_properties(spectrum_cli_small_basis_two_part PROPERTIES PASS_REGULAR_EXPRESSION "\"resolved\":.false")
-add_test(NAME spectrum_cli_scaling COMMAND growphase_cli scaling --eps 0.5:1e-8:8 --json)
-set_tests_properties(spectrum_cli_scaling PROPERTIES PASS_REGULAR_EXPRESSION "\"coefficient\":.*\"points\":")
+add_test(NAME spectrum.cli_small_basis_two_part COMMAND growphase_cli spectrum sigma_b=0.5 E_l=1 E_r=1 eta_l=1.5 gamma_l=1.5 L_l0=10 L_r0=20 --basis 8 --json)
+set_tests_properties(spectrum.cli_small_basis_two_part PROPERTIES PASS_REGULAR_EXPRESSION "\"resolved\":.false")
+add_test(NAME spectrum.cli_scaling COMMAND growphase_cli scaling --eps 0.5:1e-8:8 --json)
+set_tests_properties(spectrum.cli_scaling PROPERTIES PASS_REGULAR_EXPRESSION "\"coefficient\":.*\"points\":")
 # spectrum.certificates, spectrum.neumann_plane: error bounds and the exact relation on the plane
 foreach(t certificates neumann_plane track_no_missed)
   add_executable(test_spectrum_${t} test_${t}.c)
@@ -33,4 +33,4 @@ foreach(t certificates neumann_plane track_no_missed)
 endforeach()
 add_executable(test_faults test_faults.c)
 target_link_libraries(test_faults PRIVATE growphase_static)
-add_test(NAME spectrum_faults COMMAND test_faults)
+add_test(NAME spectrum.faults COMMAND test_faults)
