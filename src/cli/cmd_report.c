@@ -198,16 +198,33 @@ int cmd_report(int argc, char **argv) {
   row *rows = calloc((size_t)n, sizeof *rows);
   if (!rows)
     return cli_usage_error("out of memory");
-  int failed = 0;
+  int failed = 0, first_bad = -1, first_st = GP_OK;
+  char first_msg[1024] = "";
+  /* Scenes in parallel (OpenMP threads, dynamic: the time-stepper scenes cost seconds, the closed forms
+   * microseconds).  Safe: the error record is per thread, GSL's handler is set once, and no reference
+   * scene's default spectrum reaches ARPACK (not reentrant; it is used only above dimension 1200). The
+   * rows keep the scenes' order, and the first failing scene in that order is the one reported. */
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : failed)
   for (int i = 0; i < n; i++) {
     gp_scene sc;
+    int nf = 0;
     int st = cli_load_scene(gp_ref_scene_at(i)->name, &sc);
     if (!st)
-      st = report_scene(&sc, &ao, &rows[i], &failed);
+      st = report_scene(&sc, &ao, &rows[i], &nf);
+    failed += nf;
     if (st) {
-      free(rows);
-      return cli_fail(st);
+#pragma omp critical(report_first_error)
+      if (first_bad < 0 || i < first_bad) {
+        first_bad = i;
+        first_st = st;
+        snprintf(first_msg, sizeof first_msg, "%s", gp_last_error());
+      }
     }
+  }
+  if (first_bad >= 0) {
+    free(rows);
+    gp_error(first_st, "%s", first_msg); /* this thread's record, for cli_fail */
+    return cli_fail(first_st);
   }
   print_report(rows, n, json, wide);
   free(rows);
