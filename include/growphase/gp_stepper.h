@@ -111,6 +111,12 @@ const gp_stepper_opts *gp_stepper_options(const gp_stepper *s);
 /* Forward-Euler stability limit of the current state: the largest stable dt
  * and which term sets it ("viscous relaxation", "diffusion", "turnover", "activity"). */
 double gp_stepper_dt_limit(gp_stepper *s, const char **which);
+/* The term that sets the limit, as data (the text above adds its formula). */
+typedef enum gp_dt_term { GP_DT_VISCOUS = 0, GP_DT_DIFFUSION, GP_DT_ACTIVITY, GP_DT_TURNOVER } gp_dt_term;
+/* "viscous relaxation", "explicit diffusion", "activity", "turnover". */
+const char *gp_dt_term_name(gp_dt_term t);
+/* gp_stepper_dt_limit with the term as an enum (term may be NULL). */
+double gp_stepper_dt_limit_term(gp_stepper *s, gp_dt_term *term);
 
 /* ---- whole runs --------------------------------------------------------- */
 typedef struct gp_stepper_traj {
@@ -128,8 +134,9 @@ typedef struct gp_stepper_traj {
   long retaken;             /* accurate: steps retaken shorter to remesh on time (see gp_stepper_state) */
   double seconds;
   double dt_limit[2]; /* forward-Euler stability limit (gp_stepper_dt_limit) of the initial and the final state */
-  const char *dt_limit_by[2]; /* the term that sets each (a static string) */
-  int failed;                 /* 1 if the run stopped early (blow-up); t[n-1] is the last good time */
+  const char *dt_limit_by[2];  /* the term that sets each, with its formula (a static string) */
+  gp_dt_term dt_limit_term[2]; /* the same term as data */
+  int failed;                  /* 1 if the run stopped early (blow-up); t[n-1] is the last good time */
   char message[256];
 } gp_stepper_traj;
 void gp_stepper_traj_init(gp_stepper_traj *tr);

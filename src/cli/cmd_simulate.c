@@ -231,14 +231,9 @@ static int simulate_result(gp_result *r, const gp_model *m, const gp_stepper_opt
     GP_TRY(e, gp_result_num(r, "dt", tr->dt_used));
   /* the forward-Euler limit of the paper scheme (its diffusion is implicit, so no diffusion term) */
   for (int k = 0; k < 2; k++) {
-    char by[64]; /* the term's name, without its formula (a library string cut at its formula) */
-    snprintf(by, sizeof by, "%s", tr->dt_limit_by[k]);
-    by[strcspn(by, "(")] = '\0';
-    size_t bl = strlen(by);
-    while (bl > 0 && by[bl - 1] == ' ')
-      by[--bl] = '\0';
     GP_TRY(e, num_or_null(r, k ? "dt_limit_final" : "dt_limit_initial", tr->dt_limit[k]));
-    GP_TRY(e, gp_result_word(r, k ? "dt_limit_final_by" : "dt_limit_initial_by", by));
+    GP_TRY(e,
+           gp_result_word(r, k ? "dt_limit_final_by" : "dt_limit_initial_by", gp_dt_term_name(tr->dt_limit_term[k])));
   }
   GP_TRY(e, gp_result_num(r, "seconds", tr->seconds));
   r->seconds = tr->seconds;

@@ -29,6 +29,7 @@ void gp_stepper_traj_init(gp_stepper_traj *tr) {
   tr->dt_limit[0] = tr->dt_limit[1] = NAN;
   tr->observed_order = NAN;
   tr->dt_limit_by[0] = tr->dt_limit_by[1] = "";
+  tr->dt_limit_term[0] = tr->dt_limit_term[1] = GP_DT_VISCOUS;
 }
 
 void gp_stepper_traj_free(gp_stepper_traj *tr) {
@@ -95,6 +96,7 @@ static int run_once(const gp_model *m, const gp_stepper_opts *o, const gp_steppe
   }
   const gp_stepper_opts *ro = gp_stepper_options(s);
   tr->dt_limit[0] = gp_stepper_dt_limit(s, &tr->dt_limit_by[0]);
+  (void)gp_stepper_dt_limit_term(s, &tr->dt_limit_term[0]);
   gp_stepper_state ss;
   st = gp_stepper_get(s, &ss);
   if (!st)
@@ -140,6 +142,7 @@ static int run_once(const gp_model *m, const gp_stepper_opts *o, const gp_steppe
   }
   gp_stepper_get(s, &ss);
   tr->dt_limit[1] = gp_stepper_dt_limit(s, &tr->dt_limit_by[1]);
+  (void)gp_stepper_dt_limit_term(s, &tr->dt_limit_term[1]);
   tr->steps += ss.steps;
   tr->rejected += ss.rejected;
   tr->retaken += ss.retaken;

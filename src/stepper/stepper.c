@@ -153,7 +153,7 @@ static double min_ell(const gp_model *m) {
   return l;
 }
 
-double gp_stepper_dt_limit(gp_stepper *s, const char **which) {
+double gp_stepper_dt_limit_term(gp_stepper *s, gp_dt_term *term) {
   /* Forward Euler is stable while dt * (largest decay rate) <= 2.  The rates:
    *  - viscous relaxation: the generalised eigenvalues of K_E q = mu (M + K_eta) q
    *    are bounded by max_e E/(eta lambda_e) (element by element K_E/K_eta =
@@ -194,21 +194,37 @@ double gp_stepper_dt_limit(gp_stepper *s, const char **which) {
       rd = 4.0 * s->m.D / (dxmin * dxmin);
   }
   double tot = rv + rt + ra + rd;
-  if (which) {
-    *which = "viscous relaxation (dt <= 2 tau lambda_min)";
+  if (term) {
+    *term = GP_DT_VISCOUS;
     double big = rv;
     if (rd > big) {
       big = rd;
-      *which = "explicit diffusion (D dt/dx^2 <= 1/2)";
+      *term = GP_DT_DIFFUSION;
     }
     if (ra > big) {
       big = ra;
-      *which = "activity (dt <= 2 eta/(rho zeta |f'(rho)|))";
+      *term = GP_DT_ACTIVITY;
     }
     if (rt > big)
-      *which = "turnover (dt <= 2/kappa)";
+      *term = GP_DT_TURNOVER;
   }
   return tot > 0 ? 2.0 / tot : INFINITY;
+}
+
+const char *gp_dt_term_name(gp_dt_term t) {
+  static const char *const names[] = {"viscous relaxation", "explicit diffusion", "activity", "turnover"};
+  return (unsigned)t < sizeof names / sizeof names[0] ? names[t] : "unknown";
+}
+
+double gp_stepper_dt_limit(gp_stepper *s, const char **which) {
+  static const char *const text[] = {"viscous relaxation (dt <= 2 tau lambda_min)",
+                                     "explicit diffusion (D dt/dx^2 <= 1/2)",
+                                     "activity (dt <= 2 eta/(rho zeta |f'(rho)|))", "turnover (dt <= 2/kappa)"};
+  gp_dt_term t;
+  double lim = gp_stepper_dt_limit_term(s, &t);
+  if (which)
+    *which = text[t];
+  return lim;
 }
 
 int gp_stepper_nodes_needed(const gp_model *m, const gp_stepper_opts *o, long *nodes) {
