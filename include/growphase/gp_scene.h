@@ -205,6 +205,16 @@ int gp_scene_judge(const gp_scene *sc, const gp_answer_opts *o, gp_judgement *j)
  * D > 0: nothing is known).  A failing spectrum leaves mu_1 unknown. */
 int gp_trajectory_expect(const gp_model *m, gp_stepper_expect *ex);
 
+/* ---- the summary of a run (src/scene/simulate_result.c) ------------------
+ * The outputs of `growphase simulate` for trajectory tr of model m run with
+ * options o, classified as sum against the references ex (gp_stepper_classify,
+ * gp_trajectory_expect): regime, evidence, the fitted rates, L*, mu_1 and the
+ * closed forms beside, the cost; method, reason and assumptions set.
+ * scene_name (or NULL) is reported as output "scene".  r must be initialised
+ * (gp_result_init); GP_OK unless an output does not fit. */
+int gp_simulate_result(gp_result *r, const gp_model *m, const gp_stepper_opts *o, const gp_stepper_traj *tr,
+                       const gp_stepper_summary *sum, const gp_stepper_expect *ex, const char *scene_name);
+
 /* ---- validating another solver's trajectory (src/scene/validate.c) -------
  * Claims about a trajectory L(t) of scene sc (rows t, L, dL/dt, and L_l, L_r
  * for two parts), each with its verdict: HOLDS or FAILS only with evidence

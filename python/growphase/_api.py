@@ -193,11 +193,14 @@ def eval(quantity, params=None, **kw):
 class SpectrumResult:
     """Eigenvalues of the linearisation about the steady state, least stable first.
 
-    Attributes: eigenvalues (complex array), residual, drift (NaN where not computed), resolved
-    (bool array; None if the 2N check did not run), mode_index (int array, 0 where not determined),
-    stable, oscillatory, neutral_modes, unresolved, solver, basis (N, None for the exact solver),
-    basis_family, dim, drift_tol, roots_counted (exact), arpack_sigma, arpack_nev (ARPACK), seconds,
-    inputs; ``.as_dict()`` is the CLI's ``spectrum --json`` object.
+    Attributes: eigenvalues (complex array), residual, drift (NaN where not computed), err (bound on
+    the relative error of each eigenvalue, NaN where not bounded), resolved (bool array; None if the
+    2N check did not run), mode_index (int array, 0 where not determined), stable, oscillatory,
+    neutral_modes, unresolved, solver, method ("closed_form", "dispersion", "galerkin"), tol, tried,
+    basis (N asked for), basis_family, N (N of the values reported), dim, drift_tol (Galerkin only,
+    else None), roots_counted (non-Galerkin), arpack_sigma, arpack_nev, arpack_nconv, arpack_iters
+    (ARPACK), eigenfunctions (None, or a dict of arrays X_over_L0 (101,), du, drho (complex, K x 101)),
+    seconds, inputs; ``.as_dict()`` is the CLI's ``spectrum --json`` object.
     """
 
     def __init__(self, r, o, p):
@@ -205,6 +208,7 @@ class SpectrumResult:
         self.eigenvalues = np.array([complex(r.eig[j].re, r.eig[j].im) for j in range(n)], dtype=complex)
         self.residual = np.array([r.eig[j].residual for j in range(n)])
         self.drift = np.array([r.eig[j].drift for j in range(n)])
+        self.err = np.array([r.eig[j].err for j in range(n)])
         self.checked = bool(r.checked)
         self.resolved = np.array([bool(r.eig[j].resolved) for j in range(n)]) if r.checked else None
         self.mode_index = np.array([r.eig[j].mode for j in range(n)], dtype=int)
@@ -213,42 +217,72 @@ class SpectrumResult:
         self.neutral_modes = r.neutral_modes
         self.unresolved = r.unresolved
         self.solver = s(lib.gp_spectrum_solver_name(r.solver))
-        exact = r.solver == lib.GP_SOLVER_EXACT
-        self.basis = None if exact else o.nbasis
-        self.basis_family = None if exact else s(lib.gp_spectrum_basis_name(o.basis))
-        self.dim = None if exact else r.dim
-        self.drift_tol = None if exact else o.drift_tol
-        self.roots_counted = r.roots_counted if exact else None
-        arp = r.solver == lib.GP_SOLVER_ARPACK
+        self.method = s(lib.gp_spectrum_method_name(r.method))
+        self.tol = r.tol
+        self.tried = s(r.tried)
+        gal = r.method == lib.GP_METHOD_GALERKIN
+        self.basis = o.nbasis if gal else None
+        self.basis_family = s(lib.gp_spectrum_basis_name(r.family)) if gal else None
+        self.N = r.nbasis if gal else None
+        self.dim = r.dim if gal else None
+        self.drift_tol = o.drift_tol if gal else None
+        self.roots_counted = None if gal else r.roots_counted
+        arp = gal and r.solver == lib.GP_SOLVER_ARPACK
         self.arpack_sigma = r.sigma if arp else None
         self.arpack_nev = r.nev if arp else None
+        self.arpack_nconv = r.arpack.nconv if arp else None
+        self.arpack_iters = r.arpack.iters if arp else None
+        self.eigenfunctions = None
+        if r.ef_u_re != ffi.NULL:
+            P = lib.GP_SPECTRUM_EF_POINTS
+
+            def arr(ptr):
+                return np.frombuffer(ffi.buffer(ptr, n * P * 8), dtype=np.float64).reshape(n, P).copy()
+
+            self.eigenfunctions = {"X_over_L0": np.array([i / float(P - 1) for i in range(P)]),
+                                   "du": arr(r.ef_u_re) + 1j * arr(r.ef_u_im),
+                                   "drho": arr(r.ef_r_re) + 1j * arr(r.ef_r_im)}
         self.seconds = r.seconds
         self.inputs = inputs_dict(p)
 
     def as_dict(self):
         """The object ``growphase spectrum ... --json`` prints (with its `seconds`)."""
+
+        def num_or_null(v):
+            return _core._num(v) if math.isfinite(v) else None
+
         ev = []
         for j, mu in enumerate(self.eigenvalues):
-            d = self.drift[j]
-            ev.append({"re": _core._num(mu.real), "im": _core._num(mu.imag), "residual": _core._num(self.residual[j]),
-                       "drift": None if math.isnan(d) else _core._num(d),
-                       "resolved": bool(self.resolved[j]) if self.checked else None})
+            x = {"re": _core._num(mu.real), "im": _core._num(mu.imag), "residual": _core._num(self.residual[j]),
+                 "drift": num_or_null(self.drift[j]), "err": num_or_null(self.err[j]),
+                 "resolved": bool(self.resolved[j]) if self.checked else None,
+                 "mode_index": int(self.mode_index[j]) if self.mode_index[j] > 0 else None}
+            if self.eigenfunctions is not None:
+                f = self.eigenfunctions
+                x["eigenfunction"] = {"X_over_L0": [_core._num(v) for v in f["X_over_L0"]],
+                                      "du_re": [_core._num(v) for v in f["du"][j].real],
+                                      "du_im": [_core._num(v) for v in f["du"][j].imag],
+                                      "drho_re": [_core._num(v) for v in f["drho"][j].real],
+                                      "drho_im": [_core._num(v) for v in f["drho"][j].imag],
+                                      "normalisation": "max |du| = 1, du real and positive there"}
+            ev.append(x)
         b = {"inputs": dict(self.inputs), "eigenvalues": ev, "neutral_modes": self.neutral_modes,
              "stable": self.stable, "oscillatory": self.oscillatory, "unresolved": self.unresolved,
-             "solver": self.solver}
-        if self.solver == "exact":
+             "solver": self.solver, "method": self.method, "tol": _core._num(self.tol), "tried": self.tried}
+        if self.method != "galerkin":
             b["basis"] = None
             b["roots_counted"] = self.roots_counted
         else:
-            b.update(basis=self.basis, basis_family=self.basis_family, dim=self.dim,
+            b.update(basis=self.basis, basis_family=self.basis_family, N=self.N, dim=self.dim,
                      drift_tol=_core._num(self.drift_tol))
             if self.solver == "arpack":
-                b.update(arpack_sigma=_core._num(self.arpack_sigma), arpack_nev=self.arpack_nev)
+                b.update(arpack_sigma=_core._num(self.arpack_sigma), arpack_nev=self.arpack_nev,
+                         arpack_nconv=self.arpack_nconv, arpack_iters=self.arpack_iters)
         b["seconds"] = self.seconds
         return _envelope("spectrum", b)
 
     def __repr__(self):
-        return "SpectrumResult(solver=%r, stable=%r, eigenvalues=%r)" % (self.solver, self.stable, self.eigenvalues)
+        return "SpectrumResult(method=%r, stable=%r, eigenvalues=%r)" % (self.method, self.stable, self.eigenvalues)
 
 
 def _int_opt(who, name, v, lo, hi):
@@ -274,8 +308,8 @@ def _pos_opt(who, name, v):
     return x
 
 
-def spectrum(params=None, *, modes=None, basis=None, solver="auto", family="cosine", drift_tol=None, check=True,
-             eigenfunctions=False, **kw):
+def spectrum(params=None, *, modes=None, basis=None, solver="auto", family=None, drift_tol=None, check=True,
+             tol=None, eigenfunctions=False, **kw):
     """Growth rates of the linearisation about the steady state (``growphase spectrum``).
 
     Parameters
@@ -286,17 +320,22 @@ def spectrum(params=None, *, modes=None, basis=None, solver="auto", family="cosi
     modes : int
         K least-stable eigenvalues (default 6, at most 64) (``--modes``).
     basis : int
-        Galerkin basis size N (default 64; N > K) (``--basis``).
+        Galerkin basis size N, forced: no exact solver, no escalation (default: the least costly
+        method that certifies `tol`) (``--basis``).
     solver : str
         "auto" (default), "dense", "arpack" or "exact" (``--solver``).
     family : str
-        "cosine" (default) or "poly" (``--family``).
+        "cosine" or "poly", forced: no exact solver (default: poly where no exact relation exists)
+        (``--family``).
     drift_tol : float
-        Eigenvalues drifting more between N and 2N are flagged unresolved (default 1e-8).
+        A forced Galerkin eigenvalue is resolved when it moves by at most this between N and 2N
+        (default 0: `tol` decides) (``--drift-tol``).
     check : bool
         Solve again at 2N for the drift (default True; ``--no-check`` is False).
+    tol : float
+        Target relative accuracy of every requested eigenvalue, in (0, 1) (default 1e-10) (``--tol``).
     eigenfunctions : bool
-        Not available in this version of the library (raises NotImplementedError).
+        Also return each eigenfunction (delta u, delta rho on a grid of X) (``--eigenfunctions``).
 
     Returns
     -------
@@ -313,20 +352,33 @@ def spectrum(params=None, *, modes=None, basis=None, solver="auto", family="cosi
     >>> r.eigenvalues[0].real > 0
     True
     """
-    if eigenfunctions:
-        raise NotImplementedError("spectrum: eigenfunctions=True needs the library's eigenfunction output, "
-                                  "which this build does not have")
     o = ffi.new("gp_spectrum_opts *")
     lib.gp_spectrum_opts_defaults(o)
     if modes is not None:
         o.nmodes = _int_opt("spectrum", "modes", modes, 1, lib.GP_SPECTRUM_MODES_MAX)
+    o.solver = _word_opt("spectrum", "solver", solver, lib.gp_spectrum_solver_parse, "dense, arpack, exact, auto")
+    if o.solver == lib.GP_SOLVER_EXACT:
+        for name, v in (("basis", basis), ("family", family), ("drift_tol", drift_tol)):
+            if v is not None:
+                raise InputError("spectrum: %s= is not allowed with solver='exact' (the exact solver has no basis)"
+                                 % name, "invalid-input")
+        if not check:
+            raise InputError("spectrum: check=False is not allowed with solver='exact' (the exact solver has no "
+                             "basis to double)", "invalid-input")
     if basis is not None:
         o.nbasis = _int_opt("spectrum", "basis", basis, 2, lib.GP_SPECTRUM_NBASIS_MAX)
-    o.solver = _word_opt("spectrum", "solver", solver, lib.gp_spectrum_solver_parse, "dense, arpack, exact, auto")
-    o.basis = _word_opt("spectrum", "family", family, lib.gp_spectrum_basis_parse, "cosine, poly")
+        o.fixed_basis = 1
+    if family is not None:
+        o.basis = _word_opt("spectrum", "family", family, lib.gp_spectrum_basis_parse, "cosine, poly")
+        o.fixed_family = 1
     if drift_tol is not None:
         o.drift_tol = _pos_opt("spectrum", "drift_tol", drift_tol)
+    if tol is not None:
+        o.tol = _pos_opt("spectrum", "tol", tol)
+        if not o.tol < 1:
+            raise InputError("spectrum: tol=%r must be a number in (0, 1)" % (tol,), "invalid-input")
     o.check = 1 if check else 0
+    o.eigenfunctions = 1 if eigenfunctions else 0
     p = _core.new_params()
     allp = dict(params or {})
     allp.update(kw)
@@ -339,14 +391,23 @@ def spectrum(params=None, *, modes=None, basis=None, solver="auto", family="cosi
     if o.nbasis < o.nmodes + 1:
         raise InputError("spectrum: basis N = %d must exceed modes K = %d" % (o.nbasis, o.nmodes), "invalid-input")
     r = ffi.new("gp_spectrum_result *")
-    if o.solver in (lib.GP_SOLVER_DENSE, lib.GP_SOLVER_EXACT):
-        st = lib.gp_spectrum_compute(m, o, r)
-    else:
-        with ARPACK_LOCK:
+    try:
+        if o.solver in (lib.GP_SOLVER_DENSE, lib.GP_SOLVER_EXACT):
             st = lib.gp_spectrum_compute(m, o, r)
-    _core.check(st)
-    _note_unused(p, "spectrum")
-    return SpectrumResult(r, o, p)
+        else:
+            with ARPACK_LOCK:
+                st = lib.gp_spectrum_compute(m, o, r)
+        _core.check(st)
+        _note_unused(p, "spectrum")
+        if r.unresolved:
+            warnings.warn("%d of %d eigenvalues are not certified to tol = %g; they are flagged unresolved "
+                          "(tried: %s)%s" % (r.unresolved, r.n, r.tol, s(r.tried),
+                     "; a method was forced: without solver/family/basis, spectrum uses the exact relation where "
+                     "one exists, else the poly family raised until it certifies"
+                     if o.solver != lib.GP_SOLVER_AUTO or o.fixed_basis or o.fixed_family else ""), stacklevel=2)
+        return SpectrumResult(r, o, p)
+    finally:
+        lib.gp_spectrum_result_free(r)
 
 
 # ---- simulate ------------------------------------------------------------------
@@ -445,18 +506,14 @@ def _fields_dataset(rows, attrs):
     return xr.Dataset(dv, coords=coords, attrs=attrs)
 
 
-class SimulateResult(_Outputs):
+class SimulateResult(Result):
     """A time-stepper run: arrays t, L, dLdt (L_l, L_r for two parts; L_err for the accurate scheme), the
-    summary outputs as attributes (regime, L_final, relaxation_rate, growth_rate, oscillation_period,
-    L_star, ... exactly the outputs of ``growphase simulate --json``), `inputs`, `method`, `assumptions`,
-    `fields` (an xarray.Dataset with dims time and X, when asked for and xarray is installed; else a dict of
-    numpy arrays) and ``as_dict()`` (the CLI's ``--json`` object)."""
-
-    def as_dict(self):
-        body = {"quantity": "simulate", "inputs": dict(self.inputs),
-                "outputs": {k: _json_value(v) for k, v in self.outputs.items()},
-                "method": self.method, "assumptions": self.assumptions, "seconds": self.seconds}
-        return _envelope("simulate", body)
+    summary outputs as attributes (regime, evidence, L_final, relaxation_rate, relaxation_rate_slowest,
+    growth_rate, oscillation_period, L_star, ... exactly the outputs of ``growphase simulate --json``,
+    assembled by the same library function, gp_simulate_result), `inputs`, `method`, `reason` (the
+    verdict's reason, with its numbers), `assumptions`, `errors`, `fields` (an xarray.Dataset with dims
+    time and X, when asked for and xarray is installed; else a dict of numpy arrays) and ``as_dict()``
+    (the CLI's ``--json`` object)."""
 
     def __repr__(self):
         return "SimulateResult(regime=%r, t_end=%r, L_final=%r)" % (
@@ -507,8 +564,8 @@ def simulate(scene=None, params=None, *, t_end=None, scheme="paper", dt=None, dx
     Ctrl-C: with fields=True the run stops at the next output time and KeyboardInterrupt is raised; without
     fields the C call returns only when the run ends.
 
-    The summary outputs are assembled here from the library's gp_stepper_summary as
-    src/cli/cmd_simulate.c does (the lead is moving that assembly into the library).
+    The summary outputs are the library's (gp_simulate_result, the function behind the CLI's summary):
+    the verdict of gp_stepper_classify against the model's references (gp_trajectory_expect).
 
     Example
     -------
@@ -564,9 +621,11 @@ def simulate(scene=None, params=None, *, t_end=None, scheme="paper", dt=None, dx
             lib.gp_clear_error()
             raise snaps.error
         check(st)
+        ex = ffi.new("gp_stepper_expect *")
+        check(lib.gp_trajectory_expect(m, ex))
         sm = ffi.new("gp_stepper_summary *")
-        check(lib.gp_stepper_analyse(tr, sm))
-        res = _simulate_result(sc, p, m, tr, sm, o.scheme == lib.GP_SCHEME_ACCURATE)
+        check(lib.gp_stepper_classify(tr, ex, sm))
+        res = _simulate_result(sc, scene, p, m, o, tr, sm, ex)
     finally:
         lib.gp_stepper_traj_free(tr)
     if fields:
@@ -593,89 +652,22 @@ def simulate(scene=None, params=None, *, t_end=None, scheme="paper", dt=None, dx
     return res
 
 
-def _simulate_result(sc, p, m, tr, sm, accurate):
+def _simulate_result(sc, scene, p, m, o, tr, sm, ex):
     n = tr.n
     two = m.nparts == 2
-    R = SimulateResult()
+    accurate = o.scheme == lib.GP_SCHEME_ACCURATE
+    r = ffi.new("gp_result *")
+    lib.gp_result_init(r, b"simulate")
+    try:
+        name = ffi.NULL if sc is None else (sc.name or str(scene)).encode()
+        check(lib.gp_simulate_result(r, m, o, tr, sm, ex, name))
+        R = SimulateResult("simulate", r, p)
+    finally:
+        lib.gp_result_clear(r)
     R.t, R.L, R.dLdt = _arr(tr.t, n), _arr(tr.L, n), _arr(tr.dLdt, n)
     R.L_l = _arr(tr.L_l, n) if two else None
     R.L_r = _arr(tr.L_r, n) if two else None
     R.L_err = _arr(tr.L_err, n) if accurate else None
-    R.inputs = inputs_dict(p)
-    o = {}
-
-    def num_or_null(k, v):
-        o[k] = v if math.isfinite(v) else None
-
-    emax = float("nan")
-    if accurate:
-        e = R.L_err[~np.isnan(R.L_err)]
-        emax = float(max(0.0, e.max())) if e.size else 0.0
-    if sc is not None:
-        o["scene"] = sc.name
-    o["regime"] = s(lib.gp_outcome_name(sm.regime))
-    o["t_end"] = R.t[-1]
-    o["L_final"] = sm.L_final
-    if two:
-        o["L_l_final"] = R.L_l[-1]
-        o["L_r_final"] = R.L_r[-1]
-        o["fraction_l_final"] = R.L_l[-1] / sm.L_final
-    o["dLdt_final"] = sm.dLdt_final
-    num_or_null("relaxation_rate", sm.relaxation_rate)
-    if math.isfinite(sm.relaxation_rate):
-        o["relaxation_fit_in_linear_regime"] = bool(sm.relaxation_linear)
-    num_or_null("growth_rate", sm.growth_rate)
-    num_or_null("growth_exponent", sm.growth_exponent)
-    num_or_null("oscillation_period", sm.oscillation_period)
-    o["oscillation_decays"] = None if sm.oscillation_decays < 0 else bool(sm.oscillation_decays)
-    o["dLdt_sign_changes"] = float(sm.crossings)
-    reg = lib.gp_model_regime(m, ffi.NULL, ffi.NULL)
-    o["analytic_regime"] = s(lib.gp_regime_name(reg))
-    p0 = ffi.addressof(m.part[0])
-    if m.nparts == 1 and reg == lib.GP_REGIME_DETERMINATE:
-        lam = ffi.new("double *")
-        if lib.gp_model_steady_stretch(m, 0, lam) == 0:
-            o["L_star"] = lam[0] * m.L0
-        rx = ffi.new("gp_relaxation *")
-        if lib.gp_closed_relaxation(p0, m.s, m.L0, 1, rx) == 0:
-            o["relaxation_rate_S3"] = -rx.rate
-    elif m.nparts == 1 and reg == lib.GP_REGIME_INDETERMINATE:
-        d, a = ffi.new("double *"), ffi.new("double *")
-        if lib.gp_closed_growth_rate(p0, m.s, sm.L_final, d, a) == 0:
-            o["growth_rate_closed_form"] = d[0]
-            o["growth_rate_asymptotic"] = a[0]
-    lib.gp_clear_error()
-    o["steps"] = float(tr.steps)
-    o["remeshes"] = float(tr.remeshes)
-    o["velocity_solves"] = float(tr.rhs_evals)
-    o["nodes_final"] = float(tr.nodes_final)
-    o["dx"] = tr.dx_used
-    if accurate:
-        o["tol"] = tr.tol
-        o["L_err_max"] = emax
-        o["mesh_levels"] = float(tr.levels)
-        num_or_null("observed_order_in_dx", tr.observed_order)
-        o["integrator"] = s(lib.gp_integrator_name(tr.integrator))
-        o["rejected_steps"] = float(tr.rejected)
-        o["steps_retaken_to_remesh"] = float(tr.retaken)
-    else:
-        o["dt"] = tr.dt_used
-    for k in range(2):
-        by = s(tr.dt_limit_by[k]) or ""
-        by = by.split(" (")[0]
-        num_or_null("dt_limit_final" if k else "dt_limit_initial", tr.dt_limit[k])
-        o["dt_limit_final_by" if k else "dt_limit_initial_by"] = by
-    o["seconds"] = tr.seconds
-    R.outputs = o
-    R.errors = {"L_final": emax} if accurate else {}
-    R.seconds = tr.seconds
-    if accurate:
-        R.method = ("time-stepper, accurate (ark4: IMEX, diffusion implicit; P1 material mesh halved to tol)"
-                    if tr.integrator == lib.GP_INTEGRATOR_ARK4
-                    else "time-stepper, accurate (rk8pd; P1 material mesh halved to tol)")
-    else:
-        R.method = "time-stepper, paper (forward Euler, P1 material mesh, implicit diffusion)"
-    R.assumptions = ("1-D, initial u = 0, rho = rho0; regime read from the run up to t_end (see relaxation window)")
     return R
 
 
@@ -801,14 +793,14 @@ def track(params=None, *, vary, modes=None, basis=None, family="cosine", xtol=No
     Returns
     -------
     dict
-        parameter, values (array), eigenvalues (complex array nsteps x K), overlap (nsteps x K),
-        events (list of dicts: type "merge"/"crossing", param, bracket, mode (1-based), mu, to_complex).
+        parameter, values (array), eigenvalues (complex array nsteps x K'), overlap (nsteps x K'),
+        where K' >= K: the K modes asked for plus the columns the library's events added, events (list of dicts: type "merge"/"crossing", param, bracket, mode (1-based), mu, to_complex).
 
     Example
     -------
     >>> r = gp.track(zeta=2, vary={"kappa": (1, 0.05, 12, "log")}, modes=4)
-    >>> r["eigenvalues"].shape
-    (12, 4)
+    >>> r["eigenvalues"].shape[0], r["eigenvalues"].shape[1] >= 4
+    (12, True)
     """
     if not isinstance(vary, dict) or len(vary) != 1:
         raise InputError("track: vary must be one {name: (FROM, TO, COUNT[, 'log'])}", "invalid-input")

@@ -78,19 +78,27 @@ typedef enum gp_spectrum_solver { GP_SOLVER_AUTO, GP_SOLVER_DENSE, GP_SOLVER_ARP
   gp_spectrum_solver;
 #define GP_SPECTRUM_MODES_MAX ...
 #define GP_SPECTRUM_NBASIS_MAX ...
-typedef struct gp_spectrum_eig { double re, im; double residual; double drift; int resolved; int mode; ...; }
-  gp_spectrum_eig;
+typedef struct gp_spectrum_eig { double re, im; double residual; double drift; int resolved; int mode; double err;
+  ...; } gp_spectrum_eig;
 typedef struct gp_spectrum_opts { int nmodes; int nbasis; gp_spectrum_solver solver; gp_spectrum_basis basis;
-  int check; double drift_tol; ...; } gp_spectrum_opts;
+  int check; double drift_tol; double tol; int eigenfunctions; int fixed_basis; int fixed_family; ...; }
+  gp_spectrum_opts;
+typedef enum gp_spectrum_method { GP_METHOD_NONE, GP_METHOD_CLOSED_FORM, GP_METHOD_DISPERSION, GP_METHOD_GALERKIN,
+  ... } gp_spectrum_method;
+const char *gp_spectrum_method_name(gp_spectrum_method m);
+#define GP_SPECTRUM_EF_POINTS ...
+typedef struct gp_spectrum_arpack_stat { int nconv; int iters; ...; } gp_spectrum_arpack_stat;
 typedef struct gp_spectrum_result { int n; gp_spectrum_eig eig[...]; int neutral_modes; int stable; int oscillatory;
   int unresolved; gp_spectrum_solver solver; int dim; int roots_counted; int checked; double sigma; int nev;
-  double seconds; ...; } gp_spectrum_result;
+  double seconds; gp_spectrum_method method; gp_spectrum_basis family; int nbasis; double tol; char tried[...];
+  gp_spectrum_arpack_stat arpack; double *ef_u_re, *ef_u_im, *ef_r_re, *ef_r_im; ...; } gp_spectrum_result;
 const char *gp_spectrum_solver_name(gp_spectrum_solver s);
 int gp_spectrum_solver_parse(const char *word);
 const char *gp_spectrum_basis_name(gp_spectrum_basis b);
 int gp_spectrum_basis_parse(const char *word);
 void gp_spectrum_opts_defaults(gp_spectrum_opts *o);
 int gp_spectrum_compute(const gp_model *m, const gp_spectrum_opts *o, gp_spectrum_result *r);
+void gp_spectrum_result_free(gp_spectrum_result *r);
 
 typedef enum gp_scaling_solver { GP_SCALING_DENSE, GP_SCALING_DENSE_DIRECT, GP_SCALING_ARPACK, GP_SCALING_EXACT,
   GP_SCALING_NSOLVERS, ... } gp_scaling_solver;
@@ -144,6 +152,8 @@ typedef struct gp_stepper_summary { gp_outcome regime; double L_final, dLdt_fina
   double relaxation_window[2]; int relaxation_linear; double growth_rate; double growth_exponent;
   double oscillation_period; int oscillation_decays; int crossings; ...; } gp_stepper_summary;
 int gp_stepper_analyse(const gp_stepper_traj *tr, gp_stepper_summary *sum);
+typedef struct gp_stepper_expect { ...; } gp_stepper_expect;
+int gp_stepper_classify(const gp_stepper_traj *tr, const gp_stepper_expect *ex, gp_stepper_summary *sum);
 extern "Python" int gpy_snapshot(gp_stepper *s, double t, void *user_data);
 
 /* gp_scene.h */
@@ -162,6 +172,9 @@ typedef struct gp_answer { char question[...]; double value; double err; char te
 typedef struct gp_answer_opts { int scheme; double t_end; int quick; ...; } gp_answer_opts;
 void gp_answer_opts_init(gp_answer_opts *o);
 int gp_scene_answer(const gp_scene *sc, const gp_answer_opts *o, gp_answer *out, int *n);
+int gp_trajectory_expect(const gp_model *m, gp_stepper_expect *ex);
+int gp_simulate_result(gp_result *r, const gp_model *m, const gp_stepper_opts *o, const gp_stepper_traj *tr,
+                       const gp_stepper_summary *sum, const gp_stepper_expect *ex, const char *scene_name);
 """
 
 SOURCE = r"""

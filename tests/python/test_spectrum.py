@@ -50,6 +50,15 @@ def test_least_stable_first(gp):
     assert not r.stable and r.oscillatory
 
 
-def test_eigenfunctions_not_yet(gp):
-    with pytest.raises(NotImplementedError):
-        gp.spectrum(sigma_b=0.5, eigenfunctions=True)
+@pytest.mark.parametrize("args,opts", [("sigma_b=0.5", {"modes": 3}), ("zeta=2 kappa=0.1", {"modes": 3})])
+def test_eigenfunctions_equal_cli_json(gp, args, opts):
+    # --eigenfunctions: the arrays on the result and in as_dict() equal the CLI's to the last digit.
+    args = args.split()
+    want = cli_json("spectrum", *args, *cli_args(opts), "--eigenfunctions")
+    r = gp.spectrum(**kwargs_of(args), **opts, eigenfunctions=True)
+    assert as_cli_json(drop_seconds(r.as_dict())) == drop_seconds(want)
+    f = r.eigenfunctions
+    assert f["du"].shape == (3, 101) and f["drho"].shape == (3, 101) and f["X_over_L0"].shape == (101,)
+    # the stated normalisation, an exact relation of the output: max |du| = 1 (to rounding, 1e-12)
+    assert np.allclose(np.abs(f["du"]).max(axis=1), 1.0, rtol=0, atol=1e-12)
+    assert gp.spectrum(sigma_b=0.5).eigenfunctions is None
