@@ -8,7 +8,7 @@ validation as keyword arguments (the library validates them, exactly as the CLI'
     simulate(scene, **params)     the time-stepper: t, L, dLdt arrays, summary, fields (`growphase simulate`)
     scaling, track, run, sweep    as the commands of the same names
     scene(name, **overrides)      a scene by name or path
-    validate(t, L, scene=...)     not yet: its logic lives in the CLI
+    validate(t, L, scene)         claims about another solver's trajectory (`growphase validate`)
 
 Errors: InputError (a ValueError) for bad input, NumericalError (a RuntimeError) for a numerical
 failure, both carrying the library's message.  Nothing exits or aborts the interpreter.

@@ -1010,24 +1010,112 @@ def sweep(scene, *, vary, quantity, jobs=1, table="auto", params=None, **kw):
     return pd.DataFrame(t)
 
 
-def validate(t, L, scene, *, L_l=None, L_r=None):
+class ValidationResult:
+    """The claims of `validate`, each a dict (claim, expected, observed, relative_difference, tolerance,
+    comparison_error, verdict, verdict_code, how), `valid` (no claim fails), `verdict` (HOLDS, FAILS or
+    CANNOT_TELL), `rows`, `scene`, `trajectory`; ``.as_dict()`` is the CLI's ``validate --json`` object."""
+
+    def __init__(self, v, scene, trajectory):
+        words = {lib.GP_VERDICT_HOLDS: "holds", lib.GP_VERDICT_FAILS: "FAILS",
+                 lib.GP_VERDICT_CANNOT_TELL: "cannot tell"}
+
+        def num_or_null(x):
+            return x if math.isfinite(x) else None
+
+        self.scene = scene
+        self.trajectory = trajectory
+        self.rows = int(v.rows)
+        self.t_first, self.t_last = v.t_first, v.t_last
+        self.claims = []
+        for i in range(v.n):
+            c = v.check[i]
+            self.claims.append({"claim": s(c.name), "expected": num_or_null(c.expected),
+                                "observed": num_or_null(c.observed), "relative_difference": num_or_null(c.difference),
+                                "tolerance": c.tolerance, "comparison_error": num_or_null(c.error),
+                                "verdict": words.get(c.verdict, "info"),
+                                "verdict_code": s(lib.gp_verdict_name(c.verdict)), "how": s(c.reason)})
+        self.valid = v.fails == 0
+        self.fails, self.untold = v.fails, v.untold
+        self.verdict = s(lib.gp_verdict_name(v.verdict))
+
+    def as_dict(self):
+        """The object ``growphase validate SCENE --trajectory FILE --json`` prints."""
+        claims = [{k: (_core._num(x) if isinstance(x, float) else x) for k, x in c.items()} for c in self.claims]
+        return _envelope("validate", {"scene": self.scene, "trajectory": self.trajectory, "rows": self.rows,
+                                      "claims": claims, "valid": self.valid, "verdict": self.verdict})
+
+    def __repr__(self):
+        return "ValidationResult(verdict=%r, valid=%r, claims=%d)" % (self.verdict, self.valid, len(self.claims))
+
+
+def validate(t, L, scene, *, L_l=None, L_r=None, dLdt=None, trajectory=None):
     """Check another solver's trajectory against a scene, claim by claim (``growphase validate``).
 
-    Not available from Python yet: the claims (trajectory against the accurate time-stepper, steady size,
-    approach rate, growth rate, fractions, with their tolerances) are computed only in the CLI today
-    (src/cli/cmd_validate.c), and the package does not duplicate them; the lead is moving that logic into
-    the library, after which this function calls it.  Until then write the arrays as CSV (columns t, L,
-    and L_l, L_r for two parts) and run ``growphase validate SCENE --trajectory FILE.csv --json``.
+    The claims (trajectory against growphase's accurate time-stepper, steady size, approach rate, growth
+    rate, fractions, each with its tolerance and verdict) are the library's (gp_validate_trajectory), the
+    same as the CLI's.
 
     Parameters
     ----------
     t, L : array_like
-        Times and lengths; L_l, L_r the part lengths of a two-part scene.
+        Times (increasing, at least 3) and lengths (> 0); L_l, L_r the part lengths of a two-part scene;
+        dLdt optional (default: finite differences, second order inside, as the CLI does).
     scene : str, path or Scene
+    trajectory : str, optional
+        The name reported as "trajectory" in as_dict() (the CLI reports the CSV path).
 
-    Raises
-    ------
-    NotImplementedError
+    Returns
+    -------
+    ValidationResult (its `valid` is False when a claim fails; the CLI then exits 1)
+
+    Example
+    -------
+    >>> s = gp.simulate("imposed-determinate", t_end=20)
+    >>> v = gp.validate(s.t, s.L, "imposed-determinate")
+    >>> v.valid
+    True
     """
-    raise NotImplementedError("validate: the claims live only in the CLI (src/cli/cmd_validate.c) in this version; "
-                              "use `growphase validate SCENE --trajectory FILE.csv`")
+    sc = _core.as_scene(scene)
+    cols = {"t": t, "L": L, "dLdt": dLdt, "L_l": L_l, "L_r": L_r}
+    arr = {}
+    for k, x in cols.items():
+        if x is None:
+            continue
+        try:
+            a = np.asarray(x, dtype=np.float64).ravel()
+        except (TypeError, ValueError):
+            raise InputError("validate: %s must be an array of numbers" % k, "invalid-input") from None
+        if not np.all(np.isfinite(a)):
+            raise InputError("validate: %s must hold finite numbers" % k, "invalid-input")
+        arr[k] = a
+    n = arr["t"].size
+    for k, a in arr.items():
+        if a.size != n:
+            raise InputError("validate: %s has %d values, t has %d" % (k, a.size, n), "invalid-input")
+    if n < 3:
+        raise InputError("validate: a trajectory needs at least 3 rows (has %d)" % n, "invalid-input")
+    if not np.all(np.diff(arr["t"]) > 0):
+        raise InputError("validate: times must increase", "invalid-input")
+    if not np.all(arr["L"] > 0):
+        raise InputError("validate: L must be > 0", "invalid-input")
+    if (L_l is None) != (L_r is None):
+        raise InputError("validate: give both L_l and L_r, or neither", "invalid-input")
+    if "dLdt" not in arr:  # as the CLI: second-order differences inside, first order at the ends
+        tt, LL = arr["t"], arr["L"]
+        i = np.arange(n)
+        a, b = np.maximum(i - 1, 0), np.minimum(i + 1, n - 1)
+        arr["dLdt"] = (LL[b] - LL[a]) / (tt[b] - tt[a])
+    nan = np.full(n, np.nan)
+    keep = {k: ffi.new("double[]", arr.get(k, nan).tolist()) for k in ("t", "L", "dLdt", "L_l", "L_r")}
+    keep["L_err"] = ffi.new("double[]", nan.tolist())
+    tr = ffi.new("gp_stepper_traj *")
+    lib.gp_stepper_traj_init(tr)
+    tr.n = n
+    tr.t, tr.L, tr.dLdt, tr.L_l, tr.L_r, tr.L_err = (keep[k] for k in ("t", "L", "dLdt", "L_l", "L_r", "L_err"))
+    v = ffi.new("gp_validation *")
+    st = lib.gp_validate_trajectory(sc._c, tr, v)
+    if st == lib.GP_EINVAL and L_l is None:
+        lib.gp_clear_error()
+        raise InputError("validate: scene %s is a two-part tissue: give L_l and L_r" % s(sc._c.name), "invalid-input")
+    check(st)
+    return ValidationResult(v, s(sc._c.name), trajectory)

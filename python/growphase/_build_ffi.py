@@ -173,6 +173,13 @@ typedef struct gp_answer_opts { int scheme; double t_end; int quick; ...; } gp_a
 void gp_answer_opts_init(gp_answer_opts *o);
 int gp_scene_answer(const gp_scene *sc, const gp_answer_opts *o, gp_answer *out, int *n);
 int gp_trajectory_expect(const gp_model *m, gp_stepper_expect *ex);
+typedef enum gp_verdict { GP_VERDICT_HOLDS, GP_VERDICT_FAILS, GP_VERDICT_CANNOT_TELL, GP_VERDICT_INFO, ... } gp_verdict;
+const char *gp_verdict_name(gp_verdict v);
+typedef struct gp_check { char name[...]; gp_verdict verdict; double expected, observed; double difference;
+  double tolerance; double error; char reason[...]; ...; } gp_check;
+typedef struct gp_validation { int n; gp_check check[...]; gp_verdict verdict; int fails, untold; size_t rows;
+  double t_first, t_last; double seconds; ...; } gp_validation;
+int gp_validate_trajectory(const gp_scene *sc, const gp_stepper_traj *obs, gp_validation *v);
 int gp_simulate_result(gp_result *r, const gp_model *m, const gp_stepper_opts *o, const gp_stepper_traj *tr,
                        const gp_stepper_summary *sum, const gp_stepper_expect *ex, const char *scene_name);
 """

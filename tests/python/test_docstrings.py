@@ -10,11 +10,10 @@ FUNCS = ["eval", "spectrum", "simulate", "scene", "scaling", "track", "run", "sw
 def test_docstring(gp, name):
     doc = getattr(gp, name).__doc__
     assert doc and ("Parameters" in doc or name == "quantities")
-    if name != "validate":
-        assert "Example" in doc and ">>>" in doc
+    assert "Example" in doc and ">>>" in doc
 
 
-@pytest.mark.parametrize("name", [f for f in FUNCS if f != "validate"])
+@pytest.mark.parametrize("name", FUNCS)
 def test_examples_run(gp, name):
     f = getattr(gp, name)
     t = doctest.DocTestFinder().find(f, name, globs={"gp": gp})[0]

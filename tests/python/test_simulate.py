@@ -2,6 +2,7 @@
 fields the --fields netCDF file, exactly (the CSV and the JSON print round-trip digits; the netCDF
 file holds the doubles): the same library run in-process and from the command line."""
 import csv
+import json
 import os
 
 import numpy as np
@@ -90,3 +91,30 @@ def test_scene_overrides(gp):
 def test_unstable_run_raises(gp):
     with pytest.raises(gp.NumericalError):
         gp.simulate(sigma_b=0.5, t_end=10, dt=10)
+
+
+def _read_csv(path):
+    with open(path) as f:
+        rows = [ln.strip() for ln in f if ln.strip() and not ln.startswith("#")]
+    head = rows[0].split(",")
+    data = np.array([[float(x) for x in r.split(",")] for r in rows[1:]])
+    return {h: data[:, i] for i, h in enumerate(head)}
+
+
+@pytest.mark.parametrize("scene,extra", [("imposed-determinate", ["--t-end", "20"]),
+                                         ("imposed-determinate", ["--t-end", "20", "sigma_b=0.6"]),
+                                         ("S1", ["--t-end", "30"])])
+def test_validate_equals_cli_json(gp, tmp_path, scene, extra):
+    # The same CSV (parsed by strtod in the CLI, float() here: both exact) judged by the CLI and the
+    # package: every claim equal to the last digit (the claims are one library function,
+    # gp_validate_trajectory); sigma_b=0.6 is a trajectory of another tissue, so a claim must fail.
+    path = str(tmp_path / "traj.csv")
+    cli("simulate", scene, *[a for a in extra if "=" in a], *[a for a in extra if "=" not in a], "--out", path)
+    rc, out, _ = cli("validate", scene, "--trajectory", path, "--json", check=False)
+    want = json.loads(out)
+    c = _read_csv(path)
+    v = gp.validate(c["t"], c["L"], scene, dLdt=c.get("dLdt"), L_l=c.get("L_l"), L_r=c.get("L_r"), trajectory=path)
+    assert as_cli_json(v.as_dict()) == want
+    assert (rc == 1) == (not v.valid)
+    if "sigma_b=0.6" in extra:
+        assert not v.valid
