@@ -15,6 +15,9 @@ static void list_quantities(void) {
   for (int i = 0; i < gp_quantity_count(); i++) {
     const gp_quantity *q = gp_quantity_at(i);
     printf("%-16s  %-60s  %s\n", q->name, q->inputs, q->outputs);
+    const char *dom = gp_closed_domain(q->name); /* outside it the quantity refuses (exit 2), naming what answers */
+    if (dom)
+      printf("%-16s  domain: %s\n", "", dom);
   }
   printf("\nparameters (name, default, allowed range, meaning):\n");
   for (int i = 0; i < GP_NPARAMS; i++) {
