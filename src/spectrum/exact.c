@@ -264,7 +264,9 @@ static double neu_det_real(double x, void *p) { return creal(neu_det(x, p)); }
  * logarithms.  Dh, in contrast, has poles (c1 c2 = 0) and zeros interlaced
  * densely along the real axis once lambda* L0 is long, and its winding is
  * unreliable there. */
-static int neu_form; /* 0: wind log D; 1: wind log Dh (then poles and extra zeros are corrected for) */
+/* 0: wind log D; 1: wind log Dh (then poles and extra zeros are corrected for).  Per thread: sweep --jobs,
+ * report and Python threads count roots at once. */
+static _Thread_local int neu_form;
 static double complex neu_logD(double complex mu, const neu_par *p, int *bad) {
   double complex lf;
   double T;
