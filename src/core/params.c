@@ -2,6 +2,7 @@
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -56,14 +57,18 @@ const char *gp_param_range_text(int id) {
   return "?";
 }
 
+static char gp_param_names_buf[1024];
+static pthread_once_t gp_param_names_once = PTHREAD_ONCE_INIT;
+static void gp_param_names_fill(void) { /* once: callers in several threads (sweep --jobs, Python) see it whole */
+  size_t off = 0;
+  for (int i = 0; i < GP_NPARAMS; i++)
+    off += (size_t)snprintf(gp_param_names_buf + off, sizeof gp_param_names_buf - off, "%s%s", i ? ", " : "",
+                            gp_param_table[i].name);
+}
+
 const char *gp_param_names(void) {
-  static char buf[1024];
-  if (buf[0] == '\0') {
-    size_t off = 0;
-    for (int i = 0; i < GP_NPARAMS; i++)
-      off += (size_t)snprintf(buf + off, sizeof buf - off, "%s%s", i ? ", " : "", gp_param_table[i].name);
-  }
-  return buf;
+  pthread_once(&gp_param_names_once, gp_param_names_fill);
+  return gp_param_names_buf;
 }
 
 const char *gp_rho_bc_name(int v) {

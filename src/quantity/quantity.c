@@ -5,6 +5,7 @@
  * (src/scene/), with the method options each takes.
  */
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -126,14 +127,18 @@ const gp_quantity *gp_quantity_lookup(const char *name) {
   return NULL;
 }
 
+static char gp_quantity_names_buf[512];
+static pthread_once_t gp_quantity_names_once = PTHREAD_ONCE_INIT;
+static void gp_quantity_names_fill(void) { /* once: callers in several threads (sweep --jobs, Python) see it whole */
+  size_t off = 0;
+  for (int i = 0; i < gp_quantity_count(); i++)
+    off += (size_t)snprintf(gp_quantity_names_buf + off, sizeof gp_quantity_names_buf - off, "%s%s", i ? ", " : "",
+                            gp_quantities[i].name);
+}
+
 const char *gp_quantity_names(void) {
-  static char buf[512];
-  if (buf[0] == '\0') {
-    size_t off = 0;
-    for (int i = 0; i < gp_quantity_count(); i++)
-      off += (size_t)snprintf(buf + off, sizeof buf - off, "%s%s", i ? ", " : "", gp_quantities[i].name);
-  }
-  return buf;
+  pthread_once(&gp_quantity_names_once, gp_quantity_names_fill);
+  return gp_quantity_names_buf;
 }
 
 /* The option of each GP_QOPT_* bit, as the CLI spells it. */
