@@ -412,6 +412,9 @@ typedef struct gp_track_event {
   int mode_index; /* n of the eigenvalue's eigenfunction (0 if not determined) */
   double freq;    /* |im| there */
   int counted;    /* 1: found by the whole-spectrum count; 0: by a tracked mode */
+  int located;    /* 1: the event is where its eigenvalue says (crossing: |re| <= 1e-8 max(1, |mu|); merge:
+                   * |im| <= 1e-4 max(1, |mu|)); 0: the count changed because an eigenvalue entered or left
+                   * the resolved set at this basis, not because it crossed: no change of stability is claimed */
 } gp_track_event;
 typedef struct gp_track_opts {
   int nmodes;              /* K (default 6) */

@@ -20,6 +20,11 @@
 #define TRACK_MAX_POINTS 100000
 
 static const char *event_text(const gp_track_event *e) {
+  if (!e->located)
+    return e->type == GP_TRACK_MERGE ? "not located: a pair count changed with no pair at the real axis (an "
+                                       "eigenvalue's resolution changed at this basis; raise --basis)"
+                                     : "not located: the unstable count changed with no eigenvalue at re = 0 (an "
+                                       "eigenvalue's resolution changed at this basis; raise --basis)";
   if (e->type == GP_TRACK_MERGE)
     return e->to_complex ? "merge: real pair -> complex pair" : "split: complex pair -> real pair";
   return e->to_complex ? "crossing: re goes - -> + (loss of stability)" : "crossing: re goes + -> - (stabilised)";
@@ -151,6 +156,7 @@ int cmd_track(int argc, char **argv) {
         cJSON_AddNullToObject(x, "mode_index");
       cJSON_AddNumberToObject(x, "frequency", e->freq);
       cJSON_AddStringToObject(x, "found_by", e->counted ? "whole-spectrum count" : "tracked mode");
+      cJSON_AddBoolToObject(x, "located", e->located);
       cJSON_AddItemToArray(evs, x);
     }
     int jst = cli_json_write(stdout, root, "track");

@@ -325,6 +325,11 @@ static int count_events(const gp_params *p, int id, const gp_track_opts *o, eigs
                           .mode_index = k >= 0 ? w->n[k] : 0,
                           .freq = k >= 0 ? fabs(w->im[k]) : NAN,
                           .counted = 1};
+      /* A count can also change because an eigenvalue's resolution changes across the bracket; then
+       * the culprit is not at the axis and the event is no change of stability (seen near c -> 1 with
+       * cosine N = 48: "crossings" with re = 3e-3). */
+      double mag = k >= 0 ? fmax(1.0, hypot(w->re[k], w->im[k])) : 1.0;
+      e.located = k >= 0 && (type == GP_TRACK_CROSSING ? fabs(w->re[k]) <= 1e-8 * mag : fabs(w->im[k]) <= 1e-4 * mag);
       if (*nev < 64)
         ev[(*nev)++] = e;
     }
@@ -497,6 +502,8 @@ int gp_spectrum_track(const gp_params *p, int id, const double *values, int n, c
         if ((st = locate(&c, sv, &ev)))
           break;
         ev.freq = fabs(ev.im);
+        double mag = fmax(1.0, hypot(ev.re, ev.im));
+        ev.located = type == GP_TRACK_CROSSING ? fabs(ev.re) <= 1e-8 * mag : fabs(ev.im) <= 1e-4 * mag;
         add_event(r, &ev, o->xtol);
       }
   }

@@ -34,3 +34,6 @@ endforeach()
 add_executable(test_faults test_faults.c)
 target_link_libraries(test_faults PRIVATE growphase_static)
 add_test(NAME spectrum.faults COMMAND test_faults)
+# Reported losses of stability are where their eigenvalue crosses; count changes from resolution are flagged.
+add_test(NAME spectrum.track_located COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_track_located.py
+  $<TARGET_FILE:growphase_cli>)
