@@ -138,7 +138,8 @@ typedef struct gp_answer {
 typedef struct gp_answer_opts {
   int scheme;
   double t_end;
-  int quick; /* 1: shorter runs (tests) */
+  int quick;                         /* 1: shorter runs (tests) */
+  struct gp_progress_hook *progress; /* the time-stepper runs report through it (gp_progress.h); NULL: none */
 } gp_answer_opts;
 void gp_answer_opts_init(gp_answer_opts *o);
 
@@ -260,6 +261,10 @@ typedef struct gp_validation {
  * GP_EINVAL if sc has two parts and obs lacks L_l, L_r (NAN); the statuses of
  * growphase's own run otherwise. */
 int gp_validate_trajectory(const gp_scene *sc, const gp_stepper_traj *obs, gp_validation *v);
+/* The same, growphase's own run reporting through `progress` (gp_progress.h; NULL: none); a cancelled
+ * run returns GP_EINTR. */
+int gp_validate_trajectory_progress(const gp_scene *sc, const gp_stepper_traj *obs, struct gp_progress_hook *progress,
+                                    gp_validation *v);
 
 #ifdef __cplusplus
 }

@@ -25,6 +25,7 @@
 #include <stddef.h>
 
 #include "growphase/gp_model.h"
+#include "growphase/gp_progress.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -59,16 +60,18 @@ int gp_stepper_ark_tableau(const double **ae, const double **ai, const double **
  * diffusion - are in the private src/stepper/stepper_test.h). */
 typedef struct gp_stepper_opts {
   gp_scheme scheme;
-  double dt;                   /* paper: time step; default (NAN) 1e-2 tau (smallest tau of the parts) */
-  double dx;                   /* largest current element length; default (NAN) 5e-2 ell (paper) or from tol */
-  double tol;                  /* accurate: target absolute error in L(t); default (NAN) 1e-6 L0 */
-  double t_end;                /* end time (> 0) */
-  double every;                /* output interval; default (NAN) t_end/1000 */
-  double lambda_init;          /* initial uniform stretch; 1 (u = 0) is the paper's initial state */
-  int force;                   /* run even beyond the forward-Euler stability limit */
-  gp_integrator integrator;    /* accurate: time integrator (default AUTO) */
-  volatile sig_atomic_t *stop; /* if given and nonzero at an output time, gp_stepper_run stops there
+  double dt;                         /* paper: time step; default (NAN) 1e-2 tau (smallest tau of the parts) */
+  double dx;                         /* largest current element length; default (NAN) 5e-2 ell (paper) or from tol */
+  double tol;                        /* accurate: target absolute error in L(t); default (NAN) 1e-6 L0 */
+  double t_end;                      /* end time (> 0) */
+  double every;                      /* output interval; default (NAN) t_end/1000 */
+  double lambda_init;                /* initial uniform stretch; 1 (u = 0) is the paper's initial state */
+  int force;                         /* run even beyond the forward-Euler stability limit */
+  gp_integrator integrator;          /* accurate: time integrator (default AUTO) */
+  volatile sig_atomic_t *stop;       /* if given and nonzero at an output time, gp_stepper_run stops there
                                   with GP_EINTR, keeping the rows so far (for signal handlers) */
+  struct gp_progress_hook *progress; /* if given, called at every output time with the pass's mesh level and t
+                                        (gp_progress.h); a nonzero return stops the run there with GP_EINTR */
 } gp_stepper_opts;
 
 /* Defaults: paper scheme, everything else NAN/0 except lambda_init = 1. */

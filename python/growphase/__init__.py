@@ -33,3 +33,10 @@ del _c
 __all__ = ["ARPACK_LOCK", "GrowphaseError", "InputError", "NumericalError", "Scene", "scene", "version", "Result",
            "SimulateResult", "SpectrumResult", "eval", "quantities", "run", "scaling", "simulate", "spectrum", "sweep",
            "track", "validate"]
+
+# progress= callbacks (simulate, run, sweep, validate): what they receive, and the cancellation
+from ._core import Cancelled  # noqa: E402
+from ._progress import Progress  # noqa: E402
+
+Cancelled.__module__ = Progress.__module__ = "growphase"
+__all__ += ["Cancelled", "Progress"]

@@ -6,6 +6,7 @@ import numpy as np
 
 from . import _core
 from ._core import ARPACK_LOCK, InputError, NumericalError, check, ffi, inputs_dict, lib, s
+from ._progress import Hook as _Hook
 
 __all__ = ["eval", "quantities", "spectrum", "simulate", "scaling", "track", "run", "sweep", "validate",
            "Result", "SpectrumResult", "SimulateResult"]
@@ -524,8 +525,12 @@ def _arr(ptr, n):
     return np.frombuffer(ffi.buffer(ptr, n * 8), dtype=np.float64).copy()
 
 
+def _iarr(ptr, n):
+    return np.frombuffer(ffi.buffer(ptr, n * ffi.sizeof("int")), dtype=np.intc).astype(int)
+
+
 def simulate(scene=None, params=None, *, t_end=None, scheme="paper", dt=None, dx=None, tol=None, every=None,
-             integrator="auto", force=False, fields=False, **kw):
+             integrator="auto", force=False, fields=False, progress=None, **kw):
     """Integrate the full nonlinear model in time (``growphase simulate``).
 
     Parameters
@@ -553,6 +558,10 @@ def simulate(scene=None, params=None, *, t_end=None, scheme="paper", dt=None, dx
         (``--fields FILE.nc``): `.fields` is an xarray.Dataset (dims time, X).  As in the CLI, asking for
         fields makes the accurate scheme end a step at every output time instead of interpolating, so
         its numbers differ slightly from a run without fields.
+    progress : callable, optional
+        Called with a `growphase.Progress` (stage, level, t, t_end, fraction, dx, nodes) at every output
+        time of every mesh level, on the calling thread; returning True cancels (`growphase.Cancelled`), and
+        an exception it raises stops the run and is raised again.
 
     Returns
     -------
@@ -612,12 +621,16 @@ def simulate(scene=None, params=None, *, t_end=None, scheme="paper", dt=None, dx
     tr = ffi.new("gp_stepper_traj *")
     lib.gp_stepper_traj_init(tr)
     snaps = _Snapshots() if fields else None
+    hook = _Hook(progress, "simulate")
+    o.progress = hook.c
     try:
         if fields:
             h = ffi.new_handle(snaps)
             st = lib.gp_stepper_run(m, o, tr, lib.gpy_snapshot, h)
         else:
             st = lib.gp_stepper_run(m, o, tr, ffi.NULL, ffi.NULL)
+        o.progress = ffi.NULL
+        hook.raise_pending()
         if snaps is not None and snaps.error is not None:
             lib.gp_clear_error()
             raise snaps.error
@@ -795,7 +808,15 @@ def track(params=None, *, vary, modes=None, basis=None, family="cosine", xtol=No
     -------
     dict
         parameter, values (array), eigenvalues (complex array nsteps x K'), overlap (nsteps x K'),
-        where K' >= K: the K modes asked for plus the columns the library's events added, events (list of dicts: type "merge"/"crossing", param, bracket, mode (1-based), mu, to_complex).
+        where K' >= K: the K modes asked for plus the columns the library's events added;
+        mode_index (int array nsteps x K': the mode index n of each tracked eigenvalue's eigenfunction, 0
+        where not determined; the CLI's JSON has null there); over the whole resolved spectrum at each step
+        unstable (int array: eigenvalues with re > 0), complex_pairs (int array) and stable (bool array,
+        unstable == 0); events (list of dicts: type "merge"/"crossing", the parameter's name: its located
+        value, bracket, mode (1-based column), mu, to_complex, mode_index (None if not determined),
+        frequency (|im| there), found_by ("whole-spectrum count" or "tracked mode"), located (False: the
+        count changed because an eigenvalue's resolution changed at this basis, not a change of stability;
+        raise basis)) - the members of ``growphase track --json``.
 
     Example
     -------
@@ -842,9 +863,14 @@ def track(params=None, *, vary, modes=None, basis=None, family="cosine", xtol=No
             e = r.ev[q]
             ev.append({"type": "merge" if e.type == lib.GP_TRACK_MERGE else "crossing", name: e.param,
                        "bracket": e.bracket, "mode": e.mode + 1, "mu": complex(e.re, e.im),
-                       "to_complex": bool(e.to_complex)})
+                       "to_complex": bool(e.to_complex), "mode_index": e.mode_index if e.mode_index > 0 else None,
+                       "frequency": e.freq, "found_by": "whole-spectrum count" if e.counted else "tracked mode",
+                       "located": bool(e.located)})
+        unstable = _iarr(r.unstable, ns)
         return {"parameter": name, "values": _arr(r.param, ns), "eigenvalues": re + 1j * im,
-                "overlap": _arr(r.overlap, ns * K).reshape(ns, K), "events": ev}
+                "overlap": _arr(r.overlap, ns * K).reshape(ns, K),
+                "mode_index": _iarr(r.mode_index, ns * K).reshape(ns, K), "unstable": unstable,
+                "complex_pairs": _iarr(r.pairs, ns), "stable": unstable == 0, "events": ev}
     finally:
         lib.gp_track_result_free(r)
 
@@ -852,7 +878,7 @@ def track(params=None, *, vary, modes=None, basis=None, family="cosine", xtol=No
 # ---- run, sweep, validate -----------------------------------------------------------
 
 
-def run(scene, params=None, *, scheme="paper", t_end=None, quick=False, **kw):
+def run(scene, params=None, *, scheme="paper", t_end=None, quick=False, progress=None, **kw):
     """Answer every question of a scene with the least model that can (``growphase run SCENE``).
 
     Parameters
@@ -864,6 +890,9 @@ def run(scene, params=None, *, scheme="paper", t_end=None, quick=False, **kw):
         Overrides the scene's time horizon.
     quick : bool
         Shorter runs (``--quick``).
+    progress : callable, optional
+        Called with a `growphase.Progress` at every output time of the time-stepper runs (as in
+        `simulate`); returning True cancels (`growphase.Cancelled`), an exception it raises is raised again.
     **kw / params
         Parameter overrides.
 
@@ -893,8 +922,12 @@ def run(scene, params=None, *, scheme="paper", t_end=None, quick=False, **kw):
         sc._c.questions = 1 << 5  # GP_Q_TRAJECTORY, as the CLI does
     ans = ffi.new("gp_answer[]", lib.GP_SCENE_MAX_ANSWERS)
     n = ffi.new("int *")
+    hook = _Hook(progress, "run")
+    o.progress = hook.c
     with ARPACK_LOCK:
-        check(lib.gp_scene_answer(sc._c, o, ans, n))
+        st = lib.gp_scene_answer(sc._c, o, ans, n)
+    hook.raise_pending()  # a cancelled run leaves its answer "interrupted": the whole call is cancelled
+    check(st)
     out = []
     for i in range(n[0]):
         a = ans[i]
@@ -921,7 +954,7 @@ def _axis_values(frm, to, n, log):
     return out
 
 
-def sweep(scene, *, vary, quantity, jobs=1, table="auto", params=None, **kw):
+def sweep(scene, *, vary, quantity, jobs=1, table="auto", params=None, progress=None, **kw):
     """Evaluate an `eval` quantity over a grid of one or two parameters (``growphase sweep``).
 
     Parameters
@@ -936,6 +969,10 @@ def sweep(scene, *, vary, quantity, jobs=1, table="auto", params=None, **kw):
         Threads (concurrent.futures; default 1).  Quantities flagged serial (ARPACK) hold the lock.
     table : str
         "auto" (a pandas DataFrame when pandas is installed, else a dict), "dict" or "pandas".
+    progress : callable, optional
+        Called with a `growphase.Progress` (stage "sweep", done, total, fraction) after each point, in grid
+        order, on the calling thread; returning True cancels (`growphase.Cancelled`; the points not started
+        are not run), an exception it raises is raised again.
     **kw / params
         Parameter overrides.
 
@@ -979,13 +1016,29 @@ def sweep(scene, *, vary, quantity, jobs=1, table="auto", params=None, **kw):
         except (InputError, NumericalError) as e:
             return None, "%s: %s" % (e.status, e)
 
+    hook = _Hook(progress, "sweep")
+    total = len(points)
+
+    def tick(k):
+        hook.report(stage="sweep", done=k, total=total, fraction=k / total)
+
     if jobs == 1:
-        res = [point(v) for v in points]
+        res = []
+        for v in points:
+            res.append(point(v))
+            tick(len(res))
     else:
         from concurrent.futures import ThreadPoolExecutor
 
-        with ThreadPoolExecutor(jobs) as ex:
-            res = list(ex.map(point, points))
+        ex = ThreadPoolExecutor(jobs)
+        try:
+            futs = [ex.submit(point, v) for v in points]
+            res = []
+            for f in futs:
+                res.append(f.result())
+                tick(len(res))
+        finally:  # on a cancellation or an exception of the callback: the points not started are dropped
+            ex.shutdown(wait=True, cancel_futures=True)
     cols = []
     for r, _ in res:
         if r is not None:
@@ -1049,7 +1102,7 @@ class ValidationResult:
         return "ValidationResult(verdict=%r, valid=%r, claims=%d)" % (self.verdict, self.valid, len(self.claims))
 
 
-def validate(t, L, scene, *, L_l=None, L_r=None, dLdt=None, trajectory=None):
+def validate(t, L, scene, *, L_l=None, L_r=None, dLdt=None, trajectory=None, progress=None):
     """Check another solver's trajectory against a scene, claim by claim (``growphase validate``).
 
     The claims (trajectory against growphase's accurate time-stepper, steady size, approach rate, growth
@@ -1064,6 +1117,9 @@ def validate(t, L, scene, *, L_l=None, L_r=None, dLdt=None, trajectory=None):
     scene : str, path or Scene
     trajectory : str, optional
         The name reported as "trajectory" in as_dict() (the CLI reports the CSV path).
+    progress : callable, optional
+        Called with a `growphase.Progress` at every output time of growphase's own run (the accurate scheme,
+        level by level); returning True cancels (`growphase.Cancelled`), an exception it raises is raised again.
 
     Returns
     -------
@@ -1114,7 +1170,9 @@ def validate(t, L, scene, *, L_l=None, L_r=None, dLdt=None, trajectory=None):
     tr.n = n
     tr.t, tr.L, tr.dLdt, tr.L_l, tr.L_r, tr.L_err = (keep[k] for k in ("t", "L", "dLdt", "L_l", "L_r", "L_err"))
     v = ffi.new("gp_validation *")
-    st = lib.gp_validate_trajectory(sc._c, tr, v)
+    hook = _Hook(progress, "validate")
+    st = lib.gp_validate_trajectory_progress(sc._c, tr, hook.c, v)
+    hook.raise_pending()
     if st == lib.GP_EINVAL and L_l is None:
         lib.gp_clear_error()
         raise InputError("validate: scene %s is a two-part tissue: give L_l and L_r" % s(sc._c.name), "invalid-input")

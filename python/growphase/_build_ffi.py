@@ -115,14 +115,22 @@ int gp_spectrum_scaling(const gp_model *m, const double *eps, int n, const gp_sc
 
 typedef enum gp_track_event_type { GP_TRACK_MERGE, GP_TRACK_CROSSING, ... } gp_track_event_type;
 typedef struct gp_track_event { gp_track_event_type type; double param; double bracket; double re, im; int mode;
-  int to_complex; ...; } gp_track_event;
+  int to_complex; int mode_index; double freq; int counted; int located; ...; } gp_track_event;
 typedef struct gp_track_opts { int nmodes; int nbasis; gp_spectrum_basis basis; double xtol; ...; } gp_track_opts;
 void gp_track_opts_defaults(gp_track_opts *o);
 typedef struct gp_track_result { int nsteps, K; double *param; double *re, *im; double *overlap; int nevents;
-  gp_track_event ev[...]; ...; } gp_track_result;
+  gp_track_event ev[...]; int *mode_index; int *unstable; int *pairs; ...; } gp_track_result;
 int gp_spectrum_track(const gp_params *p, int id, const double *values, int n, const gp_track_opts *o,
                       gp_track_result *r);
 void gp_track_result_free(gp_track_result *r);
+
+/* gp_progress.h */
+typedef struct gp_progress { const char *stage; const char *item; double fraction; double t, t_end; int level;
+  double dx; int nodes; long done, total; ...; } gp_progress;
+typedef int (*gp_progress_fn)(const gp_progress *p, void *user);
+typedef struct gp_progress_hook { gp_progress_fn fn; void *user; int cancelled; ...; } gp_progress_hook;
+void gp_progress_hook_init(gp_progress_hook *h, gp_progress_fn fn, void *user);
+extern "Python" int gpy_progress(const gp_progress *p, void *user);
 
 /* gp_stepper.h */
 typedef enum gp_scheme { GP_SCHEME_PAPER, GP_SCHEME_ACCURATE, ... } gp_scheme;
@@ -130,7 +138,7 @@ typedef enum gp_integrator { GP_INTEGRATOR_AUTO, GP_INTEGRATOR_RK8PD, GP_INTEGRA
 const char *gp_integrator_name(gp_integrator i);
 int gp_integrator_parse(const char *name);
 typedef struct gp_stepper_opts { gp_scheme scheme; double dt; double dx; double tol; double t_end; double every;
-  int force; gp_integrator integrator; ...; } gp_stepper_opts;
+  int force; gp_integrator integrator; gp_progress_hook *progress; ...; } gp_stepper_opts;
 void gp_stepper_opts_init(gp_stepper_opts *o);
 typedef struct gp_stepper gp_stepper;
 typedef struct gp_stepper_state { double t, L, dLdt, L_l, L_r; int nodes; ...; } gp_stepper_state;
@@ -169,7 +177,7 @@ int gp_ref_scene_to_scene(const gp_ref_scene *s, gp_scene *sc);
 typedef struct gp_answer { char question[...]; double value; double err; char text[...]; char method[...];
   char reason[...]; double closed; char note[...]; double seconds; int status; ...; } gp_answer;
 #define GP_SCENE_MAX_ANSWERS ...
-typedef struct gp_answer_opts { int scheme; double t_end; int quick; ...; } gp_answer_opts;
+typedef struct gp_answer_opts { int scheme; double t_end; int quick; gp_progress_hook *progress; ...; } gp_answer_opts;
 void gp_answer_opts_init(gp_answer_opts *o);
 int gp_scene_answer(const gp_scene *sc, const gp_answer_opts *o, gp_answer *out, int *n);
 int gp_trajectory_expect(const gp_model *m, gp_stepper_expect *ex);
@@ -180,6 +188,8 @@ typedef struct gp_check { char name[...]; gp_verdict verdict; double expected, o
 typedef struct gp_validation { int n; gp_check check[...]; gp_verdict verdict; int fails, untold; size_t rows;
   double t_first, t_last; double seconds; ...; } gp_validation;
 int gp_validate_trajectory(const gp_scene *sc, const gp_stepper_traj *obs, gp_validation *v);
+int gp_validate_trajectory_progress(const gp_scene *sc, const gp_stepper_traj *obs, gp_progress_hook *progress,
+                                    gp_validation *v);
 int gp_simulate_result(gp_result *r, const gp_model *m, const gp_stepper_opts *o, const gp_stepper_traj *tr,
                        const gp_stepper_summary *sum, const gp_stepper_expect *ex, const char *scene_name);
 """
@@ -196,6 +206,7 @@ SOURCE = r"""
 #endif
 #endif
 #include "growphase/gp_spectrum.h"
+#include "growphase/gp_progress.h"
 #include "growphase/gp_stepper.h"
 #include "growphase/gp_scene.h"
 /* Call a quantity's evaluator (a function pointer in the table). */

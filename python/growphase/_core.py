@@ -6,7 +6,7 @@ import threading
 from . import _config
 from ._gp import ffi, lib
 
-__all__ = ["GrowphaseError", "InputError", "NumericalError", "Scene", "scene", "version"]
+__all__ = ["Cancelled", "GrowphaseError", "InputError", "NumericalError", "Scene", "scene", "version"]
 
 
 class GrowphaseError(Exception):
@@ -23,6 +23,11 @@ class InputError(GrowphaseError, ValueError):
 
 class NumericalError(GrowphaseError, RuntimeError):
     """A numerical method failed (LAPACK, ARPACK, no convergence, an unstable run...; the CLI's exit 3)."""
+
+
+class Cancelled(GrowphaseError):
+    """The ``progress=`` callable asked to stop (it returned True): the computation stopped there
+    (the library's GP_EINTR).  An exception raised by the callable is raised itself, not this."""
 
 
 _INPUT = (lib.GP_EINVAL, lib.GP_EDOM, lib.GP_EPARSE)

@@ -19,6 +19,7 @@
 #include "growphase/gp_spectrum.h"
 #include "growphase/gp_status.h"
 #include "opts.h"
+#include "progress.h"
 
 typedef struct row {
   char scene[64], paper[256], answer[200], method[128], agree[512];
@@ -200,6 +201,8 @@ int cmd_report(int argc, char **argv) {
     return cli_usage_error("out of memory");
   int failed = 0, first_bad = -1, first_st = GP_OK;
   char first_msg[1024] = "";
+  cli_progress prog; /* scenes done of n, and the time-stepper runs' t, on a terminal only (progress.h) */
+  cli_progress_begin(&prog, ao.scheme ? "report --accurate" : "report", "scenes", n);
   /* Scenes in parallel (OpenMP threads, dynamic: the time-stepper scenes cost seconds, the closed forms
    * microseconds).  Safe: the error record is per thread, GSL's handler is set once, and no reference
    * scene's default spectrum reaches ARPACK (not reentrant; it is used only above dimension 1200). The
@@ -208,9 +211,13 @@ int cmd_report(int argc, char **argv) {
   for (int i = 0; i < n; i++) {
     gp_scene sc;
     int nf = 0;
+    gp_answer_opts aoi = ao;
+    cli_progress_slot slot;
+    aoi.progress = prog.on ? cli_progress_slot_init(&slot, &prog, gp_ref_scene_at(i)->name) : NULL;
     int st = cli_load_scene(gp_ref_scene_at(i)->name, &sc);
     if (!st)
-      st = report_scene(&sc, &ao, &rows[i], &nf);
+      st = report_scene(&sc, &aoi, &rows[i], &nf);
+    cli_progress_count(&prog, 1);
     failed += nf;
     if (st) {
 #pragma omp critical(report_first_error)
@@ -221,6 +228,7 @@ int cmd_report(int argc, char **argv) {
       }
     }
   }
+  cli_progress_end(&prog);
   if (first_bad >= 0) {
     free(rows);
     gp_error(first_st, "%s", first_msg); /* this thread's record, for cli_fail */

@@ -17,6 +17,7 @@
 #include "growphase/gp_status.h"
 #include "growphase/gp_stepper.h"
 #include "opts.h"
+#include "progress.h"
 
 static void add_num_or_null(cJSON *o, const char *k, double v) {
   if (isnan(v))
@@ -87,7 +88,12 @@ int cmd_run(int argc, char **argv) {
   for (int k = 0; k < ns; k++) {
     gp_answer ans[GP_SCENE_MAX_ANSWERS];
     int n = 0;
+    cli_progress prog; /* the time-stepper runs, on a terminal only, cleared before the scene is printed */
+    cli_progress_slot pslot;
+    cli_progress_begin(&prog, "run", NULL, 0);
+    ao.progress = prog.on ? cli_progress_slot_init(&pslot, &prog, all[k].name) : NULL;
     st = gp_scene_answer(&all[k], &ao, ans, &n);
+    cli_progress_end(&prog);
     if (st) {
       free(all);
       cJSON_Delete(root);

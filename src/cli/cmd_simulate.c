@@ -24,6 +24,7 @@
 #include "growphase/gp_status.h"
 #include "growphase/gp_stepper.h"
 #include "opts.h"
+#include "progress.h"
 
 typedef struct fields_writer {
   cli_atomic a;
@@ -328,7 +329,13 @@ int cmd_simulate(int argc, char **argv) {
   /* the snapshot writer only with --fields: without it the accurate scheme's
    * ark4 interpolates its rows instead of ending a step at every output time */
   o.stop = &sim_signal;
+  cli_progress prog; /* the progress line, on a terminal only (progress.h) */
+  cli_progress_slot pslot;
+  cli_progress_begin(&prog, "simulate", NULL, 0);
+  o.progress = prog.on ? cli_progress_slot_init(&pslot, &prog, NULL) : NULL;
   st = gp_stepper_run(&m, &o, &tr, fields ? snapshot_or_signal : NULL, &fw);
+  cli_progress_end(&prog);
+  o.progress = NULL;
   int interrupted = st == GP_EINTR && sim_signal;
   if (interrupted)
     st = GP_OK; /* keep what was computed: whole rows up to the last output time */

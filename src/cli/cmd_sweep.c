@@ -40,6 +40,7 @@
 #include "growphase/gp_status.h"
 #include "ncout.h"
 #include "opts.h"
+#include "progress.h"
 
 static volatile sig_atomic_t stop_signal;
 
@@ -612,7 +613,10 @@ int cmd_sweep(int argc, char **argv) {
   if (jobs > 1)
     fprintf(stderr, "growphase: note: built without OpenMP; --jobs %d runs serially\n", jobs);
 #endif
-  int tty = isatty(STDERR_FILENO) && out && rank == 0;
+  cli_progress prog; /* points done of n on a terminal's stderr (progress.h), not over rows on a terminal's stdout */
+  cli_progress_begin(&prog, "sweep", "points", sw.total);
+  prog.on = prog.on && rank == 0 && (out || !isatty(STDOUT_FILENO));
+  prog.done = start;
   long chunk = 8L * jobs;
   char **rows = calloc((size_t)chunk, sizeof *rows);
   if (!rows)
@@ -664,8 +668,11 @@ int cmd_sweep(int argc, char **argv) {
 #endif
     {
 #pragma omp parallel for schedule(dynamic, 1)
-      for (long i = c0; i < c1; i++)
+      for (long i = c0; i < c1; i++) {
         rows[i - c0] = stop_signal ? NULL : eval_row(&sw, i);
+        if (prog.on)
+          cli_progress_count(&prog, 1);
+      }
     }
     /* the chunk's rows, in grid order, in one write; none of them once a signal has come */
     size_t blen = 0;
@@ -702,14 +709,10 @@ int cmd_sweep(int argc, char **argv) {
     if (out && fsync(fd) != 0)
       io_error = 1;
     last_chunk_seconds = sweep_now() - chunk_t0;
-    if (tty) {
-      int w = 40, done = (int)(w * (double)c1 / (double)sw.total);
-      fprintf(stderr, "\r[%.*s%*s] %ld/%ld", done, "########################################", w - done, "", c1,
-              sw.total);
-    }
+    if (prog.on && nranks > 1)
+      cli_progress_count(&prog, c1 - c0);
   }
-  if (tty)
-    fprintf(stderr, "\n");
+  cli_progress_end(&prog);
   free(rows);
 #ifdef GP_HAVE_MPI
   MPI_Finalize();

@@ -22,6 +22,7 @@
 #include "growphase/gp_status.h"
 #include "growphase/gp_stepper.h"
 #include "opts.h"
+#include "progress.h"
 
 /* Read t, L (dLdt, L_l, L_r) columns into tr. */
 static int read_traj(const char *path, gp_stepper_traj *tr, int *has_parts) {
@@ -243,7 +244,12 @@ int cmd_validate(int argc, char **argv) {
   if (st)
     return cli_fail(st);
   gp_validation v;
-  st = gp_validate_trajectory(&sc, &obs, &v);
+  cli_progress prog; /* growphase's own run, on a terminal only (progress.h) */
+  cli_progress_slot pslot;
+  cli_progress_begin(&prog, "validate", NULL, 0);
+  st = gp_validate_trajectory_progress(&sc, &obs, prog.on ? cli_progress_slot_init(&pslot, &prog, "reference") : NULL,
+                                       &v);
+  cli_progress_end(&prog);
   if (st == GP_EINVAL && !parts) /* a two-part scene without L_l, L_r: say which file */
     st = gp_error(GP_EPARSE, "%s: scene %s is a two-part tissue: the trajectory needs columns L_l and L_r", path,
                   sc.name);

@@ -43,6 +43,7 @@ void gp_answer_opts_init(gp_answer_opts *o) {
   o->scheme = 0;
   o->t_end = NAN;
   o->quick = 0;
+  o->progress = NULL;
 }
 
 static gp_answer *next(gp_answer *out, int *n, const char *q) {
@@ -76,6 +77,7 @@ static void run_sim(const gp_model *m, const gp_answer_opts *o, double t_end, si
   if (o->scheme)
     so.tol = 1e-4 * m->L0;
   so.t_end = t_end;
+  so.progress = o->progress;
   s->t_end = t_end;
   gp_stepper_traj tr;
   gp_stepper_traj_init(&tr);

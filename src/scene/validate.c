@@ -73,6 +73,11 @@ static gp_check *untold(gp_validation *v, const char *name, double exp, double o
 }
 
 int gp_validate_trajectory(const gp_scene *sc, const gp_stepper_traj *obs, gp_validation *v) {
+  return gp_validate_trajectory_progress(sc, obs, NULL, v);
+}
+
+int gp_validate_trajectory_progress(const gp_scene *sc, const gp_stepper_traj *obs, gp_progress_hook *progress,
+                                    gp_validation *v) {
   memset(v, 0, sizeof *v);
   v->verdict = GP_VERDICT_CANNOT_TELL;
   if (obs->n < 3)
@@ -101,6 +106,7 @@ int gp_validate_trajectory(const gp_scene *sc, const gp_stepper_traj *obs, gp_va
   so.t_end = t_end;
   so.every = t_end / 2000;
   so.tol = 1e-5 * fmax(Lmax, m.L0);
+  so.progress = progress;
   gp_stepper_traj ref;
   gp_stepper_traj_init(&ref);
   double t0 = now();

@@ -139,6 +139,9 @@ static int run_once(const gp_model *m, const gp_stepper_opts *o, const gp_steppe
       st = gp_error(GP_EINTR, "stopped by the snapshot writer at t = %g", ss.t);
     if (!st && o->stop && *o->stop)
       st = gp_error(GP_EINTR, "stopped at t = %g", ss.t);
+    if (!st && o->progress) /* gp_progress.h: the level is counted from the passes' dx */
+      st =
+          gp_progress_stepper(o->progress, ro->scheme == GP_SCHEME_ACCURATE, k == 1, ss.t, ro->t_end, ro->dx, ss.nodes);
   }
   gp_stepper_get(s, &ss);
   tr->dt_limit[1] = gp_stepper_dt_limit(s, &tr->dt_limit_by[1]);

@@ -20,3 +20,6 @@ foreach(case help repeated inapplicable dash grids)
 endforeach()
 add_test(NAME cli.readme_usage COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_table.py
          $<TARGET_FILE:growphase_cli> readme ${CMAKE_SOURCE_DIR}/README.md)
+# The progress line: on a terminal's stderr only (util-linux script for the terminal; skipped without it).
+add_test(NAME cli.progress COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_progress.sh $<TARGET_FILE:growphase_cli>)
+set_tests_properties(cli.progress PROPERTIES SKIP_RETURN_CODE 77)

@@ -6,4 +6,9 @@ if(GP_PYTHON)
     set_tests_properties(python.${case} PROPERTIES TIMEOUT 300
       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;GROWPHASE_CLI=$<TARGET_FILE:growphase_cli>;GP_BUILD_DIR=${CMAKE_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
   endforeach()
+  # progress= callbacks (cffi def_extern): called with the run's own times, cancel, exceptions raised again
+  add_test(NAME python.progress
+           COMMAND ${GP_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_progress.py)
+  set_tests_properties(python.progress PROPERTIES TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;GROWPHASE_CLI=$<TARGET_FILE:growphase_cli>;GP_BUILD_DIR=${CMAKE_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
 endif()
