@@ -4,18 +4,22 @@
  *
  * A grid over one or two parameters of any quantity of the `eval` table,
  * evaluated in parallel with OpenMP and written as CSV with a header row, in
- * grid order whatever the number of threads.  Rows are written whole (one
- * write(2) each) and the file is fsync'ed after every chunk, so an
- * interrupted sweep leaves only whole rows; --resume drops a partial last
- * line, checks the header and continues after the last whole row.  A point
- * that fails becomes a row with status "failed" and the message, never an
- * invented value.  Quantities flagged GP_QUANTITY_SERIAL (ARPACK is not
- * reentrant) are evaluated under one critical section.
+ * grid order whatever the number of threads or ranks.  The points go in
+ * chunks, each cut into blocks of consecutive points that the threads
+ * evaluate and format into their own buffers; a chunk's rows are written in
+ * one writev(2) and the file is fsync'ed after every chunk (chunks grow until
+ * one takes ~0.1 s), so an interrupted sweep leaves only whole rows;
+ * --resume drops a partial last line, checks the header and continues after
+ * the last whole row.  A point that fails becomes a row with status "failed"
+ * and the message, never an invented value.  ARPACK, the one solver that is
+ * not reentrant, serialises its own iteration (src/spectrum/arpack.c), so the
+ * points of every quantity run concurrently.
  *
  * Built with -DGP_MPI=ON and launched as `mpirun -np K growphase sweep ...`,
- * the points of each chunk are dealt round-robin to the ranks (each still
- * using its OpenMP threads), gathered to rank 0 and written there in grid
- * order: the file is the serial one, row for row.
+ * the blocks of each chunk are dealt round-robin to the ranks (each still
+ * using its OpenMP threads); rank 0 gathers the formatted blocks (one gather
+ * of their lengths, one of their bytes per chunk) and writes them in grid
+ * order: the file is the serial one, byte for byte.
  */
 #include <errno.h>
 #include <fcntl.h>
@@ -24,7 +28,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <limits.h>
 #include <sys/stat.h>
+#include <sys/uio.h>
 #include <time.h>
 #include <unistd.h>
 #ifdef _OPENMP
@@ -117,6 +123,7 @@ typedef struct sweep {
   int nax;
   long total;
   char cols[GP_RESULT_MAX_OUT][GP_NAME_MAX]; /* output columns (numbers, words, bools) */
+  int colk[GP_RESULT_MAX_OUT];               /* where the probe's result held each column: tried first */
   int ncols;
   gp_params probe; /* the first point that evaluated, with the parameters it read marked used */
 } sweep;
@@ -133,8 +140,36 @@ static void point_params(const sweep *sw, long i, gp_params *p, double vals[2]) 
   }
 }
 
-/* Evaluate point i into a freshly allocated CSV row (with newline). */
-static char *eval_row(const sweep *sw, long i) {
+/* A growing text buffer: the rows of one block of points. */
+typedef struct sbuf {
+  char *p;
+  size_t n, cap;
+  int oom;
+} sbuf;
+
+static void sb_put(sbuf *b, const char *s, size_t l) {
+  if (b->oom)
+    return;
+  if (b->n + l + 1 > b->cap) {
+    size_t cap = b->cap ? 2 * b->cap : 4096;
+    while (cap < b->n + l + 1)
+      cap *= 2;
+    char *q = realloc(b->p, cap);
+    if (!q) {
+      b->oom = 1;
+      return;
+    }
+    b->p = q;
+    b->cap = cap;
+  }
+  memcpy(b->p + b->n, s, l);
+  b->n += l;
+  b->p[b->n] = '\0';
+}
+static void sb_str(sbuf *b, const char *s) { sb_put(b, s, strlen(s)); }
+
+/* Evaluate point i and append its CSV row (with newline) to b; returns 1 if the point failed. */
+static int eval_row(const sweep *sw, long i, sbuf *b) {
   gp_params p;
   double vals[2];
   point_params(sw, i, &p, vals);
@@ -143,53 +178,40 @@ static char *eval_row(const sweep *sw, long i) {
   int st = GP_OK;
   for (int a = 0; a < sw->nax && !st; a++)
     st = gp_params_set_value(&p, sw->ax[a].id, vals[a]);
-  if (!st) {
-    if (sw->q->flags & GP_QUANTITY_SERIAL) {
-#pragma omp critical(gp_serial_quantity)
-      st = gp_quantity_eval(sw->q, &p, &sw->qo, &r);
-    } else
-      st = gp_quantity_eval(sw->q, &p, &sw->qo, &r);
-  }
-  size_t cap = 256 + (size_t)sw->ncols * 40;
-  char *row = malloc(cap), buf[600];
-  if (!row)
-    return NULL;
-  size_t off = 0;
+  if (!st) /* ARPACK, the one solver that is not reentrant, serialises itself (src/spectrum/arpack.c) */
+    st = gp_quantity_eval(sw->q, &p, &sw->qo, &r);
+  char buf[40];
   for (int a = 0; a < sw->nax; a++) {
     cli_num(buf, sizeof buf, vals[a]);
-    off += (size_t)snprintf(row + off, cap - off, "%s,", buf);
+    sb_str(b, buf);
+    sb_put(b, ",", 1);
   }
-  off += (size_t)snprintf(row + off, cap - off, "%s", st ? "failed" : "ok");
+  sb_str(b, st ? "failed" : "ok");
   for (int c = 0; c < sw->ncols; c++) {
-    const gp_out *o = st ? NULL : gp_result_get(&r, sw->cols[c]);
-    buf[0] = '\0';
-    if (o && o->kind == GP_OUT_NUM)
+    const gp_out *o = NULL;
+    if (!st)
+      o = sw->colk[c] < r.nout && strcmp(r.out[sw->colk[c]].name, sw->cols[c]) == 0 ? &r.out[sw->colk[c]]
+                                                                                    : gp_result_get(&r, sw->cols[c]);
+    sb_put(b, ",", 1);
+    if (o && o->kind == GP_OUT_NUM) {
       cli_num(buf, sizeof buf, o->num);
-    else if (o && o->kind == GP_OUT_WORD)
-      snprintf(buf, sizeof buf, "%s", o->word);
-    else if (o && o->kind == GP_OUT_BOOL)
-      snprintf(buf, sizeof buf, "%s", o->b ? "true" : "false");
-    off += (size_t)snprintf(row + off, cap - off, ",%s", buf);
+      sb_str(b, buf);
+    } else if (o && o->kind == GP_OUT_WORD) {
+      sb_str(b, o->word);
+    } else if (o && o->kind == GP_OUT_BOOL) {
+      sb_str(b, o->b ? "true" : "false");
+    }
   }
-  char msg[700] = "";
+  sb_put(b, ",", 1);
   if (st) {
-    char full[600];
+    char full[600], msg[700];
     snprintf(full, sizeof full, "%s: %s", gp_status_name(st), gp_last_error());
     csv_text(msg, sizeof msg, full);
+    sb_str(b, msg);
   }
-  if (off + strlen(msg) + 3 > cap) {
-    char *bigger = realloc(row, off + strlen(msg) + 3);
-    if (!bigger) {
-      free(row);
-      gp_result_clear(&r);
-      return NULL;
-    }
-    row = bigger;
-    cap = off + strlen(msg) + 3;
-  }
-  snprintf(row + off, cap - off, ",%s\n", msg);
+  sb_put(b, "\n", 1);
   gp_result_clear(&r);
-  return row;
+  return st != GP_OK;
 }
 
 static int write_all(int fd, const char *s) {
@@ -203,6 +225,28 @@ static int write_all(int fd, const char *s) {
     }
     s += w;
     n -= (size_t)w;
+  }
+  return 0;
+}
+
+/* Write the buffers of iov[0..n) in order (writev, IOV_MAX at a time; partial writes continued). */
+static int write_iov(int fd, struct iovec *iov, long n) {
+  while (n > 0) {
+    int k = n < IOV_MAX ? (int)n : IOV_MAX;
+    ssize_t w = writev(fd, iov, k);
+    if (w < 0) {
+      if (errno == EINTR)
+        continue;
+      return -1;
+    }
+    while (n > 0 && (size_t)w >= iov->iov_len) { /* whole buffers written */
+      w -= (ssize_t)iov->iov_len;
+      iov++, n--;
+    }
+    if (n > 0 && w > 0) {
+      iov->iov_base = (char *)iov->iov_base + w;
+      iov->iov_len -= (size_t)w;
+    }
   }
   return 0;
 }
@@ -224,7 +268,7 @@ static long resume_scan(const char *path, char *header, size_t hsize) {
     if (rows < 0)
       snprintf(header, hsize, "%s", line);
     rows++;
-    good_end = ftell(f);
+    good_end += n; /* not ftell: an lseek per line took seconds on a million rows */
   }
   free(line);
   fclose(f);
@@ -263,77 +307,140 @@ static int open_output(const char *out, int resume, const char *header, long tot
   return GP_OK;
 }
 
-#ifdef GP_HAVE_MPI
-/* Evaluate the points c0..c1-1 dealt round-robin over the ranks and gather
- * them on rank 0 into rows[] in grid order.  0 on success. */
-static int mpi_chunk(const sweep *sw, long c0, long c1, int rank, int nranks, char **rows) {
-  long mine = 0;
-  for (long i = c0 + rank; i < c1; i += nranks)
-    mine++;
-  char **loc = calloc((size_t)(mine ? mine : 1), sizeof *loc);
-  int bad = loc == NULL;
-#pragma omp parallel for schedule(dynamic, 1)
-  for (long k = 0; k < mine; k++)
-    if (loc)
-      loc[k] = eval_row(sw, c0 + rank + k * nranks);
-  size_t len = 0;
-  for (long k = 0; k < mine; k++)
-    len += loc[k] ? strlen(loc[k]) : 0;
-  char *buf = malloc(len + 1);
-  size_t off = 0;
-  for (long k = 0; k < mine; k++) {
-    if (!loc[k])
-      bad = 1;
-    else if (buf) {
-      memcpy(buf + off, loc[k], strlen(loc[k]));
-      off += strlen(loc[k]);
-    }
-    free(loc[k]);
-  }
-  free(loc);
-  if (!buf)
-    bad = 1;
-  int n = (int)off, *counts = NULL, *displs = NULL;
-  char *all = NULL;
-  if (rank == 0) {
-    counts = calloc((size_t)nranks, sizeof *counts);
-    displs = calloc((size_t)nranks, sizeof *displs);
-  }
-  MPI_Gather(&n, 1, MPI_INT, counts, 1, MPI_INT, 0, MPI_COMM_WORLD);
-  if (rank == 0) {
-    long tot = 0;
-    for (int r = 0; r < nranks; r++) {
-      displs[r] = (int)tot;
-      tot += counts[r];
-    }
-    all = malloc((size_t)tot + 1);
-  }
-  MPI_Gatherv(buf, n, MPI_CHAR, all, counts, displs, MPI_CHAR, 0, MPI_COMM_WORLD);
-  free(buf);
-  int anybad = 0;
-  MPI_Reduce(&bad, &anybad, 1, MPI_INT, MPI_MAX, 0, MPI_COMM_WORLD);
-  if (rank == 0) {
-    /* rank r's rows are points c0 + r, c0 + r + nranks, ... in order */
-    for (int r = 0; r < nranks && all; r++) {
-      char *p = all + displs[r], *end = p + counts[r];
-      for (long i = c0 + r; i < c1 && p < end; i += nranks) {
-        char *nl = memchr(p, '\n', (size_t)(end - p));
-        size_t l = nl ? (size_t)(nl - p) + 1 : (size_t)(end - p);
-        rows[i - c0] = malloc(l + 1);
-        if (rows[i - c0]) {
-          memcpy(rows[i - c0], p, l);
-          rows[i - c0][l] = '\0';
-        }
-        p += l;
-      }
-    }
-    free(all);
-    free(counts);
-    free(displs);
-  }
-  return anybad;
+/* ---- one chunk of points --------------------------------------------------
+ * The chunk [c0, c1) is cut into blocks of bs consecutive points (bs = 1 for
+ * costly points, whose chunks are small; hundreds for cheap ones), block k
+ * belonging to rank k mod nranks.  Each rank's OpenMP threads evaluate and
+ * format its blocks (dynamic schedule over blocks), each block into its own
+ * buffer; rank 0 receives the other ranks' blocks in one gather of their
+ * lengths and one of their bytes and lays them out in grid order.  The
+ * blocks depend only on the chunk, so the text is the serial text. */
+typedef struct chunk_out {
+  struct iovec *iov; /* rank 0: the chunk's rows in grid order, block by block */
+  long niov;
+  char **own; /* the buffers iov points into */
+  long nown;
+  long failed; /* rank 0: rows with status failed */
+  int bad;     /* 1: out of memory (on any rank); 2: a point skipped after a signal */
+} chunk_out;
+
+static void chunk_free(chunk_out *co) {
+  for (long j = 0; j < co->nown; j++)
+    free(co->own[j]);
+  free(co->own);
+  free(co->iov);
 }
+
+static long block_size(long len, int jobs, int nranks) {
+  long bs = len / (64L * jobs * nranks);
+  return bs < 1 ? 1 : bs;
+}
+
+static void run_chunk(const sweep *sw, long c0, long c1, int jobs, int rank, int nranks, chunk_out *co) {
+  long len = c1 - c0, bs = block_size(len, jobs, nranks), nb = (len + bs - 1) / bs;
+  long mine = rank < nb ? (nb - rank + nranks - 1) / nranks : 0;
+  sbuf *blk = calloc((size_t)(mine ? mine : 1), sizeof *blk);
+  long *nfail = calloc((size_t)(mine ? mine : 1), sizeof *nfail);
+  int bad = !blk || !nfail;
+  memset(co, 0, sizeof *co);
+#pragma omp parallel for schedule(dynamic, 1) reduction(| : bad)
+  for (long j = 0; j < mine; j++) {
+    if (bad)
+      continue;
+    long k = rank + j * nranks, i0 = c0 + k * bs, i1 = i0 + bs < c1 ? i0 + bs : c1;
+    for (long i = i0; i < i1; i++) {
+      if (stop_signal) {
+        bad |= 2; /* the chunk is not written */
+        break;
+      }
+      nfail[j] += eval_row(sw, i, &blk[j]);
+    }
+    bad |= blk[j].oom;
+  }
+  if (nranks == 1) {
+    co->iov = calloc((size_t)(mine ? mine : 1), sizeof *co->iov);
+    co->own = calloc((size_t)(mine ? mine : 1), sizeof *co->own);
+    bad |= !co->iov || !co->own;
+    for (long j = 0; j < mine && co->iov && co->own; j++) {
+      co->own[co->nown++] = blk[j].p; /* handed over */
+      co->iov[co->niov++] = (struct iovec){blk[j].p, blk[j].n};
+      blk[j].p = NULL;
+      co->failed += nfail[j];
+    }
+  }
+#ifdef GP_HAVE_MPI
+  else {
+    /* this rank's blocks, concatenated, and their lengths; then its failures and its bad flag */
+    sbuf cat = {0};
+    long *meta = calloc((size_t)mine + 2, sizeof *meta);
+    bad |= meta == NULL;
+    for (long j = 0; j < mine && meta; j++) {
+      sb_put(&cat, blk[j].p ? blk[j].p : "", blk[j].n);
+      meta[j] = (long)blk[j].n;
+      meta[mine] += nfail[j];
+    }
+    bad |= cat.oom;
+    if (meta)
+      meta[mine + 1] = bad;
+    int *mc = NULL, *md = NULL, *bc = NULL, *bd = NULL;
+    long *allmeta = NULL;
+    char *all = NULL;
+    if (rank == 0) {
+      mc = calloc((size_t)nranks, sizeof *mc), md = calloc((size_t)nranks, sizeof *md);
+      bc = calloc((size_t)nranks, sizeof *bc), bd = calloc((size_t)nranks, sizeof *bd);
+      long tot = 0;
+      for (int r = 0; r < nranks && mc && md; r++) {
+        md[r] = (int)tot;
+        mc[r] = (int)((r < nb ? (nb - r + nranks - 1) / nranks : 0) + 2);
+        tot += mc[r];
+      }
+      allmeta = calloc((size_t)tot, sizeof *allmeta);
+    }
+    long dummy[2] = {0, 1};
+    MPI_Gatherv(meta ? meta : dummy, meta ? (int)mine + 2 : 2, MPI_LONG, allmeta, mc, md, MPI_LONG, 0, MPI_COMM_WORLD);
+    long tot = 0;
+    if (rank == 0) {
+      for (int r = 0; r < nranks && allmeta && bc && bd; r++) {
+        long b = 0;
+        for (int j = 0; j < mc[r] - 2; j++)
+          b += allmeta[md[r] + j];
+        bc[r] = (int)b;
+        bd[r] = (int)tot;
+        tot += b;
+        co->failed += allmeta[md[r] + mc[r] - 2];
+        bad |= (int)allmeta[md[r] + mc[r] - 1];
+      }
+      all = malloc((size_t)tot + 1);
+      bad |= !allmeta || !bc || !bd || !all;
+    }
+    MPI_Gatherv(cat.p ? cat.p : "", (int)cat.n, MPI_CHAR, all, bc, bd, MPI_CHAR, 0, MPI_COMM_WORLD);
+    if (rank == 0 && !bad) {
+      /* block k is rank k mod nranks's block k / nranks */
+      long *cur = calloc((size_t)nranks, sizeof *cur);
+      co->iov = calloc((size_t)nb, sizeof *co->iov);
+      co->own = malloc(sizeof *co->own);
+      bad |= !cur || !co->iov || !co->own;
+      if (co->own) {
+        co->own[co->nown++] = all; /* handed over */
+        all = NULL;
+      }
+      for (long k = 0; k < nb && !bad; k++) {
+        int r = (int)(k % nranks);
+        long l = allmeta[md[r] + k / nranks];
+        co->iov[co->niov++] = (struct iovec){co->own[0] + bd[r] + cur[r], (size_t)l};
+        cur[r] += l;
+      }
+      free(cur);
+    }
+    free(all), free(allmeta), free(mc), free(md), free(bc), free(bd), free(meta), free(cat.p);
+  }
 #endif
+  for (long j = 0; j < mine && blk; j++)
+    free(blk[j].p);
+  free(blk);
+  free(nfail);
+  co->bad = bad;
+}
 
 /* The method options a quantity may take (gp_quantity.h), each applying to the
  * quantities whose mask has its bit (filled in from the quantity table). */
@@ -568,8 +675,10 @@ int cmd_sweep(int argc, char **argv) {
     gp_result_init(&r, sw.q->name);
     if (gp_quantity_eval(sw.q, &p, &sw.qo, &r) == GP_OK && (sw.probe = p, 1))
       for (int k = 0; k < r.nout; k++)
-        if (r.out[k].kind != GP_OUT_ARRAY)
+        if (r.out[k].kind != GP_OUT_ARRAY) {
+          sw.colk[sw.ncols] = k;
           snprintf(sw.cols[sw.ncols++], GP_NAME_MAX, "%s", r.out[k].name);
+        }
     gp_result_clear(&r);
     if (i > 1000)
       break;
@@ -613,94 +722,53 @@ int cmd_sweep(int argc, char **argv) {
     fprintf(stderr, "growphase: note: built without OpenMP; --jobs %d runs serially\n", jobs);
 #endif
   int tty = isatty(STDERR_FILENO) && out && rank == 0;
-  long chunk = 8L * jobs;
-  char **rows = calloc((size_t)chunk, sizeof *rows);
-  if (!rows)
-    return cli_fail(gp_error(GP_ENOMEM, "sweep: out of memory"));
+  long chunk = 8L * jobs * nranks;
   long failed = 0;
   int io_error = 0;
   double last_chunk_seconds = 1.0;
-  long rows_cap = chunk;
   for (long c0 = start; c0 < sw.total; c0 += chunk) {
-    /* Chunks grow (doubling, up to 65536 points) until one takes ~0.1 s: cheap closed forms are
-     * not throttled by a parallel region and an fsync per handful of rows, while an interruption
-     * still loses at most ~0.1 s of work.  The chunk size does not change the file. */
-    if (c0 > start && last_chunk_seconds < 0.05 && chunk < 65536)
+    /* Chunks grow (doubling, up to 2^18 points) until one takes ~0.1 s: cheap closed forms are not
+     * throttled by a parallel region, a round of collectives and an fsync per handful of rows, while
+     * an interruption still loses at most ~0.2 s of work.  The chunk size does not change the file. */
+    if (c0 > start && last_chunk_seconds < 0.1 && chunk < (1L << 18))
       chunk *= 2;
-#ifdef GP_HAVE_MPI
-    if (nranks > 1) /* every rank must use the same chunk: rank 0's */
-      MPI_Bcast(&chunk, 1, MPI_LONG, 0, MPI_COMM_WORLD);
-#endif
-    if (chunk > rows_cap) {
-      char **bigger = realloc(rows, (size_t)chunk * sizeof *rows);
-      if (!bigger) {
-        io_error = 2;
-        chunk = rows_cap;
-      } else {
-        rows = bigger;
-        memset(rows + rows_cap, 0, (size_t)(chunk - rows_cap) * sizeof *rows);
-        rows_cap = chunk;
-      }
-    }
-    double chunk_t0 = sweep_now();
-    long c1 = c0 + chunk < sw.total ? c0 + chunk : sw.total;
     if (nranks == 1 && (stop_signal || io_error))
       break;
 #ifdef GP_HAVE_MPI
     if (nranks > 1) {
-      /* rank 0 decides for everyone, so that no rank waits for a gather that never comes */
-      int halt = (stop_signal ? 1 : 0) | (io_error ? 2 : 0);
-      MPI_Bcast(&halt, 1, MPI_INT, 0, MPI_COMM_WORLD);
-      if (halt) {
-        if ((halt & 1) && !stop_signal)
+      /* rank 0 decides for everyone (the chunk, and whether to stop), so that no rank waits for a
+       * gather that never comes */
+      long ctl[2] = {chunk, (stop_signal ? 1 : 0) | (io_error ? 2 : 0)};
+      MPI_Bcast(ctl, 2, MPI_LONG, 0, MPI_COMM_WORLD);
+      chunk = ctl[0];
+      if (ctl[1]) {
+        if ((ctl[1] & 1) && !stop_signal)
           stop_signal = SIGTERM;
         break;
       }
-      if (mpi_chunk(&sw, c0, c1, rank, nranks, rows) != 0)
-        io_error = 2;
-      if (rank != 0)
-        continue;
-    } else
+    }
 #endif
-    {
-#pragma omp parallel for schedule(dynamic, 1)
-      for (long i = c0; i < c1; i++)
-        rows[i - c0] = stop_signal ? NULL : eval_row(&sw, i);
+    double chunk_t0 = sweep_now();
+    long c1 = c0 + chunk < sw.total ? c0 + chunk : sw.total;
+    chunk_out co;
+    run_chunk(&sw, c0, c1, jobs, rank, nranks, &co);
+    if (rank != 0) {
+      chunk_free(&co);
+      continue;
     }
-    /* the chunk's rows, in grid order, in one write; none of them once a signal has come */
-    size_t blen = 0;
-    for (long i = c0; i < c1; i++)
-      blen += rows[i - c0] ? strlen(rows[i - c0]) : 0;
-    char *batch = malloc(blen + 1);
-    size_t boff = 0;
-    if (!batch)
+    if ((co.bad & 2) && !stop_signal)
+      stop_signal = SIGTERM; /* another rank was signalled */
+    if ((co.bad & 1) && !stop_signal)
       io_error = 2;
-    for (long i = c0; i < c1; i++) {
-      char *rw = rows[i - c0];
-      rows[i - c0] = NULL;
-      if (!rw || stop_signal) {
-        free(rw);
-        if (!stop_signal)
-          io_error = 2;
-        continue;
-      }
-      if (strstr(rw, ",failed,"))
-        failed++;
-      if (batch) {
-        size_t l = strlen(rw);
-        memcpy(batch + boff, rw, l);
-        boff += l;
-      }
-      free(rw);
-    }
-    if (batch) {
-      batch[boff] = '\0';
-      if (!io_error && !stop_signal && write_all(fd, batch) != 0)
+    /* the chunk's rows, in grid order, in one write; none of them once a signal has come */
+    if (!io_error && !stop_signal) {
+      failed += co.failed;
+      if (write_iov(fd, co.iov, co.niov) != 0)
         io_error = 1;
-      free(batch);
+      if (out && fsync(fd) != 0)
+        io_error = 1;
     }
-    if (out && fsync(fd) != 0)
-      io_error = 1;
+    chunk_free(&co);
     last_chunk_seconds = sweep_now() - chunk_t0;
     if (tty) {
       int w = 40, done = (int)(w * (double)c1 / (double)sw.total);
@@ -710,7 +778,6 @@ int cmd_sweep(int argc, char **argv) {
   }
   if (tty)
     fprintf(stderr, "\n");
-  free(rows);
 #ifdef GP_HAVE_MPI
   MPI_Finalize();
 #endif

@@ -249,18 +249,29 @@ int gp_shortest_digits(double v, char digits[18], int *point) {
   uint64_t out;
   int e10;
   ryu(mantissa, exponent, &out, &e10);
-  char tmp[24];
-  int n = 0;
-  while (out) {
-    tmp[n++] = (char)('0' + out % 10);
+  static const char pairs[] = "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+                              "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+                              "8081828384858687888990919293949596979899";
+  while (out % 10 == 0 && out >= 10) { /* trailing zeros belong to the exponent */
     out /= 10;
-  }
-  int k = 0;
-  for (int i = n - 1; i >= 0; i--)
-    digits[k++] = tmp[i];
-  while (k > 1 && digits[k - 1] == '0') { /* trailing zeros belong to the exponent */
-    k--;
     e10++;
+  }
+  int k = out >= 10000000000000000ull ? 17 : 1;
+  for (uint64_t t = out; k < 17 && t >= 10; t /= 10)
+    k++;
+  int pos = k; /* two digits at a time, from the right */
+  while (out >= 100) {
+    unsigned d2 = (unsigned)(out % 100);
+    out /= 100;
+    pos -= 2;
+    digits[pos] = pairs[2 * d2];
+    digits[pos + 1] = pairs[2 * d2 + 1];
+  }
+  if (out >= 10) {
+    digits[0] = pairs[2 * out];
+    digits[1] = pairs[2 * out + 1];
+  } else {
+    digits[0] = (char)('0' + out);
   }
   digits[k] = '\0';
   *point = e10 + k; /* v = 0.d1d2...dk x 10^point */
@@ -272,7 +283,9 @@ void gp_shortest_format(char *buf, size_t size, double v) {
     snprintf(buf, size, "%.15g", v); /* "0", "-0", "inf", "nan": nothing to round */
     return;
   }
-  int m_zero = frexp(v, &(int){0}) == 0.5 || frexp(v, &(int){0}) == -0.5;
+  uint64_t bits;
+  memcpy(&bits, &v, sizeof bits);
+  int m_zero = (bits & ((1ull << 52) - 1)) == 0; /* a power of 2 (or a subnormal's edge: both below) */
   if (fabs(v) < DBL_MIN || m_zero) {
     /* Two cases keep the old loop's digits.  Subnormals carry fewer than 53
      * bits, so a decimal shorter than 15 digits reads back while %.15g prints

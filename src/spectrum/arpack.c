@@ -12,12 +12,18 @@
  * O(n^3/3) "plan"; every Arnoldi step costs O(n^2).
  *
  * ARPACK's iparam/ipntr slots are named below; every info code is turned
- * into the sentence of its documentation.  ARPACK is not reentrant.
+ * into the sentence of its documentation.  ARPACK is not reentrant (its
+ * reverse-communication routines keep their state in Fortran SAVE variables):
+ * the Arnoldi iteration and the post-processing of one solve hold a
+ * process-wide mutex, so callers on several threads are safe and only that
+ * part is serialised (the assembly, the factorisation and the certificates
+ * run concurrently).
  */
 #include <arpack.h>
 #include <stdint.h>
 #include <lapacke.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -27,6 +33,8 @@
 
 enum { IP_ISHIFT = 0, IP_MAXITER = 2, IP_NCONV = 4, IP_MODE = 6, IP_NUMOP = 8 };
 enum { PT_X = 0, PT_Y = 1, PT_BX = 2 };
+
+static pthread_mutex_t arpack_lock = PTHREAD_MUTEX_INITIALIZER; /* ARPACK's SAVE variables */
 
 void gp_spectrum_arpack_defaults(gp_spectrum_arpack_opts *o) {
   memset(o, 0, sizeof *o);
@@ -118,7 +126,7 @@ int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, const gp_spectr
          *tmp = malloc(5 * (size_t)n * sizeof *tmp), *dr = malloc(2 * (size_t)(nev + 1) * sizeof *dr),
          *z = malloc((size_t)n * (nev + 1) * sizeof *z), *workev = malloc(3 * (size_t)ncv * sizeof *workev);
   a_int *select = calloc((size_t)ncv, sizeof *select);
-  int st = GP_OK, kl = 0, ku = 0, band = 0, ldab = 1;
+  int st = GP_OK, kl = 0, ku = 0, band = 0, ldab = 1, locked = 0;
   double *AB = NULL;
   if (!F || (!s->symmetric && !piv) || !resid || !v || !workd || !workl || !tmp || !dr || !z || !workev || !select) {
     st = gp_error(GP_ENOMEM, "spectrum: no memory for ARPACK (dimension %d, ncv %d)", n, ncv);
@@ -165,6 +173,8 @@ int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, const gp_spectr
   a_int ido = 0, ainfo = 1;
   start_vector(resid, n);
   const char *bmat = s->symmetric ? "G" : "I";
+  pthread_mutex_lock(&arpack_lock);
+  locked = 1;
   for (;;) {
     if (s->symmetric)
       dsaupd_c(&ido, bmat, n, "LM", nev, o->tol, resid, ncv, v, n, iparam, ipntr, workd, workl, lworkl, &ainfo);
@@ -226,6 +236,8 @@ int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, const gp_spectr
                   s->symmetric ? "dseupd" : "dneupd", (int)einfo, eupd_info(einfo), (int)iparam[IP_NCONV], nev);
     goto done;
   }
+  pthread_mutex_unlock(&arpack_lock);
+  locked = 0;
   int nconv = iparam[IP_NCONV];
   stat->nconv = nconv;
   if (nconv > nev + 1)
@@ -301,6 +313,8 @@ int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, const gp_spectr
   *nout = k;
   free(e), free(col), free(cj);
 done:
+  if (locked)
+    pthread_mutex_unlock(&arpack_lock);
   free(AB);
   free(F), free(piv), free(resid), free(v), free(workd), free(workl), free(tmp), free(dr), free(z), free(workev),
       free(select);
