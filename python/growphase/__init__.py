@@ -9,6 +9,7 @@ validation as keyword arguments (the library validates them, exactly as the CLI'
     scaling, track, run, sweep    as the commands of the same names
     scene(name, **overrides)      a scene by name or path
     validate(t, L, scene)         claims about another solver's trajectory (`growphase validate`)
+    orbit, boundary               periodic orbits, the stability boundary as a curve (growphase/_bif.py)
 
 Errors: InputError (a ValueError) for bad input, NumericalError (a RuntimeError) for a numerical
 failure, both carrying the library's message.  Nothing exits or aborts the interpreter.
@@ -33,3 +34,9 @@ del _c
 __all__ = ["ARPACK_LOCK", "GrowphaseError", "InputError", "NumericalError", "Scene", "scene", "version", "Result",
            "SimulateResult", "SpectrumResult", "eval", "quantities", "run", "scaling", "simulate", "spectrum", "sweep",
            "track", "validate"]
+
+# the bifurcation module: periodic orbits and the stability boundary (growphase/_bif.py)
+from ._bif import BoundaryResult, OrbitResult, boundary, orbit  # noqa: E402
+
+OrbitResult.__module__ = BoundaryResult.__module__ = "growphase"
+__all__ += ["orbit", "boundary", "OrbitResult", "BoundaryResult"]

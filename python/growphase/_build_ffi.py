@@ -203,6 +203,61 @@ static int gpy_quantity_eval(const gp_quantity *q, gp_params *p, gp_result *r) {
 """
 
 
+# The bifurcation module (growphase/_bif.py: gp.orbit, gp.boundary) and the grid parser its vary= uses
+# (the CLI's grids, bit for bit); a block of its own.
+CDEF_BIF = r"""
+/* gp_grid.h */
+typedef struct gp_grid { double from, to; long count; int log; } gp_grid;
+typedef struct gp_grid_limits { long min_count, max_count; int default_log; int distinct; int log_only; }
+  gp_grid_limits;
+void gp_grid_limits_init(gp_grid_limits *l);
+int gp_grid_parse(const char *text, const char *what, const gp_grid_limits *lim, gp_grid *g);
+double gp_grid_point(const gp_grid *g, long i);
+
+/* gp_bifurcation.h */
+typedef struct gp_bif_ode { int n; void *ctx;
+  int (*rhs)(void *ctx, const double *y, double *f, int m, const double *V, double *JV);
+  int (*set_param)(void *ctx, double value); int (*steady)(void *ctx, double *y); const double *weights;
+  double (*observe)(void *ctx, const double *y, double *g); ...; } gp_bif_ode;
+typedef struct gp_bif_tissue gp_bif_tissue;
+#define GP_BIF_NMAX ...
+int gp_bif_tissue_alloc(const gp_params *p, int N, int param_id, gp_bif_tissue **out);
+void gp_bif_tissue_free(gp_bif_tissue *t);
+void gp_bif_tissue_ode(gp_bif_tissue *t, gp_bif_ode *ode);
+const double *gp_bif_tissue_nodes(const gp_bif_tissue *t);
+int gp_bif_tissue_N(const gp_bif_tissue *t);
+int gp_bif_tissue_mode_index(const gp_bif_tissue *t, const double *vre, const double *vim);
+int gp_bif_tissue_interpolate(const gp_bif_tissue *from, const double *y_from, const gp_bif_tissue *to, double *y_to);
+typedef struct gp_bif_hopf { double param; double bracket; double omega; double dmu; double l1; double l1_err;
+  int hopf; int mode; double L_coef; double *qre, *qim; ...; } gp_bif_hopf;
+int gp_bif_hopf_locate(const gp_bif_ode *ode, double lo, double hi, double xtol, gp_bif_hopf *h);
+void gp_bif_hopf_clear(gp_bif_hopf *h);
+int gp_bif_hopf_near(const gp_bif_ode *ode, double value, double factor, int maxsteps, double xtol, gp_bif_hopf *h);
+typedef struct gp_bif_orbit { double period; double L_min, L_max, L_mean; int nmult; double *mre, *mim;
+  double trivial_dist; int trivial_index; double max_nontrivial; int stable; int newton_iters; int monodromies;
+  double residual; double *y0; ...; } gp_bif_orbit;
+int gp_bif_orbit_shoot(const gp_bif_ode *ode, const double *y_guess, double T_guess, double tol, gp_bif_orbit *o);
+int gp_bif_orbit_guess_hopf(const gp_bif_ode *ode, const gp_bif_hopf *h, double par, double *y, double *T);
+void gp_bif_orbit_clear(gp_bif_orbit *o);
+int gp_bif_orbit_from_run(const gp_bif_ode *ode, double t_skip, double tol, gp_bif_orbit *o, double *run_period,
+                          double *run_amplitude);
+typedef struct gp_bif_boundary_point { double value, along; double bracket; double omega, l1, l1_err; int mode, hopf;
+  ...; } gp_bif_boundary_point;
+typedef struct gp_bif_boundary_event { char type[...]; double value, along; int mode_a, mode_b; double bracket; ...; }
+  gp_bif_boundary_event;
+typedef struct gp_bif_boundary_result { int n; gp_bif_boundary_point *points; int nevents;
+  gp_bif_boundary_event ev[...]; ...; } gp_bif_boundary_result;
+int gp_bif_boundary(const gp_params *p, int N, int vid, const double *values, int count, int aid, double from,
+                    double to, double xtol, gp_bif_boundary_result *r);
+void gp_bif_boundary_free(gp_bif_boundary_result *r);
+"""
+CDEF += CDEF_BIF
+SOURCE += r"""
+#include "growphase/gp_grid.h"
+#include "growphase/gp_bifurcation.h"
+"""
+
+
 def builder():
     ffi = cffi.FFI()
     ffi.cdef(CDEF)

@@ -7,3 +7,10 @@ if(GP_PYTHON)
       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;GROWPHASE_CLI=$<TARGET_FILE:growphase_cli>;GP_BUILD_DIR=${CMAKE_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
   endforeach()
 endif()
+# gp.orbit and gp.boundary (growphase/_bif.py) against the CLI's orbit and boundary --json.
+if(GP_PYTHON)
+  add_test(NAME python.bif
+           COMMAND ${GP_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_bif.py)
+  set_tests_properties(python.bif PROPERTIES TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;GROWPHASE_CLI=$<TARGET_FILE:growphase_cli>;GP_BUILD_DIR=${CMAKE_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
+endif()
