@@ -9,6 +9,7 @@ validation as keyword arguments (the library validates them, exactly as the CLI'
     scaling, track, run, sweep    as the commands of the same names
     scene(name, **overrides)      a scene by name or path
     validate(t, L, scene)         claims about another solver's trajectory (`growphase validate`)
+    orbit, boundary               periodic orbits, the stability boundary as a curve (growphase/_bif.py)
 
 Errors: InputError (a ValueError) for bad input, NumericalError (a RuntimeError) for a numerical
 failure, both carrying the library's message.  Nothing exits or aborts the interpreter.
@@ -40,3 +41,9 @@ from ._progress import Progress  # noqa: E402
 
 Cancelled.__module__ = Progress.__module__ = "growphase"
 __all__ += ["Cancelled", "Progress"]
+
+# the bifurcation module: periodic orbits and the stability boundary (growphase/_bif.py)
+from ._bif import BoundaryResult, OrbitResult, boundary, orbit  # noqa: E402
+
+OrbitResult.__module__ = BoundaryResult.__module__ = "growphase"
+__all__ += ["orbit", "boundary", "OrbitResult", "BoundaryResult"]
