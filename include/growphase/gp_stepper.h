@@ -54,6 +54,17 @@ int gp_integrator_parse(const char *name);
  * that tests can check its order conditions independently. */
 int gp_stepper_ark_tableau(const double **ae, const double **ai, const double **b, const double **bh);
 
+/* The accurate scheme's meshes, both halved level by level until the error estimate meets tol. */
+typedef enum gp_mesh {
+  GP_MESH_AUTO = 0, /* uniform (the default) */
+  GP_MESH_UNIFORM,  /* each part remeshed uniformly at dx when its largest element reaches dx */
+  GP_MESH_ADAPTIVE  /* element sizes from dx (where the solution is most curved) to 16 dx, set at each
+                       remeshing by equidistributing a second-derivative indicator (src/stepper/mesh.c) */
+} gp_mesh;
+/* "auto", "uniform", "adaptive"; gp_mesh_parse returns -1 for an unknown name. */
+const char *gp_mesh_name(gp_mesh m);
+int gp_mesh_parse(const char *name);
+
 /* The user's inputs (outputs are in gp_stepper_state and gp_stepper_traj; the
  * test-only knobs - fixed steps, the LAPACK reference path, explicit
  * diffusion - are in the private src/stepper/stepper_test.h). */
@@ -69,6 +80,7 @@ typedef struct gp_stepper_opts {
   gp_integrator integrator;    /* accurate: time integrator (default AUTO) */
   volatile sig_atomic_t *stop; /* if given and nonzero at an output time, gp_stepper_run stops there
                                   with GP_EINTR, keeping the rows so far (for signal handlers) */
+  gp_mesh mesh;                /* accurate: uniform or adaptive element sizes (default AUTO: uniform) */
 } gp_stepper_opts;
 
 /* Defaults: paper scheme, everything else NAN/0 except lambda_init = 1. */
@@ -138,6 +150,7 @@ typedef struct gp_stepper_traj {
   gp_dt_term dt_limit_term[2]; /* the same term as data */
   int failed;                  /* 1 if the run stopped early (blow-up); t[n-1] is the last good time */
   char message[256];
+  gp_mesh mesh; /* accurate: the meshes used (AUTO resolved) */
 } gp_stepper_traj;
 void gp_stepper_traj_init(gp_stepper_traj *tr);
 void gp_stepper_traj_free(gp_stepper_traj *tr);

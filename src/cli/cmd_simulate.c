@@ -135,12 +135,13 @@ static int write_rows(FILE *f, const gp_stepper_traj *tr, int two, int accurate)
 
 static const char *const scheme_words[] = {"paper", "accurate", NULL};
 static const char *const integrator_words[] = {"auto", "rk8pd", "ark4", "arkode", NULL};
+static const char *const mesh_words[] = {"auto", "uniform", "adaptive", NULL};
 
 int cmd_simulate(int argc, char **argv) {
   gp_stepper_opts o;
   gp_stepper_opts_init(&o);
   const char *out = NULL, *fields = NULL;
-  int json = 0, scheme = (int)o.scheme, integrator = (int)o.integrator;
+  int json = 0, scheme = (int)o.scheme, integrator = (int)o.integrator, mesh = (int)o.mesh;
   gp_params p;
   gp_params_init(&p);
   cli_opt opts[] = {
@@ -198,6 +199,14 @@ int cmd_simulate(int argc, char **argv) {
        .help = "time integrator of the accurate scheme",
        .cond = {{"scheme", 0x2u}},
        .why = "the paper scheme is forward Euler"},
+      {.name = "mesh",
+       .kind = CLI_ENUM,
+       .dst = &mesh,
+       .words = mesh_words,
+       .def = "auto (uniform)",
+       .help = "meshes of the accurate scheme: uniform, or element sizes from a curvature indicator (ark4)",
+       .cond = {{"scheme", 0x2u}},
+       .why = "the paper scheme remeshes uniformly at the paper's dx"},
       {.name = "every",
        .kind = CLI_DOUBLE,
        .dst = &o.every,
@@ -248,6 +257,7 @@ int cmd_simulate(int argc, char **argv) {
     return rc == CLI_EXIT_HELP ? 0 : rc;
   o.scheme = (gp_scheme)scheme;
   o.integrator = (gp_integrator)integrator;
+  o.mesh = (gp_mesh)mesh;
   const char *scene_arg = args.npos ? args.pos[0] : NULL;
   gp_scene scene;
   memset(&scene, 0, sizeof scene);

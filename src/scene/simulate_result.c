@@ -102,6 +102,7 @@ int gp_simulate_result(gp_result *r, const gp_model *m, const gp_stepper_opts *o
     GP_TRY(e, gp_result_num(r, "mesh_levels", tr->levels));
     GP_TRY(e, num_or_null(r, "observed_order_in_dx", tr->observed_order));
     GP_TRY(e, gp_result_word(r, "integrator", gp_integrator_name(tr->integrator)));
+    GP_TRY(e, gp_result_word(r, "mesh", gp_mesh_name(tr->mesh)));
     GP_TRY(e, gp_result_num(r, "rejected_steps", (double)tr->rejected));
     GP_TRY(e, gp_result_num(r, "steps_retaken_to_remesh", (double)tr->retaken));
   } else

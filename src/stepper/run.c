@@ -147,6 +147,7 @@ static int run_once(const gp_model *m, const gp_stepper_opts *o, const gp_steppe
   tr->rejected += ss.rejected;
   tr->retaken += ss.retaken;
   tr->integrator = ro->integrator;
+  tr->mesh = ro->mesh;
   tr->remeshes += ss.remeshes;
   tr->rhs_evals += ss.rhs_evals;
   tr->nodes_final = ss.nodes;
@@ -219,8 +220,19 @@ int gp_stepper_run_test(const gp_model *m, const gp_stepper_opts *o, const gp_st
     if (isfinite(d0) && d1 > 0)
       p = fmin(2.0, fmax(1.0, log2(d0 / d1)));
     double div = exp2(p) - 1.0, emax = 0;
+    /* Adaptive meshes: their L depends on the remeshing instants (which element
+     * reaches its allowed size first), so the level differences are not smooth
+     * in dx and may cross zero: against uniform refinement, |L_h - L_2h|/3 was
+     * 1.5-4x below the actual error on two-part-moduli (tests/stepper, group
+     * adaptive).  There the estimate is the level difference itself (no
+     * Richardson gain assumed) and its running maximum over the rows so far. */
+    const int adaptive = tr->mesh == GP_MESH_ADAPTIVE;
+    if (adaptive)
+      div = 1.0;
     for (size_t i = 0; i < nr; i++) {
       tr->L_err[i] = fabs(tr->L[i] - prev.L[i]) / div;
+      if (adaptive && i > 0 && tr->L_err[i - 1] > tr->L_err[i])
+        tr->L_err[i] = tr->L_err[i - 1];
       emax = fmax(emax, tr->L_err[i]);
     }
     tr->observed_order = isfinite(d0) && d1 > 0 ? log2(d0 / d1) : NAN;

@@ -176,8 +176,12 @@ static int ark_advance_to(gp_stepper *s, double tgt, double t_stop, int dense) {
                         s->t, f ? gp_stp_fault_text(f) : "the error estimate stays above tol", s->h);
       continue;
     }
-    const double dm0 = gp_stp_max_element(s->n, s->x), dm1 = gp_stp_max_element(s->n, s->xo);
-    double shorten = hfix > 0 ? 1.0 : gp_stp_remesh_shorten(s->o.dx, dm0, dm1);
+    /* the largest element against dx, or on adaptive meshes the largest ratio to its allowed size against 1 */
+    const int adaptive = s->o.mesh == GP_MESH_ADAPTIVE;
+    const double dref = adaptive ? 1.0 : s->o.dx;
+    const double dm0 = adaptive ? gp_stp_max_ratio(s, s->x) : gp_stp_max_element(s->n, s->x),
+                 dm1 = adaptive ? gp_stp_max_ratio(s, s->xo) : gp_stp_max_element(s->n, s->xo);
+    double shorten = hfix > 0 ? 1.0 : gp_stp_remesh_shorten(dref, dm0, dm1);
     if (shorten < 1.0) { /* overshot the remeshing size: retake the step shorter */
       s->h = h * shorten;
       s->retaken++;
@@ -205,7 +209,7 @@ static int ark_advance_to(gp_stepper *s, double tgt, double t_stop, int dense) {
       double fac = err > 0 ? fmin(4.0, fmax(0.2, 0.9 * pow(err, -0.25))) : 4.0;
       /* a step shortened to land on t_stop does not shrink the next one */
       s->h = last ? fmax(s->h, h * fac) : h * fac;
-      s->h = gp_stp_remesh_cap(s->h, h, s->o.dx, dm0, dm1);
+      s->h = gp_stp_remesh_cap(s->h, h, dref, dm0, dm1);
     }
     if (dense) {
       /* the velocity at the step's end: the next step's first stage, on this mesh */

@@ -74,8 +74,8 @@ gp_stepper *gp_stepper_alloc(int max_nodes) {
     return NULL;
   size_t n = (size_t)max_nodes;
   s->cap = max_nodes;
-  double **arr[] = {&s->X, &s->x, &s->c,  &s->v,  &s->rho, &s->fn, &s->M,  &s->d,
-                    &s->e, &s->b, &s->xo, &s->co, &s->w1,  &s->w2, &s->lf, &s->zf};
+  double **arr[] = {&s->X, &s->x,  &s->c,  &s->v,  &s->rho, &s->fn, &s->M,  &s->d, &s->e,
+                    &s->b, &s->xo, &s->co, &s->w1, &s->w2,  &s->lf, &s->zf, &s->ha};
   for (size_t k = 0; k < sizeof arr / sizeof arr[0]; k++) {
     *arr[k] = malloc(n * sizeof(double));
     if (!*arr[k]) {
@@ -112,6 +112,7 @@ void gp_stepper_free(gp_stepper *s) {
   free(s->w2);
   free(s->lf);
   free(s->zf);
+  free(s->ha);
   free(s->y);
   free(s->ark);
   free(s);
@@ -134,6 +135,25 @@ const char *gp_integrator_name(gp_integrator i) {
 int gp_integrator_parse(const char *name) {
   for (int i = GP_INTEGRATOR_AUTO; i <= GP_INTEGRATOR_ARKODE; i++)
     if (name && strcmp(name, gp_integrator_name((gp_integrator)i)) == 0)
+      return i;
+  return -1;
+}
+
+const char *gp_mesh_name(gp_mesh m) {
+  switch (m) {
+  case GP_MESH_AUTO:
+    return "auto";
+  case GP_MESH_UNIFORM:
+    return "uniform";
+  case GP_MESH_ADAPTIVE:
+    return "adaptive";
+  }
+  return "unknown";
+}
+
+int gp_mesh_parse(const char *name) {
+  for (int i = GP_MESH_AUTO; i <= GP_MESH_ADAPTIVE; i++)
+    if (name && strcmp(name, gp_mesh_name((gp_mesh)i)) == 0)
       return i;
   return -1;
 }
@@ -307,6 +327,14 @@ int gp_stepper_init_test(gp_stepper *s, const gp_model *m, const gp_stepper_opts
   const double h_fixed = s->tst.h_fixed;
   if (!(h_fixed >= 0) || !isfinite(h_fixed))
     return gp_error(GP_EINVAL, "h_fixed = %g must be a finite number >= 0 (0: adaptive steps)", h_fixed);
+  if (op->mesh < GP_MESH_AUTO || op->mesh > GP_MESH_ADAPTIVE)
+    return gp_error(GP_EINVAL, "mesh %d: one of auto, uniform, adaptive", (int)op->mesh);
+  /* uniform meshes by default: adaptive ones are faster (bench/bench_stepper_mesh.py) but their
+   * L depends on the remeshing instants at the level of the coarse levels' error (README) */
+  if (op->mesh == GP_MESH_AUTO)
+    op->mesh = GP_MESH_UNIFORM;
+  if (op->mesh == GP_MESH_ADAPTIVE && !(op->scheme == GP_SCHEME_ACCURATE && op->integrator == GP_INTEGRATOR_ARK4))
+    return gp_error(GP_EINVAL, "--mesh adaptive is for the accurate scheme's ark4 integrator only");
   if (h_fixed > 0 && !(op->scheme == GP_SCHEME_ACCURATE && op->integrator == GP_INTEGRATOR_ARK4))
     return gp_error(GP_EINVAL, "h_fixed is for the accurate scheme's ark4 integrator only");
 
@@ -345,6 +373,8 @@ int gp_stepper_init_test(gp_stepper *s, const gp_model *m, const gp_stepper_opts
     gp_stp_uniform(s->X, ne[0], ne[1], Xl + len[0], 0.5 * m->L0);
   s->n = total + 1;
   s->nel_l = m->nparts == 2 ? ne[0] : s->n - 1;
+  for (int k = 0; k < s->n - 1; k++)
+    s->ha[k] = op->dx; /* the initial mesh is uniform; adaptive meshes from the first remeshing */
   for (int i = 0; i < s->n; i++)
     s->x[i] = op->lambda_init * s->X[i];
   if (s->active) {

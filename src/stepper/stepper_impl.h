@@ -69,6 +69,7 @@ struct gp_stepper {
   double *xo, *co;   /* previous state (paper scheme) / remesh scratch */
   double *w1, *w2;   /* scratch */
   double *lf, *zf;   /* fused solve: LDL^T multipliers l_i and scaled right sides z_i/D_i */
+  double *ha;        /* adaptive meshes: each element's allowed size (remesh when one reaches it) */
   double dxmax;      /* largest element of the state x (paper scheme, fused path) */
   int vvalid;        /* v is the velocity of the current state */
   /* accurate scheme, rk8pd: y = [x, c] */
@@ -117,6 +118,8 @@ double gp_stp_remesh_shorten(double dx, double before, double after);
 /* Accurate scheme: the next step capped at the predicted remeshing instant. */
 double gp_stp_remesh_cap(double h_next, double h, double dx, double before, double after);
 int gp_stp_needs_remesh(const gp_stepper *s);
+/* Adaptive meshes: the largest ratio of an element of x to its allowed size s->ha (remesh above 1). */
+double gp_stp_max_ratio(const gp_stepper *s, const double *x);
 /* End and interface nodes of the current mesh (the interface is the right end for one part). */
 void gp_stp_marks_of(const gp_stepper *s, const double *a, double out[3]);
 

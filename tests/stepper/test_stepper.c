@@ -935,6 +935,138 @@ static void t_arkode(void) {
   }
 }
 
+/* Adaptive meshes (--mesh adaptive): element sizes from a curvature indicator,
+ * halved level by level like the uniform ones.  (1) Against the Chebyshev
+ * references: the error is below tol, and the mesh-halving estimate L_err
+ * bounds it at every reference time (a Richardson estimate is asymptotic, not a
+ * bound: the check is that it is not optimistic here, where the reference is
+ * known to 1e-9).  (2) Against uniform refinement at a 10x tighter tolerance
+ * on a two-part scene and a large-eta one, where no Chebyshev reference exists:
+ * the two differ by no more than the sum of their estimates.  (3) The adaptive
+ * mesh uses fewer nodes than the uniform one at the same finest dx. */
+static double err_at(const gp_stepper_traj *tr, double t) {
+  for (size_t i = 0; i < tr->n; i++)
+    if (fabs(tr->t[i] - t) < 1e-6)
+      return tr->L_err[i];
+  return NAN;
+}
+static void t_adaptive(void) {
+  const double ts[3] = {5, 10, 20};
+  struct {
+    const char *name;
+    const char *const *par;
+    const double *ref;
+    double tol;
+  } cases[] = {{"imposed-determinate", DET, REF_DET, 1e-6}, {"S1", S1, REF_S1, 1e-5}};
+  for (int c = 0; c < 2; c++) {
+    gp_model m = model(cases[c].par);
+    gp_stepper_opts o;
+    gp_stepper_opts_init(&o);
+    o.scheme = GP_SCHEME_ACCURATE;
+    o.mesh = GP_MESH_ADAPTIVE;
+    o.tol = cases[c].tol;
+    o.t_end = 20;
+    o.every = 5;
+    gp_stepper_traj tr;
+    check_true("adaptive run completes", run(&m, &o, &tr) == GP_OK);
+    check_true("  ... and reports its meshes as adaptive", tr.mesh == GP_MESH_ADAPTIVE);
+    for (int k = 0; k < 3; k++) {
+      char what[160];
+      double e = fabs(L_at(&tr, ts[k]) - cases[c].ref[k]), est = err_at(&tr, ts[k]);
+      printf("note: %s adaptive t = %g: error %.3g, estimate %.3g, tol %.3g (%d levels, dx %.4g, %d nodes)\n",
+             cases[c].name, ts[k], e, est, cases[c].tol, tr.levels, tr.dx_used, tr.nodes_final);
+      snprintf(what, sizeof what, "%s adaptive (tol %g) L(%g) vs Eulerian Chebyshev", cases[c].name, cases[c].tol,
+               ts[k]);
+      check(what, L_at(&tr, ts[k]), cases[c].ref[k], cases[c].tol);
+      /* the estimate is not optimistic; 1e-9: the reference's own accuracy */
+      snprintf(what, sizeof what, "%s adaptive L(%g): the estimate bounds the error", cases[c].name, ts[k]);
+      check_true(what, e <= est + 1e-9);
+    }
+    gp_stepper_traj_free(&tr);
+  }
+  /* against uniform refinement */
+  static const char *const MOD[] = {"sigma_b=2", "E_l=1",     "E_r=1.25", "eta_l=1.5", "gamma_l=1.5",
+                                    "eta_r=1",   "gamma_r=1", "L_l0=15",  "L_r0=15",   NULL};
+  static const char *const ETA[] = {"sigma_b=3", "eta=4", NULL};
+  struct {
+    const char *name;
+    const char *const *par;
+    double T, tol;
+  } uc[] = {{"two-part-moduli", MOD, 20, 3e-3}, {"sigma_b=3 eta=4", ETA, 40, 1e-3}};
+  for (int c = 0; c < 2; c++) {
+    gp_model m = model(uc[c].par);
+    gp_stepper_traj tr[2];
+    for (int k = 0; k < 2; k++) {
+      gp_stepper_opts o;
+      gp_stepper_opts_init(&o);
+      o.scheme = GP_SCHEME_ACCURATE;
+      o.mesh = k ? GP_MESH_UNIFORM : GP_MESH_ADAPTIVE;
+      o.tol = k ? 0.1 * uc[c].tol : uc[c].tol;
+      o.t_end = uc[c].T;
+      o.every = uc[c].T / 4;
+      check_true(k ? "uniform run completes" : "adaptive run completes", run(&m, &o, &tr[k]) == GP_OK);
+    }
+    double dmax = 0, slack = INFINITY;
+    for (size_t i = 0; i < tr[0].n && i < tr[1].n; i++) {
+      double d = fabs(tr[0].L[i] - tr[1].L[i]);
+      dmax = fmax(dmax, d);
+      slack = fmin(slack, tr[0].L_err[i] + tr[1].L_err[i] - d);
+      if (i > 0)
+        printf("note: %s t = %g: adaptive %.10f (est %.3g), uniform %.10f (est %.3g)\n", uc[c].name, tr[0].t[i],
+               tr[0].L[i], tr[0].L_err[i], tr[1].L[i], tr[1].L_err[i]);
+    }
+    char what[160];
+    snprintf(what, sizeof what, "%s: adaptive (tol %g) within tol of uniform (tol %g)", uc[c].name, uc[c].tol,
+             0.1 * uc[c].tol);
+    check(what, dmax, 0.0, uc[c].tol);
+    snprintf(what, sizeof what, "%s: |adaptive - uniform| <= the sum of their estimates at every row", uc[c].name);
+    check_true(what, slack >= 0);
+    gp_stepper_traj_free(&tr[0]);
+    gp_stepper_traj_free(&tr[1]);
+  }
+  /* fewer nodes at the same dx: one level each, imposed-threshold-like growth */
+  {
+    gp_model m = model(ETA);
+    int nodes[2];
+    for (int k = 0; k < 2; k++) {
+      gp_stepper_opts o;
+      gp_stepper_opts_init(&o);
+      o.scheme = GP_SCHEME_ACCURATE;
+      o.mesh = k ? GP_MESH_UNIFORM : GP_MESH_ADAPTIVE;
+      o.tol = 1e-3;
+      o.dx = 0.0625;
+      o.t_end = 40;
+      long cap;
+      gp_stepper_nodes_needed(&m, &o, &cap);
+      gp_stepper *s = gp_stepper_alloc((int)cap);
+      gp_stepper_init(s, &m, &o);
+      gp_stepper_advance(s, 40);
+      gp_stepper_state st;
+      gp_stepper_get(s, &st);
+      nodes[k] = st.nodes;
+      gp_stepper_free(s);
+    }
+    printf("note: sigma_b=3 eta=4 at t = 40, dx = 0.0625: %d nodes adaptive, %d uniform\n", nodes[0], nodes[1]);
+    check_true("adaptive mesh: fewer nodes than the uniform one at the same dx", nodes[0] < nodes[1]);
+  }
+  /* refused where it is not implemented */
+  {
+    gp_model m = model(S1);
+    gp_stepper_opts o;
+    gp_stepper_opts_init(&o);
+    o.scheme = GP_SCHEME_ACCURATE;
+    o.mesh = GP_MESH_ADAPTIVE;
+    o.integrator = GP_INTEGRATOR_RK8PD;
+    o.t_end = 1;
+    gp_stepper *s = gp_stepper_alloc(100);
+    check_true("adaptive mesh with rk8pd refused (GP_EINVAL)", gp_stepper_init(s, &m, &o) == GP_EINVAL);
+    o.scheme = GP_SCHEME_PAPER;
+    o.integrator = GP_INTEGRATOR_AUTO;
+    check_true("adaptive mesh with the paper scheme refused (GP_EINVAL)", gp_stepper_init(s, &m, &o) == GP_EINVAL);
+    gp_stepper_free(s);
+  }
+}
+
 int main(int argc, char **argv) {
   static const struct {
     const char *name;
@@ -943,7 +1075,7 @@ int main(int argc, char **argv) {
                 {"two_part", t_two_part},   {"mixed", t_mixed},           {"active", t_active},
                 {"order", t_order},         {"properties", t_properties}, {"stability", t_stability},
                 {"moduli", t_moduli},       {"paths", t_paths},           {"ark", t_ark},
-                {"arkode", t_arkode}};
+                {"arkode", t_arkode},       {"adaptive", t_adaptive}};
   int ran = 0;
   for (size_t g = 0; g < sizeof groups / sizeof groups[0]; g++)
     if (argc < 2 || strcmp(argv[1], groups[g].name) == 0) {
