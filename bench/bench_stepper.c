@@ -14,7 +14,9 @@
  *     on S1 and two-part-moduli to t = 20, S2 to t = 5 and sigma_b=3 eta=4 to
  *     t = 20, runs alternated, CPU seconds (medians); errors of L(t_end)
  *     against ark4 at tol 1e-6 (both converge to it: the same discretisation).
- * Usage: bench_stepper [repeats] [arkode]   ("arkode": section 3 only)
+ *  4. ("levels" only) where the accurate scheme's time goes: one mesh level at a
+ *     time, uniform and adaptive meshes, on S2 and sigma_b=3 eta=4.
+ * Usage: bench_stepper [repeats] [arkode|levels]   ("arkode": section 3 only)
  */
 #include <math.h>
 #include <stdio.h>
@@ -223,12 +225,63 @@ static void arkode_vs_ark4(int reps) {
   }
 }
 
+/* Where the accurate scheme's time goes: one mesh level at a time (what
+ * gp_stepper_run repeats with dx halved), uniform and adaptive meshes, at
+ * tol = 1e-3 (S2: 1e-4 L0) on S2 to t = 20 and sigma_b=3 eta=4 to t = 100:
+ * L(T), steps, rejected and retaken steps, remeshings, velocity solves, nodes,
+ * seconds (median of reps). */
+static void levels(int reps) {
+  struct {
+    const char *name;
+    gp_model m;
+    double T;
+  } cs[] = {{"S2", model("zeta=10", "kappa=1"), 20}, {"sigma_b=3 eta=4", model("sigma_b=3", "eta=4"), 100}};
+  printf("%-16s %-8s %-8s %-16s %-6s %-5s %-5s %-7s %-7s %-6s %s\n", "case", "mesh", "dx", "L(T)", "steps", "rej",
+         "ret", "remesh", "solves", "nodes", "s (median)");
+  for (int c = 0; c < 2; c++)
+    for (int mesh = GP_MESH_UNIFORM; mesh <= GP_MESH_ADAPTIVE; mesh++)
+      for (double dx = 0.25; dx > 0.01; dx *= 0.5) {
+        gp_stepper_opts o;
+        gp_stepper_opts_init(&o);
+        o.scheme = GP_SCHEME_ACCURATE;
+        o.mesh = (gp_mesh)mesh;
+        o.tol = 1e-3;
+        o.dx = dx;
+        o.t_end = cs[c].T;
+        o.every = cs[c].T;
+        long cap;
+        gp_stepper_nodes_needed(&cs[c].m, &o, &cap);
+        double t[64];
+        gp_stepper_state st = {0};
+        for (int r = 0; r < reps && r < 64; r++) {
+          gp_stepper *s = gp_stepper_alloc((int)cap);
+          double t0 = now();
+          if (gp_stepper_init(s, &cs[c].m, &o) || gp_stepper_advance(s, cs[c].T) || gp_stepper_get(s, &st)) {
+            printf("failed: %s\n", gp_last_error());
+            gp_stepper_free(s);
+            return;
+          }
+          t[r] = now() - t0;
+          gp_stepper_free(s);
+        }
+        int nr = reps < 64 ? reps : 64;
+        qsort(t, (size_t)nr, sizeof t[0], cmp_double);
+        printf("%-16s %-8s %-8.5g %-16.10f %-6ld %-5ld %-5ld %-7ld %-7ld %-6d %.3g\n", cs[c].name,
+               gp_mesh_name((gp_mesh)mesh), dx, st.L, st.steps, st.rejected, st.retaken, st.remeshes, st.rhs_evals,
+               st.nodes, t[nr / 2]);
+      }
+}
+
 int main(int argc, char **argv) {
   int reps = argc > 1 ? atoi(argv[1]) : 11;
   if (reps < 1)
     reps = 1;
   if (argc > 2 && strcmp(argv[2], "arkode") == 0) {
     arkode_vs_ark4(reps);
+    return 0;
+  }
+  if (argc > 2 && strcmp(argv[2], "levels") == 0) {
+    levels(reps);
     return 0;
   }
   gp_model det = model("sigma_b=0.5", NULL), s1 = model("zeta=2", "kappa=1");

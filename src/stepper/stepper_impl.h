@@ -4,7 +4,7 @@
  * The module by job:
  *   stepper.c        the driver: options, workspace, initial mesh, the scheme
  *                    type chosen from the options, advance/get/fields;
- *   mesh.c           the mesh: uniform meshes, remeshing and its timing;
+ *   mesh.c           the mesh: uniform and adaptive meshes, remeshing and its timing;
  *   kernels.c        the velocity and diffusion kernels: nodal density, the
  *                    fused LDL^T velocity sweep (minor_pivot), the LAPACK
  *                    reference path, the rates and the backward-Euler diffusion;
