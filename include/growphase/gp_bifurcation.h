@@ -179,6 +179,28 @@ int gp_bif_orbit_from_run(const gp_bif_ode *ode, double t_skip, double tol, gp_b
 int gp_bif_long_run(const gp_bif_ode *ode, double *y, double t_skip, double t_measure, double tol, double *period,
                     double *L_min, double *L_max, double *L_mean, int *ncross);
 
+/* ---- the integrator (added: the functions above use GP_BIF_AUTO) ----------
+ * GP_BIF_BDF: SUNDIALS CVODE, variable-order BDF with the exact Jacobian (dense LU;
+ *   with the variational equation a block-diagonal modified Newton, src/bifurcation/stiff.c),
+ *   for the stiff tissue (its diffusion rate grows like N^4); GP_EINVAL if growphase was
+ *   built without CVODE.
+ * GP_BIF_RK8PD: GSL's explicit rk8pd (the first implementation).
+ * GP_BIF_AUTO: rk8pd for systems of at most GP_BIF_SMALL unknowns (the reference systems: not
+ *   stiff, and BDF's global error at a given tolerance is ~100x rk8pd's: 1e-7 against 1e-9
+ *   on the Bautin branch at tol 1e-11), otherwise BDF when available (gp_bif_integrator_default()). */
+enum { GP_BIF_AUTO = 0, GP_BIF_BDF = 1, GP_BIF_RK8PD = 2 };
+#define GP_BIF_SMALL 8
+int gp_bif_integrator_default(void);
+const char *gp_bif_integrator_name(int method); /* "bdf", "rk8pd" */
+int gp_bif_integrate_with(int method, const gp_bif_ode *ode, double *y, double T, double tol, double *Phi,
+                          double *obs_min, double *obs_max, double *obs_mean);
+int gp_bif_orbit_shoot_with(int method, const gp_bif_ode *ode, const double *y_guess, double T_guess, double tol,
+                            gp_bif_orbit *o);
+int gp_bif_orbit_from_run_with(int method, const gp_bif_ode *ode, double t_skip, double tol, gp_bif_orbit *o,
+                               double *run_period, double *run_amplitude);
+int gp_bif_long_run_with(int method, const gp_bif_ode *ode, double *y, double t_skip, double t_measure, double tol,
+                         double *period, double *L_min, double *L_max, double *L_mean, int *ncross);
+
 /* ---- the stability boundary as a curve (src/bifurcation/boundary.c) --------
  * For each values[i] of parameter vid, the value of parameter aid at which
  * the steady state first loses stability going from `from` to `to` (the
@@ -210,6 +232,67 @@ typedef struct gp_bif_boundary_result {
 int gp_bif_boundary(const gp_params *p, int N, int vid, const double *values, int count, int aid, double from,
                     double to, double xtol, gp_bif_boundary_result *r);
 void gp_bif_boundary_free(gp_bif_boundary_result *r);
+
+/* ---- the orbit branch by pseudo-arclength continuation (src/bifurcation/branch.c) ----
+ * From the Hopf point h (located on this ODE, with l1 and dmu) over the parameter range
+ * from .. to (which must contain h->param): a first orbit shot at a fixed parameter from
+ * the square-root law's guess, then bordered Newton on (y, T, p) with the phase condition
+ * and the pseudo-arclength condition in the scaled norm
+ * |dz|^2 = |dy|^2/n + (dT/T_hopf)^2 + (dp/|to - from|)^2, step 1/count (adapted in
+ * [1/(256 count), 2/count]), until the branch leaves the range, the orbit shrinks onto a
+ * steady state, 4 count + 8 points, or the corrector fails at the smallest step
+ * ("branch_end").  Events: "fold" (dp/ds changes sign; located by regula falsi on dp/ds,
+ * `bracket` the parameter interval of the last two evaluations), "stability_change" (the
+ * verdict differs between neighbours without a fold; not located: `bracket` the interval).
+ * Every point's orbit has its Floquet multipliers (monodromy at max(tol, 1e-8)). */
+typedef struct gp_bif_branch_point {
+  double param;
+  gp_bif_orbit orbit;   /* period, L range, multipliers, stable, y0 (owned) */
+  double amplitude;     /* (L_max - L_min)/2 */
+  double sqrt_law;      /* h->L_coef sqrt|param - h->param| (NAN without L_coef) */
+  double tangent_param; /* dp/ds of the unit tangent */
+  double ds;            /* the step that reached this point (0 for the first) */
+} gp_bif_branch_point;
+typedef struct gp_bif_branch_event {
+  char type[24]; /* "fold", "stability_change", "branch_end" */
+  double param, period, amplitude, bracket;
+  int index;                       /* the branch point before it */
+  int stable_before, stable_after; /* 1, 0, -1 cannot tell, -2 not applicable */
+} gp_bif_branch_event;
+typedef struct gp_bif_branch {
+  int n, cap;
+  gp_bif_branch_point *pts; /* owned: gp_bif_branch_free */
+  int nevents;
+  gp_bif_branch_event ev[GP_BIF_EVENTS_MAX];
+  char end[200]; /* why the continuation stopped */
+} gp_bif_branch;
+int gp_bif_orbit_continue(int method, const gp_bif_ode *ode, const gp_bif_hopf *h, double from, double to, int count,
+                          double tol, gp_bif_branch *b);
+void gp_bif_branch_free(gp_bif_branch *b);
+
+/* ---- criticality of a Hopf point found by the linear spectrum (src/bifurcation/criticality.c) ----
+ * The Hopf point of parameter `id` at `value` (a `track` crossing with frequency omega = |im| > 0,
+ * mode index mode_hint or 0) on the semi-discrete model of p: on the meshes N1 = max(48,
+ * 4 mode_hint + 8) and N2 = N1 + 16 the pair nearest (0, omega) is followed by a secant on its
+ * real part from `value` to |re| <= 1e-12, and l1 (Kuznetsov's formula, gp_bif_lyapunov) computed
+ * there for that pair, also where other eigenvalues are unstable (others_unstable > 0: the orbit
+ * born there is unstable whatever l1).  l1 from N2; l1_err = max(its finite-difference estimate,
+ * |l1(N1) - l1(N2)|); verdict -1 supercritical, +1 subcritical, 0 undecided (|l1| <= 10 l1_err, or
+ * the two meshes disagree on the mode).  Refused like gp_bif_tissue_alloc: GP_EINVAL unless the
+ * model is active, one part, d = 1, rho_bc = rho0 or neumann (rho_bc = zero: GP_EDOM). */
+typedef struct gp_bif_criticality {
+  double param;        /* the semi-discrete Hopf point (mesh N2) */
+  double omega, dmu;   /* frequency, d re mu/d par */
+  double l1, l1_err;   /* first Lyapunov coefficient and its error estimate */
+  double l1_mesh_diff; /* |l1(N1) - l1(N2)| */
+  int verdict;         /* -1 supercritical, 1 subcritical, 0 undecided */
+  int mode;            /* mode index of the critical eigenvector (N2) */
+  int others_unstable; /* other eigenvalues with re > 0 there */
+  int N1, N2;
+} gp_bif_criticality;
+int gp_bif_hopf_criticality(const gp_params *p, int id, double value, double omega, int mode_hint,
+                            gp_bif_criticality *c);
+const char *gp_bif_verdict_word(int verdict); /* "supercritical", "subcritical", "undecided" */
 
 #ifdef __cplusplus
 }

@@ -12,4 +12,17 @@ int bif_abscissa(const gp_bif_ode *ode, double par, double *a, double *omega);
 int bif_brent(const gp_bif_ode *ode, double lo, double hi, double flo, double fhi, double xtol, double *root,
               double *bracket);
 
+/* stiff.c: CVODE BDF with the exact Jacobian (and the variational equation if Phi), the
+ * observable at the ends of nseg equal pieces into obs (nseg + 1 values, may be NULL);
+ * GP_EINVAL without SUNDIALS CVODE (bif_stiff_available() == 0). */
+/* orbit.c: the Floquet multipliers of the monodromy Phi (overwritten) into o (mre, mim allocated
+ * if NULL), sorted, with the trivial one, the largest other and the verdict. */
+int bif_orbit_floquet(gp_bif_orbit *o, double *Phi, int n);
+int bif_stiff_available(void);
+/* hopf.c: gp_bif_lyapunov for the pair nearest (0, omega) instead of the critical one (a Hopf
+ * point of a state with other unstable eigenvalues) */
+int bif_lyapunov_target(const gp_bif_ode *ode, gp_bif_hopf *h, double omega);
+int bif_stiff_integrate(const gp_bif_ode *ode, double *y, double T, double tol, double *Phi, double *obs, int nseg,
+                        long *nsteps);
+
 #endif

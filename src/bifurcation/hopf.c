@@ -412,7 +412,23 @@ static int l1_with_steps(const gp_bif_ode *ode, const double *y, const double *A
 #define HB 2e-5
 #define HC 2e-4
 
-int gp_bif_lyapunov(const gp_bif_ode *ode, gp_bif_hopf *h) {
+/* the pair with im > 0 nearest (0, omega) */
+static int eigsys_nearest(const eigsys *e, double omega) {
+  int best = -1;
+  for (int i = 0; i < e->n; i++)
+    if (e->wi[i] > 0 &&
+        (best < 0 || fabs(e->wr[i]) + fabs(e->wi[i] - omega) < fabs(e->wr[best]) + fabs(e->wi[best] - omega)))
+      best = i;
+  return best < 0 ? 0 : best;
+}
+
+static int lyapunov_impl(const gp_bif_ode *ode, gp_bif_hopf *h, double target);
+
+int gp_bif_lyapunov(const gp_bif_ode *ode, gp_bif_hopf *h) { return lyapunov_impl(ode, h, -1); }
+
+int bif_lyapunov_target(const gp_bif_ode *ode, gp_bif_hopf *h, double omega) { return lyapunov_impl(ode, h, omega); }
+
+static int lyapunov_impl(const gp_bif_ode *ode, gp_bif_hopf *h, double target) {
   int n = ode->n;
   double *y = malloc((size_t)n * 8);
   double complex *q = malloc((size_t)n * sizeof *q), *p = malloc((size_t)n * sizeof *p);
@@ -431,7 +447,7 @@ int gp_bif_lyapunov(const gp_bif_ode *ode, gp_bif_hopf *h) {
     free(p);
     return st;
   }
-  int c = eigsys_critical(&e);
+  int c = target > 0 ? eigsys_nearest(&e, target) : eigsys_critical(&e);
   double omega = e.wi[c];
   if (!(omega > 1e-8) || c + 1 >= n) {
     st = gp_error(GP_EDOM, "bifurcation: the critical eigenvalue %g%+gi is real: no Hopf point", e.wr[c], e.wi[c]);

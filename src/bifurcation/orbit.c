@@ -57,8 +57,15 @@ static double parabola_extreme(double a, double b, double c, int want_max) {
 }
 
 /* integrate over [0, T] in nseg equal pieces, recording the observable at the ends of each piece */
-static int integrate_sampled(const gp_bif_ode *ode, double *y, double T, double tol, double *Phi, double *obs,
-                             int nseg) {
+static int integrate_sampled(int method, const gp_bif_ode *ode, double *y, double T, double tol, double *Phi,
+                             double *obs, int nseg) {
+  if (method == GP_BIF_AUTO)
+    method = ode->n > GP_BIF_SMALL ? gp_bif_integrator_default() : GP_BIF_RK8PD;
+  if (method == GP_BIF_BDF)
+    return bif_stiff_integrate(ode, y, T, tol, Phi, obs, nseg, NULL);
+  if (method != GP_BIF_RK8PD)
+    return gp_error(GP_EINVAL, "bifurcation: integrator %d unknown (allowed: GP_BIF_AUTO, GP_BIF_BDF, GP_BIF_RK8PD)",
+                    method);
   int n = ode->n, var = Phi != NULL;
   size_t dim = (size_t)n * (var ? (size_t)n + 1 : 1);
   double *u = malloc(dim * sizeof *u);
@@ -125,8 +132,21 @@ static void obs_stats(const double *o, int nseg, double *mn, double *mx, double 
     *mx = (imax > 0 && imax < nseg) ? parabola_extreme(o[imax - 1], o[imax], o[imax + 1], 1) : o[imax];
 }
 
+int gp_bif_integrator_default(void) { return bif_stiff_available() ? GP_BIF_BDF : GP_BIF_RK8PD; }
+
+const char *gp_bif_integrator_name(int method) {
+  if (method == GP_BIF_AUTO)
+    method = gp_bif_integrator_default();
+  return method == GP_BIF_BDF ? "bdf" : method == GP_BIF_RK8PD ? "rk8pd" : "unknown";
+}
+
 int gp_bif_integrate(const gp_bif_ode *ode, double *y, double T, double tol, double *Phi, double *obs_min,
                      double *obs_max, double *obs_mean) {
+  return gp_bif_integrate_with(GP_BIF_AUTO, ode, y, T, tol, Phi, obs_min, obs_max, obs_mean);
+}
+
+int gp_bif_integrate_with(int method, const gp_bif_ode *ode, double *y, double T, double tol, double *Phi,
+                          double *obs_min, double *obs_max, double *obs_mean) {
   if (!(T >= 0) || !isfinite(T))
     return gp_error(GP_EINVAL, "bifurcation: integration time %g must be finite and >= 0", T);
   if (!(tol > 0 && tol < 1e-2))
@@ -135,7 +155,7 @@ int gp_bif_integrate(const gp_bif_ode *ode, double *y, double T, double tol, dou
   double *o = want ? malloc((NSAMPLE + 1) * sizeof *o) : NULL;
   if (want && !o)
     return gp_error(GP_ENOMEM, "bifurcation: no memory");
-  int st = integrate_sampled(ode, y, T, tol, Phi, o, want ? NSAMPLE : 1);
+  int st = integrate_sampled(method, ode, y, T, tol, Phi, o, want ? NSAMPLE : 1);
   if (!st && want)
     obs_stats(o, NSAMPLE, obs_min, obs_max, obs_mean);
   free(o);
@@ -149,7 +169,52 @@ void gp_bif_orbit_clear(gp_bif_orbit *o) {
   memset(o, 0, sizeof *o);
 }
 
+int bif_orbit_floquet(gp_bif_orbit *o, double *Phi, int n) {
+  int st = GP_OK;
+  if (!o->mre)
+    o->mre = malloc((size_t)n * sizeof *o->mre);
+  if (!o->mim)
+    o->mim = malloc((size_t)n * sizeof *o->mim);
+  if (!o->mre || !o->mim)
+    return gp_error(GP_ENOMEM, "orbit: no memory");
+  {
+    lapack_int info = LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', n, Phi, n, o->mre, o->mim, NULL, n, NULL, n);
+    if (info != 0)
+      st = gp_error(GP_ELAPACK, "orbit: dgeev on the monodromy failed (info %d)", (int)info);
+    if (!st) {
+      o->nmult = n;
+      /* sort by modulus, largest first */
+      for (int i = 1; i < n; i++)
+        for (int j = i; j > 0 && hypot(o->mre[j], o->mim[j]) > hypot(o->mre[j - 1], o->mim[j - 1]); j--) {
+          double a = o->mre[j], b = o->mim[j];
+          o->mre[j] = o->mre[j - 1];
+          o->mim[j] = o->mim[j - 1];
+          o->mre[j - 1] = a;
+          o->mim[j - 1] = b;
+        }
+      int ti = 0;
+      for (int i = 1; i < n; i++)
+        if (hypot(o->mre[i] - 1, o->mim[i]) < hypot(o->mre[ti] - 1, o->mim[ti]))
+          ti = i;
+      o->trivial_index = ti;
+      o->trivial_dist = hypot(o->mre[ti] - 1, o->mim[ti]);
+      o->max_nontrivial = 0;
+      for (int i = 0; i < n; i++)
+        if (i != ti)
+          o->max_nontrivial = fmax(o->max_nontrivial, hypot(o->mre[i], o->mim[i]));
+      double margin = fmax(1e-6, 10 * o->trivial_dist);
+      o->stable = o->max_nontrivial < 1 - margin ? 1 : (o->max_nontrivial > 1 + margin ? 0 : -1);
+    }
+  }
+  return st;
+}
+
 int gp_bif_orbit_shoot(const gp_bif_ode *ode, const double *y_guess, double T_guess, double tol, gp_bif_orbit *o) {
+  return gp_bif_orbit_shoot_with(GP_BIF_AUTO, ode, y_guess, T_guess, tol, o);
+}
+
+int gp_bif_orbit_shoot_with(int method, const gp_bif_ode *ode, const double *y_guess, double T_guess, double tol,
+                            gp_bif_orbit *o) {
   int n = ode->n, st = GP_OK;
   memset(o, 0, sizeof *o);
   if (!(T_guess > 0) || !isfinite(T_guess))
@@ -174,7 +239,7 @@ int gp_bif_orbit_shoot(const gp_bif_ode *ode, const double *y_guess, double T_gu
   int need_phi = 1;
   for (it = 1; !st && it <= 40; it++) {
     memcpy(yT, y, (size_t)n * 8);
-    st = gp_bif_integrate(ode, yT, T, tol, NULL, NULL, NULL, NULL);
+    st = gp_bif_integrate_with(method, ode, yT, T, tol, NULL, NULL, NULL, NULL);
     GP_TRY(st, ode->rhs(ode->ctx, y, fr, 0, NULL, NULL));
     GP_TRY(st, ode->rhs(ode->ctx, yT, fT, 0, NULL, NULL));
     if (st)
@@ -196,7 +261,7 @@ int gp_bif_orbit_shoot(const gp_bif_ode *ode, const double *y_guess, double T_gu
         break;
       }
       memcpy(tmpy, y, (size_t)n * 8);
-      st = gp_bif_integrate(ode, tmpy, T, tol_phi, Phi, NULL, NULL, NULL);
+      st = gp_bif_integrate_with(method, ode, tmpy, T, tol_phi, Phi, NULL, NULL, NULL);
       free(tmpy);
       if (st)
         break;
@@ -259,9 +324,9 @@ int gp_bif_orbit_shoot(const gp_bif_ode *ode, const double *y_guess, double T_gu
     if (!o->mre || !o->mim || !o->y0)
       st = gp_error(GP_ENOMEM, "orbit: no memory");
     memcpy(yT, y, (size_t)n * 8);
-    GP_TRY(st, gp_bif_integrate(ode, yT, T, tol, NULL, &o->L_min, &o->L_max, &o->L_mean));
+    GP_TRY(st, gp_bif_integrate_with(method, ode, yT, T, tol, NULL, &o->L_min, &o->L_max, &o->L_mean));
     memcpy(yT, y, (size_t)n * 8);
-    GP_TRY(st, gp_bif_integrate(ode, yT, T, tol, Phi, NULL, NULL, NULL));
+    GP_TRY(st, gp_bif_integrate_with(method, ode, yT, T, tol, Phi, NULL, NULL, NULL));
     if (!st) {
       double ny = 0, r = 0;
       for (int i = 0; i < n; i++) {
@@ -273,33 +338,7 @@ int gp_bif_orbit_shoot(const gp_bif_ode *ode, const double *y_guess, double T_gu
       o->period = T;
       o->monodromies = o->newton_iters + 1;
       o->newton_iters = it;
-      lapack_int info = LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', n, Phi, n, o->mre, o->mim, NULL, n, NULL, n);
-      if (info != 0)
-        st = gp_error(GP_ELAPACK, "orbit: dgeev on the monodromy failed (info %d)", (int)info);
-    }
-    if (!st) {
-      o->nmult = n;
-      /* sort by modulus, largest first */
-      for (int i = 1; i < n; i++)
-        for (int j = i; j > 0 && hypot(o->mre[j], o->mim[j]) > hypot(o->mre[j - 1], o->mim[j - 1]); j--) {
-          double a = o->mre[j], b = o->mim[j];
-          o->mre[j] = o->mre[j - 1];
-          o->mim[j] = o->mim[j - 1];
-          o->mre[j - 1] = a;
-          o->mim[j - 1] = b;
-        }
-      int ti = 0;
-      for (int i = 1; i < n; i++)
-        if (hypot(o->mre[i] - 1, o->mim[i]) < hypot(o->mre[ti] - 1, o->mim[ti]))
-          ti = i;
-      o->trivial_index = ti;
-      o->trivial_dist = hypot(o->mre[ti] - 1, o->mim[ti]);
-      o->max_nontrivial = 0;
-      for (int i = 0; i < n; i++)
-        if (i != ti)
-          o->max_nontrivial = fmax(o->max_nontrivial, hypot(o->mre[i], o->mim[i]));
-      double margin = fmax(1e-6, 10 * o->trivial_dist);
-      o->stable = o->max_nontrivial < 1 - margin ? 1 : (o->max_nontrivial > 1 + margin ? 0 : -1);
+      st = bif_orbit_floquet(o, Phi, n);
     }
   }
   if (st)
@@ -318,14 +357,19 @@ int gp_bif_orbit_shoot(const gp_bif_ode *ode, const double *y_guess, double T_gu
 
 int gp_bif_long_run(const gp_bif_ode *ode, double *y, double t_skip, double t_measure, double tol, double *period,
                     double *L_min, double *L_max, double *L_mean, int *ncross) {
-  int st = gp_bif_integrate(ode, y, t_skip, tol, NULL, NULL, NULL, NULL);
+  return gp_bif_long_run_with(GP_BIF_AUTO, ode, y, t_skip, t_measure, tol, period, L_min, L_max, L_mean, ncross);
+}
+
+int gp_bif_long_run_with(int method, const gp_bif_ode *ode, double *y, double t_skip, double t_measure, double tol,
+                         double *period, double *L_min, double *L_max, double *L_mean, int *ncross) {
+  int st = gp_bif_integrate_with(method, ode, y, t_skip, tol, NULL, NULL, NULL, NULL);
   if (st)
     return st;
   int nseg = (int)fmin(2e6, fmax(NSAMPLE, ceil(t_measure / 0.01)));
   double *o = malloc(((size_t)nseg + 1) * sizeof *o);
   if (!o)
     return gp_error(GP_ENOMEM, "bifurcation: no memory");
-  st = integrate_sampled(ode, y, t_measure, tol, NULL, o, nseg);
+  st = integrate_sampled(method, ode, y, t_measure, tol, NULL, o, nseg);
   if (!st) {
     double mean;
     obs_stats(o, nseg, L_min, L_max, &mean);
@@ -377,6 +421,11 @@ int gp_bif_long_run(const gp_bif_ode *ode, double *y, double t_skip, double t_me
 
 int gp_bif_orbit_from_run(const gp_bif_ode *ode, double t_skip, double tol, gp_bif_orbit *o, double *run_period,
                           double *run_amplitude) {
+  return gp_bif_orbit_from_run_with(GP_BIF_AUTO, ode, t_skip, tol, o, run_period, run_amplitude);
+}
+
+int gp_bif_orbit_from_run_with(int method, const gp_bif_ode *ode, double t_skip, double tol, gp_bif_orbit *o,
+                               double *run_period, double *run_amplitude) {
   int n = ode->n;
   double *y = malloc((size_t)n * 8);
   if (!y)
@@ -389,7 +438,8 @@ int gp_bif_orbit_from_run(const gp_bif_ode *ode, double t_skip, double tol, gp_b
   int nc = 0;
   /* the period estimate from the oscillation after the transient; measured over
    * 0.1 t_skip (at least 200 time units) */
-  GP_TRY(st, gp_bif_long_run(ode, y, t_skip, fmax(200, 0.1 * t_skip), tol, &T, &mn, &mx, &mean, &nc));
+  double tol_run = fmax(tol, 1e-7);
+  GP_TRY(st, gp_bif_long_run_with(method, ode, y, t_skip, fmax(200, 0.1 * t_skip), tol_run, &T, &mn, &mx, &mean, &nc));
   if (!st) {
     if (run_period)
       *run_period = T;
@@ -399,7 +449,7 @@ int gp_bif_orbit_from_run(const gp_bif_ode *ode, double t_skip, double tol, gp_b
       st = gp_error(GP_ENOCONV, "orbit: the run came to rest (L amplitude %g after t = %g): no orbit to follow",
                     0.5 * (mx - mn), t_skip);
   }
-  GP_TRY(st, gp_bif_orbit_shoot(ode, y, T, tol, o));
+  GP_TRY(st, gp_bif_orbit_shoot_with(method, ode, y, T, tol, o));
   free(y);
   return st;
 }

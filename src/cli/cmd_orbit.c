@@ -7,11 +7,10 @@
  * unknown: started from a run's late state (--start run, the default) or from
  * the Hopf point's eigenvector with the square-root law's amplitude
  * (--start hopf, the Hopf point located along --hopf-param, default kappa).
- * With --vary the branch is continued from its Hopf point in NAME over the
- * grid values on the side where the orbit exists (natural continuation with a
- * secant predictor; a failed Newton solve ends the branch and is reported, as
- * a fold cannot be passed this way), each point with the amplitude the
- * square-root law predicts.
+ * With --vary the branch is continued from its Hopf point in NAME over
+ * FROM..TO by pseudo-arclength continuation (gp_bif_orbit_continue: nominal
+ * step 1/COUNT of the scaled arclength), folds of cycles located, each point
+ * with the amplitude the square-root law predicts and its ratio to it.
  */
 #include <cjson/cJSON.h>
 #include <math.h>
@@ -61,6 +60,7 @@ static const char *stable_word(int s) {
 }
 
 static const char *const start_words[] = {"run", "hopf", NULL};
+static const char *const integrator_words[] = {"bdf", "rk8pd", NULL};
 
 int cmd_orbit(int argc, char **argv) {
   gp_params p;
@@ -69,7 +69,14 @@ int cmd_orbit(int argc, char **argv) {
   double t_skip = 3000, tol = 1e-10, from = 0, to = 0;
   const char *hopf_param = NULL;
   cli_vary vary[1];
+  int integ_word = 0;
   cli_opt opts[] = {
+      {.name = "integrator",
+       .kind = CLI_ENUM,
+       .dst = &integ_word,
+       .words = integrator_words,
+       .def = "bdf (rk8pd if built without SUNDIALS CVODE)",
+       .help = "time integrator: CVODE BDF with the exact Jacobian (stiff), or GSL's explicit rk8pd"},
       {.name = "mesh",
        .kind = CLI_INT,
        .dst = &N,
@@ -151,6 +158,9 @@ int cmd_orbit(int argc, char **argv) {
   cli_args_free(&args);
   if (rc)
     return rc;
+  int method = gp_bif_integrator_default();
+  if (cli_find(&c, "integrator")->given)
+    method = integ_word == 0 ? GP_BIF_BDF : GP_BIF_RK8PD;
   if (cli_find(&c, "start")->given)
     start_hopf = start_word == 1;
   if (hopf_param && (hid = gp_param_lookup(hopf_param)) < 0)
@@ -217,10 +227,10 @@ int cmd_orbit(int argc, char **argv) {
       if (!y)
         st = gp_error(GP_ENOMEM, "orbit: no memory");
       GP_TRY(st, gp_bif_orbit_guess_hopf(&ode, &h, hval, y, &T));
-      GP_TRY(st, gp_bif_orbit_shoot(&ode, y, T, tol, &o));
+      GP_TRY(st, gp_bif_orbit_shoot_with(method, &ode, y, T, tol, &o));
       free(y);
     } else if (!st) {
-      st = gp_bif_orbit_from_run(&ode, t_skip, tol, &o, &run_T, &run_A);
+      st = gp_bif_orbit_from_run_with(method, &ode, t_skip, tol, &o, &run_T, &run_A);
     }
     if (!st) {
       orbit_json(&o, root);
@@ -238,7 +248,7 @@ int cmd_orbit(int argc, char **argv) {
         if (!st && !y2)
           st = gp_error(GP_ENOMEM, "orbit: no memory");
         GP_TRY(st, gp_bif_tissue_interpolate(t, o.y0, t2, y2));
-        GP_TRY(st, gp_bif_orbit_shoot(&ode2, y2, o.period, tol, &o2));
+        GP_TRY(st, gp_bif_orbit_shoot_with(method, &ode2, y2, o.period, tol, &o2));
         if (!st) {
           cJSON *mc = cJSON_AddObjectToObject(root, "mesh_check");
           cJSON_AddNumberToObject(mc, "mesh", N2);
@@ -263,88 +273,55 @@ int cmd_orbit(int argc, char **argv) {
       }
     }
   } else if (!st) {
-    /* the branch from the Hopf point over the grid values where the orbit exists */
+    /* the branch from the Hopf point by pseudo-arclength continuation over [from, to] */
     branch = cJSON_AddArrayToObject(root, "branch");
     events = cJSON_AddArrayToObject(root, "events");
-    int n = ode.n, k = 0, prev_stable = -2;
-    double *grid = malloc((size_t)count * sizeof *grid), *y = malloc((size_t)n * 8), *y1 = malloc((size_t)n * 8),
-           *y2 = malloc((size_t)n * 8);
-    double T1 = 0, T2 = 0, v1 = 0, v2 = 0;
-    if (!grid || !y || !y1 || !y2)
-      st = gp_error(GP_ENOMEM, "orbit: no memory");
-    for (int i = 0; !st && i < count; i++) {
-      double v = gp_grid_point(vg, i);
-      if (h.dmu * (v - h.param) * h.l1 < 0)
-        grid[k++] = v;
-    }
-    /* nearest the Hopf point first */
-    for (int i = 1; i < k; i++)
-      for (int j = i; j > 0 && fabs(grid[j] - h.param) < fabs(grid[j - 1] - h.param); j--) {
-        double s = grid[j];
-        grid[j] = grid[j - 1];
-        grid[j - 1] = s;
-      }
-    int done = 0;
-    for (int i = 0; !st && i < k; i++) {
-      double v = grid[i], T = 0;
-      int gs;
-      if (done == 0) {
-        gs = gp_bif_orbit_guess_hopf(&ode, &h, v, y, &T);
-      } else {
-        gs = ode.set_param(ode.ctx, v);
-        double s = done >= 2 ? (v - v1) / (v1 - v2) : 0;
-        for (int j = 0; j < n; j++)
-          y[j] = y1[j] + s * (y1[j] - y2[j]);
-        T = T1 + s * (T1 - T2);
-      }
-      gp_bif_orbit ob;
-      if (!gs)
-        gs = gp_bif_orbit_shoot(&ode, y, T, tol, &ob);
-      if (gs) {
-        cJSON *e = cJSON_CreateObject();
-        cJSON_AddStringToObject(e, "type", "branch_end");
-        cJSON_AddNumberToObject(e, hname, v);
-        cJSON_AddStringToObject(e, "what",
-                                "Newton shooting failed here: a fold or the end of the branch between the last "
-                                "point and this one (natural continuation cannot pass a fold)");
-        cJSON_AddStringToObject(e, "reason", gp_last_error());
-        cJSON_AddItemToArray(events, e);
-        break;
-      }
-      double amp = 0.5 * (ob.L_max - ob.L_min), law = h.L_coef * sqrt(fabs(v - h.param));
-      cJSON *x = orbit_json(&ob, cJSON_CreateObject());
-      cJSON_AddNumberToObject(x, hname, v);
-      cJSON_AddNumberToObject(x, "L_amplitude", amp);
-      cJSON_AddNumberToObject(x, "sqrt_law_L_amplitude", law);
+    gp_bif_branch b;
+    st = gp_bif_orbit_continue(method, &ode, &h, from, to, count, tol, &b);
+    for (int i = 0; !st && i < b.n; i++) {
+      const gp_bif_branch_point *pt = &b.pts[i];
+      const gp_bif_orbit *ob = &pt->orbit;
+      cJSON *x = orbit_json(ob, cJSON_CreateObject());
+      cJSON_AddNumberToObject(x, hname, pt->param);
+      cJSON_AddNumberToObject(x, "L_amplitude", pt->amplitude);
+      cJSON_AddNumberToObject(x, "sqrt_law_L_amplitude", pt->sqrt_law);
+      cJSON_AddNumberToObject(x, "sqrt_law_ratio", pt->amplitude / pt->sqrt_law);
+      cJSON_AddNumberToObject(x, "tangent_param", pt->tangent_param);
       cJSON_AddItemToArray(branch, x);
-      if (prev_stable >= 0 && ob.stable >= 0 && ob.stable != prev_stable) {
-        cJSON *e = cJSON_CreateObject();
-        cJSON_AddStringToObject(e, "type", "stability_change");
-        cJSON_AddNumberToObject(e, "between", v1);
-        cJSON_AddNumberToObject(e, "and", v);
-        cJSON_AddStringToObject(e, "what", "a Floquet multiplier crosses the unit circle (not located)");
-        cJSON_AddItemToArray(events, e);
-      }
-      if (ob.stable >= 0)
-        prev_stable = ob.stable;
-      memcpy(y2, y1, (size_t)n * 8);
-      memcpy(y1, ob.y0, (size_t)n * 8);
-      T2 = T1;
-      T1 = ob.period;
-      v2 = v1;
-      v1 = v;
-      done++;
       if (!json)
-        printf("%s = %-12.8g period %-14.10g L %.8g .. %.8g  amplitude %-12.6g sqrt law %-12.6g stable %s "
+        printf("%s = %-14.10g period %-14.10g L %.8g .. %.8g  amplitude %-11.6g (sqrt law x %-8.5f) stable %s "
                "(|m|max %.6f, |m_trivial - 1| %.1e)\n",
-               hname, v, ob.period, ob.L_min, ob.L_max, amp, law, stable_word(ob.stable), ob.max_nontrivial,
-               ob.trivial_dist);
-      gp_bif_orbit_clear(&ob);
+               hname, pt->param, ob->period, ob->L_min, ob->L_max, pt->amplitude, pt->amplitude / pt->sqrt_law,
+               stable_word(ob->stable), ob->max_nontrivial, ob->trivial_dist);
     }
-    free(grid);
-    free(y);
-    free(y1);
-    free(y2);
+    for (int k = 0; !st && k < b.nevents; k++) {
+      const gp_bif_branch_event *ev = &b.ev[k];
+      cJSON *e = cJSON_CreateObject();
+      cJSON_AddStringToObject(e, "type", ev->type);
+      cJSON_AddNumberToObject(e, hname, ev->param);
+      cJSON_AddNumberToObject(e, "period", ev->period);
+      if (isfinite(ev->amplitude))
+        cJSON_AddNumberToObject(e, "L_amplitude", ev->amplitude);
+      if (isfinite(ev->bracket))
+        cJSON_AddNumberToObject(e, "bracket", ev->bracket);
+      cJSON_AddNumberToObject(e, "after_point", ev->index);
+      cJSON_AddStringToObject(e, "what",
+                              !strcmp(ev->type, "fold")
+                                  ? "fold of cycles: d(parameter)/ds changes sign (located by regula falsi)"
+                              : !strcmp(ev->type, "stability_change")
+                                  ? "a Floquet multiplier crosses the unit circle between these points (not "
+                                    "located; not a fold)"
+                                  : "the continuation stopped");
+      cJSON_AddItemToArray(events, e);
+    }
+    if (!st) {
+      cJSON_AddStringToObject(root, "branch_end", b.end);
+      if (b.n > 0)
+        cJSON_AddNumberToObject(root, "sqrt_law_ratio_first", b.pts[0].amplitude / b.pts[0].sqrt_law);
+      if (!json)
+        printf("branch end: %s\n", b.end);
+      gp_bif_branch_free(&b);
+    }
   }
   double secs = orbit_now() - t0;
   if (st) {
@@ -356,8 +333,12 @@ int cmd_orbit(int argc, char **argv) {
   }
   cJSON_AddNumberToObject(root, "seconds", secs);
   cJSON_AddStringToObject(root, "method",
-                          "Chebyshev collocation in X (N intervals), Newton shooting on rk8pd, monodromy by the "
-                          "variational equations");
+                          method == GP_BIF_BDF
+                              ? "Chebyshev collocation in X (N intervals), Newton shooting on CVODE BDF with the exact "
+                                "Jacobian, monodromy by the variational equations"
+                              : "Chebyshev collocation in X (N intervals), Newton shooting on rk8pd, monodromy by the "
+                                "variational equations");
+  cJSON_AddStringToObject(root, "integrator", gp_bif_integrator_name(method));
   if (json) {
     cli_json_add_inputs(root, &p);
     cJSON *out = root;

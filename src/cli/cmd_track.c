@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "growphase/gp_bifurcation.h"
 #include "growphase/gp_spectrum.h"
 #include "growphase/gp_status.h"
 #include "opts.h"
@@ -31,6 +32,21 @@ static const char *event_text(const gp_track_event *e) {
 }
 
 static const char *const family_words[] = {"cosine", "poly", NULL};
+
+/* Hopf criticality of a located crossing through a complex pair, on the semi-discrete model
+ * (gp_bifurcation.h); *why gets the reason when it is not computed (other cases, refused) */
+static int track_criticality(const gp_params *p, int id, const gp_track_event *e, gp_bif_criticality *c, char *why,
+                             size_t nwhy) {
+  why[0] = 0;
+  if (e->type != GP_TRACK_CROSSING || !e->located || !(e->freq > 1e-8)) {
+    snprintf(why, nwhy, "not a Hopf point (a located crossing of a complex pair)");
+    return 0;
+  }
+  int st = gp_bif_hopf_criticality(p, id, e->param, e->freq, e->mode_index, c);
+  if (st)
+    snprintf(why, nwhy, "not computed: %s", gp_last_error());
+  return !st;
+}
 
 int cmd_track(int argc, char **argv) {
   gp_track_opts o;
@@ -157,6 +173,18 @@ int cmd_track(int argc, char **argv) {
       cJSON_AddNumberToObject(x, "frequency", e->freq);
       cJSON_AddStringToObject(x, "found_by", e->counted ? "whole-spectrum count" : "tracked mode");
       cJSON_AddBoolToObject(x, "located", e->located);
+      gp_bif_criticality cr;
+      char why[256];
+      if (track_criticality(&p, id, e, &cr, why, sizeof why)) {
+        cJSON_AddNumberToObject(x, "lyapunov", cr.l1);
+        cJSON_AddNumberToObject(x, "lyapunov_err", cr.l1_err);
+        cJSON_AddStringToObject(x, "criticality", gp_bif_verdict_word(cr.verdict));
+        cJSON_AddNumberToObject(x, "lyapunov_mesh", cr.N2);
+        cJSON_AddNumberToObject(x, "other_unstable_eigenvalues", cr.others_unstable);
+      } else if (e->type == GP_TRACK_CROSSING && e->located && e->freq > 1e-8) {
+        cJSON_AddNullToObject(x, "lyapunov");
+        cJSON_AddStringToObject(x, "criticality", why);
+      }
       cJSON_AddItemToArray(evs, x);
     }
     int jst = cli_json_write(stdout, root, "track");
@@ -184,6 +212,13 @@ int cmd_track(int argc, char **argv) {
       cli_num(b, sizeof b, e->param);
       printf("  %s = %-22s col %-2d n = %-3d %-46s mu = %+.10e %+.10ei (bracket %.1e)\n", pname, b, e->mode + 1,
              e->mode_index, event_text(e), e->re, e->im, e->bracket);
+      gp_bif_criticality cr;
+      char why[256];
+      if (track_criticality(&p, id, e, &cr, why, sizeof why))
+        printf("    Hopf: l1 = %.8g +- %.1e (%s; semi-discrete model N = %d, %d; %d other eigenvalues with re > 0)\n",
+               cr.l1, cr.l1_err, gp_bif_verdict_word(cr.verdict), cr.N1, cr.N2, cr.others_unstable);
+      else if (e->type == GP_TRACK_CROSSING && e->located && e->freq > 1e-8)
+        printf("    Hopf: l1 %s\n", why);
     }
   }
   gp_track_result_free(&r);

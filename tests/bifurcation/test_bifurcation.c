@@ -482,6 +482,171 @@ static int case_bad_input(void) {
   return 0;
 }
 
+static int case_integrator_bdf(void) {
+  /* The stiff integrator (CVODE BDF with the exact Jacobian) against the explicit rk8pd on the
+   * same orbit (S3's family at N = 32, kappa = kappa_c - 0.005, shot from the same Hopf guess):
+   * both at tolerance 1e-10, whose global errors over a period are ~1e-9 relative (BDF's local
+   * error control is looser in practice than rk8pd's: 2e-9 measured on the period); tolerance
+   * 2e-8 relative on the period and L extremes.  The trivial multiplier within 1e-7 of 1
+   * for both (the monodromy at tolerance 1e-10). */
+  gp_params p;
+  gp_params_init(&p);
+  set(&p, "zeta", 2);
+  set(&p, "kappa", 0.1);
+  gp_bif_tissue *t = tissue(&p, 32, "kappa");
+  gp_bif_ode ode;
+  gp_bif_tissue_ode(t, &ode);
+  gp_bif_hopf h;
+  check_st("locate", gp_bif_hopf_locate(&ode, 0.1, 1.0, 1e-13, &h));
+  double kap = h.param - 0.005, T;
+  double *y = malloc((size_t)ode.n * 8);
+  gp_bif_orbit ob, ok;
+  check_st("guess", gp_bif_orbit_guess_hopf(&ode, &h, kap, y, &T));
+  check_st("shoot bdf", gp_bif_orbit_shoot_with(GP_BIF_BDF, &ode, y, T, 1e-10, &ob));
+  check_st("guess", gp_bif_orbit_guess_hopf(&ode, &h, kap, y, &T));
+  check_st("shoot rk8pd", gp_bif_orbit_shoot_with(GP_BIF_RK8PD, &ode, y, T, 1e-10, &ok));
+  check("bdf vs rk8pd: period", ob.period, ok.period, 2e-8);
+  check("bdf vs rk8pd: L_min", ob.L_min, ok.L_min, 2e-8);
+  check("bdf vs rk8pd: L_max", ob.L_max, ok.L_max, 2e-8);
+  check("bdf vs rk8pd: L_mean", ob.L_mean, ok.L_mean, 2e-8);
+  check("bdf vs rk8pd: largest other |m|", ob.max_nontrivial, ok.max_nontrivial, 1e-6);
+  check("bdf: trivial multiplier |m - 1|", ob.trivial_dist, 0, 1e-7);
+  check("rk8pd: trivial multiplier |m - 1|", ok.trivial_dist, 0, 1e-7);
+  /* one period of the state alone and with the variational equation: the same end state */
+  double *y1 = malloc((size_t)ode.n * 8), *y2 = malloc((size_t)ode.n * 8), *Phi = malloc((size_t)ode.n * ode.n * 8);
+  memcpy(y1, ob.y0, (size_t)ode.n * 8);
+  memcpy(y2, ob.y0, (size_t)ode.n * 8);
+  check_st("bdf state", gp_bif_integrate_with(GP_BIF_BDF, &ode, y1, ob.period, 1e-10, NULL, NULL, NULL, NULL));
+  check_st("bdf state + variational",
+           gp_bif_integrate_with(GP_BIF_BDF, &ode, y2, ob.period, 1e-10, Phi, NULL, NULL, NULL));
+  check("bdf: L after a period, with and without the variational equation", y2[31], y1[31], 1e-8);
+  free(y1);
+  free(y2);
+  free(Phi);
+  free(y);
+  gp_bif_orbit_clear(&ob);
+  gp_bif_orbit_clear(&ok);
+  gp_bif_hopf_clear(&h);
+  gp_bif_tissue_free(t);
+  return 0;
+}
+
+/* Bautin normal form in polar form r' = r (b1 + b2 r^2 - r^4), theta' = w + c r^2, written in
+ * x, y (rho = r^2); parameter b1.  Orbits r^2 = (b2 +- sqrt(b2^2 + 4 b1))/2, a fold of cycles at
+ * b1 = -b2^2/4 (r^2 = b2/2), period 2 pi/(w + c r^2), the nontrivial multiplier
+ * exp(T d/dr[r (b1 + b2 r^2 - r^4)]) = exp(2 r^2 (b2 - 2 r^2) T). */
+typedef struct bautin {
+  double b1, b2, w, c;
+} bautin;
+static int bautin_rhs(void *ctx, const double *u, double *f, int m, const double *V, double *JV) {
+  const bautin *s = ctx;
+  double x = u[0], y = u[1], rho = x * x + y * y, g = s->b1 + s->b2 * rho - rho * rho, wt = s->w + s->c * rho;
+  if (f) {
+    f[0] = g * x - wt * y;
+    f[1] = wt * x + g * y;
+  }
+  if (m > 0) {
+    double gr = s->b2 - 2 * rho; /* dg/drho */
+    double gx = 2 * x * gr, gy = 2 * y * gr, wx = 2 * s->c * x, wy = 2 * s->c * y;
+    double a = g + x * gx - y * wx, b = x * gy - wt - y * wy, c = wt + x * wx + y * gx, d = x * wy + g + y * gy;
+    for (int k = 0; k < m; k++) {
+      JV[2 * k] = a * V[2 * k] + b * V[2 * k + 1];
+      JV[2 * k + 1] = c * V[2 * k] + d * V[2 * k + 1];
+    }
+  }
+  return GP_OK;
+}
+static int bautin_set(void *ctx, double v) {
+  ((bautin *)ctx)->b1 = v;
+  return GP_OK;
+}
+static int bautin_steady(void *ctx, double *u) {
+  (void)ctx;
+  u[0] = u[1] = 0;
+  return GP_OK;
+}
+static double bautin_obs(void *ctx, const double *u, double *g) {
+  (void)ctx;
+  if (g) {
+    g[0] = 1;
+    g[1] = 0;
+  }
+  return u[0];
+}
+
+static int case_fold_bautin(void) {
+  /* Pseudo-arclength continuation from the (subcritical) Hopf point at b1 = 0 through the fold of
+   * cycles at b1 = -b2^2/4 = -0.04 and back, on the exact Bautin branch.  Tolerances: the fold to
+   * 1e-6 relative (regula falsi on dp/ds to |dp/ds| < 1e-6: p(s) is quadratic there, so the error
+   * is ~1e-10; the central difference dphi/dp adds ~1e-6 to dp/ds), the amplitude there to 1e-5 (r^2 is
+ * a square root of p_f - p at a fold: 1e-10 in p gives 1e-5 in r^2); every point's amplitude r
+   * (max - min of x over 2, sampled on 2048 points with parabolic refinement: O(h^3) ~ 1e-9) to
+   * 1e-7, the period to 1e-8 (integration tolerance 1e-11), the nontrivial multiplier to 1e-6
+   * (monodromy at tolerance 1e-8), the trivial one within 1e-6 of 1; the inner branch unstable,
+   * the outer stable; near onset the square-root law within 10% (its O(b1) correction). */
+  bautin s = {0.02, 0.4, 1.0, 0.5};
+  gp_bif_ode ode = {2, &s, bautin_rhs, bautin_set, bautin_steady, NULL, bautin_obs};
+  gp_bif_hopf h;
+  memset(&h, 0, sizeof h);
+  check_st("locate the Hopf point", gp_bif_hopf_locate(&ode, -0.1, 0.05, 1e-13, &h));
+  check("Hopf point b1", h.param, 0, 1e-10);
+  check_true("subcritical (l1 > 0)", h.l1 > 0);
+  gp_bif_branch b;
+  int st = gp_bif_orbit_continue(GP_BIF_AUTO, &ode, &h, -0.1, 0.05, 30, 1e-11, &b);
+  check_st("continue", st);
+  if (st)
+    return 0;
+  int nfold = 0, bad_amp = 0, bad_T = 0, bad_m = 0, bad_stab = 0, bad_triv = 0, outer = 0;
+  double e_amp = 0, e_T = 0, e_m = 0;
+  for (int i = 0; i < b.n; i++) {
+    const gp_bif_branch_point *pt = &b.pts[i];
+    double b1 = pt->param, disc = sqrt(s.b2 * s.b2 + 4 * b1), r = pt->amplitude;
+    double r2a = 0.5 * (s.b2 - disc), r2b = 0.5 * (s.b2 + disc);
+    double r2 = (r2a > 0 && fabs(r * r - r2a) < fabs(r * r - r2b)) ? r2a : r2b;
+    int is_outer = r2 == r2b;
+    outer += is_outer;
+    double Tex = 2 * M_PI / (s.w + s.c * r2), mex = exp(2 * r2 * (s.b2 - 2 * r2) * Tex);
+    /* the nontrivial multiplier: the one not nearest 1 */
+    double m = pt->orbit.trivial_index == 0 ? pt->orbit.mre[1] : pt->orbit.mre[0];
+    double ea = fabs(r - sqrt(r2)) / sqrt(r2), et = fabs(pt->orbit.period - Tex) / Tex, em = fabs(m - mex) / mex;
+    e_amp = fmax(e_amp, ea);
+    e_T = fmax(e_T, et);
+    e_m = fmax(e_m, em);
+    bad_amp += !(ea <= 1e-7);
+    bad_T += !(et <= 1e-8);
+    bad_m += !(em <= 1e-6);
+    bad_triv += !(pt->orbit.trivial_dist <= 1e-6);
+    bad_stab += pt->orbit.stable != (is_outer ? 1 : 0);
+    printf("b1 = %+.10f r = %.10f (exact %.10f) T = %.10f (exact %.10f) m = %.8g (exact %.8g) stable %d dp/ds %+.3f it "
+           "%d ds %.3g\n",
+           b1, r, sqrt(r2), pt->orbit.period, Tex, m, mex, pt->orbit.stable, pt->tangent_param, pt->orbit.newton_iters,
+           pt->ds);
+  }
+  for (int k = 0; k < b.nevents; k++) {
+    printf("event %s at b1 = %.12g (bracket %.2e), amplitude %.10g\n", b.ev[k].type, b.ev[k].param, b.ev[k].bracket,
+           b.ev[k].amplitude);
+    if (!strcmp(b.ev[k].type, "fold")) {
+      nfold++;
+      check("fold of cycles at b1 = -b2^2/4", b.ev[k].param, -s.b2 * s.b2 / 4, 1e-6);
+      check("fold amplitude r = sqrt(b2/2)", b.ev[k].amplitude, sqrt(s.b2 / 2), 1e-5);
+      check_true("fold: unstable before, stable after", b.ev[k].stable_before == 0 && b.ev[k].stable_after == 1);
+    }
+  }
+  printf("end: %s; max errors: amplitude %.2e, period %.2e, multiplier %.2e\n", b.end, e_amp, e_T, e_m);
+  check_true("one fold", nfold == 1);
+  check_true("the branch reaches the outer (stable) orbits", outer >= 3);
+  check_true("amplitudes within 1e-7 of the exact branch", bad_amp == 0);
+  check_true("periods within 1e-8 of 2 pi/(w + c r^2)", bad_T == 0);
+  check_true("nontrivial multipliers within 1e-6 of exp(2 r^2 (b2 - 2 r^2) T)", bad_m == 0);
+  check_true("trivial multiplier within 1e-6 of 1 at every point", bad_triv == 0);
+  check_true("stability: inner branch unstable, outer stable", bad_stab == 0);
+  check("square-root law at the first point (ratio)", b.pts[0].amplitude / b.pts[0].sqrt_law, 1, 0.1);
+  check_true("the branch ends by leaving the range", strstr(b.end, "left the range") != NULL);
+  gp_bif_branch_free(&b);
+  gp_bif_hopf_clear(&h);
+  return 0;
+}
+
 int main(int argc, char **argv) {
   const char *c = argc > 1 ? argv[1] : "";
   static const struct {
@@ -496,7 +661,9 @@ int main(int argc, char **argv) {
                {"orbit_brusselator", case_orbit_brusselator},
                {"orbit_tissue", case_orbit_tissue},
                {"boundary", case_boundary},
-               {"bad_input", case_bad_input}};
+               {"bad_input", case_bad_input},
+               {"integrator_bdf", case_integrator_bdf},
+               {"fold_bautin", case_fold_bautin}};
   for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
     if (!strcmp(c, cases[i].name)) {
       cases[i].fn();
