@@ -346,8 +346,8 @@ int gp_bif_orbit_continue(int method, const gp_bif_ode *ode, const gp_bif_hopf *
   if (!h || !h->hopf || !h->qre || !(h->l1 != 0) || !(h->dmu != 0))
     return gp_error(GP_EINVAL, "orbit continuation: a Hopf point with l1 and d mu/d par is needed to start from");
   if (!(count >= 2) || !(from != to) || !isfinite(from) || !isfinite(to))
-    return gp_error(GP_EINVAL, "orbit continuation: the range %g .. %g must be finite and not empty, count >= 2",
-                    from, to);
+    return gp_error(GP_EINVAL, "orbit continuation: the range %g .. %g must be finite and not empty, count >= 2", from,
+                    to);
   if (!(tol > 0 && tol < 1e-4))
     return gp_error(GP_EINVAL, "orbit continuation: tolerance %g must be in (0, 1e-4)", tol);
   double lo = fmin(from, to), hi = fmax(from, to), Sp = hi - lo;
@@ -393,8 +393,9 @@ int gp_bif_orbit_continue(int method, const gp_bif_ode *ode, const gp_bif_hopf *
   else
     dp = fmin(dp, 0.999 * (h->param - lo));
   if (!st && !(dp > 0))
-    st = gp_error(GP_EDOM, "orbit continuation: the range %g .. %g has no room on the orbit's side of the Hopf point %g",
-                  lo, hi, h->param);
+    st =
+        gp_error(GP_EDOM, "orbit continuation: the range %g .. %g has no room on the orbit's side of the Hopf point %g",
+                 lo, hi, h->param);
   gp_bif_orbit o1;
   memset(&o1, 0, sizeof o1);
   for (int k = 0; !st && k < 6; k++, dp *= 0.25) {

@@ -21,8 +21,8 @@
 
 /* re and im of the steady state's eigenvalue with im > 0 nearest (0, omega) at par; others: how many
  * other eigenvalues have re > 0 (a pair counts 2) */
-static int pair_at(const gp_bif_ode *ode, double par, double omega, double *re, double *im, int *others,
-                   double *wr, double *wi) {
+static int pair_at(const gp_bif_ode *ode, double par, double omega, double *re, double *im, int *others, double *wr,
+                   double *wi) {
   int st = ode->set_param(ode->ctx, par);
   GP_TRY(st, gp_bif_steady_eigs(ode, wr, wi));
   if (st)

@@ -228,8 +228,7 @@ int bif_stiff_integrate(const gp_bif_ode *ode, double *y, double T, double tol, 
         fl = CVodeSetPreconditioner(mem, cv_psetup, cv_psolve);
     }
     if (fl)
-      st = gp_error(GP_ENOMEM, "bifurcation: setting up CVODE failed (flag %d%s%s)", fl, c.msg[0] ? ": " : "",
-                    c.msg);
+      st = gp_error(GP_ENOMEM, "bifurcation: setting up CVODE failed (flag %d%s%s)", fl, c.msg[0] ? ": " : "", c.msg);
   }
   double t = 0;
   if (!st && obs)

@@ -57,5 +57,7 @@ int cmd_track(int argc, char **argv);
 int cmd_simulate(int argc, char **argv);
 int cmd_orbit(int argc, char **argv);
 int cmd_boundary(int argc, char **argv);
+/* cmd_orbit.c: `run`'s periodic orbit of an unstable, oscillatory scene (0 shown, 1 not admitted, 2 failed) */
+int cli_scene_orbit(const gp_params *p, int json, struct cJSON *into);
 
 #endif

@@ -377,3 +377,69 @@ int cmd_orbit(int argc, char **argv) {
   gp_bif_tissue_free(t);
   return 0;
 }
+
+/* `run`: where an unstable uniform state goes, for a scene the semi-discrete model admits
+ * (active, one part, d = 1, rho_bc = rho0 or neumann): the orbit a run settles onto (N = 48,
+ * BDF, started from a run of 3000 at tolerance 1e-7), with the time a run would need to settle
+ * onto it to 1e-8 (ln 1e-8/ln |m|max periods).  Returns 0 and fills `into` / prints, or 1 if
+ * the scene is not admitted (nothing printed), or 2 if the orbit failed (said so). */
+int cli_scene_orbit(const gp_params *p, int json, cJSON *into) {
+  gp_bif_tissue *t = NULL;
+  if (gp_bif_tissue_alloc(p, 48, -1, &t))
+    return 1;
+  gp_bif_ode ode;
+  gp_bif_tissue_ode(t, &ode);
+  gp_bif_orbit o;
+  memset(&o, 0, sizeof o);
+  double run_T = NAN, run_A = NAN, t0 = orbit_now(), t_skip = 3000;
+  int st = gp_bif_orbit_from_run_with(GP_BIF_AUTO, &ode, t_skip, 1e-10, &o, &run_T, &run_A);
+  double secs = orbit_now() - t0;
+  const char *integ = gp_bif_integrator_name(ode.n > GP_BIF_SMALL ? GP_BIF_AUTO : GP_BIF_RK8PD);
+  int rc = 0;
+  if (st) {
+    rc = 2;
+    if (json) {
+      cJSON *x = cJSON_AddObjectToObject(into, "orbit");
+      cJSON_AddNullToObject(x, "period");
+      cJSON_AddStringToObject(x, "status", gp_status_name(st));
+      cJSON_AddStringToObject(x, "reason", gp_last_error());
+    } else {
+      printf("  %-16s not found: %s\n", "orbit", gp_last_error());
+    }
+  } else {
+    double amp = 0.5 * (o.L_max - o.L_min);
+    double settle = o.max_nontrivial > 0 && o.max_nontrivial < 1 ? o.period * log(1e-8) / log(o.max_nontrivial) : NAN;
+    int settled = fabs(run_T - o.period) <= 1e-3 * o.period;
+    if (json) {
+      cJSON *x = orbit_json(&o, cJSON_AddObjectToObject(into, "orbit"));
+      cJSON_AddNumberToObject(x, "L_amplitude", amp);
+      cJSON_AddNumberToObject(x, "mesh", 48);
+      cJSON_AddStringToObject(x, "integrator", integ);
+      cJSON_AddNumberToObject(x, "t_skip", t_skip);
+      cJSON_AddNumberToObject(x, "run_period", run_T);
+      cJSON_AddBoolToObject(x, "run_agrees", settled);
+      if (isfinite(settle))
+        cJSON_AddNumberToObject(x, "settle_time_1e-8", settle);
+      cJSON_AddNumberToObject(x, "seconds", secs);
+      cJSON_AddStringToObject(x, "method",
+                              "semi-discrete model (Chebyshev, N = 48), Newton shooting from a run's state at t = "
+                              "3000; mesh error ~6e-4 in the period and 2e-3 in the L amplitude on S3 (against "
+                              "N = 96)");
+    } else {
+      printf("  %-16s period %.8g, L %.8g .. %.8g (amplitude %.6g), %s periodic orbit (|m|max %.4f)\n", "orbit",
+             o.period, o.L_min, o.L_max, amp,
+             o.stable < 0 ? "stability undecided:" : (o.stable ? "a stable" : "an unstable"), o.max_nontrivial);
+      printf("  %-16s   method: semi-discrete model (Chebyshev N = 48, %s), Newton shooting from a run's state at t "
+             "= %g, %.3g s\n",
+             "", integ, t_skip, secs);
+      printf("  %-16s   why: a run settles onto it only like %.4f per period: to 1e-8 after t = %.4g; the run's "
+             "period %.8g %s\n",
+             "", o.max_nontrivial, settle, run_T,
+             settled ? "agrees (the start was on its way there)"
+                     : "differs by more than 1e-3: the run had not settled, the orbit may not be where it goes");
+    }
+  }
+  gp_bif_orbit_clear(&o);
+  gp_bif_tissue_free(t);
+  return rc;
+}

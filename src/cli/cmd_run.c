@@ -27,6 +27,13 @@ static void add_num_or_null(cJSON *o, const char *k, double v) {
 
 static const char *const scheme_words[] = {"paper", "accurate", NULL};
 
+static int scene_unstable_oscillatory(const gp_answer *a, int n) {
+  for (int i = 0; i < n; i++)
+    if (a[i].steady_unstable && strstr(a[i].text, "oscillat"))
+      return 1;
+  return 0;
+}
+
 int cmd_run(int argc, char **argv) {
   int json = 0;
   gp_answer_opts ao;
@@ -125,6 +132,8 @@ int cmd_run(int argc, char **argv) {
         cJSON_AddStringToObject(x, "method_name", ans[i].method_name);
         cJSON_AddItemToArray(aa, x);
       }
+      if (!ao.quick && scene_unstable_oscillatory(ans, n))
+        (void)cli_scene_orbit(&all[k].params, 1, o);
       cJSON_AddItemToArray(arr, o);
     } else {
       printf("scene %s (%s)%s%s\n", all[k].name, all[k].file, all[k].paper[0] ? ": the paper says " : "", all[k].paper);
@@ -138,6 +147,8 @@ int cmd_run(int argc, char **argv) {
         if (ans[i].note[0])
           printf("  %-16s   note: %s\n", "", ans[i].note);
       }
+      if (!ao.quick && scene_unstable_oscillatory(ans, n))
+        (void)cli_scene_orbit(&all[k].params, 0, NULL);
     }
     for (int i = 0; i < n; i++)
       if (ans[i].status) {

@@ -22,3 +22,7 @@ set_tests_properties(bifurcation.cli_boundary_missing_along PROPERTIES WILL_FAIL
 add_test(NAME bifurcation.cli_orbit_vary COMMAND growphase_cli orbit zeta=2 --vary kappa=0.13:0.16:4 --mesh 24 --json)
 set_tests_properties(bifurcation.cli_orbit_vary PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION
   "\"branch\":.*\"kappa\":.*\"L_amplitude\":.*\"sqrt_law_L_amplitude\":.*\"events\":")
+# `run S3` answers where the unstable uniform state goes with the orbit (semi-discrete model, N = 48)
+add_test(NAME bifurcation.cli_run_orbit COMMAND growphase_cli run S3)
+set_tests_properties(bifurcation.cli_run_orbit PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION
+  "orbit +period 26\\.0[0-9]*, L 19\\.5[0-9.]* \\.\\. 21\\.0[0-9.]* \\(amplitude 0\\.73[0-9]*\\), a stable periodic orbit")
