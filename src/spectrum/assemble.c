@@ -48,10 +48,15 @@
 #include "core/gsl_init.h"
 #include "spectrum/spectrum_impl.h"
 
-/* sin(pi y), cos(pi y) with exact reduction y = n/2 + f, |f| <= 1/4. */
-static void sincospi(double y, double *s, double *c) {
+/* sin(pi k t), cos(pi k t) with exact reduction k t = n/2 + f, |f| <= 1/4:
+ * the product k t is split exactly (fma) into hi + lo, hi - n/2 is exact, so
+ * the argument carries one rounding of f, not k t DBL_EPSILON (which grew
+ * the cosine entries' error like N and made the near-threshold two-part
+ * rate 1.7x further off than its rounding estimate at N = 200). */
+static void sincospi(double k, double t, double *s, double *c) {
+  double y = k * t, lo = fma(k, t, -y);
   double n = nearbyint(2.0 * y);
-  double f = y - 0.5 * n; /* exact */
+  double f = (y - 0.5 * n) + lo; /* y - n/2 exact */
   double sf = sin(M_PI * f), cf = cos(M_PI * f);
   long q = (long)fmod(n, 4.0);
   if (q < 0)
@@ -194,8 +199,8 @@ static void trig_tables(double x0, double x1, double L0, int kmax, double *C, do
       continue;
     }
     double s0, c0, s1, c1;
-    sincospi(k * t0, &s0, &c0);
-    sincospi(k * t1, &s1, &c1);
+    sincospi(k, t0, &s0, &c0);
+    sincospi(k, t1, &s1, &c1);
     double f = L0 / (k * M_PI);
     C[k] = f * (s1 - s0);
     S[k] = f * (c0 - c1);

@@ -240,6 +240,27 @@ static int sym_inverted_subset(const gp_spectrum_system *s, int K, double nA, do
  * step already gives the vector to that accuracy (Peters and Wilkinson,
  * Comm. ACM 22 (1979) 150); an exactly singular LU (info > 0) is retried
  * at mu (1 + 4 DBL_EPSILON).  xr, xi (n each) receive the vector. */
+/* LU of a small matrix: OpenBLAS's getf2 (unblocked, single-threaded)
+ * below dimension 512, where the threaded getrf spent most of a default
+ * two-part active spectrum (37% of its CPU time in getrf_parallel's
+ * synchronisation at dimension 191); getrf above. */
+extern void dgetf2_(const int *m, const int *n, double *a, const int *lda, int *ipiv, int *info);
+extern void zgetf2_(const int *m, const int *n, double complex *a, const int *lda, int *ipiv, int *info);
+static lapack_int lu_real(int n, double *R, lapack_int *piv) {
+  if (n > 512 || sizeof(lapack_int) != sizeof(int))
+    return LAPACKE_dgetrf(LAPACK_COL_MAJOR, n, n, R, n, piv);
+  int info = 0;
+  dgetf2_(&n, &n, R, &n, (int *)piv, &info);
+  return info;
+}
+static lapack_int lu_complex(int n, double complex *C, lapack_int *piv) {
+  if (n > 512 || sizeof(lapack_int) != sizeof(int))
+    return LAPACKE_zgetrf(LAPACK_COL_MAJOR, n, n, C, n, piv);
+  int info = 0;
+  zgetf2_(&n, &n, C, &n, (int *)piv, &info);
+  return info;
+}
+
 static int inverse_vector(const gp_spectrum_system *s, double mr, double mi, double complex *C, lapack_int *piv,
                           double *xr, double *xi, double *work) {
   int n = s->dim;
@@ -252,12 +273,12 @@ static int inverse_vector(const gp_spectrum_system *s, double mr, double mi, dou
       double *R = (double *)C;
       for (size_t k = 0; k < nn; k++)
         R[k] = s->A[k] - mr * s->B[k];
-      info = LAPACKE_dgetrf(LAPACK_COL_MAJOR, n, n, R, n, piv);
+      info = lu_real(n, R, piv);
     } else {
       double complex mu = mr + I * mi;
       for (size_t k = 0; k < nn; k++)
         C[k] = s->A[k] - mu * s->B[k];
-      info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, n, n, C, n, piv);
+      info = lu_complex(n, C, piv);
     }
     if (info < 0)
       return gp_error(GP_ELAPACK, "spectrum: getrf argument %d is invalid", (int)-info);
@@ -307,8 +328,22 @@ int gp_spectrum_solve_dense(const gp_spectrum_system *s, int K, gp_spectrum_eig 
   return gp_spectrum_solve_dense_form(s, K, GP_DENSE_INVERTED, out, nout);
 }
 
+static int solve_dense(const gp_spectrum_system *s, int K, int nvec, gp_dense_form form, gp_spectrum_eig *out,
+                       int *nout);
+
 int gp_spectrum_solve_dense_form(const gp_spectrum_system *s, int K, gp_dense_form form, gp_spectrum_eig *out,
                                  int *nout) {
+  return solve_dense(s, K, K, form, out, nout);
+}
+
+int gp_spectrum_solve_dense_nvec(const gp_spectrum_system *s, int K, int nvec, gp_spectrum_eig *out, int *nout) {
+  return solve_dense(s, K, s->symmetric ? K : nvec, GP_DENSE_INVERTED, out, nout);
+}
+
+/* nvec <= K: general pencils compute eigenvectors (and residuals) for the
+ * first nvec eigenvalues only; the others get residual NAN. */
+static int solve_dense(const gp_spectrum_system *s, int K, int nvec, gp_dense_form form, gp_spectrum_eig *out,
+                       int *nout) {
   int n = s->dim;
   size_t nn = (size_t)n * (size_t)n;
   if (K < 1)
@@ -376,7 +411,7 @@ int gp_spectrum_solve_dense_form(const gp_spectrum_system *s, int K, gp_dense_fo
     /* Few modes wanted: eigenvalues only from QZ, then the K eigenvectors by
      * inverse iteration (one LU each, BLAS 3) instead of all n vectors
      * (dtgevc and the back-transformation with the accumulated Z). */
-    int few = 8 * K <= n;
+    int few = 8 * K <= n || nvec == 0;
     memcpy(a, s->A, nn * sizeof *a);
     memcpy(b, s->B, nn * sizeof *b);
     double *ar = malloc(3 * (size_t)n * sizeof *ar), *vr = few ? NULL : malloc(nn * sizeof *vr);
@@ -448,6 +483,10 @@ int gp_spectrum_solve_dense_form(const gp_spectrum_system *s, int K, gp_dense_fo
           out[k].resolved = 0;
           out[k].cond = NAN;
           const double *xr, *xim = NULL;
+          if (few && k >= nvec) {
+            out[k].residual = NAN;
+            continue;
+          }
           if (few) {
             /* The conjugate of the previous mode takes the conjugate vector. */
             int again = !(k > 0 && ix[j].im != 0 && ix[j].re == ix[j - 1].re && ix[j].im == -ix[j - 1].im);

@@ -58,10 +58,37 @@ static double phase(double nu, const two_part *t) {
   return phl + d + k[1] * t->len[1];
 }
 
-static double phase_f(double nu, void *p) {
-  const two_part *t = p;
-  return phase(nu, t) - t->target;
+/* Phi(nu) - n pi without forming Phi near n pi.  Phi = phl + A - atan2(sl, cl)
+ * + k_r L_r, A = atan2(Z_l sl, Z_r cl), and phl - atan2(sl, cl) = 2 pi j
+ * exactly (an integer), so Phi - n pi = (A - p pi) + k_r L_r, p = n - 2j;
+ * A - p pi is the angle of (Z_r cl, Z_l sl) turned by p pi (an exact sign
+ * change for odd p), taken by atan2 near 0 where it is accurate relative to
+ * itself, plus a whole number of turns.  Formed as Phi - n pi in double,
+ * the root carries an absolute phase noise ~ DBL_EPSILON |Phi| over a slope
+ * that can be tiny: near the threshold with Z_l << Z_r (eps = 1e-8,
+ * L_l0 = 100: Phi' nu ~ 1e-5) the root was 2.8e-11 off (mpmath: 50 digits).
+ * *noise (may be NULL): a bound on the rounding of the value returned. */
+static double phase_rel(double nu, const two_part *t, double *noise) {
+  double k[2], Z[2];
+  for (int a = 0; a < 2; a++) {
+    double G = t->G0[a] - nu * t->Ge[a];
+    k[a] = sqrt(t->gl[a] * nu / G);
+    Z[a] = sqrt(t->gl[a] * nu * G);
+  }
+  double phl = k[0] * t->len[0], phr = k[1] * t->len[1];
+  double sl = sin(phl), cl = cos(phl);
+  double j = nearbyint((phl - atan2(sl, cl)) / (2 * M_PI));
+  double n = nearbyint(t->target / M_PI), p = n - 2 * j;
+  double sg = fmod(fabs(p), 2.0) == 1.0 ? -1.0 : 1.0;
+  double A = atan2(Z[0] * sl, Z[1] * cl), As = atan2(sg * Z[0] * sl, sg * Z[1] * cl);
+  double turns = nearbyint((A - p * M_PI - As) / (2 * M_PI));
+  double v = As + phr + 2 * M_PI * turns;
+  if (noise) /* each term to a few ulps; sl, cl, k are functions of nu (their rounding is an input error) */
+    *noise = 8 * DBL_EPSILON * (fabs(As) + phr + 2 * M_PI * fabs(turns));
+  return v;
 }
+
+static double phase_f(double nu, void *p) { return phase_rel(nu, (const two_part *)p, NULL); }
 
 static int exact_two_part(const gp_model *m, const double lam[2], int K, gp_spectrum_eig *out, int *count) {
   two_part t;
@@ -125,9 +152,16 @@ static int exact_two_part(const gp_model *m, const double lam[2], int K, gp_spec
     {
       /* Error bound: the bracket, plus the rounding of the phase (~ 16
        * DBL_EPSILON (|Phi| + 1), its inputs included) over its slope. */
-      double h = 1e-6 * r, dphi = (phase(r + h, &t) - phase(r - h, &t)) / (2 * h);
-      double noise = 16 * DBL_EPSILON * (fabs(phase(r, &t)) + 1);
-      out[n - 1].err = (x1 - x0) / r + (dphi > 0 ? 2 * noise / (dphi * r) : INFINITY);
+      double h = 1e-6 * r, n0, n1, n2;
+      double dphi = (phase_rel(r + h, &t, &n1) - phase_rel(r - h, &t, &n2)) / (2 * h);
+      double v = phase_rel(r, &t, &n0);
+      /* noise of the phase difference at r (its value there is itself a bound on the distance to the
+       * root over the slope); the inputs' rounding (gamma lambda, E/lambda^2, nu) moves the root by a
+       * few DBL_EPSILON relative (Phi depends on them through square roots) */
+      double noise = 2 * n0 + fabs(v);
+      double slope_err = (n1 + n2) / (2 * h);
+      out[n - 1].err =
+          (x1 - x0) / r + 8 * DBL_EPSILON + (dphi > 2 * slope_err ? 2 * noise / ((dphi - slope_err) * r) : INFINITY);
     }
     lo = r;
   }
@@ -541,6 +575,12 @@ static int neu_attempt(const gp_model *m, const neu_par *p, int K, int P, int Kx
     if (neu_split(mu, p) < 1e-6)
       continue; /* a zero of (nu1 - nu2)^2, not of D */
     double err = neu_err(p, mu);
+    /* A real estimate that Newton took off the axis by less than the root's own error bound: a
+     * (nearly) double real root, at which Dh's noise gives Newton a spurious imaginary part
+     * (zeta 2.75, kappa 0: two real roots 1.5e-12 apart, refined to 0.73833426167 +- 2.2e-11 i with
+     * a bound of 6e-8, and counted as a pair of double roots: 4 where the contour holds 2). */
+    if (est[j].im == 0 && cimag(mu) != 0 && fabs(cimag(mu)) <= err)
+      mu = creal(mu);
     int dup = -1;
     for (int k = 0; k < nr && dup < 0; k++) {
       double d = fmin(cabs(root[k].mu - mu), cabs(conj(root[k].mu) - mu));

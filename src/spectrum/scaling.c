@@ -166,22 +166,48 @@ int gp_spectrum_scaling(const gp_model *m, const double *eps, int n, const gp_sc
     if (st)
       return st; /* the reference must exist */
     p->mu[GP_SCALING_EXACT] = ex[0].re;
-    p->est[GP_SCALING_EXACT] = ex[0].residual + 8 * DBL_EPSILON;
+    p->est[GP_SCALING_EXACT] = ex[0].err; /* bracket plus the relation's rounding over its slope */
     double ref = ex[0].re;
     for (int k = 0; k < GP_SCALING_EXACT; k++) {
       if (!(o->solvers & (1u << k)))
         continue;
-      double mu, cond, mu2 = NAN, cond2;
-      if (galerkin_mu1(m, &b, o, o->nbasis, (gp_scaling_solver)k, &mu, &cond))
+      double mu, cond, mu2 = NAN, cond2, mu4 = NAN, cond4;
+      int dim = 0;
+      if (galerkin_mu1(m, &b, o, o->nbasis, (gp_scaling_solver)k, &mu, &cond) ||
+          gp_spectrum_system_dim(m, o->basis, o->nbasis, &dim))
         continue; /* NAN: this solver failed at this eps */
-      double drift = 0;
+      double tail = 0;
       if (o->check) {
         if (galerkin_mu1(m, &b, o, 2 * o->nbasis, (gp_scaling_solver)k, &mu2, &cond2))
           continue;
-        drift = fabs(mu - mu2) / fabs(mu2);
+        /* The truncation error of mu(N) is the sum of the drifts of all later doublings.  With the
+         * drift of the next doubling d2 as well, the tail is d1/(1 - q), q = d2/d1 (a geometric
+         * tail; q >= 1/2 assumed, the cosine basis's order 1 at the interface kink; a margin of 1.25
+         * for a ratio still settling (E_r = 1.0001 E_l, L_r0 = 1: 1.02x over 2 d1); at most 10 d1);
+         * without a third level (4N beyond dimension 2048) 4 d1.  2 d1 alone was exceeded before the
+         * asymptotic order set in (N = 16, eps = 0.9: 1.13x). */
+        double d1 = fabs(mu - mu2);
+        int d4;
+        tail = 4 * d1;
+        if (gp_spectrum_system_dim(m, o->basis, 4 * o->nbasis, &d4) == GP_OK && d4 <= 2048 &&
+            4 * o->nbasis <= GP_SPECTRUM_NBASIS_MAX &&
+            galerkin_mu1(m, &b, o, 4 * o->nbasis, (gp_scaling_solver)k, &mu4, &cond4) == GP_OK) {
+          double q = d1 > 0 ? fabs(mu2 - mu4) / d1 : 0;
+          tail = d1 * fmin(10.0, 1.25 / (1 - fmin(fmax(q, 0.5), 0.9)));
+        }
+        tail /= fabs(mu);
       }
       p->mu[k] = mu;
-      p->est[k] = 2 * drift + 16 * cond * DBL_EPSILON + (k == GP_SCALING_ARPACK ? DBL_EPSILON : 0.0);
+      /* The rounding term: cond (componentwise, at the computed vector) times the entries' and the
+       * factorisations' relative rounding, taken as max(16, dim) DBL_EPSILON (LAPACK's bounds carry a
+       * factor of the dimension; 16 alone was exceeded 4.5x by the cosine basis at N = 200 on two
+       * parts near the threshold, where the rounding of the assembled K_E dominates).
+       * e bounds |mu - mu_exact| relative to the computed |mu|; relative to the exact rate (what err
+       * measures) that is e/(1 - e), and no bound at all once e reaches 1/2: the first-order
+       * estimate is taken at the computed eigenvector and value, which then carry no digits (direct
+       * dense at eps = 1e-8 gave e = 13 where the error was 4.6e9). */
+      double e = tail + fmax(16.0, (double)dim) * cond * DBL_EPSILON + (k == GP_SCALING_ARPACK ? DBL_EPSILON : 0.0);
+      p->est[k] = e < 0.5 ? e / (1 - e) : INFINITY;
     }
     for (int k = 0; k < GP_SCALING_NSOLVERS; k++)
       p->err[k] = fabs(p->mu[k] - ref) / fabs(ref);

@@ -135,7 +135,9 @@ static double dist_conj(const gp_spectrum_eig *a, const gp_spectrum_eig *b) {
   return fmin(hypot(a->re - b->re, a->im - b->im), hypot(a->re - b->re, a->im + b->im));
 }
 
-static int solve_at(const gp_model *m, gp_spectrum_basis fam, gp_spectrum_solver solver, int N, int K,
+/* nvec: the dense solve computes eigenvectors and residuals of the first nvec
+ * eigenvalues only (a level that is only compared against needs none). */
+static int solve_at(const gp_model *m, gp_spectrum_basis fam, gp_spectrum_solver solver, int N, int K, int nvec,
                     gp_spectrum_eig *out, int *nout, int *dim, double *sigma_out, gp_spectrum_arpack_stat *ast) {
   int st, d;
   if ((st = gp_spectrum_system_dim(m, fam, N, &d)))
@@ -169,7 +171,7 @@ static int solve_at(const gp_model *m, gp_spectrum_basis fam, gp_spectrum_solver
       if (sigma_out)
         *sigma_out = ast->sigma;
     } else {
-      st = gp_spectrum_solve_dense(s, K, out, nout);
+      st = gp_spectrum_solve_dense_nvec(s, K, nvec < K ? nvec : K, out, nout);
     }
   }
   gp_spectrum_system_free(s);
@@ -246,6 +248,9 @@ static void note(char *buf, size_t len, const char *fmt, ...) {
   va_end(ap);
 }
 
+static int vectors_pass(const gp_model *m, gp_spectrum_basis fam, int P, gp_spectrum_result *r, int want_mode,
+                        int want_ef, int want_res);
+
 /* The Galerkin path: levels N0, 2 N0, ... (escalate) until every err <= tol
  * or the next pencil would pass dim_cap; a single pair N0, 2 N0 otherwise. */
 static int galerkin(const gp_model *m, const gp_spectrum_opts *o, gp_spectrum_solver solver, gp_spectrum_basis fam,
@@ -263,7 +268,7 @@ static int galerkin(const gp_model *m, const gp_spectrum_opts *o, gp_spectrum_so
   int kx = KX > d0 - (solver == GP_SOLVER_ARPACK ? 3 : 0) ? (d0 - (solver == GP_SOLVER_ARPACK ? 3 : 0)) : KX;
   if (kx < K)
     kx = K;
-  if ((st = solve_at(m, fam, solver, N, kx, eA, &nA, &dA, &r->sigma, &r->arpack)))
+  if ((st = solve_at(m, fam, solver, N, kx, o->check ? 0 : K, eA, &nA, &dA, &r->sigma, &r->arpack)))
     goto out;
   r->nev = r->arpack.nev;
   if (nA < K) {
@@ -292,7 +297,10 @@ static int galerkin(const gp_model *m, const gp_spectrum_opts *o, gp_spectrum_so
     kx = KX > d2 - (solver == GP_SOLVER_ARPACK ? 3 : 0) ? (d2 - (solver == GP_SOLVER_ARPACK ? 3 : 0)) : KX;
     if (kx < K)
       kx = K;
-    if ((st = solve_at(m, fam, solver, 2 * N, kx, eB, &nB, &dB, &r->sigma, &r->arpack)))
+    /* where the dense solve would take vectors by inverse iteration anyway (8 kx <= d2), none now: the
+     * level may not be the last; the reported ones get theirs afterwards (vectors_pass) */
+    int defer = solver == GP_SOLVER_DENSE && m->drive == GP_DRIVE_ACTIVE && 8 * kx <= d2;
+    if ((st = solve_at(m, fam, solver, 2 * N, kx, defer ? 0 : K, eB, &nB, &dB, &r->sigma, &r->arpack)))
       goto out;
     if (nB < K) {
       st = gp_error(GP_ENOCONV, "spectrum: only %d of the %d modes were found at N = %d", nB, K, 2 * N);
@@ -318,6 +326,9 @@ static int galerkin(const gp_model *m, const gp_spectrum_opts *o, gp_spectrum_so
   memcpy(r->eig, eB, (size_t)K * sizeof *eB);
   r->n = K, r->dim = dB, r->nbasis = 2 * N;
   r->checked = 1;
+  /* residuals of the reported values on their pencil (poly 48: with the mode index, later) */
+  if (!(fam == GP_BASIS_POLY && 2 * N == 48) && (st = vectors_pass(m, fam, 2 * N, r, 0, 0, 1)))
+    goto out;
   note(r->tried, sizeof r->tried, "galerkin %s N = %d..%d (%s): largest err %.1e; ", gp_spectrum_basis_name(fam), first,
        2 * N, gp_spectrum_solver_name(solver), worst);
 out:
@@ -345,14 +356,21 @@ static double worst_err(const gp_spectrum_eig *e, int n) {
 /* Mode index (and, if asked, the eigenfunction) of every eigenvalue from
  * the polynomial Galerkin pencil at degree P (inverse iteration at the
  * eigenvalue); see gp_spectrum_mode_index. */
-static int modes_and_functions(const gp_model *m, gp_spectrum_result *r, int want_ef) {
-  int need = 0;
+/* One pass of inverse iteration over the eigenvalues of r on the pencil of
+ * family fam at degree P: mode indices (want_mode, P = 48 poly: the one
+ * definition), eigenfunctions (want_ef) and the residuals that are NAN
+ * (want_res: the Galerkin levels solve for eigenvalues only and the
+ * reported values get their residual here, on the pencil they come from,
+ * sharing the vectors with the mode index when that pencil is poly 48). */
+static int vectors_pass(const gp_model *m, gp_spectrum_basis fam, int P, gp_spectrum_result *r, int want_mode,
+                        int want_ef, int want_res) {
+  int need = 0, need_res = 0;
   for (int j = 0; j < r->n; j++)
-    need |= r->eig[j].mode == 0;
-  if (!need && !want_ef)
+    need |= want_mode && r->eig[j].mode == 0, need_res |= want_res && isnan(r->eig[j].residual);
+  if (!need && !want_ef && !need_res)
     return GP_OK;
-  int P = 48, dim, st, npg = 8 * P + 1, nmax = 2 * P, npe = GP_SPECTRUM_EF_POINTS;
-  if ((st = gp_spectrum_system_dim(m, GP_BASIS_POLY, P, &dim)))
+  int dim, st, npg = 8 * P + 1, nmax = 2 * P, npe = GP_SPECTRUM_EF_POINTS;
+  if ((st = gp_spectrum_system_dim(m, fam, P, &dim)))
     return st;
   gp_spectrum_system *s = gp_spectrum_system_alloc(dim);
   double complex *C = malloc((size_t)dim * dim * sizeof *C);
@@ -368,16 +386,19 @@ static int modes_and_functions(const gp_model *m, gp_spectrum_result *r, int wan
     st = gp_error(GP_ENOMEM, "spectrum: no memory for the eigenfunctions");
     goto out;
   }
-  if ((st = gp_spectrum_assemble(m, GP_BASIS_POLY, P, s)))
+  if ((st = gp_spectrum_assemble(m, fam, P, s)))
     goto out;
+  double nA = need_res ? gp_spectrum_fnorm(s->A, dim) : 0, nB = need_res ? gp_spectrum_fnorm(s->B, dim) : 0;
   double *xr = w, *xi = w + dim, *work = w + 2 * dim, *g = w + 6 * dim;
   double *qr = g, *qi = g + npg, *rr = g + 2 * npg, *ri = g + 3 * npg;
   for (int j = 0; j < r->n; j++) {
     gp_spectrum_eig *e = &r->eig[j];
     int conj_prev = j > 0 && e->im != 0 && e->re == r->eig[j - 1].re && e->im == -r->eig[j - 1].im;
-    if (conj_prev) { /* the conjugate mode: conjugate eigenfunction, same index */
-      if (!e->mode)
+    if (conj_prev) { /* the conjugate mode: conjugate eigenfunction, same index, same residual */
+      if (want_mode && !e->mode)
         e->mode = r->eig[j - 1].mode;
+      if (need_res && isnan(e->residual))
+        e->residual = r->eig[j - 1].residual;
       if (want_ef)
         for (int i = 0; i < npe; i++) {
           size_t a = (size_t)j * npe + i, b = (size_t)(j - 1) * npe + i;
@@ -386,11 +407,14 @@ static int modes_and_functions(const gp_model *m, gp_spectrum_result *r, int wan
         }
       continue;
     }
-    if (e->mode && !want_ef)
+    int res_here = need_res && isnan(e->residual);
+    if ((e->mode || !want_mode) && !want_ef && !res_here)
       continue;
     if ((st = gp_spectrum_inverse_vector(s, e->re, e->im, C, piv, xr, xi, work)))
       goto out;
-    if (!e->mode) {
+    if (res_here) /* as the dense solve computes it (dense.c) */
+      e->residual = gp_spectrum_residual(s->A, s->B, dim, nA, nB, e->re, e->im, xr, e->im != 0 ? xi : NULL, work);
+    if (want_mode && !e->mode) {
       if ((st = gp_spectrum_eval(m, s, xr, e->im != 0 ? xi : NULL, npg, qr, qi, rr, ri)))
         goto out;
       /* c_n = int q cos(n pi X'/L0) (trapezoidal), cos(n t) by the Chebyshev recurrence */
@@ -429,6 +453,11 @@ out:
   gp_spectrum_system_free(s);
   free(C), free(piv), free(w);
   return st;
+}
+
+static int modes_and_functions(const gp_model *m, gp_spectrum_result *r, int want_ef) {
+  int res48 = r->method == GP_METHOD_GALERKIN && r->family == GP_BASIS_POLY && r->nbasis == 48;
+  return vectors_pass(m, GP_BASIS_POLY, 48, r, 1, want_ef, res48);
 }
 
 int gp_spectrum_mode_index(const gp_model *m, double re, double im, int *mode) {

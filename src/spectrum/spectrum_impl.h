@@ -55,4 +55,9 @@ int gp_spectrum_eval(const gp_model *m, const gp_spectrum_system *s, const doubl
 int gp_spectrum_inverse_vector(const gp_spectrum_system *s, double mr, double mi, void *C, void *piv, double *xr,
                                double *xi, double *work);
 
+/* gp_spectrum_solve_dense (inverted form) with eigenvectors and residuals
+ * for the first nvec <= K eigenvalues only (general pencils; the others'
+ * residual is NAN): the drift check needs eigenvalues, not vectors. */
+int gp_spectrum_solve_dense_nvec(const gp_spectrum_system *s, int K, int nvec, gp_spectrum_eig *out, int *nout);
+
 #endif

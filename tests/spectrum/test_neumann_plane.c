@@ -4,9 +4,12 @@
  * (zeta = 0.275 i, i = 1..12, E = 1; above c ~ 0.85 the unstable modes crowd into
  * clusters that neither the relation nor the Galerkin pencil at dimension
  * 512 separate) and kappa in [0, 100], plus D and L0 at the ends of the
- * scenes' ranges: it must not fail (at most 4 of the 128 points refuse
- * today, with a message; there the default must certify by the Galerkin
- * path), its count must hold the K roots, and
+ * scenes' ranges, and zeta = 12 with E = 3.5 and 13 (c = 0.857, 0.23) and
+ * zeta = 3.6 (c = 0.9): it must not fail (none of the 138 points may refuse;
+ * zeta 2.75 and 3.3 at kappa 0 and 0.1 refused before: a nearly double real
+ * root, 1.5e-12 apart, that Newton took off the axis by less than its own
+ * error bound and that was counted as a double pair), its count must hold
+ * the K roots, and
  * each root must agree with the poly Galerkin pencil at degree 64 (converged:
  * degrees 48 and 64 agree to ~1e-12 wherever the Galerkin pencil itself is
  * well conditioned) within max(2e-10, 2 (err_exact + drift_48_64)): the
@@ -100,9 +103,18 @@ int main(void) {
   for (int i = 0; i < 4; i++)
     for (int j = 0; j < 2; j++, npts++)
       point(DL[i][0], DL[i][1], 2, j ? 0.1 : 1);
+  /* larger zeta with stiffer tissue, and c = 0.9 */
+  static const double kap2[3] = {0, 1, 30};
+  for (int j = 0; j < 3; j++, npts += 2) {
+    point("E=3.5", NULL, 12, kap2[j]);
+    point("E=13", NULL, 12, kap2[j]);
+  }
+  static const double kap3[4] = {0, 0.1, 1, 100};
+  for (int j = 0; j < 4; j++, npts++)
+    point(NULL, NULL, 3.6, kap3[j]);
   char what[200];
-  snprintf(what, sizeof what, "%d points: the exact relation refused at %d (at most 4 allowed), disagreed at %d roots",
-           npts, fails, worst_bad);
-  check_true(what, fails <= 4 && worst_bad == 0);
+  snprintf(what, sizeof what, "%d points: the exact relation refused at %d (none allowed), disagreed at %d roots", npts,
+           fails, worst_bad);
+  check_true(what, fails == 0 && worst_bad == 0);
   return check_summary();
 }

@@ -1,0 +1,83 @@
+#!/usr/bin/env python3
+"""bench_spectrum_default.py - whole-process time of the default `growphase
+spectrum` per case kind (closed form, two-part dispersion, neumann
+dispersion, Galerkin escalation), for one or more builds side by side: the
+runs are interleaved (case by case, build by build, R rounds) so that the
+load of a shared machine falls on all alike.  Prints the median wall time
+and the median CPU time (user + sys of the child, from wait4) per case and
+build, with the method and largest err of the last run.  A benchmark: prints,
+asserts nothing.
+
+usage: /usr/bin/python3 bench/bench_spectrum_default.py [-r ROUNDS] [--env K=V] GROWPHASE [GROWPHASE ...]
+(`--env OPENBLAS_NUM_THREADS=1` for the single-threaded BLAS figures).
+"""
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import time
+
+CASES = [
+    ("one part, imposed (closed form)", "sigma_b=0.5"),
+    ("two parts, imposed (dispersion)", "sigma_b=0.5 E_l=1 E_r=1 eta_l=1.5 gamma_l=1.5 L_l0=15 L_r0=15"),
+    ("active rho0, S1 (closed form)", "zeta=2 kappa=1"),
+    ("active rho0, S3 (closed form)", "zeta=2 kappa=0.1"),
+    ("active neumann, S1 (dispersion)", "zeta=2 kappa=1 rho_bc=neumann"),
+    ("active neumann, S3 (dispersion)", "zeta=2 kappa=0.1 rho_bc=neumann"),
+    ("active two parts (galerkin)", "zeta=2 kappa=1 E_l=1 E_r=2 L_l0=5 L_r0=5"),
+    ("active two parts, S3-like (galerkin)", "zeta=2 kappa=0.1 E_l=1 E_r=2 L_l0=5 L_r0=5"),
+]
+
+
+def run(exe, args, env):
+    t0 = time.perf_counter()
+    p = subprocess.Popen([exe, "spectrum"] + args.split() + ["--json"], stdout=subprocess.PIPE,
+                         stderr=subprocess.DEVNULL, env=env)
+    out = p.stdout.read()
+    _, status, ru = os.wait4(p.pid, 0)
+    wall = time.perf_counter() - t0
+    d = json.loads(out) if status == 0 else {}
+    errs = [e.get("err") for e in d.get("eigenvalues", []) if e.get("err") is not None]
+    what = "%s %s" % (d.get("method", "fail"), ("N=%s" % d.get("N")) if d.get("method") == "galerkin" else "")
+    return wall, ru.ru_utime + ru.ru_stime, what.strip(), max(errs) if errs else float("nan")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("-r", "--rounds", type=int, default=11)
+    ap.add_argument("--env", action="append", default=[])
+    ap.add_argument("exe", nargs="+")
+    a = ap.parse_args()
+    env = dict(os.environ)
+    for kv in a.env:
+        k, v = kv.split("=", 1)
+        env[k] = v
+    res = {(c, e): [] for c, _ in CASES for e in a.exe}
+    info = {}
+    for _ in range(a.rounds):
+        for c, args in CASES:
+            for e in a.exe:
+                w, cpu, what, err = run(e, args, env)
+                res[(c, e)].append((w, cpu))
+                info[(c, e)] = (what, err)
+    print("median of %d interleaved runs; wall / CPU (user+sys) in ms%s" %
+          (a.rounds, "; " + " ".join(a.env) if a.env else ""))
+    head = "%-38s" % "case"
+    for i, e in enumerate(a.exe):
+        head += " | %-34s" % ("[%d] wall / CPU, method, err" % (i + 1))
+    print(head)
+    for c, _ in CASES:
+        line = "%-38s" % c
+        for e in a.exe:
+            w = statistics.median(x[0] for x in res[(c, e)]) * 1e3
+            cpu = statistics.median(x[1] for x in res[(c, e)]) * 1e3
+            what, err = info[(c, e)]
+            line += " | %6.0f / %4.0f  %-14s %.1e" % (w, cpu, what, err)
+        print(line)
+    for i, e in enumerate(a.exe):
+        print("[%d] %s" % (i + 1, e))
+
+
+if __name__ == "__main__":
+    main()
