@@ -187,33 +187,74 @@ int cmd_profile(int argc, char **argv) {
       return cli_fail(st);
     f = a.f;
   }
-  gp_result r;
-  gp_result_init(&r, q->name);
-  for (long i = 0; i < npoints && !st; i++) {
-    double val = gp_grid_point(&grid, i); /* the formula of gp_grid.h, as sweep and track */
-    if ((st = gp_params_set_value(&p, vid, val)))
-      break;
-    gp_result_clear(&r);
-    if ((st = q->eval(&p, &r)))
-      break;
-    if (i == 0) {
-      fprintf(f, "%s", gp_param_info_of(vid)->name);
-      for (int k = 0; k < r.nout; k++)
-        if (r.out[k].kind == GP_OUT_NUM)
-          fprintf(f, ",%s", r.out[k].name);
-      fprintf(f, "\n");
-    }
-    char buf[40];
-    cli_num(buf, sizeof buf, val);
-    fprintf(f, "%s", buf);
-    for (int k = 0; k < r.nout; k++)
-      if (r.out[k].kind == GP_OUT_NUM) {
-        cli_num(buf, sizeof buf, r.out[k].num);
-        fprintf(f, ",%s", buf);
+  /* The points in blocks, each formatted into one buffer (reused: no fresh pages to fault in) and written
+   * in one fwrite (a million rows: some 120 writes, not 3 million fprintf calls); a failing point stops
+   * the output.  Serial: two OpenMP threads took 80% more CPU (waiting to write in order) for little
+   * less wall time on this loaded 2-core machine. */
+  enum { PROFILE_BLOCK = 8192 };
+  long nblk = (npoints + PROFILE_BLOCK - 1) / PROFILE_BLOCK;
+  char first_msg[512] = "";
+  {
+    gp_params pk = p;
+    gp_result r;
+    gp_result_init(&r, q->name);
+    size_t cap = 0;
+    char *t = NULL;
+    for (long k = 0; k < nblk && !st; k++) {
+      long i0 = k * PROFILE_BLOCK, i1 = i0 + PROFILE_BLOCK < npoints ? i0 + PROFILE_BLOCK : npoints;
+      size_t off = 0;
+      int s = GP_OK;
+      char msg[512] = "";
+      for (long i = i0; i < i1 && !s; i++) {
+        double val = gp_grid_point(&grid, i); /* the formula of gp_grid.h, as sweep and track */
+        if ((s = gp_params_set_value(&pk, vid, val)))
+          break;
+        gp_result_clear(&r);
+        if ((s = q->eval(&pk, &r)))
+          break;
+        size_t need = off + 26 * (size_t)(r.nout + 1) + 2 + (i == 0 ? (size_t)(r.nout + 1) * GP_NAME_MAX : 0);
+        if (need > cap) { /* a row: at most 25 characters a number */
+          size_t nc = 2 * need > 65536 ? 2 * need : 65536;
+          char *bigger = realloc(t, nc);
+          if (!bigger) {
+            s = gp_error(GP_ENOMEM, "profile: out of memory");
+            break;
+          }
+          t = bigger;
+          cap = nc;
+        }
+        if (i == 0) {
+          off += (size_t)snprintf(t + off, cap - off, "%s", gp_param_info_of(vid)->name);
+          for (int o = 0; o < r.nout; o++)
+            if (r.out[o].kind == GP_OUT_NUM)
+              off += (size_t)snprintf(t + off, cap - off, ",%s", r.out[o].name);
+          t[off++] = '\n';
+        }
+        cli_num(t + off, cap - off, val);
+        off += strlen(t + off);
+        for (int o = 0; o < r.nout; o++)
+          if (r.out[o].kind == GP_OUT_NUM) {
+            t[off++] = ',';
+            cli_num(t + off, cap - off, r.out[o].num);
+            off += strlen(t + off);
+          }
+        t[off++] = '\n';
       }
-    fprintf(f, "\n");
+      if (s)
+        snprintf(msg, sizeof msg, "%s", gp_last_error());
+      {
+        if (!st && s) {
+          st = s;
+          snprintf(first_msg, sizeof first_msg, "%s", msg);
+        } else if (!st && off && fwrite(t, 1, off, f) != off)
+          st = gp_error(GP_EIO, "profile: cannot write %s", to_stdout ? "stdout" : out);
+      }
+    }
+    gp_result_clear(&r);
+    free(t);
   }
-  gp_result_clear(&r);
+  if (st)
+    gp_error(st, "%s", first_msg);
   if (st) {
     if (!to_stdout)
       cli_atomic_abort(&a);

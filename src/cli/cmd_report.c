@@ -126,13 +126,6 @@ static void print_wide(const row *rows, int n) {
            rows[i].method, rows[i].agree);
 }
 
-static void json_num_or_null(cJSON *o, const char *k, double v) {
-  if (isnan(v))
-    cJSON_AddNullToObject(o, k);
-  else
-    cJSON_AddNumberToObject(o, k, v);
-}
-
 static void print_json(const row *rows, int n) {
   cJSON *root = cJSON_CreateObject();
   cJSON *arr = cJSON_AddArrayToObject(root, "scenes");
@@ -140,14 +133,14 @@ static void print_json(const row *rows, int n) {
     cJSON *o = cJSON_CreateObject();
     cJSON_AddStringToObject(o, "scene", rows[i].scene);
     cJSON_AddStringToObject(o, "paper", rows[i].paper);
-    json_num_or_null(o, "paper_value", rows[i].paper_value);
+    cJSON_AddNumberToObject(o, "paper_value", rows[i].paper_value);
     cJSON_AddStringToObject(o, "growphase", rows[i].answer);
-    json_num_or_null(o, "value", rows[i].value);
+    cJSON_AddNumberToObject(o, "value", rows[i].value);
     cJSON_AddStringToObject(o, "method", rows[i].method);
     cJSON_AddStringToObject(o, "agreement", rows[i].agree);
     cJSON_AddStringToObject(o, "agreement_code", gp_agreement_name(rows[i].agreement));
-    json_num_or_null(o, "relative_difference", rows[i].difference);
-    json_num_or_null(o, "tolerance", rows[i].tolerance);
+    cJSON_AddNumberToObject(o, "relative_difference", rows[i].difference);
+    cJSON_AddNumberToObject(o, "tolerance", rows[i].tolerance);
     cJSON_AddNumberToObject(o, "seconds", rows[i].seconds);
     cJSON_AddItemToArray(arr, o);
   }
@@ -204,8 +197,29 @@ int cmd_report(int argc, char **argv) {
    * microseconds).  Safe: the error record is per thread, GSL's handler is set once, and no reference
    * scene's default spectrum reaches ARPACK (not reentrant; it is used only above dimension 1200). The
    * rows keep the scenes' order, and the first failing scene in that order is the one reported. */
-#pragma omp parallel for schedule(dynamic, 1) reduction(+ : failed)
+  /* The costly scenes first (longest-processing-time order; their seconds in one run on the loaded
+   * machine: two-part-moduli 15, S2 13, S3 2.4, the threshold 0.7, the rest below 1e-4), so that the
+   * two longest start at once on two threads instead of one waiting behind the others. */
+  static const char *const costly[] = {"two-part-moduli", "S2", "S3", "imposed-threshold"};
+  int *order = malloc((size_t)n * sizeof *order), no = 0;
+  if (!order) {
+    free(rows);
+    return cli_usage_error("out of memory");
+  }
+  for (size_t k = 0; k < sizeof costly / sizeof costly[0]; k++)
+    for (int i = 0; i < n; i++)
+      if (strcmp(gp_ref_scene_at(i)->name, costly[k]) == 0)
+        order[no++] = i;
   for (int i = 0; i < n; i++) {
+    int listed = 0;
+    for (int k = 0; k < no && !listed; k++)
+      listed = order[k] == i;
+    if (!listed)
+      order[no++] = i;
+  }
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : failed)
+  for (int k = 0; k < n; k++) {
+    int i = order[k];
     gp_scene sc;
     int nf = 0;
     int st = cli_load_scene(gp_ref_scene_at(i)->name, &sc);
@@ -221,6 +235,7 @@ int cmd_report(int argc, char **argv) {
       }
     }
   }
+  free(order);
   if (first_bad >= 0) {
     free(rows);
     gp_error(first_st, "%s", first_msg); /* this thread's record, for cli_fail */

@@ -18,13 +18,6 @@
 #include "growphase/gp_stepper.h"
 #include "opts.h"
 
-static void add_num_or_null(cJSON *o, const char *k, double v) {
-  if (isnan(v))
-    cJSON_AddNullToObject(o, k);
-  else
-    cJSON_AddNumberToObject(o, k, v);
-}
-
 static const char *const scheme_words[] = {"paper", "accurate", NULL};
 
 int cmd_run(int argc, char **argv) {
@@ -102,12 +95,12 @@ int cmd_run(int argc, char **argv) {
       for (int i = 0; i < n; i++) {
         cJSON *x = cJSON_CreateObject();
         cJSON_AddStringToObject(x, "question", ans[i].question);
-        add_num_or_null(x, "value", ans[i].value);
-        add_num_or_null(x, "error_estimate", ans[i].err);
+        cJSON_AddNumberToObject(x, "value", ans[i].value);
+        cJSON_AddNumberToObject(x, "error_estimate", ans[i].err);
         cJSON_AddStringToObject(x, "answer", ans[i].text);
         cJSON_AddStringToObject(x, "method", ans[i].method);
         cJSON_AddStringToObject(x, "reason", ans[i].reason);
-        add_num_or_null(x, "closed_form_beside", ans[i].closed);
+        cJSON_AddNumberToObject(x, "closed_form_beside", ans[i].closed);
         cJSON_AddStringToObject(x, "note", ans[i].note);
         cJSON_AddNumberToObject(x, "seconds", ans[i].seconds);
         cJSON_AddStringToObject(x, "status", gp_status_name(ans[i].status));

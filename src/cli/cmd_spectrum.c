@@ -10,13 +10,6 @@
 #include "growphase/gp_status.h"
 #include "opts.h"
 
-static void add_num_or_null(cJSON *x, const char *k, double v) {
-  if (isfinite(v))
-    cJSON_AddNumberToObject(x, k, v);
-  else
-    cJSON_AddNullToObject(x, k);
-}
-
 static int print_json(const gp_spectrum_result *r, const gp_spectrum_opts *o, const gp_params *p) {
   cJSON *root = cJSON_CreateObject();
   cJSON_AddStringToObject(root, "command", "spectrum");
@@ -28,8 +21,8 @@ static int print_json(const gp_spectrum_result *r, const gp_spectrum_opts *o, co
     cJSON_AddNumberToObject(x, "re", e->re);
     cJSON_AddNumberToObject(x, "im", e->im);
     cJSON_AddNumberToObject(x, "residual", e->residual);
-    add_num_or_null(x, "drift", e->drift);
-    add_num_or_null(x, "err", e->err);
+    cJSON_AddNumberToObject(x, "drift", e->drift);
+    cJSON_AddNumberToObject(x, "err", e->err);
     if (r->checked)
       cJSON_AddBoolToObject(x, "resolved", e->resolved);
     else

@@ -150,13 +150,6 @@ static const char *verdict_word(gp_verdict v) {
   return "info";
 }
 
-static void json_num_or_null(cJSON *o, const char *k, double v) {
-  if (isfinite(v))
-    cJSON_AddNumberToObject(o, k, v);
-  else
-    cJSON_AddNullToObject(o, k);
-}
-
 /* Render the validation (computed in src/scene/validate.c). */
 static void print_validation(const gp_validation *v, const char *scene, const char *path, int json) {
   if (json) {
@@ -169,11 +162,11 @@ static void print_validation(const gp_validation *v, const char *scene, const ch
       const gp_check *c = &v->check[i];
       cJSON *o = cJSON_CreateObject();
       cJSON_AddStringToObject(o, "claim", c->name);
-      json_num_or_null(o, "expected", c->expected);
-      json_num_or_null(o, "observed", c->observed);
-      json_num_or_null(o, "relative_difference", c->difference);
+      cJSON_AddNumberToObject(o, "expected", c->expected);
+      cJSON_AddNumberToObject(o, "observed", c->observed);
+      cJSON_AddNumberToObject(o, "relative_difference", c->difference);
       cJSON_AddNumberToObject(o, "tolerance", c->tolerance);
-      json_num_or_null(o, "comparison_error", c->error);
+      cJSON_AddNumberToObject(o, "comparison_error", c->error);
       cJSON_AddStringToObject(o, "verdict", verdict_word(c->verdict));
       cJSON_AddStringToObject(o, "verdict_code", gp_verdict_name(c->verdict));
       cJSON_AddStringToObject(o, "how", c->reason);
