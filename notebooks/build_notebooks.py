@@ -7,8 +7,9 @@ runs, sweeps and timings stay in the CSVs that notebooks/make_figure_data.sh wri
 (or $GP_FIGURE_DATA).  Figures go to notebooks/figures/ (or $GP_FIGURE_OUT).  Each figure has a caption
 in words and, in a smaller line under it, the call or command that made its data.
 
-TODO (not in the committed notebooks): the eigenfunctions of the least-stable modes of S1 and S3, once
-gp.spectrum(..., eigenfunctions=True) exists (the library's eigenfunction output is being added).
+The bifurcation figures (the branch of periodic orbits, the stability boundary as a curve) read the JSON
+that notebooks/make_bif_data.py writes with gp.orbit and gp.boundary (a minute or more of Newton shooting
+and Hopf location, too much for a notebook run), each file naming the call that made it.
 """
 import os
 
@@ -374,11 +375,12 @@ from matplotlib import animation
 RUNS = {"S1": dict(zeta=2, kappa=1, t_end=300, every=5, dx=0.2),
         "S2": dict(zeta=10, kappa=1, t_end=30, every=1, dx=0.2),
         "S3": dict(zeta=2, kappa=0.1, t_end=400, every=4, dx=0.2)}
+RESULTS = {}  # the runs, kept for the space-time images below
 def call_text(kw):
     return "gp.simulate(%s, fields=True)" % ", ".join("%s=%g" % kv for kv in kw.items())
 def movie(tag, title, max_frames=40):
     kw = RUNS[tag]
-    r = gp.simulate(**kw, fields=True)
+    r = RESULTS[tag] = gp.simulate(**kw, fields=True)
     ds = r.fields
     print(tag, r.regime, "L_final/L0 = %.4g" % (r.L_final / 10), "oscillation period", r.oscillation_period,
           "fields:", dict(ds.sizes))
@@ -427,6 +429,168 @@ def movie(tag, title, max_frames=40):
     ("code", 'movie("S1", "c = 0.5, kappa tau = 1: comes to rest")'),
     ("code", 'movie("S2", "c = 2.5, kappa tau = 1: grows at the edges")'),
     ("code", 'movie("S3", "c = 0.5, kappa tau = 0.1: oscillates")'),
+    ("md", """## Space-time images of S1 and S3 from the netCDF file
+
+The fields written to netCDF-4 (`Dataset.to_netcdf`, the same layout as `growphase simulate --fields
+FILE.nc`: dims time and material coordinate X) and read back with `xarray.open_dataset`: the density
+rho(X, t) and the velocity v(X, t) as images over the material coordinate and time. S1 relaxes to the
+uniform state; S3 keeps oscillating, its pattern the least-stable complex pair of the spectrum."""),
+    ("code", r'''
+import tempfile
+import xarray as xr
+NCDIR = tempfile.mkdtemp(prefix="growphase-movies-")
+def spacetime(tag, title):
+    kw = RUNS[tag]
+    path = os.path.join(NCDIR, "movie%s_fields.nc" % tag)  # a scratch folder: the figures folder keeps figures only
+    r = RESULTS.get(tag) or gp.simulate(**kw, fields=True)
+    r.fields.to_netcdf(path)
+    with xr.open_dataset(path) as ds:
+        print(tag, "read back", path, dict(ds.sizes), "scheme", ds.attrs["scheme"], "zeta", ds.attrs["param_zeta"],
+              "kappa", ds.attrs["param_kappa"])
+        fig, axs = plt.subplots(1, 2, figsize=(10, 3.6), sharey=True)
+        X, tt = ds.X.values, ds.time.values
+        rho, v = ds.rho.values, ds.v.values
+        dr = max(float(np.abs(rho - 1).max()), 1e-12)
+        im = axs[0].pcolormesh(X, tt, rho - 1, shading="nearest", cmap="PuOr_r", vmin=-dr, vmax=dr)
+        fig.colorbar(im, ax=axs[0], label=r"$\rho/\rho_0 - 1$")
+        vm = max(float(np.percentile(np.abs(v), 99)), 1e-12)  # the start-up transient at the edges saturates
+        im = axs[1].pcolormesh(X, tt, v, shading="nearest", cmap="RdBu_r", vmin=-vm, vmax=vm)
+        fig.colorbar(im, ax=axs[1], label=r"$v\ [\ell/\tau]$")
+        for ax, name in zip(axs, ("density", "velocity")):
+            ax.set_xlabel(r"material coordinate $X/\ell$")
+            ax.set_title("%s %s (%s)" % (tag, name, title), fontsize=8)
+        axs[0].set_ylabel(r"$t/\tau$")
+    caption(fig, "Movie %s as space-time images: the density deviation rho/rho0 - 1 (left) and the velocity v (right) "
+                 "against the material coordinate X (rows: output times), read back from the netCDF file." % tag,
+            call_text(kw) + ".fields.to_netcdf(FILE); xarray.open_dataset(FILE)", 150)
+    save(fig, "movie%s_spacetime.png" % tag)
+'''),
+    ("code", 'spacetime("S1", "c = 0.5, kappa tau = 1")'),
+    ("code", 'spacetime("S3", "c = 0.5, kappa tau = 0.1")'),
+]
+
+EIGEN = [
+    ("md", """# Eigenfunctions of the least-stable modes of S1 and S3
+
+`gp.spectrum(..., eigenfunctions=True)` returns, beside each eigenvalue mu (least stable first), its
+eigenfunction on 101 points of the material coordinate X/L0: the displacement perturbation delta u
+and the density perturbation delta rho (complex; normalised so that max |delta u| = 1, delta u real and
+positive there). Real part solid, imaginary part dashed (drawn where it is not zero); of a complex
+pair only the member with Im mu > 0 is drawn (the other is its conjugate). The mode index n is the
+number of the sine or cosine that carries the eigenfunction."""),
+    ("code", COMMON),
+    ("code", r'''
+def eigenfunctions(tag, K=4):
+    sc = gp.scene(tag)
+    r = gp.spectrum(sc.params, modes=2 * K, eigenfunctions=True)
+    f = r.eigenfunctions
+    X = f["X_over_L0"]
+    fig, axs = plt.subplots(1, 2, figsize=(10, 3.8), sharex=True)
+    cols = plt.get_cmap("tab10")
+    shown = [j for j in range(len(r.eigenvalues)) if r.eigenvalues[j].imag >= 0][:K]  # one of each conjugate pair
+    for c, j in enumerate(shown):
+        mu, n = r.eigenvalues[j], int(r.mode_index[j])
+        lab = "n = %s: mu = %.5g%s" % (n if n > 0 else "?", mu.real, " +- %.5gi (a pair)" % mu.imag if mu.imag else "")
+        for ax, key in zip(axs, ("du", "drho")):
+            ax.plot(X, f[key][j].real, color=cols(c), lw=1.2, label=lab if key == "du" else None)
+            if np.abs(f[key][j].imag).max() > 1e-6:
+                ax.plot(X, f[key][j].imag, color=cols(c), lw=0.9, ls="--")
+        print("%s eigenvalue %d: n = %d, mu = %s, err bound %s, resolved %s" % (tag, j + 1, n, mu, r.err[j],
+              None if r.resolved is None else bool(r.resolved[j])))
+    axs[0].set_ylabel(r"$\delta u$ (max $|\delta u|$ = 1)")
+    axs[1].set_ylabel(r"$\delta\rho$ (same scaling)")
+    for ax in axs:
+        ax.set_xlabel(r"material coordinate $X/L_0$")
+        ax.axhline(0, color="0.8", lw=0.5)
+    axs[0].set_title("%s (%s): displacement" % (tag, ", ".join("%s = %s" % kv for kv in sc.params.items())), fontsize=8)
+    axs[1].set_title("%s: density" % tag, fontsize=8)
+    legend_below(axs[0], 2)
+    fig.subplots_adjust(wspace=0.28)
+    caption(fig, "Eigenfunctions of the %d least-stable modes (a complex pair counted once) of %s about its uniform steady state (%s): "
+                 "delta u and delta rho against the material coordinate, labelled with the mode index n and the "
+                 "eigenvalue mu (1/tau); real parts solid, imaginary parts dashed. Method: %s." %
+                 (K, tag, "stable" if r.stable else "unstable: Re mu_1 > 0", r.method),
+            "gp.spectrum(gp.scene(%r).params, modes=%d, eigenfunctions=True)" % (tag, 2 * K), 140)
+    save(fig, "eigenfunctions_%s.png" % tag)
+    return r
+'''),
+    ("code", 'r1 = eigenfunctions("S1")'),
+    ("code", 'r3 = eigenfunctions("S3")'),
+]
+
+BIF = [
+    ("md", """# Where S3 goes: the Hopf bifurcation of the uniform state and its branch of periodic orbits
+
+S3's family: zeta = 2 (c = 0.5), rho_bc = rho0, kappa varied. Above kappa_c = 0.15275330216397 (the
+closed form: the trace of MODEL.md's 2x2 per mode vanishes) the uniform state is stable; below it loses
+stability through a complex pair (mode n = 7 on this mesh's count) and a periodic orbit is born. The
+first Lyapunov coefficient l1 < 0 makes the Hopf bifurcation supercritical: the orbit exists below
+kappa_c, is stable, and its L amplitude grows like the square-root law L_coef sqrt(kappa_c - kappa)
+that l1 predicts. The branch (Newton shooting on the semi-discrete model, natural continuation from
+the Hopf point, and four orbits nearer onset each shot from the square-root law's guess) is read from
+`data/figures/bif_orbit_branch.json`, written by `notebooks/make_bif_data.py` with `gp.orbit`; one
+orbit is computed live. All on the mesh N = 24: the amplitudes and the square-root law are that discrete
+system's (N = 48 moves l1 at the Hopf point by 3%, from -0.1313 to -0.1354: N = 24 is not converged in
+l1)."""),
+    ("code", COMMON),
+    ("code", r'''
+import json
+with open(os.path.join(DATA, "bif_orbit_branch.json")) as fh:
+    B = json.load(fh)
+h = B["hopf"]
+kc, Lc = h["kappa"], h["L_amplitude_coefficient"]
+# the continued branch and, closer to onset, orbits shot on their own from the square-root law's guess
+rows = [(x["kappa"], x["L_amplitude"], x["period"], x["stable"]) for x in B["branch"]]
+rows += [(d["inputs"]["kappa"], 0.5 * (d["L_max"] - d["L_min"]), d["period"], d["stable"]) for d in B.get("near_onset", [])]
+rows.sort()
+k = np.array([r_[0] for r_ in rows]); amp = np.array([r_[1] for r_ in rows]); per = np.array([r_[2] for r_ in rows])
+stab = [r_[3] for r_ in rows]
+law = Lc * np.sqrt(np.abs(kc - k))
+print("Hopf point kappa_c = %.14g (closed form 0.15275330216397; mesh %d), omega = %.10g, l1 = %.6g +- %.1e (%s)" %
+      (kc, B["mesh"], h["omega"], h["lyapunov"], h["lyapunov_err"], h["criticality"]))
+print("%d orbits on the branch, %d nearer onset; events: %s" % (len(B["branch"]), len(B.get("near_onset", [])), [e["type"] for e in B["events"]]))
+# one orbit live, on the same mesh (a few seconds): it must fall on the curve
+live = gp.orbit(zeta=2, kappa=0.1478, start="hopf", mesh=24)
+print("live:", live)
+
+fig, (ax, axp) = plt.subplots(1, 2, figsize=(10.5, 4.2), gridspec_kw={"width_ratios": [1.5, 1]})
+kk = np.linspace(k.min() * 0.97, kc, 200)
+ax.plot(kk, Lc * np.sqrt(kc - kk), ":", color="tab:orange", lw=1.5, label=r"square-root law $L_{coef}\sqrt{\kappa_c - \kappa}$ from $l_1$")
+s = np.array([v is True for v in stab]); u = np.array([v is False for v in stab]); q = ~(s | u)
+ax.plot(k, amp, "-", color="tab:blue", lw=1)
+ax.plot(k[s], amp[s], "o", color="tab:blue", ms=4, label="periodic orbit, stable (Floquet)")
+if u.any():
+    ax.plot(k[u], amp[u], "o", mfc="none", color="tab:red", ms=5, label="periodic orbit, unstable")
+if q.any():
+    ax.plot(k[q], amp[q], "x", color="0.3", ms=5, label="periodic orbit, stability cannot tell")
+kr = np.linspace(k.min() * 0.97, kc * 1.08, 2)
+ax.plot([kc, kr[1]], [0, 0], "-", color="k", lw=2, label="uniform steady state, stable")
+ax.plot([kr[0], kc], [0, 0], "--", color="k", lw=1.5, label="uniform steady state, unstable")
+ax.plot([0.1478], [0.5 * (live.L_max - live.L_min)], "D", mfc="none",
+        color="tab:green", ms=7, label="live gp.orbit at kappa tau = 0.1478")
+ax.axvline(0.15275330216397, color="0.6", lw=0.6)
+ax.text(0.15275330216397, ax.get_ylim()[1] * 0.96, r" $\kappa_c$", fontsize=7, va="top", color="0.4")
+ax.set_xlabel(r"$\kappa\tau$"); ax.set_ylabel(r"L amplitude $(L_{max} - L_{min})/2\ [\ell]$")
+legend_below(ax, 2)
+axp.plot(k, per, "o-", color="tab:blue", ms=3, lw=1, label="orbit period")
+axp.axhline(2 * np.pi / h["omega"], color="tab:orange", ls=":", lw=1.5, label=r"$2\pi/\omega$ at the Hopf point")
+axp.set_xlabel(r"$\kappa\tau$"); axp.set_ylabel(r"period $[\tau]$")
+legend_below(axp, 1)
+fig.subplots_adjust(wspace=0.3)
+lost = [i for i in range(1, len(k)) if stab[i] != stab[i - 1] and None not in (stab[i], stab[i - 1])]
+lost_text = ("; it loses stability between kappa tau = %.4g and %.4g (a Floquet multiplier leaves the unit circle: "
+             "a secondary bifurcation, not located)" % (k[lost[0] - 1], k[lost[0]])) if lost else ""
+caption(fig, "Bifurcation diagram of S3's family (zeta = 2, rho_bc = rho0): the L amplitude of the periodic orbit against "
+             "kappa tau (left) and its period (right). The uniform state is stable above kappa_c and unstable below (dashed); "
+             "the orbit born there is stable and follows the square-root law near onset (dotted), departing from it "
+             "further away%s. S3 itself is kappa tau = 0.1." % lost_text,
+        B["call"] + " (data/figures/bif_orbit_branch.json, notebooks/make_bif_data.py; the branch = growphase orbit zeta=2 "
+        "--vary kappa=0.09:0.155:14 --mesh 24 --json); live: gp.orbit(zeta=2, kappa=0.1478, start='hopf', mesh=24)", 115)
+save(fig, "bifurcation_S3.png")
+near = range(len(k))
+for i in sorted(near):
+    print("kappa = %.6g: amplitude %.6g, square-root law %.6g (ratio %.4f)" % (k[i], amp[i], law[i], amp[i] / law[i]))
+'''),
 ]
 
 WP = [
@@ -592,8 +756,11 @@ STAB = [
 
 Below c = 1 the steady state exists; the Galerkin spectrum (`sweep S1 --quantity spectrum`) says
 whether its least-stable eigenvalue is complex (oscillation) and whether it has positive real part
-(instability). Beside it, the closed-form 2x2-per-mode spectrum (`--quantity active_modes`, modes
-1..40) and the time-stepper's observed regimes from the Fig. 2(a) sweep (t = 100 tau)."""),
+(instability). The stability boundary itself is a curve, from `gp.boundary` (for each c the kappa tau
+at which the uniform state first loses stability, located to 1e-12, with the critical mode n, the
+frequency and the first Lyapunov coefficient, and the codimension-2 points where the critical mode
+changes), read from `data/figures/bif_boundary.json` (written by `notebooks/make_bif_data.py`); the
+markers are the time-stepper's observed regimes from the Fig. 2(a) sweep (t = 100 tau)."""),
     ("code", COMMON),
     ("code", r'''
 sp = read_csv("stability_spectrum.csv")
@@ -621,9 +788,40 @@ from matplotlib.colors import ListedColormap
 cmap = ListedColormap(["#d9f0d3", "#a6dba0", "#fdae61", "#d7191c"])
 fig, ax = plt.subplots(figsize=(7.6, 4.8))
 ax.pcolormesh(edges(c), edges(ks, True), cls, cmap=cmap, vmin=-0.5, vmax=3.5, shading="flat")
-C, K = np.meshgrid(c, ks)
-if np.nanmax(amu) > 0 and np.nanmin(amu) < 1:
-    ax.contour(C, K, amu, levels=[0.5], colors="k", linestyles="--", linewidths=1)
+import json
+with open(os.path.join(DATA, "bif_boundary.json")) as fh:
+    BD = json.load(fh)
+bz = np.array([q[BD["vary"]] for q in BD["points"]]); bk = np.array([q[BD["along"]] for q in BD["points"]])
+bn = np.array([q["mode_index"] for q in BD["points"]])
+bl = np.array([np.nan if q["lyapunov"] is None else q["lyapunov"] for q in BD["points"]])
+ax.plot(bz * f_over_E, bk, "k-", lw=1.6, zorder=4)
+ax.plot(bz * f_over_E, bk, "k.", ms=3, zorder=4)
+for i, (z0, k0, n0) in enumerate(zip(bz, bk, bn)):  # the critical mode at the ends and every fourth point
+    if i % 4 == 0 or i == len(bz) - 1:
+        ax.annotate("n=%d" % n0, (z0 * f_over_E, k0), xytext=(-24, 2), textcoords="offset points", fontsize=6.5)
+evmark = {"double_hopf": ("*", "tab:purple", "double Hopf (critical mode changes)"),
+          "hopf_meets_real": ("D", "tab:brown", "Hopf meets a real crossing"),
+          "generalized_hopf": ("s", "tab:pink", "generalized Hopf (l1 changes sign)")}
+seen = set()
+for e in BD["events"]:
+    m, col, lab = evmark.get(e["type"], ("P", "k", e["type"]))
+    ax.plot(e[BD["vary"]] * f_over_E, e[BD["along"]], m, color=col, ms=9, mec="k", mew=0.6, zorder=5,
+            label=None if e["type"] in seen else "gp.boundary: " + lab)
+    seen.add(e["type"])
+print("gp.boundary: %d points, %d codimension-2 points (mesh %d):" % (len(bz), len(BD["events"]), BD["mesh"]))
+try:  # the same curve on a coarser mesh: its mesh convergence
+    with open(os.path.join(DATA, "bif_boundary_check.json")) as fh:
+        BC = json.load(fh)
+    kC = np.array([q[BD["along"]] for q in BC["points"]]); nC = np.array([q["mode_index"] for q in BC["points"]])
+    dk = np.abs(kC - bk) / bk
+    print("mesh %d against %d: kappa tau differs by at most %.1e relative (at c = %.3g); critical modes %s" %
+          (BC["mesh"], BD["mesh"], dk.max(), bz[np.argmax(dk)] * f_over_E,
+           "the same" if (nC == bn).all() else "differ at c = %s" % (bz[nC != bn] * f_over_E)))
+except FileNotFoundError:
+    pass
+for e in BD["events"]:
+    print("  %-16s c = %.10g (zeta = %.10g), kappa tau = %.10g, modes %d -> %d" % (e["type"], e[BD["vary"]] * f_over_E,
+          e[BD["vary"]], e[BD["along"]], e["mode_before"], e["mode_after"]))
 ax.axvspan(1, 3.1, color="#deebf7")
 ax.axvline(1, color="k", lw=1.5)
 marks = {"comes to rest": ("o", "green"), "grows without bound": ("^", "tab:blue"),
@@ -633,16 +831,19 @@ for o, (m, col) in marks.items():
     ax.scatter(a["control"][s], a["kappa_tau"][s], marker=m, **({"c": col} if m == "x" else {"facecolors": "none", "edgecolors": col}), s=26, lw=1.1, label="time-stepper: " + o, zorder=3)
 import matplotlib.patches as mpatches
 hs = [mpatches.Patch(color=cmap(i), label=l) for i, l in enumerate(["stable, real mu_1", "stable, complex mu_1 (damped oscillation)", "unstable, real mu_1", "unstable, complex mu_1 (oscillatory instability)"])]
-hs.append(plt.Line2D([], [], color="k", ls="--", label="active_modes (modes 1..40): stability boundary"))
+hs.append(plt.Line2D([], [], color="k", marker=".", label="gp.boundary: stability boundary (labels: critical mode n)"))
 h2, l2 = ax.get_legend_handles_labels()
-ax.legend(handles=hs + h2, fontsize=6, loc="upper right", framealpha=0.92)
-ax.text(1.5, 0.02, "c > 1: no steady state\n(perennial growth)", fontsize=7)
-ax.set_yscale("log"); ax.set_xlim(0, 3.1); ax.set_ylim(ks.min() / 1.3, ks.max() * 1.3)
+ax.legend(handles=hs + h2, fontsize=6, loc="upper left", bbox_to_anchor=(1.02, 1.0), frameon=False)
+ax.text(1.02, 0.02, "c > 1: no steady\nstate (perennial\ngrowth)", fontsize=7)
+ax.set_yscale("log"); ax.set_xlim(0, 1.25); ax.set_ylim(ks.min() / 1.3, ks.max() * 1.3)
 ax.set_xlabel(r"$c = \zeta f(\rho_0)/E$"); ax.set_ylabel(r"$\kappa\tau$")
-caption(fig, "Stability map of the active steady state: colour, the least-stable Galerkin eigenvalue (stable or not, real or "
-             "complex); dashed, the boundary of the closed-form 2x2-per-mode spectrum; markers, the time-stepper's verdicts at t = 100 tau.",
-        "growphase sweep S1 --vary zeta=0.1:3.9:25 --vary kappa=0.01:100:21:log --quantity spectrum n=2 (stability_spectrum.csv), "
-        "--quantity active_modes n=40 (dashed), markers: fig2a.csv (sweep ... --quantity simulation t=100)", 105)
+caption(fig, "Stability map of the active steady state: colour, the least-stable Galerkin eigenvalue on a grid (stable or not, "
+             "real or complex); black curve, the stability boundary from gp.boundary with the critical mode n and the "
+             "codimension-2 points (stars: double Hopf points, where the critical mode changes); open markers, the "
+             "time-stepper's verdicts at t = 100 tau.",
+        BD["call"] + " (bif_boundary.json, notebooks/make_bif_data.py; = growphase boundary --vary zeta=1.5:3:16 "
+        "--along kappa --mesh 48 --json); colours: growphase sweep S1 --vary zeta=0.1:3.9:25 --vary kappa=0.01:100:21:log "
+        "--quantity spectrum n=2 (stability_spectrum.csv); markers: fig2a.csv (sweep ... --quantity simulation t=100)", 120)
 save(fig, "stability_map.png")
 # where the boundaries sit, per kappa
 for j, k in enumerate(ks):
@@ -652,11 +853,36 @@ for j, k in enumerate(ks):
     print("kappa tau = %-8.3g unstable for c in %s; least-stable complex for c in %s" %
           (k, "[%.3f, %.3f]" % (un.min(), un.max()) if len(un) else "-", "[%.3f, %.3f]" % (osc.min(), osc.max()) if len(osc) else "-"))
 '''),
+    ("md", """## Along the boundary: the critical mode, the frequency and the first Lyapunov coefficient
+
+The same `gp.boundary` points against c: the mode index n that goes unstable, the frequency omega of
+the critical pair and l1 (negative: supercritical, a stable orbit is born). The vertical lines are the
+codimension-2 points between grid points, located by bisection."""),
+    ("code", r'''
+bw = np.array([q["omega"] for q in BD["points"]])
+fig, axs = plt.subplots(1, 3, figsize=(11, 3.2), sharex=True)
+axs[0].plot(bz * f_over_E, bn, "ko", ms=3)
+axs[0].set_ylabel("critical mode n")
+axs[1].plot(bz * f_over_E, bw, "o-", color="tab:blue", ms=3, lw=1); axs[1].set_ylabel(r"$\omega\ [1/\tau]$")
+axs[2].plot(bz * f_over_E, bl, "o-", color="tab:red", ms=3, lw=1); axs[2].set_ylabel(r"$l_1$")
+axs[2].axhline(0, color="0.7", lw=0.6)
+for ax in axs:
+    ax.set_xlabel(r"$c = \zeta f(\rho_0)/E$")
+    for e in BD["events"]:
+        ax.axvline(e[BD["vary"]] * f_over_E, color=evmark.get(e["type"], ("", "k"))[1], lw=0.6, ls="--")
+fig.subplots_adjust(wspace=0.35)
+crit = sorted(set(q["criticality"] for q in BD["points"]))
+caption(fig, "Along the stability boundary: the critical mode n (left), the frequency omega of the critical pair (middle) and "
+             "the first Lyapunov coefficient l1 (right) against c; dashed lines: the codimension-2 points. Criticality on the "
+             "curve: %s." % ", ".join(crit), BD["call"] + " (bif_boundary.json)", 130)
+save(fig, "stability_boundary_along.png")
+'''),
 ]
 
 
 def main():
-    for name, cells in [("paper_figures.ipynb", PAPER), ("movies.ipynb", MOVIES), ("work_precision.ipynb", WP), ("stability_map.ipynb", STAB)]:
+    for name, cells in [("paper_figures.ipynb", PAPER), ("movies.ipynb", MOVIES), ("work_precision.ipynb", WP),
+                        ("stability_map.ipynb", STAB), ("eigenfunctions.ipynb", EIGEN), ("bifurcation.ipynb", BIF)]:
         nbf.write(nb(cells), os.path.join(HERE, name))
         print("wrote", name)
 

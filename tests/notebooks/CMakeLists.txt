@@ -2,7 +2,7 @@
 # built, e.g. under GP_SANITIZE) and the committed CSVs under data/figures/ (written by
 # notebooks/make_figure_data.sh); a cell that fails fails the test.  Figures go to the
 # build tree, not to notebooks/figures/.
-foreach(nb paper_figures movies work_precision stability_map)
+foreach(nb paper_figures movies work_precision stability_map eigenfunctions bifurcation)
   add_test(NAME notebooks.${nb}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_notebook.sh
                    ${PROJECT_SOURCE_DIR}/notebooks/${nb}.ipynb ${CMAKE_CURRENT_BINARY_DIR}/${nb})
