@@ -6,7 +6,7 @@ object as the CLI's --json) with a member "call" giving the call that made it.
 
     PYTHONPATH=build/python /usr/bin/python3 notebooks/make_bif_data.py [OUTDIR]   # default data/figures
 
-Costs on the shared 2-core machine (loaded by other jobs): the branch 6 min, each boundary 4-8 min.
+Costs on the shared 2-core machine (loaded by other jobs): the branch 6 min, the boundary 16 min on mesh 64 and 4 min on 48.
 """
 import json
 import os
@@ -34,11 +34,11 @@ def branch():
 JOBS = [
     ("bif_orbit_branch.json", "gp.orbit(zeta=2, vary={'kappa': (0.09, 0.155, 14)}, mesh=24); near onset "
      "gp.orbit(zeta=2, kappa=K, start='hopf', mesh=24) for K in %s" % (NEAR,), branch),
-    ("bif_boundary.json", "gp.boundary(vary={'zeta': (1.5, 3.0, 16)}, along='kappa', mesh=48)",
-     lambda: gp.boundary(vary={"zeta": (1.5, 3.0, 16)}, along="kappa", mesh=48)),
-    # the same on a finer mesh: the notebook prints the differences (the boundary's mesh convergence)
-    ("bif_boundary_check.json", "gp.boundary(vary={'zeta': (1.5, 3.0, 16)}, along='kappa', mesh=64)",
+    ("bif_boundary.json", "gp.boundary(vary={'zeta': (1.5, 3.0, 16)}, along='kappa', mesh=64)",
      lambda: gp.boundary(vary={"zeta": (1.5, 3.0, 16)}, along="kappa", mesh=64)),
+    # the same on a coarser mesh: the notebook prints the differences (the boundary's mesh convergence)
+    ("bif_boundary_check.json", "gp.boundary(vary={'zeta': (1.5, 3.0, 16)}, along='kappa', mesh=48)",
+     lambda: gp.boundary(vary={"zeta": (1.5, 3.0, 16)}, along="kappa", mesh=48)),
 ]
 
 for name, call, f in JOBS:
