@@ -32,17 +32,23 @@ ok "time-stepper sweep: serial and --jobs 2 identical" 'cmp -s "$tmp/f1.csv" "$t
 head -n 5 "$tmp/f1.csv" > "$tmp/f3.csv"
 "$gp" sweep "${fig[@]}" --jobs 2 --out "$tmp/f3.csv" --resume 2>/dev/null
 ok "time-stepper sweep resumed gives the same CSV" 'cmp -s "$tmp/f1.csv" "$tmp/f3.csv"'
-# SIGINT in the middle of a long sweep: exit 130, whole rows only
-"$gp" sweep imposed-indeterminate --vary L=1:1000:3000000 --quantity growth_rate --out "$tmp/big.csv" 2>/dev/null &
-pid=$!; sleep 1; kill -INT $pid; wait $pid; rc=$?
+# SIGINT in the middle of a long sweep: exit 130, whole rows only.  Time-stepper points (~3 ms each,
+# 100000 of them: minutes of work) so that no machine finishes before the signal; the signal is sent
+# once rows have appeared (polled, up to 60 s), not after a fixed sleep.
+long=(S1 --vary zeta=0.4:3:100000 t=2 --quantity simulation)
+rows_of() { [ -f "$1" ] && echo $(($(wc -l < "$1") - 1)) || echo -1; }
+wait_rows() { # wait_rows FILE MORE_THAN: until FILE has more rows than MORE_THAN
+  for _ in $(seq 600); do [ "$(rows_of "$1")" -gt "$2" ] && return 0; sleep 0.1; done; return 1; }
+"$gp" sweep "${long[@]}" --out "$tmp/big.csv" 2>/dev/null &
+pid=$!; wait_rows "$tmp/big.csv" 0; kill -INT $pid; wait $pid; rc=$?
 ok "SIGINT exits with 130" '[ $rc -eq 130 ]'
 ok "interrupted file ends with a whole row" '[ "$(tail -c 1 "$tmp/big.csv" | od -An -c | tr -d " ")" = "\n" ]'
-n=$(($(wc -l < "$tmp/big.csv") - 1))
-"$gp" sweep imposed-indeterminate --vary L=1:1000:3000000 --quantity growth_rate --out "$tmp/big.csv" --resume 2>/dev/null &
-pid=$!; sleep 1; kill -TERM $pid; wait $pid; rc=$?
-m=$(($(wc -l < "$tmp/big.csv") - 1))
-ok "SIGTERM exits with 143 and --resume continued ($n -> $m rows)" '[ $rc -eq 143 ] && [ $m -gt $n ]'
+n=$(rows_of "$tmp/big.csv")
+"$gp" sweep "${long[@]}" --out "$tmp/big.csv" --resume 2>/dev/null &
+pid=$!; wait_rows "$tmp/big.csv" "$n"; kill -TERM $pid; wait $pid; rc=$?
+m=$(rows_of "$tmp/big.csv")
+ok "SIGTERM exits with 143 and --resume continued ($n -> $m rows)" '[ $rc -eq 143 ] && [ $m -gt $n ] && [ $m -lt 100000 ]'
 ok "rows of the resumed file are in grid order with no gaps" \
-  "awk -F, 'NR>1 && \$2!=\"ok\"{bad=1} END{exit bad}' \"$tmp/big.csv\""
+  "awk -F, 'NR>1 && \$2!=\"ok\"{bad=1} NR>2 && (\$1 - p < 0.99 * 2.6 / 99999 || \$1 - p > 1.01 * 2.6 / 99999){bad=1} NR>1{p=\$1} END{exit bad}' \"$tmp/big.csv\""
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
