@@ -11,7 +11,7 @@
 #include <unistd.h>
 
 enum { LINE_MAX_CHARS = 300 };
-static const double DELAY = 0.3; /* seconds before the first drawing: short commands show nothing
+static const double DELAY = 0.3;    /* seconds before the first drawing: short commands show nothing
                                     ($GROWPHASE_PROGRESS_DELAY overrides it, for the tests) */
 static const double INTERVAL = 0.1; /* 10 Hz */
 

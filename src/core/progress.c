@@ -33,8 +33,7 @@ static int cancelled(const gp_progress *p) {
   if (isfinite(p->t))
     return gp_error(GP_EINTR, "cancelled by the progress callback (%s, at t = %g)", p->stage ? p->stage : "", p->t);
   if (p->total > 0)
-    return gp_error(GP_EINTR, "cancelled by the progress callback (%s, after %ld of %ld)", p->stage, p->done,
-                    p->total);
+    return gp_error(GP_EINTR, "cancelled by the progress callback (%s, after %ld of %ld)", p->stage, p->done, p->total);
   return gp_error(GP_EINTR, "cancelled by the progress callback (%s)", p->stage ? p->stage : "");
 }
 

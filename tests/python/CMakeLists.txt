@@ -6,9 +6,12 @@ if(GP_PYTHON)
     set_tests_properties(python.${case} PROPERTIES TIMEOUT 300
       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;GROWPHASE_CLI=$<TARGET_FILE:growphase_cli>;GP_BUILD_DIR=${CMAKE_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
   endforeach()
-  # progress= callbacks (cffi def_extern): called with the run's own times, cancel, exceptions raised again
-  add_test(NAME python.progress
-           COMMAND ${GP_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_progress.py)
-  set_tests_properties(python.progress PROPERTIES TIMEOUT 300
-    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;GROWPHASE_CLI=$<TARGET_FILE:growphase_cli>;GP_BUILD_DIR=${CMAKE_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
+  # progress= callbacks (cffi def_extern): called with the run's own times, cancel, exceptions raised again;
+  # track's result member by member against `growphase track --json`
+  foreach(case progress track)
+    add_test(NAME python.${case}
+             COMMAND ${GP_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${case}.py)
+    set_tests_properties(python.${case} PROPERTIES TIMEOUT 300
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;GROWPHASE_CLI=$<TARGET_FILE:growphase_cli>;GP_BUILD_DIR=${CMAKE_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
 endif()
