@@ -34,6 +34,8 @@ typedef struct fields_writer {
   int two;
   double *x, *u, *v, *rho;
   int cap;
+  int nc_status; /* the netCDF writer's failure, if it stopped the run, and its message */
+  char nc_msg[1024];
 } fields_writer;
 
 static int write_fields_header(FILE *f) { return fprintf(f, "t,node,x,u,v,rho\n") < 0; }
@@ -81,8 +83,14 @@ static int snapshot(gp_stepper *s, double t, void *ud) {
   int n;
   if (gp_stepper_fields(s, w->x, w->u, w->v, w->rho, &n))
     return 1;
-  if (w->nc)
-    return cli_nc_fields_append(w->nc, t, n, w->x, w->u, w->v, isnan(w->rho[0]) ? NULL : w->rho) != GP_OK;
+  if (w->nc) {
+    int e = cli_nc_fields_append(w->nc, t, n, w->x, w->u, w->v, isnan(w->rho[0]) ? NULL : w->rho);
+    if (e && !w->nc_status) {
+      w->nc_status = e;
+      snprintf(w->nc_msg, sizeof w->nc_msg, "%s", gp_last_error());
+    }
+    return e != GP_OK;
+  }
   char bt[32], b1[32], b2[32], b3[32], b4[32];
   cli_num(bt, sizeof bt, t);
   for (int i = 0; i < n; i++) {
@@ -336,6 +344,8 @@ int cmd_simulate(int argc, char **argv) {
   st = gp_stepper_run(&m, &o, &tr, fields ? snapshot_or_signal : NULL, &fw);
   cli_progress_end(&prog);
   o.progress = NULL;
+  if (st == GP_EINTR && fw.nc_status) /* the netCDF writer stopped the run: say why */
+    st = gp_error(fw.nc_status, "%s", fw.nc_msg);
   int interrupted = st == GP_EINTR && sim_signal;
   if (interrupted)
     st = GP_OK; /* keep what was computed: whole rows up to the last output time */

@@ -1,4 +1,5 @@
 /* ncout.c - netCDF-4 field and table files (CF-1.8), libnetcdf loaded on first use (see ncout.h). */
+#define _DEFAULT_SOURCE /* MAP_ANONYMOUS, MAP_NORESERVE, MADV_HUGEPAGE (glibc) under -std=c11 */
 #include "ncout.h"
 
 #include <dlfcn.h>
@@ -10,6 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 #include <unistd.h>
 
 #include "growphase/gp_status.h"
@@ -147,60 +149,79 @@ static const char *const fv_long[FV_N] = {"current position", "displacement x - 
                                           "cell density", "stretch dx/dX"};
 static const char *const fv_units[FV_N] = {"ell", "ell", "ell/tau", "rho0", "1"};
 
+/* The writer thread.  libnetcdf and HDF5 are loaded, the file created and every block of records
+ * written on a thread of its own, so that the simulation goes on meanwhile: the main thread only
+ * copies each snapshot onto the material grid into one of two buffers and hands a full one over
+ * (double buffering; it waits only if the writer is still busy with the other).  Every netCDF call is
+ * made by the writer, one job at a time, so HDF5 (not thread-safe in Debian's serial build) is never
+ * entered by two threads.  Measured (README, "Field and sweep output"): the fixed cost of loading the
+ * libraries and creating the file (0.05-0.15 s under load) and the HDF5 writes now overlap the run. */
+typedef enum nc_job { JOB_NONE = 0, JOB_OPEN, JOB_FLUSH, JOB_RESTART, JOB_CLOSE, JOB_WHOLE, JOB_QUIT } nc_job;
+
+/* Snapshots are kept in memory up to this many bytes and written at the end in one pass: a fixed time
+ * dimension, contiguous variables, one write per variable and block (HDF5's chunk cache, with its
+ * buffer allocation and clearing per chunk, was 40% of the writing cost).  Beyond it they are streamed:
+ * time unlimited, chunked, one block written while the next is filled. */
+#define FIELDS_MEMORY_MAX ((size_t)128 << 20)
+
+typedef struct fields_block {
+  double *v, *t; /* FV_N x B x nX and 3 x B, as buf and tbuf */
+  int n;
+} fields_block;
+
 struct cli_nc_fields {
   char path[4096], tmp[4200];
   cli_nc_meta meta;
-  int id, open;
+  double L_err_max;
+  int id, open, defined;
   int dim_t, dim_X, var_X, var_t, var_L, var_dLdt, var[FV_N];
   int has_rho;
-  size_t nrec;  /* records in the file */
-  int nX;       /* the material grid: from the first snapshot */
-  double *X;    /* nX */
-  int B, nbuf;  /* records buffered per write (one HDF5 write per variable per B records), buffered now */
-  double *buf;  /* FV_N x B x nX, by variable, then record */
-  double *tbuf; /* 3 x B: t, L, dLdt */
-  double *Xs;   /* the snapshot's material coordinates (cap) */
-  double *work; /* cap */
+  size_t nrec;          /* records in the file (the writer's) */
+  int nX;               /* the material grid: from the first snapshot */
+  double *X;            /* nX */
+  int B, nbuf;          /* records buffered per write (one HDF5 write per variable per B records), buffered now */
+  double *buf;          /* FV_N x B x nX, by variable, then record: filled by the main thread */
+  double *tbuf;         /* 3 x B: t, L, dLdt */
+  double *wbuf, *wtbuf; /* the other pair: being written by the writer thread */
+  int wn;               /* records in wbuf */
+  fields_block *blk;    /* full blocks kept in memory (not streaming) */
+  int nblk, blk_cap;
+  size_t bytes; /* their size */
+  int streaming;
+  double *arena;     /* FIELDS_MEMORY_MAX bytes reserved (touched as used), in transparent huge pages where the
+                    system allows: the blocks kept in memory are carved from it (page faults on 4 kB pages
+                    were a third of the cost of taking the snapshots) */
+  size_t arena_used; /* doubles */
+  double *Xs;        /* the snapshot's material coordinates (cap) */
+  double *work;      /* cap */
   int cap;
+  /* the writer thread and its one pending job */
+  pthread_t th;
+  int th_on;
+  pthread_mutex_t mu;
+  pthread_cond_t cv;
+  nc_job job;
+  int err; /* the first failure of a job (a gp_status), with its message */
+  char errmsg[1024];
 };
 
 static int fields_create(cli_nc_fields *w) {
   const char *p = w->path;
   NC_TRY(p, nc.create(w->tmp, NC_CLOBBER | NC_NETCDF4, &w->id));
   w->open = 1;
+  w->defined = 0;
   w->nrec = 0;
-  w->nX = 0;
   return GP_OK;
 }
 
-int cli_nc_fields_open(cli_nc_fields **out, const char *path, const cli_nc_meta *meta) {
-  *out = NULL;
-  int st = nc_ready();
-  if (st)
-    return st;
-  cli_nc_fields *w = calloc(1, sizeof *w);
-  if (!w)
-    return gp_error(GP_ENOMEM, "out of memory for the netCDF writer");
-  if (strlen(path) >= sizeof w->path) {
-    free(w);
-    return gp_error(GP_EINVAL, "output path too long");
-  }
-  snprintf(w->path, sizeof w->path, "%s", path);
-  snprintf(w->tmp, sizeof w->tmp, "%s.tmp.%ld", path, (long)getpid());
-  w->meta = *meta;
-  if ((st = fields_create(w))) {
-    free(w);
-    return st;
-  }
-  *out = w;
-  return GP_OK;
-}
+static int put_attrs(cli_nc_fields *w);
 
-/* Define the file's variables once the grid is known (the first snapshot). */
-static int fields_define(cli_nc_fields *w) {
+/* Define the file's variables once the grid is known: time unlimited (streaming: the first block), or
+ * nrec_fixed records (written whole at the end). */
+static int fields_define(cli_nc_fields *w, size_t nrec_fixed) {
   const char *p = w->path;
   int id = w->id;
-  NC_TRY(p, nc.def_dim(id, "time", NC_UNLIMITED, &w->dim_t));
+  NC_TRY(p, nc.def_dim(id, "time", nrec_fixed ? nrec_fixed : NC_UNLIMITED, &w->dim_t));
   NC_TRY(p, nc.def_dim(id, "X", (size_t)w->nX, &w->dim_X));
   NC_TRY(p, nc.def_var(id, "time", NC_DOUBLE, 1, &w->dim_t, &w->var_t));
   NC_TRY(p, put_text(id, w->var_t, "standard_name", "time"));
@@ -216,7 +237,12 @@ static int fields_define(cli_nc_fields *w) {
     if (k == FV_RHO && !w->has_rho)
       continue;
     NC_TRY(p, nc.def_var(id, fv_name[k], NC_DOUBLE, 2, dims, &w->var[k]));
-    NC_TRY(p, nc.def_var_chunking(id, w->var[k], NC_CHUNKED, chunk));
+    if (nrec_fixed) { /* written whole at the end: contiguous, and no fill values written first */
+      NC_TRY(p, nc.def_var_chunking(id, w->var[k], NC_CONTIGUOUS, NULL));
+      NC_TRY(p, nc.def_var_fill(id, w->var[k], 1, NULL));
+    } else {
+      NC_TRY(p, nc.def_var_chunking(id, w->var[k], NC_CHUNKED, chunk));
+    }
     NC_TRY(p, put_text(id, w->var[k], "long_name", fv_long[k]));
     NC_TRY(p, put_text(id, w->var[k], "units", fv_units[k]));
   }
@@ -226,23 +252,294 @@ static int fields_define(cli_nc_fields *w) {
   NC_TRY(p, nc.def_var(id, "dLdt", NC_DOUBLE, 1, &w->dim_t, &w->var_dLdt));
   NC_TRY(p, put_text(id, w->var_dLdt, "long_name", "rate of change of the length v_r - v_l"));
   NC_TRY(p, put_text(id, w->var_dLdt, "units", "ell/tau"));
+  if (nrec_fixed) { /* the attributes now: no redef at the end */
+    int st = put_attrs(w);
+    if (st)
+      return st;
+  }
   NC_TRY(p, nc.enddef(id));
   size_t start = 0, count = (size_t)w->nX;
   NC_TRY(p, nc.put_vara_double(id, w->var_X, &start, &count, w->X));
+  w->defined = 1;
+  return GP_OK;
+}
+
+/* Write one block of n records at record nrec: one HDF5 write per variable. */
+static int write_block(cli_nc_fields *w, const double *v, const double *tv, int n) {
+  const char *p = w->path;
+  size_t start[2] = {w->nrec, 0}, count[2] = {(size_t)n, (size_t)w->nX};
+  for (int k = 0; k < FV_N; k++) {
+    if (k == FV_RHO && !w->has_rho)
+      continue;
+    NC_TRY(p, nc.put_vara_double(w->id, w->var[k], start, count, v + (size_t)k * (size_t)w->B * (size_t)w->nX));
+  }
+  NC_TRY(p, nc.put_vara_double(w->id, w->var_t, start, count, tv));
+  NC_TRY(p, nc.put_vara_double(w->id, w->var_L, start, count, tv + w->B));
+  NC_TRY(p, nc.put_vara_double(w->id, w->var_dLdt, start, count, tv + 2 * w->B));
+  w->nrec += (size_t)n;
+  return GP_OK;
+}
+
+/* Streaming: write the handed-over block (wbuf, wn records). */
+static int flush(cli_nc_fields *w) {
+  if (!w->defined) {
+    int st = fields_define(w, 0);
+    if (st)
+      return st;
+  }
+  int st = write_block(w, w->wbuf, w->wtbuf, w->wn);
+  w->wn = 0;
+  return st;
+}
+
+/* The global attributes and the error estimate (in define mode). */
+static int put_attrs(cli_nc_fields *w) {
+  const char *p = w->path;
+  int st = put_meta(w->id, p, &w->meta, "growphase simulate: field snapshots on the material coordinate"), e;
+  if (!st && isfinite(w->L_err_max) &&
+      (e = nc.put_att_double(w->id, NC_GLOBAL, "L_error_estimate", NC_DOUBLE, 1, &w->L_err_max)) != NC_NOERR)
+    st = nc_fail(p, "the error estimate", e);
+  if (!st && !isfinite(w->L_err_max) &&
+      (e = put_text(w->id, NC_GLOBAL, "L_error_estimate",
+                    "none: the paper scheme gives no estimate (first order in dt, second in dx)")) != NC_NOERR)
+    st = nc_fail(p, "the error estimate", e);
+  return st;
+}
+
+/* Streaming: the attributes, and close. */
+static int fields_close(cli_nc_fields *w) {
+  const char *p = w->path;
+  int st = GP_OK, e = NC_NOERR;
+  if (w->nrec == 0)
+    st = gp_error(GP_EIO, "cannot write %s: no snapshot was recorded", p);
+  if (!st && (e = nc.redef(w->id)) != NC_NOERR)
+    st = nc_fail(p, "nc_redef", e);
+  if (!st)
+    st = put_attrs(w);
+  if (!st && (e = nc.enddef(w->id)) != NC_NOERR)
+    st = nc_fail(p, "nc_enddef", e);
+  e = nc.close(w->id);
+  w->open = 0;
+  if (!st && e != NC_NOERR)
+    st = nc_fail(p, "nc_close", e);
+  return st;
+}
+
+/* Not streaming: the whole file from the blocks in memory and the partial one (buf, nbuf), and close. */
+static int fields_whole(cli_nc_fields *w) {
+  size_t total = (size_t)w->nbuf;
+  for (int b = 0; b < w->nblk; b++)
+    total += (size_t)w->blk[b].n;
+  if (total == 0)
+    return gp_error(GP_EIO, "cannot write %s: no snapshot was recorded", w->path);
+  int st = fields_define(w, total);
+  for (int b = 0; b < w->nblk && !st; b++)
+    st = write_block(w, w->blk[b].v, w->blk[b].t, w->blk[b].n);
+  if (!st && w->nbuf > 0)
+    st = write_block(w, w->buf, w->tbuf, w->nbuf);
+  int e = nc.close(w->id);
+  w->open = 0;
+  if (!st && e != NC_NOERR)
+    st = nc_fail(w->path, "nc_close", e);
+  return st;
+}
+
+/* Run one job (on the writer thread, or inline without one); failures are kept in w->err. */
+static void do_job(cli_nc_fields *w, nc_job job) {
+  int st = GP_OK;
+  if (w->err && job != JOB_QUIT)
+    return; /* after a failure nothing more is written; the owner sees w->err */
+  switch (job) {
+  case JOB_OPEN:
+    st = nc_ready();
+    if (!st)
+      st = fields_create(w);
+    break;
+  case JOB_FLUSH:
+    st = flush(w);
+    break;
+  case JOB_RESTART:
+    if (w->open)
+      nc.close(w->id);
+    w->open = 0;
+    st = fields_create(w);
+    break;
+  case JOB_CLOSE:
+    st = fields_close(w);
+    break;
+  case JOB_WHOLE:
+    st = fields_whole(w);
+    break;
+  case JOB_QUIT:
+    if (w->open)
+      nc.close(w->id);
+    w->open = 0;
+    break;
+  case JOB_NONE:
+    break;
+  }
+  if (st && !w->err) {
+    pthread_mutex_lock(&w->mu);
+    w->err = st;
+    snprintf(w->errmsg, sizeof w->errmsg, "%s", gp_last_error());
+    pthread_mutex_unlock(&w->mu);
+  }
+}
+
+static void *writer(void *arg) {
+  cli_nc_fields *w = arg;
+  pthread_mutex_lock(&w->mu);
+  for (;;) {
+    while (w->job == JOB_NONE)
+      pthread_cond_wait(&w->cv, &w->mu);
+    nc_job job = w->job;
+    pthread_mutex_unlock(&w->mu);
+    do_job(w, job);
+    pthread_mutex_lock(&w->mu);
+    w->job = JOB_NONE;
+    pthread_cond_broadcast(&w->cv);
+    if (job == JOB_QUIT)
+      break;
+  }
+  pthread_mutex_unlock(&w->mu);
+  return NULL;
+}
+
+/* Wait until the writer is idle; its first failure, re-recorded on this thread. */
+static int idle(cli_nc_fields *w) {
+  if (w->th_on) {
+    pthread_mutex_lock(&w->mu);
+    while (w->job != JOB_NONE)
+      pthread_cond_wait(&w->cv, &w->mu);
+    pthread_mutex_unlock(&w->mu);
+  }
+  return w->err ? gp_error(w->err, "%s", w->errmsg) : GP_OK;
+}
+
+/* Hand a job to the writer once it is idle (inline without a thread); wait for it if asked. */
+static int post(cli_nc_fields *w, nc_job job, int wait) {
+  int st = idle(w);
+  if (st && job != JOB_QUIT)
+    return st;
+  if (!w->th_on) {
+    do_job(w, job);
+    return idle(w);
+  }
+  pthread_mutex_lock(&w->mu);
+  w->job = job;
+  pthread_cond_broadcast(&w->cv);
+  pthread_mutex_unlock(&w->mu);
+  return wait ? idle(w) : GP_OK;
+}
+
+/* n doubles from the arena, else from malloc (NULL if neither). */
+static double *blk_alloc(cli_nc_fields *w, size_t n) {
+  if (w->arena && (w->arena_used + n) * sizeof(double) <= FIELDS_MEMORY_MAX) {
+    double *p = w->arena + w->arena_used;
+    w->arena_used += n;
+    return p;
+  }
+  return malloc(n * sizeof(double));
+}
+
+static void blk_free(cli_nc_fields *w, double *p) {
+  if (!(w->arena && p >= w->arena && p < w->arena + FIELDS_MEMORY_MAX / sizeof(double)))
+    free(p);
+}
+
+static void free_blocks(cli_nc_fields *w) {
+  for (int b = 0; b < w->nblk; b++) {
+    blk_free(w, w->blk[b].v);
+    blk_free(w, w->blk[b].t);
+  }
+  w->nblk = 0;
+  w->bytes = 0;
+}
+
+/* Drop every buffer (a new mesh level, or the end). */
+static void free_buffers(cli_nc_fields *w) {
+  free_blocks(w);
+  blk_free(w, w->buf);
+  blk_free(w, w->tbuf);
+  blk_free(w, w->wbuf);
+  blk_free(w, w->wtbuf);
+  w->buf = w->tbuf = w->wbuf = w->wtbuf = NULL;
+  w->nbuf = w->wn = 0;
+  w->arena_used = 0;
+}
+
+static void fields_free(cli_nc_fields *w) {
+  if (w->th_on) {
+    (void)post(w, JOB_QUIT, 1);
+    pthread_join(w->th, NULL);
+    w->th_on = 0;
+  } else if (w->open) {
+    do_job(w, JOB_QUIT);
+  }
+  pthread_mutex_destroy(&w->mu);
+  pthread_cond_destroy(&w->cv);
+  free(w->X);
+  free_buffers(w);
+  free(w->blk);
+  if (w->arena)
+    munmap(w->arena, FIELDS_MEMORY_MAX);
+  free(w->Xs);
+  free(w->work);
+  free(w);
+}
+
+int cli_nc_fields_open(cli_nc_fields **out, const char *path, const cli_nc_meta *meta) {
+  *out = NULL;
+  cli_nc_fields *w = calloc(1, sizeof *w);
+  if (!w)
+    return gp_error(GP_ENOMEM, "out of memory for the netCDF writer");
+  if (strlen(path) >= sizeof w->path) {
+    free(w);
+    return gp_error(GP_EINVAL, "output path too long");
+  }
+  snprintf(w->path, sizeof w->path, "%s", path);
+  snprintf(w->tmp, sizeof w->tmp, "%s.tmp.%ld", path, (long)getpid());
+  w->meta = *meta;
+  w->L_err_max = NAN;
+  /* the temporary file now, so that an unwritable place is refused before the run (nc_create,
+   * on the writer thread, replaces it) */
+  int fd = open(w->tmp, O_WRONLY | O_CREAT | O_TRUNC, 0666);
+  if (fd < 0) {
+    int e = errno;
+    free(w);
+    return gp_error(GP_EIO, "cannot write %s: %s", path, strerror(e));
+  }
+  close(fd);
+  void *a = mmap(NULL, FIELDS_MEMORY_MAX, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+  if (a != MAP_FAILED) {
+    w->arena = a;
+#ifdef MADV_HUGEPAGE
+    (void)madvise(a, FIELDS_MEMORY_MAX, MADV_HUGEPAGE); /* a hint: without it, 4 kB pages */
+#endif
+  }
+  pthread_mutex_init(&w->mu, NULL);
+  pthread_cond_init(&w->cv, NULL);
+  w->th_on = pthread_create(&w->th, NULL, writer, w) == 0; /* without a thread: the same jobs inline */
+  int st = post(w, JOB_OPEN, 0);
+  if (st) {
+    unlink(w->tmp);
+    fields_free(w);
+    return st;
+  }
+  *out = w;
   return GP_OK;
 }
 
 int cli_nc_fields_restart(cli_nc_fields *w) {
-  if (w->open)
-    nc.close(w->id);
-  w->open = 0;
-  unlink(w->tmp);
+  int st = idle(w);
+  if (st)
+    return st;
   free(w->X);
-  free(w->buf);
-  free(w->tbuf);
-  w->X = w->buf = w->tbuf = NULL;
-  w->nbuf = 0;
-  return fields_create(w);
+  w->X = NULL;
+  free_buffers(w);
+  w->nX = 0;
+  w->streaming = 0;
+  return post(w, JOB_RESTART, 0);
 }
 
 static int grow(cli_nc_fields *w, int n) {
@@ -283,21 +580,72 @@ static double *slot(cli_nc_fields *w, int k) {
   return w->buf + ((size_t)k * (size_t)w->B + (size_t)w->nbuf) * (size_t)w->nX;
 }
 
-/* Write the buffered records: one HDF5 write per variable. */
-static int flush(cli_nc_fields *w) {
-  const char *p = w->path;
-  size_t start[2] = {w->nrec, 0}, count[2] = {(size_t)w->nbuf, (size_t)w->nX};
-  for (int k = 0; k < FV_N; k++) {
-    if (k == FV_RHO && !w->has_rho)
-      continue;
-    NC_TRY(p, nc.put_vara_double(w->id, w->var[k], start, count, w->buf + (size_t)k * (size_t)w->B * (size_t)w->nX));
+static int hand_over(cli_nc_fields *w);
+
+/* A full buffer: kept in memory, or (beyond FIELDS_MEMORY_MAX, from then on) streamed. */
+static int block_full(cli_nc_fields *w) {
+  if (w->streaming)
+    return hand_over(w);
+  if (w->nblk == 0) { /* the first block: the file must be open by now (else say why, before the whole run) */
+    int st = idle(w);
+    if (st)
+      return st;
   }
-  NC_TRY(p, nc.put_vara_double(w->id, w->var_t, start, count, w->tbuf));
-  NC_TRY(p, nc.put_vara_double(w->id, w->var_L, start, count, w->tbuf + w->B));
-  NC_TRY(p, nc.put_vara_double(w->id, w->var_dLdt, start, count, w->tbuf + 2 * w->B));
-  w->nrec += (size_t)w->nbuf;
+  size_t nv = (size_t)FV_N * (size_t)w->B * (size_t)w->nX, nt = 3 * (size_t)w->B;
+  if (w->bytes + (nv + nt) * sizeof(double) <= FIELDS_MEMORY_MAX) {
+    if (w->nblk == w->blk_cap) {
+      int cap = w->blk_cap ? 2 * w->blk_cap : 16;
+      fields_block *nb = realloc(w->blk, (size_t)cap * sizeof *nb);
+      if (!nb)
+        return gp_error(GP_ENOMEM, "out of memory for the netCDF writer");
+      w->blk = nb;
+      w->blk_cap = cap;
+    }
+    double *v = blk_alloc(w, nv), *t = blk_alloc(w, nt);
+    if (!v || !t) {
+      blk_free(w, v);
+      blk_free(w, t);
+      return gp_error(GP_ENOMEM, "out of memory for the netCDF writer");
+    }
+    w->blk[w->nblk++] = (fields_block){w->buf, w->tbuf, w->nbuf};
+    w->bytes += (nv + nt) * sizeof(double);
+    w->buf = v;
+    w->tbuf = t;
+    w->nbuf = 0;
+    return GP_OK;
+  }
+  /* too much for memory: stream from now on, the blocks kept so far first, in order */
+  w->streaming = 1;
+  int st = GP_OK;
+  for (int b = 0; b < w->nblk && !st; b++) {
+    st = idle(w);
+    if (st)
+      break;
+    blk_free(w, w->wbuf); /* written (or the spare) */
+    blk_free(w, w->wtbuf);
+    w->wbuf = w->blk[b].v;
+    w->wtbuf = w->blk[b].t;
+    w->wn = w->blk[b].n;
+    w->blk[b].v = w->blk[b].t = NULL;
+    st = post(w, JOB_FLUSH, 0);
+  }
+  free_blocks(w);
+  return st ? st : hand_over(w);
+}
+
+/* Hand the filled buffer to the writer (once it is done with the other) and fill the other. */
+static int hand_over(cli_nc_fields *w) {
+  int st = idle(w);
+  if (st)
+    return st;
+  double *b = w->wbuf, *tb = w->wtbuf;
+  w->wbuf = w->buf;
+  w->wtbuf = w->tbuf;
+  w->wn = w->nbuf;
+  w->buf = b;
+  w->tbuf = tb;
   w->nbuf = 0;
-  return GP_OK;
+  return post(w, JOB_FLUSH, 0);
 }
 
 int cli_nc_fields_append(cli_nc_fields *w, double t, int n, const double *x, const double *u, const double *v,
@@ -315,14 +663,15 @@ int cli_nc_fields_append(cli_nc_fields *w, double t, int n, const double *x, con
     w->B = 32768 / n; /* about 256 kB per variable and write */
     w->B = w->B < 1 ? 1 : w->B > 256 ? 256 : w->B;
     w->nbuf = 0;
+    size_t nb = (size_t)FV_N * (size_t)w->B * (size_t)n;
     w->X = malloc((size_t)n * sizeof *w->X);
-    w->buf = malloc((size_t)FV_N * (size_t)w->B * (size_t)n * sizeof *w->buf);
-    w->tbuf = malloc(3 * (size_t)w->B * sizeof *w->tbuf);
-    if (!w->X || !w->buf || !w->tbuf)
+    w->buf = blk_alloc(w, nb);
+    w->tbuf = blk_alloc(w, 3 * (size_t)w->B);
+    w->wbuf = malloc(nb * sizeof *w->wbuf); /* streaming only: untouched otherwise */
+    w->wtbuf = malloc(3 * (size_t)w->B * sizeof *w->wtbuf);
+    if (!w->X || !w->buf || !w->tbuf || !w->wbuf || !w->wtbuf)
       return gp_error(GP_ENOMEM, "out of memory for the netCDF writer");
     memcpy(w->X, w->Xs, (size_t)n * sizeof *w->X);
-    if ((st = fields_define(w)))
-      return st;
   }
   const double *src[4] = {x, u, v, rho};
   for (int k = 0; k < 4; k++) {
@@ -361,45 +710,21 @@ int cli_nc_fields_append(cli_nc_fields *w, double t, int n, const double *x, con
   w->tbuf[w->B + w->nbuf] = x[n - 1] - x[0];
   w->tbuf[2 * w->B + w->nbuf] = v[n - 1] - v[0];
   w->nbuf++;
-  return w->nbuf == w->B ? flush(w) : GP_OK;
-}
-
-static void fields_free(cli_nc_fields *w) {
-  free(w->X);
-  free(w->buf);
-  free(w->tbuf);
-  free(w->Xs);
-  free(w->work);
-  free(w);
+  return w->nbuf == w->B ? block_full(w) : GP_OK;
 }
 
 int cli_nc_fields_commit(cli_nc_fields *w, const cli_nc_meta *meta, double L_err_max) {
-  const char *p = w->path;
   int st = GP_OK;
-  if (meta)
-    w->meta = *meta;
-  if (w->nbuf > 0)
-    st = flush(w);
-  if (!st && w->nrec == 0)
-    st = gp_error(GP_EIO, "cannot write %s: no snapshot was recorded", p);
-  int e = NC_NOERR;
-  if (!st && (e = nc.redef(w->id)) != NC_NOERR)
-    st = nc_fail(p, "nc_redef", e);
+  if (w->streaming && w->nbuf > 0)
+    st = hand_over(w);
   if (!st)
-    st = put_meta(w->id, p, &w->meta, "growphase simulate: field snapshots on the material coordinate");
-  if (!st && isfinite(L_err_max) &&
-      (e = nc.put_att_double(w->id, NC_GLOBAL, "L_error_estimate", NC_DOUBLE, 1, &L_err_max)) != NC_NOERR)
-    st = nc_fail(p, "the error estimate", e);
-  if (!st && !isfinite(L_err_max) &&
-      (e = put_text(w->id, NC_GLOBAL, "L_error_estimate",
-                    "none: the paper scheme gives no estimate (first order in dt, second in dx)")) != NC_NOERR)
-    st = nc_fail(p, "the error estimate", e);
-  if (!st && (e = nc.enddef(w->id)) != NC_NOERR)
-    st = nc_fail(p, "nc_enddef", e);
-  e = nc.close(w->id);
-  w->open = 0;
-  if (!st && e != NC_NOERR)
-    st = nc_fail(p, "nc_close", e);
+    st = idle(w); /* the writer is done: its fields may be set */
+  if (!st) {
+    if (meta)
+      w->meta = *meta;
+    w->L_err_max = L_err_max;
+    st = post(w, w->streaming ? JOB_CLOSE : JOB_WHOLE, 1);
+  }
   if (!st)
     st = finish_file(w->tmp, w->path);
   else
@@ -411,10 +736,10 @@ int cli_nc_fields_commit(cli_nc_fields *w, const cli_nc_meta *meta, double L_err
 void cli_nc_fields_abort(cli_nc_fields *w) {
   if (!w)
     return;
-  if (w->open)
-    nc.close(w->id);
-  unlink(w->tmp);
-  fields_free(w);
+  char tmp[sizeof w->tmp];
+  snprintf(tmp, sizeof tmp, "%s", w->tmp);
+  fields_free(w); /* closes the file on the writer thread first */
+  unlink(tmp);
 }
 
 /* ---- tables ----------------------------------------------------------------- */

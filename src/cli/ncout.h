@@ -2,12 +2,16 @@
  * ncout.h - netCDF-4 output of the growphase command: field snapshots of
  * `simulate --fields FILE.nc` and the table of `sweep --out FILE.nc`.
  *
- * Files follow the CF conventions (CF-1.8): dimensions `time` (unlimited) and
- * `X` (the material coordinate, the tissue's initial position), variables
+ * Files follow the CF conventions (CF-1.8): dimensions `time` and `X` (the
+ * material coordinate, the tissue's initial position), variables
  * x, u, v, rho, lambda over (time, X), L and dLdt over time, and global
  * attributes for every parameter the run read, the scheme, its tolerance, the
  * error estimate and the growphase version.  Files are written whole or not
- * at all: to PATH.tmp.PID, fsync'ed, then renamed.
+ * at all: to PATH.tmp.PID, fsync'ed, then renamed.  Field snapshots up to
+ * 128 MB are kept in memory and written at the end (time of fixed length,
+ * contiguous variables); beyond that they are streamed (time unlimited,
+ * chunked).  Loading libnetcdf, creating the file and the HDF5 writes run on a
+ * writer thread, beside the simulation (ncout.c).
  *
  * libnetcdf is loaded with dlopen on first use (libnetcdf.so.19, Debian's
  * libnetcdf19): linked at start-up it would pull in HDF5, curl and some forty
