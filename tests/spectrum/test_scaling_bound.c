@@ -53,8 +53,8 @@ int main(void) {
   int claims = 0, exceeded = 0;
   double worst = 0;
   for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
-    gp_model m = make_model("sigma_b=0", cases[c][0], cases[c][1], cases[c][2], cases[c][3], cases[c][4],
-                            cases[c][5], cases[c][6], cases[c][7], NULL);
+    gp_model m = make_model("sigma_b=0", cases[c][0], cases[c][1], cases[c][2], cases[c][3], cases[c][4], cases[c][5],
+                            cases[c][6], cases[c][7], NULL);
     for (size_t k = 0; k < sizeof bases / sizeof bases[0]; k++) {
       gp_scaling_opts o;
       gp_scaling_opts_defaults(&o);
