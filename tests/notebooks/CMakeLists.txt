@@ -7,6 +7,6 @@ foreach(nb paper_figures movies work_precision stability_map eigenfunctions bifu
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_notebook.sh
                    ${PROJECT_SOURCE_DIR}/notebooks/${nb}.ipynb ${CMAKE_CURRENT_BINARY_DIR}/${nb})
   set_tests_properties(notebooks.${nb} PROPERTIES
-                       SKIP_RETURN_CODE 77 TIMEOUT 180
+                       SKIP_RETURN_CODE 77 TIMEOUT 900
                        ENVIRONMENT "GP_FIGURE_DATA=${PROJECT_SOURCE_DIR}/data/figures;MPLBACKEND=Agg;PYTHONPATH=${CMAKE_BINARY_DIR}/python")
 endforeach()

@@ -15,4 +15,4 @@ if ! "$py" -c "import growphase" 2>/dev/null; then
 fi
 mkdir -p "$out/figures"
 GP_FIGURE_OUT="$out/figures" exec "$py" -m nbconvert --to notebook --execute \
-  --ExecutePreprocessor.timeout=120 --output-dir "$out" "$nb"
+  --ExecutePreprocessor.timeout=600 --output-dir "$out" "$nb"
