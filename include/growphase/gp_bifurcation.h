@@ -270,6 +270,67 @@ int gp_bif_orbit_continue(int method, const gp_bif_ode *ode, const gp_bif_hopf *
                           double tol, gp_bif_branch *b);
 void gp_bif_branch_free(gp_bif_branch *b);
 
+/* ---- the orbit command as one call (src/bifurcation/driver.c) -------------
+ * What `growphase orbit` and gp.orbit compute, in this order: the semi-discrete model
+ * of p on `mesh` intervals; the Hopf point (with `vary`: located along it in
+ * [vary_from, vary_to]; with start hopf: the one nearest the given value of hopf_param,
+ * gp_bif_hopf_near with factor 1.1, 40 steps), GP_EDOM if the steady state loses
+ * stability there through a real eigenvalue; then either one orbit (start run:
+ * gp_bif_orbit_from_run_with t_skip; start hopf: shooting from the square-root law's
+ * guess), shot again on `check_mesh` intervals from the first one interpolated if
+ * check_mesh > 0, or (vary) the branch by gp_bif_orbit_continue with vary_count.
+ * Options are not range-checked here beyond what the called functions check (the front
+ * ends check them against their option tables). */
+enum { GP_BIF_START_DEFAULT = -1, GP_BIF_START_RUN = 0, GP_BIF_START_HOPF = 1 };
+#define GP_BIF_PARAM_NONE (-2) /* hopf_param: no continuation parameter (start run only) */
+typedef struct gp_bif_orbit_opts {
+  int mesh;       /* N, 8..GP_BIF_NMAX (32) */
+  int start;      /* GP_BIF_START_*: default run, hopf with vary */
+  int hopf_param; /* parameter id; -1: kappa (with vary: the vary parameter); GP_BIF_PARAM_NONE */
+  double t_skip;  /* start run: the run's length (3000) */
+  double tol;     /* Newton tolerance of the shooting (1e-10) */
+  int check_mesh; /* N2 > 0: the mesh check; 0 none */
+  int integrator; /* GP_BIF_AUTO (gp_bif_integrator_default()), GP_BIF_BDF, GP_BIF_RK8PD */
+  int vary;       /* parameter id of the branch, -1: one orbit */
+  double vary_from, vary_to;
+  int vary_count;
+} gp_bif_orbit_opts;
+void gp_bif_orbit_opts_init(gp_bif_orbit_opts *o);
+typedef struct gp_bif_orbit_report {
+  int admitted;       /* 1 once the semi-discrete model was built (0: p refused by gp_bif_tissue_alloc) */
+  int mesh;           /* N */
+  int n;              /* unknowns of the semi-discrete model (2N - 1): the length of orbit.y0 */
+  int method;         /* the integrator used (GP_BIF_BDF or GP_BIF_RK8PD) */
+  int param_id;       /* the parameter of the Hopf point / branch (-1 none) */
+  int start_hopf;     /* 1: started from the Hopf point */
+  int have_hopf;      /* hopf below is filled */
+  gp_bif_hopf hopf;   /* owned */
+  int hopf_mode;      /* gp_bif_tissue_mode_index of its eigenvector */
+  int have_orbit;     /* one orbit (no vary): orbit, X below */
+  gp_bif_orbit orbit; /* owned */
+  double *X;          /* the N + 1 Chebyshev nodes (owned) */
+  double run_period, run_amplitude, t_skip; /* start run: the run's estimates (NAN otherwise) */
+  int run_agrees;                           /* start run: |run_period - period| <= 1e-3 period */
+  double settle_time;   /* period ln(1e-8)/ln|m|max: a run's time to settle onto a stable orbit to 1e-8 (NAN) */
+  int check_mesh;       /* N2 > 0: check below is filled */
+  gp_bif_orbit check;   /* owned */
+  int have_branch;      /* vary: branch below is filled */
+  gp_bif_branch branch; /* owned */
+  double seconds;       /* wall-clock time of the computation */
+  gp_params inputs;     /* p with the parameters the result depends on marked used (the JSON's "inputs") */
+} gp_bif_orbit_report;
+/* Fills *r (gp_bif_orbit_report_free it whatever the status; on failure only `admitted`
+ * and what was computed before the failure are meaningful). */
+int gp_bif_orbit_solve(const gp_params *p, const gp_bif_orbit_opts *o, gp_bif_orbit_report *r);
+void gp_bif_orbit_report_free(gp_bif_orbit_report *r);
+/* Words for the result: the method sentence of the integrator, the criticality of l1 +- l1_err
+ * ("undecided" if |l1| <= 10 l1_err, else "supercritical"/"subcritical"), the stability verdict
+ * of an orbit's `stable`, and what a branch event type means. */
+const char *gp_bif_orbit_method(int method);
+const char *gp_bif_criticality_word(double l1, double l1_err);
+const char *gp_bif_stable_word(int stable);
+const char *gp_bif_branch_event_what(const char *type);
+
 /* ---- criticality of a Hopf point found by the linear spectrum (src/bifurcation/criticality.c) ----
  * The Hopf point of parameter `id` at `value` (a `track` crossing with frequency omega = |im| > 0,
  * mode index mode_hint or 0) on the semi-discrete model of p: on the meshes N1 = max(48,

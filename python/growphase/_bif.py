@@ -1,9 +1,10 @@
 """_bif.py - beyond linear stability from Python: periodic orbits (``growphase orbit``) and the stability
 boundary as a curve (``growphase boundary``), over the library's bifurcation module (gp_bifurcation.h).
 
-`orbit` does what src/cli/cmd_orbit.c does, step for step and in the same order (the Hopf point, the
-first guess, Newton shooting, the mesh check, the natural continuation of a branch), so that its numbers
-equal the CLI's JSON to the last digit; `boundary` is one call of gp_bif_boundary, as cmd_boundary.c.
+`orbit` is one call of gp_bif_orbit_solve (src/bifurcation/driver.c: the Hopf point, the first guess,
+Newton shooting, the mesh check, the pseudo-arclength branch), as src/cli/cmd_orbit.c, and only converts
+its report, so that its numbers equal the CLI's JSON to the last digit; `boundary` is one call of
+gp_bif_boundary, as cmd_boundary.c.
 """
 import math
 import time
@@ -140,10 +141,6 @@ def _orbit_json(d):
 _ORBIT_KEYS = ("period", "L_min", "L_mean", "L_max", "floquet_multipliers", "trivial_multiplier_distance",
                "largest_nontrivial_multiplier", "stable", "newton_iterations", "monodromy_evaluations", "residual")
 
-_ORBIT_METHOD = ("Chebyshev collocation in X (N intervals), Newton shooting on rk8pd, monodromy by the variational "
-                 "equations")
-
-
 class OrbitResult:
     """A periodic orbit of the semi-discrete model (``growphase orbit``), or a branch of them (``vary=``).
 
@@ -155,14 +152,18 @@ class OrbitResult:
     gp_bifurcation.h lays it out), X (the N + 1 Chebyshev nodes in the material coordinate), mesh_check
     (dict, with check_mesh=), run_period, run_L_amplitude, t_skip (start "run").
 
-    A branch (``vary=``): parameter (its name), and arrays over the orbits found, nearest the Hopf point
-    first: values, period, L_min, L_mean, L_max, L_amplitude ((L_max - L_min)/2), sqrt_law_L_amplitude
-    (the square-root law of the first Lyapunov coefficient), stable (object array of True/False/None);
-    branch (the list of per-orbit dicts, as the JSON) and events ("branch_end", "stability_change").
+    A branch (``vary=``): parameter (its name), and arrays over the orbits found in the order of the
+    continuation from the Hopf point: values, period, L_min, L_mean, L_max, L_amplitude
+    ((L_max - L_min)/2), sqrt_law_L_amplitude (the square-root law of the first Lyapunov coefficient),
+    sqrt_law_ratio, tangent_param (d parameter/ds of the unit tangent), stable (object array of
+    True/False/None); branch (the list of per-orbit dicts, as the JSON), events ("fold",
+    "stability_change", "branch_end"), branch_end (why the continuation stopped) and
+    sqrt_law_ratio_first.
 
     Both: hopf (dict: parameter, its value, omega, mode_index, lyapunov, lyapunov_err, criticality,
     dmu_dparam, L_amplitude_coefficient; None when not started from a Hopf point), mesh, inputs,
-    seconds, method, and ``as_dict()``: the CLI's ``orbit --json`` object.
+    seconds, method, integrator ("bdf" or "rk8pd"), and ``as_dict()``: the CLI's ``orbit --json``
+    object.
     """
 
     def __init__(self):
@@ -175,6 +176,7 @@ class OrbitResult:
         self.X = None
         self.start = None
         self.run_period = self.run_L_amplitude = self.t_skip = None
+        self.integrator = None
 
     def as_dict(self):
         """The object ``growphase orbit ... --json`` prints (json.loads of it compares equal, `seconds` aside)."""
@@ -196,8 +198,12 @@ class OrbitResult:
         else:
             b["branch"] = [_orbit_json(x) for x in self.branch]
             b["events"] = _json(self.events)
+            b["branch_end"] = self.branch_end
+            if self.branch:
+                b["sqrt_law_ratio_first"] = _num(self.sqrt_law_ratio_first)
         b["seconds"] = self.seconds
         b["method"] = self.method
+        b["integrator"] = self.integrator
         b["inputs"] = dict(self.inputs)
         return _envelope("orbit", b)
 
@@ -210,7 +216,7 @@ class OrbitResult:
 
 
 def orbit(scene=None, params=None, *, mesh=32, start=None, hopf_param=None, t_skip=3000, tol=1e-10,
-          check_mesh=None, vary=None, **kw):
+          check_mesh=None, vary=None, integrator=None, **kw):
     """The periodic orbit an unstable uniform state settles onto (``growphase orbit``): period, L range,
     Floquet multipliers and stability, by Newton shooting (the period an unknown, a phase condition) on
     the semi-discrete model (Chebyshev collocation in the material coordinate, gp_bifurcation.h).
@@ -239,11 +245,14 @@ def orbit(scene=None, params=None, *, mesh=32, start=None, hopf_param=None, t_sk
         Shoot the orbit again on a second mesh N2 (8 to 256) from the first one interpolated and report
         the differences in `mesh_check` (``--check-mesh``; not with `vary`).
     vary : dict or str
-        Continue the branch from its Hopf point over a grid, ``{"kappa": (0.13, 0.16, 4)}`` or
-        ``"kappa=0.13:0.16:4"`` (COUNT 2 to 1000, FROM != TO, ``:log`` allowed) (``--vary``): the
-        Hopf point is located in [FROM, TO], the orbits computed at the grid values on the side where
-        they exist, nearest the Hopf point first, by natural continuation with a secant predictor (a
-        failed Newton solve ends the branch with a "branch_end" event: a fold cannot be passed).
+        Continue the branch from its Hopf point over a range, ``{"kappa": (0.13, 0.16, 4)}`` or
+        ``"kappa=0.13:0.16:4"`` (COUNT 2 to 1000, FROM != TO) (``--vary``): the Hopf point is
+        located in [FROM, TO] and the branch continued from it by pseudo-arclength continuation
+        (gp_bif_orbit_continue: nominal step 1/COUNT of the scaled arclength), folds of cycles
+        located, each orbit with the amplitude the square-root law predicts and its ratio to it.
+    integrator : str
+        "bdf" (CVODE BDF with the exact Jacobian; the default when growphase was built with SUNDIALS
+        CVODE) or "rk8pd" (GSL's explicit rk8pd) (``--integrator``).
 
     Returns
     -------
@@ -267,158 +276,105 @@ def orbit(scene=None, params=None, *, mesh=32, start=None, hopf_param=None, t_sk
     dtype('complex128')
     """
     who = "orbit"
-    N = _int_opt(who, "mesh", mesh, 8, lib.GP_BIF_NMAX)
+    o = ffi.new("gp_bif_orbit_opts *")
+    lib.gp_bif_orbit_opts_init(o)
+    o.mesh = _int_opt(who, "mesh", mesh, 8, lib.GP_BIF_NMAX)
     if start is not None and start not in ("run", "hopf"):
         raise InputError("orbit: start=%r must be one of run, hopf" % (start,), "invalid-input")
-    t_skip = _float_opt(who, "t_skip", t_skip, 0, 1e6)
-    tol = _float_opt(who, "tol", tol, 1e-13, 1e-4)
-    N2 = 0 if check_mesh is None else _int_opt(who, "check_mesh", check_mesh, 8, lib.GP_BIF_NMAX)
-    hid = lib.gp_param_lookup(b"kappa")
+    if integrator is not None and integrator not in ("bdf", "rk8pd"):
+        raise InputError("orbit: integrator=%r must be one of bdf, rk8pd" % (integrator,), "invalid-input")
+    o.t_skip = _float_opt(who, "t_skip", t_skip, 0, 1e6)
+    o.tol = _float_opt(who, "tol", tol, 1e-13, 1e-4)
+    o.check_mesh = 0 if check_mesh is None else _int_opt(who, "check_mesh", check_mesh, 8, lib.GP_BIF_NMAX)
     if hopf_param is not None:
-        hid = _param_id(who, "hopf_param", hopf_param)
-    vid, vg = -1, None
+        o.hopf_param = _param_id(who, "hopf_param", hopf_param)
     if vary is not None:
-        vid, _, vg = _vary(who, vary, 2, 1000)
-        hid = vid
-    start_hopf = (start == "hopf") if start is not None else vid >= 0
+        o.vary, _, vg = _vary(who, vary, 2, 1000)
+        o.vary_from, o.vary_to, o.vary_count = getattr(vg, "from"), vg.to, vg.count
+    if start is not None:
+        o.start = lib.GP_BIF_START_HOPF if start == "hopf" else lib.GP_BIF_START_RUN
+    if integrator is not None:
+        o.integrator = lib.GP_BIF_BDF if integrator == "bdf" else lib.GP_BIF_RK8PD
     p = _start_params(scene, params, kw)
+    r = ffi.new("gp_bif_orbit_report *")
+    try:
+        check(lib.gp_bif_orbit_solve(p, o, r))
+        return _orbit_result(r)
+    finally:
+        lib.gp_bif_orbit_report_free(r)
 
-    t0 = time.monotonic()
-    tp = ffi.new("gp_bif_tissue **")
-    check(lib.gp_bif_tissue_alloc(p, N, hid, tp))
-    t = tp[0]
-    h = ffi.new("gp_bif_hopf *")
-    o = ffi.new("gp_bif_orbit *")
+
+def _orbit_result(r):
+    """The report of gp_bif_orbit_solve as an OrbitResult (what cmd_orbit.c renders, member by member)."""
     R = OrbitResult()
-    R.mesh = N
-    try:
-        ode = ffi.new("gp_bif_ode *")
-        lib.gp_bif_tissue_ode(t, ode)
-        hname = s(lib.gp_param_info_of(hid).name)
-        hval = lib.gp_par(p, hid)
-        st = lib.GP_OK
-        if vid >= 0:
-            st = lib.gp_bif_hopf_locate(ode, getattr(vg, "from"), vg.to, 1e-12 * max(1.0, abs(hval)), h)
-        elif start_hopf:
-            st = lib.gp_bif_hopf_near(ode, hval, 1.1, 40, 1e-12 * max(1.0, abs(hval)), h)
-        check(st)
-        if (vid >= 0 or start_hopf) and not h.hopf:
-            raise InputError("orbit: the steady state loses stability at %s = %.10g through a real eigenvalue: no "
-                             "Hopf point, no orbit born there" % (hname, h.param), s(lib.gp_status_name(lib.GP_EDOM)))
-        if vid >= 0 or start_hopf:
-            R.hopf = {"parameter": hname, hname: h.param, "omega": h.omega,
-                      "mode_index": lib.gp_bif_tissue_mode_index(t, h.qre, h.qim), "lyapunov": h.l1,
-                      "lyapunov_err": h.l1_err, "criticality": _criticality(h.l1, h.l1_err), "dmu_dparam": h.dmu,
-                      "L_amplitude_coefficient": h.L_coef}
-        n = ode.n
-        if vid < 0:
-            check(ode.set_param(ode.ctx, hval))
-            if start_hopf:
-                y = ffi.new("double[]", n)
-                T = ffi.new("double *")
-                check(lib.gp_bif_orbit_guess_hopf(ode, h, hval, y, T))
-                check(lib.gp_bif_orbit_shoot(ode, y, T[0], tol, o))
-            else:
-                rT, rA = ffi.new("double *", math.nan), ffi.new("double *", math.nan)
-                check(lib.gp_bif_orbit_from_run(ode, t_skip, tol, o, rT, rA))
-            for k, v in _orbit_dict(o).items():
-                setattr(R, k, v)
-            R.y0 = _arr(o.y0, n)
-            R.X = _arr(lib.gp_bif_tissue_nodes(t), lib.gp_bif_tissue_N(t) + 1)
-            R.start = "hopf" if start_hopf else "run"
-            if N2 > 0:
-                R.mesh_check = _mesh_check(p, N2, hid, t, o, tol)
-            if not start_hopf:
-                R.run_period, R.run_L_amplitude, R.t_skip = rT[0], rA[0], t_skip
-        else:
-            _branch(R, ode, h, vg, hname, n, tol)
-        R.seconds = time.monotonic() - t0
-        R.method = _ORBIT_METHOD
-        R.inputs = inputs_dict(p)
-        return R
-    finally:
-        lib.gp_bif_hopf_clear(h)
-        lib.gp_bif_orbit_clear(o)
-        lib.gp_bif_tissue_free(t)
+    R.mesh = r.mesh
+    hname = s(lib.gp_param_info_of(r.param_id).name) if r.param_id >= 0 else ""
+    if r.have_hopf:
+        h = r.hopf
+        R.hopf = {"parameter": hname, hname: h.param, "omega": h.omega, "mode_index": r.hopf_mode,
+                  "lyapunov": h.l1, "lyapunov_err": h.l1_err,
+                  "criticality": s(lib.gp_bif_criticality_word(h.l1, h.l1_err)), "dmu_dparam": h.dmu,
+                  "L_amplitude_coefficient": h.L_coef}
+    if r.have_orbit:
+        for k, v in _orbit_dict(r.orbit).items():
+            setattr(R, k, v)
+        R.y0 = _arr(r.orbit.y0, r.n)
+        R.X = _arr(r.X, r.mesh + 1)
+        R.start = "hopf" if r.start_hopf else "run"
+        if r.check_mesh > 0:
+            o, o2 = r.orbit, r.check
+            R.mesh_check = {"mesh": r.check_mesh}
+            R.mesh_check.update(_orbit_dict(o2))
+            R.mesh_check.update(period_difference=o2.period - o.period, L_min_difference=o2.L_min - o.L_min,
+                                L_max_difference=o2.L_max - o.L_max)
+        if not r.start_hopf:
+            R.run_period, R.run_L_amplitude, R.t_skip = r.run_period, r.run_amplitude, r.t_skip
+    elif r.have_branch:
+        _branch(R, r.branch, hname)
+    R.seconds = r.seconds
+    R.method = s(lib.gp_bif_orbit_method(r.method))
+    R.integrator = s(lib.gp_bif_integrator_name(r.method))
+    R.inputs = inputs_dict(r.inputs)
+    return R
 
 
-def _mesh_check(p, N2, hid, t, o, tol):
-    """The same orbit on a second mesh, shot from the first one interpolated (cmd_orbit.c, --check-mesh)."""
-    tp = ffi.new("gp_bif_tissue **")
-    o2 = ffi.new("gp_bif_orbit *")
-    check(lib.gp_bif_tissue_alloc(p, N2, hid, tp))
-    try:
-        ode2 = ffi.new("gp_bif_ode *")
-        lib.gp_bif_tissue_ode(tp[0], ode2)
-        y2 = ffi.new("double[]", ode2.n)
-        check(lib.gp_bif_tissue_interpolate(t, o.y0, tp[0], y2))
-        check(lib.gp_bif_orbit_shoot(ode2, y2, o.period, tol, o2))
-        mc = {"mesh": N2}
-        mc.update(_orbit_dict(o2))
-        mc.update(period_difference=o2.period - o.period, L_min_difference=o2.L_min - o.L_min,
-                  L_max_difference=o2.L_max - o.L_max)
-        return mc
-    finally:
-        lib.gp_bif_orbit_clear(o2)
-        lib.gp_bif_tissue_free(tp[0])
+def _ratio(a, b):
+    """a / b in IEEE arithmetic (inf or nan, then null in the JSON, where C gives them), as cmd_orbit.c."""
+    with np.errstate(all="ignore"):
+        return float(np.float64(a) / np.float64(b))
 
 
-def _branch(R, ode, h, vg, hname, n, tol):
-    """The branch from the Hopf point over the grid values where the orbit exists (cmd_orbit.c, --vary)."""
-    grid = [lib.gp_grid_point(vg, i) for i in range(vg.count)]
-    grid = [v for v in grid if h.dmu * (v - h.param) * h.l1 < 0]
-    grid = sorted(grid, key=lambda v: abs(v - h.param))  # stable, as the CLI's insertion sort: nearest first
+def _branch(R, b, hname):
+    """The branch of the report (gp_bif_branch) as arrays and the JSON's per-orbit and event dicts."""
     branch, events = [], []
-    prev_stable = -2
-    y1, y2 = np.zeros(n), np.zeros(n)  # at the second point the secant's weight is 0: y = y1
-    T1 = T2 = v1 = v2 = 0.0
-    done = 0
-    y = ffi.new("double[]", n)
-    for v in grid:
-        Tp = ffi.new("double *")
-        if done == 0:
-            gs = lib.gp_bif_orbit_guess_hopf(ode, h, v, y, Tp)
-        else:
-            gs = ode.set_param(ode.ctx, v)
-            sc = (v - v1) / (v1 - v2) if done >= 2 else 0.0
-            yy = y1 + sc * (y1 - y2)
-            ffi.memmove(y, ffi.from_buffer(yy), n * 8)
-            Tp[0] = T1 + sc * (T1 - T2)
-        ob = ffi.new("gp_bif_orbit *")
-        try:
-            if not gs:
-                gs = lib.gp_bif_orbit_shoot(ode, y, Tp[0], tol, ob)
-            if gs:
-                events.append({"type": "branch_end", hname: v,
-                               "what": "Newton shooting failed here: a fold or the end of the branch between the "
-                                       "last point and this one (natural continuation cannot pass a fold)",
-                               "reason": s(lib.gp_last_error())})
-                lib.gp_clear_error()
-                break
-            amp = 0.5 * (ob.L_max - ob.L_min)
-            law = h.L_coef * math.sqrt(abs(v - h.param))
-            x = _orbit_dict(ob)
-            x[hname] = v
-            x["L_amplitude"] = amp
-            x["sqrt_law_L_amplitude"] = law
-            branch.append(x)
-            if prev_stable >= 0 and ob.stable >= 0 and ob.stable != prev_stable:
-                events.append({"type": "stability_change", "between": v1, "and": v,
-                               "what": "a Floquet multiplier crosses the unit circle (not located)"})
-            if ob.stable >= 0:
-                prev_stable = ob.stable
-            y2 = y1
-            y1 = _arr(ob.y0, n)
-            T2, T1 = T1, ob.period
-            v2, v1 = v1, v
-            done += 1
-        finally:
-            lib.gp_bif_orbit_clear(ob)
+    for i in range(b.n):
+        pt = b.pts[i]
+        x = _orbit_dict(pt.orbit)
+        x[hname] = pt.param
+        x["L_amplitude"] = pt.amplitude
+        x["sqrt_law_L_amplitude"] = pt.sqrt_law
+        x["sqrt_law_ratio"] = _ratio(pt.amplitude, pt.sqrt_law)
+        x["tangent_param"] = pt.tangent_param
+        branch.append(x)
+    for k in range(b.nevents):
+        ev = b.ev[k]
+        typ = s(ev.type)
+        e = {"type": typ, hname: ev.param, "period": ev.period}
+        if math.isfinite(ev.amplitude):
+            e["L_amplitude"] = ev.amplitude
+        if math.isfinite(ev.bracket):
+            e["bracket"] = ev.bracket
+        e["after_point"] = ev.index
+        e["what"] = s(lib.gp_bif_branch_event_what(ev.type))
+        events.append(e)
     R.parameter = hname
     R.branch = branch
     R.events = events
+    R.branch_end = s(b.end)
+    R.sqrt_law_ratio_first = branch[0]["sqrt_law_ratio"] if branch else None
     R.values = np.array([x[hname] for x in branch])
-    for k in ("period", "L_min", "L_mean", "L_max", "L_amplitude", "sqrt_law_L_amplitude"):
+    for k in ("period", "L_min", "L_mean", "L_max", "L_amplitude", "sqrt_law_L_amplitude", "sqrt_law_ratio",
+              "tangent_param"):
         setattr(R, k, np.array([x[k] for x in branch]))
     R.stable = np.array([x["stable"] for x in branch], dtype=object)
 

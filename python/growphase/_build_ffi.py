@@ -252,6 +252,31 @@ int gp_bif_orbit_guess_hopf(const gp_bif_ode *ode, const gp_bif_hopf *h, double 
 void gp_bif_orbit_clear(gp_bif_orbit *o);
 int gp_bif_orbit_from_run(const gp_bif_ode *ode, double t_skip, double tol, gp_bif_orbit *o, double *run_period,
                           double *run_amplitude);
+typedef struct gp_bif_branch_point { double param; gp_bif_orbit orbit; double amplitude; double sqrt_law;
+  double tangent_param; double ds; ...; } gp_bif_branch_point;
+typedef struct gp_bif_branch_event { char type[...]; double param, period, amplitude, bracket; int index;
+  int stable_before, stable_after; ...; } gp_bif_branch_event;
+typedef struct gp_bif_branch { int n, cap; gp_bif_branch_point *pts; int nevents; gp_bif_branch_event ev[...];
+  char end[...]; ...; } gp_bif_branch;
+#define GP_BIF_AUTO ...
+#define GP_BIF_BDF ...
+#define GP_BIF_RK8PD ...
+#define GP_BIF_START_DEFAULT ...
+#define GP_BIF_START_RUN ...
+#define GP_BIF_START_HOPF ...
+typedef struct gp_bif_orbit_opts { int mesh; int start; int hopf_param; double t_skip; double tol; int check_mesh;
+  int integrator; int vary; double vary_from, vary_to; int vary_count; ...; } gp_bif_orbit_opts;
+void gp_bif_orbit_opts_init(gp_bif_orbit_opts *o);
+typedef struct gp_bif_orbit_report { int admitted; int mesh; int n; int method; int param_id; int start_hopf;
+  int have_hopf; gp_bif_hopf hopf; int hopf_mode; int have_orbit; gp_bif_orbit orbit; double *X;
+  double run_period, run_amplitude, t_skip; int run_agrees; double settle_time; int check_mesh; gp_bif_orbit check;
+  int have_branch; gp_bif_branch branch; double seconds; gp_params inputs; ...; } gp_bif_orbit_report;
+int gp_bif_orbit_solve(const gp_params *p, const gp_bif_orbit_opts *o, gp_bif_orbit_report *r);
+void gp_bif_orbit_report_free(gp_bif_orbit_report *r);
+const char *gp_bif_orbit_method(int method);
+const char *gp_bif_criticality_word(double l1, double l1_err);
+const char *gp_bif_branch_event_what(const char *type);
+const char *gp_bif_integrator_name(int method);
 typedef struct gp_bif_boundary_point { double value, along; double bracket; double omega, l1, l1_err; int mode, hopf;
   ...; } gp_bif_boundary_point;
 typedef struct gp_bif_boundary_event { char type[...]; double value, along; int mode_a, mode_b; double bracket; ...; }

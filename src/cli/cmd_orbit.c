@@ -16,20 +16,12 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <string.h>
-#include <time.h>
 
 #include "cli.h"
 #include "growphase/gp_grid.h"
 #include "opts.h"
 #include "growphase/gp_bifurcation.h"
 #include "growphase/gp_status.h"
-
-static double orbit_now(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static cJSON *orbit_json(const gp_bif_orbit *o, cJSON *x) {
   cJSON_AddNumberToObject(x, "period", o->period);
@@ -55,18 +47,14 @@ static cJSON *orbit_json(const gp_bif_orbit *o, cJSON *x) {
   return x;
 }
 
-static const char *stable_word(int s) {
-  return s < 0 ? "cannot tell (a multiplier within 1e-6 of the unit circle)" : (s ? "yes" : "no");
-}
-
 static const char *const start_words[] = {"run", "hopf", NULL};
 static const char *const integrator_words[] = {"bdf", "rk8pd", NULL};
 
 int cmd_orbit(int argc, char **argv) {
   gp_params p;
   gp_params_init(&p);
-  int json = 0, N = 32, N2 = 0, start_hopf = -1, start_word = 0, hid = gp_param_lookup("kappa"), vid = -1, count = 0;
-  double t_skip = 3000, tol = 1e-10, from = 0, to = 0;
+  int json = 0, N = 32, N2 = 0, start_word = 0;
+  double t_skip = 3000, tol = 1e-10;
   const char *hopf_param = NULL;
   cli_vary vary[1];
   int integ_word = 0;
@@ -158,128 +146,77 @@ int cmd_orbit(int argc, char **argv) {
   cli_args_free(&args);
   if (rc)
     return rc;
-  int method = gp_bif_integrator_default();
+  gp_bif_orbit_opts oo;
+  gp_bif_orbit_opts_init(&oo);
+  oo.mesh = N;
+  oo.t_skip = t_skip;
+  oo.tol = tol;
+  oo.check_mesh = N2;
   if (cli_find(&c, "integrator")->given)
-    method = integ_word == 0 ? GP_BIF_BDF : GP_BIF_RK8PD;
+    oo.integrator = integ_word == 0 ? GP_BIF_BDF : GP_BIF_RK8PD;
   if (cli_find(&c, "start")->given)
-    start_hopf = start_word == 1;
-  if (hopf_param && (hid = gp_param_lookup(hopf_param)) < 0)
+    oo.start = start_word == 1 ? GP_BIF_START_HOPF : GP_BIF_START_RUN;
+  if (hopf_param && (oo.hopf_param = gp_param_lookup(hopf_param)) < 0)
     return cli_usage_error("orbit: --hopf-param: unknown parameter %s (known: %s)", hopf_param, gp_param_names());
-  const gp_grid *vg = NULL;
   if (cli_find(&c, "vary")->given) {
-    vid = vary[0].id;
-    vg = &vary[0].g;
-    from = vg->from;
-    to = vg->to;
-    count = (int)vg->count;
+    const gp_grid *vg = &vary[0].g;
+    oo.vary = vary[0].id;
+    oo.vary_from = vg->from;
+    oo.vary_to = vg->to;
+    oo.vary_count = (int)vg->count;
   }
-  if (vid >= 0)
-    hid = vid;
-  if (start_hopf < 0)
-    start_hopf = vid >= 0;
-  double t0 = orbit_now();
-  gp_bif_tissue *t = NULL;
-  int st = gp_bif_tissue_alloc(&p, N, hid, &t);
-  if (st)
+  gp_bif_orbit_report r;
+  int st = gp_bif_orbit_solve(&p, &oo, &r);
+  if (st) {
+    gp_bif_orbit_report_free(&r);
     return cli_fail(st);
-  gp_bif_ode ode;
-  gp_bif_tissue_ode(t, &ode);
-  const char *hname = gp_param_info_of(hid)->name;
-  double hval = gp_par(&p, hid);
-  gp_bif_hopf h;
-  memset(&h, 0, sizeof h);
-  int have_hopf = 0;
-  gp_bif_orbit o;
-  memset(&o, 0, sizeof o);
-  double run_T = NAN, run_A = NAN;
-  cJSON *root = cJSON_CreateObject(), *branch = NULL, *events = NULL;
+  }
+  const char *hname = r.param_id >= 0 ? gp_param_info_of(r.param_id)->name : "";
+  const gp_bif_hopf *h = &r.hopf;
+  const gp_bif_orbit *o = &r.orbit;
+  cJSON *root = cJSON_CreateObject(), *events = NULL;
   cJSON_AddStringToObject(root, "command", "orbit");
-  cJSON_AddNumberToObject(root, "mesh", N);
-  /* the Hopf point: along the varied parameter in [from, to], else near the given value */
-  if (vid >= 0)
-    st = gp_bif_hopf_locate(&ode, from, to, 1e-12 * fmax(1, fabs(hval)), &h);
-  else if (start_hopf)
-    st = gp_bif_hopf_near(&ode, hval, 1.1, 40, 1e-12 * fmax(1, fabs(hval)), &h);
-  if ((vid >= 0 || start_hopf) && !st && !h.hopf)
-    st = gp_error(GP_EDOM,
-                  "orbit: the steady state loses stability at %s = %.10g through a real eigenvalue: no Hopf "
-                  "point, no orbit born there",
-                  hname, h.param);
-  have_hopf = !st && (vid >= 0 || start_hopf);
-  if (have_hopf) {
+  cJSON_AddNumberToObject(root, "mesh", r.mesh);
+  if (r.have_hopf) {
     cJSON *hj = cJSON_AddObjectToObject(root, "hopf");
     cJSON_AddStringToObject(hj, "parameter", hname);
-    cJSON_AddNumberToObject(hj, hname, h.param);
-    cJSON_AddNumberToObject(hj, "omega", h.omega);
-    cJSON_AddNumberToObject(hj, "mode_index", gp_bif_tissue_mode_index(t, h.qre, h.qim));
-    cJSON_AddNumberToObject(hj, "lyapunov", h.l1);
-    cJSON_AddNumberToObject(hj, "lyapunov_err", h.l1_err);
-    cJSON_AddStringToObject(hj, "criticality",
-                            fabs(h.l1) <= 10 * h.l1_err ? "undecided" : (h.l1 < 0 ? "supercritical" : "subcritical"));
-    cJSON_AddNumberToObject(hj, "dmu_dparam", h.dmu);
-    cJSON_AddNumberToObject(hj, "L_amplitude_coefficient", h.L_coef);
+    cJSON_AddNumberToObject(hj, hname, h->param);
+    cJSON_AddNumberToObject(hj, "omega", h->omega);
+    cJSON_AddNumberToObject(hj, "mode_index", r.hopf_mode);
+    cJSON_AddNumberToObject(hj, "lyapunov", h->l1);
+    cJSON_AddNumberToObject(hj, "lyapunov_err", h->l1_err);
+    cJSON_AddStringToObject(hj, "criticality", gp_bif_criticality_word(h->l1, h->l1_err));
+    cJSON_AddNumberToObject(hj, "dmu_dparam", h->dmu);
+    cJSON_AddNumberToObject(hj, "L_amplitude_coefficient", h->L_coef);
   }
-  if (!st && vid < 0) {
-    int n = ode.n;
-    st = ode.set_param(ode.ctx, hval);
-    if (!st && start_hopf) {
-      double *y = malloc((size_t)n * sizeof *y), T = 0;
-      if (!y)
-        st = gp_error(GP_ENOMEM, "orbit: no memory");
-      GP_TRY(st, gp_bif_orbit_guess_hopf(&ode, &h, hval, y, &T));
-      GP_TRY(st, gp_bif_orbit_shoot_with(method, &ode, y, T, tol, &o));
-      free(y);
-    } else if (!st) {
-      st = gp_bif_orbit_from_run_with(method, &ode, t_skip, tol, &o, &run_T, &run_A);
+  if (r.have_orbit) {
+    orbit_json(o, root);
+    cJSON_AddStringToObject(root, "start", r.start_hopf ? "hopf" : "run");
+    if (r.check_mesh > 0) {
+      const gp_bif_orbit *o2 = &r.check;
+      cJSON *mc = cJSON_AddObjectToObject(root, "mesh_check");
+      cJSON_AddNumberToObject(mc, "mesh", r.check_mesh);
+      orbit_json(o2, mc);
+      cJSON_AddNumberToObject(mc, "period_difference", o2->period - o->period);
+      cJSON_AddNumberToObject(mc, "L_min_difference", o2->L_min - o->L_min);
+      cJSON_AddNumberToObject(mc, "L_max_difference", o2->L_max - o->L_max);
+      if (!json)
+        printf("mesh check N = %d: period %.12g (diff %+.2e), L_min %.12g (%+.2e), L_mean %.12g, L_max %.12g "
+               "(%+.2e), stable %s (|m|max %.8f, |m_trivial - 1| %.1e)\n",
+               r.check_mesh, o2->period, o2->period - o->period, o2->L_min, o2->L_min - o->L_min, o2->L_mean, o2->L_max,
+               o2->L_max - o->L_max, gp_bif_stable_word(o2->stable), o2->max_nontrivial, o2->trivial_dist);
     }
-    if (!st) {
-      orbit_json(&o, root);
-      cJSON_AddStringToObject(root, "start", start_hopf ? "hopf" : "run");
-      if (N2 > 0) {
-        /* the same orbit on a second mesh, shot from the first one interpolated */
-        gp_bif_tissue *t2 = NULL;
-        gp_bif_orbit o2;
-        memset(&o2, 0, sizeof o2);
-        st = gp_bif_tissue_alloc(&p, N2, hid, &t2);
-        gp_bif_ode ode2;
-        if (!st)
-          gp_bif_tissue_ode(t2, &ode2);
-        double *y2 = !st ? malloc((size_t)ode2.n * sizeof *y2) : NULL;
-        if (!st && !y2)
-          st = gp_error(GP_ENOMEM, "orbit: no memory");
-        GP_TRY(st, gp_bif_tissue_interpolate(t, o.y0, t2, y2));
-        GP_TRY(st, gp_bif_orbit_shoot_with(method, &ode2, y2, o.period, tol, &o2));
-        if (!st) {
-          cJSON *mc = cJSON_AddObjectToObject(root, "mesh_check");
-          cJSON_AddNumberToObject(mc, "mesh", N2);
-          orbit_json(&o2, mc);
-          cJSON_AddNumberToObject(mc, "period_difference", o2.period - o.period);
-          cJSON_AddNumberToObject(mc, "L_min_difference", o2.L_min - o.L_min);
-          cJSON_AddNumberToObject(mc, "L_max_difference", o2.L_max - o.L_max);
-          if (!json)
-            printf("mesh check N = %d: period %.12g (diff %+.2e), L_min %.12g (%+.2e), L_mean %.12g, L_max %.12g "
-                   "(%+.2e), stable %s (|m|max %.8f, |m_trivial - 1| %.1e)\n",
-                   N2, o2.period, o2.period - o.period, o2.L_min, o2.L_min - o.L_min, o2.L_mean, o2.L_max,
-                   o2.L_max - o.L_max, stable_word(o2.stable), o2.max_nontrivial, o2.trivial_dist);
-        }
-        free(y2);
-        gp_bif_orbit_clear(&o2);
-        gp_bif_tissue_free(t2);
-      }
-      if (!start_hopf) {
-        cJSON_AddNumberToObject(root, "run_period", run_T);
-        cJSON_AddNumberToObject(root, "run_L_amplitude", run_A);
-        cJSON_AddNumberToObject(root, "t_skip", t_skip);
-      }
+    if (!r.start_hopf) {
+      cJSON_AddNumberToObject(root, "run_period", r.run_period);
+      cJSON_AddNumberToObject(root, "run_L_amplitude", r.run_amplitude);
+      cJSON_AddNumberToObject(root, "t_skip", r.t_skip);
     }
-  } else if (!st) {
-    /* the branch from the Hopf point by pseudo-arclength continuation over [from, to] */
-    branch = cJSON_AddArrayToObject(root, "branch");
+  } else if (r.have_branch) {
+    const gp_bif_branch *b = &r.branch;
+    cJSON *branch = cJSON_AddArrayToObject(root, "branch");
     events = cJSON_AddArrayToObject(root, "events");
-    gp_bif_branch b;
-    st = gp_bif_orbit_continue(method, &ode, &h, from, to, count, tol, &b);
-    for (int i = 0; !st && i < b.n; i++) {
-      const gp_bif_branch_point *pt = &b.pts[i];
+    for (int i = 0; i < b->n; i++) {
+      const gp_bif_branch_point *pt = &b->pts[i];
       const gp_bif_orbit *ob = &pt->orbit;
       cJSON *x = orbit_json(ob, cJSON_CreateObject());
       cJSON_AddNumberToObject(x, hname, pt->param);
@@ -292,10 +229,10 @@ int cmd_orbit(int argc, char **argv) {
         printf("%s = %-14.10g period %-14.10g L %.8g .. %.8g  amplitude %-11.6g (sqrt law x %-8.5f) stable %s "
                "(|m|max %.6f, |m_trivial - 1| %.1e)\n",
                hname, pt->param, ob->period, ob->L_min, ob->L_max, pt->amplitude, pt->amplitude / pt->sqrt_law,
-               stable_word(ob->stable), ob->max_nontrivial, ob->trivial_dist);
+               gp_bif_stable_word(ob->stable), ob->max_nontrivial, ob->trivial_dist);
     }
-    for (int k = 0; !st && k < b.nevents; k++) {
-      const gp_bif_branch_event *ev = &b.ev[k];
+    for (int k = 0; k < b->nevents; k++) {
+      const gp_bif_branch_event *ev = &b->ev[k];
       cJSON *e = cJSON_CreateObject();
       cJSON_AddStringToObject(e, "type", ev->type);
       cJSON_AddNumberToObject(e, hname, ev->param);
@@ -305,76 +242,51 @@ int cmd_orbit(int argc, char **argv) {
       if (isfinite(ev->bracket))
         cJSON_AddNumberToObject(e, "bracket", ev->bracket);
       cJSON_AddNumberToObject(e, "after_point", ev->index);
-      cJSON_AddStringToObject(e, "what",
-                              !strcmp(ev->type, "fold")
-                                  ? "fold of cycles: d(parameter)/ds changes sign (located by regula falsi)"
-                              : !strcmp(ev->type, "stability_change")
-                                  ? "a Floquet multiplier crosses the unit circle between these points (not "
-                                    "located; not a fold)"
-                                  : "the continuation stopped");
+      cJSON_AddStringToObject(e, "what", gp_bif_branch_event_what(ev->type));
       cJSON_AddItemToArray(events, e);
     }
-    if (!st) {
-      cJSON_AddStringToObject(root, "branch_end", b.end);
-      if (b.n > 0)
-        cJSON_AddNumberToObject(root, "sqrt_law_ratio_first", b.pts[0].amplitude / b.pts[0].sqrt_law);
-      if (!json)
-        printf("branch end: %s\n", b.end);
-      gp_bif_branch_free(&b);
-    }
+    cJSON_AddStringToObject(root, "branch_end", b->end);
+    if (b->n > 0)
+      cJSON_AddNumberToObject(root, "sqrt_law_ratio_first", b->pts[0].amplitude / b->pts[0].sqrt_law);
+    if (!json)
+      printf("branch end: %s\n", b->end);
   }
-  double secs = orbit_now() - t0;
-  if (st) {
-    cJSON_Delete(root);
-    gp_bif_hopf_clear(&h);
-    gp_bif_orbit_clear(&o);
-    gp_bif_tissue_free(t);
-    return cli_fail(st);
-  }
-  cJSON_AddNumberToObject(root, "seconds", secs);
-  cJSON_AddStringToObject(root, "method",
-                          method == GP_BIF_BDF
-                              ? "Chebyshev collocation in X (N intervals), Newton shooting on CVODE BDF with the exact "
-                                "Jacobian, monodromy by the variational equations"
-                              : "Chebyshev collocation in X (N intervals), Newton shooting on rk8pd, monodromy by the "
-                                "variational equations");
-  cJSON_AddStringToObject(root, "integrator", gp_bif_integrator_name(method));
+  cJSON_AddNumberToObject(root, "seconds", r.seconds);
+  cJSON_AddStringToObject(root, "method", gp_bif_orbit_method(r.method));
+  cJSON_AddStringToObject(root, "integrator", gp_bif_integrator_name(r.method));
   if (json) {
-    cli_json_add_inputs(root, &p);
+    cli_json_add_inputs(root, &r.inputs);
     cJSON *out = root;
     root = NULL; /* consumed by the writer */
     (void)cli_json_write(stdout, out, "orbit");
   } else {
-    if (have_hopf)
+    if (r.have_hopf)
       printf("Hopf point: %s = %.12g, omega = %.10g, mode %d, l1 = %.8g +- %.1e (%s); L amplitude ~ %.6g sqrt(|%s - "
              "%.8g|)\n",
-             hname, h.param, h.omega, gp_bif_tissue_mode_index(t, h.qre, h.qim), h.l1, h.l1_err,
-             fabs(h.l1) <= 10 * h.l1_err ? "undecided" : (h.l1 < 0 ? "supercritical" : "subcritical"), h.L_coef, hname,
-             h.param);
-    if (vid < 0) {
-      printf("period    %.12g\nL_min     %.12g\nL_mean    %.12g\nL_max     %.12g\nstable    %s\n", o.period, o.L_min,
-             o.L_mean, o.L_max, stable_word(o.stable));
-      printf("trivial multiplier: |m - 1| = %.2e; largest other |m| = %.10g\n", o.trivial_dist, o.max_nontrivial);
-      printf("Floquet multipliers (largest |m| first, 8 of %d):\n", o.nmult);
-      for (int i = 0; i < o.nmult && i < 8; i++)
-        printf("  %+.12f %+.12fi  |m| = %.12f\n", o.mre[i], o.mim[i], hypot(o.mre[i], o.mim[i]));
-      if (!start_hopf)
-        printf("run (t_skip = %g): period %.10g, L amplitude %.8g\n", t_skip, run_T, run_A);
-      printf("Newton iterations %d, monodromies %d, residual %.1e\n", o.newton_iters, o.monodromies, o.residual);
+             hname, h->param, h->omega, r.hopf_mode, h->l1, h->l1_err, gp_bif_criticality_word(h->l1, h->l1_err),
+             h->L_coef, hname, h->param);
+    if (r.have_orbit) {
+      printf("period    %.12g\nL_min     %.12g\nL_mean    %.12g\nL_max     %.12g\nstable    %s\n", o->period, o->L_min,
+             o->L_mean, o->L_max, gp_bif_stable_word(o->stable));
+      printf("trivial multiplier: |m - 1| = %.2e; largest other |m| = %.10g\n", o->trivial_dist, o->max_nontrivial);
+      printf("Floquet multipliers (largest |m| first, 8 of %d):\n", o->nmult);
+      for (int i = 0; i < o->nmult && i < 8; i++)
+        printf("  %+.12f %+.12fi  |m| = %.12f\n", o->mre[i], o->mim[i], hypot(o->mre[i], o->mim[i]));
+      if (!r.start_hopf)
+        printf("run (t_skip = %g): period %.10g, L amplitude %.8g\n", r.t_skip, r.run_period, r.run_amplitude);
+      printf("Newton iterations %d, monodromies %d, residual %.1e\n", o->newton_iters, o->monodromies, o->residual);
     } else {
       cJSON *e;
       cJSON_ArrayForEach(e, events) {
-        char *s = cJSON_PrintUnformatted(e);
-        printf("event: %s\n", s ? s : "");
-        free(s);
+        char *js = cJSON_PrintUnformatted(e);
+        printf("event: %s\n", js ? js : "");
+        free(js);
       }
     }
-    printf("mesh N = %d, %.2f s\n", N, secs);
+    printf("mesh N = %d, %.2f s\n", r.mesh, r.seconds);
   }
   cJSON_Delete(root);
-  gp_bif_hopf_clear(&h);
-  gp_bif_orbit_clear(&o);
-  gp_bif_tissue_free(t);
+  gp_bif_orbit_report_free(&r);
   return 0;
 }
 
@@ -384,17 +296,20 @@ int cmd_orbit(int argc, char **argv) {
  * onto it to 1e-8 (ln 1e-8/ln |m|max periods).  Returns 0 and fills `into` / prints, or 1 if
  * the scene is not admitted (nothing printed), or 2 if the orbit failed (said so). */
 int cli_scene_orbit(const gp_params *p, int json, cJSON *into) {
-  gp_bif_tissue *t = NULL;
-  if (gp_bif_tissue_alloc(p, 48, -1, &t))
+  gp_bif_orbit_opts oo;
+  gp_bif_orbit_opts_init(&oo);
+  oo.mesh = 48;
+  oo.start = GP_BIF_START_RUN;
+  oo.hopf_param = GP_BIF_PARAM_NONE;
+  gp_bif_orbit_report r;
+  int st = gp_bif_orbit_solve(p, &oo, &r);
+  if (!r.admitted) {
+    gp_bif_orbit_report_free(&r);
     return 1;
-  gp_bif_ode ode;
-  gp_bif_tissue_ode(t, &ode);
-  gp_bif_orbit o;
-  memset(&o, 0, sizeof o);
-  double run_T = NAN, run_A = NAN, t0 = orbit_now(), t_skip = 3000;
-  int st = gp_bif_orbit_from_run_with(GP_BIF_AUTO, &ode, t_skip, 1e-10, &o, &run_T, &run_A);
-  double secs = orbit_now() - t0;
-  const char *integ = gp_bif_integrator_name(ode.n > GP_BIF_SMALL ? GP_BIF_AUTO : GP_BIF_RK8PD);
+  }
+  const gp_bif_orbit *o = &r.orbit;
+  double secs = r.seconds, t_skip = r.t_skip, run_T = r.run_period, settle = r.settle_time;
+  const char *integ = gp_bif_integrator_name(r.method);
   int rc = 0;
   if (st) {
     rc = 2;
@@ -407,13 +322,12 @@ int cli_scene_orbit(const gp_params *p, int json, cJSON *into) {
       printf("  %-16s not found: %s\n", "orbit", gp_last_error());
     }
   } else {
-    double amp = 0.5 * (o.L_max - o.L_min);
-    double settle = o.max_nontrivial > 0 && o.max_nontrivial < 1 ? o.period * log(1e-8) / log(o.max_nontrivial) : NAN;
-    int settled = fabs(run_T - o.period) <= 1e-3 * o.period;
+    double amp = 0.5 * (o->L_max - o->L_min);
+    int settled = r.run_agrees;
     if (json) {
-      cJSON *x = orbit_json(&o, cJSON_AddObjectToObject(into, "orbit"));
+      cJSON *x = orbit_json(o, cJSON_AddObjectToObject(into, "orbit"));
       cJSON_AddNumberToObject(x, "L_amplitude", amp);
-      cJSON_AddNumberToObject(x, "mesh", 48);
+      cJSON_AddNumberToObject(x, "mesh", r.mesh);
       cJSON_AddStringToObject(x, "integrator", integ);
       cJSON_AddNumberToObject(x, "t_skip", t_skip);
       cJSON_AddNumberToObject(x, "run_period", run_T);
@@ -427,19 +341,18 @@ int cli_scene_orbit(const gp_params *p, int json, cJSON *into) {
                               "N = 96)");
     } else {
       printf("  %-16s period %.8g, L %.8g .. %.8g (amplitude %.6g), %s periodic orbit (|m|max %.4f)\n", "orbit",
-             o.period, o.L_min, o.L_max, amp,
-             o.stable < 0 ? "stability undecided:" : (o.stable ? "a stable" : "an unstable"), o.max_nontrivial);
+             o->period, o->L_min, o->L_max, amp,
+             o->stable < 0 ? "stability undecided:" : (o->stable ? "a stable" : "an unstable"), o->max_nontrivial);
       printf("  %-16s   method: semi-discrete model (Chebyshev N = 48, %s), Newton shooting from a run's state at t "
              "= %g, %.3g s\n",
              "", integ, t_skip, secs);
       printf("  %-16s   why: a run settles onto it only like %.4f per period: to 1e-8 after t = %.4g; the run's "
              "period %.8g %s\n",
-             "", o.max_nontrivial, settle, run_T,
+             "", o->max_nontrivial, settle, run_T,
              settled ? "agrees (the start was on its way there)"
                      : "differs by more than 1e-3: the run had not settled, the orbit may not be where it goes");
     }
   }
-  gp_bif_orbit_clear(&o);
-  gp_bif_tissue_free(t);
+  gp_bif_orbit_report_free(&r);
   return rc;
 }

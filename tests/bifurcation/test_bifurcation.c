@@ -647,6 +647,46 @@ static int case_fold_bautin(void) {
   return 0;
 }
 
+static int case_driver(void) {
+  /* gp_bif_orbit_solve (the orbit command as one call): its refusals, and the Hopf start at zeta = 2
+   * against independent references: the Hopf point against the rho_bc = rho0 closed form
+   * kappa_c = 0.15275330216397 (MODEL.md's 2x2 per mode, trace zero; N = 32 resolves the critical
+   * mode n = 7 to far better than the 1e-8 allowed, as case_boundary), and the trivial Floquet
+   * multiplier of an autonomous orbit, exactly 1, within 1e-6 (the monodromy at tolerance 1e-10 is
+   * good to ~1e-8, case_integrator_bdf). */
+  gp_params p;
+  gp_params_init(&p);
+  set(&p, "zeta", 2);
+  gp_params_set(&p, "rho_bc", "zero");
+  gp_bif_orbit_opts o;
+  gp_bif_orbit_opts_init(&o);
+  gp_bif_orbit_report r;
+  check_true("rho_bc = zero refused (EDOM), not admitted", gp_bif_orbit_solve(&p, &o, &r) == GP_EDOM && !r.admitted);
+  gp_bif_orbit_report_free(&r);
+  gp_params_init(&p);
+  set(&p, "zeta", 2);
+  set(&p, "kappa", 0.1478);
+  o.integrator = 7;
+  check_true("integrator 7 refused (EINVAL)", gp_bif_orbit_solve(&p, &o, &r) == GP_EINVAL);
+  gp_bif_orbit_report_free(&r);
+  gp_bif_orbit_opts_init(&o);
+  o.start = GP_BIF_START_HOPF;
+  o.hopf_param = GP_BIF_PARAM_NONE;
+  check_true("a Hopf start without a parameter refused (EINVAL)", gp_bif_orbit_solve(&p, &o, &r) == GP_EINVAL);
+  gp_bif_orbit_report_free(&r);
+  gp_bif_orbit_opts_init(&o);
+  o.start = GP_BIF_START_HOPF;
+  check_st("start hopf, zeta = 2, kappa = 0.1478, N = 32", gp_bif_orbit_solve(&p, &o, &r));
+  check_true("a Hopf point and one orbit", r.admitted && r.have_hopf && r.have_orbit && !r.have_branch);
+  check("Hopf kappa against the closed form", r.hopf.param, 0.15275330216397, 1e-8);
+  check_true("critical mode 7", r.hopf_mode == 7);
+  check_true("trivial multiplier within 1e-6 of 1", r.orbit.trivial_dist <= 1e-6);
+  check_true("kappa an input of the result", r.inputs.used[gp_param_lookup("kappa")]);
+  check_true("X: N + 1 nodes from 0", r.X && r.X[0] == 0 && r.X[r.mesh] > 0 && r.n == 2 * r.mesh - 1);
+  gp_bif_orbit_report_free(&r);
+  return 0;
+}
+
 int main(int argc, char **argv) {
   const char *c = argc > 1 ? argv[1] : "";
   static const struct {
@@ -663,7 +703,8 @@ int main(int argc, char **argv) {
                {"boundary", case_boundary},
                {"bad_input", case_bad_input},
                {"integrator_bdf", case_integrator_bdf},
-               {"fold_bautin", case_fold_bautin}};
+               {"fold_bautin", case_fold_bautin},
+               {"driver", case_driver}};
   for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
     if (!strcmp(c, cases[i].name)) {
       cases[i].fn();

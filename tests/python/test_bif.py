@@ -18,7 +18,9 @@ ORBIT_CASES = [
     ("zeta=2 kappa=0.1478 --start hopf --mesh 16 --check-mesh 20",
      dict(zeta=2, kappa=0.1478, start="hopf", mesh=16, check_mesh=20)),
     ("zeta=2 --vary kappa=0.13:0.16:4 --mesh 16", dict(zeta=2, vary={"kappa": (0.13, 0.16, 4)}, mesh=16)),
-    ("zeta=2 kappa=0.12 --mesh 16 --t-skip 400 --tol 1e-9", dict(zeta=2, kappa=0.12, mesh=16, t_skip=400, tol=1e-9)),
+    # rk8pd: the BDF start run fails here at N = 16 (a negative stretch; the same CLI error before and after)
+    ("zeta=2 kappa=0.12 --mesh 16 --t-skip 400 --tol 1e-9 --integrator rk8pd",
+     dict(zeta=2, kappa=0.12, mesh=16, t_skip=400, tol=1e-9, integrator="rk8pd")),
 ]
 
 
@@ -84,6 +86,7 @@ BAD = [
     ("orbit zeta=2 --mesh 300", lambda gp: gp.orbit(zeta=2, mesh=300), "mesh"),
     ("orbit zeta=2 --mesh 2.5", lambda gp: gp.orbit(zeta=2, mesh=2.5), "mesh"),
     ("orbit zeta=2 --start nowhere", lambda gp: gp.orbit(zeta=2, start="nowhere"), "start"),
+    ("orbit zeta=2 --integrator euler", lambda gp: gp.orbit(zeta=2, integrator="euler"), "integrator"),
     ("orbit zeta=2 --tol 1", lambda gp: gp.orbit(zeta=2, tol=1), "tol"),
     ("orbit zeta=2 --t-skip -1", lambda gp: gp.orbit(zeta=2, t_skip=-1), "t_skip"),
     ("orbit zeta=2 --check-mesh 2", lambda gp: gp.orbit(zeta=2, check_mesh=2), "check_mesh"),
