@@ -138,8 +138,7 @@ int gp_bif_orbit_solve(const gp_params *p, const gp_bif_orbit_opts *o, gp_bif_or
       GP_TRY(st, gp_bif_orbit_shoot_with(method, &ode, y, T, o->tol, &r->orbit));
       free(y);
     } else if (!st) {
-      st = gp_bif_orbit_from_run_with(method, &ode, o->t_skip, o->tol, &r->orbit, &r->run_period,
-                                      &r->run_amplitude);
+      st = gp_bif_orbit_from_run_with(method, &ode, o->t_skip, o->tol, &r->orbit, &r->run_period, &r->run_amplitude);
       r->t_skip = o->t_skip;
     }
     if (!st) {

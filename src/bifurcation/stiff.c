@@ -42,6 +42,8 @@
 typedef struct cvc {
   const gp_bif_ode *ode;
   int n, var, st, have_J;
+  char dom[200]; /* the last out-of-domain state the right-hand side refused (recoverable: CVODE retries
+                    with a smaller step; reported only if the integration fails) */
   double *Id, *Jw, *P;
   lapack_int *piv;
   char msg[200];
@@ -54,6 +56,10 @@ static int cv_f(sunrealtype t, N_Vector yv, N_Vector fv, void *ud) {
   double *f = N_VGetArrayPointer(fv);
   int n = c->n;
   int st = c->ode->rhs(c->ode->ctx, y, f, c->var ? n : 0, c->var ? y + n : NULL, c->var ? f + n : NULL);
+  if (st == GP_EDOM) { /* a trial state outside the model (e.g. a negative stretch): a step too large */
+    snprintf(c->dom, sizeof c->dom, "%s", gp_last_error());
+    return 1;
+  }
   if (st) {
     if (!c->st)
       c->st = st;
@@ -238,6 +244,16 @@ int bif_stiff_integrate(const gp_bif_ode *ode, double *y, double T, double tol, 
     fl = CVode(mem, tk, u, &t, CV_NORMAL);
     if (c.st)
       st = c.st;
+    else if (fl == CV_FIRST_RHSFUNC_ERR && c.dom[0])
+      st = gp_error(GP_ENOCONV,
+                    "bifurcation: the state to integrate from is outside the model's domain (%s): "
+                    "an iterate left it; try --integrator rk8pd, a longer --t-skip or a finer --mesh",
+                    c.dom);
+    else if (fl < 0 && c.dom[0])
+      st = gp_error(GP_ENOCONV,
+                    "bifurcation: CVODE BDF failed at t = %g (flag %d): the state left the model's domain "
+                    "however small the step (%s); try --integrator rk8pd or a finer --mesh",
+                    t, fl, c.dom);
     else if (fl < 0)
       st = gp_error(GP_ENOCONV, "bifurcation: CVODE BDF failed at t = %g (flag %d%s%s)", t, fl, c.msg[0] ? ": " : "",
                     c.msg);
