@@ -675,14 +675,16 @@ static int exact_neumann(const gp_model *m, const double lam[2], int K, gp_spect
     return gp_error(GP_EDOM, "spectrum exact: the neumann dispersion relation needs D > 0 (D = %g)", m->D);
   /* Galerkin estimates (per-part polynomial basis), refined on Dh; if the
    * count disagrees, more estimates at a higher degree. */
-  static const int Ps[3] = {40, 64, 96};
+  /* p = 128 and 160 only where 96 still disagrees with the count: a nearly double root whose Galerkin
+   * estimates merge at p = 96 (zeta 12, kappa 1, E 3.5 on the fresh-machine build: 8 counted, 7 refined) */
+  static const int Ps[5] = {40, 64, 96, 128, 160};
   int st = 1, nr = 0, cnt = 0, Kmax = 4 * K + 40;
   neu_root *root = malloc(2 * (size_t)Kmax * sizeof *root);
   if (!root)
     return gp_error(GP_ENOMEM, "spectrum exact: no memory");
   char why[400] = "";
   gp_gsl_init(); /* GSL's aborting handler off, once (core/gsl_init.c) */
-  for (int a = 0; a < 3 && st == 1; a++)
+  for (int a = 0; a < 5 && st == 1; a++)
     st = neu_attempt(m, &p, K, Ps[a], a == 0 ? K + 8 : (a == 1 ? 2 * K + 16 : Kmax), root, &nr, &cnt, why, sizeof why);
   if (st == 1)
     st = gp_error(GP_ENOCONV,
