@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "opts.h"
 #include "growphase/gp_status.h"
 
 int cli_load_scene(const char *name, gp_scene *sc) {
@@ -28,4 +29,15 @@ int cli_load_scene(const char *name, gp_scene *sc) {
   for (int i = 0; i < gp_ref_scene_count() && off < sizeof known - 64; i++)
     off += (size_t)snprintf(known + off, sizeof known - off, "%s%s", i ? ", " : "", gp_ref_scene_at(i)->name);
   return gp_error(GP_EINVAL, "unknown scene '%s': give a path to a .ini file or one of %s", name, known);
+}
+
+int cli_scene_params(const cli_args *a, gp_params *p) {
+  if (a->npos) {
+    gp_scene sc;
+    int st = cli_load_scene(a->pos[0], &sc);
+    if (st)
+      return cli_fail(st);
+    *p = sc.params;
+  }
+  return cli_apply_params(a, p);
 }

@@ -133,16 +133,7 @@ int cmd_orbit(int argc, char **argv) {
   int rc = cli_parse(&c, argc, argv, &args);
   if (rc)
     return rc == CLI_EXIT_HELP ? 0 : rc;
-  if (args.npos) {
-    gp_scene sc;
-    int st = cli_load_scene(args.pos[0], &sc);
-    if (st) {
-      cli_args_free(&args);
-      return cli_fail(st);
-    }
-    p = sc.params;
-  }
-  rc = cli_apply_params(&args, &p);
+  rc = cli_scene_params(&args, &p);
   cli_args_free(&args);
   if (rc)
     return rc;

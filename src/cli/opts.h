@@ -95,6 +95,9 @@ int cli_parse(cli_cmd *c, int argc, char **argv, cli_args *a);
 void cli_args_free(cli_args *a);
 /* Apply the name=value parameters to p (after a scene's): 0, or the CLI exit code of the error. */
 int cli_apply_params(const cli_args *a, gp_params *p);
+/* The starting parameters of a command whose one optional positional is a SCENE (a path or a name, as
+ * cli_load_scene), with its name=value arguments applied: 0, or the exit status (the error printed). */
+int cli_scene_params(const cli_args *a, gp_params *p);
 /* The option named `name` of c (NULL if none). */
 cli_opt *cli_find(cli_cmd *c, const char *name);
 /* Print the help of c (usage, options with default and range, example). */
