@@ -242,8 +242,12 @@ void gp_bif_boundary_free(gp_bif_boundary_result *r);
  * [1/(256 count), 2/count]), until the branch leaves the range, the orbit shrinks onto a
  * steady state, 4 count + 8 points, or the corrector fails at the smallest step
  * ("branch_end").  Events: "fold" (dp/ds changes sign; located by regula falsi on dp/ds,
- * `bracket` the parameter interval of the last two evaluations), "stability_change" (the
- * verdict differs between neighbours without a fold; not located: `bracket` the interval).
+ * `bracket` the parameter interval of the last two evaluations), "period_doubling" (a real
+ * multiplier through -1) and "torus" (Neimark-Sacker: a complex pair through the unit circle),
+ * each located by regula falsi on |m| - 1 of that multiplier along the step (re-shooting at
+ * intermediate points; `bracket` the parameter interval still bracketing the sign change,
+ * mult_re/mult_im/angle the multiplier there), "stability_change" (the verdict differs between
+ * neighbours otherwise; not located: `bracket` the interval).
  * Every point's orbit has its Floquet multipliers (monodromy at max(tol, 1e-8)). */
 typedef struct gp_bif_branch_point {
   double param;
@@ -258,6 +262,9 @@ typedef struct gp_bif_branch_event {
   double param, period, amplitude, bracket;
   int index;                       /* the branch point before it */
   int stable_before, stable_after; /* 1, 0, -1 cannot tell, -2 not applicable */
+  /* period_doubling, torus: the crossing Floquet multiplier at the located point and its argument
+   * (pi for period doubling, the torus angle theta in (0, pi) for a pair exp(+-i theta)); NAN otherwise */
+  double mult_re, mult_im, angle;
 } gp_bif_branch_event;
 typedef struct gp_bif_branch {
   int n, cap;

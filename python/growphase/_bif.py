@@ -157,7 +157,8 @@ class OrbitResult:
     ((L_max - L_min)/2), sqrt_law_L_amplitude (the square-root law of the first Lyapunov coefficient),
     sqrt_law_ratio, tangent_param (d parameter/ds of the unit tangent), stable (object array of
     True/False/None); branch (the list of per-orbit dicts, as the JSON), events ("fold",
-    "stability_change", "branch_end"), branch_end (why the continuation stopped) and
+    "period_doubling" and "torus" (with the crossing multiplier multiplier_re, multiplier_im and its
+    angle), "stability_change", "branch_end"), branch_end (why the continuation stopped) and
     sqrt_law_ratio_first.
 
     Both: hopf (dict: parameter, its value, omega, mode_index, lyapunov, lyapunov_err, criticality,
@@ -365,6 +366,8 @@ def _branch(R, b, hname):
         if math.isfinite(ev.bracket):
             e["bracket"] = ev.bracket
         e["after_point"] = ev.index
+        if math.isfinite(ev.angle):
+            e.update(multiplier_re=ev.mult_re, multiplier_im=ev.mult_im, angle=ev.angle)
         e["what"] = s(lib.gp_bif_branch_event_what(ev.type))
         events.append(e)
     R.parameter = hname

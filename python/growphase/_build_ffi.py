@@ -255,7 +255,7 @@ int gp_bif_orbit_from_run(const gp_bif_ode *ode, double t_skip, double tol, gp_b
 typedef struct gp_bif_branch_point { double param; gp_bif_orbit orbit; double amplitude; double sqrt_law;
   double tangent_param; double ds; ...; } gp_bif_branch_point;
 typedef struct gp_bif_branch_event { char type[...]; double param, period, amplitude, bracket; int index;
-  int stable_before, stable_after; ...; } gp_bif_branch_event;
+  int stable_before, stable_after; double mult_re, mult_im, angle; ...; } gp_bif_branch_event;
 typedef struct gp_bif_branch { int n, cap; gp_bif_branch_point *pts; int nevents; gp_bif_branch_event ev[...];
   char end[...]; ...; } gp_bif_branch;
 #define GP_BIF_AUTO ...

@@ -25,6 +25,19 @@
  * so the reported parameter is accurate to the square of the bracket in s
  * (`bracket`: the parameter change between the last two evaluations, an upper
  * bound of that error), the amplitude there only to its square root.
+ *
+ * Other bifurcations of the cycle from the Floquet multipliers (the trivial one excluded): where
+ * the number of real negative multipliers outside the unit circle changes between neighbours, a
+ * period doubling (a multiplier through -1); where the number of complex ones outside changes, a
+ * Neimark-Sacker (torus) bifurcation (a pair through the unit circle at angle +-theta).  Each is
+ * located by the Illinois regula falsi on g(s) = |m(s)| - 1 of that multiplier (for period
+ * doubling the real negative one nearest -1, for a torus the complex one nearest the circle) along
+ * the arclength step between the two points, each evaluation one corrector and one monodromy (at
+ * tol_phi), until |g| <= 1e-10, 10 evaluations, or the parameter bracket below 1e-12 of the range;
+ * `bracket` is the parameter interval still bracketing the sign change (an upper bound of the
+ * location error, to which the multiplier's own error ~ tol_phi/|dg/dp| adds).  A crossing whose g
+ * has the same sign at both ends (two multipliers at once, a pair meeting the real axis outside
+ * the circle) is reported as `stability_change` (not located), as one of +1 without a fold.
  */
 #include <lapacke.h>
 #include <math.h>
@@ -223,6 +236,7 @@ static void add_ev(gp_bif_branch *b, const char *type, double p, double T, doubl
   e->index = index;
   e->stable_before = sa;
   e->stable_after = sb;
+  e->mult_re = e->mult_im = e->angle = NAN;
 }
 
 /* fill the branch point from the converged z: multipliers from c->M (copied), L statistics */
@@ -335,6 +349,115 @@ static int refine_fold(bctx *c, const zpt *za, double s1, double ga, double gb, 
       break;
   }
   *bracket = isfinite(pprev) ? fabs(plast - pprev) : fabs(plast - za->p);
+  free(M0);
+  free(pp0);
+  return st;
+}
+
+/* ---- period doubling and torus points from the multipliers ---- */
+enum { XK_PD = 1, XK_NS = 2 };
+
+/* nontrivial multipliers outside the unit circle: real negative ones, complex ones */
+static void out_counts(const gp_bif_orbit *o, int *neg, int *cplx) {
+  *neg = *cplx = 0;
+  for (int i = 0; i < o->nmult; i++) {
+    if (i == o->trivial_index || !(hypot(o->mre[i], o->mim[i]) > 1))
+      continue;
+    if (o->mim[i] != 0)
+      (*cplx)++;
+    else if (o->mre[i] < 0)
+      (*neg)++;
+  }
+}
+
+/* the multiplier of this kind (period doubling: the real negative one nearest -1; torus: the one with
+ * im > 0 nearest the unit circle), its g = |m| - 1; the index, -1 if there is none */
+static int crossing_mult(const gp_bif_orbit *o, int kind, double *g) {
+  int best = -1;
+  double bd = INFINITY;
+  for (int i = 0; i < o->nmult; i++) {
+    if (i == o->trivial_index)
+      continue;
+    double d;
+    if (kind == XK_PD && o->mim[i] == 0 && o->mre[i] < 0)
+      d = fabs(o->mre[i] + 1);
+    else if (kind == XK_NS && o->mim[i] > 0)
+      d = fabs(hypot(o->mre[i], o->mim[i]) - 1);
+    else
+      continue;
+    if (d < bd) {
+      bd = d;
+      best = i;
+    }
+  }
+  if (best >= 0)
+    *g = hypot(o->mre[best], o->mim[best]) - 1;
+  return best;
+}
+
+/* locate g = 0 of the crossing multiplier between za (g = ga, s = 0) and the point at step s1 from it
+ * (g = gb, parameter p1): the point into zf, the multiplier into *mre, *mim, the parameter interval
+ * still bracketing the sign change into *bracket */
+static int refine_mult(bctx *c, const zpt *za, double s1, double p1, int kind, double ga, double gb, zpt *zf,
+                       double *mre, double *mim, double *bracket) {
+  int n = c->n, st = GP_OK, side = 0;
+  double s0 = 0, g0 = ga, g1 = gb, q0 = za->p, q1 = p1, ptol = 1e-12 / sqrt(c->wp);
+  double *M0 = malloc((size_t)n * n * sizeof *M0), *pp0 = malloc((size_t)n * sizeof *pp0);
+  gp_bif_orbit o;
+  memset(&o, 0, sizeof o);
+  if (!M0 || !pp0) {
+    free(M0);
+    free(pp0);
+    return gp_error(GP_ENOMEM, "orbit continuation: no memory");
+  }
+  st = linearise(c, za->y, za->T, za->p);
+  if (!st) {
+    memcpy(M0, c->M, (size_t)n * n * sizeof *M0);
+    memcpy(pp0, c->phip, (size_t)n * sizeof *pp0);
+  }
+  zcopy(zf, za, n);
+  *mre = *mim = NAN;
+  for (int it = 0; !st && it < 10; it++) {
+    double s = s0 - g0 * (s1 - s0) / (g1 - g0);
+    if (!(s > fmin(s0, s1) && s < fmax(s0, s1)))
+      s = 0.5 * (s0 + s1);
+    memcpy(c->M, M0, (size_t)n * n * sizeof *M0);
+    memcpy(c->phip, pp0, (size_t)n * sizeof *pp0);
+    int iters;
+    st = corrector(c, za, s, zf, &iters);
+    GP_TRY(st, linearise(c, zf->y, zf->T, zf->p));
+    if (st)
+      break;
+    memcpy(c->Mw, c->M, (size_t)n * n * sizeof *c->Mw);
+    st = bif_orbit_floquet(&o, c->Mw, n);
+    double g = NAN;
+    int k = st ? -1 : crossing_mult(&o, kind, &g);
+    if (!st && k < 0)
+      st = gp_error(GP_ENOCONV, "orbit continuation: the crossing multiplier was lost between the points");
+    if (st)
+      break;
+    *mre = o.mre[k];
+    *mim = o.mim[k];
+    if ((g > 0) == (g0 > 0)) {
+      s0 = s;
+      g0 = g;
+      q0 = zf->p;
+      if (side == -1)
+        g1 *= 0.5;
+      side = -1;
+    } else {
+      s1 = s;
+      g1 = g;
+      q1 = zf->p;
+      if (side == 1)
+        g0 *= 0.5;
+      side = 1;
+    }
+    if (fabs(g) <= 1e-10 || fabs(q1 - q0) <= ptol)
+      break;
+  }
+  *bracket = fabs(q1 - q0);
+  gp_bif_orbit_clear(&o);
   free(M0);
   free(pp0);
   return st;
@@ -468,9 +591,41 @@ int gp_bif_orbit_continue(int method, const gp_bif_ode *ode, const gp_bif_hopf *
         add_ev(b, "fold", 0.5 * (za.p + zb.p), 0.5 * (za.T + zb.T), NAN, fabs(zb.p - za.p), prev, pa->orbit.stable,
                pb->orbit.stable);
       st = linearise(&c, zb.y, zb.T, zb.p);
-    } else if (pa->orbit.stable >= 0 && pb->orbit.stable >= 0 && pa->orbit.stable != pb->orbit.stable) {
-      add_ev(b, "stability_change", 0.5 * (za.p + zb.p), 0.5 * (za.T + zb.T), NAN, fabs(zb.p - za.p), prev,
-             pa->orbit.stable, pb->orbit.stable);
+    } else {
+      /* period doubling and torus points: a change in the count of real negative / complex multipliers
+       * outside the circle with |m| - 1 changing sign */
+      int na, ca, nb, cb, located = 0;
+      out_counts(&pa->orbit, &na, &ca);
+      out_counts(&pb->orbit, &nb, &cb);
+      for (int kind = XK_PD; !st && kind <= XK_NS; kind++) {
+        double ga_ = NAN, gb_ = NAN, mr = NAN, mi = NAN, br = NAN;
+        if (kind == XK_PD ? na == nb : ca == cb)
+          continue;
+        if (crossing_mult(&pa->orbit, kind, &ga_) < 0 || crossing_mult(&pb->orbit, kind, &gb_) < 0 ||
+            (ga_ > 0) == (gb_ > 0))
+          continue;
+        int fs = refine_mult(&c, &za, ds, zb.p, kind, ga_, gb_, &zf, &mr, &mi, &br);
+        double amp = NAN;
+        if (!fs) {
+          memcpy(c.yT, zf.y, (size_t)n * 8);
+          double mn, mx;
+          fs = gp_bif_integrate_with(method, ode, c.yT, zf.T, tol, NULL, &mn, &mx, NULL);
+          amp = 0.5 * (mx - mn);
+        }
+        if (!fs) {
+          add_ev(b, kind == XK_PD ? "period_doubling" : "torus", zf.p, zf.T, amp, br, prev, pa->orbit.stable,
+                 pb->orbit.stable);
+          gp_bif_branch_event *e = &b->ev[b->nevents - 1];
+          e->mult_re = mr;
+          e->mult_im = mi;
+          e->angle = atan2(mi, mr);
+          located++;
+        }
+        st = linearise(&c, zb.y, zb.T, zb.p);
+      }
+      if (!st && !located && pa->orbit.stable >= 0 && pb->orbit.stable >= 0 && pa->orbit.stable != pb->orbit.stable)
+        add_ev(b, "stability_change", 0.5 * (za.p + zb.p), 0.5 * (za.T + zb.T), NAN, fabs(zb.p - za.p), prev,
+               pa->orbit.stable, pb->orbit.stable);
     }
     if (!(pb->amplitude > 1e-9 * fabs(pb->orbit.L_mean) + 1e-12)) {
       snprintf(b->end, sizeof b->end, "the orbit shrank onto a steady state");

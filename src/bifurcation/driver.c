@@ -51,6 +51,11 @@ const char *gp_bif_stable_word(int s) {
 const char *gp_bif_branch_event_what(const char *type) {
   if (!strcmp(type, "fold"))
     return "fold of cycles: d(parameter)/ds changes sign (located by regula falsi)";
+  if (!strcmp(type, "period_doubling"))
+    return "period doubling (flip): a real Floquet multiplier crosses -1 (located by regula falsi on |m| - 1)";
+  if (!strcmp(type, "torus"))
+    return "Neimark-Sacker (torus): a complex pair of Floquet multipliers crosses the unit circle at angle +-angle "
+           "(located by regula falsi on |m| - 1)";
   if (!strcmp(type, "stability_change"))
     return "a Floquet multiplier crosses the unit circle between these points (not located; not a fold)";
   return "the continuation stopped";

@@ -233,6 +233,11 @@ int cmd_orbit(int argc, char **argv) {
       if (isfinite(ev->bracket))
         cJSON_AddNumberToObject(e, "bracket", ev->bracket);
       cJSON_AddNumberToObject(e, "after_point", ev->index);
+      if (isfinite(ev->angle)) {
+        cJSON_AddNumberToObject(e, "multiplier_re", ev->mult_re);
+        cJSON_AddNumberToObject(e, "multiplier_im", ev->mult_im);
+        cJSON_AddNumberToObject(e, "angle", ev->angle);
+      }
       cJSON_AddStringToObject(e, "what", gp_bif_branch_event_what(ev->type));
       cJSON_AddItemToArray(events, e);
     }

@@ -647,6 +647,179 @@ static int case_fold_bautin(void) {
   return 0;
 }
 
+/* Two 4-D systems with an exact orbit branch born at a supercritical Hopf point at p = 0 in the
+ * (x, y) plane: x' = (p - r^2) x - w y, y' = w x + (p - r^2) y (r^2 = x^2 + y^2; the orbit r^2 = p,
+ * period T = 2 pi/w, radial multiplier exp(-2 p T)), with a transverse plane (a, b) that is a = b = 0
+ * on the orbit.
+ * Moebius (period doubling): (a, b)' = s (a, b) + c [[x, y], [y, -x]] (a, b) + (w/2) J (a, b)
+ *   - (a^2 + b^2)(a, b), J the quarter turn.  On the orbit c [[x, y], [y, -x]] = c r Q(theta), Q the
+ *   reflection R(theta/2) diag(1, -1) R(-theta/2), so in the frame u = R(-theta/2)(a, b), which turns by
+ *   half a turn per revolution (the (w/2) J term cancels its rotation), u' = diag(s + c r, s - c r) u:
+ *   multipliers -exp(T (s +- c sqrt p)) (the half turn gives the sign).  With s = -1, c = 1: a
+ *   multiplier through -1 exactly at p = 1 (r = 1).  Smooth in Cartesian form (no theta/2 in it).
+ * Torus: the complex transverse coordinate z = a + i b, z' = (s + r^2 + i (w0 + w)) z - |z|^2 z, the
+ *   frame turning with the orbit (i w z): multipliers exp(T (s + p)) exp(+-i 2 pi w0/w); with s = -0.5
+ *   the pair crosses the unit circle exactly at p = 0.5 at angle 2 pi w0/w. */
+typedef struct twist {
+  double p, w, s, c, w0;
+  int torus;
+} twist;
+static int twist_rhs(void *ctx, const double *u, double *f, int m, const double *V, double *JV) {
+  const twist *t = ctx;
+  double x = u[0], y = u[1], a = u[2], b = u[3], r2 = x * x + y * y, q = a * a + b * b, g = t->p - r2;
+  double J[16];
+  /* rows x, y */
+  J[0] = g - 2 * x * x, J[1] = -2 * x * y - t->w, J[2] = 0, J[3] = 0;
+  J[4] = t->w - 2 * x * y, J[5] = g - 2 * y * y, J[6] = 0, J[7] = 0;
+  if (!t->torus) {
+    if (f) {
+      f[2] = t->s * a + t->c * (x * a + y * b) - 0.5 * t->w * b - q * a;
+      f[3] = t->s * b + t->c * (y * a - x * b) + 0.5 * t->w * a - q * b;
+    }
+    J[8] = t->c * a, J[9] = t->c * b, J[10] = t->s + t->c * x - q - 2 * a * a,
+    J[11] = t->c * y - 0.5 * t->w - 2 * a * b;
+    J[12] = -t->c * b, J[13] = t->c * a, J[14] = t->c * y + 0.5 * t->w - 2 * a * b,
+    J[15] = t->s - t->c * x - q - 2 * b * b;
+  } else {
+    double sg = t->s + r2 - q, om = t->w0 + t->w;
+    if (f) {
+      f[2] = sg * a - om * b;
+      f[3] = om * a + sg * b;
+    }
+    J[8] = 2 * x * a, J[9] = 2 * y * a, J[10] = sg - 2 * a * a, J[11] = -om - 2 * a * b;
+    J[12] = 2 * x * b, J[13] = 2 * y * b, J[14] = om - 2 * a * b, J[15] = sg - 2 * b * b;
+  }
+  if (f) {
+    f[0] = g * x - t->w * y;
+    f[1] = t->w * x + g * y;
+  }
+  for (int k = 0; k < m; k++)
+    for (int i = 0; i < 4; i++) {
+      double sum = 0;
+      for (int j = 0; j < 4; j++)
+        sum += J[4 * i + j] * V[4 * k + j];
+      JV[4 * k + i] = sum;
+    }
+  return GP_OK;
+}
+static int twist_set(void *ctx, double v) {
+  ((twist *)ctx)->p = v;
+  return GP_OK;
+}
+static int twist_steady(void *ctx, double *u) {
+  (void)ctx;
+  u[0] = u[1] = u[2] = u[3] = 0;
+  return GP_OK;
+}
+
+/* the Jacobian against central differences of F (h = 1e-6: truncation ~1e-12, rounding ~1e-10) */
+static void twist_check_jacobian(twist *t, const char *what) {
+  double u[4] = {0.7, -0.4, 0.3, 0.2}, Jv[4], V[16] = {0}, fp[4], fm[4], worst = 0;
+  for (int j = 0; j < 4; j++)
+    V[5 * j] = 1;
+  double J[16];
+  twist_rhs(t, u, NULL, 4, V, J);
+  for (int j = 0; j < 4; j++) {
+    double up[4], um[4];
+    memcpy(up, u, sizeof up);
+    memcpy(um, u, sizeof um);
+    up[j] += 1e-6;
+    um[j] -= 1e-6;
+    twist_rhs(t, up, fp, 0, NULL, NULL);
+    twist_rhs(t, um, fm, 0, NULL, NULL);
+    for (int i = 0; i < 4; i++) {
+      Jv[i] = (fp[i] - fm[i]) / 2e-6;
+      worst = fmax(worst, fabs(Jv[i] - J[4 * j + i]));
+    }
+  }
+  char msg[96];
+  snprintf(msg, sizeof msg, "%s: Jacobian against central differences (max error %.1e)", what, worst);
+  check_true(msg, worst < 1e-8);
+}
+
+/* the branch from the Hopf point at p = 0 over [-0.2, to] with count steps: exactly one event of `type`
+ * at p_exact with multiplier angle `angle`; every point's period 2 pi/w, amplitude sqrt(p) and
+ * crossing multiplier against the exact ones */
+static void twist_branch(twist *t, double to, int count, const char *type, double p_exact, double angle) {
+  gp_bif_ode ode = {4, t, twist_rhs, twist_set, twist_steady, NULL, NULL};
+  twist_check_jacobian(t, type);
+  gp_bif_hopf h;
+  memset(&h, 0, sizeof h);
+  check_st("locate the Hopf point", gp_bif_hopf_locate(&ode, -0.2, 0.1, 1e-13, &h));
+  check("Hopf point p = 0", h.param, 0, 1e-10);
+  gp_bif_branch b;
+  int st = gp_bif_orbit_continue(GP_BIF_AUTO, &ode, &h, -0.2, to, count, 1e-11, &b);
+  check_st("continue", st);
+  if (st)
+    return;
+  double e_amp = 0, e_T = 0, e_m = 0, T = 2 * M_PI / t->w;
+  int bad_stab = 0;
+  for (int i = 0; i < b.n; i++) {
+    const gp_bif_branch_point *pt = &b.pts[i];
+    const gp_bif_orbit *o = &pt->orbit;
+    double p = pt->param, mod = t->torus ? exp(T * (t->s + p)) : exp(T * (t->s + t->c * sqrt(p)));
+    /* the multiplier of the transverse mode that crosses: nearest mod in modulus among the nontrivial ones */
+    double best = INFINITY;
+    for (int k = 0; k < o->nmult; k++)
+      if (k != o->trivial_index)
+        best = fmin(best, fabs(hypot(o->mre[k], o->mim[k]) - mod) / mod);
+    e_amp = fmax(e_amp, fabs(pt->amplitude - sqrt(p)) / sqrt(p));
+    e_T = fmax(e_T, fabs(o->period - T) / T);
+    e_m = fmax(e_m, best);
+    bad_stab += o->stable != (p < p_exact ? 1 : 0) && fabs(p - p_exact) > 1e-3;
+    printf("p = %.10f amplitude %.10f period %.12f |m|max %.10f stable %d\n", p, pt->amplitude, o->period,
+           o->max_nontrivial, o->stable);
+  }
+  int nev = 0, nother = 0;
+  for (int k = 0; k < b.nevents; k++) {
+    const gp_bif_branch_event *e = &b.ev[k];
+    printf("event %s at p = %.15g (bracket %.2e), period %.12g, amplitude %.12g, m = %.12g %+.12gi (|m| - 1 = "
+           "%.2e), angle %.12g\n",
+           e->type, e->param, e->bracket, e->period, e->amplitude, e->mult_re, e->mult_im,
+           hypot(e->mult_re, e->mult_im) - 1, e->angle);
+    if (!strcmp(e->type, type)) {
+      nev++;
+      /* the location: the multiplier is good to ~1e-8 (monodromy at tol 1e-8; the Bautin test finds
+       * 1.1e-8), d|m|/dp = T c/(2 sqrt p) = pi (Moebius) or T = 2 pi (torus), so p to ~1e-8: 1e-7 allowed */
+      check("event parameter", e->param, p_exact, 1e-7);
+      check_true("event bracket reported and below 1e-6", e->bracket >= 0 && e->bracket < 1e-6);
+      /* period: exact 2 pi/w on the whole branch, shot at tol 1e-11: 1e-9 */
+      check("event period 2 pi/w", e->period, T, 1e-9);
+      /* amplitude sqrt(p) (max - min of x over 2, 2048 samples, parabola: ~1e-9) with the 1e-7 in p: 1e-7 */
+      check("event amplitude sqrt(p)", e->amplitude, sqrt(p_exact), 1e-7);
+      /* the multiplier on the unit circle (|m| - 1 ~ 1e-8 from the location) at the angle: 1e-7 */
+      check("event |m|", hypot(e->mult_re, e->mult_im), 1, 1e-7);
+      check("event angle", e->angle, angle, 1e-7);
+      check_true("stable before, unstable after", e->stable_before == 1 && e->stable_after == 0);
+    } else if (strcmp(e->type, "branch_end"))
+      nother++;
+  }
+  printf("end: %s; max errors: amplitude %.2e, period %.2e, multiplier %.2e\n", b.end, e_amp, e_T, e_m);
+  check_true("exactly one such event", nev == 1);
+  check_true("no other event (no fold, no unlocated stability change)", nother == 0);
+  /* as case_fold_bautin: amplitudes 1e-7 (O(h^3) sampling and the shooting), periods 1e-8, the multipliers
+   * (monodromy at tol 1e-8) 1e-6 */
+  check_true("amplitudes within 1e-7 of sqrt(p)", e_amp <= 1e-7);
+  check_true("periods within 1e-8 of 2 pi/w", e_T <= 1e-8);
+  check_true("the crossing multiplier's modulus within 1e-6 at every point", e_m <= 1e-6);
+  check_true("stable below the event, unstable above (1e-3 away from it)", bad_stab == 0);
+  check_true("the branch ends by leaving the range", strstr(b.end, "left the range") != NULL);
+  gp_bif_branch_free(&b);
+  gp_bif_hopf_clear(&h);
+}
+
+static int case_period_doubling(void) {
+  twist t = {0.05, 1.0, -1.0, 1.0, 0, 0};
+  twist_branch(&t, 1.5, 12, "period_doubling", 1.0, M_PI);
+  return 0;
+}
+
+static int case_torus(void) {
+  twist t = {0.05, 1.0, -0.5, 0, 0.2, 1};
+  twist_branch(&t, 1.0, 10, "torus", 0.5, 2 * M_PI * 0.2);
+  return 0;
+}
+
 static int case_driver(void) {
   /* gp_bif_orbit_solve (the orbit command as one call): its refusals, and the Hopf start at zeta = 2
    * against independent references: the Hopf point against the rho_bc = rho0 closed form
@@ -704,7 +877,9 @@ int main(int argc, char **argv) {
                {"bad_input", case_bad_input},
                {"integrator_bdf", case_integrator_bdf},
                {"fold_bautin", case_fold_bautin},
-               {"driver", case_driver}};
+               {"driver", case_driver},
+               {"period_doubling", case_period_doubling},
+               {"torus", case_torus}};
   for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
     if (!strcmp(c, cases[i].name)) {
       cases[i].fn();
