@@ -537,8 +537,8 @@ static int neu_attempt(const gp_model *m, const neu_par *p, int K, int P, int Kx
     return gp_error(GP_ENOMEM, "spectrum exact: no memory for the Galerkin estimates");
   }
   st = gp_spectrum_assemble(m, GP_BASIS_POLY, P, s);
-  if (!st)
-    st = gp_spectrum_solve_dense(s, Kx, est, &ne);
+  if (!st) /* eigenvalues only (QZ without dtgevc and the back-transformation): the estimates need no vectors */
+    st = gp_spectrum_solve_dense_nvec(s, Kx, 0, est, &ne);
   gp_spectrum_system_free(s);
   if (st) {
     free(est);

@@ -375,7 +375,7 @@ static int vectors_pass(const gp_model *m, gp_spectrum_basis fam, int P, gp_spec
   gp_spectrum_system *s = gp_spectrum_system_alloc(dim);
   double complex *C = malloc((size_t)dim * dim * sizeof *C);
   lapack_int *piv = malloc((size_t)dim * sizeof *piv);
-  double *w = malloc((6 * (size_t)dim + 4 * (size_t)npg) * sizeof *w);
+  double *w = malloc((6 * (size_t)dim + 6 * (size_t)npg) * sizeof *w);
   size_t nef = (size_t)r->n * npe;
   if (want_ef) {
     r->ef_u_re = calloc(4 * nef, sizeof *r->ef_u_re);
@@ -390,7 +390,9 @@ static int vectors_pass(const gp_model *m, gp_spectrum_basis fam, int P, gp_spec
     goto out;
   double nA = need_res ? gp_spectrum_fnorm(s->A, dim) : 0, nB = need_res ? gp_spectrum_fnorm(s->B, dim) : 0;
   double *xr = w, *xi = w + dim, *work = w + 2 * dim, *g = w + 6 * dim;
-  double *qr = g, *qi = g + npg, *rr = g + 2 * npg, *ri = g + 3 * npg;
+  double *qr = g, *qi = g + npg, *rr = g + 2 * npg, *ri = g + 3 * npg, *ctab = g + 4 * npg;
+  for (int k = 0; need && k < 2 * (npg - 1); k++) /* cos(pi k/(npg - 1)) over one period */
+    ctab[k] = cos(M_PI * k / (npg - 1));
   for (int j = 0; j < r->n; j++) {
     gp_spectrum_eig *e = &r->eig[j];
     int conj_prev = j > 0 && e->im != 0 && e->re == r->eig[j - 1].re && e->im == -r->eig[j - 1].im;
@@ -417,12 +419,14 @@ static int vectors_pass(const gp_model *m, gp_spectrum_basis fam, int P, gp_spec
     if (want_mode && !e->mode) {
       if ((st = gp_spectrum_eval(m, s, xr, e->im != 0 ? xi : NULL, npg, qr, qi, rr, ri)))
         goto out;
-      /* c_n = int q cos(n pi X'/L0) (trapezoidal), cos(n t) by the Chebyshev recurrence */
+      /* c_n = int q cos(n pi X'/L0) (trapezoidal); cos(n pi k/(npg - 1)) from the table at n k mod
+       * 2 (npg - 1) (exact integer reduction; 37k cos calls per eigenvalue were 12 to 24% of a default
+       * dispersion spectrum's CPU time) */
       double best = -1;
       for (int n = 1; n <= nmax; n++) {
         double cr = 0, ci = 0;
-        for (int k = 0; k < npg; k++) {
-          double c = cos(n * M_PI * k / (npg - 1)), wk = (k == 0 || k == npg - 1) ? 0.5 : 1.0;
+        for (int k = 0, ik = 0; k < npg; k++, ik = ik + n >= 2 * (npg - 1) ? ik + n - 2 * (npg - 1) : ik + n) {
+          double c = ctab[ik], wk = (k == 0 || k == npg - 1) ? 0.5 : 1.0;
           cr += wk * c * qr[k], ci += wk * c * qi[k];
         }
         double a = hypot(cr, ci);
