@@ -5,8 +5,11 @@ dispersion, Galerkin escalation), for one or more builds side by side: the
 runs are interleaved (case by case, build by build, R rounds) so that the
 load of a shared machine falls on all alike.  Prints the median wall time
 and the median CPU time (user + sys of the child, from wait4) per case and
-build, with the method and largest err of the last run.  A benchmark: prints,
-asserts nothing.
+build, with the method and largest err of the last run; with two or more
+builds, the ratio of each build's medians to the first's ([k]/[1], wall and
+CPU), and a first row for the process start-up alone (`--version`).  The
+load average before and after is printed (the machine is shared).  A
+benchmark: prints, asserts nothing.
 
 usage: /usr/bin/python3 bench/bench_spectrum_default.py [-r ROUNDS] [--env K=V] GROWPHASE [GROWPHASE ...]
 (`--env OPENBLAS_NUM_THREADS=1` for the single-threaded BLAS figures).
@@ -30,13 +33,18 @@ CASES = [
 ]
 
 
+STARTUP = "process start-up (--version)"
+
+
 def run(exe, args, env):
     t0 = time.perf_counter()
-    p = subprocess.Popen([exe, "spectrum"] + args.split() + ["--json"], stdout=subprocess.PIPE,
-                         stderr=subprocess.DEVNULL, env=env)
+    argv = [exe, "--version"] if args is None else [exe, "spectrum"] + args.split() + ["--json"]
+    p = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, env=env)
     out = p.stdout.read()
     _, status, ru = os.wait4(p.pid, 0)
     wall = time.perf_counter() - t0
+    if args is None:
+        return wall, ru.ru_utime + ru.ru_stime, "", float("nan")
     d = json.loads(out) if status == 0 else {}
     errs = [e.get("err") for e in d.get("eigenvalues", []) if e.get("err") is not None]
     what = "%s %s" % (d.get("method", "fail"), ("N=%s" % d.get("N")) if d.get("method") == "galerkin" else "")
@@ -53,27 +61,37 @@ def main():
     for kv in a.env:
         k, v = kv.split("=", 1)
         env[k] = v
-    res = {(c, e): [] for c, _ in CASES for e in a.exe}
+    cases = [(STARTUP, None)] + CASES
+    res = {(c, e): [] for c, _ in cases for e in a.exe}
     info = {}
+    load0 = os.getloadavg()
     for _ in range(a.rounds):
-        for c, args in CASES:
+        for c, args in cases:
             for e in a.exe:
                 w, cpu, what, err = run(e, args, env)
                 res[(c, e)].append((w, cpu))
                 info[(c, e)] = (what, err)
-    print("median of %d interleaved runs; wall / CPU (user+sys) in ms%s" %
-          (a.rounds, "; " + " ".join(a.env) if a.env else ""))
+    load1 = os.getloadavg()
+    print("median of %d interleaved runs; wall / CPU (user+sys) in ms%s; load average %.1f before, %.1f after "
+          "(%d cores)" % (a.rounds, "; " + " ".join(a.env) if a.env else "", load0[0], load1[0], os.cpu_count()))
     head = "%-38s" % "case"
     for i, e in enumerate(a.exe):
         head += " | %-34s" % ("[%d] wall / CPU, method, err" % (i + 1))
+    for i in range(1, len(a.exe)):
+        head += " | [%d]/[1] wall, CPU" % (i + 1)
     print(head)
-    for c, _ in CASES:
+    for c, _ in cases:
         line = "%-38s" % c
+        med = []
         for e in a.exe:
             w = statistics.median(x[0] for x in res[(c, e)]) * 1e3
             cpu = statistics.median(x[1] for x in res[(c, e)]) * 1e3
+            med.append((w, cpu))
             what, err = info[(c, e)]
-            line += " | %6.0f / %4.0f  %-14s %.1e" % (w, cpu, what, err)
+            line += (" | %6.1f / %5.1f  %-14s %.1e" % (w, cpu, what, err)) if c != STARTUP else (
+                " | %6.1f / %5.1f  %-22s" % (w, cpu, ""))
+        for w, cpu in med[1:]:
+            line += " | %5.2f, %5.2f      " % (w / med[0][0], cpu / med[0][1])
         print(line)
     for i, e in enumerate(a.exe):
         print("[%d] %s" % (i + 1, e))

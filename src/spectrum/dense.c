@@ -294,7 +294,8 @@ static int inverse_vector(const gp_spectrum_system *s, double mr, double mi, dou
     }
     for (int it = 0; it < 3; it++) {
       gp_spectrum_gemv(n, s->B, xr, bt);
-      gp_spectrum_gemv(n, s->B, xi, bt + n);
+      if (mi != 0) /* real mu: xi stays 0 (its product was computed and not read) */
+        gp_spectrum_gemv(n, s->B, xi, bt + n);
       double scale = 0;
       if (mi == 0) {
         LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'N', n, 1, (const double *)C, n, piv, bt, n);
