@@ -1,6 +1,9 @@
 /* main.c - the growphase command: a table of subcommands. */
 #include <stdio.h>
 #include <string.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include "cli.h"
 #include "growphase/gp_status.h"
@@ -82,6 +85,15 @@ static int help(int argc, char **argv) {
 }
 
 int main(int argc, char **argv) {
+#if defined(__GLIBC__) && defined(M_MMAP_THRESHOLD) && defined(M_TRIM_THRESHOLD)
+  /* The spectrum's pencils and LU copies (dimension 100 to 1000: 0.1 to 16 MB) are allocated and freed
+   * level by level; above glibc's mmap threshold (128 kB at the start) each came fresh from mmap and was
+   * zero-filled page by page at first touch, ~900 page faults in a default two-part Galerkin spectrum.
+   * Blocks up to 32 MB from the heap, which keeps up to 64 MB free at its top, reuse those pages (600
+   * faults; bench/bench_spectrum_default.py, README "spectrum").  Results are unchanged. */
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 64 << 20);
+#endif
   if (argc < 2)
     return cmd_report(1, argv);
   if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
