@@ -72,6 +72,10 @@ int gp_bif_tissue_mode_index(const gp_bif_tissue *t, const double *vre, const do
 /* The state y_from of `from` interpolated (Chebyshev, barycentric) onto the mesh of `to`
  * (same L0 and boundary condition): to continue an orbit from one mesh to another. */
 int gp_bif_tissue_interpolate(const gp_bif_tissue *from, const double *y_from, const gp_bif_tissue *to, double *y_to);
+/* The state y on all N + 1 nodes: the displacement from the left end xi (xi_0 = 0) and the density
+ * rho (the ends from the boundary condition), for evaluating it elsewhere (barycentric interpolation
+ * on the nodes gp_bif_tissue_nodes). */
+int gp_bif_tissue_fields(const gp_bif_tissue *t, const double *y, double *xi, double *rho);
 
 /* ---- reference systems with known Lyapunov coefficients ------------------ */
 /* Hopf normal form x' = mu x - w y + (a x - b y)(x^2 + y^2),
@@ -294,8 +298,39 @@ typedef struct gp_bif_orbit_opts {
   int vary;       /* parameter id of the branch, -1: one orbit */
   double vary_from, vary_to;
   int vary_count;
+  /* (added) the P1 time-stepper's cross-check of one orbit: check_run > 0 periods of the accurate
+   * scheme (gp_stepper_run, ark4, uniform meshes halved to check_run_tol in L) started from the orbit's
+   * state y0 (the Chebyshev fields interpolated onto each level's P1 mesh), its period and L extremes
+   * measured against the orbit's; 0 none */
+  double check_run;
+  double check_run_tol; /* absolute tolerance in L of that run (NAN: 1e-6 L0) */
+  /* (added) start run: 0 on `mesh` itself; else the start run and a first orbit on start_mesh
+   * intervals (cheaper: the run is most of the cost), that orbit interpolated onto `mesh` and shot
+   * there (the run's period is checked against the start_mesh orbit, the ODE it ran) */
+  int start_mesh;
 } gp_bif_orbit_opts;
 void gp_bif_orbit_opts_init(gp_bif_orbit_opts *o);
+/* The P1 accurate time-stepper (src/stepper) run from an orbit's state for `periods` orbit periods.
+ * Upward crossings of the orbit's L_mean (each on the cubic through four rows; rows every period/400);
+ * the run's answer is its last whole period: period = the last interval between crossings, L extremes
+ * within it (parabola through three rows); the drifts are the last period's values minus the previous
+ * one's (how far the run still moves: its transient).  The run's own error: L_err, the stepper's
+ * Richardson estimate of L (largest over the rows); amplitude_err = L_err/amplitude, period_err =
+ * 2 L_err/(|dL/dt| at the crossings (smallest) * period).  The relative differences include the orbit's
+ * mesh error (the Chebyshev mesh) and the run's transient (the P1 orbit differs from the Chebyshev one
+ * by the P1 error, which the run approaches like the largest nontrivial multiplier per period). */
+typedef struct gp_bif_run_check {
+  double periods, tol;                    /* asked for; tol the stepper's (absolute in L) */
+  double period, L_min, L_max, amplitude; /* the run's last period; amplitude = (L_max - L_min)/2 */
+  double period_mean;                     /* mean interval between the first and last crossings */
+  double period_drift, amplitude_drift;   /* last period minus the one before */
+  double period_rel, amplitude_rel;       /* (run - orbit)/orbit */
+  double L_err, period_err, amplitude_err;
+  double dx;      /* the finest level's element length */
+  int levels;     /* mesh levels run */
+  int crossings;  /* upward crossings measured */
+  double seconds; /* wall-clock time of the run (all levels) */
+} gp_bif_run_check;
 typedef struct gp_bif_orbit_report {
   int admitted;       /* 1 once the semi-discrete model was built (0: p refused by gp_bif_tissue_alloc) */
   int mesh;           /* N */
@@ -318,6 +353,12 @@ typedef struct gp_bif_orbit_report {
   gp_bif_branch branch; /* owned */
   double seconds;       /* wall-clock time of the computation */
   gp_params inputs;     /* p with the parameters the result depends on marked used (the JSON's "inputs") */
+  /* (added) check_run > 0: the P1 time-stepper from the orbit's state (see gp_bif_orbit_opts) */
+  int have_run_check;
+  gp_bif_run_check run_check;
+  /* (added) start_mesh > 0: the start run's mesh and the period and L extremes of the orbit shot there */
+  int start_mesh;
+  double start_period, start_L_min, start_L_max;
 } gp_bif_orbit_report;
 /* Fills *r (gp_bif_orbit_report_free it whatever the status; on failure only `admitted`
  * and what was computed before the failure are meaningful). */

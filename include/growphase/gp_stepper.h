@@ -84,6 +84,15 @@ typedef struct gp_stepper_opts {
   struct gp_progress_hook *progress; /* if given, called at every output time with the pass's mesh level and t
                                         (gp_progress.h); a nonzero return stops the run there with GP_EINTR */
   gp_mesh mesh;                      /* accurate: uniform or adaptive element sizes (default AUTO: uniform) */
+  /* An initial state other than the uniform one (NULL: x = lambda_init X, rho = rho0).  One part only:
+   * called by gp_stepper_init (so once per mesh level of the accurate scheme) for every node of the
+   * initial mesh, with its material coordinate X in [-L0/2, L0/2] (left end first), it returns the
+   * node's position *x (increasing in X) and density *rho (ignored without the active drive; the
+   * Dirichlet ends keep rho_bc).  A nonzero return refuses the state (GP_EINVAL).  The initial mesh is
+   * built for the stretch lambda_init: give the state's largest stretch, so that no element starts
+   * above dx.  (Added for `growphase orbit --check-run`: the orbit's state on the P1 mesh.) */
+  int (*initial_state)(void *ctx, double X, double *x, double *rho);
+  void *initial_ctx;
 } gp_stepper_opts;
 
 /* Defaults: paper scheme, everything else NAN/0 except lambda_init = 1. */

@@ -12,6 +12,7 @@
 
 #include "growphase/gp_bifurcation.h"
 #include "growphase/gp_status.h"
+#include "growphase/gp_stepper.h"
 
 static double drv_now(void) {
   struct timespec ts;
@@ -29,6 +30,8 @@ void gp_bif_orbit_opts_init(gp_bif_orbit_opts *o) {
   o->check_mesh = 0;
   o->integrator = GP_BIF_AUTO;
   o->vary = -1;
+  o->check_run = 0;
+  o->check_run_tol = NAN;
 }
 
 const char *gp_bif_orbit_method(int method) {
@@ -76,9 +79,175 @@ static int drv_check_mesh(const gp_params *p, int N2, int hid, const gp_bif_tiss
   return st;
 }
 
+/* The Chebyshev state on all nodes, evaluated at the stepper's nodes (barycentric on the Lobatto points). */
+typedef struct cheb_state {
+  int N;
+  const double *X; /* nodes in [0, L0] */
+  double *xi, *rho;
+  double L0, L;
+} cheb_state;
+
+static double cheb_bary(const cheb_state *c, const double *f, double x) {
+  double num = 0, den = 0;
+  for (int j = 0; j <= c->N; j++) {
+    double d = x - c->X[j];
+    if (d == 0)
+      return f[j];
+    double w = ((j % 2) ? -1.0 : 1.0) * ((j == 0 || j == c->N) ? 0.5 : 1.0) / d;
+    num += w * f[j];
+    den += w;
+  }
+  return num / den;
+}
+
+/* gp_stepper_opts.initial_state: X in [-L0/2, L0/2]; the tissue centred on 0 */
+static int cheb_initial(void *ctx, double X, double *x, double *rho) {
+  const cheb_state *c = ctx;
+  double Xc = fmin(c->L0, fmax(0, X + 0.5 * c->L0));
+  *x = cheb_bary(c, c->xi, Xc) - 0.5 * c->L;
+  *rho = cheb_bary(c, c->rho, Xc);
+  return 0;
+}
+
+/* The upward crossing of `level` between rows k and k + 1 (uniform spacing h from t[k]), on the cubic
+ * through rows k - 1 .. k + 2 (Newton from the linear root). */
+static double cross_time(const double *t, const double *L, size_t k, double level) {
+  double f0 = L[k - 1] - level, f1 = L[k] - level, f2 = L[k + 1] - level, f3 = L[k + 2] - level;
+  double s = f1 / (f1 - f2);
+  for (int it = 0; it < 8; it++) {
+    double l0 = -s * (s - 1) * (s - 2) / 6, l1 = (s + 1) * (s - 1) * (s - 2) / 2, l2 = -(s + 1) * s * (s - 2) / 2,
+           l3 = (s + 1) * s * (s - 1) / 6;
+    double p = f0 * l0 + f1 * l1 + f2 * l2 + f3 * l3;
+    double d0 = -(3 * s * s - 6 * s + 2) / 6, d1 = (3 * s * s - 4 * s - 1) / 2, d2 = -(3 * s * s - 2 * s - 2) / 2,
+           d3 = (3 * s * s - 1) / 6;
+    double dp = f0 * d0 + f1 * d1 + f2 * d2 + f3 * d3;
+    if (dp == 0)
+      break;
+    s -= p / dp;
+  }
+  return t[k] + s * (t[k + 1] - t[k]);
+}
+
+static double parab_extreme(double a, double b, double c, int want_max) {
+  double den = a - 2 * b + c;
+  if (den == 0)
+    return b;
+  double x = 0.5 * (a - c) / den;
+  if (!(fabs(x) <= 1))
+    return b;
+  double v = b - 0.25 * (a - c) * x;
+  return want_max ? fmax(v, b) : fmin(v, b);
+}
+
+/* The P1 accurate time-stepper from the orbit's state y0 on the tissue t, for o->check_run periods. */
+static int drv_check_run(const gp_bif_tissue *t, const gp_bif_orbit *ob, const gp_bif_orbit_opts *o,
+                         gp_bif_run_check *rc) {
+  memset(rc, 0, sizeof *rc);
+  double t0 = drv_now();
+  const gp_model *m = gp_bif_tissue_model(t);
+  int N = gp_bif_tissue_N(t);
+  cheb_state cs = {.N = N, .X = gp_bif_tissue_nodes(t), .L0 = m->L0};
+  cs.xi = malloc((size_t)(N + 1) * sizeof *cs.xi);
+  cs.rho = malloc((size_t)(N + 1) * sizeof *cs.rho);
+  if (!cs.xi || !cs.rho) {
+    free(cs.xi);
+    free(cs.rho);
+    return gp_error(GP_ENOMEM, "orbit: no memory");
+  }
+  gp_bif_tissue_fields(t, ob->y0, cs.xi, cs.rho);
+  cs.L = cs.xi[N];
+  /* the largest stretch of the state (sampled finely between the nodes), for the initial mesh */
+  double lam_max = 0;
+  int ns = 16 * N;
+  double prev = 0;
+  for (int k = 1; k <= ns; k++) {
+    double Xk = m->L0 * k / ns, xk = cheb_bary(&cs, cs.xi, Xk);
+    lam_max = fmax(lam_max, (xk - prev) / (m->L0 / ns));
+    prev = xk;
+  }
+  gp_stepper_opts so;
+  gp_stepper_opts_init(&so);
+  so.scheme = GP_SCHEME_ACCURATE;
+  so.tol = isnan(o->check_run_tol) ? 1e-6 * m->L0 : o->check_run_tol;
+  so.every = ob->period / 400;
+  so.t_end = so.every * ceil(400 * o->check_run - 1e-9);
+  so.lambda_init = 1.02 * lam_max;
+  so.initial_state = cheb_initial;
+  so.initial_ctx = &cs;
+  rc->periods = so.t_end / ob->period;
+  rc->tol = so.tol;
+  gp_stepper_traj tr;
+  gp_stepper_traj_init(&tr);
+  int st = gp_stepper_run(m, &so, &tr, NULL, NULL);
+  free(cs.xi);
+  free(cs.rho);
+  if (!st) {
+    rc->levels = tr.levels;
+    rc->dx = tr.dx_used;
+    size_t n = tr.n;
+    double emax = 0, slope = INFINITY, tc[3] = {NAN, NAN, NAN}, first = NAN;
+    size_t ic[3] = {0, 0, 0};
+    int nc = 0;
+    for (size_t i = 0; i < n; i++) {
+      if (isfinite(tr.L_err[i]))
+        emax = fmax(emax, tr.L_err[i]);
+      if (i >= 1 && i + 2 < n && tr.L[i] < ob->L_mean && tr.L[i + 1] >= ob->L_mean) {
+        double c = cross_time(tr.t, tr.L, i, ob->L_mean);
+        if (nc == 0)
+          first = c;
+        tc[0] = tc[1];
+        tc[1] = tc[2];
+        tc[2] = c;
+        ic[0] = ic[1];
+        ic[1] = ic[2];
+        ic[2] = i;
+        nc++;
+        slope = fmin(slope, fabs(tr.dLdt[i]));
+      }
+    }
+    rc->crossings = nc;
+    if (nc < 3)
+      st = gp_error(GP_ENOCONV,
+                    "orbit: the P1 run from the orbit's state crossed L_mean %d time(s) in %.4g periods: fewer "
+                    "than the 3 needed for two periods (give more periods)",
+                    nc, rc->periods);
+    else {
+      /* the last whole period (between the last two crossings) is the run's answer; the one before it
+       * shows how far the run still moves from period to period (its transient) */
+      double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+      for (int q = 0; q < 2; q++)
+        for (size_t i = ic[q] + 1; i <= ic[q + 1]; i++) {
+          if (tr.L[i] >= tr.L[i - 1] && tr.L[i] > tr.L[i + 1])
+            hi[q] = fmax(hi[q], parab_extreme(tr.L[i - 1], tr.L[i], tr.L[i + 1], 1));
+          if (tr.L[i] <= tr.L[i - 1] && tr.L[i] < tr.L[i + 1])
+            lo[q] = fmin(lo[q], parab_extreme(tr.L[i - 1], tr.L[i], tr.L[i + 1], 0));
+        }
+      rc->period = tc[2] - tc[1];
+      rc->period_mean = (tc[2] - first) / (nc - 1);
+      rc->L_min = lo[1];
+      rc->L_max = hi[1];
+      rc->amplitude = 0.5 * (hi[1] - lo[1]);
+      rc->period_drift = (tc[2] - tc[1]) - (tc[1] - tc[0]);
+      rc->amplitude_drift = rc->amplitude - 0.5 * (hi[0] - lo[0]);
+      double amp = 0.5 * (ob->L_max - ob->L_min);
+      rc->period_rel = (rc->period - ob->period) / ob->period;
+      rc->amplitude_rel = (rc->amplitude - amp) / amp;
+      rc->L_err = emax;
+      rc->amplitude_err = emax / rc->amplitude;
+      rc->period_err = 2 * emax / (slope * rc->period);
+      if (!isfinite(rc->amplitude) || !isfinite(rc->amplitude_drift))
+        st = gp_error(GP_ENOCONV, "orbit: the P1 run's last periods have no L extremes");
+    }
+  }
+  gp_stepper_traj_free(&tr);
+  rc->seconds = drv_now() - t0;
+  return st;
+}
+
 int gp_bif_orbit_solve(const gp_params *p, const gp_bif_orbit_opts *o, gp_bif_orbit_report *r) {
   memset(r, 0, sizeof *r);
   r->run_period = r->run_amplitude = r->t_skip = r->settle_time = NAN;
+  r->start_period = r->start_L_min = r->start_L_max = NAN;
   r->param_id = -1;
   if (!p || !o)
     return gp_error(GP_EINVAL, "orbit: no parameters or options given");
@@ -137,6 +306,32 @@ int gp_bif_orbit_solve(const gp_params *p, const gp_bif_orbit_opts *o, gp_bif_or
       GP_TRY(st, gp_bif_orbit_guess_hopf(&ode, h, hval, y, &T));
       GP_TRY(st, gp_bif_orbit_shoot_with(method, &ode, y, T, o->tol, &r->orbit));
       free(y);
+    } else if (!st && o->start_mesh > 0 && o->start_mesh != o->mesh) {
+      /* the start run and a first orbit on the coarser mesh, then shot again on `mesh` from it */
+      gp_bif_tissue *ts = NULL;
+      gp_bif_orbit os;
+      memset(&os, 0, sizeof os);
+      double *y = malloc((size_t)n * sizeof *y);
+      st = y ? gp_bif_tissue_alloc(p, o->start_mesh, hid, &ts) : gp_error(GP_ENOMEM, "orbit: no memory");
+      gp_bif_ode odes;
+      if (!st) {
+        gp_bif_tissue_ode(ts, &odes);
+        if (hid >= 0)
+          st = odes.set_param(odes.ctx, hval);
+      }
+      GP_TRY(st, gp_bif_orbit_from_run_with(method, &odes, o->t_skip, o->tol, &os, &r->run_period, &r->run_amplitude));
+      r->t_skip = o->t_skip;
+      if (!st) {
+        r->start_mesh = o->start_mesh;
+        r->start_period = os.period;
+        r->start_L_min = os.L_min;
+        r->start_L_max = os.L_max;
+      }
+      GP_TRY(st, gp_bif_tissue_interpolate(ts, os.y0, t, y));
+      GP_TRY(st, gp_bif_orbit_shoot_with(method, &ode, y, os.period, o->tol, &r->orbit));
+      gp_bif_orbit_clear(&os);
+      gp_bif_tissue_free(ts);
+      free(y);
     } else if (!st) {
       st = gp_bif_orbit_from_run_with(method, &ode, o->t_skip, o->tol, &r->orbit, &r->run_period, &r->run_amplitude);
       r->t_skip = o->t_skip;
@@ -152,11 +347,17 @@ int gp_bif_orbit_solve(const gp_params *p, const gp_bif_orbit_opts *o, gp_bif_or
       const gp_bif_orbit *ob = &r->orbit;
       if (ob->max_nontrivial > 0 && ob->max_nontrivial < 1)
         r->settle_time = ob->period * log(1e-8) / log(ob->max_nontrivial);
-      if (!start_hopf)
-        r->run_agrees = fabs(r->run_period - ob->period) <= 1e-3 * ob->period;
+      if (!start_hopf) {
+        double Tref = r->start_mesh > 0 ? r->start_period : ob->period; /* the orbit of the ODE that ran */
+        r->run_agrees = fabs(r->run_period - Tref) <= 1e-3 * Tref;
+      }
     }
     if (!st && o->check_mesh > 0)
       st = drv_check_mesh(p, o->check_mesh, hid, t, method, o->tol, r);
+    if (!st && o->check_run > 0) {
+      st = drv_check_run(t, &r->orbit, o, &r->run_check);
+      r->have_run_check = !st;
+    }
   } else if (!st) {
     /* the branch from the Hopf point by pseudo-arclength continuation over [from, to] */
     st = gp_bif_orbit_continue(method, &ode, h, o->vary_from, o->vary_to, o->vary_count, o->tol, &r->branch);

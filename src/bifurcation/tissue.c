@@ -462,3 +462,12 @@ int gp_bif_tissue_interpolate(const gp_bif_tissue *from, const double *y_from, c
   free(r);
   return GP_OK;
 }
+
+int gp_bif_tissue_fields(const gp_bif_tissue *t, const double *y, double *xi, double *rho) {
+  int N = t->N;
+  xi[0] = 0;
+  for (int j = 1; j <= N; j++)
+    xi[j] = y[j - 1];
+  rho_full(t, y + N, rho, t->m.rho0);
+  return GP_OK;
+}

@@ -53,11 +53,12 @@ static const char *const integrator_words[] = {"bdf", "rk8pd", NULL};
 int cmd_orbit(int argc, char **argv) {
   gp_params p;
   gp_params_init(&p);
-  int json = 0, N = 32, N2 = 0, start_word = 0;
+  int json = 0, N = 32, N2 = 0, start_word = 0, Ns = 0;
   double t_skip = 3000, tol = 1e-10;
   const char *hopf_param = NULL;
   cli_vary vary[1];
   int integ_word = 0;
+  double check_run = 0, check_run_tol = NAN;
   cli_opt opts[] = {
       {.name = "integrator",
        .kind = CLI_ENUM,
@@ -101,6 +102,15 @@ int cmd_orbit(int argc, char **argv) {
        .help = "Newton tolerance of the shooting",
        .lo = 1e-13,
        .hi = 1e-4},
+      {.name = "start-mesh",
+       .kind = CLI_INT,
+       .dst = &Ns,
+       .metavar = "NS",
+       .def = "the --mesh",
+       .help = "the start run (and a first orbit) on NS intervals, then the orbit shot on --mesh from it "
+               "(--start run)",
+       .lo = 8,
+       .hi = GP_BIF_NMAX},
       {.name = "check-mesh",
        .kind = CLI_INT,
        .dst = &N2,
@@ -109,6 +119,23 @@ int cmd_orbit(int argc, char **argv) {
        .help = "shoot the orbit again on a second mesh and report the differences",
        .lo = 8,
        .hi = GP_BIF_NMAX},
+      {.name = "check-run",
+       .kind = CLI_DOUBLE,
+       .dst = &check_run,
+       .metavar = "PERIODS",
+       .def = "none",
+       .help = "run the P1 accurate time-stepper from the orbit's state for PERIODS periods and compare its "
+               "period and L amplitude with the orbit's",
+       .lo = 3,
+       .hi = 1000},
+      {.name = "check-run-tol",
+       .kind = CLI_DOUBLE,
+       .dst = &check_run_tol,
+       .metavar = "TOL",
+       .def = "1e-6 L0",
+       .help = "absolute tolerance in L of the --check-run time-stepper",
+       .lo = 1e-12,
+       .hi = 1},
       {.name = "vary",
        .kind = CLI_VARY,
        .dst = vary,
@@ -143,6 +170,12 @@ int cmd_orbit(int argc, char **argv) {
   oo.t_skip = t_skip;
   oo.tol = tol;
   oo.check_mesh = N2;
+  oo.check_run = check_run;
+  oo.start_mesh = Ns;
+  if (cli_find(&c, "check-run-tol")->given)
+    oo.check_run_tol = check_run_tol;
+  if (check_run > 0 && cli_find(&c, "vary")->given)
+    return cli_usage_error("orbit: --check-run is for one orbit, not with --vary");
   if (cli_find(&c, "integrator")->given)
     oo.integrator = integ_word == 0 ? GP_BIF_BDF : GP_BIF_RK8PD;
   if (cli_find(&c, "start")->given)
@@ -196,6 +229,49 @@ int cmd_orbit(int argc, char **argv) {
                "(%+.2e), stable %s (|m|max %.8f, |m_trivial - 1| %.1e)\n",
                r.check_mesh, o2->period, o2->period - o->period, o2->L_min, o2->L_min - o->L_min, o2->L_mean, o2->L_max,
                o2->L_max - o->L_max, gp_bif_stable_word(o2->stable), o2->max_nontrivial, o2->trivial_dist);
+    }
+    if (r.have_run_check) {
+      const gp_bif_run_check *k = &r.run_check;
+      cJSON *x = cJSON_AddObjectToObject(root, "run_check");
+      cJSON_AddStringToObject(x, "method",
+                              "P1 accurate time-stepper (ark4, uniform meshes halved to tol) from the orbit's state "
+                              "interpolated onto each mesh level");
+      cJSON_AddNumberToObject(x, "periods", k->periods);
+      cJSON_AddNumberToObject(x, "tol", k->tol);
+      cJSON_AddNumberToObject(x, "period", k->period);
+      cJSON_AddNumberToObject(x, "L_min", k->L_min);
+      cJSON_AddNumberToObject(x, "L_max", k->L_max);
+      cJSON_AddNumberToObject(x, "L_amplitude", k->amplitude);
+      cJSON_AddNumberToObject(x, "orbit_L_amplitude", 0.5 * (o->L_max - o->L_min));
+      cJSON_AddNumberToObject(x, "period_relative_difference", k->period_rel);
+      cJSON_AddNumberToObject(x, "amplitude_relative_difference", k->amplitude_rel);
+      cJSON_AddNumberToObject(x, "period_mean", k->period_mean);
+      cJSON_AddNumberToObject(x, "period_drift", k->period_drift);
+      cJSON_AddNumberToObject(x, "amplitude_drift", k->amplitude_drift);
+      cJSON_AddNumberToObject(x, "L_error_estimate", k->L_err);
+      cJSON_AddNumberToObject(x, "period_error_estimate", k->period_err);
+      cJSON_AddNumberToObject(x, "amplitude_error_estimate", k->amplitude_err);
+      cJSON_AddNumberToObject(x, "crossings", k->crossings);
+      cJSON_AddNumberToObject(x, "levels", k->levels);
+      cJSON_AddNumberToObject(x, "dx", k->dx);
+      cJSON_AddNumberToObject(x, "seconds", k->seconds);
+      if (!json)
+        printf("check run (P1 accurate time-stepper from the orbit's state, %.4g periods, tol %.2g in L, %d levels, "
+               "dx %.3g, %.3g s): period %.10g (rel. diff %+.2e, own error %.1e), L %.10g .. %.10g, amplitude %.8g "
+               "(rel. diff %+.2e, own error %.1e); last period against the one before: %+.1e in the period, %+.1e in "
+               "the amplitude\n",
+               k->periods, k->tol, k->levels, k->dx, k->seconds, k->period, k->period_rel, k->period_err, k->L_min,
+               k->L_max, k->amplitude, k->amplitude_rel, k->amplitude_err, k->period_drift, k->amplitude_drift);
+    }
+    if (r.start_mesh > 0) {
+      cJSON *x = cJSON_AddObjectToObject(root, "start_orbit");
+      cJSON_AddNumberToObject(x, "mesh", r.start_mesh);
+      cJSON_AddNumberToObject(x, "period", r.start_period);
+      cJSON_AddNumberToObject(x, "L_min", r.start_L_min);
+      cJSON_AddNumberToObject(x, "L_max", r.start_L_max);
+      if (!json)
+        printf("start orbit N = %d: period %.12g, L %.12g .. %.12g\n", r.start_mesh, r.start_period, r.start_L_min,
+               r.start_L_max);
     }
     if (!r.start_hopf) {
       cJSON_AddNumberToObject(root, "run_period", r.run_period);

@@ -377,10 +377,23 @@ int gp_stepper_init_test(gp_stepper *s, const gp_model *m, const gp_stepper_opts
     s->ha[k] = op->dx; /* the initial mesh is uniform; adaptive meshes from the first remeshing */
   for (int i = 0; i < s->n; i++)
     s->x[i] = op->lambda_init * s->X[i];
+  if (op->initial_state) {
+    if (m->nparts != 1)
+      return gp_error(GP_EINVAL, "an initial state is for one part only");
+    for (int i = 0; i < s->n; i++) {
+      double xi = NAN, r = m->rho0;
+      if (op->initial_state(op->initial_ctx, s->X[i], &xi, &r) || !isfinite(xi) || !(r >= 0) || !isfinite(r) ||
+          (i > 0 && !(xi > s->x[i - 1])))
+        return gp_error(GP_EINVAL, "the initial state at X = %.6g is refused or not a state (x = %g, rho = %g)",
+                        s->X[i], xi, r);
+      s->x[i] = xi;
+      s->w1[i] = r;
+    }
+  }
   if (s->active) {
     gp_stp_dual_lengths(s->n, s->x, s->M);
     for (int i = 0; i < s->n; i++) {
-      double r = (s->dirichlet && (i == 0 || i == s->n - 1)) ? s->rho_bc : m->rho0;
+      double r = (s->dirichlet && (i == 0 || i == s->n - 1)) ? s->rho_bc : op->initial_state ? s->w1[i] : m->rho0;
       s->c[i] = r * s->M[i];
     }
   }
