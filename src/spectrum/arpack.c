@@ -111,15 +111,23 @@ int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, const gp_spectr
                     s->symmetric ? "ncv > nev for" : "ncv >= nev + 2 for", nev, n);
   double sigma = o->sigma;
   stat->nev = nev;
-  if (extra && sigma == 0) /* A is singular: shift off the neutral mode, which is then dropped */
-    sigma = -1e-6 * gp_spectrum_fnorm(s->A, n) / gp_spectrum_fnorm(s->B, n);
-  stat->sigma = sigma;
   if (s->symmetric && sigma < 0)
     return gp_error(GP_EINVAL, "spectrum: ARPACK shift sigma = %g must be >= 0 for the symmetric pencil", sigma);
 
-  double nA = gp_spectrum_fnorm(s->A, n), nB = gp_spectrum_fnorm(s->B, n);
-  double *F = malloc(nn * sizeof *F);
-  lapack_int *piv = s->symmetric ? NULL : malloc((size_t)n * sizeof *piv);
+  /* A sparse pencil whose graph orders into a narrow band (the poly family)
+   * is factored, applied and certified in band and compressed-column form
+   * (banded.c): no O(n^2) step after the two reads of A and B. */
+  gp_band_op bop;
+  int pst = gp_band_plan(s, &bop);
+  if (pst)
+    return pst;
+  if (!bop.banded)
+    gp_band_free(&bop);
+  int sparse = bop.banded;
+  double nA = sparse ? gp_band_fnorm(&bop, 0) : gp_spectrum_fnorm(s->A, n),
+         nB = sparse ? gp_band_fnorm(&bop, 1) : gp_spectrum_fnorm(s->B, n);
+  double *F = sparse ? NULL : malloc(nn * sizeof *F);
+  lapack_int *piv = s->symmetric || sparse ? NULL : malloc((size_t)n * sizeof *piv);
   int lworkl = s->symmetric ? ncv * (ncv + 8) : 3 * ncv * ncv + 6 * ncv;
   double *resid = malloc((size_t)n * sizeof *resid), *v = malloc((size_t)n * ncv * sizeof *v),
          *workd = malloc(3 * (size_t)n * sizeof *workd), *workl = malloc((size_t)lworkl * sizeof *workl),
@@ -128,9 +136,28 @@ int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, const gp_spectr
   a_int *select = calloc((size_t)ncv, sizeof *select);
   int st = GP_OK, kl = 0, ku = 0, band = 0, ldab = 1, locked = 0;
   double *AB = NULL;
-  if (!F || (!s->symmetric && !piv) || !resid || !v || !workd || !workl || !tmp || !dr || !z || !workev || !select) {
+  if (extra && sigma == 0) /* A is singular: shift off the neutral mode, which is then dropped */
+    sigma = -1e-6 * nA / nB;
+  stat->sigma = sigma;
+  if ((!sparse && !F) || (!s->symmetric && !sparse && !piv) || !resid || !v || !workd || !workl || !tmp || !dr || !z ||
+      !workev || !select) {
     st = gp_error(GP_ENOMEM, "spectrum: no memory for ARPACK (dimension %d, ncv %d)", n, ncv);
     goto done;
+  }
+  if (sparse) {
+    int binfo = 0;
+    if ((st = gp_band_factor(&bop, sigma, &binfo)))
+      goto done;
+    if (binfo != 0) {
+      st = gp_error(GP_ELAPACK,
+                    "spectrum: %s of the band of A - sigma B (bandwidth %d) failed (info = %d): sigma = %g is an "
+                    "eigenvalue or the pencil is singular; choose another shift",
+                    s->symmetric ? "dpbtrf" : "dgbtrf", s->symmetric ? bop.ku : bop.kl + bop.ku, binfo, sigma);
+      goto done;
+    }
+    stat->bandwidth = s->symmetric ? bop.ku : bop.kl + bop.ku;
+    stat->banded = 1;
+    goto factored;
   }
   /* F = sigma B - A (symmetric: Cholesky) or A - sigma B (LU). */
   for (size_t k = 0; k < nn; k++)
@@ -166,6 +193,7 @@ int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, const gp_spectr
   }
   stat->bandwidth = s->symmetric ? ku : kl + ku;
   stat->banded = band;
+factored:;
   a_int iparam[11] = {0}, ipntr[14] = {0};
   iparam[IP_ISHIFT] = 1;
   iparam[IP_MAXITER] = o->maxiter;
@@ -184,16 +212,29 @@ int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, const gp_spectr
       break;
     double *x = workd + ipntr[PT_X] - 1, *y = workd + ipntr[PT_Y] - 1;
     if (ido == 2) { /* y = B x */
-      gp_spectrum_gemv(n, s->B, x, y);
+      if (sparse)
+        gp_band_mv(&bop, 1, x, y);
+      else
+        gp_spectrum_gemv(n, s->B, x, y);
     } else if (ido == -1 || ido == 1) { /* y = (A - sigma B)^{-1} B x */
       const double *bx = x;
       if (s->symmetric && ido == 1) {
         bx = workd + ipntr[PT_BX] - 1;
       } else {
-        gp_spectrum_gemv(n, s->B, x, tmp);
+        if (sparse)
+          gp_band_mv(&bop, 1, x, tmp);
+        else
+          gp_spectrum_gemv(n, s->B, x, tmp);
         bx = tmp;
       }
       memmove(y, bx, (size_t)n * sizeof *y);
+      if (sparse) {
+        gp_band_solve(&bop, y);
+        if (s->symmetric)
+          for (int i = 0; i < n; i++) /* (A - sigma B)^{-1} = -(sigma B - A)^{-1} */
+            y[i] = -y[i];
+        continue;
+      }
       /* The _work solvers: the plain LAPACKE wrappers scan the whole n x n
        * factor for NaNs on every call, which doubled the cost of a step. */
       if (s->symmetric) {
@@ -276,7 +317,12 @@ int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, const gp_spectr
     }
     m++;
   }
-  if (s->symmetric && m > 0) { /* real pairs, column j of z for e[j]: one batched certificate */
+  if (s->symmetric && m > 0 && sparse) {
+    for (int j = 0; j < m; j++) {
+      e[j].residual = gp_band_residual(&bop, nA, nB, e[j].re, 0, z + (size_t)j * n, NULL, tmp);
+      e[j].cond = gp_band_cond_sym(&bop, z + (size_t)j * n, tmp);
+    }
+  } else if (s->symmetric && m > 0) { /* real pairs, column j of z for e[j]: one batched certificate */
     int cst = gp_spectrum_certify_sym(s->A, s->B, n, nA, nB, m, dr, z, e);
     if (cst) {
       free(e), free(col), free(cj);
@@ -291,7 +337,8 @@ int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, const gp_spectr
         tmp[4 * (size_t)n + r] = cj[j] * z[(size_t)(col[j] + 1) * n + r];
       xi = tmp + 4 * (size_t)n;
     }
-    e[j].residual = gp_spectrum_residual(s->A, s->B, n, nA, nB, e[j].re, e[j].im, xr, xi, tmp);
+    e[j].residual = sparse ? gp_band_residual(&bop, nA, nB, e[j].re, e[j].im, xr, xi, tmp)
+                           : gp_spectrum_residual(s->A, s->B, n, nA, nB, e[j].re, e[j].im, xr, xi, tmp);
     e[j].cond = s->symmetric ? gp_spectrum_cond_sym(s->A, s->B, n, xr) : NAN;
   }
   if (extra && m > 0) { /* drop the exact neutral mode */
@@ -316,6 +363,7 @@ done:
   if (locked)
     pthread_mutex_unlock(&arpack_lock);
   free(AB);
+  gp_band_free(&bop);
   free(F), free(piv), free(resid), free(v), free(workd), free(workl), free(tmp), free(dr), free(z), free(workev),
       free(select);
   return st;

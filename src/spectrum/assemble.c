@@ -37,6 +37,7 @@
  * restricting q to the B-orthogonal complement of the constant is the Schur
  * complement B[1:,1:] - B[1:,0] B[0,1:]/B[0,0], A[1:,1:] - exactly.
  */
+#include <float.h>
 #include <gsl/gsl_integration.h>
 #include <math.h>
 #include <stdint.h>
@@ -323,18 +324,77 @@ static int rmap(int np, int p, int a, int l, int neu) {
   return (np - 1) + a * (p - 1) + (l - 2);
 }
 
+/* Legendre degrees of local function l (value: der = 0, derivative: der =
+ * 1): vertices {0, 1} and {0}; N_l (l >= 2) {l - 2, l} and {l - 1}.  Two
+ * functions whose degree sets are disjoint have a zero integral (exactly:
+ * the (p + 2)-point rule integrates the degree <= 2p products exactly). */
+/* Gauss-Legendre nodes x and weights w of n points on [-1, 1]: Newton on
+ * P_n from Tricomi's start cos(pi (k + 3/4)/(n + 1/2)) until the step is
+ * below 2 ulps, w = 2/((1 - x^2) P_n'(x)^2).  GSL's glfixed rule is used up
+ * to GL_GSL_MAX points only: above its precomputed sizes it loses accuracy
+ * (max_j |(2j + 1)/2 sum w P_j^2 - 1| = 1.2e-11 at 66 points, 3e-10 at
+ * 258, 5.8e-9 at 1026; this rule: 6.8e-15, 2.3e-14, 5.2e-14), which put
+ * errors of 1e-10 relative into the poly eigenvalues at degree p = 256. */
+enum { GL_GSL_MAX = 40 };
+static void gauss_legendre(int n, double *x, double *w) {
+  for (int k = 0; k < (n + 1) / 2; k++) {
+    double z = cos(M_PI * (k + 0.75) / (n + 0.5)), p1 = 1, p0 = 0;
+    for (int it = 0; it < 100; it++) {
+      p1 = 1, p0 = 0;
+      for (int j = 1; j <= n; j++) {
+        double pm = p0;
+        p0 = p1;
+        p1 = ((2 * j - 1) * z * p0 - (j - 1) * pm) / j;
+      }
+      double dz = p1 / (n * (z * p1 - p0) / (z * z - 1));
+      z -= dz;
+      if (fabs(dz) <= 2 * DBL_EPSILON && it > 0)
+        break;
+    }
+    p1 = 1, p0 = 0;
+    for (int j = 1; j <= n; j++) {
+      double pm = p0;
+      p0 = p1;
+      p1 = ((2 * j - 1) * z * p0 - (j - 1) * pm) / j;
+    }
+    double pd = n * (z * p1 - p0) / (z * z - 1);
+    x[k] = -z, x[n - 1 - k] = z;
+    w[k] = w[n - 1 - k] = 2 / ((1 - z) * (1 + z) * pd * pd);
+  }
+}
+
+static int leg_degrees(int l, int der, int deg[2]) {
+  if (l < 2) {
+    deg[0] = 0, deg[1] = 1;
+    return der ? 1 : 2;
+  }
+  deg[0] = der ? l - 1 : l - 2, deg[1] = l;
+  return der ? 1 : 2;
+}
+static int leg_overlap(int li, int di, int lj, int dj) {
+  int a[2], b[2], na = leg_degrees(li, di, a), nb = leg_degrees(lj, dj, b);
+  for (int x = 0; x < na; x++)
+    for (int y = 0; y < nb; y++)
+      if (a[x] == b[y])
+        return 1;
+  return 0;
+}
+
 static int assemble_poly(const gp_model *m, const coef *c, int p, int nqf, int nrf, int ld, double *A, double *B) {
   int np = m->nparts, active = m->drive == GP_DRIVE_ACTIVE, neu = m->rho_bc == GP_RHO_BC_NEUMANN;
   int ng = p + 2;
   gp_gsl_init(); /* GSL's aborting handler off, once (core/gsl_init.c), before its first call here */
-  gsl_integration_glfixed_table *gl = gsl_integration_glfixed_table_alloc((size_t)ng);
-  double *buf = malloc(3 * (size_t)(p + 1) * sizeof *buf);
-  if (!gl || !buf) {
-    gsl_integration_glfixed_table_free(gl);
-    free(buf);
+  gsl_integration_glfixed_table *gl = ng <= GL_GSL_MAX ? gsl_integration_glfixed_table_alloc((size_t)ng) : NULL;
+  double *buf = malloc(3 * (size_t)(p + 1) * sizeof *buf), *xw = malloc(2 * (size_t)ng * sizeof *xw);
+  if ((ng <= GL_GSL_MAX && !gl) || !buf || !xw) {
+    if (gl)
+      gsl_integration_glfixed_table_free(gl);
+    free(buf), free(xw);
     return gp_error(GP_ENOMEM, "spectrum: no memory for the Gauss-Legendre rule (p = %d)", p);
   }
   double *v = buf, *d = buf + (p + 1), *P = buf + 2 * (p + 1);
+  if (!gl)
+    gauss_legendre(ng, xw, xw + ng);
   int dim = nqf + nrf;
   for (int j = 0; j < dim; j++)
     for (int i = 0; i < dim; i++)
@@ -343,13 +403,27 @@ static int assemble_poly(const gp_model *m, const coef *c, int p, int nqf, int n
     double h = c->x1[a] - c->x0[a], J = 0.5 * h;
     for (int g = 0; g < ng; g++) {
       double xi, wg;
-      gsl_integration_glfixed_point(-1, 1, (size_t)g, &xi, &wg, gl);
+      if (gl)
+        gsl_integration_glfixed_point(-1, 1, (size_t)g, &xi, &wg, gl);
+      else
+        xi = xw[g], wg = xw[ng + g];
       shape(p, xi, v, d, P);
       for (int lj = 0; lj <= p; lj++)
-        for (int li = 0; li <= p; li++) {
-          double vv = wg * J * v[li] * v[lj]; /* int u v dX */
-          double dd = wg * d[li] * d[lj] / J; /* int u' v' dX */
-          double dv = wg * d[li] * v[lj];     /* int u' v dX (u = li) */
+        for (int k = 0; k < 7; k++) {
+          /* The pairs that can be nonzero: vertex-vertex, vertex-(N_2, N_3),
+           * and N_i N_j with |i - j| <= 2 (band_pair). */
+          int li = lj < 2 ? (k < 4 ? k : p + 1) : k < 2 ? k : lj - 4 + k;
+          if (li > p || (lj >= 2 && k >= 2 && li < 2) || (lj >= 2 && k < 2 && lj > 3))
+            continue;
+          /* Entries that vanish analytically (Legendre orthogonality) are
+           * exact zeros, not rounding noise: the pencil is then banded (to a
+           * permutation, banded.c) for the shift-invert solver. */
+          int zv = !leg_overlap(li, 0, lj, 0), zd = !leg_overlap(li, 1, lj, 1);
+          int zdv = !leg_overlap(li, 1, lj, 0), zvd = !leg_overlap(li, 0, lj, 1);
+          double vv = zv ? 0 : wg * J * v[li] * v[lj]; /* int u v dX */
+          double dd = zd ? 0 : wg * d[li] * d[lj] / J; /* int u' v' dX */
+          double dv = zdv ? 0 : wg * d[li] * v[lj];    /* int u' v dX (u = li) */
+          double vd = zvd ? 0 : wg * v[li] * d[lj];    /* int u v' dX */
           int qi = qmap(np, p, a, li), qj = qmap(np, p, a, lj);
           GP_AT(B, ld, qi, qj) += c->wM[a] * vv + c->wKeta[a] * dd;
           GP_AT(A, ld, qi, qj) -= c->wKE[a] * dd;
@@ -359,7 +433,7 @@ static int assemble_poly(const gp_model *m, const coef *c, int p, int nqf, int n
           if (rj >= 0) /* C(q_i, r_j) = wC int phi_i' psi_j */
             GP_AT(A, ld, qi, nqf + rj) += c->wC * dv;
           if (ri >= 0) /* rho0 H(r_i, q_j) = rho0 int psi_i phi_j' */
-            GP_AT(B, ld, nqf + ri, qj) += c->rho0 * wg * v[li] * d[lj];
+            GP_AT(B, ld, nqf + ri, qj) += c->rho0 * vd;
           if (ri >= 0 && rj >= 0) {
             GP_AT(B, ld, nqf + ri, nqf + rj) += c->wW[a] * vv;
             GP_AT(A, ld, nqf + ri, nqf + rj) -= c->kappa * c->wW[a] * vv + c->wKD[a] * dd;
@@ -367,8 +441,9 @@ static int assemble_poly(const gp_model *m, const coef *c, int p, int nqf, int n
         }
     }
   }
-  gsl_integration_glfixed_table_free(gl);
-  free(buf);
+  if (gl)
+    gsl_integration_glfixed_table_free(gl);
+  free(buf), free(xw);
   /* Change of q basis: function 0 becomes the constant (sum of the vertex
    * functions 0..np); row and column 0 become sums over the vertices. */
   for (int M = 0; M < 2; M++) {

@@ -4,6 +4,8 @@
 
 #include <stddef.h>
 
+#include <lapacke.h>
+
 #include "growphase/gp_spectrum.h"
 
 /* Element (i, j) of a column-major matrix with leading dimension ld. */
@@ -59,5 +61,39 @@ int gp_spectrum_inverse_vector(const gp_spectrum_system *s, double mr, double mi
  * for the first nvec <= K eigenvalues only (general pencils; the others'
  * residual is NAN): the drift check needs eigenvalues, not vectors. */
 int gp_spectrum_solve_dense_nvec(const gp_spectrum_system *s, int K, int nvec, gp_spectrum_eig *out, int *nout);
+
+/* The shift-invert operator of a sparse pencil in band form (banded.c):
+ * compressed columns of A (k = 0) and B (k = 1), a bandwidth-reducing
+ * permutation (reverse Cuthill-McKee, or the natural order where that is
+ * as narrow) and the band factor of sigma B - A (symmetric, Cholesky) or
+ * A - sigma B (LU).  perm[i] is the unknown at band position i. */
+typedef struct gp_band_op {
+  int n, sym, banded; /* banded: 8 x bandwidth < n, so the band form pays */
+  int kl, ku, ldab;   /* of P F P' (symmetric: kl = ku, upper storage) */
+  int *perm, *iperm;
+  int *cp[2], *ri[2]; /* column pointers, row indices */
+  double *val[2];
+  double *AB, *w; /* band factor, n scratch */
+  lapack_int *piv;
+} gp_band_op;
+
+/* Plans the band form of s: op->banded = 0 (and nothing allocated) for a
+ * pencil with more than n^2/16 nonzeros in A or B, or whose ordered band is
+ * not narrow; GP_ENOMEM otherwise only. */
+int gp_band_plan(const gp_spectrum_system *s, gp_band_op *op);
+/* Factors the band at shift sigma; *info is LAPACK's (0: success). */
+int gp_band_factor(gp_band_op *op, double sigma, int *info);
+/* y <- F^{-1} y in place (F as factored). */
+void gp_band_solve(gp_band_op *op, double *y);
+/* y = A x (which = 0) or B x (which = 1) from the compressed columns. */
+void gp_band_mv(const gp_band_op *op, int which, const double *x, double *y);
+/* Frobenius norm of A (0) or B (1). */
+double gp_band_fnorm(const gp_band_op *op, int which);
+/* gp_spectrum_residual and gp_spectrum_cond_sym on the compressed columns
+ * (work: 4 n doubles). */
+double gp_band_residual(const gp_band_op *op, double nA, double nB, double mr, double mi, const double *xr,
+                        const double *xi, double *work);
+double gp_band_cond_sym(const gp_band_op *op, const double *x, double *work);
+void gp_band_free(gp_band_op *op);
 
 #endif
