@@ -400,7 +400,7 @@ int gp_spectrum_scaling(const gp_model *m, const double *eps, int n, const gp_sc
  * as an event with the eigenvalue that causes it, its mode index and
  * frequency |im|, and that mode is added to the tracked set (its column is
  * NAN before the step it joins). */
-#define GP_TRACK_EVENTS_MAX 256
+#define GP_TRACK_EVENTS_MAX 4096
 typedef enum gp_track_event_type { GP_TRACK_MERGE = 0, GP_TRACK_CROSSING = 1 } gp_track_event_type;
 typedef struct gp_track_event {
   gp_track_event_type type;
@@ -421,6 +421,9 @@ typedef struct gp_track_opts {
   int nbasis;              /* N (default 48) */
   gp_spectrum_basis basis; /* default cosine */
   double xtol;             /* parameter tolerance (default 1e-12 relative, absolute below 1) */
+  int fixed;               /* 1: the Galerkin pencil of basis/nbasis as given (the CLI's --basis, --family);
+                            * 0 (default): the exact mode systems where they exist (active, rho_bc = rho0,
+                            * one part), else that pencil */
 } gp_track_opts;
 void gp_track_opts_defaults(gp_track_opts *o);
 typedef struct gp_track_result {
@@ -433,6 +436,10 @@ typedef struct gp_track_result {
   int *pairs;      /* nsteps: complex pairs over the whole resolved spectrum */
   int nevents;
   gp_track_event ev[GP_TRACK_EVENTS_MAX];
+  int method;         /* GP_METHOD_CLOSED_FORM (every mode's 2x2 system) or GP_METHOD_GALERKIN (the pencil) */
+  int modes_counted;  /* closed form: the largest mode bound n_max along the grid (modes beyond are stable, real) */
+  int events_dropped; /* events found beyond GP_TRACK_EVENTS_MAX (not stored) */
+  int unresolved;     /* Galerkin: events whose count change could not be resolved (located = 0) */
 } gp_track_result;
 /* Track along parameter `id` over values[0..n-1] (monotone), the other
  * parameters from p.  The result owns its arrays (gp_track_result_free).

@@ -840,6 +840,7 @@ def track(params=None, *, vary, modes=None, basis=None, family="cosine", xtol=No
     if basis is not None:
         o.nbasis = _int_opt("track", "basis", basis, 2, 2000)
     o.basis = _word_opt("track", "family", family, lib.gp_spectrum_basis_parse, "cosine, poly")
+    o.fixed = 1 if basis is not None or family != "cosine" else 0  # as the CLI: a basis given forces the pencil
     if xtol is not None:
         o.xtol = float(xtol)
         if not 0 < o.xtol < 1e-2:

@@ -116,7 +116,8 @@ int gp_spectrum_scaling(const gp_model *m, const double *eps, int n, const gp_sc
 typedef enum gp_track_event_type { GP_TRACK_MERGE, GP_TRACK_CROSSING, ... } gp_track_event_type;
 typedef struct gp_track_event { gp_track_event_type type; double param; double bracket; double re, im; int mode;
   int to_complex; int mode_index; double freq; int counted; int located; ...; } gp_track_event;
-typedef struct gp_track_opts { int nmodes; int nbasis; gp_spectrum_basis basis; double xtol; ...; } gp_track_opts;
+typedef struct gp_track_opts { int nmodes; int nbasis; gp_spectrum_basis basis; double xtol; int fixed; ...; }
+  gp_track_opts;
 void gp_track_opts_defaults(gp_track_opts *o);
 typedef struct gp_track_result { int nsteps, K; double *param; double *re, *im; double *overlap; int nevents;
   gp_track_event ev[...]; int *mode_index; int *unstable; int *pairs; ...; } gp_track_result;

@@ -32,14 +32,23 @@ static const char *event_text(const gp_track_event *e) {
 }
 
 static const char *const family_words[] = {"cosine", "poly", NULL};
+static const char *const hopf_words[] = {"first", "all", "none", NULL};
 
 /* Hopf criticality of a located crossing through a complex pair, on the semi-discrete model
  * (gp_bifurcation.h); *why gets the reason when it is not computed (other cases, refused) */
-static int track_criticality(const gp_params *p, int id, const gp_track_event *e, gp_bif_criticality *c, char *why,
-                             size_t nwhy) {
+static int track_criticality(const gp_params *p, int id, const gp_track_event *e, int before, int hopf,
+                             gp_bif_criticality *c, char *why, size_t nwhy) {
   why[0] = 0;
   if (e->type != GP_TRACK_CROSSING || !e->located || !(e->freq > 1e-8)) {
     snprintf(why, nwhy, "not a Hopf point (a located crossing of a complex pair)");
+    return 0;
+  }
+  if (hopf == 2 || (hopf == 0 && before > 0)) {
+    snprintf(why, nwhy,
+             hopf == 2 ? "not computed (--hopf none)"
+                       : "not computed: %d other eigenvalues already have re > 0 (a secondary Hopf point); --hopf all "
+                         "computes it",
+             before);
     return 0;
   }
   int st = gp_bif_hopf_criticality(p, id, e->param, e->freq, e->mode_index, c);
@@ -53,7 +62,7 @@ int cmd_track(int argc, char **argv) {
   gp_track_opts_defaults(&o);
   gp_params p;
   gp_params_init(&p);
-  int json = 0, family = (int)o.basis;
+  int json = 0, family = (int)o.basis, hopf = 0;
   cli_vary vary[1];
   cli_opt opts[] = {
       {.name = "vary",
@@ -76,7 +85,8 @@ int cmd_track(int argc, char **argv) {
        .dst = &o.nbasis,
        .metavar = "N",
        .def = "48",
-       .help = "basis size of the dense solves",
+       .help = "basis size of the dense solves (given, or --family: the pencil even where exact mode systems "
+               "exist)",
        .lo = 2,
        .hi = 2000},
       {.name = "family",
@@ -95,6 +105,13 @@ int cmd_track(int argc, char **argv) {
        .lo_open = 1,
        .hi = 1e-2,
        .hi_open = 1},
+      {.name = "hopf",
+       .kind = CLI_ENUM,
+       .dst = &hopf,
+       .words = hopf_words,
+       .def = "first",
+       .help = "first Lyapunov coefficient of the Hopf points: where the steady state loses stability (no other "
+               "eigenvalue with re > 0), at every one, or none"},
       {.name = "json", .kind = CLI_FLAG, .dst = &json, .ival = 1, .def = "off", .help = "print the result as JSON"},
   };
   cli_cmd c = {.name = "track",
@@ -108,6 +125,7 @@ int cmd_track(int argc, char **argv) {
   int rc = cli_parse(&c, argc, argv, &args);
   if (rc)
     return rc == CLI_EXIT_HELP ? 0 : rc;
+  o.fixed = cli_find(&c, "basis")->given > 0 || cli_find(&c, "family")->given > 0;
   rc = cli_apply_params(&args, &p);
   cli_args_free(&args);
   if (rc)
@@ -126,12 +144,34 @@ int cmd_track(int argc, char **argv) {
     return cli_fail(st);
   const char *pname = gp_param_info_of(id)->name;
   int K = r.K;
+  /* other eigenvalues with re > 0 at each event: the count at the first step and the crossings before it */
+  int *others = malloc(((size_t)r.nevents + 1) * sizeof *others);
+  if (!others) {
+    gp_track_result_free(&r);
+    return cli_fail(gp_error(GP_ENOMEM, "track: no memory for %d events", r.nevents));
+  }
+  for (int q = 0, u = r.unstable[0]; q < r.nevents; q++) {
+    const gp_track_event *e = &r.ev[q];
+    int d = e->type == GP_TRACK_CROSSING && e->located ? (e->freq > 0 ? 2 : 1) : 0;
+    others[q] = e->to_complex ? u : u - d;
+    if (others[q] < 0)
+      others[q] = 0;
+    u += e->to_complex ? d : -d;
+  }
+  char method[80];
+  if (r.method == GP_METHOD_CLOSED_FORM)
+    snprintf(method, sizeof method, "closed_form (every mode's 2x2 system, n <= %d counted)", r.modes_counted);
+  else
+    snprintf(method, sizeof method, "galerkin %s N = %d", gp_spectrum_basis_name(o.basis), o.nbasis);
   if (json) {
     cJSON *root = cJSON_CreateObject();
     cJSON_AddStringToObject(root, "command", "track");
     cJSON_AddStringToObject(root, "parameter", pname);
     cJSON_AddNumberToObject(root, "modes", K);
     cJSON_AddNumberToObject(root, "basis", o.nbasis);
+    cJSON_AddStringToObject(root, "method", r.method == GP_METHOD_CLOSED_FORM ? "closed_form" : "galerkin");
+    cJSON_AddStringToObject(root, "method_detail", method);
+    cJSON_AddNumberToObject(root, "events_dropped", r.events_dropped);
     cJSON *steps = cJSON_AddArrayToObject(root, "steps");
     for (int i = 0; i < r.nsteps; i++) {
       cJSON *s = cJSON_CreateObject();
@@ -175,7 +215,7 @@ int cmd_track(int argc, char **argv) {
       cJSON_AddBoolToObject(x, "located", e->located);
       gp_bif_criticality cr;
       char why[256];
-      if (track_criticality(&p, id, e, &cr, why, sizeof why)) {
+      if (track_criticality(&p, id, e, others[q], hopf, &cr, why, sizeof why)) {
         cJSON_AddNumberToObject(x, "lyapunov", cr.l1);
         cJSON_AddNumberToObject(x, "lyapunov_err", cr.l1_err);
         cJSON_AddStringToObject(x, "criticality", gp_bif_verdict_word(cr.verdict));
@@ -205,7 +245,7 @@ int cmd_track(int argc, char **argv) {
       }
       printf("  %.4f       %-8d  %d\n", mo, r.unstable[i], r.pairs[i]);
     }
-    printf("\nevents (%d):\n", r.nevents);
+    printf("\nmethod %s\nevents (%d):\n", method, r.nevents);
     for (int q = 0; q < r.nevents; q++) {
       const gp_track_event *e = &r.ev[q];
       char b[40];
@@ -214,13 +254,17 @@ int cmd_track(int argc, char **argv) {
              e->mode_index, event_text(e), e->re, e->im, e->bracket);
       gp_bif_criticality cr;
       char why[256];
-      if (track_criticality(&p, id, e, &cr, why, sizeof why))
+      if (track_criticality(&p, id, e, others[q], hopf, &cr, why, sizeof why))
         printf("    Hopf: l1 = %.8g +- %.1e (%s; semi-discrete model N = %d, %d; %d other eigenvalues with re > 0)\n",
                cr.l1, cr.l1_err, gp_bif_verdict_word(cr.verdict), cr.N1, cr.N2, cr.others_unstable);
       else if (e->type == GP_TRACK_CROSSING && e->located && e->freq > 1e-8)
         printf("    Hopf: l1 %s\n", why);
     }
   }
+  if (r.events_dropped)
+    fprintf(stderr, "growphase: note: %d more events were found than the %d stored; split the range\n",
+            r.events_dropped, GP_TRACK_EVENTS_MAX);
+  free(others);
   gp_track_result_free(&r);
   return 0;
 }

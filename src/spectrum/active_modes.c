@@ -17,8 +17,9 @@
 
 #include "growphase/gp_spectrum.h"
 #include "growphase/gp_status.h"
+#include "spectrum/spectrum_impl.h"
 
-int gp_spectrum_active_mode(const gp_model *m, int n, double re[2], double im[2]) {
+int gp_spectrum_active_mode_jac(const gp_model *m, int n, double J[4], double *tr, double *det) {
   double lam;
   int st = gp_model_steady_stretch(m, 0, &lam);
   if (st)
@@ -31,8 +32,17 @@ int gp_spectrum_active_mode(const gp_model *m, int n, double re[2], double im[2]
   double kD = m->kappa + m->D * k * k / (lam * lam);
   double c = m->rho0 * k / lam;
   /* J = [[-P/G, -Q/G], [-c P/G, -c Q/G - kD]] */
-  double tr = -(P + c * Q) / G - kD;
-  double det = P * kD / G;
+  J[0] = -P / G, J[1] = -Q / G, J[2] = -c * P / G, J[3] = -c * Q / G - kD;
+  *tr = -(P + c * Q) / G - kD;
+  *det = P * kD / G;
+  return GP_OK;
+}
+
+int gp_spectrum_active_mode(const gp_model *m, int n, double re[2], double im[2]) {
+  double J[4], tr, det;
+  int st = gp_spectrum_active_mode_jac(m, n, J, &tr, &det);
+  if (st)
+    return st;
   double h = 0.5 * tr;
   double disc = h * h - det;
   if (disc >= 0) {
@@ -47,6 +57,49 @@ int gp_spectrum_active_mode(const gp_model *m, int n, double re[2], double im[2]
     im[0] = sqrt(-disc);
     im[1] = -im[0];
   }
+  return GP_OK;
+}
+
+/* In x = k^2, with a = gamma lambda*, b = eta/lambda*, p = E/lambda*^2, d = D/lambda*^2 and
+ * s = -(p + (rho0/lambda*) zeta f'(rho0)):  G = a + b x,  tr = -(A x^2 + B x + C)/G with
+ * A = d b, B = kappa b + d a - s, C = kappa a; det = p x (kappa + d x)/G.  So tr > 0 exactly
+ * between the roots of A x^2 + B x + C, and tr^2 < 4 det exactly where the quartic
+ * R(x) = (A x^2 + B x + C)^2 - 4 p x (kappa + d x)(a + b x) is negative; its positive roots are
+ * below Fujiwara's bound 2 max(|c3/c4|, |c2/c4|^(1/2), |c1/c4|^(1/3), |c0/(2 c4)|^(1/4)). */
+int gp_spectrum_active_mode_bound(const gp_model *m, int *nmax) {
+  double lam;
+  int st = gp_model_steady_stretch(m, 0, &lam);
+  if (st)
+    return st;
+  const gp_part *pt = &m->part[0];
+  double a = pt->gamma * lam, b = pt->eta / lam, p = pt->E / (lam * lam), d = m->D / (lam * lam);
+  double s = -(p + m->rho0 / lam * m->zeta * m->df0), kap = m->kappa;
+  double A = d * b, B = kap * b + d * a - s, C = kap * a, xtr = 0, xcx = 0;
+  if (A > 0) {
+    double dq = B * B - 4 * A * C;
+    if (dq > 0 && B < 0)
+      xtr = (-B + sqrt(dq)) / (2 * A);
+    double c4 = A * A, c3 = 2 * A * B - 4 * p * d * b, c2 = B * B + 2 * A * C - 4 * p * (kap * b + d * a),
+           c1 = 2 * B * C - 4 * p * kap * a, c0 = C * C;
+    xcx = 2 * fmax(fmax(fabs(c3 / c4), sqrt(fabs(c2 / c4))), fmax(cbrt(fabs(c1 / c4)), pow(fabs(c0 / (2 * c4)), 0.25)));
+  } else {
+    if (B < 0)
+      return gp_error(GP_EDOM,
+                      "the 2x2 modes of rho_bc = rho0 with D = 0 are unstable up to n = infinity here (the trace "
+                      "tends to %g > 0): no mode count exists; give D > 0",
+                      -B / b);
+    double c2 = B * B - 4 * p * kap * b, c1 = 2 * B * C - 4 * p * kap * a, c0 = C * C;
+    if (!(c2 > 0))
+      return gp_error(GP_EDOM,
+                      "the 2x2 modes of rho_bc = rho0 with D = 0 are complex up to n = infinity here: no pair count "
+                      "exists; give D > 0");
+    xcx = 2 * fmax(fabs(c1 / c2), sqrt(fabs(c0 / (2 * c2))));
+  }
+  double x = fmax(xtr, xcx) * (1 + 1e-9), n = sqrt(x) * m->L0 / M_PI;
+  if (!(n < 1e7))
+    return gp_error(GP_EDOM,
+                    "the 2x2 modes of rho_bc = rho0 may be unstable or complex up to n = %.3g: too many to count", n);
+  *nmax = (int)n + 1;
   return GP_OK;
 }
 

@@ -60,4 +60,15 @@ int gp_spectrum_inverse_vector(const gp_spectrum_system *s, double mr, double mi
  * residual is NAN): the drift check needs eigenvalues, not vectors. */
 int gp_spectrum_solve_dense_nvec(const gp_spectrum_system *s, int K, int nvec, gp_spectrum_eig *out, int *nout);
 
+/* Jacobian of the 2x2 system of mode n >= 1 (active model, rho_bc = rho0, one
+ * part; gp_spectrum.h), row-major: J = [[J0, J1], [J2, J3]]; and its trace
+ * and determinant (det = P kD/G > 0). */
+int gp_spectrum_active_mode_jac(const gp_model *m, int n, double J[4], double *tr, double *det);
+/* A mode bound of the same model: every mode n > *nmax is stable (trace < 0)
+ * and real (trace^2 > 4 det), from the roots of the trace's quadratic and a
+ * Fujiwara bound on the discriminant's quartic in x = k^2 (active_modes.c).
+ * GP_EDOM when no bound exists (D = 0 with modes unstable or complex up to
+ * n = infinity), with the reason. */
+int gp_spectrum_active_mode_bound(const gp_model *m, int *nmax);
+
 #endif

@@ -21,6 +21,7 @@ void gp_track_opts_defaults(gp_track_opts *o) {
   o->nbasis = 48;
   o->basis = GP_BASIS_COSINE;
   o->xtol = 1e-12;
+  o->fixed = 0;
 }
 
 void gp_track_result_free(gp_track_result *r) {
@@ -31,10 +32,20 @@ void gp_track_result_free(gp_track_result *r) {
   r->mode_index = r->unstable = r->pairs = NULL;
 }
 
-/* All eigenpairs of the pencil at one parameter value: m eigenvalues
- * (infinite ones and the exact neutral modes dropped), unit complex vectors
- * vr + i vi (columns of length dim). */
+/* Whole-spectrum counts: eigenvalues with re > 0 and complex pairs (im > 0). */
+typedef struct counts {
+  int unstable, pairs;
+} counts;
+
+/* All eigenpairs at one parameter value: m eigenvalues (infinite ones and
+ * the exact neutral modes dropped), unit complex vectors vr + i vi (columns
+ * of length vlen).  The pencil: vlen = dim.  The exact mode systems
+ * (closed = 1): the 2-vectors (a, b) of each mode's 2x2 system, modes
+ * 1..mcap/2 stored (two eigenvalues each, n[] their mode), and the counts
+ * taken over every mode up to the bound of active_modes.c (cnt). */
 typedef struct eigs {
+  int closed, vlen, mcap;
+  counts cnt;
   int dim, m, nq, N, cosine;
   int *n; /* mode index of each eigenvalue (cosine basis: the dominant q coefficient; else 0) */
   double *re, *im, *vr, *vi;
@@ -48,10 +59,25 @@ static void eigs_free(eigs *e) {
   memset(e, 0, sizeof *e);
 }
 
+static int eigs_alloc_closed(eigs *e, int mcap) {
+  memset(e, 0, sizeof *e);
+  e->closed = 1, e->vlen = 2, e->mcap = e->dim = mcap;
+  e->re = malloc(2 * (size_t)mcap * sizeof *e->re);
+  e->vr = malloc(4 * (size_t)mcap * sizeof *e->vr);
+  e->n = malloc((size_t)mcap * sizeof *e->n);
+  if (!e->re || !e->vr || !e->n) {
+    eigs_free(e);
+    return gp_error(GP_ENOMEM, "track: no memory for %d mode eigenvalues", mcap);
+  }
+  e->im = e->re + mcap;
+  e->vi = e->vr + 2 * (size_t)mcap;
+  return GP_OK;
+}
+
 static int eigs_alloc(eigs *e, int dim) {
   memset(e, 0, sizeof *e);
   size_t n = (size_t)dim, nn = n * n;
-  e->dim = dim;
+  e->dim = e->vlen = e->mcap = dim;
   e->sys = gp_spectrum_system_alloc(dim);
   e->re = malloc(2 * n * sizeof *e->re);
   e->vr = malloc(2 * nn * sizeof *e->vr);
@@ -80,7 +106,42 @@ static int model_at(const gp_params *p0, int id, double v, gp_model *m) {
   return st;
 }
 
+/* The exact mode systems at v: every mode n = 1.. up to the bound counted, modes 1..mcap/2 stored. */
+static int solve_closed(const gp_params *p0, int id, double v, eigs *e) {
+  gp_model m;
+  int st = model_at(p0, id, v, &m), nmax;
+  if (st || (st = gp_spectrum_active_mode_bound(&m, &nmax)))
+    return st;
+  int ns = e->mcap / 2, k = 0;
+  e->cnt.unstable = e->cnt.pairs = 0;
+  for (int n = 1; n <= (nmax > ns ? nmax : ns); n++) {
+    double J[4], tr, det, re[2], im[2];
+    if ((st = gp_spectrum_active_mode_jac(&m, n, J, &tr, &det)) || (st = gp_spectrum_active_mode(&m, n, re, im)))
+      return st;
+    e->cnt.unstable += (re[0] > 0) + (re[1] > 0);
+    e->cnt.pairs += im[0] > 0;
+    if (n > ns)
+      continue;
+    for (int b = 0; b < 2; b++, k++) {
+      /* eigenvector of J for mu: (J1, mu - J0) or (mu - J3, J2), the larger */
+      double ur = J[1], ui = 0, wr = re[b] - J[0], wi = im[b];
+      double u2r = re[b] - J[3], u2i = im[b], w2r = J[2], w2i = 0;
+      if (hypot(u2r, u2i) + fabs(w2r) > fabs(ur) + hypot(wr, wi))
+        ur = u2r, ui = u2i, wr = w2r, wi = w2i;
+      double nrm = sqrt(ur * ur + ui * ui + wr * wr + wi * wi);
+      if (!(nrm > 0))
+        ur = 1, ui = wr = wi = 0, nrm = 1;
+      e->re[k] = re[b], e->im[k] = im[b], e->n[k] = n;
+      e->vr[2 * k] = ur / nrm, e->vi[2 * k] = ui / nrm, e->vr[2 * k + 1] = wr / nrm, e->vi[2 * k + 1] = wi / nrm;
+    }
+  }
+  e->m = k;
+  return GP_OK;
+}
+
 static int solve_at(const gp_params *p0, int id, double v, const gp_track_opts *o, eigs *e) {
+  if (e->closed)
+    return solve_closed(p0, id, v, e);
   gp_model m;
   int st = model_at(p0, id, v, &m), dim;
   if (st)
@@ -159,13 +220,12 @@ static int solve_at(const gp_params *p0, int id, double v, const gp_track_opts *
   return GP_OK;
 }
 
-/* Whole-spectrum counts: eigenvalues with re > 0 and complex pairs among the
- * resolved ones (mode index <= N/2; all for the poly family). */
-typedef struct counts {
-  int unstable, pairs;
-} counts;
-static int resolved_eig(const eigs *e, int k) { return !e->cosine || e->n[k] > 0; }
+/* Whole-spectrum counts among the resolved eigenvalues (pencil: mode index
+ * <= N/2; all for the poly family; the exact mode systems: every mode). */
+static int resolved_eig(const eigs *e, int k) { return e->closed || !e->cosine || e->n[k] > 0; }
 static counts count_of(const eigs *e) {
+  if (e->closed)
+    return e->cnt;
   counts c = {0, 0};
   for (int k = 0; k < e->m; k++)
     if (resolved_eig(e, k)) {
@@ -276,10 +336,13 @@ static int culprit(const eigs *e, int type) {
 
 static int add_event(gp_track_result *r, const gp_track_event *ev, double xtol) {
   for (int q = 0; q < r->nevents; q++)
-    if (r->ev[q].type == ev->type && fabs(r->ev[q].param - ev->param) <= 1e4 * xtol * fmax(1, fabs(ev->param)))
+    if (r->ev[q].type == ev->type && fabs(r->ev[q].param - ev->param) <= 1e4 * xtol * fmax(1, fabs(ev->param)) &&
+        (r->method != GP_METHOD_CLOSED_FORM || r->ev[q].mode_index == ev->mode_index))
       return 0; /* the same event (a tracked mode and the count, or the two members of a pair) */
   if (r->nevents < GP_TRACK_EVENTS_MAX)
     r->ev[r->nevents++] = *ev;
+  else
+    r->events_dropped++;
   return 1;
 }
 
@@ -338,6 +401,129 @@ static int count_events(const gp_params *p, int id, const gp_track_opts *o, eigs
   return GP_OK;
 }
 
+/* ---- the exact mode systems (active, rho_bc = rho0, one part) ------------
+ * Mode n is unstable exactly where its trace tr_n > 0 (det > 0 always) and
+ * complex where tr_n^2/4 - det_n < 0, so every change of the counts is a
+ * sign change of one of these closed-form functions of the parameter: each
+ * interval of the grid is cut into CLOSED_SUB pieces, every mode up to the
+ * largest bound of active_modes.c at their ends is sampled at each cut, and
+ * each sign change is located by Brent on that mode's function. */
+enum { CLOSED_SUB = 32 };
+
+typedef struct mode_ctx {
+  const gp_params *p0;
+  int id, n, type, failed;
+} mode_ctx;
+
+static double mode_f(double u, void *vp) {
+  mode_ctx *c = vp;
+  gp_model m;
+  double J[4], tr, det;
+  if (model_at(c->p0, c->id, u, &m) || gp_spectrum_active_mode_jac(&m, c->n, J, &tr, &det)) {
+    c->failed = 1;
+    return NAN;
+  }
+  double h = 0.5 * tr;
+  return c->type == GP_TRACK_CROSSING ? tr : h * h - det;
+}
+
+/* tr_n and the discriminant h^2 - det (h = tr/2) of modes 1..nm at model m. */
+static int closed_signs(const gp_model *m, int nm, double *tr, double *di) {
+  for (int n = 1; n <= nm; n++) {
+    double J[4], t, det;
+    int st = gp_spectrum_active_mode_jac(m, n, J, &t, &det);
+    if (st)
+      return st;
+    tr[n - 1] = t, di[n - 1] = 0.25 * t * t - det;
+  }
+  return GP_OK;
+}
+
+/* Every event of every mode in (x0, x1], appended to *ev (grown as needed). */
+static int closed_events(const gp_params *p, int id, const gp_track_opts *o, gsl_root_fsolver *sv, double x0, double x1,
+                         gp_track_event **ev, int *nev, int *cap) {
+  double u[CLOSED_SUB + 1];
+  int nm = 0, st = GP_OK;
+  for (int s = 0; s <= CLOSED_SUB; s++) {
+    u[s] = s == CLOSED_SUB ? x1 : x0 + (x1 - x0) * s / CLOSED_SUB;
+    gp_model m;
+    int b;
+    if ((st = model_at(p, id, u[s], &m)) || (st = gp_spectrum_active_mode_bound(&m, &b)))
+      return st;
+    nm = b > nm ? b : nm;
+  }
+  double *t0 = malloc(4 * (size_t)nm * sizeof *t0);
+  if (!t0)
+    return gp_error(GP_ENOMEM, "track: no memory for %d modes", nm);
+  double *d0 = t0 + nm, *t1 = d0 + nm, *d1 = t1 + nm;
+  gp_model m;
+  if ((st = model_at(p, id, u[0], &m)) || (st = closed_signs(&m, nm, t0, d0)))
+    goto out;
+  for (int s = 1; s <= CLOSED_SUB && !st; s++) {
+    if ((st = model_at(p, id, u[s], &m)) || (st = closed_signs(&m, nm, t1, d1)))
+      break;
+    for (int n = 1; n <= nm && !st; n++)
+      for (int type = 0; type < 2 && !st; type++) {
+        double fa = type == GP_TRACK_CROSSING ? t0[n - 1] : d0[n - 1];
+        double fb = type == GP_TRACK_CROSSING ? t1[n - 1] : d1[n - 1];
+        int sa = type == GP_TRACK_CROSSING ? fa > 0 : fa < 0, sb = type == GP_TRACK_CROSSING ? fb > 0 : fb < 0;
+        if (sa == sb)
+          continue;
+        mode_ctx c = {p, id, n, type, 0};
+        gsl_function F = {mode_f, &c};
+        double lo = fmin(u[s - 1], u[s]), hi = fmax(u[s - 1], u[s]), root = fa == 0 ? u[s - 1] : u[s];
+        if (fa != 0 && fb != 0) {
+          if (gsl_root_fsolver_set(sv, &F, lo, hi) != GSL_SUCCESS) {
+            st = gp_error(GP_ENOCONV, "track: Brent could not start on [%.17g, %.17g] (mode %d)", lo, hi, n);
+            break;
+          }
+          int ok = 0;
+          for (int it = 0; it < 300 && !ok; it++) {
+            if (gsl_root_fsolver_iterate(sv) != GSL_SUCCESS || c.failed)
+              break;
+            lo = gsl_root_fsolver_x_lower(sv), hi = gsl_root_fsolver_x_upper(sv);
+            ok = hi - lo <= o->xtol * fmax(fabs(lo), 1.0);
+          }
+          if (!ok) {
+            st = gp_error(GP_ENOCONV, "track: Brent did not reach xtol = %g for mode %d on [%.17g, %.17g]", o->xtol, n,
+                          lo, hi);
+            break;
+          }
+          root = gsl_root_fsolver_root(sv);
+        } else
+          lo = hi = root;
+        gp_model mr;
+        double re[2], im[2];
+        if ((st = model_at(p, id, root, &mr)) || (st = gp_spectrum_active_mode(&mr, n, re, im)))
+          break;
+        if (*nev == *cap) {
+          int nc = *cap ? 2 * *cap : 64;
+          gp_track_event *q = realloc(*ev, (size_t)nc * sizeof *q);
+          if (!q) {
+            st = gp_error(GP_ENOMEM, "track: no memory for %d events", nc);
+            break;
+          }
+          *ev = q, *cap = nc;
+        }
+        (*ev)[(*nev)++] = (gp_track_event){.type = (gp_track_event_type)type,
+                                           .param = root,
+                                           .bracket = hi - lo,
+                                           .re = re[0],
+                                           .im = fabs(im[0]),
+                                           .mode = -1,
+                                           .to_complex = sb,
+                                           .mode_index = n,
+                                           .freq = fabs(im[0]),
+                                           .counted = 1,
+                                           .located = 1};
+      }
+    memcpy(t0, t1, 2 * (size_t)nm * sizeof *t0); /* t1, d1 follow t0, d0 */
+  }
+out:
+  free(t0);
+  return st;
+}
+
 int gp_spectrum_track(const gp_params *p, int id, const double *values, int n, const gp_track_opts *o,
                       gp_track_result *r) {
   memset(r, 0, sizeof *r);
@@ -357,10 +543,23 @@ int gp_spectrum_track(const gp_params *p, int id, const double *values, int n, c
   gp_model m;
   if ((st = model_at(p, id, values[0], &m)))
     return st;
-  int dim;
-  if ((st = gp_spectrum_system_dim(&m, o->basis, o->nbasis, &dim)))
+  int dim, closed = !o->fixed && m.drive == GP_DRIVE_ACTIVE && m.nparts == 1 && m.rho_bc == GP_RHO_BC_RHO0;
+  int nbmax = 0;
+  if (closed) {
+    /* the exact mode systems: store the modes up to 5/4 of the largest bound on the grid (plus 16), so
+     * that a tracked mode stays stored between grid values; the counts and events take every mode */
+    for (int i = 0; i < n; i++) {
+      int b;
+      if ((st = model_at(p, id, values[i], &m)) || (st = gp_spectrum_active_mode_bound(&m, &b)))
+        return st;
+      nbmax = b > nbmax ? b : nbmax;
+    }
+    dim = 2 * (nbmax + nbmax / 4 + 16);
+    if (dim < 2 * K + 2)
+      dim = 2 * K + 2;
+  } else if ((st = gp_spectrum_system_dim(&m, o->basis, o->nbasis, &dim)))
     return st;
-  if (dim > 4000)
+  if (!closed && dim > 4000)
     return gp_error(GP_EINVAL,
                     "track: --basis N = %d gives dimension %d; the tracker solves densely, so keep the "
                     "dimension at most 4000",
@@ -369,8 +568,11 @@ int gp_spectrum_track(const gp_params *p, int id, const double *values, int n, c
     return gp_error(GP_EINVAL, "track: %d modes asked for but the pencil has dimension %d; raise --basis", K, dim);
   int KC = K + 32 < dim ? K + 32 : dim; /* column capacity: the K asked for plus modes added by events */
   eigs e;
-  if ((st = eigs_alloc(&e, dim)))
+  if ((st = closed ? eigs_alloc_closed(&e, dim) : eigs_alloc(&e, dim)))
     return st;
+  int vl = e.vlen; /* vector length: dim (pencil) or 2 (mode systems) */
+  gp_track_event *cev_all = NULL;
+  int ncev = 0, ccap = 0;
   size_t nk = (size_t)n * (size_t)KC;
   r->param = malloc((size_t)n * sizeof *r->param);
   r->re = malloc(nk * sizeof *r->re);
@@ -379,20 +581,22 @@ int gp_spectrum_track(const gp_params *p, int id, const double *values, int n, c
   r->mode_index = malloc(nk * sizeof *r->mode_index);
   r->unstable = malloc((size_t)n * sizeof *r->unstable);
   r->pairs = malloc((size_t)n * sizeof *r->pairs);
-  double *pv = malloc(2 * (size_t)KC * dim * sizeof *pv); /* previous vectors: re then im */
+  double *pv = malloc(2 * (size_t)KC * vl * sizeof *pv); /* previous vectors: re then im */
   double *score = malloc((size_t)KC * dim * sizeof *score);
   int *used = malloc((size_t)dim * sizeof *used), *pick = malloc((size_t)KC * sizeof *pick);
   gsl_root_fsolver *sv = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
   eigs e2;
   memset(&e2, 0, sizeof e2);
   if (!r->param || !r->re || !r->im || !r->overlap || !r->mode_index || !r->unstable || !r->pairs || !pv || !score ||
-      !used || !pick || !sv || eigs_alloc(&e2, dim)) {
+      !used || !pick || !sv || (closed ? eigs_alloc_closed(&e2, dim) : eigs_alloc(&e2, dim))) {
     st = gp_error(GP_ENOMEM, "track: no memory for %d steps of %d modes", n, K);
     goto out;
   }
   for (size_t q = 0; q < nk; q++)
     r->re[q] = r->im[q] = r->overlap[q] = NAN, r->mode_index[q] = 0;
-  int Kc = K;    /* columns in use */
+  int Kc = K; /* columns in use */
+  r->method = closed ? GP_METHOD_CLOSED_FORM : GP_METHOD_GALERKIN;
+  r->modes_counted = nbmax;
   gp_gsl_init(); /* GSL's aborting handler off, once (core/gsl_init.c) */
   for (int i = 0; i < n && !st; i++) {
     if ((st = solve_at(p, id, values[i], o, &e)))
@@ -425,9 +629,12 @@ int gp_spectrum_track(const gp_params *p, int id, const double *values, int n, c
         for (int k = 0; k < e.m; k++) {
           double prev_im = r->im[(size_t)(i - 1) * KC + j];
           double sgn = (e.im[k] > 0) == (prev_im > 0) ? 1e-9 : 0;
-          score[(size_t)j * dim + k] = overlap(pv + (size_t)j * dim, pv + (size_t)(KC + j) * dim,
-                                               e.vr + (size_t)k * dim, e.vi + (size_t)k * dim, dim) +
-                                       sgn;
+          /* the mode systems are uncoupled: a mode keeps its n */
+          int other = closed && r->mode_index[(size_t)(i - 1) * KC + j] != e.n[k];
+          score[(size_t)j * dim + k] = other ? 0
+                                             : overlap(pv + (size_t)j * vl, pv + (size_t)(KC + j) * vl,
+                                                       e.vr + (size_t)k * vl, e.vi + (size_t)k * vl, vl) +
+                                                   sgn;
         }
       for (int k = 0; k < e.m; k++)
         used[k] = 0;
@@ -444,7 +651,42 @@ int gp_spectrum_track(const gp_params *p, int id, const double *values, int n, c
       }
     }
     /* Whole-spectrum counts changed since the previous step: locate, report, and track the mode. */
-    if (i > 0 && (ci.unstable != r->unstable[i - 1] || ci.pairs != r->pairs[i - 1])) {
+    if (i > 0 && closed) {
+      /* every mode's events in (values[i-1], values[i]]; they must add up to the change of the counts */
+      ncev = 0;
+      if ((st = closed_events(p, id, o, sv, values[i - 1], values[i], &cev_all, &ncev, &ccap)))
+        break;
+      int du = 0, dp = 0;
+      for (int q = 0; q < ncev; q++)
+        if (cev_all[q].type == GP_TRACK_CROSSING)
+          du += cev_all[q].to_complex ? 2 : -2;
+        else
+          dp += cev_all[q].to_complex ? 1 : -1;
+      if (du != ci.unstable - r->unstable[i - 1] || dp != ci.pairs - r->pairs[i - 1]) {
+        st = gp_error(GP_ENOCONV,
+                      "track: cannot tell: between %s = %.17g and %.17g the counts change by %+d unstable, %+d pairs, "
+                      "but the mode-by-mode scan (%d cuts) found events adding up to %+d, %+d (two events of one "
+                      "mode closer than a cut); give more grid points",
+                      pname, values[i - 1], values[i], ci.unstable - r->unstable[i - 1], ci.pairs - r->pairs[i - 1],
+                      CLOSED_SUB, du, dp);
+        break;
+      }
+      for (int q = 0; q < ncev; q++) {
+        int col = -1;
+        gp_track_event *ev = &cev_all[q];
+        for (int j = 0; j < Kc && col < 0; j++)
+          if (pick[j] >= 0 && e.n[pick[j]] == ev->mode_index)
+            col = j;
+        int k = 2 * (ev->mode_index - 1); /* stored in mode order: mode n is at 2 (n - 1), 2 (n - 1) + 1 */
+        if (col < 0 && Kc < KC && k + 1 < e.m && !used[k]) {
+          col = Kc++;
+          pick[col] = k, used[k] = 1, ov[col] = 1;
+        }
+        ev->mode = col;
+        add_event(r, ev, o->xtol);
+      }
+    }
+    if (i > 0 && !closed && (ci.unstable != r->unstable[i - 1] || ci.pairs != r->pairs[i - 1])) {
       gp_track_event cev[64];
       int nce = 0;
       counts cp = {r->unstable[i - 1], r->pairs[i - 1]};
@@ -478,12 +720,12 @@ int gp_spectrum_track(const gp_params *p, int id, const double *values, int n, c
       if (k < 0)
         continue;
       re[j] = e.re[k], im[j] = e.im[k], mi[j] = e.n[k];
-      memcpy(pv + (size_t)j * dim, e.vr + (size_t)k * dim, (size_t)dim * sizeof *pv);
-      memcpy(pv + (size_t)(KC + j) * dim, e.vi + (size_t)k * dim, (size_t)dim * sizeof *pv);
+      memcpy(pv + (size_t)j * vl, e.vr + (size_t)k * vl, (size_t)vl * sizeof *pv);
+      memcpy(pv + (size_t)(KC + j) * vl, e.vi + (size_t)k * vl, (size_t)vl * sizeof *pv);
     }
     r->nsteps = i + 1;
-    if (i == 0)
-      continue;
+    if (i == 0 || closed)
+      continue; /* the mode systems' events all came from the scan above */
     /* Events of the tracked modes in (values[i-1], values[i]). */
     const double *re0 = r->re + (size_t)(i - 1) * KC, *im0 = r->im + (size_t)(i - 1) * KC;
     for (int j = 0; j < Kc && !st; j++)
@@ -524,7 +766,7 @@ int gp_spectrum_track(const gp_params *p, int id, const double *values, int n, c
 out:
   if (st)
     gp_track_result_free(r);
-  free(pv), free(score), free(used), free(pick);
+  free(pv), free(score), free(used), free(pick), free(cev_all);
   gsl_root_fsolver_free(sv);
   eigs_free(&e);
   eigs_free(&e2);
