@@ -22,10 +22,13 @@
 
 static const char *event_text(const gp_track_event *e) {
   if (!e->located)
-    return e->type == GP_TRACK_MERGE ? "not located: a pair count changed with no pair at the real axis (an "
-                                       "eigenvalue's resolution changed at this basis; raise --basis)"
-                                     : "not located: the unstable count changed with no eigenvalue at re = 0 (an "
-                                       "eigenvalue's resolution changed at this basis; raise --basis)";
+    return e->type == GP_TRACK_MERGE
+               ? "cannot tell (not located): a pair count changed with no pair at the real axis: an eigenvalue "
+                 "entered or left the resolved set of this basis; raise --basis (rho_bc = rho0 without --basis/"
+                 "--family counts every mode exactly)"
+               : "cannot tell (not located): the unstable count changed with no eigenvalue at re = 0: an "
+                 "eigenvalue entered or left the resolved set of this basis; raise --basis (rho_bc = rho0 "
+                 "without --basis/--family counts every mode exactly)";
   if (e->type == GP_TRACK_MERGE)
     return e->to_complex ? "merge: real pair -> complex pair" : "split: complex pair -> real pair";
   return e->to_complex ? "crossing: re goes - -> + (loss of stability)" : "crossing: re goes + -> - (stabilised)";
@@ -261,6 +264,14 @@ int cmd_track(int argc, char **argv) {
         printf("    Hopf: l1 %s\n", why);
     }
   }
+  int nunres = 0;
+  for (int q = 0; q < r.nevents; q++)
+    nunres += !r.ev[q].located;
+  if (nunres)
+    fprintf(stderr,
+            "growphase: note: %d of %d count changes cannot be told apart from changes of resolution at %s "
+            "(located = false): the counts are those of the resolved eigenvalues only; raise --basis\n",
+            nunres, r.nevents, method);
   if (r.events_dropped)
     fprintf(stderr, "growphase: note: %d more events were found than the %d stored; split the range\n",
             r.events_dropped, GP_TRACK_EVENTS_MAX);
