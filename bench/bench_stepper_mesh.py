@@ -1,8 +1,8 @@
 #!/usr/bin/python3
-"""bench_stepper_mesh.py - the accurate scheme's uniform and adaptive meshes side by side, with the paper scheme.
+"""bench_stepper_mesh.py - the accurate scheme's uniform, adaptive and split meshes side by side, with the paper scheme.
 
 For each case: `growphase simulate CASE --t-end T --json` (paper scheme), then the same with
-`--scheme accurate --tol TOL --mesh uniform` and `--mesh adaptive`, alternated repeat by repeat so that the
+`--scheme accurate --tol TOL --mesh uniform`, `--mesh adaptive` and `--mesh split`, alternated repeat by repeat so that the
 machine's load hits all three alike; the table gives the median of the runs' own `seconds` and the error of
 L(T) against a reference (the Chebyshev-DOP853 value of tests/stepper/reference_eulerian.py for S1, else a
 uniform accurate run at a 10-100x tighter tolerance, whose estimate is given).  TOL is 1e-4 L0 (the issue's
@@ -38,13 +38,15 @@ def sim(args, T, extra):
 
 
 print("| case | T | tol | paper: error, s | uniform: error (estimate), levels, nodes, s "
-      "| adaptive: error (estimate), levels, nodes, s | uniform/adaptive time | adaptive/paper time | reference |")
-print("|---|---|---|---|---|---|---|---|---|")
+      "| adaptive: error (estimate), levels, nodes, s | split: error (estimate), levels, nodes, s "
+      "| uniform/adaptive time | uniform/split time | split/paper time | reference |")
+print("|---|---|---|---|---|---|---|---|---|---|---|")
 for name, args, T, tol, ref, src in CASES:
     if name not in a.cases.split(","):
         continue
     kinds = {"paper": [], "uniform": ["--scheme", "accurate", "--tol", str(tol), "--mesh", "uniform"],
-             "adaptive": ["--scheme", "accurate", "--tol", str(tol), "--mesh", "adaptive"]}
+             "adaptive": ["--scheme", "accurate", "--tol", str(tol), "--mesh", "adaptive"],
+             "split": ["--scheme", "accurate", "--tol", str(tol), "--mesh", "split"]}
     sec = {k: [] for k in kinds}
     last = {}
     for _ in range(a.repeats):
@@ -59,6 +61,7 @@ for name, args, T, tol, ref, src in CASES:
         return "%.2g (%.2g), %d, %d, %.3g" % (abs(o["L_final"] - ref), o["L_err_max"], o["mesh_levels"],
                                              o["nodes_final"], med[k])
 
-    print("| %s | %g | %g | %.2g, %.3g | %s | %s | %.2f | %.1f | %s |" %
+    print("| %s | %g | %g | %.2g, %.3g | %s | %s | %s | %.2f | %.2f | %.1f | %s |" %
           (name, T, tol, abs(last["paper"]["L_final"] - ref), med["paper"], acc("uniform"), acc("adaptive"),
-           med["uniform"] / med["adaptive"], med["adaptive"] / med["paper"], src), flush=True)
+           acc("split"), med["uniform"] / med["adaptive"], med["uniform"] / med["split"], med["split"] / med["paper"],
+           src), flush=True)

@@ -59,10 +59,12 @@ int gp_stepper_ark_tableau(const double **ae, const double **ai, const double **
 typedef enum gp_mesh {
   GP_MESH_AUTO = 0, /* uniform (the default) */
   GP_MESH_UNIFORM,  /* each part remeshed uniformly at dx when its largest element reaches dx */
-  GP_MESH_ADAPTIVE  /* element sizes from dx (where the solution is most curved) to 16 dx, set at each
+  GP_MESH_ADAPTIVE, /* element sizes from dx (where the solution is most curved) to 16 dx, set at each
                        remeshing by equidistributing a second-derivative indicator (src/stepper/mesh.c) */
+  GP_MESH_SPLIT     /* ark4 only: uniform at the start, then each element longer than dx cut into equal
+                       pieces at the end of a step, no other node moved (src/stepper/mesh.c) */
 } gp_mesh;
-/* "auto", "uniform", "adaptive"; gp_mesh_parse returns -1 for an unknown name. */
+/* "auto", "uniform", "adaptive", "split"; gp_mesh_parse returns -1 for an unknown name. */
 const char *gp_mesh_name(gp_mesh m);
 int gp_mesh_parse(const char *name);
 

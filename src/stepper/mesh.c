@@ -280,6 +280,10 @@ double gp_stp_max_element(int n, const double *x) {
  * moved by 3e-4 at dx = 0.125 between 36 long steps and 1004 short ones, so
  * the mesh-halving estimate could not converge below that. */
 #define GP_REMESH_LOCATE 1e-4
+/* Split meshes: steps aim at the largest element's reaching dx (1 + GP_SPLIT_SLACK). */
+#ifndef GP_SPLIT_SLACK
+#define GP_SPLIT_SLACK 1e-3
+#endif
 double gp_stp_remesh_shorten(double dx, double before, double after) {
   if (!(after > dx * (1.0 + GP_REMESH_LOCATE)) || !(before < dx))
     return 1.0;
@@ -296,6 +300,19 @@ double gp_stp_remesh_cap(double h_next, double h, double dx, double before, doub
   if (!(g > 0) || !(after < dx))
     return h_next;
   double hc = (dx * (1.0 + 0.5 * GP_REMESH_LOCATE) - after) / g;
+  return hc < h_next ? hc : h_next;
+}
+
+/* After an accepted step of length h in which the largest element went from `before` to `after`:
+ * the next step, no longer than the linear prediction of when it reaches dx (1 + GP_SPLIT_SLACK).
+ * (Aiming at every element's crossing instead made L independent of the output times to 8e-7
+ * rather than 1.4e-6 on imposed-threshold at dx = 0.125, but took 27-84x the steps on
+ * sigma_b=3 eta=4: the elements of a split mesh reach dx one by one.) */
+double gp_stp_split_cap(double h_next, double h, double dx, double before, double after) {
+  double g = (after - before) / h;
+  if (!(g > 0) || !(after < dx))
+    return h_next;
+  double hc = (dx * (1.0 + GP_SPLIT_SLACK) - after) / g;
   return hc < h_next ? hc : h_next;
 }
 
@@ -323,4 +340,192 @@ void gp_stp_marks_of(const gp_stepper *s, const double *a, double out[3]) {
   out[0] = a[0];
   out[1] = a[s->nel_l];
   out[2] = a[s->n - 1];
+}
+
+/* ---- local splitting (accurate scheme, --mesh split) ----------------------
+ * After an accepted step, every element longer than dx is cut into q =
+ * ceil(GP_BUILD_RATIO len/dx) equal pieces; no other node moves.  The new
+ * nodes' X and rho are interpolated linearly along the element.  Both are
+ * exact for the discrete state: x(X) is P1, so X is linear in x inside an
+ * element (the pieces have the parent's stretch), and the P1 interpolant of
+ * rho is unchanged by nodes placed on it.  The cell contents c = rho M of the
+ * new dual cells keep the total exactly (the trapezoid rule of a linear
+ * function on the element equals that on its pieces), and c of the untouched
+ * nodes changes only by the lost part of the parent's dual cell.  So a split
+ * adds no transfer error, unlike remeshing the whole part (X and rho of every
+ * node interpolated: an O(dx^2) error at each of S2's ~110 remeshings), and
+ * its instant need not be located: a split one step later changes the
+ * discretisation only over that step. */
+/* Elements shorter than GP_SPLIT_MERGE dx lose a node (merged with the shorter neighbour). */
+#define GP_SPLIT_MERGE 0.25
+/* When an element exceeds dx, all elements longer than GP_SPLIT_BATCH dx are split with it. */
+#ifndef GP_SPLIT_BATCH
+#define GP_SPLIT_BATCH 1.0
+#endif
+
+/* Remove interior nodes next to elements shorter than GP_SPLIT_MERGE dx (the node shared with the
+ * shorter neighbour; ends and the interface stay; removed nodes at least 3 apart, so that each kept
+ * node loses at most one neighbour).  X of the kept nodes is unchanged; the removed node's content is
+ * given to its two neighbours so that they keep their density to second order and the three together
+ * keep their total exactly: c' = rho M' + delta/2 each, delta = (c_{j-1} + c_j + c_{j+1}) -
+ * (rho_{j-1} M'_{j-1} + rho_{j+1} M'_{j+1}), which is O(h^3 rho'') (0 for a linear rho).  Unlike a
+ * split, this is a transfer error (the P1 interpolant loses the kink at x_j), but only where the tissue
+ * has been compressed to a quarter of dx.  Returns the number of nodes removed. */
+static int split_coarsen(gp_stepper *s) {
+  const int n = s->n;
+  const double hmin = GP_SPLIT_MERGE * s->o.dx;
+  int cnt = 0, last = -10;
+  /* the removal marks go into the scratch w1 (as 0/1) */
+  double *mark = s->w1;
+  for (int i = 0; i < n; i++)
+    mark[i] = 0;
+  for (int k = 0; k < n - 1; k++) {
+    if (!(s->x[k + 1] - s->x[k] < hmin))
+      continue;
+    double hl = k > 0 ? s->x[k] - s->x[k - 1] : INFINITY, hr = k < n - 2 ? s->x[k + 2] - s->x[k + 1] : INFINITY;
+    int j = hl < hr ? k : k + 1; /* the node shared with the shorter neighbour */
+    int ok = j > 0 && j < n - 1 && !(s->m.nparts == 2 && j == s->nel_l) && j - last >= 3;
+    if (!ok) { /* the other neighbour */
+      j = j == k ? k + 1 : k;
+      ok = j > 0 && j < n - 1 && !(s->m.nparts == 2 && j == s->nel_l) && j - last >= 3;
+    }
+    if (!ok)
+      continue;
+    mark[j] = 1;
+    last = j;
+    cnt++;
+  }
+  if (!cnt)
+    return 0;
+  if (s->active)
+    gp_stp_nodal_density(s, s->x, s->c); /* rho of the current state (checked by the step) */
+  /* compact in place: kept nodes keep x, X, rho, c; the interface index moves left */
+  int w = 0, nel_l = s->nel_l, new_l = nel_l;
+  for (int i = 0; i < n; i++) {
+    if (mark[i] > 0) {
+      if (i < nel_l)
+        new_l--;
+      continue;
+    }
+    s->x[w] = s->x[i];
+    s->X[w] = s->X[i];
+    if (s->active) {
+      s->rho[w] = s->rho[i];
+      s->co[w] = s->c[i];
+    }
+    w++;
+  }
+  if (s->active) {
+    /* old contents of the removed nodes, in order, into the scratch d */
+    int r = 0;
+    for (int i = 0; i < n; i++)
+      if (mark[i] > 0)
+        s->d[r++] = s->c[i];
+    gp_stp_dual_lengths(w, s->x, s->M);
+    for (int i = 0; i < w; i++)
+      s->c[i] = (s->dirichlet && (i == 0 || i == w - 1) ? s->rho_bc : s->rho[i]) * s->M[i];
+    /* each removed node sits between kept nodes a = its left neighbour and a + 1 */
+    r = 0;
+    int kept = -1;
+    for (int i = 0; i < n; i++) {
+      if (mark[i] > 0) {
+        int a = kept, b = kept + 1; /* new indices of the neighbours */
+        double before = s->co[a] + s->d[r++] + s->co[b];
+        double delta = before - s->c[a] - s->c[b];
+        int da = s->dirichlet && a == 0, db = s->dirichlet && b == w - 1;
+        if (!da && !db) {
+          s->c[a] += 0.5 * delta;
+          s->c[b] += 0.5 * delta;
+        } else if (!da)
+          s->c[a] += delta;
+        else if (!db)
+          s->c[b] += delta;
+      } else
+        kept++;
+    }
+  }
+  s->n = w;
+  s->nel_l = s->m.nparts == 2 ? new_l : w - 1;
+  return cnt;
+}
+
+static int split_done(gp_stepper *s, int removed) {
+  if (removed) {
+    s->remeshes++;
+    s->vvalid = 0;
+  }
+  return GP_OK;
+}
+static int split_pieces(double len, double dx) {
+  int q = gp_stp_elements_for(len, dx);
+  return q < 2 ? 2 : q;
+}
+
+int gp_stp_split(gp_stepper *s) {
+  int removed = split_coarsen(s);
+  const int n = s->n;
+  const double dx = s->o.dx;
+  int add = 0;
+  if (!(gp_stp_max_element(n, s->x) > dx))
+    return split_done(s, removed);
+  const double cut = GP_SPLIT_BATCH * dx;
+  for (int k = 0; k < n - 1; k++) {
+    double len = s->x[k + 1] - s->x[k];
+    if (len > cut)
+      add += split_pieces(len, dx) - 1;
+  }
+  if (add == 0)
+    return split_done(s, removed);
+  if (n + add > s->cap)
+    return gp_error(GP_ENOMEM,
+                    "the tissue has grown to L = %.6g at t = %.6g and needs %d nodes at dx = %.3g, more than the %d "
+                    "allocated; raise the node capacity or dx",
+                    s->x[n - 1] - s->x[0], s->t, n + add, dx, s->cap);
+  if (s->active) {
+    int f = gp_stp_nodal_density(s, s->x, s->c);
+    if (f)
+      return gp_error(GP_EUNSTABLE, "the state at t = %.9g cannot be split: %s", s->t, gp_stp_fault_text(f));
+  }
+  /* old arrays into scratch: xo = x, co = X, w2 = rho; then written back from the right */
+  memcpy(s->xo, s->x, (size_t)n * sizeof(double));
+  memcpy(s->co, s->X, (size_t)n * sizeof(double));
+  if (s->active)
+    memcpy(s->w2, s->rho, (size_t)n * sizeof(double));
+  int j = 0, nel_l = s->nel_l, new_l = nel_l;
+  for (int k = 0; k < n - 1; k++) {
+    s->x[j] = s->xo[k];
+    s->X[j] = s->co[k];
+    if (s->active)
+      s->rho[j] = s->w2[k];
+    j++;
+    double len = s->xo[k + 1] - s->xo[k];
+    if (len > cut) {
+      int q = split_pieces(len, dx);
+      for (int r = 1; r < q; r++) {
+        double th = (double)r / q;
+        s->x[j] = s->xo[k] + th * len;
+        s->X[j] = s->co[k] + th * (s->co[k + 1] - s->co[k]);
+        if (s->active)
+          s->rho[j] = s->w2[k] + th * (s->w2[k + 1] - s->w2[k]);
+        j++;
+      }
+      if (k < nel_l)
+        new_l += q - 1;
+    }
+  }
+  s->x[j] = s->xo[n - 1];
+  s->X[j] = s->co[n - 1];
+  if (s->active)
+    s->rho[j] = s->w2[n - 1];
+  const int nn = j + 1;
+  s->n = nn;
+  s->nel_l = s->m.nparts == 2 ? new_l : nn - 1;
+  if (s->active) {
+    gp_stp_dual_lengths(nn, s->x, s->M);
+    for (int i = 0; i < nn; i++)
+      s->c[i] = s->rho[i] * s->M[i];
+  }
+  s->remeshes++;
+  s->vvalid = 0;
+  return GP_OK;
 }

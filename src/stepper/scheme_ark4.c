@@ -177,11 +177,12 @@ static int ark_advance_to(gp_stepper *s, double tgt, double t_stop, int dense) {
       continue;
     }
     /* the largest element against dx, or on adaptive meshes the largest ratio to its allowed size against 1 */
-    const int adaptive = s->o.mesh == GP_MESH_ADAPTIVE;
+    const int adaptive = s->o.mesh == GP_MESH_ADAPTIVE, split = s->o.mesh == GP_MESH_SPLIT;
     const double dref = adaptive ? 1.0 : s->o.dx;
     const double dm0 = adaptive ? gp_stp_max_ratio(s, s->x) : gp_stp_max_element(s->n, s->x),
                  dm1 = adaptive ? gp_stp_max_ratio(s, s->xo) : gp_stp_max_element(s->n, s->xo);
-    double shorten = hfix > 0 ? 1.0 : gp_stp_remesh_shorten(dref, dm0, dm1);
+    /* (split meshes: no instant to locate, elements longer than dx are cut after the step) */
+    double shorten = hfix > 0 || split ? 1.0 : gp_stp_remesh_shorten(dref, dm0, dm1);
     if (shorten < 1.0) { /* overshot the remeshing size: retake the step shorter */
       s->h = h * shorten;
       s->retaken++;
@@ -209,7 +210,12 @@ static int ark_advance_to(gp_stepper *s, double tgt, double t_stop, int dense) {
       double fac = err > 0 ? fmin(4.0, fmax(0.2, 0.9 * pow(err, -0.25))) : 4.0;
       /* a step shortened to land on t_stop does not shrink the next one */
       s->h = last ? fmax(s->h, h * fac) : h * fac;
-      s->h = gp_stp_remesh_cap(s->h, h, dref, dm0, dm1);
+      /* split meshes: the next step ends near the instant the largest element reaches dx (to
+       * GP_SPLIT_SLACK), so that the split, at the end of the step that crosses it, comes at an
+       * instant set by the solution, not by the output times' cuts (imposed-threshold's L(200) at
+       * dx = 0.125 between 1 and 1000 targets: 3.4e-6 without the cap, 1.4e-6 with it; uniform
+       * meshes with the located remeshing 1e-8) */
+      s->h = split ? gp_stp_split_cap(s->h, h, dref, dm0, dm1) : gp_stp_remesh_cap(s->h, h, dref, dm0, dm1);
     }
     if (dense) {
       /* the velocity at the step's end: the next step's first stage, on this mesh */
@@ -223,7 +229,14 @@ static int ark_advance_to(gp_stepper *s, double tgt, double t_stop, int dense) {
       gp_stp_marks_of(s, kE0, s->hm_v1);
       s->hm_valid = 1;
     }
-    if (gp_stp_needs_remesh(s)) {
+    if (split) {
+      long r0 = s->remeshes;
+      int st = gp_stp_split(s);
+      if (s->remeshes != r0)
+        s->ark_k0 = 0;
+      if (st)
+        return st;
+    } else if (gp_stp_needs_remesh(s)) {
       int st = gp_stp_remesh(s);
       s->ark_k0 = 0;
       if (st)

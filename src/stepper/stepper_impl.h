@@ -118,6 +118,10 @@ double gp_stp_remesh_shorten(double dx, double before, double after);
 /* Accurate scheme: the next step capped at the predicted remeshing instant. */
 double gp_stp_remesh_cap(double h_next, double h, double dx, double before, double after);
 int gp_stp_needs_remesh(const gp_stepper *s);
+/* Split meshes: cut every element longer than dx into equal pieces (no transfer error; mesh.c). */
+int gp_stp_split(gp_stepper *s);
+/* Split meshes: the next step capped at the predicted instant the largest element reaches dx (1 + slack). */
+double gp_stp_split_cap(double h_next, double h, double dx, double before, double after);
 /* Adaptive meshes: the largest ratio of an element of x to its allowed size s->ha (remesh above 1). */
 double gp_stp_max_ratio(const gp_stepper *s, const double *x);
 /* End and interface nodes of the current mesh (the interface is the right end for one part). */
