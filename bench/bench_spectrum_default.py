@@ -5,11 +5,12 @@ dispersion, Galerkin escalation), for one or more builds side by side: the
 runs are interleaved (case by case, build by build, R rounds) so that the
 load of a shared machine falls on all alike.  Prints the median wall time
 and the median CPU time (user + sys of the child, from wait4) per case and
-build, with the method and largest err of the last run; with two or more
+build, with the method and largest err of the last run (and /bin/true for
+the cost of any process on the machine at the time); with two or more
 builds, the ratio of each build's medians to the first's ([k]/[1], wall and
-CPU), and a first row for the process start-up alone (`--version`).  The
-load average before and after is printed (the machine is shared).  A
-benchmark: prints, asserts nothing.
+CPU).  The first row is the process start-up alone (`--version`).  The load
+average before and after is printed (the machine is shared).  A benchmark:
+prints, asserts nothing.
 
 usage: /usr/bin/python3 bench/bench_spectrum_default.py [-r ROUNDS] [--env K=V] GROWPHASE [GROWPHASE ...]
 (`--env OPENBLAS_NUM_THREADS=1` for the single-threaded BLAS figures).
@@ -65,7 +66,12 @@ def main():
     res = {(c, e): [] for c, _ in cases for e in a.exe}
     info = {}
     load0 = os.getloadavg()
+    floor = []  # /bin/true: what any process costs on this machine now
     for _ in range(a.rounds):
+        t0 = time.perf_counter()
+        p = subprocess.Popen(["/bin/true"], env=env)
+        _, _, ru = os.wait4(p.pid, 0)
+        floor.append((time.perf_counter() - t0, ru.ru_utime + ru.ru_stime))
         for c, args in cases:
             for e in a.exe:
                 w, cpu, what, err = run(e, args, env)
@@ -93,6 +99,8 @@ def main():
         for w, cpu in med[1:]:
             line += " | %5.2f, %5.2f      " % (w / med[0][0], cpu / med[0][1])
         print(line)
+    print("/bin/true (any process, same runs): %.1f / %.1f ms" %
+          (statistics.median(x[0] for x in floor) * 1e3, statistics.median(x[1] for x in floor) * 1e3))
     for i, e in enumerate(a.exe):
         print("[%d] %s" % (i + 1, e))
 
