@@ -5,13 +5,14 @@
  *
  * The semi-discrete model (src/bifurcation/tissue.c): the active model, one
  * homogeneous part, in the material coordinate X in [0, L0], by Chebyshev
- * collocation on the N + 1 Lobatto points.  State y = (lambda_0..lambda_N,
- * rho_1..rho_{N-1}), n = 2N: the stretch at every node and the density at the
- * interior nodes; the end densities follow from the boundary condition
+ * collocation on the N + 1 Lobatto points.  State y = (xi_1..xi_N,
+ * rho_1..rho_{N-1}), n = 2N - 1: the displacement from the left end
+ * xi_j = x_j - x_0 at the other nodes (lambda = D xi, xi_0 = 0) and the density
+ * at the interior nodes; the end densities follow from the boundary condition
  * (rho = rho0, or rho_X = 0 eliminated exactly).  Per evaluation the velocity
  * solves d_X((eta/lambda) v_X) - gamma lambda v = -d_X sigma_e,
  * sigma_e = E (1 - 1/lambda) - zeta f(rho), with eta v_X/lambda = -sigma_e at
- * both ends (stress-free), by one dense LU; then lambda_t = v_X and
+ * both ends (stress-free), by one dense LU; then xi_t = v - v_0 (so lambda_t = v_X) and
  * rho_t = -rho v_X/lambda + kappa rho (1 - rho/rho0) + (D/lambda) d_X(rho_X/lambda).
  * The rigid translation is not in the state (x = x(0) + int lambda dX), so
  * the Jacobian has no exact zero eigenvalue.  The Jacobian is analytic
@@ -153,12 +154,15 @@ typedef struct gp_bif_orbit {
   int monodromies;       /* variational integrations (Newton matrices + the final multipliers) */
   double residual;       /* ||phi_T(y0) - y0||_inf / (||y0||_inf) at the end */
   double *y0;            /* a point on the orbit (n), owned */
+  int backtracks;        /* halvings of Newton steps (a trial point outside the domain or no fall in the residual) */
+  int flow_steps;        /* iterations that took one period of the flow instead (no damped step lowered it) */
 } gp_bif_orbit;
-/* Newton shooting for (y0, T) with the phase condition F(y_ref).(y0 - y_ref) = 0,
- * y_ref the initial guess; the monodromy by the variational equations.
- * Converged when the step and the residual are below 1e-9 relative.  GP_ENOCONV
- * (with the residual reached) otherwise, or if the orbit collapses onto the
- * steady state. */
+/* Newton shooting for (y0, T) with the phase condition F(y_k).(y_{k+1} - y_k) = 0 at
+ * each iterate; the monodromy by the variational equations.  Damped: a step whose trial
+ * point leaves the model's domain or does not lower the residual is halved (up to 12
+ * times; o->backtracks).  Converged when the step is below 1e-9 and the residual below
+ * 1e-7 relative.  GP_ENOCONV (with the residual reached, or why no damped step works)
+ * otherwise, or if the orbit collapses onto the steady state. */
 int gp_bif_orbit_shoot(const gp_bif_ode *ode, const double *y_guess, double T_guess, double tol, gp_bif_orbit *o);
 /* Initial guess on the Hopf branch at parameter par: y* + 2 Re(z q), |z| from
  * the square-root law (requires l1 and dmu; GP_EDOM if the orbit is on the
@@ -206,7 +210,7 @@ int gp_bif_long_run_with(int method, const gp_bif_ode *ode, double *y, double t_
  * the steady state first loses stability going from `from` to `to` (the
  * state must be stable at `from` for the first point; later points continue
  * from the secant prediction), located by Brent to xtol, with the mode index,
- * omega and l1 there.  Events between neighbouring points, located by
+ * omega and l1 there (l1 on meshes that grow with the mode, below).  Events between neighbouring points, located by
  * bisection in vid to 1e-9 relative: "double_hopf" (the critical mode changes:
  * two pairs on the imaginary axis at once), "hopf_meets_real" (the critical
  * eigenvalue becomes real), "generalized_hopf" (l1 changes sign). */
@@ -215,6 +219,13 @@ typedef struct gp_bif_boundary_point {
   double bracket;      /* Brent bracket in NAME2 */
   double omega, l1, l1_err;
   int mode, hopf;
+  /* l1 and l1_err above are gp_bif_hopf_criticality's at this point (meshes N1 = max(48, 4 mode + 8)
+   * and N2 = N1 + 16, l1 from N2, l1_err = max(finite-difference estimate, |l1(N1) - l1(N2)|)); l1_N
+   * is l1 on the boundary's own mesh N (the sign the generalized_hopf search bisects), l1_mesh_diff
+   * |l1(N1) - l1(N2)|.  If the criticality meshes fail or disagree on the mode: l1 = l1_N,
+   * l1_err >= |l1| ("undecided"), N1 = N2 = 0, l1_mesh_diff NAN. */
+  double l1_N, l1_mesh_diff;
+  int N1, N2;
 } gp_bif_boundary_point;
 typedef struct gp_bif_boundary_event {
   char type[24];
@@ -232,6 +243,22 @@ typedef struct gp_bif_boundary_result {
 int gp_bif_boundary(const gp_params *p, int N, int vid, const double *values, int count, int aid, double from,
                     double to, double xtol, gp_bif_boundary_result *r);
 void gp_bif_boundary_free(gp_bif_boundary_result *r);
+/* The defaults of `growphase boundary` and gp.boundary, one set for both front ends: mesh N = 48,
+ * xtol = 1e-12 and the range of NAME2 = aid searched when none is given: kappa from 10 down to
+ * 1e-3, any other parameter from 100x its value in p down to 1/100 of it (GP_EINVAL, naming the
+ * parameter, if that value is not positive; from, to NAN then; the value is read with gp_par, so
+ * marked used).  aid = -1: mesh and xtol only
+ * (p may be NULL). */
+typedef struct gp_bif_boundary_defaults_t {
+  int mesh;
+  double xtol;
+  double from, to;
+} gp_bif_boundary_defaults_t;
+int gp_bif_boundary_defaults(gp_params *p, int aid, gp_bif_boundary_defaults_t *d);
+/* Words for the result: what an event type means; a point's criticality (gp_bif_criticality_word
+ * at a Hopf point, else "real crossing (no Hopf point)"). */
+const char *gp_bif_boundary_event_what(const char *type);
+const char *gp_bif_boundary_point_word(const gp_bif_boundary_point *q);
 
 /* ---- the orbit branch by pseudo-arclength continuation (src/bifurcation/branch.c) ----
  * From the Hopf point h (located on this ODE, with l1 and dmu) over the parameter range

@@ -47,10 +47,6 @@ def _arr(ptr, n):
     return np.frombuffer(ffi.buffer(ptr, n * 8), dtype=np.float64).copy()
 
 
-def _criticality(l1, l1_err):
-    return "undecided" if abs(l1) <= 10 * l1_err else ("supercritical" if l1 < 0 else "subcritical")
-
-
 # ---- option checks, as the CLI's option table (src/cli/opts.c) -------------------------------------
 
 
@@ -125,7 +121,8 @@ def _orbit_dict(o):
     return {"period": o.period, "L_min": o.L_min, "L_mean": o.L_mean, "L_max": o.L_max, "floquet_multipliers": m,
             "trivial_multiplier_distance": o.trivial_dist, "largest_nontrivial_multiplier": o.max_nontrivial,
             "stable": None if o.stable < 0 else bool(o.stable), "newton_iterations": o.newton_iters,
-            "monodromy_evaluations": o.monodromies, "residual": o.residual}
+            "monodromy_evaluations": o.monodromies, "residual": o.residual, "newton_backtracks": o.backtracks,
+            "flow_steps": o.flow_steps}
 
 
 def _orbit_json(d):
@@ -139,7 +136,8 @@ def _orbit_json(d):
 
 
 _ORBIT_KEYS = ("period", "L_min", "L_mean", "L_max", "floquet_multipliers", "trivial_multiplier_distance",
-               "largest_nontrivial_multiplier", "stable", "newton_iterations", "monodromy_evaluations", "residual")
+               "largest_nontrivial_multiplier", "stable", "newton_iterations", "monodromy_evaluations", "residual",
+               "newton_backtracks", "flow_steps")
 
 class OrbitResult:
     """A periodic orbit of the semi-discrete model (``growphase orbit``), or a branch of them (``vary=``).
@@ -147,7 +145,8 @@ class OrbitResult:
     One orbit (no ``vary``): period, L_min, L_mean, L_max, floquet_multipliers (complex array, largest
     modulus first), trivial_multiplier_distance (|m - 1| of the multiplier nearest 1),
     largest_nontrivial_multiplier, stable (True, False, or None: a multiplier within 1e-6 of the unit
-    circle), newton_iterations, monodromy_evaluations, residual, start ("run" or "hopf"), y0 (a point on
+    circle), newton_iterations, monodromy_evaluations, residual, newton_backtracks (halved Newton steps),
+    flow_steps (iterations that moved by one period of the flow instead), start ("run" or "hopf"), y0 (a point on
     the orbit: the state vector of the semi-discrete model, stretches then interior densities, as
     gp_bifurcation.h lays it out), X (the N + 1 Chebyshev nodes in the material coordinate), mesh_check
     (dict, with check_mesh=), run_period, run_L_amplitude, t_skip (start "run").
@@ -385,20 +384,16 @@ def _branch(R, b, hname):
 # ---- boundary ---------------------------------------------------------------------------------------
 
 
-_EVENT_WHAT = {"double_hopf": "double Hopf: two complex pairs on the imaginary axis at once (the critical mode "
-                              "changes)",
-               "hopf_meets_real": "a Hopf crossing meets a real crossing (the critical eigenvalue becomes real)"}
-_BAUTIN = "generalized Hopf (Bautin): the first Lyapunov coefficient changes sign"
-
-
 class BoundaryResult:
     """The stability boundary of the uniform state as a curve (``growphase boundary``).
 
     Attributes: vary and along (the two parameter names), along_from, along_to (the range searched),
     mesh, xtol; arrays over the points: values (NAME), along_values (NAME2 at the boundary), bracket,
     mode_index, omega, hopf (bool: a complex pair crosses; else a real eigenvalue), lyapunov and
-    lyapunov_err (NaN at a real crossing), criticality (list of words); points (the list of dicts, as
-    the JSON: {NAME, NAME2, "bracket", "mode_index", "omega", "lyapunov", ...}), events (codimension-2
+    lyapunov_err (NaN at a real crossing; from the meshes N1 = max(48, 4 n + 8) and N1 + 16 for mode n,
+    the mesh difference in the error), criticality (list of words); points (the list of dicts, as
+    the JSON: {NAME, NAME2, "bracket", "mode_index", "omega", "lyapunov", "lyapunov_meshes",
+    "lyapunov_mesh_difference", "lyapunov_on_mesh" (l1 on `mesh`), ...}), events (codimension-2
     points: type "double_hopf", "hopf_meets_real" or "generalized_hopf", what, NAME, NAME2,
     mode_before, mode_after, bracket), stopped (the library's message if the curve ended early, else
     None), seconds, inputs, and ``as_dict()``: the CLI's ``boundary --json`` object.
@@ -420,7 +415,7 @@ class BoundaryResult:
                                                                      len(self.events))
 
 
-def boundary(scene=None, params=None, *, vary, along, mesh=48, xtol=1e-12, **kw):
+def boundary(scene=None, params=None, *, vary, along, mesh=None, xtol=None, **kw):
     """The stability boundary of the uniform state as a curve (``growphase boundary``): for each value of
     NAME on a grid, the value of NAME2 at which the steady state first loses stability (located by Brent
     to `xtol`, continued from point to point by the secant prediction), with the critical mode index,
@@ -438,14 +433,15 @@ def boundary(scene=None, params=None, *, vary, along, mesh=48, xtol=1e-12, **kw)
         ``:log`` allowed) (``--vary``).
     along : str or tuple
         NAME2, optionally with the range searched: ``"kappa"``, ``"kappa=10:0.001"`` or
-        ``("kappa", 10, 0.001)`` (``--along NAME2[=FROM:TO]``).  Without a range, kappa scans 10 down
-        to 1e-3, another parameter 100x its value down to 1/100 of it; the state must be stable at FROM.
+        ``("kappa", 10, 0.001)`` (``--along NAME2[=FROM:TO]``).  Without a range, the library's default
+        (gp_bif_boundary_defaults, as the CLI): kappa scans 10 down to 1e-3, another parameter 100x its
+        value down to 1/100 of it; the state must be stable at FROM.
     mesh : int
-        Chebyshev intervals N, 8 to 256 (default 48; resolve the critical mode: 64 near zeta = 3)
-        (``--mesh``).
+        Chebyshev intervals N, 8 to 256 (default: the library's, 48; resolve the critical mode: 64 near
+        zeta = 3) (``--mesh``).
     xtol : float
-        Tolerance of each point in NAME2 (relative, absolute below 1), 1e-15 to 1e-3 (default 1e-12)
-        (``--xtol``).
+        Tolerance of each point in NAME2 (relative, absolute below 1), 1e-15 to 1e-3 (default: the
+        library's, 1e-12) (``--xtol``).
 
     Returns
     -------
@@ -470,8 +466,10 @@ def boundary(scene=None, params=None, *, vary, along, mesh=48, xtol=1e-12, **kw)
     0.152753
     """
     who = "boundary"
-    N = _int_opt(who, "mesh", mesh, 8, lib.GP_BIF_NMAX)
-    xtol = _float_opt(who, "xtol", xtol, 1e-15, 1e-3)
+    dflt = ffi.new("gp_bif_boundary_defaults_t *")
+    check(lib.gp_bif_boundary_defaults(ffi.NULL, -1, dflt))  # mesh and xtol
+    N = _int_opt(who, "mesh", dflt.mesh if mesh is None else mesh, 8, lib.GP_BIF_NMAX)
+    xtol = _float_opt(who, "xtol", dflt.xtol if xtol is None else xtol, 1e-15, 1e-3)
     vid, vname, vg = _vary(who, vary, 1, 10000)
     rng = None
     if isinstance(along, str):
@@ -500,14 +498,8 @@ def boundary(scene=None, params=None, *, vary, along, mesh=48, xtol=1e-12, **kw)
     p = _start_params(scene, params, kw)
     aname = s(lib.gp_param_info_of(aid).name)
     if rng is None:
-        if aname == "kappa":
-            rng = (10.0, 1e-3)
-        else:
-            v = lib.gp_par(p, aid)
-            if not v > 0:
-                raise InputError("boundary: give along=\"%s=FROM:TO\" (no positive value to scan around)" % aname,
-                                 "invalid-input")
-            rng = (100 * v, v / 100)
+        check(lib.gp_bif_boundary_defaults(p, aid, dflt))
+        rng = (getattr(dflt, "from"), dflt.to)
     count = vg.count
     vals = ffi.new("double[]", count)
     for i in range(count):
@@ -526,15 +518,21 @@ def boundary(scene=None, params=None, *, vary, along, mesh=48, xtol=1e-12, **kw)
             q = r.points[i]
             x = {vname: q.value, aname: q.along, "bracket": q.bracket, "mode_index": q.mode, "omega": q.omega}
             if q.hopf:
-                x.update(lyapunov=q.l1, lyapunov_err=q.l1_err, criticality=_criticality(q.l1, q.l1_err))
+                x.update(lyapunov=q.l1, lyapunov_err=q.l1_err)
+                if q.N1 > 0:
+                    x.update(lyapunov_meshes=[q.N1, q.N2], lyapunov_mesh_difference=q.l1_mesh_diff)
+                else:
+                    x["lyapunov_meshes"] = None
+                x["lyapunov_on_mesh"] = q.l1_N
             else:
-                x.update(lyapunov=None, criticality="real crossing (no Hopf point)")
+                x.update(lyapunov=None)
+            x["criticality"] = s(lib.gp_bif_boundary_point_word(r.points + i))
             pts.append(x)
         evs = []
         for i in range(r.nevents):
             e = r.ev[i]
             typ = s(e.type)
-            evs.append({"type": typ, "what": _EVENT_WHAT.get(typ, _BAUTIN), vname: e.value, aname: e.along,
+            evs.append({"type": typ, "what": s(lib.gp_bif_boundary_event_what(e.type)), vname: e.value, aname: e.along,
                         "mode_before": e.mode_a, "mode_after": e.mode_b, "bracket": e.bracket})
         B.points, B.events = pts, evs
         B.values = np.array([r.points[i].value for i in range(r.n)])

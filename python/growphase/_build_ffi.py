@@ -246,7 +246,7 @@ void gp_bif_hopf_clear(gp_bif_hopf *h);
 int gp_bif_hopf_near(const gp_bif_ode *ode, double value, double factor, int maxsteps, double xtol, gp_bif_hopf *h);
 typedef struct gp_bif_orbit { double period; double L_min, L_max, L_mean; int nmult; double *mre, *mim;
   double trivial_dist; int trivial_index; double max_nontrivial; int stable; int newton_iters; int monodromies;
-  double residual; double *y0; ...; } gp_bif_orbit;
+  double residual; double *y0; int backtracks; int flow_steps; ...; } gp_bif_orbit;
 int gp_bif_orbit_shoot(const gp_bif_ode *ode, const double *y_guess, double T_guess, double tol, gp_bif_orbit *o);
 int gp_bif_orbit_guess_hopf(const gp_bif_ode *ode, const gp_bif_hopf *h, double par, double *y, double *T);
 void gp_bif_orbit_clear(gp_bif_orbit *o);
@@ -278,7 +278,7 @@ const char *gp_bif_criticality_word(double l1, double l1_err);
 const char *gp_bif_branch_event_what(const char *type);
 const char *gp_bif_integrator_name(int method);
 typedef struct gp_bif_boundary_point { double value, along; double bracket; double omega, l1, l1_err; int mode, hopf;
-  ...; } gp_bif_boundary_point;
+  double l1_N, l1_mesh_diff; int N1, N2; ...; } gp_bif_boundary_point;
 typedef struct gp_bif_boundary_event { char type[...]; double value, along; int mode_a, mode_b; double bracket; ...; }
   gp_bif_boundary_event;
 typedef struct gp_bif_boundary_result { int n; gp_bif_boundary_point *points; int nevents;
@@ -286,6 +286,10 @@ typedef struct gp_bif_boundary_result { int n; gp_bif_boundary_point *points; in
 int gp_bif_boundary(const gp_params *p, int N, int vid, const double *values, int count, int aid, double from,
                     double to, double xtol, gp_bif_boundary_result *r);
 void gp_bif_boundary_free(gp_bif_boundary_result *r);
+typedef struct gp_bif_boundary_defaults_t { int mesh; double xtol; double from, to; ...; } gp_bif_boundary_defaults_t;
+int gp_bif_boundary_defaults(gp_params *p, int aid, gp_bif_boundary_defaults_t *d);
+const char *gp_bif_boundary_event_what(const char *type);
+const char *gp_bif_boundary_point_word(const gp_bif_boundary_point *q);
 """
 CDEF += CDEF_BIF
 SOURCE += r"""

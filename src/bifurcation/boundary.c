@@ -14,6 +14,11 @@
  * stability window that opens between FROM and the continued root away from
  * the prediction would be missed; the scan of the first point is the only
  * global search.
+ *
+ * l1 is reported from gp_bif_hopf_criticality at each grid point (meshes N1 = max(48, 4n + 8) and
+ * N1 + 16 for mode n, the mesh difference in the error): on the boundary's own mesh it is not
+ * converged for the higher modes (n >= 9 at N = 64).  The generalized-Hopf search bisects the sign
+ * of l1 on mesh N (l1_N), as every intermediate point has only that.
  */
 #include <math.h>
 #include <stdio.h>
@@ -46,6 +51,8 @@ static int solve_in(const bpt_ctx *c, gp_bif_tissue *t, gp_bif_ode *ode, double 
   pt->hopf = h.hopf;
   pt->l1 = h.hopf ? h.l1 : NAN;
   pt->l1_err = h.hopf ? h.l1_err : NAN;
+  pt->l1_N = pt->l1;
+  pt->l1_mesh_diff = NAN;
   pt->mode = h.hopf ? gp_bif_tissue_mode_index(t, h.qre, h.qim) : 0;
   gp_bif_hopf_clear(&h);
   return GP_OK;
@@ -135,11 +142,34 @@ static void add_event(gp_bif_boundary_result *r, const char *type, double v, dou
   e->bracket = width;
 }
 
+/* l1 of a located Hopf point from the criticality meshes; if that fails, the mesh-N value is kept with
+ * an error no smaller than |l1| (so the verdict reads "undecided") */
+static void crit_point(const bpt_ctx *c, gp_bif_boundary_point *pt) {
+  pt->l1_N = pt->l1;
+  pt->l1_mesh_diff = NAN;
+  pt->N1 = pt->N2 = 0;
+  if (!pt->hopf)
+    return;
+  gp_params q = *c->p;
+  gp_bif_criticality cr;
+  int st = gp_params_set_value(&q, c->vid, pt->value);
+  GP_TRY(st, gp_bif_hopf_criticality(&q, c->aid, pt->along, pt->omega, pt->mode, &cr));
+  if (!st && cr.mode == pt->mode) {
+    pt->l1 = cr.l1;
+    pt->l1_err = cr.l1_err;
+    pt->l1_mesh_diff = cr.l1_mesh_diff;
+    pt->N1 = cr.N1;
+    pt->N2 = cr.N2;
+  } else {
+    pt->l1_err = fmax(pt->l1_err, fabs(pt->l1));
+  }
+}
+
 /* bisection in NAME between two boundary points whose `key` differs */
 typedef int (*keyfn)(const gp_bif_boundary_point *p);
 static int key_mode(const gp_bif_boundary_point *p) { return p->mode; }
 static int key_hopf(const gp_bif_boundary_point *p) { return p->hopf; }
-static int key_l1(const gp_bif_boundary_point *p) { return p->hopf ? (p->l1 < 0 ? -1 : 1) : 0; }
+static int key_l1(const gp_bif_boundary_point *p) { return p->hopf ? (p->l1_N < 0 ? -1 : 1) : 0; }
 
 static int bisect(const bpt_ctx *c, const gp_bif_boundary_point *A, const gp_bif_boundary_point *B, keyfn key,
                   double lo, double hi, double vtol, gp_bif_boundary_point *left, gp_bif_boundary_point *right) {
@@ -192,6 +222,10 @@ int gp_bif_boundary(const gp_params *p, int N, int vid, const double *values, in
     if (!st)
       r->n = i + 1;
   }
+  /* l1 at each Hopf point on meshes that grow with the mode (gp_bif_hopf_criticality: N1 = max(48,
+   * 4 n + 8) and N1 + 16, the mesh difference in l1_err); the search above keeps mesh N */
+  for (int i = 0; !st && i < r->n; i++)
+    crit_point(&c, &r->points[i]);
   /* codimension-2 points between neighbours */
   for (int i = 1; !st && i < r->n; i++) {
     const gp_bif_boundary_point *A = &r->points[i - 1], *B = &r->points[i];
@@ -230,4 +264,42 @@ void gp_bif_boundary_free(gp_bif_boundary_result *r) {
   free(r->points);
   r->points = NULL;
   r->n = 0;
+}
+
+int gp_bif_boundary_defaults(gp_params *p, int aid, gp_bif_boundary_defaults_t *d) {
+  memset(d, 0, sizeof *d);
+  d->mesh = 48;
+  d->xtol = 1e-12;
+  d->from = d->to = NAN;
+  if (aid == -1)
+    return GP_OK;
+  if (aid < 0 || aid >= GP_NPARAMS || !p)
+    return gp_error(GP_EINVAL, "boundary: unknown parameter id %d for NAME2 (or no parameters)", aid);
+  const char *name = gp_param_info_of(aid)->name;
+  if (!strcmp(name, "kappa")) {
+    d->from = 10;
+    d->to = 1e-3;
+    return GP_OK;
+  }
+  double v = gp_par(p, aid);
+  if (!(v > 0))
+    return gp_error(GP_EINVAL,
+                    "boundary: give the range of %s (%s=FROM:TO): its value %g is not positive, so there is no "
+                    "default range 100x .. 1/100x of it",
+                    name, name, v);
+  d->from = 100 * v;
+  d->to = v / 100;
+  return GP_OK;
+}
+
+const char *gp_bif_boundary_event_what(const char *type) {
+  if (!strcmp(type, "double_hopf"))
+    return "double Hopf: two complex pairs on the imaginary axis at once (the critical mode changes)";
+  if (!strcmp(type, "hopf_meets_real"))
+    return "a Hopf crossing meets a real crossing (the critical eigenvalue becomes real)";
+  return "generalized Hopf (Bautin): the first Lyapunov coefficient changes sign";
+}
+
+const char *gp_bif_boundary_point_word(const gp_bif_boundary_point *q) {
+  return q->hopf ? gp_bif_criticality_word(q->l1, q->l1_err) : "real crossing (no Hopf point)";
 }

@@ -209,6 +209,25 @@ int bif_orbit_floquet(gp_bif_orbit *o, double *Phi, int n) {
   return st;
 }
 
+/* the shooting residual at (y, T): yT = phi_T(y), F(y), F(yT), ||yT - y||/||y|| (max norms) and ||y|| */
+static int shoot_eval(int method, const gp_bif_ode *ode, const double *y, double T, double tol, double *yT, double *fr,
+                      double *fT, double *res, double *ny) {
+  memcpy(yT, y, (size_t)ode->n * sizeof *yT);
+  int st = gp_bif_integrate_with(method, ode, yT, T, tol, NULL, NULL, NULL, NULL);
+  GP_TRY(st, ode->rhs(ode->ctx, y, fr, 0, NULL, NULL));
+  GP_TRY(st, ode->rhs(ode->ctx, yT, fT, 0, NULL, NULL));
+  if (st)
+    return st;
+  double m = 0, r = 0;
+  for (int i = 0; i < ode->n; i++) {
+    m = fmax(m, fabs(y[i]));
+    r = fmax(r, fabs(yT[i] - y[i]));
+  }
+  *ny = m;
+  *res = r / fmax(m, 1e-300);
+  return GP_OK;
+}
+
 int gp_bif_orbit_shoot(const gp_bif_ode *ode, const double *y_guess, double T_guess, double tol, gp_bif_orbit *o) {
   return gp_bif_orbit_shoot_with(GP_BIF_AUTO, ode, y_guess, T_guess, tol, o);
 }
@@ -234,38 +253,38 @@ int gp_bif_orbit_shoot_with(int method, const gp_bif_ode *ode, const double *y_g
   /* Newton with the monodromy (variational equations at the looser tolerance
    * tol_phi: the Newton direction needs it only to a few digits) recomputed only
    * when the residual did not fall by 3x (a chord iteration otherwise); the
-   * residual itself always from a plain integration at tol. */
-  double tol_phi = fmax(tol, 1e-8), res_prev = INFINITY;
-  int need_phi = 1;
+   * residual itself always from a plain integration at tol.
+   * Globalised: a step whose trial point cannot be integrated (it left the model's
+   * domain, e.g. a negative stretch) or whose residual does not fall
+   * (res_trial > (1 - 1e-4 lam) res, Armijo-like, unless below 1e-7, where the
+   * integration's own error makes the test meaningless) is first retried as a full
+   * Newton step with a fresh monodromy if it was a chord step, then halved, at most
+   * 4 times (o->backtracks counts the halvings); if no halved step lowers the residual,
+   * the iterate moves by one period of the flow, y <- phi_T(y) (o->flow_steps), which
+   * stays in the domain and, in a stable orbit's basin, lowers the residual by ~|m|max.
+   * Far from the orbit the residual need not fall along the Newton direction even for
+   * tiny steps (orbit zeta=2 kappa=0.12 --mesh 16 --t-skip 400: 7e-3 falls by 4e-5
+   * relative at a step of 2.4e-4; plain Armijo stalls there), which is why the flow
+   * step is the fallback and not more halvings. */
+  double tol_phi = fmax(tol, 1e-8), res_prev = INFINITY, ny = 0;
+  int need_phi = 1, fresh = 0;
+  double *yt = !st ? malloc((size_t)n * 8) : NULL, *yTt = !st ? malloc((size_t)n * 8) : NULL,
+         *frt = !st ? malloc((size_t)n * 8) : NULL, *fTt = !st ? malloc((size_t)n * 8) : NULL;
+  if (!st && (!yt || !yTt || !frt || !fTt))
+    st = gp_error(GP_ENOMEM, "orbit: no memory (n = %d)", n);
+  GP_TRY(st, shoot_eval(method, ode, y, T, tol, yT, fr, fT, &res, &ny));
   for (it = 1; !st && it <= 40; it++) {
-    memcpy(yT, y, (size_t)n * 8);
-    st = gp_bif_integrate_with(method, ode, yT, T, tol, NULL, NULL, NULL, NULL);
-    GP_TRY(st, ode->rhs(ode->ctx, y, fr, 0, NULL, NULL));
-    GP_TRY(st, ode->rhs(ode->ctx, yT, fT, 0, NULL, NULL));
-    if (st)
-      break;
-    double ny = 0;
-    res = 0;
-    for (int i = 0; i < n; i++) {
-      ny = fmax(ny, fabs(y[i]));
-      res = fmax(res, fabs(yT[i] - y[i]));
-    }
-    res /= fmax(ny, 1e-300);
     if (!(res < res_prev / 3))
       need_phi = 1;
     res_prev = res;
+    fresh = 0;
     if (need_phi) {
-      double *tmpy = malloc((size_t)n * 8);
-      if (!tmpy) {
-        st = gp_error(GP_ENOMEM, "orbit: no memory");
-        break;
-      }
-      memcpy(tmpy, y, (size_t)n * 8);
-      st = gp_bif_integrate_with(method, ode, tmpy, T, tol_phi, Phi, NULL, NULL, NULL);
-      free(tmpy);
+      memcpy(yt, y, (size_t)n * 8);
+      st = gp_bif_integrate_with(method, ode, yt, T, tol_phi, Phi, NULL, NULL, NULL);
       if (st)
         break;
       need_phi = 0;
+      fresh = 1;
       o->newton_iters++; /* counts monodromy evaluations until the end */
     }
     /* [[Phi - I, fT], [fr^T, 0]] (dy, dT) = -(yT - y, 0) */
@@ -292,13 +311,68 @@ int gp_bif_orbit_shoot_with(int method, const gp_bif_ode *ode, const double *y_g
     double dT = rhs[n];
     /* damp steps that would change the period by more than 20% */
     double lam = fabs(dT) > 0.2 * T ? 0.2 * T / fabs(dT) : 1;
-    for (int i = 0; i < n; i++)
-      y[i] += lam * rhs[i];
-    T += lam * dT;
-    if (!(T > 0)) {
-      st = gp_error(GP_ENOCONV, "orbit: Newton drove the period to %g", T);
+    if (lam == 1 && step < 1e-9 && res < 1e-7) {
+      /* converged: the last (tiny) step without another integration */
+      for (int i = 0; i < n; i++)
+        y[i] += rhs[i];
+      T += dT;
+      conv = 1;
       break;
     }
+    int accepted = 0, retry = 0;
+    double res_t = INFINITY, ny_t = 0;
+    for (int bt = 0; !st && !accepted; bt++) {
+      double Tt = T + lam * dT;
+      int ts = GP_OK;
+      for (int i = 0; i < n; i++)
+        yt[i] = y[i] + lam * rhs[i];
+      if (!(Tt > 0))
+        ts = gp_error(GP_ENOCONV, "orbit: Newton drove the period to %g", Tt);
+      GP_TRY(ts, shoot_eval(method, ode, yt, Tt, tol, yTt, frt, fTt, &res_t, &ny_t));
+      if (ts == GP_ENOMEM || ts == GP_EINVAL) {
+        st = ts;
+        break;
+      }
+      if (!ts && (res_t <= (1 - 1e-4 * lam) * res || res_t < 1e-7)) {
+        accepted = 1;
+        T = Tt;
+        break;
+      }
+      if (!fresh) {
+        /* a chord step: retry from here with the Newton matrix of this point */
+        retry = 1;
+        break;
+      }
+      if (bt == 4) {
+        /* no damped Newton step lowers the residual: one period of the flow instead (y <- phi_T(y), which a
+         * stable orbit's basin keeps and which lowers the residual by ~|m|max per period) */
+        memcpy(yt, yT, (size_t)n * 8);
+        ts = shoot_eval(method, ode, yt, T, tol, yTt, frt, fTt, &res_t, &ny_t);
+        if (ts) {
+          st = gp_error(ts, "orbit: no damped Newton step lowers the residual (%.2e) and the flow step failed (%s)",
+                        res, gp_last_error());
+          break;
+        }
+        o->flow_steps++;
+        accepted = 1;
+        break;
+      }
+      lam *= 0.5;
+      o->backtracks++;
+    }
+    if (st)
+      break;
+    if (retry) {
+      need_phi = 1;
+      res_prev = INFINITY;
+      continue;
+    }
+    memcpy(y, yt, (size_t)n * 8);
+    memcpy(yT, yTt, (size_t)n * 8);
+    memcpy(fr, frt, (size_t)n * 8);
+    memcpy(fT, fTt, (size_t)n * 8);
+    res = res_t;
+    ny = ny_t;
     double dist = 0, scale = 0;
     for (int i = 0; i < n; i++) {
       dist = fmax(dist, fabs(y[i] - ys[i]));
@@ -308,11 +382,11 @@ int gp_bif_orbit_shoot_with(int method, const gp_bif_ode *ode, const double *y_g
       st = gp_error(GP_ENOCONV, "orbit: Newton collapsed onto the steady state (distance %g)", dist);
       break;
     }
-    if (lam == 1 && step < 1e-9 && res < 1e-7) {
-      conv = 1;
-      break;
-    }
   }
+  free(yt);
+  free(yTt);
+  free(frt);
+  free(fTt);
   if (!st && !conv)
     st = gp_error(GP_ENOCONV, "orbit: Newton shooting did not converge in 40 iterations (residual %.2e, step %.2e)",
                   res, step);
@@ -328,12 +402,12 @@ int gp_bif_orbit_shoot_with(int method, const gp_bif_ode *ode, const double *y_g
     memcpy(yT, y, (size_t)n * 8);
     GP_TRY(st, gp_bif_integrate_with(method, ode, yT, T, tol, Phi, NULL, NULL, NULL));
     if (!st) {
-      double ny = 0, r = 0;
+      double m = 0, r = 0;
       for (int i = 0; i < n; i++) {
-        ny = fmax(ny, fabs(y[i]));
+        m = fmax(m, fabs(y[i]));
         r = fmax(r, fabs(yT[i] - y[i]));
       }
-      o->residual = r / ny;
+      o->residual = r / m;
       memcpy(o->y0, y, (size_t)n * 8);
       o->period = T;
       o->monodromies = o->newton_iters + 1;

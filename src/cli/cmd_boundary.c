@@ -4,8 +4,8 @@
  *
  * The stability boundary of the uniform state as a curve: for each value of
  * NAME, the value of NAME2 at which the steady state first loses stability
- * going from FROM to TO along NAME2 (default for NAME2 = kappa: 10 down to
- * 1e-3, for other names 100x the given value down to 1/100 of it), with the
+ * going from FROM to TO along NAME2 (the defaults of range, mesh and xtol are
+ * the library's, gp_bif_boundary_defaults: one set for the CLI and gp.boundary), with the
  * critical mode, omega and the first Lyapunov coefficient; codimension-2
  * points between grid points (gp_bifurcation.h: double_hopf,
  * hopf_meets_real, generalized_hopf).
@@ -23,19 +23,23 @@
 #include "growphase/gp_bifurcation.h"
 #include "growphase/gp_status.h"
 
-static const char *event_what(const char *type) {
-  if (!strcmp(type, "double_hopf"))
-    return "double Hopf: two complex pairs on the imaginary axis at once (the critical mode changes)";
-  if (!strcmp(type, "hopf_meets_real"))
-    return "a Hopf crossing meets a real crossing (the critical eigenvalue becomes real)";
-  return "generalized Hopf (Bautin): the first Lyapunov coefficient changes sign";
-}
-
 int cmd_boundary(int argc, char **argv) {
   gp_params p;
   gp_params_init(&p);
-  int json = 0, N = 48, vid = -1, aid = -1, count = 0, have_range = 0;
-  double afrom = 0, ato = 0, xtol = 1e-12;
+  gp_bif_boundary_defaults_t dflt;
+  (void)gp_bif_boundary_defaults(&p, -1, &dflt); /* mesh and xtol */
+  int json = 0, N = dflt.mesh, vid = -1, aid = -1, count = 0, have_range = 0;
+  double afrom = 0, ato = 0, xtol = dflt.xtol;
+  char def_mesh[16], def_xtol[24];
+  snprintf(def_mesh, sizeof def_mesh, "%d", dflt.mesh);
+  snprintf(def_xtol, sizeof def_xtol, "%g", dflt.xtol);
+  char along_help[200];
+  gp_bif_boundary_defaults_t kd;
+  (void)gp_bif_boundary_defaults(&p, gp_param_lookup("kappa"), &kd);
+  snprintf(along_help, sizeof along_help,
+           "the parameter at which the uniform state first loses stability, and the range searched (without one: "
+           "kappa scans %g .. %g, another parameter 100x .. 1/100x its value)",
+           kd.from, kd.to);
   const char *along = NULL;
   cli_vary vary[1];
   cli_opt opts[] = {
@@ -51,13 +55,12 @@ int cmd_boundary(int argc, char **argv) {
        .dst = &along,
        .metavar = "NAME2[=FROM:TO]",
        .def = "required",
-       .help = "the parameter at which the uniform state first loses stability, and the range searched (without "
-               "one: kappa scans 10 .. 1e-3, another parameter 100x .. 1/100x its value)"},
+       .help = along_help},
       {.name = "mesh",
        .kind = CLI_INT,
        .dst = &N,
        .metavar = "N",
-       .def = "48",
+       .def = def_mesh,
        .help = "Chebyshev collocation points (resolve the critical mode: 64 near zeta = 3)",
        .lo = 8,
        .hi = GP_BIF_NMAX},
@@ -65,7 +68,7 @@ int cmd_boundary(int argc, char **argv) {
        .kind = CLI_DOUBLE,
        .dst = &xtol,
        .metavar = "T",
-       .def = "1e-12",
+       .def = def_xtol,
        .help = "tolerance of each point in NAME2 (relative, absolute below 1)",
        .lo = 1e-15,
        .hi = 1e-3},
@@ -120,17 +123,10 @@ int cmd_boundary(int argc, char **argv) {
     }
   }
   if (!have_range) {
-    if (!strcmp(gp_param_info_of(aid)->name, "kappa")) {
-      afrom = 10;
-      ato = 1e-3;
-    } else {
-      double v = gp_par(&p, aid);
-      if (!(v > 0))
-        return cli_usage_error("boundary: give --along %s=FROM:TO (no positive value to scan around)",
-                               gp_param_info_of(aid)->name);
-      afrom = 100 * v;
-      ato = v / 100;
-    }
+    if (gp_bif_boundary_defaults(&p, aid, &dflt))
+      return cli_usage_error("%s", gp_last_error());
+    afrom = dflt.from;
+    ato = dflt.to;
   }
   double *vals = malloc((size_t)count * sizeof *vals);
   if (!vals)
@@ -168,13 +164,19 @@ int cmd_boundary(int argc, char **argv) {
       if (q->hopf) {
         cJSON_AddNumberToObject(x, "lyapunov", q->l1);
         cJSON_AddNumberToObject(x, "lyapunov_err", q->l1_err);
-        cJSON_AddStringToObject(x, "criticality",
-                                fabs(q->l1) <= 10 * q->l1_err ? "undecided"
-                                                              : (q->l1 < 0 ? "supercritical" : "subcritical"));
+        if (q->N1 > 0) {
+          cJSON *ms = cJSON_AddArrayToObject(x, "lyapunov_meshes");
+          cJSON_AddItemToArray(ms, cJSON_CreateNumber(q->N1));
+          cJSON_AddItemToArray(ms, cJSON_CreateNumber(q->N2));
+          cJSON_AddNumberToObject(x, "lyapunov_mesh_difference", q->l1_mesh_diff);
+        } else {
+          cJSON_AddNullToObject(x, "lyapunov_meshes");
+        }
+        cJSON_AddNumberToObject(x, "lyapunov_on_mesh", q->l1_N);
       } else {
         cJSON_AddNullToObject(x, "lyapunov");
-        cJSON_AddStringToObject(x, "criticality", "real crossing (no Hopf point)");
       }
+      cJSON_AddStringToObject(x, "criticality", gp_bif_boundary_point_word(q));
       cJSON_AddItemToArray(pts, x);
     }
     cJSON *evs = cJSON_AddArrayToObject(root, "events");
@@ -182,7 +184,7 @@ int cmd_boundary(int argc, char **argv) {
       const gp_bif_boundary_event *e = &r.ev[i];
       cJSON *x = cJSON_CreateObject();
       cJSON_AddStringToObject(x, "type", e->type);
-      cJSON_AddStringToObject(x, "what", event_what(e->type));
+      cJSON_AddStringToObject(x, "what", gp_bif_boundary_event_what(e->type));
       cJSON_AddNumberToObject(x, vn, e->value);
       cJSON_AddNumberToObject(x, an, e->along);
       cJSON_AddNumberToObject(x, "mode_before", e->mode_a);
@@ -202,14 +204,13 @@ int cmd_boundary(int argc, char **argv) {
       char b[40];
       cli_num(b, sizeof b, q->along);
       printf("%-14.10g %-22s %-5d %-18.12g %-18.10g %s\n", q->value, b, q->mode, q->omega, q->hopf ? q->l1 : NAN,
-             !q->hopf ? "real crossing"
-                      : (fabs(q->l1) <= 10 * q->l1_err ? "undecided" : (q->l1 < 0 ? "supercritical" : "subcritical")));
+             gp_bif_boundary_point_word(q));
     }
     printf("\nevents (%d):\n", r.nevents);
     for (int i = 0; i < r.nevents; i++) {
       const gp_bif_boundary_event *e = &r.ev[i];
       printf("  %s = %.12g, %s = %.12g: %s (modes %d -> %d; located to %.1e in %s)\n", vn, e->value, an, e->along,
-             event_what(e->type), e->mode_a, e->mode_b, e->bracket, vn);
+             gp_bif_boundary_event_what(e->type), e->mode_a, e->mode_b, e->bracket, vn);
     }
     if (st)
       printf("stopped early: %s\n", gp_last_error());

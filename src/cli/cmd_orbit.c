@@ -44,6 +44,8 @@ static cJSON *orbit_json(const gp_bif_orbit *o, cJSON *x) {
   cJSON_AddNumberToObject(x, "newton_iterations", o->newton_iters);
   cJSON_AddNumberToObject(x, "monodromy_evaluations", o->monodromies);
   cJSON_AddNumberToObject(x, "residual", o->residual);
+  cJSON_AddNumberToObject(x, "newton_backtracks", o->backtracks);
+  cJSON_AddNumberToObject(x, "flow_steps", o->flow_steps);
   return x;
 }
 
@@ -270,7 +272,8 @@ int cmd_orbit(int argc, char **argv) {
         printf("  %+.12f %+.12fi  |m| = %.12f\n", o->mre[i], o->mim[i], hypot(o->mre[i], o->mim[i]));
       if (!r.start_hopf)
         printf("run (t_skip = %g): period %.10g, L amplitude %.8g\n", r.t_skip, r.run_period, r.run_amplitude);
-      printf("Newton iterations %d, monodromies %d, residual %.1e\n", o->newton_iters, o->monodromies, o->residual);
+      printf("Newton iterations %d (%d step halvings, %d flow steps), monodromies %d, residual %.1e\n", o->newton_iters,
+             o->backtracks, o->flow_steps, o->monodromies, o->residual);
     } else {
       cJSON *e;
       cJSON_ArrayForEach(e, events) {

@@ -3,7 +3,7 @@
 # against long runs of the same ODE.
 add_executable(test_bifurcation test_bifurcation.c)
 target_link_libraries(test_bifurcation PRIVATE growphase_static)
-foreach(c model neumann jacobian normal_form brusselator lyapunov_s3 orbit_brusselator orbit_tissue boundary bad_input integrator_bdf fold_bautin driver period_doubling torus)
+foreach(c model neumann jacobian normal_form brusselator lyapunov_s3 orbit_brusselator orbit_tissue boundary bad_input integrator_bdf fold_bautin driver period_doubling torus damped_newton boundary_l1)
   add_test(NAME bifurcation.${c} COMMAND test_bifurcation ${c})
   set_tests_properties(bifurcation.${c} PROPERTIES TIMEOUT 600 LABELS bifurcation)
 endforeach()

@@ -459,6 +459,40 @@ static int case_boundary(void) {
   return 0;
 }
 
+static int case_boundary_l1(void) {
+  /* l1 on the boundary from the meshes that grow with the mode (criticality.c's N1 = max(48, 4n + 8),
+   * N1 + 16): at zeta = 2.25 (mode 9) with the boundary on mesh N = 32, against l1 located directly
+   * (gp_bif_hopf_locate, its own Brent and Kuznetsov path) on N = 96, the l1 of S3's family being
+   * converged there to ~5e-7 relative (README: N >= 56 agree to 5e-7 at mode 7).  Tolerance: the stated
+   * l1_err plus 1e-6 |l1| for the reference's own mesh error. */
+  gp_params p;
+  gp_params_init(&p);
+  set(&p, "zeta", 2.25);
+  double vals[1] = {2.25};
+  gp_bif_boundary_result r;
+  check_st("boundary at zeta = 2.25, N = 32",
+           gp_bif_boundary(&p, 32, gp_param_lookup("zeta"), vals, 1, gp_param_lookup("kappa"), 10, 1e-3, 1e-12, &r));
+  if (r.n != 1)
+    return 0;
+  const gp_bif_boundary_point *q = &r.points[0];
+  gp_bif_tissue *t = tissue(&p, 96, "kappa");
+  gp_bif_ode ode;
+  gp_bif_tissue_ode(t, &ode);
+  gp_bif_hopf h;
+  memset(&h, 0, sizeof h);
+  check_st("reference Hopf point on N = 96",
+           gp_bif_hopf_locate(&ode, q->along * (1 - 1e-3), q->along * (1 + 1e-3), 1e-13, &h));
+  printf("mode %d, meshes %d, %d: l1 = %.10g +- %.2e (mesh difference %.2e); on N = 32: %.10g; N = 96: %.10g\n",
+         q->mode, q->N1, q->N2, q->l1, q->l1_err, q->l1_mesh_diff, q->l1_N, h.l1);
+  check_true("mode 9, meshes 48 and 64", q->mode == 9 && q->N1 == 48 && q->N2 == 64);
+  check_true("l1 within its stated error of the N = 96 value",
+             fabs(q->l1 - h.l1) <= q->l1_err + 1e-6 * fabs(h.l1) && q->l1_err < 1e-2 * fabs(h.l1));
+  gp_bif_hopf_clear(&h);
+  gp_bif_tissue_free(t);
+  gp_bif_boundary_free(&r);
+  return 0;
+}
+
 static int case_bad_input(void) {
   gp_params p;
   gp_params_init(&p);
@@ -820,6 +854,43 @@ static int case_torus(void) {
   return 0;
 }
 
+static int case_damped_newton(void) {
+  /* The globalised shooting (BDF): from a run of only 400 (zeta = 2, kappa = 0.12, N = 16) the full Newton
+   * step leaves the model's domain (a negative stretch; the undamped iteration stopped there with exit 3)
+   * and plain halving does not lower the residual; the damped iteration with its flow-step fallback must
+   * find the orbit that a run of 3000 leads to (its Newton converges undamped: an independent path to the
+   * same orbit).  Tolerances: both shot at tol 1e-10 with BDF, whose global error is ~1e-9 relative
+   * (case_integrator_bdf): period and L extremes to 1e-7; the trivial multiplier within 1e-6 of 1. */
+  gp_params p;
+  gp_params_init(&p);
+  set(&p, "zeta", 2);
+  set(&p, "kappa", 0.12);
+  gp_bif_tissue *t = tissue(&p, 16, NULL);
+  gp_bif_ode ode;
+  gp_bif_tissue_ode(t, &ode);
+  gp_bif_orbit a, b;
+  double rp, ra;
+  int st = gp_bif_orbit_from_run_with(GP_BIF_BDF, &ode, 400, 1e-10, &a, &rp, &ra);
+  check_st("orbit from a run of 400 (BDF)", st);
+  int st2 = gp_bif_orbit_from_run_with(GP_BIF_BDF, &ode, 3000, 1e-10, &b, &rp, &ra);
+  check_st("reference: orbit from a run of 3000 (BDF)", st2);
+  if (!st && !st2) {
+    printf("t_skip 400: period %.12g, %d iterations, %d halvings, %d flow steps; t_skip 3000: period %.12g, %d "
+           "iterations, %d halvings, %d flow steps\n",
+           a.period, a.newton_iters, a.backtracks, a.flow_steps, b.period, b.newton_iters, b.backtracks, b.flow_steps);
+    check_true("the damping was needed from t_skip 400", a.backtracks + a.flow_steps > 0);
+    check("period against the t_skip 3000 orbit", a.period, b.period, 1e-7);
+    check("L_min against the t_skip 3000 orbit", a.L_min, b.L_min, 1e-7);
+    check("L_max against the t_skip 3000 orbit", a.L_max, b.L_max, 1e-7);
+    check_true("trivial multiplier within 1e-6 of 1", a.trivial_dist <= 1e-6);
+    check_true("stable", a.stable == 1);
+  }
+  gp_bif_orbit_clear(&a);
+  gp_bif_orbit_clear(&b);
+  gp_bif_tissue_free(t);
+  return 0;
+}
+
 static int case_driver(void) {
   /* gp_bif_orbit_solve (the orbit command as one call): its refusals, and the Hopf start at zeta = 2
    * against independent references: the Hopf point against the rho_bc = rho0 closed form
@@ -879,7 +950,9 @@ int main(int argc, char **argv) {
                {"fold_bautin", case_fold_bautin},
                {"driver", case_driver},
                {"period_doubling", case_period_doubling},
-               {"torus", case_torus}};
+               {"torus", case_torus},
+               {"damped_newton", case_damped_newton},
+               {"boundary_l1", case_boundary_l1}};
   for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
     if (!strcmp(c, cases[i].name)) {
       cases[i].fn();

@@ -55,6 +55,9 @@ BOUNDARY_CASES = [
      dict(zeta=2, vary="zeta=2:2.1:2", along=("kappa", 1, 0.01), mesh=24, xtol=1e-10)),
     ("zeta=2 rho_bc=neumann --vary zeta=2:2.2:2 --along kappa --mesh 16",
      dict(zeta=2, rho_bc="neumann", vary={"zeta": (2, 2.2, 2)}, along="kappa", mesh=16)),
+    # NAME2 other than kappa without a range: the library's default 100x .. 1/100x its value (E = 1)
+    ("zeta=2 kappa=0.2 --vary zeta=2:2.05:2 --along E --mesh 16",
+     dict(zeta=2, kappa=0.2, vary="zeta=2:2.05:2", along="E", mesh=16)),
 ]
 
 
@@ -111,6 +114,8 @@ BAD = [
      lambda gp: gp.boundary(zeta=2, vary="zeta=1:2:3", along="kappa", xtol=1), "xtol"),
     ("boundary zeta=2 --vary zeta=1:2:3 --along kappa --mesh 7",
      lambda gp: gp.boundary(zeta=2, vary="zeta=1:2:3", along="kappa", mesh=7), "mesh"),
+    ("boundary zeta=2 D=0 --vary zeta=1:2:3 --along D",
+     lambda gp: gp.boundary(zeta=2, D=0, vary="zeta=1:2:3", along="D"), "not positive", True),
     ("boundary sigma_b=0.5 --vary E=1:2:2 --along kappa",
      lambda gp: gp.boundary(sigma_b=0.5, vary="E=1:2:2", along="kappa"), "active model only", True),
 ]
