@@ -9,3 +9,4 @@ target_link_libraries(bench_spectrum PRIVATE growphase_static)
 
 # the private test knobs (src/stepper/stepper_test.h)
 target_include_directories(bench_stepper PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(bench_spectrum PRIVATE ${CMAKE_SOURCE_DIR}/src) # gp_spectrum_solve_arpack_near

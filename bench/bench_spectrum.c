@@ -24,7 +24,7 @@
  * solves the cosine pencils also with SciPy (eigh, eigsh) through
  * /usr/bin/python3, side by side.
  * Usage: bench_spectrum [DIM] [--runs R] [--active-runs R] [--no-active]
- *                       [--cosine NMAX] [--scipy SCRIPT [--scipy-nmax N]]
+ *                       [--no-imposed] [--cosine NMAX] [--scipy SCRIPT [--scipy-nmax N]]
  */
 #include <math.h>
 #include <stdio.h>
@@ -35,6 +35,7 @@
 
 #include "growphase/gp_spectrum.h"
 #include "growphase/gp_status.h"
+#include "spectrum/spectrum_impl.h"
 
 static double now(void) {
   struct timespec ts;
@@ -208,7 +209,7 @@ static gp_model model_of(const char *const *a) {
 /* The shift of gp_spectrum_compute's ARPACK path (spectrum.c, plan_shift):
  * coarse dense solve at N = 48, sigma just right of the K least-stable
  * values, nev = the coarse values in the disc about sigma that holds them. */
-static int plan(const gp_model *m, int K, gp_spectrum_arpack_opts *ao) {
+static int plan(const gp_model *m, int K, gp_spectrum_arpack_opts *ao, gp_spectrum_eig *coarse) {
   int dc, nc = 0;
   gp_spectrum_system_dim(m, GP_BASIS_POLY, 48, &dc);
   gp_spectrum_system *c = gp_spectrum_system_alloc(dc);
@@ -225,6 +226,7 @@ static int plan(const gp_model *m, int K, gp_spectrum_arpack_opts *ao) {
       cnt += hypot(e[j].re - sigma, e[j].im) <= 1.05 * R;
     ao->sigma = sigma;
     ao->nev = cnt + 2 + (m->kappa == 0 && m->rho_bc == GP_RHO_BC_NEUMANN);
+    memcpy(coarse, e, (size_t)K * sizeof *e);
   }
   gp_spectrum_system_free(c);
   free(e);
@@ -283,7 +285,7 @@ static int poly_case(const bcase *c, int target, int runs, double *ratio_med, do
   gp_spectrum_eig ex[KB];
   if (gp_spectrum_exact(&m, KB, ex, NULL))
     return fprintf(stderr, "%s: exact: %s\n", c->name, gp_last_error()), 1;
-  double td[RMAX], ta[RMAX], cd[RMAX], ca[RMAX], rr[RMAX], dda = 0, dax = 0, ddx = 0;
+  double td[RMAX], ta[RMAX], cd[RMAX], ca[RMAX], rr[RMAX], rc[RMAX], dda = 0, dax = 0, ddx = 0;
   int bw = -1;
   for (int r = 0; r < runs; r++) {
     gp_spectrum_eig d[KA], e[KA];
@@ -296,9 +298,11 @@ static int poly_case(const bcase *c, int target, int runs, double *ratio_med, do
         gp_spectrum_arpack_stat ast;
         gp_spectrum_arpack_defaults(&ao);
         int K = s->symmetric ? KB : KA;
-        if (!s->symmetric && plan(&m, K, &ao))
+        gp_spectrum_eig coarse[KA];
+        if (!s->symmetric && plan(&m, K, &ao, coarse))
           return fprintf(stderr, "%s: shift plan: %s\n", c->name, gp_last_error()), 1;
-        if (gp_spectrum_solve_arpack(s, K, &ao, &ast, e, &ne))
+        /* the complex-shift completion where the real shift missed a coarse value (arpack.c) */
+        if (gp_spectrum_solve_arpack_near(s, K, &ao, coarse, s->symmetric ? 0 : K, &ast, e, &ne))
           return fprintf(stderr, "%s: arpack: %s\n", c->name, gp_last_error()), 1;
         ta[r] = now() - w0, ca[r] = cpu() - c0;
         bw = ast.banded ? ast.bandwidth : -1;
@@ -308,19 +312,19 @@ static int poly_case(const bcase *c, int target, int runs, double *ratio_med, do
         td[r] = now() - w0, cd[r] = cpu() - c0;
       }
     }
-    rr[r] = td[r] / ta[r];
+    rr[r] = td[r] / ta[r], rc[r] = cd[r] / ca[r];
     dda = fmax(dda, maxdiff(d, e, ne, KB));
     dax = fmax(dax, maxdiff(ex, e, ne, KB));
     ddx = fmax(ddx, maxdiff(ex, d, nd, KB));
   }
   double mtd = median(td, runs), mta = median(ta, runs), mcd = median(cd, runs), mca = median(ca, runs);
-  double rmin = rr[0];
+  double rmin = rr[0], cmin = rc[0];
   for (int r = 1; r < runs; r++)
-    rmin = fmin(rmin, rr[r]);
+    rmin = fmin(rmin, rr[r]), cmin = fmin(cmin, rc[r]);
   char bws[16];
   snprintf(bws, sizeof bws, bw < 0 ? "dense" : "%d", bw);
-  printf("%-22s %5d %4d %8.2f %9.3f %9.3f %9.4f %9.4f %7.1f %7.1f %5s %9.1e %9.1e %9.1e\n", c->name, dim, runs, tasm,
-         mtd, mcd, mta, mca, mtd / mta, rmin, bws, dda, ddx, dax);
+  printf("%-22s %5d %4d %8.2f %9.3f %9.3f %9.4f %9.4f %7.1f %7.1f %7.1f %7.1f %5s %9.1e %9.1e %9.1e\n", c->name, dim,
+         runs, tasm, mtd, mcd, mta, mca, mtd / mta, rmin, mcd / mca, cmin, bws, dda, ddx, dax);
   fflush(stdout);
   *ratio_med = mtd / mta, *ratio_min = rmin, *dexact = fmax(dax, dda);
   gp_spectrum_system_free(s);
@@ -328,7 +332,7 @@ static int poly_case(const bcase *c, int target, int runs, double *ratio_med, do
 }
 
 int main(int argc, char **argv) {
-  int target = 2048, runs = 5, aruns = 3, active = 1, nmax = 0, scipy_nmax = 2048;
+  int target = 2048, runs = 5, aruns = 3, active = 1, imposed = 1, nmax = 0, scipy_nmax = 2048;
   const char *script = NULL;
   for (int i = 1; i < argc; i++) {
     if (!strcmp(argv[i], "--scipy") && i + 1 < argc)
@@ -343,6 +347,8 @@ int main(int argc, char **argv) {
       aruns = atoi(argv[++i]);
     else if (!strcmp(argv[i], "--no-active"))
       active = 0;
+    else if (!strcmp(argv[i], "--no-imposed"))
+      imposed = 0;
     else
       target = atoi(argv[i]);
   }
@@ -352,19 +358,21 @@ int main(int argc, char **argv) {
   }
   printf("poly basis (p = %d per part), K = %d; dense and ARPACK on the same pencil, runs alternated;\n", target / 2,
          KB);
-  printf("medians of wall and CPU (all threads) seconds; ratio = dense/ARPACK (of the medians, and the least run)\n");
-  printf("%-22s %5s %4s %8s %9s %9s %9s %9s %7s %7s %5s %9s %9s %9s\n", "case", "dim", "runs", "assembly", "dense",
-         "dense cpu", "arpack", "arp cpu", "ratio", "min", "band", "dense-arp", "dense-ex", "arpack-ex");
+  printf("medians of wall and CPU (all threads) seconds; ratio = dense/ARPACK (of the medians, and the least run),\n"
+         "wall and CPU; band = bandwidth of the ordered shift-invert matrix; max relative differences\n");
+  printf("%-22s %5s %4s %8s %9s %9s %9s %9s %7s %7s %7s %7s %5s %9s %9s %9s\n", "case", "dim", "runs", "assembly",
+         "dense", "dense cpu", "arpack", "arp cpu", "ratio", "min", "cpu rat", "cpu min", "band", "dense-arp",
+         "dense-ex", "arpack-ex");
   int ncase = (int)(sizeof cases / sizeof cases[0]), met = 0, tried = 0;
   for (int k = 0; k < ncase; k++) {
     int act = strncmp(cases[k].name, "two-part", 8) != 0;
-    if (act && !active)
+    if ((act && !active) || (!act && !imposed))
       continue;
     double rm, rmin, dx;
     if (poly_case(&cases[k], target, act ? aruns : runs, &rm, &rmin, &dx))
       return 1;
     tried++;
-    met += rmin >= 5 && dx <= 1e-10;
+    met += rmin >= 5 && dx <= 1e-10; /* wall time, every run */
   }
   printf("\ngoal (issue 15): ARPACK >= 5x faster than dense at dimension %d in every run, eigenvalues within 1e-10 "
          "of the exact relation: %d of %d cases %s\n",

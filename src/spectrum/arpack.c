@@ -20,6 +20,7 @@
  * run concurrently).
  */
 #include <arpack.h>
+#include <complex.h>
 #include <stdint.h>
 #include <lapacke.h>
 #include <math.h>
@@ -92,8 +93,9 @@ static void start_vector(double *r, int n) {
   }
 }
 
-int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, const gp_spectrum_arpack_opts *o,
-                             gp_spectrum_arpack_stat *stat_out, gp_spectrum_eig *out, int *nout) {
+/* pre: a band plan of s made by the caller (kept), or NULL (planned here). */
+static int solve_real(const gp_spectrum_system *s, int K, const gp_spectrum_arpack_opts *o,
+                      gp_spectrum_arpack_stat *stat_out, gp_spectrum_eig *out, int *nout, gp_band_op *pre) {
   gp_spectrum_arpack_stat stat_local, *stat = stat_out ? stat_out : &stat_local;
   memset(stat, 0, sizeof *stat);
   int n = s->dim;
@@ -117,15 +119,15 @@ int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, const gp_spectr
   /* A sparse pencil whose graph orders into a narrow band (the poly family)
    * is factored, applied and certified in band and compressed-column form
    * (banded.c): no O(n^2) step after the two reads of A and B. */
-  gp_band_op bop;
-  int pst = gp_band_plan(s, &bop);
-  if (pst)
-    return pst;
-  if (!bop.banded)
-    gp_band_free(&bop);
-  int sparse = bop.banded;
-  double nA = sparse ? gp_band_fnorm(&bop, 0) : gp_spectrum_fnorm(s->A, n),
-         nB = sparse ? gp_band_fnorm(&bop, 1) : gp_spectrum_fnorm(s->B, n);
+  gp_band_op bop_own, *bp = pre ? pre : &bop_own;
+  if (!pre) {
+    int pst = gp_band_plan(s, &bop_own);
+    if (pst)
+      return pst;
+  }
+  int sparse = bp->banded;
+  double nA = sparse ? gp_band_fnorm(bp, 0) : gp_spectrum_fnorm(s->A, n),
+         nB = sparse ? gp_band_fnorm(bp, 1) : gp_spectrum_fnorm(s->B, n);
   double *F = sparse ? NULL : malloc(nn * sizeof *F);
   lapack_int *piv = s->symmetric || sparse ? NULL : malloc((size_t)n * sizeof *piv);
   int lworkl = s->symmetric ? ncv * (ncv + 8) : 3 * ncv * ncv + 6 * ncv;
@@ -146,16 +148,16 @@ int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, const gp_spectr
   }
   if (sparse) {
     int binfo = 0;
-    if ((st = gp_band_factor(&bop, sigma, &binfo)))
+    if ((st = gp_band_factor(bp, sigma, &binfo)))
       goto done;
     if (binfo != 0) {
       st = gp_error(GP_ELAPACK,
                     "spectrum: %s of the band of A - sigma B (bandwidth %d) failed (info = %d): sigma = %g is an "
                     "eigenvalue or the pencil is singular; choose another shift",
-                    s->symmetric ? "dpbtrf" : "dgbtrf", s->symmetric ? bop.ku : bop.kl + bop.ku, binfo, sigma);
+                    s->symmetric ? "dpbtrf" : "dgbtrf", s->symmetric ? bp->ku : bp->kl + bp->ku, binfo, sigma);
       goto done;
     }
-    stat->bandwidth = s->symmetric ? bop.ku : bop.kl + bop.ku;
+    stat->bandwidth = s->symmetric ? bp->ku : bp->kl + bp->ku;
     stat->banded = 1;
     goto factored;
   }
@@ -213,7 +215,7 @@ factored:;
     double *x = workd + ipntr[PT_X] - 1, *y = workd + ipntr[PT_Y] - 1;
     if (ido == 2) { /* y = B x */
       if (sparse)
-        gp_band_mv(&bop, 1, x, y);
+        gp_band_mv(bp, 1, x, y);
       else
         gp_spectrum_gemv(n, s->B, x, y);
     } else if (ido == -1 || ido == 1) { /* y = (A - sigma B)^{-1} B x */
@@ -222,14 +224,14 @@ factored:;
         bx = workd + ipntr[PT_BX] - 1;
       } else {
         if (sparse)
-          gp_band_mv(&bop, 1, x, tmp);
+          gp_band_mv(bp, 1, x, tmp);
         else
           gp_spectrum_gemv(n, s->B, x, tmp);
         bx = tmp;
       }
       memmove(y, bx, (size_t)n * sizeof *y);
       if (sparse) {
-        gp_band_solve(&bop, y);
+        gp_band_solve(bp, y);
         if (s->symmetric)
           for (int i = 0; i < n; i++) /* (A - sigma B)^{-1} = -(sigma B - A)^{-1} */
             y[i] = -y[i];
@@ -319,8 +321,8 @@ factored:;
   }
   if (s->symmetric && m > 0 && sparse) {
     for (int j = 0; j < m; j++) {
-      e[j].residual = gp_band_residual(&bop, nA, nB, e[j].re, 0, z + (size_t)j * n, NULL, tmp);
-      e[j].cond = gp_band_cond_sym(&bop, z + (size_t)j * n, tmp);
+      e[j].residual = gp_band_residual(bp, nA, nB, e[j].re, 0, z + (size_t)j * n, NULL, tmp);
+      e[j].cond = gp_band_cond_sym(bp, z + (size_t)j * n, tmp);
     }
   } else if (s->symmetric && m > 0) { /* real pairs, column j of z for e[j]: one batched certificate */
     int cst = gp_spectrum_certify_sym(s->A, s->B, n, nA, nB, m, dr, z, e);
@@ -337,7 +339,7 @@ factored:;
         tmp[4 * (size_t)n + r] = cj[j] * z[(size_t)(col[j] + 1) * n + r];
       xi = tmp + 4 * (size_t)n;
     }
-    e[j].residual = sparse ? gp_band_residual(&bop, nA, nB, e[j].re, e[j].im, xr, xi, tmp)
+    e[j].residual = sparse ? gp_band_residual(bp, nA, nB, e[j].re, e[j].im, xr, xi, tmp)
                            : gp_spectrum_residual(s->A, s->B, n, nA, nB, e[j].re, e[j].im, xr, xi, tmp);
     e[j].cond = s->symmetric ? gp_spectrum_cond_sym(s->A, s->B, n, xr) : NAN;
   }
@@ -363,8 +365,222 @@ done:
   if (locked)
     pthread_mutex_unlock(&arpack_lock);
   free(AB);
-  gp_band_free(&bop);
+  if (!pre)
+    gp_band_free(&bop_own);
   free(F), free(piv), free(resid), free(v), free(workd), free(workl), free(tmp), free(dr), free(z), free(workev),
       free(select);
+  return st;
+}
+
+int gp_spectrum_solve_arpack(const gp_spectrum_system *s, int K, const gp_spectrum_arpack_opts *o,
+                             gp_spectrum_arpack_stat *stat_out, gp_spectrum_eig *out, int *nout) {
+  return solve_real(s, K, o, stat_out, out, nout, NULL);
+}
+
+/* Shift-invert about the complex sigma = sr + i si (znaupd/zneupd, mode 1 on
+ * OP = (A - sigma B)^{-1} B, band LU zgbtrf): the nev eigenvalues nearest
+ * sigma, mu = sigma + 1/theta, each with its conjugate (the pencil is real). */
+static int solve_cshift(const gp_spectrum_system *s, gp_band_op *bop, double nA, double nB, double sr, double si,
+                        int nev, int maxiter, gp_spectrum_eig *e, int *ne) {
+  int n = s->dim, ncv = 2 * nev + 1 > 20 ? 2 * nev + 1 : 20, st = GP_OK, locked = 0, info = 0;
+  if (ncv > n)
+    ncv = n;
+  int lworkl = 3 * ncv * ncv + 5 * ncv;
+  double complex *resid = malloc((size_t)n * sizeof *resid), *v = malloc((size_t)n * ncv * sizeof *v),
+                 *workd = malloc(3 * (size_t)n * sizeof *workd), *workl = malloc((size_t)lworkl * sizeof *workl),
+                 *d = malloc((size_t)(nev + 1) * sizeof *d), *z = malloc((size_t)n * (nev + 1) * sizeof *z),
+                 *workev = malloc(2 * (size_t)ncv * sizeof *workev), *tmp = malloc((size_t)n * sizeof *tmp);
+  double *rwork = malloc((size_t)ncv * sizeof *rwork), *rv = malloc(6 * (size_t)n * sizeof *rv);
+  a_int *select = calloc((size_t)ncv, sizeof *select);
+  *ne = 0;
+  if (!resid || !v || !workd || !workl || !d || !z || !workev || !tmp || !rwork || !rv || !select) {
+    st = gp_error(GP_ENOMEM, "spectrum: no memory for the complex-shift ARPACK solve (dimension %d)", n);
+    goto out;
+  }
+  if ((st = gp_band_factor_z(bop, sr, si, &info)))
+    goto out;
+  if (info != 0) {
+    st = gp_error(GP_ELAPACK,
+                  "spectrum: zgbtrf of the band of A - sigma B failed (info = %d): sigma = %g%+gi is an eigenvalue; "
+                  "choose another shift",
+                  info, sr, si);
+    goto out;
+  }
+  start_vector(rv, n);
+  for (int i = 0; i < n; i++)
+    resid[i] = rv[i];
+  a_int iparam[11] = {0}, ipntr[14] = {0}, ido = 0, ainfo = 1, einfo = 0;
+  iparam[IP_ISHIFT] = 1;
+  iparam[IP_MAXITER] = maxiter;
+  iparam[IP_MODE] = 1;
+  pthread_mutex_lock(&arpack_lock);
+  locked = 1;
+  for (;;) {
+    znaupd_c(&ido, "I", n, "LM", nev, 0.0, resid, ncv, v, n, iparam, ipntr, workd, workl, lworkl, rwork, &ainfo);
+    if (ido == 99)
+      break;
+    if (ido != -1 && ido != 1) {
+      st = gp_error(GP_EARPACK, "spectrum: ARPACK requested an unsupported operation (ido = %d)", (int)ido);
+      goto out;
+    }
+    double complex *x = workd + ipntr[PT_X] - 1, *y = workd + ipntr[PT_Y] - 1;
+    gp_band_mv_z(bop, 1, x, tmp);
+    memcpy(y, tmp, (size_t)n * sizeof *y);
+    gp_band_solve_z(bop, y);
+  }
+  if (ainfo < 0 || (ainfo == 1 && iparam[IP_NCONV] < nev)) {
+    st = gp_error(GP_EARPACK,
+                  "spectrum: ARPACK znaupd (shift %g%+gi): info = %d: %s (%d of %d wanted Ritz values converged "
+                  "after %d restarts, ncv = %d)",
+                  sr, si, (int)ainfo, aupd_info(ainfo), (int)iparam[IP_NCONV], nev, (int)iparam[IP_MAXITER], ncv);
+    goto out;
+  }
+  zneupd_c(1, "A", select, d, z, n, sr + I * si, workev, "I", n, "LM", nev, 0.0, resid, ncv, v, n, iparam, ipntr, workd,
+           workl, lworkl, rwork, &einfo);
+  if (einfo != 0) {
+    st = gp_error(GP_EARPACK, "spectrum: ARPACK zneupd (shift %g%+gi): info = %d: %s", sr, si, (int)einfo,
+                  eupd_info(einfo));
+    goto out;
+  }
+  pthread_mutex_unlock(&arpack_lock);
+  locked = 0;
+  int nconv = iparam[IP_NCONV] < nev ? iparam[IP_NCONV] : nev;
+  for (int j = 0; j < nconv; j++) {
+    double complex mu = (sr + I * si) + 1.0 / d[j];
+    double *xr = rv + 4 * (size_t)n, *xi = rv + 5 * (size_t)n;
+    for (int i = 0; i < n; i++)
+      xr[i] = creal(z[(size_t)j * n + i]), xi[i] = cimag(z[(size_t)j * n + i]);
+    gp_spectrum_eig x = {0};
+    x.re = creal(mu), x.im = cimag(mu), x.drift = NAN, x.cond = NAN;
+    x.residual = gp_band_residual(bop, nA, nB, x.re, x.im, xr, xi, rv);
+    e[(*ne)++] = x;
+    if (x.im != 0) {
+      x.im = -x.im;
+      e[(*ne)++] = x;
+    }
+  }
+out:
+  if (locked)
+    pthread_mutex_unlock(&arpack_lock);
+  free(resid), free(v), free(workd), free(workl), free(d), free(z), free(workev), free(tmp), free(rwork), free(rv),
+      free(select);
+  return st;
+}
+
+/* A target counts as found when a computed eigenvalue is within this
+ * relative distance: the coarse estimates (poly N = 48) are far better than
+ * that, and neighbouring complex modes can be closer than 5% (S3 with
+ * rho_bc = neumann: 0.0692 + 0.2152i and 0.0602 + 0.2076i, 5.3%). */
+#define NEAR_TOL 1e-3
+/* Complex-shift Ritz pairs are kept only with a residual below this: the
+ * converged ones have ~1e-16, an unconverged one 1e-5 or more. */
+#define CSHIFT_RES 1e-10
+
+static double dist_c(const gp_spectrum_eig *a, const gp_spectrum_eig *b) {
+  return fmin(hypot(a->re - b->re, a->im - b->im), hypot(a->re - b->re, a->im + b->im));
+}
+
+int gp_spectrum_solve_arpack_near(const gp_spectrum_system *s, int K, const gp_spectrum_arpack_opts *o,
+                                  const gp_spectrum_eig *targets, int nt, gp_spectrum_arpack_stat *stat,
+                                  gp_spectrum_eig *out, int *nout) {
+  if (s->symmetric || nt <= 0 || !targets)
+    return gp_spectrum_solve_arpack(s, K, o, stat, out, nout);
+  gp_band_op bop;
+  int st = gp_band_plan(s, &bop);
+  if (st)
+    return st;
+  if (!bop.banded) { /* complex shifts only in band form; the caller's completeness check reports a gap */
+    st = solve_real(s, K, o, stat, out, nout, &bop);
+    gp_band_free(&bop);
+    return st;
+  }
+  /* The real shift is asked only for the targets in the disc about sigma
+   * through the farthest real target (any eigenvalue inside has re >= that
+   * target's, so it is a target too): a disc reaching the complex targets
+   * can hold a cluster (S1: ~1000 eigenvalues at re = -0.5 at dimension
+   * 2048, inside the disc through -0.42 +- 0.36i) that stalls the Arnoldi
+   * iteration; the complex targets get their own shifts below. */
+  gp_spectrum_arpack_opts o2 = *o;
+  int ncomplex = 0;
+  double R = 0;
+  for (int t = 0; t < nt; t++) {
+    if (targets[t].im != 0)
+      ncomplex++;
+    else
+      R = fmax(R, fabs(targets[t].re - o->sigma));
+  }
+  if (ncomplex) {
+    int cnt = 0;
+    for (int t = 0; t < nt; t++)
+      cnt += hypot(targets[t].re - o->sigma, targets[t].im) <= 1.05 * R;
+    o2.nev = cnt + 2 + s->extra_neutral;
+  }
+  *nout = -1;
+  st = solve_real(s, K, &o2, stat, out, nout, &bop);
+  if (st && (st != GP_EARPACK || *nout < 0)) { /* a failure, not "fewer than K": reported as it is */
+    gp_band_free(&bop);
+    return st;
+  }
+  st = GP_OK; /* fewer than K from the real shift: the complex shifts below complete the set */
+  enum { NEV_C = 4 };
+  int cap = *nout + 2 * NEV_C * nt, m = *nout, missing = 0;
+  for (int t = 0; t < nt; t++) {
+    double best = INFINITY;
+    for (int j = 0; j < *nout; j++)
+      best = fmin(best, dist_c(&out[j], &targets[t]));
+    missing += targets[t].im > 0 && best > NEAR_TOL * hypot(targets[t].re, targets[t].im);
+  }
+  if (!missing) {
+    gp_band_free(&bop);
+    return *nout < K ? gp_error(GP_EARPACK,
+                                "spectrum: ARPACK returned %d of the %d modes asked for; raise ncv or "
+                                "use --solver dense",
+                                *nout, K)
+                     : GP_OK;
+  }
+  gp_spectrum_eig *u = malloc((size_t)cap * sizeof *u), got[2 * NEV_C];
+  if (!u) {
+    gp_band_free(&bop);
+    return gp_error(GP_ENOMEM, "spectrum: no memory for the complex-shift eigenvalues");
+  }
+  memcpy(u, out, (size_t)m * sizeof *u);
+  double nA = gp_band_fnorm(&bop, 0), nB = gp_band_fnorm(&bop, 1);
+  for (int t = 0; t < nt && !st; t++) {
+    if (!(targets[t].im > 0))
+      continue;
+    double best = INFINITY;
+    for (int j = 0; j < m; j++)
+      best = fmin(best, dist_c(&u[j], &targets[t]));
+    if (best <= NEAR_TOL * hypot(targets[t].re, targets[t].im))
+      continue;
+    int ng = 0;
+    /* Off the target by 2% of its modulus: a shift on an eigenvalue (the
+     * coarse estimate is that accurate) makes theta ~ 1e15 there and leaves
+     * the other Ritz values with residuals of 1e-4 (S3, neumann). */
+    double off = 0.02 * hypot(targets[t].re, targets[t].im);
+    st = solve_cshift(s, &bop, nA, nB, targets[t].re + off, targets[t].im, NEV_C, o->maxiter, got, &ng);
+    for (int k = 0; k < ng && !st; k++) {
+      int dup = !(got[k].residual <= CSHIFT_RES); /* not converged: dropped */
+      for (int j = 0; j < m && !dup; j++)
+        dup = hypot(u[j].re - got[k].re, u[j].im - got[k].im) <= 1e-8 * hypot(got[k].re, got[k].im);
+      if (!dup && m < cap)
+        u[m++] = got[k];
+    }
+    if (stat)
+      stat->nconv += ng;
+  }
+  gp_band_free(&bop);
+  if (!st) {
+    gp_spectrum_sort(u, m);
+    int k = m < K ? m : K;
+    memcpy(out, u, (size_t)k * sizeof *u);
+    *nout = k;
+    if (k < K)
+      st = gp_error(GP_EARPACK,
+                    "spectrum: ARPACK returned %d of the %d modes asked for with %d complex shifts; "
+                    "use --solver dense",
+                    k, K, missing);
+  }
+  free(u);
   return st;
 }

@@ -23,6 +23,7 @@
  * and fill of the compressed columns), which is O(n^2) memory traffic
  * without arithmetic.
  */
+#include <complex.h>
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
@@ -34,7 +35,8 @@
 void gp_band_free(gp_band_op *op) {
   if (!op)
     return;
-  free(op->perm), free(op->iperm), free(op->AB), free(op->piv), free(op->w);
+  free(op->perm), free(op->iperm), free(op->AB), free(op->piv), free(op->w), free(op->ABz), free(op->pivz),
+      free(op->wz);
   for (int k = 0; k < 2; k++)
     free(op->cp[k]), free(op->ri[k]), free(op->val[k]);
   memset(op, 0, sizeof *op);
@@ -330,4 +332,45 @@ double gp_band_cond_sym(const gp_band_op *op, const double *x, double *work) {
     xa += x[i] * ax[i], xb += x[i] * bx[i];
   }
   return sa / fabs(xa) + sb / fabs(xb);
+}
+
+/* ---- complex shifts: F = A - sigma B with sigma = sr + i si (LU, zgbtrf) ---- */
+
+int gp_band_factor_z(gp_band_op *op, double sr, double si, int *info_out) {
+  int n = op->n, kl = op->kl, ku = op->ku, ldab = 2 * kl + ku + 1;
+  free(op->ABz), free(op->pivz);
+  op->ABz = calloc((size_t)ldab * (size_t)n, sizeof *op->ABz);
+  op->pivz = malloc((size_t)n * sizeof *op->pivz);
+  op->wz = op->wz ? op->wz : malloc((size_t)n * sizeof *op->wz);
+  if (!op->ABz || !op->pivz || !op->wz)
+    return gp_error(GP_ENOMEM, "spectrum: no memory for the complex band factorisation (dimension %d)", n);
+  for (int k = 0; k < 2; k++)
+    for (int j = 0; j < n; j++)
+      for (int q = op->cp[k][j]; q < op->cp[k][j + 1]; q++) {
+        int pi = op->iperm[op->ri[k][q]], pj = op->iperm[j];
+        double v = op->val[k][q];
+        op->ABz[(size_t)pj * ldab + (size_t)(kl + ku + pi - pj)] += k ? -(sr + I * si) * v : v;
+      }
+  *info_out = (int)LAPACKE_zgbtrf(LAPACK_COL_MAJOR, n, n, kl, ku, op->ABz, ldab, op->pivz);
+  return GP_OK;
+}
+
+void gp_band_solve_z(gp_band_op *op, double complex *y) {
+  int n = op->n;
+  double complex *w = op->wz;
+  for (int k = 0; k < n; k++)
+    w[k] = y[op->perm[k]];
+  LAPACKE_zgbtrs_work(LAPACK_COL_MAJOR, 'N', n, op->kl, op->ku, 1, op->ABz, 2 * op->kl + op->ku + 1, op->pivz, w, n);
+  for (int k = 0; k < n; k++)
+    y[op->perm[k]] = w[k];
+}
+
+void gp_band_mv_z(const gp_band_op *op, int which, const double complex *x, double complex *y) {
+  int n = op->n;
+  memset(y, 0, (size_t)n * sizeof *y);
+  const int *cp = op->cp[which], *ri = op->ri[which];
+  const double *v = op->val[which];
+  for (int j = 0; j < n; j++)
+    for (int q = cp[j]; q < cp[j + 1]; q++)
+      y[ri[q]] += v[q] * x[j];
 }

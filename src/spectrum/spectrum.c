@@ -167,7 +167,7 @@ static int solve_at(const gp_model *m, gp_spectrum_basis fam, gp_spectrum_solver
     st = gp_spectrum_assemble(m, fam, N, s);
   if (!st) {
     if (solver == GP_SOLVER_ARPACK) {
-      st = gp_spectrum_solve_arpack(s, K, &ao, ast, out, nout);
+      st = gp_spectrum_solve_arpack_near(s, K, &ao, coarse, coarse ? K : 0, ast, out, nout); /* arpack.c */
       if (sigma_out)
         *sigma_out = ast->sigma;
     } else {
@@ -528,8 +528,8 @@ int gp_spectrum_compute(const gp_model *m, const gp_spectrum_opts *o, gp_spectru
       int d;
       if ((st = gp_spectrum_system_dim(m, fam, 2 * N0, &d)))
         return st;
-      /* ARPACK where it wins: on large pencils (README: 2.4x at dimension 1023, 4.6x at 4095) */
-      solver = d <= 1200 ? GP_SOLVER_DENSE : GP_SOLVER_ARPACK;
+      /* ARPACK where it wins (README): poly pencils in band form above dimension 256, dense cosine ones above 1200 */
+      solver = d <= (fam == GP_BASIS_POLY ? 256 : 1200) ? GP_SOLVER_DENSE : GP_SOLVER_ARPACK;
     }
     gp_spectrum_result g;
     memset(&g, 0, sizeof g);

@@ -75,6 +75,8 @@ typedef struct gp_band_op {
   double *val[2];
   double *AB, *w; /* band factor, n scratch */
   lapack_int *piv;
+  lapack_complex_double *ABz, *wz; /* complex shift: band factor of A - sigma B, n scratch */
+  lapack_int *pivz;
 } gp_band_op;
 
 /* Plans the band form of s: op->banded = 0 (and nothing allocated) for a
@@ -95,5 +97,20 @@ double gp_band_residual(const gp_band_op *op, double nA, double nB, double mr, d
                         const double *xi, double *work);
 double gp_band_cond_sym(const gp_band_op *op, const double *x, double *work);
 void gp_band_free(gp_band_op *op);
+/* The same for a complex shift sr + i si (general pencils, zgbtrf). */
+int gp_band_factor_z(gp_band_op *op, double sr, double si, int *info);
+void gp_band_solve_z(gp_band_op *op, lapack_complex_double *y);
+void gp_band_mv_z(const gp_band_op *op, int which, const lapack_complex_double *x, lapack_complex_double *y);
+
+/* gp_spectrum_solve_arpack for a general pencil, completed by complex
+ * shifts: after the real-shift solve (o), every complex value of targets
+ * (estimates of wanted eigenvalues, e.g. a coarse solve) with no computed
+ * eigenvalue within 5% of it gets a shift-invert solve about itself
+ * (znaupd, mode 1), whose values and their conjugates join the set.  The
+ * least-stable K of the union are returned.  Symmetric pencils, or no
+ * targets: gp_spectrum_solve_arpack. */
+int gp_spectrum_solve_arpack_near(const gp_spectrum_system *s, int K, const gp_spectrum_arpack_opts *o,
+                                  const gp_spectrum_eig *targets, int nt, gp_spectrum_arpack_stat *stat,
+                                  gp_spectrum_eig *out, int *nout);
 
 #endif

@@ -1,5 +1,5 @@
 # Spectrum tests: Galerkin pencils against independent exact references.
-foreach(t imposed_homogeneous active_rho0 active_neumann_exact two_part_exact dense_arpack bad_input scaling track)
+foreach(t imposed_homogeneous active_rho0 active_neumann_exact two_part_exact dense_arpack bad_input scaling track banded_arpack)
   add_executable(test_spectrum_${t} test_${t}.c)
   target_link_libraries(test_spectrum_${t} PRIVATE growphase_static)
   add_test(NAME spectrum.${t} COMMAND test_spectrum_${t})

@@ -67,6 +67,35 @@ int main(void) {
             (strstr(gp_last_error(), "raise") || strstr(gp_last_error(), "increase")),
         "ARPACK with maxiter = 1: GP_EARPACK saying how many converged and what to raise");
   gp_spectrum_system_free(s);
+
+  /* 3. The band path (poly family, banded.c) reports the same way: one restart allowed. */
+  gp_spectrum_system_dim(&m, GP_BASIS_POLY, 200, &dim);
+  s = gp_spectrum_system_alloc(dim);
+  check(gp_spectrum_assemble(&m, GP_BASIS_POLY, 200, s) == GP_OK, "assemble poly");
+  gp_spectrum_arpack_stat ast;
+  n = -1;
+  st = gp_spectrum_solve_arpack(s, 6, &ao, &ast, ee, &n);
+  check(st == GP_EARPACK && ast.banded && strstr(gp_last_error(), "converged") && strstr(gp_last_error(), "raise"),
+        "band-form ARPACK with maxiter = 1: GP_EARPACK saying how many converged and what to raise");
+  gp_spectrum_system_free(s);
+
+  /* 4. A band factorisation that fails: a general diagonal pencil shifted onto its eigenvalue -6. */
+  s = gp_spectrum_system_alloc(32);
+  s->dim = s->nq = 32;
+  s->nr = 0;
+  s->symmetric = 0;
+  s->extra_neutral = 0;
+  memset(s->A, 0, 32 * 32 * sizeof(double));
+  memset(s->B, 0, 32 * 32 * sizeof(double));
+  for (int i = 0; i < 32; i++)
+    s->A[i * 33] = -(i + 1.0), s->B[i * 33] = 1.0;
+  gp_spectrum_arpack_defaults(&ao);
+  ao.sigma = -6;
+  n = -1;
+  st = gp_spectrum_solve_arpack(s, 3, &ao, &ast, ee, &n);
+  check(st == GP_ELAPACK && strstr(gp_last_error(), "dgbtrf") && strstr(gp_last_error(), "another shift") && n <= 0,
+        "band LU of A - sigma B singular: GP_ELAPACK naming dgbtrf and what to do, no eigenvalues");
+  gp_spectrum_system_free(s);
   printf("%d passed, %d failed\n", passes, fails);
   return fails ? 1 : 0;
 }
