@@ -291,6 +291,11 @@ typedef struct gp_spectrum_result {
    * positive where |delta u| is largest (imposed stress: delta rho = 0).
    * Owned by the result: gp_spectrum_result_free (NULL when not asked). */
   double *ef_u_re, *ef_u_im, *ef_r_re, *ef_r_im;
+  /* When eigenvalues stay unresolved after the default's ladder: the forced basis that may certify them
+   * (suggest_nbasis > 0: `--family poly --basis suggest_nbasis`, a check pencil of dimension suggest_dim,
+   * beyond the default's limit of 512), else 0 and suggest_why says why none is suggested. */
+  int suggest_nbasis, suggest_dim;
+  char suggest_why[160];
 } gp_spectrum_result;
 #define GP_SPECTRUM_MODES_MAX 64
 /* Linear stability of model m: GP_EDOM without a uniform steady state,

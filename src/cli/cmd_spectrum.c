@@ -10,7 +10,7 @@
 #include "growphase/gp_status.h"
 #include "opts.h"
 
-static int print_json(const gp_spectrum_result *r, const gp_spectrum_opts *o, const gp_params *p) {
+static int print_json(const gp_spectrum_result *r, const gp_spectrum_opts *o, const gp_params *p, const char *suggest) {
   cJSON *root = cJSON_CreateObject();
   cJSON_AddStringToObject(root, "command", "spectrum");
   cli_json_add_inputs(root, p);
@@ -54,6 +54,8 @@ static int print_json(const gp_spectrum_result *r, const gp_spectrum_opts *o, co
   cJSON_AddStringToObject(root, "method", gp_spectrum_method_name(r->method));
   cJSON_AddNumberToObject(root, "tol", r->tol);
   cJSON_AddStringToObject(root, "tried", r->tried);
+  if (r->unresolved && suggest[0]) /* the command that may certify them (the CLI's; the package has the basis) */
+    cJSON_AddStringToObject(root, "suggested_command", suggest);
   if (r->method != GP_METHOD_GALERKIN) {
     cJSON_AddNullToObject(root, "basis");
     cJSON_AddNumberToObject(root, "roots_counted", r->roots_counted);
@@ -227,8 +229,30 @@ int cmd_spectrum(int argc, char **argv) {
                 ? "; a method was forced: without --solver/--family/--basis, spectrum uses the exact relation "
                   "where one exists, else the poly family raised until it certifies"
                 : "");
+  /* what may certify the unresolved ones: this command with the suggested basis (library: suggest_nbasis) */
+  char suggest[1024] = "";
+  if (r.unresolved && r.suggest_nbasis > 0) {
+    size_t len = (size_t)snprintf(suggest, sizeof suggest, "growphase spectrum");
+    for (int i = 1; i < argc && len < sizeof suggest; i++) {
+      const char *a = argv[i];
+      if (!strcmp(a, "--basis") || !strcmp(a, "--family") || !strcmp(a, "--solver")) {
+        i++;
+        continue;
+      }
+      if (!strncmp(a, "--basis=", 8) || !strncmp(a, "--family=", 9) || !strncmp(a, "--solver=", 9))
+        continue;
+      len += (size_t)snprintf(suggest + len, sizeof suggest - len, " %s", a);
+    }
+    if (len < sizeof suggest)
+      snprintf(suggest + len, sizeof suggest - len, " --family poly --basis %d", r.suggest_nbasis);
+    fprintf(stderr,
+            "growphase: note: the default stopped at pencil dimension 512; a larger poly basis may certify the "
+            "unresolved ones (check pencil of dimension %d, dense O(dim^3)): %s\n",
+            r.suggest_dim, suggest);
+  } else if (r.unresolved && r.suggest_why[0])
+    fprintf(stderr, "growphase: note: %s\n", r.suggest_why);
   if (json)
-    st = print_json(&r, &o, &p);
+    st = print_json(&r, &o, &p, suggest);
   else
     print_table(&r, &o);
   gp_spectrum_result_free(&r);

@@ -11,6 +11,7 @@
  * Its Jacobian has det = P kD/G > 0, so a mode is unstable exactly when the
  * trace -(P + c Q)/G - kD (c = rho0 k/lambda*) is positive.
  */
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -58,6 +59,32 @@ int gp_spectrum_active_mode(const gp_model *m, int n, double re[2], double im[2]
     im[1] = -im[0];
   }
   return GP_OK;
+}
+
+/* A bound on the absolute rounding error of both roots of mode n from gp_spectrum_active_mode: the
+ * entries are formed with a relative error below u = 16 DBL_EPSILON (1 + 2 |lambda* - 1|) each (lambda* - 1 =
+ * s/(E - s): the rounding of s amplified), before their sums, so the
+ * trace -(P + c Q)/G - kD is off by up to u (|P| + |c Q|)/G + u kD (the sum cancels near c -> 1: at
+ * zeta = 3.9, n = 238, 1.9 - 1.4 = 0.5), det = P kD/G (positive factors) by u det; the roots
+ * h +- sqrt(h^2 - det) then move by dh = dtr/2 plus ddisc/(2 sqrt|disc|) (or sqrt(ddisc) near a double
+ * root), ddisc = 2 |h| dh + u det + 8 DBL_EPSILON (h^2 + det), and their own rounding
+ * 8 DBL_EPSILON (|h| + sqrt|disc|).  (Before, the trace's cancellation was left out and the bound,
+ * 2.2e-15 relative there, was exceeded 3.4x against mpmath: tests/spectrum/test_clusters_c095.py.) */
+double gp_spectrum_active_mode_errabs(const gp_model *m, int n) {
+  double lam;
+  if (gp_model_steady_stretch(m, 0, &lam))
+    return INFINITY;
+  const gp_part *pt = &m->part[0];
+  /* lambda* = E/(E - s) carries the rounding of s = zeta f(rho0) amplified by s/(E - s) (19x at c = 0.95),
+   * and the entries depend on lambda* up to its square: u grows by that factor */
+  double k = n * M_PI / m->L0, u = 16 * DBL_EPSILON * (1 + 2 * fabs(lam - 1));
+  double G = pt->gamma * lam + pt->eta * k * k / lam, P = pt->E * k * k / (lam * lam), Q = m->zeta * m->df0 * k;
+  double kD = m->kappa + m->D * k * k / (lam * lam), c = m->rho0 * k / lam;
+  double tr = -(P + c * Q) / G - kD, det = P * kD / G, h = 0.5 * tr, disc = h * h - det;
+  double dh = 0.5 * u * ((fabs(P) + fabs(c * Q)) / G + kD);
+  double dd = 2 * fabs(h) * dh + u * det + 8 * DBL_EPSILON * (h * h + det);
+  double sd = sqrt(fabs(disc));
+  return dh + (sd > 0 ? fmin(dd / (2 * sd), sqrt(dd)) : sqrt(dd)) + 8 * DBL_EPSILON * (fabs(h) + sd);
 }
 
 /* In x = k^2, with a = gamma lambda*, b = eta/lambda*, p = E/lambda*^2, d = D/lambda*^2 and

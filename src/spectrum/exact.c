@@ -750,7 +750,10 @@ int gp_spectrum_exact_base(const gp_model *m, const gp_spectrum_base *b, int K, 
     return exact_two_part(m, lam, K, out, count);
   if (m->nparts == 1 && m->rho_bc == GP_RHO_BC_RHO0) {
     /* The 2x2 closed forms; the least-stable K among modes 1..nmax. */
-    int nmax = 4 * K + 2000;
+    int nb = 0, nmax; /* every mode past the bound is stable and real (active_modes.c); was 4 K + 2000 alone */
+    if (gp_spectrum_active_mode_bound(m, &nb))
+      nb = 0;
+    nmax = nb + 4 * K + 2000;
     gp_spectrum_eig *all = malloc(2 * (size_t)nmax * sizeof *all);
     if (!all)
       return gp_error(GP_ENOMEM, "spectrum exact: no memory for %d modes", nmax);
@@ -760,11 +763,7 @@ int gp_spectrum_exact_base(const gp_model *m, const gp_spectrum_base *b, int K, 
       /* Rounding of the 2x2 roots h +- sqrt(h^2 - det): the discriminant is
        * perturbed by ~ 8 DBL_EPSILON (h^2 + |det|), which moves a root by
        * that over 2 sqrt|disc| (or its square root at a double root). */
-      double h = 0.5 * (re[0] + re[1]), det = re[0] * re[1] + im[0] * im[0];
-      double disc = im[0] != 0 ? im[0] * im[0] : 0.25 * (re[0] - re[1]) * (re[0] - re[1]);
-      double dd = 8 * DBL_EPSILON * (h * h + fabs(det));
-      double eabs =
-          8 * DBL_EPSILON * (fabs(h) + sqrt(disc)) + (disc > 0 ? fmin(dd / (2 * sqrt(disc)), sqrt(dd)) : sqrt(dd));
+      double eabs = gp_spectrum_active_mode_errabs(m, n); /* with the entries' rounding (active_modes.c) */
       for (int j = 0; j < 2; j++) {
         double a = hypot(re[j], im[j]);
         all[2 * (n - 1) + j] = (gp_spectrum_eig){.re = re[j],

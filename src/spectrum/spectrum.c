@@ -561,6 +561,22 @@ int gp_spectrum_compute(const gp_model *m, const gp_spectrum_opts *o, gp_spectru
   }
   if (r->unresolved)
     note(r->tried, sizeof r->tried, "%d of %d above tol %.1e", r->unresolved, r->n, tol);
+  r->suggest_nbasis = r->suggest_dim = 0, r->suggest_why[0] = 0;
+  if (r->unresolved) {
+    /* What may work: the poly family past the ladder's limit, at the next power of two above the finest
+     * N tried (zeta = 3.8, kappa = 0, neumann: the ladder stops at N = 192 with a cluster of roots 1e-6
+     * apart unresolved, err 2.8e-2; poly N = 256 (check at 512, dimension 1025) certifies them to 2e-12) */
+    int Ns = 64, d = 0;
+    while (Ns <= (r->method == GP_METHOD_GALERKIN ? r->nbasis : 192))
+      Ns *= 2;
+    if (o->fixed_basis || o->fixed_family || o->solver != GP_SOLVER_AUTO)
+      snprintf(r->suggest_why, sizeof r->suggest_why, "a method was forced: drop --solver/--family/--basis first");
+    else if (2 * Ns > GP_SPECTRUM_NBASIS_MAX || gp_spectrum_system_dim(m, GP_BASIS_POLY, 2 * Ns, &d) ||
+             bytes_needed(d, d <= 1200 ? GP_SOLVER_DENSE : GP_SOLVER_ARPACK) > GP_SPECTRUM_MEM_LIMIT)
+      snprintf(r->suggest_why, sizeof r->suggest_why, "no larger poly basis fits (N = %d would need more memory)", Ns);
+    else
+      r->suggest_nbasis = Ns, r->suggest_dim = d;
+  }
   if ((st = modes_and_functions(m, r, o->eigenfunctions))) {
     gp_spectrum_result_free(r);
     return st;

@@ -70,5 +70,7 @@ int gp_spectrum_active_mode_jac(const gp_model *m, int n, double J[4], double *t
  * GP_EDOM when no bound exists (D = 0 with modes unstable or complex up to
  * n = infinity), with the reason. */
 int gp_spectrum_active_mode_bound(const gp_model *m, int *nmax);
+/* Absolute rounding error bound of both roots of mode n (active_modes.c). */
+double gp_spectrum_active_mode_errabs(const gp_model *m, int n);
 
 #endif

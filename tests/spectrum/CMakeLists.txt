@@ -37,3 +37,6 @@ add_test(NAME spectrum.faults COMMAND test_faults)
 # Reported losses of stability are where their eigenvalue crosses; count changes from resolution are flagged.
 add_test(NAME spectrum.track_located COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_track_located.py
   $<TARGET_FILE:growphase_cli>)
+# c >= 0.95: the default against mpmath (rho0) and its suggested command for the neumann cluster
+add_test(NAME spectrum.clusters_c095 COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_clusters_c095.py
+  $<TARGET_FILE:growphase_cli>)

@@ -1,0 +1,99 @@
+#!/usr/bin/python3
+"""test_clusters_c095.py - spectrum.clusters_c095: the default `spectrum` at c = zeta f(rho0)/E >= 0.95, where the
+unstable modes crowd into clusters, against independent references.
+
+rho_bc = rho0 (zeta 3.8 = c 0.95, kappa 0; zeta 3.9 = c 0.975, kappa 0.1): the reference is the 2x2 system of
+MODEL.md for every mode n = 1..NREF, for the double inputs the program reads, its eigenvalues by mpmath at 40 digits (NREF = 4000 is several times the
+unstable band's reach, n ~ 14/(1 - c) = 570 at c 0.975; 12000 at c = 0.99875); the default's K least-stable values must equal the K
+largest of the reference to 1e-10 relative (the default's tol), each with err >= its actual error, resolved,
+and with the reference's mode index n (the members of a cluster are 1e-5 .. 1e-4 apart, far above 1e-10).
+
+rho_bc = neumann (zeta 3.8, kappa 0): the default flags the members of the cluster near re = 1.078 unresolved and
+names a command that may certify them (`suggested_command`: poly at N = 256, past the default's dimension
+limit 512); that command is run, and wherever both runs give a bound, the two values agree within the sum of
+their err (the bounds hold against a discretisation four times finer than the default's last level); the
+suggested command certifies the members that the default could not.
+usage: test_clusters_c095.py path/to/growphase"""
+import json
+import subprocess
+import sys
+
+import mpmath as mp
+
+mp.mp.dps = 40
+NREF = 4000
+gp = sys.argv[1]
+bad = 0
+
+
+def run(*args):
+    p = subprocess.run([gp, "spectrum", *args, "--json"], capture_output=True, text=True)
+    if p.returncode != 0:
+        raise SystemExit("FAIL %s: exit %d: %s" % (args, p.returncode, p.stderr))
+    return json.loads(p.stdout)
+
+
+def rho0_reference(zeta, kappa, nref, E=1, eta=1, gamma=1, L0=10, D=0.1, rho0=1, rho_hat=1.5, rho_s=1):
+    # the doubles the program reads (3.8 is 3.79999999999999982...; 1 - c = 0.05 amplifies that 20x in lambda*)
+    zeta, kappa, D, rho_hat = mp.mpf(float(zeta)), mp.mpf(float(kappa)), mp.mpf(D), mp.mpf(rho_hat)
+    f = lambda r: r * (rho_hat - r) / (r * r + rho_s * rho_s)
+    f0, df0 = f(mp.mpf(rho0)), mp.diff(f, mp.mpf(rho0))
+    lam = E / (E - zeta * f0)
+    out = []
+    for n in range(1, nref + 1):
+        k = n * mp.pi / L0
+        G = gamma * lam + eta * k * k / lam
+        P, Q = E * k * k / lam ** 2, zeta * df0 * k
+        kD, c = kappa + D * k * k / lam ** 2, rho0 * k / lam
+        a11, a12, a21, a22 = -P / G, -Q / G, -c * P / G, -c * Q / G - kD
+        tr, sq = a11 + a22, mp.sqrt(mp.mpc((a11 - a22) ** 2 + 4 * a12 * a21))
+        out += [((tr + sq) / 2, n), ((tr - sq) / 2, n)]
+    out.sort(key=lambda t: (-t[0].real, -t[0].imag))
+    return out
+
+
+# zeta 3.995 (c 0.99875): the least-stable mode is n = 4740; the closed form searched n <= 4 K + 2000 before and
+# returned n = 2008 (re 0.603 for 1.102) as certified
+for zeta, kappa, K, nref in (("3.8", "0", 6, NREF), ("3.9", "0.1", 12, NREF), ("3.995", "0.1", 2, 12000)):
+    d = run("zeta=" + zeta, "kappa=" + kappa, "--modes", str(K))
+    ref = rho0_reference(zeta, kappa, nref)
+    for j, e in enumerate(d["eigenvalues"]):
+        mu, (want, n) = complex(e["re"], e["im"]), ref[j]
+        err = abs(mp.mpc(mu) - want) / abs(want)
+        ok = err <= 1e-10 and e["resolved"] and e["err"] >= err and e["mode_index"] == n
+        if not ok:
+            bad += 1
+        print("%s zeta %s kappa %s: %s %.16g%+.16gi n = %s vs reference %s n = %d: rel. error %.1e (err %.1e)" % (
+            "PASS" if ok else "FAIL", zeta, kappa, d["method"], mu.real, mu.imag, e["mode_index"],
+            mp.nstr(want, 17), n, float(err), e["err"]))
+
+d = run("zeta=3.8", "kappa=0", "rho_bc=neumann")
+unres = [e for e in d["eigenvalues"] if not e["resolved"]]
+cmd = d.get("suggested_command", "")
+print("neumann zeta 3.8 kappa 0: %d unresolved; suggested: %s" % (len(unres), cmd))
+if not unres or "--family poly --basis" not in cmd:
+    print("FAIL the cluster is not flagged, or no command is suggested")
+    bad += 1
+else:
+    words = cmd.split()
+    assert words[:2] == ["growphase", "spectrum"]
+    big = run(*[w for w in words[2:] if w != "--json"])
+    for e in d["eigenvalues"]:
+        near = min(big["eigenvalues"], key=lambda b: abs(complex(b["re"], b["im"]) - complex(e["re"], e["im"])))
+        diff = abs(complex(near["re"], near["im"]) - complex(e["re"], e["im"])) / abs(complex(near["re"], near["im"]))
+        bound = (e["err"] or float("inf")) + (near["err"] or float("inf"))
+        ok = diff <= bound
+        bad += not ok
+        print("%s default %.16g (err %.1e, %s) vs N = %d: %.16g (err %.1e, %s): diff %.1e <= %.1e" % (
+            "PASS" if ok else "FAIL", e["re"], e["err"], "resolved" if e["resolved"] else "unresolved",
+            big["nbasis"] if "nbasis" in big else 0, near["re"], near["err"],
+            "resolved" if near["resolved"] else "unresolved", diff, bound))
+    fixed = sum(1 for e in unres for b in big["eigenvalues"]
+                if b["resolved"] and abs(complex(b["re"], b["im"]) - complex(e["re"], e["im"])) <= e["err"] * abs(
+                    complex(b["re"], b["im"])))
+    ok = fixed >= len(unres)
+    bad += not ok
+    print("%s the suggested command certifies %d eigenvalues near the %d the default left unresolved" % (
+        "PASS" if ok else "FAIL", fixed, len(unres)))
+print("%d failure(s)" % bad)
+sys.exit(1 if bad else 0)
