@@ -445,6 +445,9 @@ typedef struct gp_track_result {
   int modes_counted;  /* closed form: the largest mode bound n_max along the grid (modes beyond are stable, real) */
   int events_dropped; /* events found beyond GP_TRACK_EVENTS_MAX (not stored) */
   int unresolved;     /* Galerkin: events whose count change could not be resolved (located = 0) */
+  int band_reach;     /* Galerkin, active one part (neumann): the largest mode bound of the rho0 mode systems
+                       * on the grid (a predictor of how far unstable or complex modes reach), else 0 */
+  int basis_reach;    /* Galerkin: the modes the counts resolve (n <= N/2) */
 } gp_track_result;
 /* Track along parameter `id` over values[0..n-1] (monotone), the other
  * parameters from p.  The result owns its arrays (gp_track_result_free).

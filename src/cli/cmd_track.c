@@ -175,6 +175,12 @@ int cmd_track(int argc, char **argv) {
     cJSON_AddStringToObject(root, "method", r.method == GP_METHOD_CLOSED_FORM ? "closed_form" : "galerkin");
     cJSON_AddStringToObject(root, "method_detail", method);
     cJSON_AddNumberToObject(root, "events_dropped", r.events_dropped);
+    if (r.method != GP_METHOD_CLOSED_FORM) {
+      cJSON_AddBoolToObject(root, "counts_complete", !(r.band_reach > r.basis_reach));
+      cJSON_AddNumberToObject(root, "basis_reach", r.basis_reach);
+      if (r.band_reach > 0)
+        cJSON_AddNumberToObject(root, "band_reach", r.band_reach);
+    }
     cJSON *steps = cJSON_AddArrayToObject(root, "steps");
     for (int i = 0; i < r.nsteps; i++) {
       cJSON *s = cJSON_CreateObject();
@@ -272,6 +278,13 @@ int cmd_track(int argc, char **argv) {
             "growphase: note: %d of %d count changes cannot be told apart from changes of resolution at %s "
             "(located = false): the counts are those of the resolved eigenvalues only; raise --basis\n",
             nunres, r.nevents, method);
+  if (r.band_reach > r.basis_reach)
+    fprintf(stderr,
+            "growphase: note: cannot tell whether the counts are complete: with rho_bc = rho0 the mode systems "
+            "would be unstable or complex up to n = %d on this grid, beyond the n <= %d that %s resolves; the "
+            "counts and events are those of the resolved modes (--basis %d or more, or rho_bc = rho0, which "
+            "counts every mode exactly)\n",
+            r.band_reach, r.basis_reach, method, 2 * r.band_reach + 2);
   if (r.events_dropped)
     fprintf(stderr, "growphase: note: %d more events were found than the %d stored; split the range\n",
             r.events_dropped, GP_TRACK_EVENTS_MAX);

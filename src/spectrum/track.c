@@ -559,6 +559,17 @@ int gp_spectrum_track(const gp_params *p, int id, const double *values, int n, c
       dim = 2 * K + 2;
   } else if ((st = gp_spectrum_system_dim(&m, o->basis, o->nbasis, &dim)))
     return st;
+  int band = 0;
+  if (!closed && m.drive == GP_DRIVE_ACTIVE && m.nparts == 1)
+    for (int i = 0; i < n; i++) { /* the rho0 mode systems as a predictor of the modes the counts need */
+      gp_model mb;
+      int b;
+      if (!model_at(p, id, values[i], &mb)) {
+        mb.rho_bc = GP_RHO_BC_RHO0;
+        if (!gp_spectrum_active_mode_bound(&mb, &b) && b > band)
+          band = b;
+      }
+    }
   if (!closed && dim > 4000)
     return gp_error(GP_EINVAL,
                     "track: --basis N = %d gives dimension %d; the tracker solves densely, so keep the "
@@ -597,6 +608,7 @@ int gp_spectrum_track(const gp_params *p, int id, const double *values, int n, c
   int Kc = K; /* columns in use */
   r->method = closed ? GP_METHOD_CLOSED_FORM : GP_METHOD_GALERKIN;
   r->modes_counted = nbmax;
+  r->band_reach = band, r->basis_reach = closed ? 0 : o->nbasis / 2;
   gp_gsl_init(); /* GSL's aborting handler off, once (core/gsl_init.c) */
   for (int i = 0; i < n && !st; i++) {
     if ((st = solve_at(p, id, values[i], o, &e)))
