@@ -161,6 +161,21 @@ static int run_once(const gp_model *m, const gp_stepper_opts *o, const gp_steppe
   return st;
 }
 
+/* The order p of L_h = L + C h^p from three levels h1 = b h2, h2 = a h3, h3 and the ratio R of their
+ * differences, R = |L_1 - L_2|/|L_2 - L_3| = a^p (b^p - 1)/(a^p - 1) (2^p for a = b = 2), by
+ * bisection on [0.25, 8] (the right side grows with p); the ends when R is outside. */
+static double order_of(double R, double a, double b) {
+  double lo = 0.25, hi = 8.0;
+  for (int it = 0; it < 60; it++) {
+    double p = 0.5 * (lo + hi), ap = pow(a, p), f = ap * (pow(b, p) - 1.0) / (ap - 1.0);
+    if (f < R)
+      lo = p;
+    else
+      hi = p;
+  }
+  return 0.5 * (lo + hi);
+}
+
 int gp_stepper_run(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj *tr, gp_stepper_snapshot_fn snap,
                    void *ud) {
   return gp_stepper_run_test(m, o, NULL, tr, snap, ud);
@@ -199,8 +214,17 @@ int gp_stepper_run_test(const gp_model *m, const gp_stepper_opts *o, const gp_st
   tr->levels = 1;
   long steps = prev.steps, rem = prev.remeshes, rhs = prev.rhs_evals, rej = prev.rejected, ret = prev.retaken;
   double d0 = NAN;
+  /* a, b: the ratios of dx between the finest level and the one before, and that one and the one
+   * before it (2 but after a skip, below); jumped: the level was reached by a skip (it cannot be the
+   * last: the estimate comes from a plain halving) */
+  double next = 0.5, a = 2.0, b = 2.0;
+  int jumped = 0;
   for (int level = 1; !st && level < 12; level++) {
-    lo.dx *= 0.5;
+    b = a;
+    a = 1.0 / next;
+    jumped = next < 0.5;
+    lo.dx *= next;
+    next = 0.5;
     if (snap && snap(NULL, -1.0, ud)) { /* a new level: the writer discards earlier snapshots */
       st = gp_error(GP_EINTR, "stopped by the snapshot writer");
       break;
@@ -219,30 +243,48 @@ int gp_stepper_run_test(const gp_model *m, const gp_stepper_opts *o, const gp_st
     double d1 = 0;
     for (size_t i = 0; i < nr; i++)
       d1 = fmax(d1, fabs(tr->L[i] - prev.L[i]));
-    double p = 2.0;
-    if (isfinite(d0) && d1 > 0)
-      p = fmin(2.0, fmax(1.0, log2(d0 / d1)));
-    double div = exp2(p) - 1.0, emax = 0;
+    double p = 2.0, praw = NAN;
+    if (isfinite(d0) && d1 > 0) {
+      praw = a == 2.0 && b == 2.0 ? log2(d0 / d1) : order_of(d0 / d1, a, b);
+      p = fmin(2.0, fmax(1.0, praw));
+    }
+    double div = pow(a, p) - 1.0, emax = 0;
     /* Adaptive meshes: their L depends on the remeshing instants (which element
      * reaches its allowed size first), so the level differences are not smooth
      * in dx and may cross zero: against uniform refinement, |L_h - L_2h|/3 was
      * 1.5-4x below the actual error on two-part-moduli (tests/stepper, group
      * adaptive).  There the estimate is the level difference itself (no
      * Richardson gain assumed) and its running maximum over the rows so far. */
-    const int adaptive = tr->mesh == GP_MESH_ADAPTIVE;
+    const int adaptive = tr->mesh == GP_MESH_ADAPTIVE, split = tr->mesh == GP_MESH_SPLIT;
     if (adaptive)
       div = 1.0;
+    /* Split meshes: the Richardson estimate, but its running maximum over the rows: their L
+     * depends slightly on the split instants (where the steps end), and the plain estimate was 2.5%
+     * below the error at one of three reference times of imposed-determinate at tol 1e-6
+     * (1.21e-7 against 1.24e-7; tests/stepper, group split). */
     for (size_t i = 0; i < nr; i++) {
       tr->L_err[i] = fabs(tr->L[i] - prev.L[i]) / div;
-      if (adaptive && i > 0 && tr->L_err[i - 1] > tr->L_err[i])
+      if ((adaptive || split) && i > 0 && tr->L_err[i - 1] > tr->L_err[i])
         tr->L_err[i] = tr->L_err[i - 1];
       emax = fmax(emax, tr->L_err[i]);
     }
-    tr->observed_order = isfinite(d0) && d1 > 0 ? log2(d0 / d1) : NAN;
+    tr->observed_order = praw;
     if (st)
       break;
-    if (level >= 2 && emax <= lo.tol)
+    if (level >= 2 && emax <= lo.tol && !jumped)
       break;
+    /* Skipping levels: once three plain halvings show the order of P1 (1.5..2.5), the estimate
+     * E (h'/h)^p predicts the dx that meets tol (with a margin of 0.7); when that is three or more
+     * halvings away, the levels between are skipped but the last: the run goes to 2 h' and then to
+     * h', whose estimate comes from that plain halving as always (the order then from the three
+     * levels 4 h.., 2 h', h' with the skip's ratio, order_of).  A level's time goes with its nodes
+     * (S2: the steps per level are almost the same at every dx), so the ladder cost about twice its
+     * finest level; this skips the levels between. */
+    if (level >= 2 && !jumped && a == 2.0 && b == 2.0 && praw >= 1.5 && praw <= 2.5 && emax > lo.tol) {
+      int k = (int)ceil(log2(emax / (0.7 * lo.tol)) / praw);
+      if (k >= 3)
+        next = exp2(-(double)(k - 1));
+    }
     if (level == 11) {
       st = gp_error(GP_ENOCONV,
                     "the accurate scheme reached dx = %.3g with an estimated error %.3g in L above tol = %.3g", lo.dx,

@@ -1067,6 +1067,150 @@ static void t_adaptive(void) {
   }
 }
 
+/* Split meshes (--mesh split): elements longer than dx cut into pieces, those under dx/4 merged, no
+ * step retaken.  (1) Against the Chebyshev references (imposed-determinate at tol 1e-6, S1 at 1e-5,
+ * S1 with the density): the error is below tol and the mesh-halving estimate is not optimistic (the
+ * reference is known to 1e-9).  (2) sigma_b=3 eta=4 to t = 40 against a uniform run at a 10x tighter
+ * tol: within tol, and within the sum of the two estimates at every row.  (3) Without turnover and
+ * with Neumann density ends the cell number is a conserved quantity: splits and merges keep it
+ * (exact in exact arithmetic; bound 1e-11 relative, the rounding of ~1e4 content updates).  (4) The
+ * split instant depends on where the steps end; the output times' cuts must move L by far less than
+ * the spatial error the mesh halving has to see: imposed-threshold at dx = 0.125, one target against
+ * 1000, below 1% of |L_0.125 - L_0.0625| (measured: 1.4e-6 against about 1e-3). */
+static double split_one(const gp_model *m, double dx, double T, int targets) {
+  gp_stepper_opts o;
+  gp_stepper_opts_init(&o);
+  o.scheme = GP_SCHEME_ACCURATE;
+  o.mesh = GP_MESH_SPLIT;
+  o.tol = 1e-7;
+  o.dx = dx;
+  o.t_end = T;
+  long cap;
+  gp_stepper_nodes_needed(m, &o, &cap);
+  gp_stepper *s = gp_stepper_alloc((int)cap);
+  gp_stepper_state st = {0};
+  int e = gp_stepper_init(s, m, &o);
+  for (int j = 1; j <= targets && !e; j++)
+    e = gp_stepper_advance(s, T * j / targets);
+  if (!e)
+    e = gp_stepper_get(s, &st);
+  gp_stepper_free(s);
+  return e ? NAN : st.L;
+}
+static void t_split(void) {
+  const double ts[3] = {5, 10, 20};
+  struct {
+    const char *name;
+    const char *const *par;
+    const double *ref;
+    double tol;
+  } cases[] = {{"imposed-determinate", DET, REF_DET, 1e-6}, {"S1", S1, REF_S1, 1e-5}};
+  for (int c = 0; c < 2; c++) {
+    gp_model m = model(cases[c].par);
+    gp_stepper_opts o;
+    gp_stepper_opts_init(&o);
+    o.scheme = GP_SCHEME_ACCURATE;
+    o.mesh = GP_MESH_SPLIT;
+    o.tol = cases[c].tol;
+    o.t_end = 20;
+    o.every = 5;
+    gp_stepper_traj tr;
+    check_true("split run completes", run(&m, &o, &tr) == GP_OK);
+    check_true("  ... and reports its meshes as split", tr.mesh == GP_MESH_SPLIT);
+    for (int k = 0; k < 3; k++) {
+      char what[160];
+      double e = fabs(L_at(&tr, ts[k]) - cases[c].ref[k]), est = err_at(&tr, ts[k]);
+      printf("note: %s split t = %g: error %.3g, estimate %.3g, tol %.3g (%d levels, dx %.4g, %d nodes)\n",
+             cases[c].name, ts[k], e, est, cases[c].tol, tr.levels, tr.dx_used, tr.nodes_final);
+      snprintf(what, sizeof what, "%s split (tol %g) L(%g) vs Eulerian Chebyshev", cases[c].name, cases[c].tol, ts[k]);
+      check(what, L_at(&tr, ts[k]), cases[c].ref[k], cases[c].tol);
+      snprintf(what, sizeof what, "%s split L(%g): the estimate bounds the error", cases[c].name, ts[k]);
+      check_true(what, e <= est + 1e-9);
+    }
+    gp_stepper_traj_free(&tr);
+  }
+  {
+    static const char *const ETA[] = {"sigma_b=3", "eta=4", NULL};
+    gp_model m = model(ETA);
+    gp_stepper_traj tr[2];
+    for (int k = 0; k < 2; k++) {
+      gp_stepper_opts o;
+      gp_stepper_opts_init(&o);
+      o.scheme = GP_SCHEME_ACCURATE;
+      o.mesh = k ? GP_MESH_UNIFORM : GP_MESH_SPLIT;
+      o.tol = k ? 1e-4 : 1e-3;
+      o.t_end = 40;
+      o.every = 10;
+      check_true(k ? "uniform run completes" : "split run completes", run(&m, &o, &tr[k]) == GP_OK);
+    }
+    double dmax = 0, slack = INFINITY;
+    for (size_t i = 0; i < tr[0].n && i < tr[1].n; i++) {
+      double d = fabs(tr[0].L[i] - tr[1].L[i]);
+      dmax = fmax(dmax, d);
+      slack = fmin(slack, tr[0].L_err[i] + tr[1].L_err[i] - d);
+      if (i > 0)
+        printf("note: sigma_b=3 eta=4 t = %g: split %.10f (est %.3g), uniform %.10f (est %.3g)\n", tr[0].t[i],
+               tr[0].L[i], tr[0].L_err[i], tr[1].L[i], tr[1].L_err[i]);
+    }
+    printf("note: sigma_b=3 eta=4 split: %ld steps, %ld retaken; uniform at 10x tighter tol: %ld steps, %ld retaken\n",
+           tr[0].steps, tr[0].retaken, tr[1].steps, tr[1].retaken);
+    check("sigma_b=3 eta=4: split (tol 1e-3) within tol of uniform (tol 1e-4)", dmax, 0.0, 1e-3);
+    check_true("sigma_b=3 eta=4: |split - uniform| <= the sum of their estimates at every row", slack >= 0);
+    check_true("split meshes retake no step", tr[0].retaken == 0);
+    gp_stepper_traj_free(&tr[0]);
+    gp_stepper_traj_free(&tr[1]);
+  }
+  {
+    static const char *const CONS[] = {"zeta=2", "kappa=0", "rho_bc=neumann", NULL};
+    gp_model m = model(CONS);
+    gp_stepper_opts o;
+    gp_stepper_opts_init(&o);
+    o.scheme = GP_SCHEME_ACCURATE;
+    o.mesh = GP_MESH_SPLIT;
+    o.tol = 1e-4;
+    o.dx = 0.05;
+    o.t_end = 20;
+    long cap;
+    gp_stepper_nodes_needed(&m, &o, &cap);
+    gp_stepper *s = gp_stepper_alloc((int)cap);
+    gp_stepper_state a, b;
+    int e = gp_stepper_init(s, &m, &o);
+    if (!e)
+      e = gp_stepper_get(s, &a);
+    if (!e)
+      e = gp_stepper_advance(s, 20);
+    if (!e)
+      e = gp_stepper_get(s, &b);
+    check_true("split run without turnover completes", !e);
+    printf("note: no turnover, Neumann ends: cells %.15g -> %.15g, %ld mesh changes, %d -> %d nodes\n", a.cells,
+           b.cells, b.remeshes, a.nodes, b.nodes);
+    check_true("  ... and changed its mesh", b.remeshes > 0);
+    check("split mesh: cell number conserved (relative)", b.cells / a.cells, 1.0, 1e-11);
+    gp_stepper_free(s);
+  }
+  {
+    gp_model m = model(THR);
+    double L1 = split_one(&m, 0.125, 200, 1), L1000 = split_one(&m, 0.125, 200, 1000);
+    double Lf = split_one(&m, 0.0625, 200, 1);
+    printf("note: imposed-threshold split L(200): dx 0.125 one target %.12f, 1000 targets %.12f; dx 0.0625 %.12f\n", L1,
+           L1000, Lf);
+    check_true("split: L(200) independent of the output times to 1% of the level difference",
+               fabs(L1 - L1000) < 1e-2 * fabs(L1 - Lf));
+  }
+  {
+    gp_model m = model(S1);
+    gp_stepper_opts o;
+    gp_stepper_opts_init(&o);
+    o.scheme = GP_SCHEME_ACCURATE;
+    o.mesh = GP_MESH_SPLIT;
+    o.integrator = GP_INTEGRATOR_RK8PD;
+    o.t_end = 1;
+    gp_stepper *s = gp_stepper_alloc(100);
+    check_true("split mesh with rk8pd refused (GP_EINVAL)", gp_stepper_init(s, &m, &o) == GP_EINVAL);
+    gp_stepper_free(s);
+  }
+}
+
 int main(int argc, char **argv) {
   static const struct {
     const char *name;
@@ -1075,7 +1219,7 @@ int main(int argc, char **argv) {
                 {"two_part", t_two_part},   {"mixed", t_mixed},           {"active", t_active},
                 {"order", t_order},         {"properties", t_properties}, {"stability", t_stability},
                 {"moduli", t_moduli},       {"paths", t_paths},           {"ark", t_ark},
-                {"arkode", t_arkode},       {"adaptive", t_adaptive}};
+                {"arkode", t_arkode},       {"adaptive", t_adaptive},     {"split", t_split}};
   int ran = 0;
   for (size_t g = 0; g < sizeof groups / sizeof groups[0]; g++)
     if (argc < 2 || strcmp(argv[1], groups[g].name) == 0) {
