@@ -15,7 +15,7 @@
  *     t = 20, runs alternated, CPU seconds (medians); errors of L(t_end)
  *     against ark4 at tol 1e-6 (both converge to it: the same discretisation).
  *  4. ("levels" only) where the accurate scheme's time goes: one mesh level at a
- *     time, uniform and adaptive meshes, on S2 and sigma_b=3 eta=4.
+ *     time, uniform, adaptive and split meshes, on S2 and sigma_b=3 eta=4.
  * Usage: bench_stepper [repeats] [arkode|levels]   ("arkode": section 3 only)
  */
 #include <math.h>
@@ -226,7 +226,7 @@ static void arkode_vs_ark4(int reps) {
 }
 
 /* Where the accurate scheme's time goes: one mesh level at a time (what
- * gp_stepper_run repeats with dx halved), uniform and adaptive meshes, at
+ * gp_stepper_run repeats with dx halved), uniform, adaptive and split meshes, at
  * tol = 1e-3 (S2: 1e-4 L0) on S2 to t = 20 and sigma_b=3 eta=4 to t = 100:
  * L(T), steps, rejected and retaken steps, remeshings, velocity solves, nodes,
  * seconds (median of reps). */
@@ -239,7 +239,7 @@ static void levels(int reps) {
   printf("%-16s %-8s %-8s %-16s %-6s %-5s %-5s %-7s %-7s %-6s %s\n", "case", "mesh", "dx", "L(T)", "steps", "rej",
          "ret", "remesh", "solves", "nodes", "s (median)");
   for (int c = 0; c < 2; c++)
-    for (int mesh = GP_MESH_UNIFORM; mesh <= GP_MESH_ADAPTIVE; mesh++)
+    for (int mesh = GP_MESH_UNIFORM; mesh <= GP_MESH_SPLIT; mesh++)
       for (double dx = 0.25; dx > 0.01; dx *= 0.5) {
         gp_stepper_opts o;
         gp_stepper_opts_init(&o);

@@ -167,7 +167,10 @@ typedef int (*gp_stepper_snapshot_fn)(gp_stepper *s, double t, void *user_data);
  * o->every.  The accurate scheme repeats the run on meshes halved until the
  * estimated error of L (|L_h - L_{2h}|/(2^p - 1), Richardson with the order p
  * observed over three levels at least, clamped to [1, 2]; p = 2 for P1 in the
- * asymptotic range) is below tol at every output time.  On blow-up the
+ * asymptotic range) is below tol at every output time (once three halvings show
+ * an order in 1.5..2.5, the levels between the predicted final dx's coarser
+ * neighbour and the current one are skipped; the estimate still comes from a
+ * plain halving).  On blow-up the
  * trajectory up to the last good time is kept, tr->failed is set and the
  * status is GP_EUNSTABLE. */
 int gp_stepper_run(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj *tr, gp_stepper_snapshot_fn snap,

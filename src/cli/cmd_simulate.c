@@ -213,7 +213,8 @@ int cmd_simulate(int argc, char **argv) {
        .dst = &mesh,
        .words = mesh_words,
        .def = "auto (uniform)",
-       .help = "meshes of the accurate scheme: uniform, or element sizes from a curvature indicator (ark4)",
+       .help = "meshes of the accurate scheme: uniform, adaptive (element sizes from a curvature indicator) or split "
+               "(elements cut where they reach dx, no step retaken); adaptive and split with ark4 only",
        .cond = {{"scheme", 0x2u}},
        .why = "the paper scheme remeshes uniformly at the paper's dx"},
       {.name = "every",

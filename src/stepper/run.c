@@ -10,8 +10,9 @@
  * of L_{h/2} (Richardson; Hairer-Norsett-Wanner II.9) once h is small enough
  * for the h^2 term to dominate, which three levels check (the observed order,
  * see gp_stepper_run).  The run is repeated on meshes halved until the
- * estimate is below tol at every output time; the rows of the finest run are
- * returned, with the estimate in L_err.
+ * estimate is below tol at every output time (skipping the levels that the
+ * observed order predicts cannot meet it, gp_stepper_run_test); the rows of the
+ * finest run are returned, with the estimate in L_err.
  */
 #include <math.h>
 #include <stdio.h>
