@@ -275,7 +275,9 @@ int gp_stepper_run_test(const gp_model *m, const gp_stepper_opts *o, const gp_st
     if (level >= 2 && emax <= lo.tol && !jumped)
       break;
     /* Skipping levels: once three plain halvings show the order of P1 (1.5..2.5), the estimate
-     * E (h'/h)^p predicts the dx that meets tol (with a margin of 0.7); when that is three or more
+     * E (h'/h)^p predicts the dx that meets 0.7 tol (the margin: without it sigma_b=3 eta=4 skipped one
+     * level instead of two; S3 runs a level finer than the plain ladder with or without it, 802 nodes
+     * against 402, its coarse levels over-predicting its error); when that is three or more
      * halvings away, the levels between are skipped but the last: the run goes to 2 h' and then to
      * h', whose estimate comes from that plain halving as always (the order then from the three
      * levels 4 h.., 2 h', h' with the skip's ratio, order_of).  A level's time goes with its nodes

@@ -1,0 +1,49 @@
+#!/usr/bin/python3
+"""bench_stepper_ab.py - two growphase binaries (A: e.g. built from a base commit, B: this tree) alternated
+A, B, A, B... on the accurate scheme's slow cases, CPU seconds (user + system of the child, which a loaded
+machine disturbs far less than wall time), mesh levels, velocity solves, L(T) and its estimate.
+A benchmark: nothing is asserted.
+
+usage: bench_stepper_ab.py GROWPHASE_A GROWPHASE_B [--repeats 3] [--mesh auto]
+"""
+import argparse
+import json
+import os
+import statistics
+import subprocess
+
+CASES = [("S2", ["S2"], 20, 1e-3), ("sigma_b=3 eta=4", ["sigma_b=3", "eta=4"], 100, 1e-3)]
+
+ap = argparse.ArgumentParser()
+ap.add_argument("a")
+ap.add_argument("b")
+ap.add_argument("--repeats", type=int, default=3)
+ap.add_argument("--mesh", default="auto")
+a = ap.parse_args()
+
+
+def run(exe, args, T, tol):
+    t0 = os.times()
+    r = subprocess.run([exe, "simulate"] + args + ["--t-end", str(T), "--scheme", "accurate", "--tol", str(tol),
+                                                   "--mesh", a.mesh, "--json"], capture_output=True, text=True,
+                       check=True)
+    t1 = os.times()
+    return json.loads(r.stdout)["outputs"], (t1.children_user - t0.children_user) + (t1.children_system -
+                                                                                      t0.children_system)
+
+
+print("| case | A: levels, solves, CPU s (median) | B: levels, solves, CPU s (median) | B/A CPU | L(T) A, B | estimate A, B |")
+print("|---|---|---|---|---|---|")
+for name, args, T, tol in CASES:
+    cpu = {"a": [], "b": []}
+    last = {}
+    for _ in range(a.repeats):
+        for k in ("a", "b"):
+            o, c = run(getattr(a, k), args, T, tol)
+            cpu[k].append(c)
+            last[k] = o
+    med = {k: statistics.median(v) for k, v in cpu.items()}
+    print("| %s (t = %g) | %d, %d, %.3g | %d, %d, %.3g | %.2f | %.10f, %.10f | %.2g, %.2g |" %
+          (name, T, last["a"]["mesh_levels"], last["a"]["velocity_solves"], med["a"], last["b"]["mesh_levels"],
+           last["b"]["velocity_solves"], med["b"], med["b"] / med["a"], last["a"]["L_final"], last["b"]["L_final"],
+           last["a"]["L_err_max"], last["b"]["L_err_max"]), flush=True)
