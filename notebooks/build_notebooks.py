@@ -809,14 +809,18 @@ for e in BD["events"]:
             label=None if e["type"] in seen else "gp.boundary: " + lab)
     seen.add(e["type"])
 print("gp.boundary: %d points, %d codimension-2 points (mesh %d):" % (len(bz), len(BD["events"]), BD["mesh"]))
-try:  # the same curve on a coarser mesh: its mesh convergence
+try:  # the same curve on a coarser mesh: the mesh convergence of kappa_c, omega and the critical mode (not of l1,
+    # which both files compute on the same meshes growing with the mode: its evidence is lyapunov_err, below)
     with open(os.path.join(DATA, "bif_boundary_check.json")) as fh:
         BC = json.load(fh)
     kC = np.array([q[BD["along"]] for q in BC["points"]]); nC = np.array([q["mode_index"] for q in BC["points"]])
+    wC = np.array([q["omega"] for q in BC["points"]]); bw = np.array([q["omega"] for q in BD["points"]])
     dk = np.abs(kC - bk) / bk
-    print("mesh %d against %d: kappa tau differs by at most %.1e relative (at c = %.3g); critical modes %s" %
-          (BC["mesh"], BD["mesh"], dk.max(), bz[np.argmax(dk)] * f_over_E,
-           "the same" if (nC == bn).all() else "differ at c = %s" % (bz[nC != bn] * f_over_E)))
+    dw = np.abs(wC - bw) / bw
+    print("mesh %d against %d: kappa tau differs by at most %.1e relative (at c = %.3g), omega by %.1e (at c = %.3g); "
+          "critical modes %s" % (BC["mesh"], BD["mesh"], dk.max(), bz[np.argmax(dk)] * f_over_E, dw.max(),
+                                 bz[np.argmax(dw)] * f_over_E,
+                                 "the same" if (nC == bn).all() else "differ at c = %s" % (bz[nC != bn] * f_over_E)))
 except FileNotFoundError:
     pass
 for e in BD["events"]:
@@ -857,21 +861,39 @@ for j, k in enumerate(ks):
 
 The same `gp.boundary` points against c: the mode index n that goes unstable, the frequency omega of
 the critical pair and l1 (negative: supercritical, a stable orbit is born). The vertical lines are the
-codimension-2 points between grid points, located by bisection."""),
+codimension-2 points between grid points, located by bisection. l1 is not computed on the boundary's
+mesh but, at each point, on two meshes growing with the critical mode (N1 = max(48, 4n + 8) and
+N1 + 16); its error `lyapunov_err` includes their difference, and that is the evidence of its mesh
+convergence shown here (the mesh-48 file `bif_boundary_check.json` uses the same l1 meshes, so it
+checks kappa_c, omega and n only)."""),
     ("code", r'''
 bw = np.array([q["omega"] for q in BD["points"]])
-try:  # l1 on the coarser mesh: where it moves by more than 1e-3 relative, it is not mesh-converged
-    lC = np.array([np.nan if q["lyapunov"] is None else q["lyapunov"] for q in BC["points"]])
-    conv = np.abs(bl - lC) <= 1e-3 * np.abs(bl)
-except NameError:
-    conv = np.ones(len(bl), bool)
+# l1's own convergence evidence: gp.boundary computes l1 on two meshes growing with the critical mode n
+# (lyapunov_meshes: N1 = max(48, 4n + 8) and N1 + 16) and states lyapunov_err = max(finite-difference
+# estimate, the two meshes' difference). Mesh-converged: lyapunov_err <= 1e-3 |l1|; open circle otherwise,
+# and where l1 is missing or its meshes failed (lyapunov_meshes null: then the error is >= |l1|).
+bE = np.array([np.nan if q["lyapunov"] is None else q["lyapunov_err"] for q in BD["points"]])
+bM = [q.get("lyapunov_meshes") for q in BD["points"]]
+conv = np.array([m is not None and np.isfinite(l) and e <= 1e-3 * abs(l) for l, e, m in zip(bl, bE, bM)])
+for q, l, e, m, ok in zip(BD["points"], bl, bE, bM, conv):
+    if q["lyapunov"] is None:
+        print("c = %.4f n = %2d: l1 not computed (%s)" % (q[BD["vary"]] * f_over_E, q["mode_index"], q["criticality"]))
+        continue
+    lN = q.get("lyapunov_on_mesh")  # absent in files written before the growing meshes
+    print("c = %.4f n = %2d: l1 = %.6f +- %.1e (%.1e relative; meshes %s; on mesh %d: %s)%s" %
+          (q[BD["vary"]] * f_over_E, q["mode_index"], l, e, e / abs(l), m, BD["mesh"], "-" if lN is None else "%.6f" % lN,
+           "" if ok else "  not converged to 1e-3"))
+print("%d of %d points mesh-converged in l1 (lyapunov_err <= 1e-3 |l1|); largest lyapunov_err/|l1| = %.1e" %
+      (conv.sum(), len(conv), np.nanmax(bE / np.abs(bl))))
+mpairs = sorted(set(tuple(m) for m in bM if m is not None))
+mtxt = "%d/%d to %d/%d" % (mpairs[0] + mpairs[-1]) if len(mpairs) > 1 else "%d/%d" % mpairs[0] if mpairs else "none"
 fig, axs = plt.subplots(1, 3, figsize=(11, 3.2), sharex=True)
 axs[0].plot(bz * f_over_E, bn, "ko", ms=3)
 axs[0].set_ylabel("critical mode n")
 axs[1].plot(bz * f_over_E, bw, "o-", color="tab:blue", ms=3, lw=1); axs[1].set_ylabel(r"$\omega\ [1/\tau]$")
 axs[2].plot(bz * f_over_E, bl, "-", color="tab:red", lw=1)
-axs[2].plot(bz[conv] * f_over_E, bl[conv], "o", color="tab:red", ms=3, label="mesh-converged (48 vs 64: < 1e-3)")
-axs[2].plot(bz[~conv] * f_over_E, bl[~conv], "o", mfc="none", color="tab:red", ms=4, label="not mesh-converged")
+axs[2].plot(bz[conv] * f_over_E, bl[conv], "o", color="tab:red", ms=3, label="mesh-converged: lyapunov_err <= 1e-3 |l1| (meshes N1, N1 + 16 = %s)" % mtxt)
+axs[2].plot(bz[~conv] * f_over_E, bl[~conv], "o", mfc="none", color="tab:red", ms=4, label="not mesh-converged: lyapunov_err > 1e-3 |l1|")
 axs[2].set_ylabel(r"$l_1$"); legend_below(axs[2], 1)
 axs[2].axhline(0, color="0.7", lw=0.6)
 for ax in axs:
@@ -882,8 +904,10 @@ fig.subplots_adjust(wspace=0.35)
 crit = sorted(set(q["criticality"] for q in BD["points"]))
 caption(fig, "Along the stability boundary: the critical mode n (left), the frequency omega of the critical pair (middle) and "
              "the first Lyapunov coefficient l1 (right) against c; dashed lines: the codimension-2 points. Criticality on the "
-             "curve: %s; open circles: l1 moves by more than 1e-3 between meshes 48 and 64 (the sign holds, the value is "
-             "not converged)." % ", ".join(crit), BD["call"] + " (bif_boundary.json)", 130)
+             "curve: %s. l1 is computed on two meshes growing with the critical mode, N1 = max(48, 4n + 8) and N1 + 16 "
+             "(here %s); open circles: its stated error (the larger of the finite-difference estimate and the two "
+             "meshes' difference) exceeds 1e-3 |l1| (the sign holds, the value is not converged to 1e-3)." %
+             (", ".join(crit), mtxt), BD["call"] + " (bif_boundary.json; lyapunov, lyapunov_err, lyapunov_meshes)", 130)
 save(fig, "stability_boundary_along.png")
 '''),
 ]

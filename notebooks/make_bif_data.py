@@ -4,7 +4,9 @@ than a notebook should spend): the branch of periodic orbits of S3's family near
 stability boundary in the (c, kappa tau) plane.  Each file is the `.as_dict()` of the call (the same
 object as the CLI's --json) with a member "call" giving the call that made it.
 
-    PYTHONPATH=build/python /usr/bin/python3 notebooks/make_bif_data.py [OUTDIR]   # default data/figures
+    PYTHONPATH=build/python /usr/bin/python3 notebooks/make_bif_data.py [OUTDIR [NAME.json ...]]
+    # OUTDIR defaults to data/figures; with names, only those files are written, e.g.
+    # ... make_bif_data.py data/figures bif_boundary.json bif_boundary_check.json
 
 Costs on the shared 2-core machine (loaded by other jobs): the branch 6 min, the boundary 16 min on mesh 64 and 4 min on 48.
 """
@@ -36,7 +38,9 @@ JOBS = [
      "gp.orbit(zeta=2, kappa=K, start='hopf', mesh=24) for K in %s" % (NEAR,), branch),
     ("bif_boundary.json", "gp.boundary(vary={'zeta': (1.5, 3.0, 16)}, along='kappa', mesh=64)",
      lambda: gp.boundary(vary={"zeta": (1.5, 3.0, 16)}, along="kappa", mesh=64)),
-    # the same on a coarser mesh: the notebook prints the differences (the boundary's mesh convergence)
+    # the same on a coarser mesh: the notebook prints the differences of kappa_c, omega and the critical mode
+    # (their mesh convergence). Not of l1: both files compute it on the same meshes growing with the mode
+    # (max(48, 4n + 8) and +16), whose difference is in each point's lyapunov_err.
     ("bif_boundary_check.json", "gp.boundary(vary={'zeta': (1.5, 3.0, 16)}, along='kappa', mesh=48)",
      lambda: gp.boundary(vary={"zeta": (1.5, 3.0, 16)}, along="kappa", mesh=48)),
 ]
