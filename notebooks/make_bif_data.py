@@ -8,7 +8,9 @@ object as the CLI's --json) with a member "call" giving the call that made it.
     # OUTDIR defaults to data/figures; with names, only those files are written, e.g.
     # ... make_bif_data.py data/figures bif_boundary.json bif_boundary_check.json
 
-Costs on the shared 2-core machine (loaded by other jobs): the branch 6 min, the boundary 16 min on mesh 64 and 4 min on 48.
+Costs on the shared 2-core machine (loaded by other jobs, load 10-24): the branch 6 min; the boundary, l1 on
+the meshes growing with the mode included, 5.5 min on mesh 64 (~53 s CPU) and 1 min on 48 (31 s CPU; 2.4 min
+while the other ran beside it).
 """
 import json
 import os
