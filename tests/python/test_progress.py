@@ -26,9 +26,13 @@ def test_simulate_accurate_reports_every_output_time_of_every_level(gp):
     p = seen[-1]
     assert p.stage == "accurate scheme" and p.t_end == 20.0 and p.fraction == 1.0
     assert p.nodes >= 3 and p.dx > 0
-    # each level's mesh is half the last one's
+    # each level's mesh is the last one's over a power of 2 (a halving, or a jump over levels that the
+    # observed order says are not needed: src/stepper/run.c), and the last two levels are a plain halving
+    # (the error estimate comes from it)
     dxs = [next(q.dx for q in seen if q.level == lev) for lev in range(1, nlev + 1)]
-    assert all(b == a / 2 for a, b in zip(dxs, dxs[1:])) and dxs[-1] == r.dx
+    ratios = [a / b for a, b in zip(dxs, dxs[1:])]
+    assert all(q >= 2 and q == 2 ** round(np.log2(q)) for q in ratios), ratios
+    assert ratios[-1] == 2 and dxs[-1] == r.dx, (ratios, dxs[-1], r.dx)
 
 
 def test_paper_scheme_reports_the_rows(gp):
