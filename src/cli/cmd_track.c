@@ -241,14 +241,23 @@ int cmd_track(int argc, char **argv) {
       return cli_fail(jst);
   } else {
     printf("%-14s", pname);
-    for (int j = 0; j < K; j++)
-      printf("  col %-2d n = %-3d (re, im)%6s", j + 1, r.mode_index[j] > 0 ? r.mode_index[j] : 0, "");
+    for (int j = 0; j < K; j++) {
+      /* The column's n where it joins the tracked set (a column added by an event has no value before). */
+      int i0 = 0;
+      while (i0 < r.nsteps - 1 && isnan(r.re[(size_t)i0 * K + j]))
+        i0++;
+      int n0 = r.mode_index[(size_t)i0 * K + j];
+      printf("  col %-2d n = %-3d (re, im)%6s", j + 1, n0 > 0 ? n0 : 0, "");
+    }
     printf("  min overlap  unstable  pairs\n");
     for (int i = 0; i < r.nsteps; i++) {
       double mo = 1;
       printf("%-14.8g", r.param[i]);
       for (int j = 0; j < K; j++) {
-        printf("  %+.6e %+.6e", r.re[(size_t)i * K + j], r.im[(size_t)i * K + j]);
+        if (isnan(r.re[(size_t)i * K + j])) /* not tracked yet at this step (joins at a later event) */
+          printf("  %-13s %-13s", "-", "-");
+        else
+          printf("  %+.6e %+.6e", r.re[(size_t)i * K + j], r.im[(size_t)i * K + j]);
         if (!isnan(r.overlap[(size_t)i * K + j]))
           mo = fmin(mo, r.overlap[(size_t)i * K + j]);
       }
