@@ -129,6 +129,11 @@ typedef struct gp_answer {
   double period;        /* its period, NAN otherwise */
   int stable;           /* spectrum answers: 1 stable, 0 unstable, -1 not a spectrum answer */
   int oscillatory;      /* spectrum answers: complex eigenvalues among the least stable */
+  /* (added) the "orbit" answer (gp_scene_orbit); NAN / 0 in the others */
+  double L_min, L_max;                        /* the orbit's L range (value = period = its period) */
+  double max_multiplier;                      /* largest nontrivial |Floquet multiplier| */
+  int mesh, start_mesh;                       /* Chebyshev intervals of the orbit and of its start run */
+  double mesh_err_period, mesh_err_amplitude; /* relative, against the finest mesh measured (NAN: not known) */
 } gp_answer;
 
 #define GP_SCENE_MAX_ANSWERS 8
@@ -197,6 +202,18 @@ typedef struct gp_judgement {
 unsigned gp_claim_questions(gp_claim c);
 /* Answer sc's claim questions and judge the claim.  GP_OK unless the scene is invalid. */
 int gp_scene_judge(const gp_scene *sc, const gp_answer_opts *o, gp_judgement *j);
+
+/* ---- where an oscillating scene settles (src/scene/orbit_answer.c) ---------
+ * gp_scene_orbit answers the question "orbit" for a scene the semi-discrete model admits (active, one
+ * part, d = 1, rho_bc = rho0 or neumann): the periodic orbit a run settles onto (gp_bif_orbit_solve,
+ * BDF, start run to t = 3000 on N = 32 intervals, shot on N = 48; o->scheme accurate: N = 80), with
+ * its period, L range, stability and the mesh error measured for that scene where known (S3: against
+ * N = 96).  Returns 1 and fills *a (a->status the method's), or 0 if the scene is not admitted (*a
+ * untouched).  gp_scene_judge_orbit appends that answer to a judgement and, for an "oscillates" claim,
+ * says in the reason where the oscillation settles; the verdict itself stays the trajectory's (the
+ * cheaper method: the orbit's start run alone is ~10x a paper-scheme run to t = 400). */
+int gp_scene_orbit(const gp_scene *sc, const gp_answer_opts *o, gp_answer *a);
+int gp_scene_judge_orbit(const gp_scene *sc, const gp_answer *orbit, gp_judgement *j);
 
 /* ---- what a trajectory should do (src/scene/expect.c) --------------------
  * The references of gp_stepper_classify for model m: L* and whether it exists

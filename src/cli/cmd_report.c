@@ -25,6 +25,12 @@ typedef struct row {
   char scene[64], paper[256], answer[200], method[128], agree[512];
   double paper_value, value, seconds, difference, tolerance;
   gp_agreement agreement;
+  /* computed in the parallel loop, rendered after it */
+  gp_scene sc;
+  gp_judgement j;
+  int judged;
+  int has_orbit; /* the orbit answer (gp_scene_orbit) below is filled: an "oscillates" scene it admits */
+  gp_answer orbit;
 } row;
 
 /* The agreement in words, from the judgement's enums and numbers (src/scene/judge.c). */
@@ -44,25 +50,24 @@ static void agreement_text(const gp_judgement *j, char *buf, size_t n) {
     snprintf(buf, n, "%s", word);
 }
 
-/* Judge the scene's claim in the library and keep what the table shows. */
-static int report_scene(const gp_scene *sc, const gp_answer_opts *ao, row *rw, int *failed) {
-  gp_judgement j;
-  int st = gp_scene_judge(sc, ao, &j);
-  if (st)
-    return st;
+/* Keep what the table shows of the judgement (the orbit answer appended first, if any). */
+static void fill_row(row *rw, int *failed) {
+  gp_judgement *j = &rw->j;
+  const gp_scene *sc = &rw->sc;
+  if (rw->has_orbit)
+    (void)gp_scene_judge_orbit(sc, &rw->orbit, j); /* room: the claim questions leave it */
   snprintf(rw->scene, sizeof rw->scene, "%s", sc->name);
   snprintf(rw->paper, sizeof rw->paper, "%s", sc->paper);
-  snprintf(rw->answer, sizeof rw->answer, "%s", j.ans[j.main].text);
-  snprintf(rw->method, sizeof rw->method, "%s", j.method);
-  agreement_text(&j, rw->agree, sizeof rw->agree);
-  rw->paper_value = j.paper_value;
-  rw->value = j.value;
-  rw->seconds = j.seconds;
-  rw->difference = j.difference;
-  rw->tolerance = j.tolerance;
-  rw->agreement = j.agreement;
-  *failed += j.failed;
-  return GP_OK;
+  snprintf(rw->answer, sizeof rw->answer, "%s", j->ans[j->main].text);
+  snprintf(rw->method, sizeof rw->method, "%s", j->method);
+  agreement_text(j, rw->agree, sizeof rw->agree);
+  rw->paper_value = j->paper_value;
+  rw->value = j->value;
+  rw->seconds = j->seconds;
+  rw->difference = j->difference;
+  rw->tolerance = j->tolerance;
+  rw->agreement = j->agreement;
+  *failed += j->failed;
 }
 
 /* Print `text` from column `col` on, wrapped at `width` with continuation lines indented to `indent`
@@ -104,11 +109,52 @@ static void print_blocks(const row *rows, int n) {
       printf("  %-*s", indent - 2, label[k]);
       print_wrapped(field[k], indent, indent, width);
     }
+    if (rows[i].has_orbit) {
+      const gp_answer *o = &rows[i].orbit;
+      char buf[600];
+      snprintf(buf, sizeof buf, "%s (%s, %.3g s)", o->text, o->method, o->seconds);
+      printf("  %-*s", indent - 2, "orbit");
+      print_wrapped(buf, indent, indent, width);
+    }
   }
 }
 
+static void orbit_json(const gp_answer *o, cJSON *x) {
+  cJSON_AddStringToObject(x, "status", gp_status_name(o->status));
+  cJSON_AddStringToObject(x, "growphase", o->text);
+  if (o->status == GP_OK) {
+    cJSON_AddNumberToObject(x, "period", o->period);
+    cJSON_AddNumberToObject(x, "L_min", o->L_min);
+    cJSON_AddNumberToObject(x, "L_max", o->L_max);
+    cJSON_AddNumberToObject(x, "L_amplitude", 0.5 * (o->L_max - o->L_min));
+    if (o->stable < 0)
+      cJSON_AddNullToObject(x, "stable");
+    else
+      cJSON_AddBoolToObject(x, "stable", o->stable);
+    cJSON_AddNumberToObject(x, "largest_nontrivial_multiplier", o->max_multiplier);
+  }
+  cJSON_AddNumberToObject(x, "mesh", o->mesh);
+  cJSON_AddNumberToObject(x, "start_mesh", o->start_mesh);
+  if (isfinite(o->mesh_err_period)) {
+    cJSON_AddNumberToObject(x, "mesh_error_period", o->mesh_err_period);
+    cJSON_AddNumberToObject(x, "mesh_error_amplitude", o->mesh_err_amplitude);
+  } else {
+    cJSON_AddNullToObject(x, "mesh_error_period");
+    cJSON_AddNullToObject(x, "mesh_error_amplitude");
+  }
+  cJSON_AddStringToObject(x, "method", o->method);
+  cJSON_AddStringToObject(x, "reason", o->reason);
+  cJSON_AddStringToObject(x, "note", o->note);
+  cJSON_AddNumberToObject(x, "seconds", o->seconds);
+}
+
 /* The one-row-per-scene table (--wide). */
-static void print_wide(const row *rows, int n) {
+static void print_wide(row *rows, int n) {
+  for (int i = 0; i < n; i++)
+    if (rows[i].has_orbit) {
+      size_t k = strlen(rows[i].answer);
+      snprintf(rows[i].answer + k, sizeof rows[i].answer - k, "; orbit: %s", rows[i].orbit.text);
+    }
   int w[5] = {5, 5, 9, 6, 9};
   for (int i = 0; i < n; i++) {
     int l[5] = {(int)strlen(rows[i].scene), (int)strlen(rows[i].paper), (int)strlen(rows[i].answer),
@@ -143,13 +189,15 @@ static void print_json(const row *rows, int n) {
     cJSON_AddNumberToObject(o, "relative_difference", rows[i].difference);
     cJSON_AddNumberToObject(o, "tolerance", rows[i].tolerance);
     cJSON_AddNumberToObject(o, "seconds", rows[i].seconds);
+    if (rows[i].has_orbit)
+      orbit_json(&rows[i].orbit, cJSON_AddObjectToObject(o, "orbit"));
     cJSON_AddItemToArray(arr, o);
   }
   (void)cli_json_write(stdout, root, "report");
 }
 
 /* Render the rows: JSON, the wide table, or blocks that fit 100 columns. */
-static void print_report(const row *rows, int n, int json, int wide) {
+static void print_report(row *rows, int n, int json, int wide) {
   if (json)
     print_json(rows, n);
   else if (wide)
@@ -195,7 +243,6 @@ int cmd_report(int argc, char **argv) {
   int failed = 0, first_bad = -1, first_st = GP_OK;
   char first_msg[1024] = "";
   cli_progress prog; /* scenes done of n, and the time-stepper runs' t, on a terminal only (progress.h) */
-  cli_progress_begin(&prog, ao.scheme ? "report --accurate" : "report", "scenes", n);
   /* Scenes in parallel (OpenMP threads, dynamic: the time-stepper scenes cost seconds, the closed forms
    * microseconds).  Safe: the error record is per thread, GSL's handler is set once, and no reference
    * scene's default spectrum reaches ARPACK (not reentrant; it is used only above dimension 1200). The
@@ -204,11 +251,16 @@ int cmd_report(int argc, char **argv) {
    * machine: two-part-moduli 15, S2 13, S3 2.4, the threshold 0.7, the rest below 1e-4), so that the
    * two longest start at once on two threads instead of one waiting behind the others. */
   static const char *const costly[] = {"two-part-moduli", "S2", "S3", "imposed-threshold"};
-  int *order = malloc((size_t)n * sizeof *order), no = 0;
+  /* work items: first the orbits of the "oscillates" scenes (S3: ~4 s of one core, the longest item),
+   * then the scenes; n + norb items */
+  int *order = malloc((size_t)(2 * n) * sizeof *order), no = 0, norb = 0;
   if (!order) {
     free(rows);
     return cli_usage_error("out of memory");
   }
+  for (int i = 0; i < n; i++)
+    if (gp_ref_scene_at(i)->claim == GP_CLAIM_OSCILLATES)
+      order[no++] = -1 - i, norb++;
   for (size_t k = 0; k < sizeof costly / sizeof costly[0]; k++)
     for (int i = 0; i < n; i++)
       if (strcmp(gp_ref_scene_at(i)->name, costly[k]) == 0)
@@ -220,19 +272,23 @@ int cmd_report(int argc, char **argv) {
     if (!listed)
       order[no++] = i;
   }
-#pragma omp parallel for schedule(dynamic, 1) reduction(+ : failed)
-  for (int k = 0; k < n; k++) {
-    int i = order[k];
+  cli_progress_begin(&prog, ao.scheme ? "report --accurate" : "report", "scenes and orbits", n + norb);
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int k = 0; k < no; k++) {
+    int i = order[k] >= 0 ? order[k] : -1 - order[k], orbit_item = order[k] < 0;
     gp_scene sc;
-    int nf = 0;
     gp_answer_opts aoi = ao;
     cli_progress_slot slot;
     aoi.progress = prog.on ? cli_progress_slot_init(&slot, &prog, gp_ref_scene_at(i)->name) : NULL;
     int st = cli_load_scene(gp_ref_scene_at(i)->name, &sc);
-    if (!st)
-      st = report_scene(&sc, &aoi, &rows[i], &nf);
+    if (!st && orbit_item)
+      rows[i].has_orbit = gp_scene_orbit(&sc, &aoi, &rows[i].orbit);
+    else if (!st) {
+      rows[i].sc = sc;
+      st = gp_scene_judge(&sc, &aoi, &rows[i].j);
+      rows[i].judged = !st;
+    }
     cli_progress_count(&prog, 1);
-    failed += nf;
     if (st) {
 #pragma omp critical(report_first_error)
       if (first_bad < 0 || i < first_bad) {
@@ -242,6 +298,8 @@ int cmd_report(int argc, char **argv) {
       }
     }
   }
+  for (int i = 0; i < n && first_bad < 0; i++)
+    fill_row(&rows[i], &failed);
   cli_progress_end(&prog);
   free(order);
   if (first_bad >= 0) {

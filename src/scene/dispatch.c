@@ -53,6 +53,7 @@ static gp_answer *next(gp_answer *out, int *n, const char *q) {
   a->value = a->err = a->closed = a->period = NAN;
   a->outcome = a->stable = -1;
   a->amplitude = GP_AMPLITUDE_UNKNOWN;
+  a->L_min = a->L_max = a->max_multiplier = a->mesh_err_period = a->mesh_err_amplitude = NAN;
   return a;
 }
 

@@ -26,3 +26,14 @@ set_tests_properties(bifurcation.cli_orbit_vary PROPERTIES TIMEOUT 600 PASS_REGU
 add_test(NAME bifurcation.cli_run_orbit COMMAND growphase_cli run S3)
 set_tests_properties(bifurcation.cli_run_orbit PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION
   "orbit +period 26\\.0[0-9]*, L 19\\.5[0-9.]* \\.\\. 21\\.0[0-9.]* \\(amplitude 0\\.73[0-9]*\\), a stable periodic orbit")
+# The P1 time-stepper from a given state, and the orbit's cross-check by it (test_orbit_checks.c).
+add_executable(test_orbit_checks test_orbit_checks.c)
+target_link_libraries(test_orbit_checks PRIVATE growphase_static)
+foreach(c initial_state check_run_s3)
+  add_test(NAME bifurcation.orbit_checks_${c} COMMAND test_orbit_checks ${c})
+  set_tests_properties(bifurcation.orbit_checks_${c} PROPERTIES TIMEOUT 600 LABELS bifurcation)
+endforeach()
+# `report` shows S3's orbit beside the trajectory (N = 48 from a start run on N = 32)
+add_test(NAME bifurcation.cli_report_orbit COMMAND growphase_cli report --json)
+set_tests_properties(bifurcation.cli_report_orbit PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION
+  "\"scene\":.\"S3\".*\"orbit\":.*\"status\":.\"ok\".*\"period\":.26\\.0[0-9]*.*\"L_amplitude\":.0\\.73[0-9]*.*\"stable\":.true.*\"mesh\":.48")
