@@ -206,7 +206,8 @@ int gp_scene_judge(const gp_scene *sc, const gp_answer_opts *o, gp_judgement *j)
 /* ---- where an oscillating scene settles (src/scene/orbit_answer.c) ---------
  * gp_scene_orbit answers the question "orbit" for a scene the semi-discrete model admits (active, one
  * part, d = 1, rho_bc = rho0 or neumann): the periodic orbit a run settles onto (gp_bif_orbit_solve,
- * BDF, start run to t = 3000 on N = 32 intervals, shot on N = 48; o->scheme accurate: N = 80), with
+ * BDF, N = 48 from its own run to t = 1000 (t = 3000 if that run's period disagrees with the orbit's);
+ * o->scheme accurate: N = 80 from a start run to t = 3000 on N = 32), with
  * its period, L range, stability and the mesh error measured for that scene where known (S3: against
  * N = 96).  Returns 1 and fills *a (a->status the method's), or 0 if the scene is not admitted (*a
  * untouched).  gp_scene_judge_orbit appends that answer to a judgement and, for an "oscillates" claim,

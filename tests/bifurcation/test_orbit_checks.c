@@ -116,8 +116,7 @@ static void test_check_run_s3(void) {
      * run is off by 2.7e-2 in the period and 8.3e-2 in the amplitude after 3 periods (tried). */
     check("P1 run's period against the orbit's", k->period, r.orbit.period, 1.3e-3);
     check("P1 run's L amplitude against the orbit's", k->amplitude, amp, 4.2e-3);
-    check_true("the run's own error estimate is below its tolerance's scale (L_err <= 2 tol)",
-               k->L_err <= 2 * k->tol);
+    check_true("the run's own error estimate is below its tolerance's scale (L_err <= 2 tol)", k->L_err <= 2 * k->tol);
   }
   gp_bif_orbit_report_free(&r);
 }
