@@ -22,7 +22,7 @@
 #include "progress.h"
 
 typedef struct row {
-  char scene[64], paper[256], answer[200], method[128], agree[512];
+  char scene[64], paper[256], answer[400], method[128], agree[512];
   double paper_value, value, seconds, difference, tolerance;
   gp_agreement agreement;
   /* computed in the parallel loop, rendered after it */

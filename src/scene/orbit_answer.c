@@ -45,7 +45,9 @@ int gp_scene_orbit(const gp_scene *sc, const gp_answer_opts *o, gp_answer *a) {
   gp_bif_orbit_opts oo;
   gp_bif_orbit_opts_init(&oo);
   /* report: N = 48, its own start run to t = 1000 (S3: the same orbit as from t = 3000, to 2e-9 in the
-   * period, in 4.4 s of CPU against 6.3 s; a start run on N = 32 saves nothing at N = 48), redone from
+   * period, in 4.4 s of CPU against 6.3 s; a start run on N = 32 saves nothing at N = 48), shot at tol
+   * 1e-8 (3.5 s of CPU against 5.0 s at 1e-10; the period moves by 2e-7, the trivial multiplier is within
+   * 1.2e-6 of 1: both far below the mesh error 6.2e-4), redone from
    * t = 3000 if the run's period disagrees with the orbit's (it had not settled: the orbit may not be
    * the one it goes to).  --accurate: N = 80 from a start run on N = 32 to t = 3000 (15.6 s of CPU
    * against 36 s from an N = 80 run; the same orbit to 2e-9; from t = 1000 N = 32 reaches another
@@ -53,6 +55,7 @@ int gp_scene_orbit(const gp_scene *sc, const gp_answer_opts *o, gp_answer *a) {
   oo.mesh = o->scheme ? 80 : 48;
   oo.start_mesh = o->scheme ? 32 : 0;
   oo.t_skip = o->scheme ? 3000 : 1000;
+  oo.tol = o->scheme ? 1e-10 : 1e-8;
   oo.start = GP_BIF_START_RUN;
   oo.hopf_param = GP_BIF_PARAM_NONE;
   gp_bif_orbit_report r;
@@ -75,17 +78,17 @@ int gp_scene_orbit(const gp_scene *sc, const gp_answer_opts *o, gp_answer *a) {
   a->outcome = a->stable = -1;
   a->amplitude = GP_AMPLITUDE_UNKNOWN;
   a->mesh = oo.mesh;
-  a->start_mesh = oo.start_mesh;
+  a->start_mesh = oo.start_mesh > 0 ? oo.start_mesh : oo.mesh;
   known_mesh_error(sc, oo.mesh, &a->mesh_err_period, &a->mesh_err_amplitude);
   a->seconds = r.seconds;
   a->status = st;
   snprintf(a->method_name, sizeof a->method_name, "periodic orbit");
   snprintf(a->method, sizeof a->method,
-           "semi-discrete model (Chebyshev, N = %d; start run to t = %g on N = %d), Newton shooting, %s", oo.mesh,
-           oo.t_skip, oo.start_mesh > 0 ? oo.start_mesh : oo.mesh, gp_bif_integrator_name(r.method));
+           "semi-discrete model (Chebyshev, N = %d; start run to t = %g on N = %d), Newton shooting, %s at tol %g",
+           oo.mesh, oo.t_skip, oo.start_mesh > 0 ? oo.start_mesh : oo.mesh, gp_bif_integrator_name(r.method), oo.tol);
   snprintf(a->reason, sizeof a->reason,
-           "where the oscillation settles, with its period and amplitude: a run approaches the orbit only like |m| "
-           "per period");
+           "where the oscillation settles, with its period and amplitude (a run approaches it only like |m| a "
+           "period); the claim is judged from the trajectory, the cheaper method (S3: 0.45 s of CPU against 3.5 s)");
   if (st) {
     snprintf(a->text, sizeof a->text, "not found: %.170s", gp_last_error());
   } else {
