@@ -25,6 +25,9 @@ int cli_print_json(FILE *f, const gp_result *r, const gp_params *p, const char *
 /* Write `root` (consumed) as one JSON object inside the envelope every command shares
  * (data/schema/growphase.schema.json): {"growphase": version, "command", "status": "ok", ...root's members}. */
 int cli_json_write(FILE *f, struct cJSON *root, const char *command);
+/* OpenBLAS's thread count set to n (when the BLAS linked is OpenBLAS; a no-op otherwise); returns the
+ * count before, for restoring (0 if unknown: restoring 0 is a no-op). */
+int cli_blas_threads_set(int n);
 /* Add {"inputs": {every parameter the computation used, defaults included}} to a JSON object. */
 void cli_json_add_inputs(struct cJSON *root, const gp_params *p);
 /* Numbers formatted to round-trip (15 digits, 17 where needed). */

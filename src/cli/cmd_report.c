@@ -273,6 +273,10 @@ int cmd_report(int argc, char **argv) {
       order[no++] = i;
   }
   cli_progress_begin(&prog, ao.scheme ? "report --accurate" : "report", "scenes and orbits", n + norb);
+  /* One BLAS thread per item: the items already run on every core, and OpenBLAS's own threads on the
+   * orbit's small dense LUs (order ~95) spun against them (report 4.3-5.0 s wall, 8.5-10 s CPU, against
+   * 3.2 s and 6.4 s with one; the digits do not then depend on the number of OpenMP threads either). */
+  int blas_threads = cli_blas_threads_set(1);
 #pragma omp parallel for schedule(dynamic, 1)
   for (int k = 0; k < no; k++) {
     int i = order[k] >= 0 ? order[k] : -1 - order[k], orbit_item = order[k] < 0;
@@ -301,6 +305,7 @@ int cmd_report(int argc, char **argv) {
   for (int i = 0; i < n && first_bad < 0; i++)
     fill_row(&rows[i], &failed);
   cli_progress_end(&prog);
+  cli_blas_threads_set(blas_threads);
   free(order);
   if (first_bad >= 0) {
     free(rows);

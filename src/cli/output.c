@@ -216,3 +216,15 @@ void cli_atomic_abort(cli_atomic *a) {
   if (a->tmp[0])
     unlink(a->tmp);
 }
+
+/* Weak: the CLI links OpenBLAS (statically, or through the library); with another BLAS these are NULL. */
+extern void openblas_set_num_threads(int) __attribute__((weak));
+extern int openblas_get_num_threads(void) __attribute__((weak));
+
+int cli_blas_threads_set(int n) {
+  if (n <= 0 || !openblas_set_num_threads || !openblas_get_num_threads)
+    return 0;
+  int before = openblas_get_num_threads();
+  openblas_set_num_threads(n);
+  return before;
+}
