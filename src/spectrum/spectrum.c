@@ -20,6 +20,7 @@
 #include "spectrum/spectrum_impl.h"
 
 /* Refuse pencils whose dense storage would pass this many bytes. */
+#define GP_SPECTRUM_LADDER_ARPACK_CAP 2100 /* pencil dimension: poly N = 1024 one part */
 #define GP_SPECTRUM_MEM_LIMIT (6.0e9)
 
 const char *gp_spectrum_solver_name(gp_spectrum_solver s) {
@@ -256,7 +257,12 @@ static int vectors_pass(const gp_model *m, gp_spectrum_basis fam, int P, gp_spec
 static int galerkin(const gp_model *m, const gp_spectrum_opts *o, gp_spectrum_solver solver, gp_spectrum_basis fam,
                     int N0, int escalate, int dim_cap, double tol, gp_spectrum_result *r) {
   int K = o->nmodes, st, dA = 0, dB = 0, nA = 0, nB = 0, N = N0;
-  int KX = solver == GP_SOLVER_ARPACK ? K + 2 : 2 * K + 4;
+  /* The ladder of the certified default (auto, poly) goes on past the dense solver's dimension with
+   * ARPACK on the band form of the poly pencil (banded.c: 70-600x cheaper than dense at dimension
+   * 2048), up to GP_SPECTRUM_LADDER_ARPACK_CAP; every level's values are checked against the level
+   * before it by the same drift, whatever the solver. */
+  int ladder_arpack = escalate && fam == GP_BASIS_POLY && solver == GP_SOLVER_DENSE && o->solver == GP_SOLVER_AUTO;
+  int KX = 2 * K + 4;
   gp_spectrum_eig *eA = malloc((size_t)KX * sizeof *eA), *eB = malloc((size_t)KX * sizeof *eB);
   if (!eA || !eB) {
     free(eA), free(eB);
@@ -265,7 +271,8 @@ static int galerkin(const gp_model *m, const gp_spectrum_opts *o, gp_spectrum_so
   int d0;
   if ((st = gp_spectrum_system_dim(m, fam, N, &d0)))
     goto out;
-  int kx = KX > d0 - (solver == GP_SOLVER_ARPACK ? 3 : 0) ? (d0 - (solver == GP_SOLVER_ARPACK ? 3 : 0)) : KX;
+  int kx = solver == GP_SOLVER_ARPACK ? K + 2 : KX;
+  kx = kx > d0 - (solver == GP_SOLVER_ARPACK ? 3 : 0) ? (d0 - (solver == GP_SOLVER_ARPACK ? 3 : 0)) : kx;
   if (kx < K)
     kx = K;
   if ((st = solve_at(m, fam, solver, N, kx, o->check ? 0 : K, eA, &nA, &dA, &r->sigma, &r->arpack)))
@@ -283,10 +290,13 @@ static int galerkin(const gp_model *m, const gp_spectrum_opts *o, gp_spectrum_so
   }
   double cfac = 2.0, worst = INFINITY;
   int first = N;
+  gp_spectrum_solver solver0 = solver, solverA = solver; /* the first level's and eA's solvers */
   for (;;) {
     int d2;
     if ((st = gp_spectrum_system_dim(m, fam, 2 * N, &d2)))
       goto out;
+    if (ladder_arpack && d2 > dim_cap)
+      solver = GP_SOLVER_ARPACK, r->solver = solver;
     if (bytes_needed(d2, solver) > GP_SPECTRUM_MEM_LIMIT) {
       st = gp_error(GP_ENOMEM,
                     "spectrum: the drift check at 2N = %d needs %.3g GB (limit %.3g GB); lower --basis or "
@@ -294,18 +304,31 @@ static int galerkin(const gp_model *m, const gp_spectrum_opts *o, gp_spectrum_so
                     2 * N, bytes_needed(d2, solver) / 1e9, GP_SPECTRUM_MEM_LIMIT / 1e9);
       goto out;
     }
-    kx = KX > d2 - (solver == GP_SOLVER_ARPACK ? 3 : 0) ? (d2 - (solver == GP_SOLVER_ARPACK ? 3 : 0)) : KX;
+    kx = solver == GP_SOLVER_ARPACK ? K + 2 : KX;
+    kx = kx > d2 - (solver == GP_SOLVER_ARPACK ? 3 : 0) ? (d2 - (solver == GP_SOLVER_ARPACK ? 3 : 0)) : kx;
     if (kx < K)
       kx = K;
     /* where the dense solve would take vectors by inverse iteration anyway (8 kx <= d2), none now: the
      * level may not be the last; the reported ones get theirs afterwards (vectors_pass) */
     int defer = solver == GP_SOLVER_DENSE && m->drive == GP_DRIVE_ACTIVE && 8 * kx <= d2;
-    if ((st = solve_at(m, fam, solver, 2 * N, kx, defer ? 0 : K, eB, &nB, &dB, &r->sigma, &r->arpack)))
-      goto out;
-    if (nB < K) {
+    st = solve_at(m, fam, solver, 2 * N, kx, defer ? 0 : K, eB, &nB, &dB, &r->sigma, &r->arpack);
+    if (!st && nB < K)
       st = gp_error(GP_ENOCONV, "spectrum: only %d of the %d modes were found at N = %d", nB, K, 2 * N);
-      goto out;
+    if (st && ladder_arpack && solver == GP_SOLVER_ARPACK && N > first) {
+      /* a level past the dense ones failed: the pair before it stands (flagged where its err is above tol),
+       * and the failure is in `tried` */
+      note(r->tried, sizeof r->tried, "galerkin poly N = %d (arpack): failed (%s); ", 2 * N, gp_last_error());
+      gp_clear_error();
+      gp_spectrum_eig *t = eA;
+      eA = eB, eB = t, nB = nA, dB = dA, N /= 2, st = GP_OK;
+      solver = solverA, r->solver = solverA;
+      worst = 0;
+      for (int j = 0; j < K; j++)
+        worst = fmax(worst, eB[j].err);
+      break;
     }
+    if (st)
+      goto out;
     worst = 0;
     for (int j = 0; j < K; j++) {
       double dr = drift_of(eB, nB, j, eA, nA, m->drive != GP_DRIVE_ACTIVE);
@@ -315,10 +338,11 @@ static int galerkin(const gp_model *m, const gp_spectrum_opts *o, gp_spectrum_so
       worst = fmax(worst, eB[j].err);
     }
     int d4 = 0;
-    if (!(worst <= tol) && escalate && !gp_spectrum_system_dim(m, fam, 4 * N, &d4) && d4 <= dim_cap &&
-        4 * N <= GP_SPECTRUM_NBASIS_MAX) {
+    if (!(worst <= tol) && escalate && !gp_spectrum_system_dim(m, fam, 4 * N, &d4) &&
+        d4 <= (ladder_arpack ? GP_SPECTRUM_LADDER_ARPACK_CAP : dim_cap) && 4 * N <= GP_SPECTRUM_NBASIS_MAX) {
       gp_spectrum_eig *t = eA;
       eA = eB, eB = t, nA = nB, dA = dB, N *= 2;
+      solverA = solver;
       continue;
     }
     break;
@@ -329,8 +353,8 @@ static int galerkin(const gp_model *m, const gp_spectrum_opts *o, gp_spectrum_so
   /* residuals of the reported values on their pencil (poly 48: with the mode index, later) */
   if (!(fam == GP_BASIS_POLY && 2 * N == 48) && (st = vectors_pass(m, fam, 2 * N, r, 0, 0, 1)))
     goto out;
-  note(r->tried, sizeof r->tried, "galerkin %s N = %d..%d (%s): largest err %.1e; ", gp_spectrum_basis_name(fam), first,
-       2 * N, gp_spectrum_solver_name(solver), worst);
+  note(r->tried, sizeof r->tried, "galerkin %s N = %d..%d (%s%s): largest err %.1e; ", gp_spectrum_basis_name(fam),
+       first, 2 * N, gp_spectrum_solver_name(solver0), solver != solver0 ? ", then arpack in band form" : "", worst);
 out:
   free(eA), free(eB);
   return st;
@@ -542,7 +566,9 @@ int gp_spectrum_compute(const gp_model *m, const gp_spectrum_opts *o, gp_spectru
     if (st && !have_cand)
       return st;
     if (!st && (!have_cand || worst_err(g.eig, K) < worst_err(cand.eig, K))) {
-      g.method = GP_METHOD_GALERKIN, g.family = fam, g.solver = solver, g.neutral_modes = r->neutral_modes;
+      g.method = GP_METHOD_GALERKIN, g.family = fam, g.neutral_modes = r->neutral_modes;
+      if (g.solver != GP_SOLVER_ARPACK) /* the ladder may have gone on with ARPACK */
+        g.solver = solver;
       g.tol = tol;
       *r = g;
     } else {

@@ -8,11 +8,11 @@ unstable band's reach, n ~ 14/(1 - c) = 570 at c 0.975; 12000 at c = 0.99875); t
 largest of the reference to 1e-10 relative (the default's tol), each with err >= its actual error, resolved,
 and with the reference's mode index n (the members of a cluster are 1e-5 .. 1e-4 apart, far above 1e-10).
 
-rho_bc = neumann (zeta 3.8, kappa 0): the default flags the members of the cluster near re = 1.078 unresolved and
-names a command that may certify them (`suggested_command`: poly at N = 256, past the default's dimension
-limit 512); that command is run, and wherever both runs give a bound, the two values agree within the sum of
-their err (the bounds hold against a discretisation four times finer than the default's last level); the
-suggested command certifies the members that the default could not.
+rho_bc = neumann (zeta 3.8, kappa 0): the cluster near re = 1.078 (members 1e-6 .. 2e-4 apart) and the near-double
+root at 1.4613, where the exact relation cannot certify its roots: the default's ladder must certify every value
+(it goes on past the dense solver's dimension 512 with ARPACK on the band form of the poly pencil), and each
+value must agree with a forced poly N = 640 (another discretisation) within the sum of their err, with the
+same mode index.
 usage: test_clusters_c095.py path/to/growphase"""
 import json
 import subprocess
@@ -69,31 +69,22 @@ for zeta, kappa, K, nref in (("3.8", "0", 6, NREF), ("3.9", "0.1", 12, NREF), ("
 
 d = run("zeta=3.8", "kappa=0", "rho_bc=neumann")
 unres = [e for e in d["eigenvalues"] if not e["resolved"]]
-cmd = d.get("suggested_command", "")
-print("neumann zeta 3.8 kappa 0: %d unresolved; suggested: %s" % (len(unres), cmd))
-if not unres or "--family poly --basis" not in cmd:
-    print("FAIL the cluster is not flagged, or no command is suggested")
+print("neumann zeta 3.8 kappa 0: %s, N = %s, %d unresolved" % (d["method"], d.get("nbasis"), len(unres)))
+if unres:
+    print("FAIL the default leaves %d unresolved (its ladder goes on with ARPACK on the band form past dimension 512)"
+          % len(unres))
     bad += 1
-else:
-    words = cmd.split()
-    assert words[:2] == ["growphase", "spectrum"]
-    big = run(*[w for w in words[2:] if w != "--json"])
-    for e in d["eigenvalues"]:
-        near = min(big["eigenvalues"], key=lambda b: abs(complex(b["re"], b["im"]) - complex(e["re"], e["im"])))
-        diff = abs(complex(near["re"], near["im"]) - complex(e["re"], e["im"])) / abs(complex(near["re"], near["im"]))
-        bound = (e["err"] or float("inf")) + (near["err"] or float("inf"))
-        ok = diff <= bound
-        bad += not ok
-        print("%s default %.16g (err %.1e, %s) vs N = %d: %.16g (err %.1e, %s): diff %.1e <= %.1e" % (
-            "PASS" if ok else "FAIL", e["re"], e["err"], "resolved" if e["resolved"] else "unresolved",
-            big["nbasis"] if "nbasis" in big else 0, near["re"], near["err"],
-            "resolved" if near["resolved"] else "unresolved", diff, bound))
-    fixed = sum(1 for e in unres for b in big["eigenvalues"]
-                if b["resolved"] and abs(complex(b["re"], b["im"]) - complex(e["re"], e["im"])) <= e["err"] * abs(
-                    complex(b["re"], b["im"])))
-    ok = fixed >= len(unres)
+# an independent discretisation: poly N = 640 (check 1280), forced, against the default's N (a power of 2 times 24)
+big = run("zeta=3.8", "kappa=0", "rho_bc=neumann", "--family", "poly", "--basis", "640", "--solver", "arpack")
+# one to one, by rank (both lists are the K least stable, in the same order; the near-double root's two members
+# are 3e-13 apart, so nearest-value matching could pair both with one)
+for e, near in zip(d["eigenvalues"], big["eigenvalues"]):
+    diff = abs(complex(near["re"], near["im"]) - complex(e["re"], e["im"])) / abs(complex(near["re"], near["im"]))
+    bound = (e["err"] or float("inf")) + (near["err"] or float("inf"))
+    ok = diff <= bound and near["resolved"] and e["mode_index"] == near["mode_index"]
     bad += not ok
-    print("%s the suggested command certifies %d eigenvalues near the %d the default left unresolved" % (
-        "PASS" if ok else "FAIL", fixed, len(unres)))
+    print("%s default %.16g n = %d (err %.1e) vs poly N = 640: %.16g n = %d (err %.1e, %s): diff %.1e <= %.1e" % (
+        "PASS" if ok else "FAIL", e["re"], e["mode_index"], e["err"], near["re"], near["mode_index"], near["err"],
+        "resolved" if near["resolved"] else "unresolved", diff, bound))
 print("%d failure(s)" % bad)
 sys.exit(1 if bad else 0)
