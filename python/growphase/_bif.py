@@ -149,7 +149,8 @@ class OrbitResult:
     flow_steps (iterations that moved by one period of the flow instead), start ("run" or "hopf"), y0 (a point on
     the orbit: the state vector of the semi-discrete model, stretches then interior densities, as
     gp_bifurcation.h lays it out), X (the N + 1 Chebyshev nodes in the material coordinate), mesh_check
-    (dict, with check_mesh=), run_period, run_L_amplitude, t_skip (start "run").
+    (dict, with check_mesh=), run_check (dict, with check_run=: the P1 time-stepper from the orbit's
+    state), start_orbit (dict, with start_mesh=), run_period, run_L_amplitude, t_skip (start "run").
 
     A branch (``vary=``): parameter (its name), and arrays over the orbits found in the order of the
     continuation from the Hopf point: values, period, L_min, L_mean, L_max, L_amplitude
@@ -177,6 +178,8 @@ class OrbitResult:
         self.start = None
         self.run_period = self.run_L_amplitude = self.t_skip = None
         self.integrator = None
+        self.run_check = None
+        self.start_orbit = None
 
     def as_dict(self):
         """The object ``growphase orbit ... --json`` prints (json.loads of it compares equal, `seconds` aside)."""
@@ -192,6 +195,10 @@ class OrbitResult:
                 for k in ("period_difference", "L_min_difference", "L_max_difference"):
                     mc[k] = _num(self.mesh_check[k])
                 b["mesh_check"] = mc
+            if self.run_check is not None:
+                b["run_check"] = {k: (v if isinstance(v, str) else _num(v)) for k, v in self.run_check.items()}
+            if self.start_orbit is not None:
+                b["start_orbit"] = {k: _num(v) for k, v in self.start_orbit.items()}
             if self.start == "run":
                 b.update(run_period=_num(self.run_period), run_L_amplitude=_num(self.run_L_amplitude),
                          t_skip=_num(self.t_skip))
@@ -216,7 +223,7 @@ class OrbitResult:
 
 
 def orbit(scene=None, params=None, *, mesh=32, start=None, hopf_param=None, t_skip=3000, tol=1e-10,
-          check_mesh=None, vary=None, integrator=None, **kw):
+          check_mesh=None, vary=None, integrator=None, check_run=None, check_run_tol=None, start_mesh=None, **kw):
     """The periodic orbit an unstable uniform state settles onto (``growphase orbit``): period, L range,
     Floquet multipliers and stability, by Newton shooting (the period an unknown, a phase condition) on
     the semi-discrete model (Chebyshev collocation in the material coordinate, gp_bifurcation.h).
@@ -253,6 +260,15 @@ def orbit(scene=None, params=None, *, mesh=32, start=None, hopf_param=None, t_sk
     integrator : str
         "bdf" (CVODE BDF with the exact Jacobian; the default when growphase was built with SUNDIALS
         CVODE) or "rk8pd" (GSL's explicit rk8pd) (``--integrator``).
+    check_run : float
+        Run the P1 accurate time-stepper from the orbit's state for this many periods (3 to 1000) and
+        compare its last period and L amplitude with the orbit's, in `run_check` (``--check-run``; not
+        with `vary`).
+    check_run_tol : float
+        Absolute tolerance in L of that run, 1e-12 to 1 (default 1e-6 L0) (``--check-run-tol``).
+    start_mesh : int
+        The start run (and a first orbit) on this many intervals (8 to 256), then the orbit shot on
+        `mesh` from it, in `start_orbit` (``--start-mesh``; start "run").
 
     Returns
     -------
@@ -286,6 +302,14 @@ def orbit(scene=None, params=None, *, mesh=32, start=None, hopf_param=None, t_sk
     o.t_skip = _float_opt(who, "t_skip", t_skip, 0, 1e6)
     o.tol = _float_opt(who, "tol", tol, 1e-13, 1e-4)
     o.check_mesh = 0 if check_mesh is None else _int_opt(who, "check_mesh", check_mesh, 8, lib.GP_BIF_NMAX)
+    if check_run is not None:
+        o.check_run = _float_opt(who, "check_run", check_run, 3, 1000)
+        if vary is not None:
+            raise InputError("orbit: check_run is for one orbit, not with vary", "invalid-input")
+    if check_run_tol is not None:
+        o.check_run_tol = _float_opt(who, "check_run_tol", check_run_tol, 1e-12, 1)
+    if start_mesh is not None:
+        o.start_mesh = _int_opt(who, "start_mesh", start_mesh, 8, lib.GP_BIF_NMAX)
     if hopf_param is not None:
         o.hopf_param = _param_id(who, "hopf_param", hopf_param)
     if vary is not None:
@@ -327,6 +351,21 @@ def _orbit_result(r):
             R.mesh_check.update(_orbit_dict(o2))
             R.mesh_check.update(period_difference=o2.period - o.period, L_min_difference=o2.L_min - o.L_min,
                                 L_max_difference=o2.L_max - o.L_max)
+        if r.have_run_check:
+            k, o = r.run_check, r.orbit
+            R.run_check = {
+                "method": "P1 accurate time-stepper (ark4, uniform meshes halved to tol) from the orbit's state "
+                          "interpolated onto each mesh level",
+                "periods": k.periods, "tol": k.tol, "period": k.period, "L_min": k.L_min, "L_max": k.L_max,
+                "L_amplitude": k.amplitude, "orbit_L_amplitude": 0.5 * (o.L_max - o.L_min),
+                "period_relative_difference": k.period_rel, "amplitude_relative_difference": k.amplitude_rel,
+                "period_mean": k.period_mean, "period_drift": k.period_drift, "amplitude_drift": k.amplitude_drift,
+                "L_error_estimate": k.L_err, "period_error_estimate": k.period_err,
+                "amplitude_error_estimate": k.amplitude_err, "crossings": k.crossings, "levels": k.levels,
+                "dx": k.dx, "seconds": k.seconds}
+        if r.start_mesh > 0:
+            R.start_orbit = {"mesh": r.start_mesh, "period": r.start_period, "L_min": r.start_L_min,
+                             "L_max": r.start_L_max}
         if not r.start_hopf:
             R.run_period, R.run_L_amplitude, R.t_skip = r.run_period, r.run_amplitude, r.t_skip
     elif r.have_branch:

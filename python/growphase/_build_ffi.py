@@ -266,12 +266,17 @@ typedef struct gp_bif_branch { int n, cap; gp_bif_branch_point *pts; int nevents
 #define GP_BIF_START_RUN ...
 #define GP_BIF_START_HOPF ...
 typedef struct gp_bif_orbit_opts { int mesh; int start; int hopf_param; double t_skip; double tol; int check_mesh;
-  int integrator; int vary; double vary_from, vary_to; int vary_count; ...; } gp_bif_orbit_opts;
+  int integrator; int vary; double vary_from, vary_to; int vary_count; double check_run; double check_run_tol;
+  int start_mesh; ...; } gp_bif_orbit_opts;
+typedef struct gp_bif_run_check { double periods, tol; double period, L_min, L_max, amplitude; double period_mean;
+  double period_drift, amplitude_drift; double period_rel, amplitude_rel; double L_err, period_err, amplitude_err;
+  double dx; int levels; int crossings; double seconds; ...; } gp_bif_run_check;
 void gp_bif_orbit_opts_init(gp_bif_orbit_opts *o);
 typedef struct gp_bif_orbit_report { int admitted; int mesh; int n; int method; int param_id; int start_hopf;
   int have_hopf; gp_bif_hopf hopf; int hopf_mode; int have_orbit; gp_bif_orbit orbit; double *X;
   double run_period, run_amplitude, t_skip; int run_agrees; double settle_time; int check_mesh; gp_bif_orbit check;
-  int have_branch; gp_bif_branch branch; double seconds; gp_params inputs; ...; } gp_bif_orbit_report;
+  int have_branch; gp_bif_branch branch; double seconds; gp_params inputs; int have_run_check;
+  gp_bif_run_check run_check; int start_mesh; double start_period, start_L_min, start_L_max; ...; } gp_bif_orbit_report;
 int gp_bif_orbit_solve(const gp_params *p, const gp_bif_orbit_opts *o, gp_bif_orbit_report *r);
 void gp_bif_orbit_report_free(gp_bif_orbit_report *r);
 const char *gp_bif_orbit_method(int method);

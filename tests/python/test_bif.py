@@ -21,6 +21,10 @@ ORBIT_CASES = [
     # rk8pd: the BDF start run fails here at N = 16 (a negative stretch; the same CLI error before and after)
     ("zeta=2 kappa=0.12 --mesh 16 --t-skip 400 --tol 1e-9 --integrator rk8pd",
      dict(zeta=2, kappa=0.12, mesh=16, t_skip=400, tol=1e-9, integrator="rk8pd")),
+    # the P1 time-stepper's check from the orbit's state, and the start run on a coarser mesh
+    ("zeta=2 kappa=0.1478 --start hopf --mesh 16 --check-run 3 --check-run-tol 1e-4",
+     dict(zeta=2, kappa=0.1478, start="hopf", mesh=16, check_run=3, check_run_tol=1e-4)),
+    ("S3 --mesh 32 --start-mesh 24", dict(scene="S3", mesh=32, start_mesh=24)),
 ]
 
 
@@ -28,7 +32,14 @@ ORBIT_CASES = [
 def test_orbit_equals_cli_json(gp, args, kw):
     want = cli_json("orbit", *args.split())
     r = gp.orbit(**kw)
-    assert drop_seconds(r.as_dict()) == drop_seconds(want)
+    got = r.as_dict()
+    for d in (got, want):  # the check run's own wall-clock time
+        d.get("run_check", {}).pop("seconds", None)
+    assert drop_seconds(got) == drop_seconds(want)
+    if "check_run" in kw:
+        assert r.run_check["periods"] == kw["check_run"] and r.run_check["crossings"] >= 3
+    if "start_mesh" in kw:
+        assert r.start_orbit["mesh"] == kw["start_mesh"]
     if r.branch is None:
         m = np.array([complex(x["re"], x["im"]) for x in want["floquet_multipliers"]])
         assert r.floquet_multipliers.dtype == complex and np.array_equal(r.floquet_multipliers, m)
@@ -93,6 +104,9 @@ BAD = [
     ("orbit zeta=2 --tol 1", lambda gp: gp.orbit(zeta=2, tol=1), "tol"),
     ("orbit zeta=2 --t-skip -1", lambda gp: gp.orbit(zeta=2, t_skip=-1), "t_skip"),
     ("orbit zeta=2 --check-mesh 2", lambda gp: gp.orbit(zeta=2, check_mesh=2), "check_mesh"),
+    ("orbit zeta=2 --check-run 2", lambda gp: gp.orbit(zeta=2, check_run=2), "check_run"),
+    ("orbit zeta=2 --check-run-tol 2", lambda gp: gp.orbit(zeta=2, check_run_tol=2), "check_run_tol"),
+    ("orbit zeta=2 --start-mesh 4", lambda gp: gp.orbit(zeta=2, start_mesh=4), "start_mesh"),
     ("orbit zeta=2 --hopf-param nope", lambda gp: gp.orbit(zeta=2, hopf_param="nope"), "nope"),
     ("orbit zeta=2 --vary kappa=0.1:0.2:1", lambda gp: gp.orbit(zeta=2, vary={"kappa": (0.1, 0.2, 1)}), "COUNT", True),
     ("orbit zeta=2 --vary kappa=0.1:0.1:3", lambda gp: gp.orbit(zeta=2, vary="kappa=0.1:0.1:3"), "kappa", True),
