@@ -716,6 +716,11 @@ int cmd_sweep(int argc, char **argv) {
   sa.sa_handler = on_signal;
   sigaction(SIGINT, &sa, NULL);
   sigaction(SIGTERM, &sa, NULL);
+  /* One OpenBLAS thread per point, whatever --jobs and the ranks: the points are the parallelism, and
+   * OpenBLAS's own threads on each point's small pencils spun against the other workers (spectrum
+   * points with --jobs 2: 0.56x the serial rate; bench/bench_sweep.sh).  The same for --jobs 1, so that
+   * the bytes do not depend on --jobs or the number of ranks. */
+  cli_blas_threads_set(1);
 #ifdef _OPENMP
   omp_set_num_threads(jobs);
 #else
