@@ -20,8 +20,10 @@
 #include "spectrum/spectrum_impl.h"
 
 /* Refuse pencils whose dense storage would pass this many bytes. */
-#define GP_SPECTRUM_LADDER_ARPACK_CAP 2100 /* pencil dimension: poly N = 1024 one part */
 #define GP_SPECTRUM_MEM_LIMIT (6.0e9)
+/* The certified default's poly ladder goes on with ARPACK (band form) up to this pencil dimension
+ * (poly N = 1024 for one part); the dense levels stop at 512. */
+#define GP_SPECTRUM_LADDER_ARPACK_CAP 2100
 
 const char *gp_spectrum_solver_name(gp_spectrum_solver s) {
   switch (s) {
