@@ -13,6 +13,7 @@
 #include "growphase/gp_bifurcation.h"
 #include "growphase/gp_status.h"
 #include "growphase/gp_stepper.h"
+#include "bifurcation/bif_impl.h"
 
 static double drv_now(void) {
   struct timespec ts;
@@ -114,34 +115,11 @@ static int cheb_initial(void *ctx, double X, double *x, double *rho) {
   return 0;
 }
 
-/* The upward crossing of `level` between rows k and k + 1 (uniform spacing h from t[k]), on the cubic
- * through rows k - 1 .. k + 2 (Newton from the linear root). */
+/* The upward crossing of `level` between rows k and k + 1 (uniform spacing from t[k]), on the cubic
+ * through rows k - 1 .. k + 2. */
 static double cross_time(const double *t, const double *L, size_t k, double level) {
-  double f0 = L[k - 1] - level, f1 = L[k] - level, f2 = L[k + 1] - level, f3 = L[k + 2] - level;
-  double s = f1 / (f1 - f2);
-  for (int it = 0; it < 8; it++) {
-    double l0 = -s * (s - 1) * (s - 2) / 6, l1 = (s + 1) * (s - 1) * (s - 2) / 2, l2 = -(s + 1) * s * (s - 2) / 2,
-           l3 = (s + 1) * s * (s - 1) / 6;
-    double p = f0 * l0 + f1 * l1 + f2 * l2 + f3 * l3;
-    double d0 = -(3 * s * s - 6 * s + 2) / 6, d1 = (3 * s * s - 4 * s - 1) / 2, d2 = -(3 * s * s - 2 * s - 2) / 2,
-           d3 = (3 * s * s - 1) / 6;
-    double dp = f0 * d0 + f1 * d1 + f2 * d2 + f3 * d3;
-    if (dp == 0)
-      break;
-    s -= p / dp;
-  }
+  double s = bif_cubic_crossing(L[k - 1] - level, L[k] - level, L[k + 1] - level, L[k + 2] - level);
   return t[k] + s * (t[k + 1] - t[k]);
-}
-
-static double parab_extreme(double a, double b, double c, int want_max) {
-  double den = a - 2 * b + c;
-  if (den == 0)
-    return b;
-  double x = 0.5 * (a - c) / den;
-  if (!(fabs(x) <= 1))
-    return b;
-  double v = b - 0.25 * (a - c) * x;
-  return want_max ? fmax(v, b) : fmin(v, b);
 }
 
 /* The P1 accurate time-stepper from the orbit's state y0 on the tissue t, for o->check_run periods. */
@@ -223,9 +201,9 @@ static int drv_check_run(const gp_bif_tissue *t, const gp_bif_orbit *ob, const g
       for (int q = 0; q < 2; q++)
         for (size_t i = ic[q] + 1; i <= ic[q + 1]; i++) {
           if (tr.L[i] >= tr.L[i - 1] && tr.L[i] > tr.L[i + 1])
-            hi[q] = fmax(hi[q], parab_extreme(tr.L[i - 1], tr.L[i], tr.L[i + 1], 1));
+            hi[q] = fmax(hi[q], bif_parabola_extreme(tr.L[i - 1], tr.L[i], tr.L[i + 1], 1));
           if (tr.L[i] <= tr.L[i - 1] && tr.L[i] < tr.L[i + 1])
-            lo[q] = fmin(lo[q], parab_extreme(tr.L[i - 1], tr.L[i], tr.L[i + 1], 0));
+            lo[q] = fmin(lo[q], bif_parabola_extreme(tr.L[i - 1], tr.L[i], tr.L[i + 1], 0));
         }
       rc->period = tc[2] - tc[1];
       rc->period_mean = (tc[2] - first) / (nc - 1);

@@ -227,48 +227,47 @@ static double norm_inf(const double *u, int n) {
   return m;
 }
 
-/* out_k = B(u, v_k), k = 0..1 (v given as two columns) */
-static int dB(dctx *d, const double *u, const double *v2, double *out2) {
+/* The Jacobian-vector products J(y + h u) v_k into JV1 and J(y - h u) v_k into JV2, k = 0..1, with
+ * h = step (1 + |y|) / |u| (both inf-norms); *h = 0 (and nothing evaluated) when u = 0. */
+static int jv_pair(dctx *d, const double *u, const double *v2, double step, double *h) {
   int n = d->n;
   double nu = norm_inf(u, n);
-  if (nu == 0) {
-    memset(out2, 0, 2 * (size_t)n * sizeof(double));
+  *h = 0;
+  if (nu == 0)
     return GP_OK;
-  }
-  double h = d->hB * d->scale / nu;
+  *h = step * d->scale / nu;
   for (int i = 0; i < n; i++)
-    d->yp[i] = d->y[i] + h * u[i];
+    d->yp[i] = d->y[i] + *h * u[i];
   int st = d->ode->rhs(d->ode->ctx, d->yp, NULL, 2, v2, d->JV1);
   for (int i = 0; i < n; i++)
-    d->yp[i] = d->y[i] - h * u[i];
+    d->yp[i] = d->y[i] - *h * u[i];
   GP_TRY(st, d->ode->rhs(d->ode->ctx, d->yp, NULL, 2, v2, d->JV2));
+  return st;
+}
+
+/* out_k = B(u, v_k), k = 0..1 (v given as two columns), by the central difference */
+static int dB(dctx *d, const double *u, const double *v2, double *out2) {
+  int n = d->n;
+  double h;
+  int st = jv_pair(d, u, v2, d->hB, &h);
   if (st)
     return st;
   for (int i = 0; i < 2 * n; i++)
-    out2[i] = (d->JV1[i] - d->JV2[i]) / (2 * h);
+    out2[i] = h == 0 ? 0 : (d->JV1[i] - d->JV2[i]) / (2 * h);
   return GP_OK;
 }
 
-/* out_k = C(u, u, v_k) by the second difference with step H */
+/* out_k = C(u, u, v_k) by the second difference */
 static int dC(dctx *d, const double *u, const double *v2, double *out2) {
   int n = d->n;
-  double nu = norm_inf(u, n);
-  if (nu == 0) {
-    memset(out2, 0, 2 * (size_t)n * sizeof(double));
-    return GP_OK;
-  }
-  double H = d->hC * d->scale / nu;
-  for (int i = 0; i < n; i++)
-    d->yp[i] = d->y[i] + H * u[i];
-  int st = d->ode->rhs(d->ode->ctx, d->yp, NULL, 2, v2, d->JV1);
-  for (int i = 0; i < n; i++)
-    d->yp[i] = d->y[i] - H * u[i];
-  GP_TRY(st, d->ode->rhs(d->ode->ctx, d->yp, NULL, 2, v2, d->JV2));
-  GP_TRY(st, d->ode->rhs(d->ode->ctx, d->y, NULL, 2, v2, d->JV0));
+  double H;
+  int st = jv_pair(d, u, v2, d->hC, &H);
+  if (!st && H != 0)
+    st = d->ode->rhs(d->ode->ctx, d->y, NULL, 2, v2, d->JV0);
   if (st)
     return st;
   for (int i = 0; i < 2 * n; i++)
-    out2[i] = (d->JV1[i] - 2 * d->JV0[i] + d->JV2[i]) / (H * H);
+    out2[i] = H == 0 ? 0 : (d->JV1[i] - 2 * d->JV0[i] + d->JV2[i]) / (H * H);
   return GP_OK;
 }
 

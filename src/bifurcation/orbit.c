@@ -44,8 +44,8 @@ static int ivp_fn(double t, const double *y, double *f, void *vp) {
 
 #define NSAMPLE 2048
 
-static double parabola_extreme(double a, double b, double c, int want_max) {
-  /* values at -1, 0, 1; the extreme of the interpolating parabola if inside [-1, 1] */
+/* values at -1, 0, 1; the extreme of the interpolating parabola if inside [-1, 1] */
+double bif_parabola_extreme(double a, double b, double c, int want_max) {
   double den = a - 2 * b + c;
   if (den == 0)
     return b;
@@ -54,6 +54,24 @@ static double parabola_extreme(double a, double b, double c, int want_max) {
     return b;
   double v = b - 0.25 * (a - c) * x;
   return want_max ? fmax(v, b) : fmin(v, b);
+}
+
+/* The root s in [0, 1] of the cubic through (-1, f0), (0, f1), (1, f2), (2, f3), for an upward crossing
+ * between the middle two (f1 < 0 <= f2): Newton on the Lagrange cubic from the linear root. */
+double bif_cubic_crossing(double f0, double f1, double f2, double f3) {
+  double s = f1 / (f1 - f2);
+  for (int it = 0; it < 8; it++) {
+    double l0 = -s * (s - 1) * (s - 2) / 6, l1 = (s + 1) * (s - 1) * (s - 2) / 2, l2 = -(s + 1) * s * (s - 2) / 2,
+           l3 = (s + 1) * s * (s - 1) / 6;
+    double p = f0 * l0 + f1 * l1 + f2 * l2 + f3 * l3;
+    double d0 = -(3 * s * s - 6 * s + 2) / 6, d1 = (3 * s * s - 4 * s - 1) / 2, d2 = -(3 * s * s - 2 * s - 2) / 2,
+           d3 = (3 * s * s - 1) / 6;
+    double dp = f0 * d0 + f1 * d1 + f2 * d2 + f3 * d3;
+    if (dp == 0)
+      break;
+    s -= p / dp;
+  }
+  return s;
 }
 
 /* integrate over [0, T] in nseg equal pieces, recording the observable at the ends of each piece */
@@ -127,9 +145,9 @@ static void obs_stats(const double *o, int nseg, double *mn, double *mx, double 
   if (mean)
     *mean = s / nseg;
   if (mn)
-    *mn = (imin > 0 && imin < nseg) ? parabola_extreme(o[imin - 1], o[imin], o[imin + 1], 0) : o[imin];
+    *mn = (imin > 0 && imin < nseg) ? bif_parabola_extreme(o[imin - 1], o[imin], o[imin + 1], 0) : o[imin];
   if (mx)
-    *mx = (imax > 0 && imax < nseg) ? parabola_extreme(o[imax - 1], o[imax], o[imax + 1], 1) : o[imax];
+    *mx = (imax > 0 && imax < nseg) ? bif_parabola_extreme(o[imax - 1], o[imax], o[imax + 1], 1) : o[imax];
 }
 
 int gp_bif_integrator_default(void) { return bif_stiff_available() ? GP_BIF_BDF : GP_BIF_RK8PD; }
@@ -453,21 +471,7 @@ int gp_bif_long_run_with(int method, const gp_bif_ode *ode, double *y, double t_
     int nc = 0;
     for (int k = 1; k + 1 < nseg; k++) {
       if (o[k] - mean < 0 && o[k + 1] - mean >= 0) {
-        /* Newton on the cubic through k-1..k+2, from the linear root */
-        double f0 = o[k - 1] - mean, f1 = o[k] - mean, f2 = o[k + 1] - mean, f3 = o[k + 2] - mean;
-        double s = f1 / (f1 - f2);
-        for (int itn = 0; itn < 8; itn++) {
-          /* Lagrange cubic on nodes -1, 0, 1, 2 at s */
-          double l0 = -s * (s - 1) * (s - 2) / 6, l1 = (s + 1) * (s - 1) * (s - 2) / 2, l2 = -(s + 1) * s * (s - 2) / 2,
-                 l3 = (s + 1) * s * (s - 1) / 6;
-          double p = f0 * l0 + f1 * l1 + f2 * l2 + f3 * l3;
-          double d0 = -(3 * s * s - 6 * s + 2) / 6, d1 = (3 * s * s - 4 * s - 1) / 2, d2 = -(3 * s * s - 2 * s - 2) / 2,
-                 d3 = (3 * s * s - 1) / 6;
-          double dp = f0 * d0 + f1 * d1 + f2 * d2 + f3 * d3;
-          if (dp == 0)
-            break;
-          s -= p / dp;
-        }
+        double s = bif_cubic_crossing(o[k - 1] - mean, o[k] - mean, o[k + 1] - mean, o[k + 2] - mean);
         double tc = (k + s) * h;
         if (nc == 0)
           first = tc;

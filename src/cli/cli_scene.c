@@ -41,3 +41,13 @@ int cli_scene_params(const cli_args *a, gp_params *p) {
   }
   return cli_apply_params(a, p);
 }
+
+int cli_parse_params(cli_cmd *c, int argc, char **argv, gp_params *p) {
+  cli_args args;
+  int rc = cli_parse(c, argc, argv, &args);
+  if (rc)
+    return rc;
+  rc = cli_scene_params(&args, p);
+  cli_args_free(&args);
+  return rc;
+}

@@ -72,7 +72,7 @@ int cmd_boundary(int argc, char **argv) {
        .help = "tolerance of each point in NAME2 (relative, absolute below 1)",
        .lo = 1e-15,
        .hi = 1e-3},
-      {.name = "json", .kind = CLI_FLAG, .dst = &json, .ival = 1, .def = "off", .help = "print the result as JSON"},
+      CLI_JSON_OPT(json),
   };
   cli_cmd c = {.name = "boundary",
                .summary = "The stability boundary of the uniform state as a curve: for each value of NAME, the NAME2 "
@@ -86,14 +86,9 @@ int cmd_boundary(int argc, char **argv) {
                .example = "growphase boundary zeta=2 --vary zeta=1.8:2:2 --along kappa",
                .opts = opts,
                .nopts = CLI_NOPTS(opts)};
-  cli_args args;
-  int rc = cli_parse(&c, argc, argv, &args);
+  int rc = cli_parse_params(&c, argc, argv, &p);
   if (rc)
     return rc == CLI_EXIT_HELP ? 0 : rc;
-  rc = cli_scene_params(&args, &p);
-  cli_args_free(&args);
-  if (rc)
-    return rc;
   if (!cli_find(&c, "vary")->given || !along)
     return cli_usage_error("boundary: --vary NAME=FROM:TO:COUNT and --along NAME2 are required (growphase boundary "
                            "--help)");

@@ -42,7 +42,7 @@ static void warn_unused(const gp_params *p, const char *who) {
 int cmd_eval(int argc, char **argv) {
   int json = 0, list = 0;
   cli_opt opts[] = {
-      {.name = "json", .kind = CLI_FLAG, .dst = &json, .ival = 1, .def = "off", .help = "print the result as JSON"},
+      CLI_JSON_OPT(json),
       {.name = "list",
        .kind = CLI_FLAG,
        .dst = &list,

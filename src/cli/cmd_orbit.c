@@ -145,7 +145,7 @@ int cmd_orbit(int argc, char **argv) {
        .def = "none",
        .help = "continue the branch from its Hopf point over this grid",
        .lim = {.min_count = 2, .max_count = 1000, .distinct = 1}},
-      {.name = "json", .kind = CLI_FLAG, .dst = &json, .ival = 1, .def = "off", .help = "print the result as JSON"},
+      CLI_JSON_OPT(json),
   };
   cli_cmd c = {.name = "orbit",
                .summary = "The periodic orbit an unstable uniform state settles onto: period, L range, Floquet "
@@ -158,14 +158,9 @@ int cmd_orbit(int argc, char **argv) {
                .example = "growphase orbit zeta=2 kappa=0.1478 --start hopf",
                .opts = opts,
                .nopts = CLI_NOPTS(opts)};
-  cli_args args;
-  int rc = cli_parse(&c, argc, argv, &args);
+  int rc = cli_parse_params(&c, argc, argv, &p);
   if (rc)
     return rc == CLI_EXIT_HELP ? 0 : rc;
-  rc = cli_scene_params(&args, &p);
-  cli_args_free(&args);
-  if (rc)
-    return rc;
   gp_bif_orbit_opts oo;
   gp_bif_orbit_opts_init(&oo);
   oo.mesh = N;

@@ -160,7 +160,7 @@ int cmd_scaling(int argc, char **argv) {
        .ival = 1,
        .def = "off (at most 100 columns)",
        .help = "one row per eps with every solver's columns"},
-      {.name = "json", .kind = CLI_FLAG, .dst = &json, .ival = 1, .def = "off", .help = "print the result as JSON"},
+      CLI_JSON_OPT(json),
   };
   cli_cmd c = {.name = "scaling",
                .summary = "The slowest rate mu_1 near the threshold, by every solver, beside the exact rate, the eps^3 "
@@ -169,14 +169,9 @@ int cmd_scaling(int argc, char **argv) {
                .example = "growphase scaling --eps 0.5:1e-8:8 --solver dense",
                .opts = opts,
                .nopts = CLI_NOPTS(opts)};
-  cli_args args;
-  int rc = cli_parse(&c, argc, argv, &args);
+  int rc = cli_parse_params(&c, argc, argv, &p);
   if (rc)
     return rc == CLI_EXIT_HELP ? 0 : rc;
-  rc = cli_apply_params(&args, &p);
-  cli_args_free(&args);
-  if (rc)
-    return rc;
   if (!(grid.from > 0 && grid.from <= 1 && grid.to > 0 && grid.to < grid.from))
     return cli_usage_error("scaling: --eps %.17g:%.17g:%ld must have 1 >= FROM > TO > 0", grid.from, grid.to,
                            grid.count);

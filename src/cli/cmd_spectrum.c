@@ -177,7 +177,7 @@ int cmd_spectrum(int argc, char **argv) {
        .ival = 1,
        .def = "off",
        .help = "also return each eigenfunction (delta u, delta rho on a grid of X)"},
-      {.name = "json", .kind = CLI_FLAG, .dst = &json, .ival = 1, .def = "off", .help = "print the result as JSON"},
+      CLI_JSON_OPT(json),
   };
   cli_cmd c = {.name = "spectrum",
                .summary = "Growth rates of the linearisation about the steady state: the K least-stable eigenvalues, "
@@ -186,14 +186,9 @@ int cmd_spectrum(int argc, char **argv) {
                .example = "growphase spectrum zeta=2 kappa=0.1 --modes 4",
                .opts = opts,
                .nopts = CLI_NOPTS(opts)};
-  cli_args args;
-  int rc = cli_parse(&c, argc, argv, &args);
+  int rc = cli_parse_params(&c, argc, argv, &p);
   if (rc)
     return rc == CLI_EXIT_HELP ? 0 : rc;
-  rc = cli_apply_params(&args, &p);
-  cli_args_free(&args);
-  if (rc)
-    return rc;
   o.solver = (gp_spectrum_solver)solver;
   o.basis = (gp_spectrum_basis)family;
   if (nocheck)

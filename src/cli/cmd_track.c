@@ -115,7 +115,7 @@ int cmd_track(int argc, char **argv) {
        .def = "first",
        .help = "first Lyapunov coefficient of the Hopf points: where the steady state loses stability (no other "
                "eigenvalue with re > 0), at every one, or none"},
-      {.name = "json", .kind = CLI_FLAG, .dst = &json, .ival = 1, .def = "off", .help = "print the result as JSON"},
+      CLI_JSON_OPT(json),
   };
   cli_cmd c = {.name = "track",
                .summary = "Follow the least-stable eigenvalues along a parameter (matched by eigenvector overlap) and "
@@ -124,15 +124,10 @@ int cmd_track(int argc, char **argv) {
                .example = "growphase track zeta=2 --vary kappa=0.05:0.5:10 --modes 4",
                .opts = opts,
                .nopts = CLI_NOPTS(opts)};
-  cli_args args;
-  int rc = cli_parse(&c, argc, argv, &args);
+  int rc = cli_parse_params(&c, argc, argv, &p);
   if (rc)
     return rc == CLI_EXIT_HELP ? 0 : rc;
   o.fixed = cli_find(&c, "basis")->given > 0 || cli_find(&c, "family")->given > 0;
-  rc = cli_apply_params(&args, &p);
-  cli_args_free(&args);
-  if (rc)
-    return rc;
   o.basis = (gp_spectrum_basis)family;
   int id = vary[0].id, count = (int)vary[0].g.count;
   double *v = malloc((size_t)count * sizeof *v);

@@ -91,6 +91,9 @@ typedef struct cli_args {
  * or 2 (the error printed on stderr). */
 #define CLI_OK 0
 #define CLI_EXIT_HELP (-1)
+/* The --json flag every command has, into the int `var`. */
+#define CLI_JSON_OPT(var)                                                                                              \
+  { .name = "json", .kind = CLI_FLAG, .dst = &(var), .ival = 1, .def = "off", .help = "print the result as JSON" }
 int cli_parse(cli_cmd *c, int argc, char **argv, cli_args *a);
 void cli_args_free(cli_args *a);
 /* Apply the name=value parameters to p (after a scene's): 0, or the CLI exit code of the error. */
@@ -98,6 +101,9 @@ int cli_apply_params(const cli_args *a, gp_params *p);
 /* The starting parameters of a command whose one optional positional is a SCENE (a path or a name, as
  * cli_load_scene), with its name=value arguments applied: 0, or the exit status (the error printed). */
 int cli_scene_params(const cli_args *a, gp_params *p);
+/* cli_parse, then cli_scene_params (a command without positionals: its name=value parameters applied
+ * to p), for commands that need nothing else of cli_args: CLI_OK, CLI_EXIT_HELP or the exit status. */
+int cli_parse_params(cli_cmd *c, int argc, char **argv, gp_params *p);
 /* The option named `name` of c (NULL if none). */
 cli_opt *cli_find(cli_cmd *c, const char *name);
 /* Print the help of c (usage, options with default and range, example). */

@@ -304,19 +304,7 @@ double gp_band_residual(const gp_band_op *op, double nA, double nB, double mr, d
     csc_mv(op, 0, xi, axi, 0);
     csc_mv(op, 1, xi, bxi, 0);
   }
-  double rr = 0, xx = 0;
-  for (int k = 0; k < n; k++) {
-    double re = axr[k] - mr * bxr[k], im = -mi * bxr[k];
-    xx += xr[k] * xr[k];
-    if (xi) {
-      re += mi * bxi[k];
-      im += axi[k] - mr * bxi[k];
-      xx += xi[k] * xi[k];
-    }
-    rr += re * re + im * im;
-  }
-  double den = (nA + hypot(mr, mi) * nB) * sqrt(xx);
-  return den > 0 ? sqrt(rr) / den : INFINITY;
+  return gp_spectrum_residual_from(n, axr, bxr, axi, bxi, nA, nB, mr, mi, xr, xi);
 }
 
 double gp_band_cond_sym(const gp_band_op *op, const double *x, double *work) {

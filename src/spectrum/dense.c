@@ -74,15 +74,8 @@ void gp_spectrum_bandwidth(const double *M, int n, int *kl, int *ku) {
   *kl = l, *ku = u;
 }
 
-double gp_spectrum_residual(const double *A, const double *B, int n, double nA, double nB, double mr, double mi,
-                            const double *xr, const double *xi, double *work) {
-  double *axr = work, *bxr = work + n, *axi = work + 2 * n, *bxi = work + 3 * n;
-  gp_spectrum_gemv(n, A, xr, axr);
-  gp_spectrum_gemv(n, B, xr, bxr);
-  if (xi) {
-    gp_spectrum_gemv(n, A, xi, axi);
-    gp_spectrum_gemv(n, B, xi, bxi);
-  }
+double gp_spectrum_residual_from(int n, const double *axr, const double *bxr, const double *axi, const double *bxi,
+                                 double nA, double nB, double mr, double mi, const double *xr, const double *xi) {
   double rr = 0, xx = 0;
   for (int k = 0; k < n; k++) {
     double re = axr[k] - mr * bxr[k], im = -mi * bxr[k];
@@ -96,6 +89,18 @@ double gp_spectrum_residual(const double *A, const double *B, int n, double nA, 
   }
   double den = (nA + hypot(mr, mi) * nB) * sqrt(xx);
   return den > 0 ? sqrt(rr) / den : INFINITY;
+}
+
+double gp_spectrum_residual(const double *A, const double *B, int n, double nA, double nB, double mr, double mi,
+                            const double *xr, const double *xi, double *work) {
+  double *axr = work, *bxr = work + n, *axi = work + 2 * n, *bxi = work + 3 * n;
+  gp_spectrum_gemv(n, A, xr, axr);
+  gp_spectrum_gemv(n, B, xr, bxr);
+  if (xi) {
+    gp_spectrum_gemv(n, A, xi, axi);
+    gp_spectrum_gemv(n, B, xi, bxi);
+  }
+  return gp_spectrum_residual_from(n, axr, bxr, axi, bxi, nA, nB, mr, mi, xr, xi);
 }
 
 extern void dgemm_(const char *ta, const char *tb, const int *m, const int *n, const int *k, const double *alpha,

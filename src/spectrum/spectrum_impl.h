@@ -21,6 +21,10 @@ double gp_spectrum_fnorm(const double *M, int n);
  * mu = mr + i mi; nA, nB the Frobenius norms; work has 4 n doubles. */
 double gp_spectrum_residual(const double *A, const double *B, int n, double nA, double nB, double mr, double mi,
                             const double *xr, const double *xi, double *work);
+/* The same from the products A xr, B xr, A xi, B xi (the last two unused if xi is NULL): the tail
+ * shared with the band form's residual (banded.c). */
+double gp_spectrum_residual_from(int n, const double *axr, const double *bxr, const double *axi, const double *bxi,
+                                 double nA, double nB, double mr, double mi, const double *xr, const double *xi);
 
 /* Componentwise condition of a real eigenvalue of a symmetric pencil with
  * eigenvector x: |x|'|A||x|/|x'Ax| + |x|'|B||x|/|x'Bx|. */

@@ -19,24 +19,7 @@
 #include "growphase/gp_spectrum.h"
 #include "growphase/gp_status.h"
 
-static int fails, checks;
-static void check(const char *what, double got, double want, double tol) {
-  double err = fabs(got - want) / (want != 0 ? fabs(want) : 1.0);
-  int ok = err <= tol && isfinite(got);
-  checks++;
-  fails += !ok;
-  printf("%s: %s: got %.17g want %.17g rel err %.2e (tol %.1e)\n", ok ? "PASS" : "FAIL", what, got, want, err, tol);
-}
-static void check_true(const char *what, int c) {
-  checks++;
-  fails += !c;
-  printf("%s: %s\n", c ? "PASS" : "FAIL", what);
-}
-static void check_st(const char *what, int st) {
-  checks++;
-  fails += st != GP_OK;
-  printf("%s: %s (status %d %s)\n", st ? "FAIL" : "PASS", what, st, st ? gp_last_error() : "");
-}
+#include "bif_check.h"
 
 static void set(gp_params *p, const char *name, double v) {
   if (gp_params_set_value(p, gp_param_lookup(name), v)) {

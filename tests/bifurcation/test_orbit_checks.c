@@ -24,19 +24,7 @@
 #include "growphase/gp_status.h"
 #include "growphase/gp_stepper.h"
 
-static int fails, checks;
-static void check(const char *what, double got, double want, double tol) {
-  double err = fabs(got - want) / (want != 0 ? fabs(want) : 1.0);
-  int ok = err <= tol && isfinite(got);
-  checks++;
-  fails += !ok;
-  printf("%s: %s: got %.17g want %.17g rel err %.2e (tol %.1e)\n", ok ? "PASS" : "FAIL", what, got, want, err, tol);
-}
-static void check_true(const char *what, int c) {
-  checks++;
-  fails += !c;
-  printf("%s: %s\n", c ? "PASS" : "FAIL", what);
-}
+#include "bif_check.h"
 
 static int s3_params(gp_params *p) {
   gp_params_init(p);
