@@ -236,8 +236,16 @@ int gp_stepper_classify(const gp_stepper_traj *tr, const gp_stepper_expect *ex, 
   }
   sum->crossings = nc;
   double swing_last = nsw ? sw[nsw - 1] : NAN;
+  double tc_from = tc_first;
   if (nc >= 3) {
-    sum->oscillation_period = 2.0 * (tc_last - tc_first) / (nc - 1);
+    /* the period over the later half of the crossings, an even number of half-periods (two at least):
+     * a trajectory still on its way to its orbit changes its period (S3 to t = 400: 27.6 over all the
+     * crossings, 25.9 over the later half, 26.02 on the orbit it settles onto) */
+    int c0 = (nc - 1) / 2;
+    if ((nc - 1 - c0) % 2)
+      c0--;
+    tc_from = c0 == 0 ? tc_first : tsw[c0 - 1];
+    sum->oscillation_period = 2.0 * (tc_last - tc_from) / (nc - 1 - c0);
     if (nsw >= 3) {
       /* ln(swing) against time over the later half of the swings (3 at least) */
       int k0 = nsw / 2;
@@ -323,8 +331,8 @@ int gp_stepper_classify(const gp_stepper_traj *tr, const gp_stepper_expect *ex, 
   if (nc >= 3 && !noise_crossings && !(sum->amplitude == GP_AMPLITUDE_DECAYS && swing_last < 1e-4 * L[n - 1])) {
     sum->regime = GP_OUTCOME_OSCILLATES;
     sum->evidence = GP_EVIDENCE_SIGN_CHANGES;
-    snprintf(why, wz, "dL/dt changes sign %d times; period %.4g; amplitude %s (%+.3g a period)", nc,
-             sum->oscillation_period, gp_amplitude_name(sum->amplitude),
+    snprintf(why, wz, "dL/dt changes sign %d times; period %.4g (t >= %.4g); amplitude %s (%+.3g a period)", nc,
+             sum->oscillation_period, tc_from, gp_amplitude_name(sum->amplitude),
              isfinite(sum->amplitude_rate) ? sum->amplitude_rate * sum->oscillation_period : NAN);
     goto growth_fit;
   }
