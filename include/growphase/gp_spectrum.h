@@ -268,9 +268,10 @@ typedef struct gp_spectrum_result {
   int n;                   /* eigenvalues in eig[] */
   gp_spectrum_eig eig[64]; /* least stable first */
   int neutral_modes;
-  int stable;                /* the least-stable eigenvalue of the whole spectrum (eig[0]) has re < 0 */
-  int oscillatory;           /* a reported resolved eigenvalue has im != 0 */
-  int unresolved;            /* reported modes whose err exceeds the tolerance */
+  int stable;      /* the least-stable eigenvalue of the whole spectrum (eig[0]) has re < 0; -1: cannot tell (a
+               * Galerkin window that does not reach a locally unstable band of modes: see `tried`) */
+  int oscillatory; /* a reported resolved eigenvalue has im != 0 */
+  int unresolved;  /* reported modes whose err exceeds the tolerance */
   gp_spectrum_solver solver; /* the solver that ran (auto resolved) */
   int dim;                   /* pencil dimension of the values reported (Galerkin) */
   int roots_counted;         /* exact solver: roots the phase count found */
@@ -282,7 +283,7 @@ typedef struct gp_spectrum_result {
   gp_spectrum_basis family;       /* Galerkin: the basis family */
   int nbasis;                     /* Galerkin: N of the values reported (the finer level of the check) */
   double tol;                     /* the tolerance applied */
-  char tried[400];                /* the methods tried, in order, with their outcome */
+  char tried[1024];               /* the methods tried, in order, with their outcome */
   gp_spectrum_arpack_stat arpack; /* ARPACK: what the last solve did */
   /* Eigenfunctions (opts.eigenfunctions): for eigenvalue j, delta u and
    * delta rho at X'_i = i L0/(GP_SPECTRUM_EF_POINTS - 1), i = 0..100,

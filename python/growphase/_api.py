@@ -213,7 +213,7 @@ class SpectrumResult:
         self.checked = bool(r.checked)
         self.resolved = np.array([bool(r.eig[j].resolved) for j in range(n)]) if r.checked else None
         self.mode_index = np.array([r.eig[j].mode for j in range(n)], dtype=int)
-        self.stable = bool(r.stable)
+        self.stable = None if r.stable < 0 else bool(r.stable)  # None: cannot tell (see tried)
         self.oscillatory = bool(r.oscillatory)
         self.neutral_modes = r.neutral_modes
         self.unresolved = r.unresolved

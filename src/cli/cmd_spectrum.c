@@ -47,7 +47,10 @@ static int print_json(const gp_spectrum_result *r, const gp_spectrum_opts *o, co
     cJSON_AddItemToArray(ev, x);
   }
   cJSON_AddNumberToObject(root, "neutral_modes", r->neutral_modes);
-  cJSON_AddBoolToObject(root, "stable", r->stable);
+  if (r->stable < 0)
+    cJSON_AddNullToObject(root, "stable");
+  else
+    cJSON_AddBoolToObject(root, "stable", r->stable);
   cJSON_AddBoolToObject(root, "oscillatory", r->oscillatory);
   cJSON_AddNumberToObject(root, "unresolved", r->unresolved);
   cJSON_AddStringToObject(root, "solver", gp_spectrum_solver_name(r->solver));
@@ -94,7 +97,10 @@ static void print_table(const gp_spectrum_result *r, const gp_spectrum_opts *o) 
                          : "NO (unresolved)");
   }
   printf("neutral_modes %d (translation%s), stable %s, oscillatory %s\n", r->neutral_modes,
-         r->neutral_modes > 1 ? " and the density dilation" : "", r->stable ? "yes" : "no",
+         r->neutral_modes > 1 ? " and the density dilation" : "",
+         r->stable < 0 ? "cannot tell"
+         : r->stable   ? "yes"
+                       : "no",
          r->oscillatory ? "yes" : "no");
   if (r->unresolved)
     printf("tried: %s\n", r->tried);
@@ -241,8 +247,8 @@ int cmd_spectrum(int argc, char **argv) {
     if (len < sizeof suggest)
       snprintf(suggest + len, sizeof suggest - len, " --family poly --basis %d", r.suggest_nbasis);
     fprintf(stderr,
-            "growphase: note: the default stopped at pencil dimension 512; a larger poly basis may certify the "
-            "unresolved ones (check pencil of dimension %d, dense O(dim^3)): %s\n",
+            "growphase: note: a larger poly basis may certify the unresolved ones (check pencil of dimension %d): "
+            "%s\n",
             r.suggest_dim, suggest);
   } else if (r.unresolved && r.suggest_why[0])
     fprintf(stderr, "growphase: note: %s\n", r.suggest_why);

@@ -175,7 +175,8 @@ int gp_scene_answer(const gp_scene *sc, const gp_answer_opts *o, gp_answer *out,
   int steady_unstable = 0;
   if (has_steady && (active || m.nparts == 2)) {
     run_spec(&m, &sp);
-    steady_unstable = sp.status == GP_OK && !sp.r.stable;
+    /* not confirmed stable: unstable, or a spectrum that cannot tell (stable = -1) */
+    steady_unstable = sp.status == GP_OK && sp.r.stable != 1;
   }
 
   /* regime */
@@ -183,8 +184,9 @@ int gp_scene_answer(const gp_scene *sc, const gp_answer_opts *o, gp_answer *out,
     gp_answer *a = next(out, n, "regime");
     double t0 = now();
     if (steady_unstable) {
-      snprintf(a->text, sizeof a->text, "%s by the closed form, but its steady state is linearly unstable%s",
-               gp_regime_name(g), sp.r.oscillatory ? " with complex eigenvalues: oscillatory" : "");
+      snprintf(a->text, sizeof a->text, "%s by the closed form, but its steady state is %s%s", gp_regime_name(g),
+               sp.r.stable < 0 ? "of a stability the spectrum cannot tell" : "linearly unstable",
+               sp.r.oscillatory ? " with complex eigenvalues: oscillatory" : "");
       snprintf(a->method, sizeof a->method, "closed form + spectrum (%s solver)", gp_spectrum_solver_name(sp.r.solver));
       snprintf(a->reason, sizeof a->reason,
                "the phase rule s < E is exact for the existence of the steady state; "
@@ -227,9 +229,9 @@ int gp_scene_answer(const gp_scene *sc, const gp_answer_opts *o, gp_answer *out,
                    t_end);
         }
         snprintf(a->reason, sizeof a->reason,
-                 "the closed-form steady state L*/L0 = %.6g exists but is linearly "
-                 "unstable, so the tissue need not reach it",
-                 ratio);
+                 "the closed-form steady state L*/L0 = %.6g exists but is %s, so the tissue "
+                 "need not reach it",
+                 ratio, sp.r.stable < 0 ? "not known to be stable" : "linearly unstable");
         snprintf(a->note, sizeof a->note, "closed form %.6g beside; the difference is the unstable transient", ratio);
       } else {
         a->value = ratio;
@@ -347,7 +349,8 @@ int gp_scene_answer(const gp_scene *sc, const gp_answer_opts *o, gp_answer *out,
         snprintf(a->reason, sizeof a->reason,
                  "rho_bc = zero with D > 0: no uniform state, so no closed form holds; the full model answers");
       } else if (steady_unstable) {
-        snprintf(a->reason, sizeof a->reason, "the steady state is unstable: only the full model says what happens");
+        snprintf(a->reason, sizeof a->reason, "the steady state is %s: only the full model says what happens",
+                 sp.r.stable < 0 ? "not known to be stable" : "unstable");
       } else {
         snprintf(a->reason, sizeof a->reason, "the closed form 2(s - E)/Z assumes kappa tau >> 1; here kappa tau = %g",
                  m.kappa * tau);
@@ -430,8 +433,10 @@ int gp_scene_answer(const gp_scene *sc, const gp_answer_opts *o, gp_answer *out,
       if (!sp.status && sp.r.n > 0) {
         a->value = sp.r.eig[0].re;
         snprintf(a->text, sizeof a->text, "%s%s; least stable mu = %.10g%+.6gi; %d unresolved",
-                 sp.r.stable ? "stable" : "unstable", sp.r.oscillatory ? ", oscillatory" : "", sp.r.eig[0].re,
-                 sp.r.eig[0].im, sp.r.unresolved);
+                 sp.r.stable < 0 ? "cannot tell whether stable"
+                 : sp.r.stable   ? "stable"
+                                 : "unstable",
+                 sp.r.oscillatory ? ", oscillatory" : "", sp.r.eig[0].re, sp.r.eig[0].im, sp.r.unresolved);
       }
       snprintf(a->reason, sizeof a->reason, "a linear question");
     }

@@ -69,7 +69,7 @@ int gp_spectrum_quantity_opts(gp_params *p, const gp_spectrum_opts *given, gp_re
       st = gp_result_num_err(r, name, e->im, e->im != 0 ? err : 0.0);
   }
   if (!st)
-    st = gp_result_bool(r, "stable", res.stable);
+    st = res.stable < 0 ? gp_result_null(r, "stable") : gp_result_bool(r, "stable", res.stable);
   if (!st)
     st = gp_result_bool(r, "oscillatory", res.oscillatory);
   if (!st)

@@ -379,6 +379,61 @@ static double worst_err(const gp_spectrum_eig *e, int n) {
   return w;
 }
 
+/* Whether the n eigenvalues a are, as a set, the n of b within both error bounds (each err relative to
+ * |mu|; a 50% margin and 8 ulps on top): a Galerkin result replaces the exact relation's uncertified one
+ * only if it found the same least-stable eigenvalues, for its finite window of modes may miss those
+ * (spectrum zeta=3.9999 kappa=0.1: the least stable are n ~ 237000 at re = 1.1055; poly N = 768 resolves
+ * n <= ~384 and returned re = -1.5e-15, "stable"). */
+static int same_eigenvalues(const gp_spectrum_eig *a, const gp_spectrum_eig *b, int n) {
+  for (int j = 0; j < n; j++) {
+    int found = 0;
+    double ma = hypot(a[j].re, a[j].im);
+    for (int k = 0; k < n && !found; k++) {
+      double mb = hypot(b[k].re, b[k].im);
+      double bound = 1.5 * (a[j].err * ma + b[k].err * mb) + 8 * DBL_EPSILON * fmax(ma, mb);
+      found = hypot(a[j].re - b[k].re, a[j].im - b[k].im) <= bound;
+    }
+    if (!found)
+      return 0;
+  }
+  return 1;
+}
+
+/* The active model's local (frozen-coefficient) instability: in the interior of part p the tissue is the
+ * homogeneous one of that part, whose mode system at the continuous wavenumber k (material coordinate;
+ * active_modes.c) has tr > 0 exactly for x = k^2 between the roots of A x^2 + B x + C.  The largest such k
+ * over the parts in units of the basis's reach there, n = k L_p0/pi against N/2 (the reach `track` uses);
+ * 0 when no part is locally unstable, INFINITY when D = 0 leaves the band open.  High-wavenumber modes of a
+ * locally unstable band are there whatever the end conditions (neumann) or interface (two parts) do, and a
+ * basis that does not reach them returns a window of the spectrum, not its least-stable part (spectrum
+ * zeta=3.995 kappa=0.1 rho_bc=neumann: poly N = 768 said "stable" at re = -1.9e-10; the rho0 tissue's
+ * least stable is n = 4740, re = 1.10). */
+static double local_band_beyond(const gp_model *m, int N, int *part, double *n_hi) {
+  double worst = 0;
+  *part = 0, *n_hi = 0;
+  for (int q = 0; q < m->nparts; q++) {
+    double lam;
+    if (gp_model_steady_stretch(m, q, &lam))
+      continue;
+    const gp_part *pt = &m->part[q];
+    double a = pt->gamma * lam, b = pt->eta / lam, p = pt->E / (lam * lam), d = m->D / (lam * lam);
+    double sg = -(p + m->rho0 / lam * m->zeta * m->df0), kap = m->kappa;
+    double A = d * b, B = kap * b + d * a - sg, C = kap * a, x_hi = 0;
+    if (A > 0) {
+      double dq = B * B - 4 * A * C;
+      if (dq > 0 && B < 0)
+        x_hi = (-B + sqrt(dq)) / (2 * A);
+    } else if (B < 0 || (B == 0 && C < 0))
+      x_hi = INFINITY;
+    if (!(x_hi > 0))
+      continue;
+    double n = sqrt(x_hi) * pt->L0 / M_PI, ratio = n / (0.5 * N);
+    if (ratio > worst)
+      worst = ratio, *part = q, *n_hi = n;
+  }
+  return worst;
+}
+
 /* Mode index (and, if asked, the eigenfunction) of every eigenvalue from
  * the polynomial Galerkin pencil at degree P (inverse iteration at the
  * eigenvalue); see gp_spectrum_mode_index. */
@@ -567,7 +622,8 @@ int gp_spectrum_compute(const gp_model *m, const gp_spectrum_opts *o, gp_spectru
     st = galerkin(m, o, solver, fam, N0, escalate, 512, tol, &g);
     if (st && !have_cand)
       return st;
-    if (!st && (!have_cand || worst_err(g.eig, K) < worst_err(cand.eig, K))) {
+    int other_set = !st && have_cand && !same_eigenvalues(g.eig, cand.eig, K);
+    if (!st && (!have_cand || (worst_err(g.eig, K) < worst_err(cand.eig, K) && !other_set))) {
       g.method = GP_METHOD_GALERKIN, g.family = fam, g.neutral_modes = r->neutral_modes;
       if (g.solver != GP_SOLVER_ARPACK) /* the ladder may have gone on with ARPACK */
         g.solver = solver;
@@ -578,31 +634,73 @@ int gp_spectrum_compute(const gp_model *m, const gp_spectrum_opts *o, gp_spectru
         note(cand.tried, sizeof cand.tried, "galerkin: failed (%s); ", gp_last_error());
       else
         memcpy(cand.tried, g.tried, sizeof cand.tried);
+      if (other_set)
+        note(cand.tried, sizeof cand.tried,
+             "galerkin's least-stable eigenvalues are not the %s's (beyond both error bounds: its modes do not "
+             "reach theirs), so the %s's are kept; ",
+             gp_spectrum_method_name(cand.method), gp_spectrum_method_name(cand.method));
       *r = cand;
     }
   }
   r->stable = r->n > 0 && r->eig[0].re < 0;
+  int lpart = 0;
+  double n_hi = 0, beyond = r->method == GP_METHOD_GALERKIN && m->drive == GP_DRIVE_ACTIVE
+                                ? local_band_beyond(m, r->nbasis, &lpart, &n_hi)
+                                : 0;
+  if (beyond > 1) {
+    /* the values returned are a window: none is certified as among the least stable, and "stable" is
+     * undecided unless the window holds an unstable one */
+    if (r->stable)
+      r->stable = -1;
+    note(r->tried, sizeof r->tried,
+         "the %s part is locally unstable up to mode n ~ %.3g, beyond the basis's reach n <= N/2 = %d: the "
+         "least stable may lie outside its window; ",
+         m->nparts == 1 ? "one"
+         : lpart == 0   ? "left"
+                        : "right",
+         n_hi, r->nbasis / 2);
+  }
   r->unresolved = 0;
   for (int j = 0; j < r->n; j++) {
     gp_spectrum_eig *e = &r->eig[j];
-    e->resolved = r->checked && e->err <= tol;
+    e->resolved = r->checked && e->err <= tol && !(beyond > 1);
     if (!e->resolved && r->checked)
       r->unresolved++;
     if (e->im != 0 && e->resolved)
       r->oscillatory = 1;
   }
   if (r->unresolved)
-    note(r->tried, sizeof r->tried, "%d of %d above tol %.1e", r->unresolved, r->n, tol);
+    note(r->tried, sizeof r->tried,
+         beyond > 1 ? "%d of %d not certified (tol %.1e; the window above)" : "%d of %d above tol %.1e", r->unresolved,
+         r->n, tol);
   r->suggest_nbasis = r->suggest_dim = 0, r->suggest_why[0] = 0;
   if (r->unresolved) {
     /* What may work: the poly family past the ladder's limit, at the next power of two above the finest
      * N tried (zeta = 3.8, kappa = 0, neumann: the ladder stops at N = 192 with a cluster of roots 1e-6
      * apart unresolved, err 2.8e-2; poly N = 256 (check at 512, dimension 1025) certifies them to 2e-12) */
-    int Ns = 64, d = 0;
+    int Ns = 64, d = 0, nmode = 0;
     while (Ns <= (r->method == GP_METHOD_GALERKIN ? r->nbasis : 192))
       Ns *= 2;
-    if (o->fixed_basis || o->fixed_family || o->solver != GP_SOLVER_AUTO)
+    /* the closed form knows its modes: a basis reaches mode n from N ~ 2 n (zeta = 3.9999, kappa = 0.1: the
+     * least stable are n ~ 237000, beyond every basis) */
+    for (int j = 0; j < r->n && r->method == GP_METHOD_CLOSED_FORM; j++)
+      if (!r->eig[j].resolved && r->eig[j].mode > nmode)
+        nmode = r->eig[j].mode;
+    while (nmode > 0 && Ns < 2 * nmode + 16 && Ns <= GP_SPECTRUM_NBASIS_MAX)
+      Ns *= 2;
+    while (beyond > 1 && Ns < 2 * n_hi + 16 && Ns <= GP_SPECTRUM_NBASIS_MAX)
+      Ns *= 2;
+    if (beyond > 1 && !(2 * n_hi + 16 <= GP_SPECTRUM_NBASIS_MAX / 2))
+      snprintf(r->suggest_why, sizeof r->suggest_why,
+               "no basis reaches the locally unstable modes (n up to %.3g needs N ~ %.3g > %d)", n_hi, 2 * n_hi + 16,
+               GP_SPECTRUM_NBASIS_MAX / 2);
+    else if (o->fixed_basis || o->fixed_family || o->solver != GP_SOLVER_AUTO)
       snprintf(r->suggest_why, sizeof r->suggest_why, "a method was forced: drop --solver/--family/--basis first");
+    else if (nmode > 0 && 2 * Ns > GP_SPECTRUM_NBASIS_MAX)
+      snprintf(r->suggest_why, sizeof r->suggest_why,
+               "no basis reaches the unresolved modes (n up to %d needs poly N ~ %d > %d); err: the closed form's "
+               "rounding, which grows as c -> 1",
+               nmode, 2 * nmode + 16, GP_SPECTRUM_NBASIS_MAX / 2);
     else if (2 * Ns > GP_SPECTRUM_NBASIS_MAX || gp_spectrum_system_dim(m, GP_BASIS_POLY, 2 * Ns, &d) ||
              bytes_needed(d, d <= 1200 ? GP_SOLVER_DENSE : GP_SOLVER_ARPACK) > GP_SPECTRUM_MEM_LIMIT)
       snprintf(r->suggest_why, sizeof r->suggest_why, "no larger poly basis fits (N = %d would need more memory)", Ns);

@@ -67,6 +67,71 @@ for zeta, kappa, K, nref in (("3.8", "0", 6, NREF), ("3.9", "0.1", 12, NREF), ("
             "PASS" if ok else "FAIL", zeta, kappa, d["method"], mu.real, mu.imag, e["mode_index"],
             mp.nstr(want, 17), n, float(err), e["err"]))
 
+# zeta 3.9999 (c 0.999975): the least stable are n ~ 237000, where the closed form's rounding bound (5e-10) is
+# above tol and every basis is far too small: the default fell back on the poly ladder, whose window (n <= ~400)
+# holds only stable modes, and returned re = -1.5e-15, "stable" - the unstable tissue called stable.  Now it must
+# keep the closed form's values (flagged if err > tol), each within its err of the reference, and stable = false.
+# The reference: the top of the 2x2 systems' largest root over n, found on a geometric grid of n and then over
+# every integer within 3000 of the best.
+def top_modes(zeta, kappa, K, E=1, eta=1, gamma=1, L0=10, D=0.1, rho0=1, rho_hat=1.5, rho_s=1):
+    mp.mp.dps = 30
+    zeta, kappa, D, rho_hat = mp.mpf(float(zeta)), mp.mpf(float(kappa)), mp.mpf(D), mp.mpf(rho_hat)
+    f = lambda r: r * (rho_hat - r) / (r * r + rho_s * rho_s)
+    f0, df0 = f(mp.mpf(rho0)), mp.diff(f, mp.mpf(rho0))
+    lam = E / (E - zeta * f0)
+
+    def top(n):
+        k = n * mp.pi / L0
+        G = gamma * lam + eta * k * k / lam
+        P, Q = E * k * k / lam ** 2, zeta * df0 * k
+        kD, c = kappa + D * k * k / lam ** 2, rho0 * k / lam
+        a11, a12, a21, a22 = -P / G, -Q / G, -c * P / G, -c * Q / G - kD
+        tr, sq = a11 + a22, mp.sqrt(mp.mpc((a11 - a22) ** 2 + 4 * a12 * a21))
+        return (tr + sq) / 2
+    grid = sorted({int(round(10 ** (7 * i / 4000.0))) for i in range(4001)})
+    best = max(grid, key=lambda n: top(n).real)
+    vals = [(top(n), n) for n in range(max(1, best - 3000), best + 3001)]
+    vals.sort(key=lambda t: -t[0].real)
+    mp.mp.dps = 40
+    return vals[:K + 20]
+
+
+d = run("zeta=3.9999", "kappa=0.1", "--modes", "4")
+ref = top_modes("3.9999", "0.1", 4)
+ok = d["method"] == "closed_form" and d["stable"] is False
+bad += not ok
+print("%s zeta 3.9999 kappa 0.1: method %s, stable %s (want closed_form, false)" % (
+    "PASS" if ok else "FAIL", d["method"], d["stable"]))
+for j, e in enumerate(d["eigenvalues"]):
+    mu, (want, n) = complex(e["re"], e["im"]), ref[j]
+    err = abs(mp.mpc(mu) - want) / abs(want)
+    # members of the cluster are ~1e-11 apart, below err: the mode must be one whose value is within err of mu
+    near = [m for (v, m) in ref if abs(mp.mpc(mu) - v) / abs(v) <= e["err"]]
+    ok = err <= e["err"] and e["mode_index"] in near and e["resolved"] == (e["err"] <= 1e-10)
+    bad += not ok
+    print("%s zeta 3.9999 kappa 0.1: %.16g n = %d vs reference %s n = %d: rel. error %.1e (err %.1e, %s)" % (
+        "PASS" if ok else "FAIL", mu.real, e["mode_index"], mp.nstr(want, 17), n, float(err), e["err"],
+        "resolved" if e["resolved"] else "unresolved"))
+
+# A Galerkin window that does not reach a locally unstable band: neumann (zeta 3.995) and two nearly equal parts
+# (zeta 3.9999) have, in their interiors, the homogeneous rho0 tissue's modes; the reference above puts its least
+# stable at n ~ 4740 (re 1.10) and n ~ 237000 (re 1.1055, computed here again for the left part: L_l0 = 5,
+# E_l = 1), far beyond the poly ladder's reach N/2 <= 384.  poly N = 768 said "stable" at re = -1.9e-10 and
+# the two-part pencil "stable" at re = -4.4e-15, certified.  Now: stable is not true, no value is certified
+# (they are a window, not the least stable), and `tried` says why.
+for args, zeta, L0 in ((("zeta=3.995", "kappa=0.1", "rho_bc=neumann", "--modes", "2"), "3.995", 10),
+                       (("zeta=3.9999", "kappa=0.1", "E_l=1", "E_r=1.0001", "L_l0=5", "L_r0=5", "--modes", "2"),
+                        "3.9999", 5)):
+    d = run(*args)
+    top = top_modes(zeta, "0.1", 1, L0=L0)[0]
+    reach = (d.get("N") or 0) / 2
+    ok = (top[0].real > 0 and top[1] > reach and d["stable"] is not True and
+          not any(e["resolved"] for e in d["eigenvalues"]) and "locally unstable" in d["tried"])
+    bad += not ok
+    print("%s %s: method %s N = %s, stable %s, resolved %s; the rho0 tissue's least stable re = %s at n = %d "
+          "(reach N/2 = %g)" % ("PASS" if ok else "FAIL", " ".join(args), d["method"], d.get("N"), d["stable"],
+                                [e["resolved"] for e in d["eigenvalues"]], mp.nstr(top[0].real, 8), top[1], reach))
+
 d = run("zeta=3.8", "kappa=0", "rho_bc=neumann")
 unres = [e for e in d["eigenvalues"] if not e["resolved"]]
 print("neumann zeta 3.8 kappa 0: %s, N = %s, %d unresolved" % (d["method"], d.get("nbasis"), len(unres)))
