@@ -549,50 +549,127 @@ int gp_spectrum_assemble_base(const gp_model *m, const gp_spectrum_base *b, gp_s
   return GP_OK;
 }
 
+/* Basis values at the evaluation points, once per pencil and grid (they were recomputed, with 2 p
+ * square roots per point in shape(), for every eigenvector: 18% of a default two-part spectrum's
+ * CPU time).  The values and the order of the sums are those of the direct evaluation, so the
+ * results are the same to the last bit. */
+struct gp_spectrum_evaltab {
+  int npts, nb, nq, nr, cosine, active;
+  int *part;           /* npts: part of each point (poly) */
+  int *gq[2], *gr[2];  /* poly: q and r index of local function l per part (-1: none); q index already - 1 */
+  double *val;         /* npts x nb: poly v[l]; cosine: cos(n pi X/L0), n = 1..p-1 */
+  double *rval;        /* cosine: npts x nr: the r basis functions */
+  double *wgt, wsum;   /* npts: trapezoidal weight times gamma lambda*, and their sum */
+};
+
+gp_spectrum_evaltab *gp_spectrum_eval_plan(const gp_model *m, const gp_spectrum_system *s, int npts) {
+  double lam[2];
+  if (gp_spectrum_check_model(m, lam) || npts < 2)
+    return NULL;
+  int np = m->nparts, p = s->nbasis, neu = m->rho_bc == GP_RHO_BC_NEUMANN, active = m->drive == GP_DRIVE_ACTIVE;
+  int cosine = s->basis == GP_BASIS_COSINE, nb = cosine ? (p > 1 ? p - 1 : 0) : p + 1;
+  gp_spectrum_evaltab *t = calloc(1, sizeof *t);
+  if (!t)
+    return NULL;
+  t->npts = npts, t->nb = nb, t->nq = s->nq, t->nr = s->nr, t->cosine = cosine, t->active = active;
+  t->part = malloc((size_t)npts * sizeof *t->part);
+  t->val = malloc(((size_t)npts * (nb > 0 ? nb : 1)) * sizeof *t->val);
+  t->wgt = malloc((size_t)npts * sizeof *t->wgt);
+  int *maps = malloc(4 * (size_t)(p + 1) * sizeof *maps);
+  double *buf = malloc(3 * (size_t)(p + 1) * sizeof *buf);
+  if (cosine && active && s->nr > 0)
+    t->rval = malloc((size_t)npts * s->nr * sizeof *t->rval);
+  if (!t->part || !t->val || !t->wgt || !maps || !buf || (cosine && active && s->nr > 0 && !t->rval)) {
+    free(maps), free(buf);
+    t->gq[0] = NULL;
+    gp_spectrum_eval_tab_free(t);
+    return NULL;
+  }
+  for (int a = 0; a < 2; a++) {
+    t->gq[a] = maps + (size_t)(2 * a) * (p + 1), t->gr[a] = maps + (size_t)(2 * a + 1) * (p + 1);
+    for (int l = 0; l <= p && !cosine; l++) {
+      int aa = a < np ? a : 0;
+      t->gq[a][l] = qmap(np, p, aa, l) - 1; /* < 0: the constant (deflated) */
+      t->gr[a][l] = active ? rmap(np, p, aa, l, neu) : -1;
+    }
+  }
+  double L0 = m->L0, x0[2] = {0, m->nparts == 2 ? m->part[0].L0 : m->L0}, x1[2] = {x0[1], m->L0};
+  double *v = buf, *d = buf + (p + 1), *P = buf + 2 * (p + 1);
+  t->wsum = 0;
+  for (int k = 0; k < npts; k++) {
+    double X = L0 * k / (npts - 1);
+    int a = np == 2 && X > x0[1] ? 1 : 0;
+    double h = x1[a] - x0[a], tt = 2 * (X - x0[a]) / h - 1;
+    double *row = t->val + (size_t)k * nb;
+    t->part[k] = a;
+    if (cosine) {
+      for (int n = 1; n < p; n++)
+        row[n - 1] = cos(n * M_PI * X / L0);
+      for (int n = 0; n < s->nr && active; n++)
+        t->rval[(size_t)k * s->nr + n] = neu ? cos(n * M_PI * X / L0) : sin((n + 1) * M_PI * X / L0);
+    } else {
+      shape(p, tt, v, d, P);
+      memcpy(row, v, (size_t)(p + 1) * sizeof *row);
+    }
+    t->wgt[k] = (k == 0 || k == npts - 1 ? 0.5 : 1.0) * m->part[a].gamma * lam[a];
+    t->wsum += t->wgt[k];
+  }
+  free(buf);
+  return t;
+}
+
+void gp_spectrum_eval_tab_free(gp_spectrum_evaltab *t) {
+  if (!t)
+    return;
+  free(t->part), free(t->val), free(t->rval), free(t->wgt), free(t->gq[0]);
+  free(t);
+}
+
+void gp_spectrum_eval_tab(const gp_spectrum_evaltab *t, const double *xr, const double *xi, double *qr, double *qi,
+                          double *rr, double *ri) {
+  int nb = t->nb, nq = t->nq;
+  double mr = 0, mi = 0;
+  for (int k = 0; k < t->npts; k++) {
+    const double *row = t->val + (size_t)k * nb;
+    double sq_r = 0, sq_i = 0, sr_r = 0, sr_i = 0;
+    if (t->cosine) {
+      for (int n = 1; n <= nb; n++) {
+        double c = row[n - 1];
+        sq_r += xr[n - 1] * c, sq_i += xi ? xi[n - 1] * c : 0;
+      }
+      for (int n = 0; n < t->nr && t->active; n++) {
+        double c = t->rval[(size_t)k * t->nr + n];
+        sr_r += xr[nq + n] * c, sr_i += xi ? xi[nq + n] * c : 0;
+      }
+    } else {
+      const int *gq = t->gq[t->part[k]], *gr = t->gr[t->part[k]];
+      for (int l = 0; l < nb; l++) {
+        int g = gq[l];
+        if (g >= 0)
+          sq_r += xr[g] * row[l], sq_i += xi ? xi[g] * row[l] : 0;
+        g = gr[l];
+        if (g >= 0)
+          sr_r += xr[nq + g] * row[l], sr_i += xi ? xi[nq + g] * row[l] : 0;
+      }
+    }
+    qr[k] = sq_r, qi[k] = sq_i, rr[k] = sr_r, ri[k] = sr_i;
+    mr += t->wgt[k] * sq_r, mi += t->wgt[k] * sq_i;
+  }
+  /* the constant part of q: int gamma lambda* q = 0 (the deflated translation) */
+  for (int k = 0; k < t->npts; k++)
+    qr[k] -= mr / t->wsum, qi[k] -= mi / t->wsum;
+}
+
 int gp_spectrum_eval(const gp_model *m, const gp_spectrum_system *s, const double *xr, const double *xi, int npts,
                      double *qr, double *qi, double *rr, double *ri) {
   double lam[2];
   int st = gp_spectrum_check_model(m, lam);
   if (st)
     return st;
-  int np = m->nparts, p = s->nbasis, neu = m->rho_bc == GP_RHO_BC_NEUMANN, active = m->drive == GP_DRIVE_ACTIVE;
-  double L0 = m->L0, x0[2] = {0, m->nparts == 2 ? m->part[0].L0 : m->L0}, x1[2] = {x0[1], m->L0};
-  double *buf = malloc(3 * (size_t)(p + 1) * sizeof *buf);
-  if (!buf)
+  gp_spectrum_evaltab *t = gp_spectrum_eval_plan(m, s, npts);
+  if (!t)
     return gp_error(GP_ENOMEM, "spectrum: no memory to evaluate an eigenfunction");
-  double *v = buf, *d = buf + (p + 1), *P = buf + 2 * (p + 1), wsum = 0, mr = 0, mi = 0;
-  for (int k = 0; k < npts; k++) {
-    double X = L0 * k / (npts - 1);
-    int a = np == 2 && X > x0[1] ? 1 : 0;
-    double h = x1[a] - x0[a], t = 2 * (X - x0[a]) / h - 1;
-    double sq_r = 0, sq_i = 0, sr_r = 0, sr_i = 0;
-    if (s->basis == GP_BASIS_COSINE) {
-      for (int n = 1; n < p; n++) {
-        double c = cos(n * M_PI * X / L0);
-        sq_r += xr[n - 1] * c, sq_i += xi ? xi[n - 1] * c : 0;
-      }
-      for (int n = 0; n < s->nr && active; n++) {
-        double c = neu ? cos(n * M_PI * X / L0) : sin((n + 1) * M_PI * X / L0);
-        sr_r += xr[s->nq + n] * c, sr_i += xi ? xi[s->nq + n] * c : 0;
-      }
-    } else {
-      shape(p, t, v, d, P);
-      for (int l = 0; l <= p; l++) {
-        int gq = qmap(np, p, a, l);
-        if (gq > 0)
-          sq_r += xr[gq - 1] * v[l], sq_i += xi ? xi[gq - 1] * v[l] : 0;
-        int gr = active ? rmap(np, p, a, l, neu) : -1;
-        if (gr >= 0)
-          sr_r += xr[s->nq + gr] * v[l], sr_i += xi ? xi[s->nq + gr] * v[l] : 0;
-      }
-    }
-    qr[k] = sq_r, qi[k] = sq_i, rr[k] = sr_r, ri[k] = sr_i;
-    double w = (k == 0 || k == npts - 1 ? 0.5 : 1.0) * m->part[a].gamma * lam[a];
-    wsum += w, mr += w * sq_r, mi += w * sq_i;
-  }
-  /* the constant part of q: int gamma lambda* q = 0 (the deflated translation) */
-  for (int k = 0; k < npts; k++)
-    qr[k] -= mr / wsum, qi[k] -= mi / wsum;
-  free(buf);
+  gp_spectrum_eval_tab(t, xr, xi, qr, qi, rr, ri);
+  gp_spectrum_eval_tab_free(t);
   return GP_OK;
 }

@@ -399,6 +399,7 @@ static int vectors_pass(const gp_model *m, gp_spectrum_basis fam, int P, gp_spec
   if ((st = gp_spectrum_system_dim(m, fam, P, &dim)))
     return st;
   gp_spectrum_system *s = gp_spectrum_system_alloc(dim);
+  gp_spectrum_evaltab *tg = NULL, *te = NULL;
   double complex *C = malloc((size_t)dim * dim * sizeof *C);
   lapack_int *piv = malloc((size_t)dim * sizeof *piv);
   double *w = malloc((6 * (size_t)dim + 6 * (size_t)npg) * sizeof *w);
@@ -414,6 +415,11 @@ static int vectors_pass(const gp_model *m, gp_spectrum_basis fam, int P, gp_spec
   }
   if ((st = gp_spectrum_assemble(m, fam, P, s)))
     goto out;
+  /* the basis at the grid points once for every eigenvalue */
+  if ((need && !(tg = gp_spectrum_eval_plan(m, s, npg))) || (want_ef && !(te = gp_spectrum_eval_plan(m, s, npe)))) {
+    st = gp_error(GP_ENOMEM, "spectrum: no memory for the eigenfunctions");
+    goto out;
+  }
   double nA = need_res ? gp_spectrum_fnorm(s->A, dim) : 0, nB = need_res ? gp_spectrum_fnorm(s->B, dim) : 0;
   double *xr = w, *xi = w + dim, *work = w + 2 * dim, *g = w + 6 * dim;
   double *qr = g, *qi = g + npg, *rr = g + 2 * npg, *ri = g + 3 * npg, *ctab = g + 4 * npg;
@@ -443,8 +449,7 @@ static int vectors_pass(const gp_model *m, gp_spectrum_basis fam, int P, gp_spec
     if (res_here) /* as the dense solve computes it (dense.c) */
       e->residual = gp_spectrum_residual(s->A, s->B, dim, nA, nB, e->re, e->im, xr, e->im != 0 ? xi : NULL, work);
     if (want_mode && !e->mode) {
-      if ((st = gp_spectrum_eval(m, s, xr, e->im != 0 ? xi : NULL, npg, qr, qi, rr, ri)))
-        goto out;
+      gp_spectrum_eval_tab(tg, xr, e->im != 0 ? xi : NULL, qr, qi, rr, ri);
       /* c_n = int q cos(n pi X'/L0) (trapezoidal); cos(n pi k/(npg - 1)) from the table at n k mod
        * 2 (npg - 1) (exact integer reduction; 37k cos calls per eigenvalue were 12 to 24% of a default
        * dispersion spectrum's CPU time) */
@@ -463,8 +468,7 @@ static int vectors_pass(const gp_model *m, gp_spectrum_basis fam, int P, gp_spec
     if (want_ef) {
       double *ur = r->ef_u_re + (size_t)j * npe, *ui = r->ef_u_im + (size_t)j * npe;
       double *vr = r->ef_r_re + (size_t)j * npe, *vi = r->ef_r_im + (size_t)j * npe;
-      if ((st = gp_spectrum_eval(m, s, xr, e->im != 0 ? xi : NULL, npe, ur, ui, vr, vi)))
-        goto out;
+      gp_spectrum_eval_tab(te, xr, e->im != 0 ? xi : NULL, ur, ui, vr, vi);
       int kmax = 0;
       for (int k = 1; k < npe; k++)
         if (hypot(ur[k], ui[k]) > hypot(ur[kmax], ui[kmax]))
@@ -480,6 +484,7 @@ static int vectors_pass(const gp_model *m, gp_spectrum_basis fam, int P, gp_spec
     }
   }
 out:
+  gp_spectrum_eval_tab_free(tg), gp_spectrum_eval_tab_free(te);
   gp_spectrum_system_free(s);
   free(C), free(piv), free(w);
   return st;

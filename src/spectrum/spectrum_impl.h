@@ -52,6 +52,14 @@ void gp_spectrum_bandwidth(const double *M, int n, int *kl, int *ku);
 int gp_spectrum_eval(const gp_model *m, const gp_spectrum_system *s, const double *xr, const double *xi, int npts,
                      double *qr, double *qi, double *rr, double *ri);
 
+/* gp_spectrum_eval with the basis values at the npts points tabulated once (plan) for many vectors
+ * (tab: the same numbers, bitwise); plan returns NULL without memory. */
+typedef struct gp_spectrum_evaltab gp_spectrum_evaltab;
+gp_spectrum_evaltab *gp_spectrum_eval_plan(const gp_model *m, const gp_spectrum_system *s, int npts);
+void gp_spectrum_eval_tab(const gp_spectrum_evaltab *t, const double *xr, const double *xi, double *qr, double *qi,
+                          double *rr, double *ri);
+void gp_spectrum_eval_tab_free(gp_spectrum_evaltab *t);
+
 /* Eigenvector of the pencil for a known eigenvalue mr + i mi by inverse
  * iteration (dense.c); C n x n complex scratch, piv n, work 4 n; xr, xi n. */
 int gp_spectrum_inverse_vector(const gp_spectrum_system *s, double mr, double mi, void *C, void *piv, double *xr,
