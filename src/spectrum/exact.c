@@ -169,6 +169,29 @@ static int exact_two_part(const gp_model *m, const double lam[2], int K, gp_spec
   return st;
 }
 
+/* The eigenfunction of the two-part relation at nu = -mu (0 < nu < nu_acc): q = cos(k_l X') on the left
+ * part and, from the continuity of q and w = G q_X at the interface, cos(phl) cos(k_r Y)
+ * - (Z_l/Z_r) sin(phl) sin(k_r Y), Y = X' - L_l0, on the right (phl = k_l L_l0; the Pruefer form of the
+ * header); at X'_k = k L0/(npts - 1).  1 (nothing written) outside (0, nu_acc). */
+int gp_spectrum_exact_two_part_q(const gp_model *m, const gp_spectrum_base *b, double nu, int npts, double *q) {
+  if (m->drive != GP_DRIVE_IMPOSED || m->nparts != 2 || npts < 2 || !(nu > 0))
+    return 1;
+  double k[2], Z[2];
+  for (int a = 0; a < 2; a++) {
+    const gp_part *pt = &m->part[a];
+    double gl = pt->gamma * b->lambda[a], G = pt->E / (b->lambda[a] * b->lambda[a]) - nu * pt->eta / b->lambda[a];
+    if (!(G > 0))
+      return 1;
+    k[a] = sqrt(gl * nu / G), Z[a] = sqrt(gl * nu * G);
+  }
+  double Ll = m->part[0].L0, phl = k[0] * Ll, cl = cos(phl), sl = (Z[0] / Z[1]) * sin(phl);
+  for (int i = 0; i < npts; i++) {
+    double X = m->L0 * i / (npts - 1);
+    q[i] = X > Ll ? cl * cos(k[1] * (X - Ll)) - sl * sin(k[1] * (X - Ll)) : cos(k[0] * X);
+  }
+  return isfinite(cl) && isfinite(sl) ? GP_OK : 1;
+}
+
 /* ---- active model, rho_bc = neumann, homogeneous mechanics ----------------
  *
  * With e^{mu t} and S = delta sigma, w = q_X, G = E/lambda*^2 + mu eta/lambda*,

@@ -254,6 +254,62 @@ static void note(char *buf, size_t len, const char *fmt, ...) {
 static int vectors_pass(const gp_model *m, gp_spectrum_basis fam, int P, gp_spectrum_result *r, int want_mode,
                         int want_ef, int want_res);
 
+/* The mode index of delta u = qr + i qi given on npg equispaced points of [0, L0]: the n = 1..nmax
+ * maximising |c_n|, c_n = int q cos(n pi X'/L0) (trapezoidal); cos(n pi k/(npg - 1)) from the table
+ * ctab (one period, 2 (npg - 1) entries) at n k mod 2 (npg - 1) (exact integer reduction; 37k cos calls
+ * per eigenvalue were 12 to 24% of a default dispersion spectrum's CPU time). */
+static int dominant_index(const double *qr, const double *qi, int npg, int nmax, const double *ctab) {
+  double best = -1;
+  int mode = 0;
+  for (int n = 1; n <= nmax; n++) {
+    double cr = 0, ci = 0;
+    for (int k = 0, ik = 0; k < npg; k++, ik = ik + n >= 2 * (npg - 1) ? ik + n - 2 * (npg - 1) : ik + n) {
+      double c = ctab[ik], wk = (k == 0 || k == npg - 1) ? 0.5 : 1.0;
+      cr += wk * c * qr[k], ci += wk * c * qi[k];
+    }
+    double a = hypot(cr, ci);
+    if (a > best)
+      best = a, mode = n;
+  }
+  return mode;
+}
+
+/* The mode-index grid and range: those of the poly pencil at P = 48 (npg = 8 P + 1 points, n <= 2 P). */
+enum { MODE_P = 48, MODE_NPG = 8 * MODE_P + 1, MODE_NMAX = 2 * MODE_P };
+
+/* Two parts under imposed stress: the mode index of each real eigenvalue in (-nu_acc, 0) from the
+ * relation's own eigenfunction (exact.c), on the grid and with the constant removed as for the pencil's
+ * (vectors_pass), instead of the poly P = 48 pencil and inverse iteration (57% of a default two-part
+ * spectrum's CPU time); the others (none for the relation's roots) are left to vectors_pass. */
+static void exact_modes(const gp_model *m, gp_spectrum_result *r) {
+  gp_spectrum_base b;
+  if (m->drive != GP_DRIVE_IMPOSED || m->nparts != 2 || gp_spectrum_base_of(m, &b))
+    return;
+  int npg = MODE_NPG;
+  double *q = malloc((4 * (size_t)npg - 2) * sizeof *q), *zero = q + npg, *ctab = q + 2 * npg;
+  if (!q)
+    return; /* vectors_pass does it (and reports the memory) */
+  for (int k = 0; k < npg; k++)
+    zero[k] = 0;
+  for (int k = 0; k < 2 * (npg - 1); k++)
+    ctab[k] = cos(M_PI * k / (npg - 1));
+  for (int j = 0; j < r->n; j++) {
+    gp_spectrum_eig *e = &r->eig[j];
+    if (e->mode || e->im != 0 || gp_spectrum_exact_two_part_q(m, &b, -e->re, npg, q))
+      continue;
+    double wsum = 0, mq = 0;
+    for (int k = 0; k < npg; k++) {
+      int a = m->L0 * k / (npg - 1) > m->part[0].L0;
+      double w = (k == 0 || k == npg - 1 ? 0.5 : 1.0) * m->part[a].gamma * b.lambda[a];
+      wsum += w, mq += w * q[k];
+    }
+    for (int k = 0; k < npg; k++)
+      q[k] -= mq / wsum;
+    e->mode = dominant_index(q, zero, npg, MODE_NMAX, ctab);
+  }
+  free(q);
+}
+
 /* The Galerkin path: levels N0, 2 N0, ... (escalate) until every err <= tol
  * or the next pencil would pass dim_cap; a single pair N0, 2 N0 otherwise. */
 static int galerkin(const gp_model *m, const gp_spectrum_opts *o, gp_spectrum_solver solver, gp_spectrum_basis fam,
@@ -450,20 +506,7 @@ static int vectors_pass(const gp_model *m, gp_spectrum_basis fam, int P, gp_spec
       e->residual = gp_spectrum_residual(s->A, s->B, dim, nA, nB, e->re, e->im, xr, e->im != 0 ? xi : NULL, work);
     if (want_mode && !e->mode) {
       gp_spectrum_eval_tab(tg, xr, e->im != 0 ? xi : NULL, qr, qi, rr, ri);
-      /* c_n = int q cos(n pi X'/L0) (trapezoidal); cos(n pi k/(npg - 1)) from the table at n k mod
-       * 2 (npg - 1) (exact integer reduction; 37k cos calls per eigenvalue were 12 to 24% of a default
-       * dispersion spectrum's CPU time) */
-      double best = -1;
-      for (int n = 1; n <= nmax; n++) {
-        double cr = 0, ci = 0;
-        for (int k = 0, ik = 0; k < npg; k++, ik = ik + n >= 2 * (npg - 1) ? ik + n - 2 * (npg - 1) : ik + n) {
-          double c = ctab[ik], wk = (k == 0 || k == npg - 1) ? 0.5 : 1.0;
-          cr += wk * c * qr[k], ci += wk * c * qi[k];
-        }
-        double a = hypot(cr, ci);
-        if (a > best)
-          best = a, e->mode = n;
-      }
+      e->mode = dominant_index(qr, qi, npg, nmax, ctab);
     }
     if (want_ef) {
       double *ur = r->ef_u_re + (size_t)j * npe, *ui = r->ef_u_im + (size_t)j * npe;
@@ -491,6 +534,7 @@ out:
 }
 
 static int modes_and_functions(const gp_model *m, gp_spectrum_result *r, int want_ef) {
+  exact_modes(m, r);
   int res48 = r->method == GP_METHOD_GALERKIN && r->family == GP_BASIS_POLY && r->nbasis == 48;
   return vectors_pass(m, GP_BASIS_POLY, 48, r, 1, want_ef, res48);
 }

@@ -60,6 +60,10 @@ void gp_spectrum_eval_tab(const gp_spectrum_evaltab *t, const double *xr, const 
                           double *rr, double *ri);
 void gp_spectrum_eval_tab_free(gp_spectrum_evaltab *t);
 
+/* delta u of the two-part imposed-stress relation's eigenfunction at nu = -mu on npts points of
+ * [0, L0] (exact.c); 1 where the relation has none (not two parts imposed, nu outside (0, nu_acc)). */
+int gp_spectrum_exact_two_part_q(const gp_model *m, const gp_spectrum_base *b, double nu, int npts, double *q);
+
 /* Eigenvector of the pencil for a known eigenvalue mr + i mi by inverse
  * iteration (dense.c); C n x n complex scratch, piv n, work 4 n; xr, xi n. */
 int gp_spectrum_inverse_vector(const gp_spectrum_system *s, double mr, double mi, void *C, void *piv, double *xr,
