@@ -466,6 +466,89 @@ static double neu_err(const neu_par *p, double complex x) {
   return 2 * (e1 <= e2 ? e1 : e2);
 }
 
+/* Dh in long double (x86: 64-bit significand; the same algebra as neu_det_t).  In double, the
+ * rounding of the sums through which mu enters (mu + kappa, P0 + mu Ge, the entries of M and the
+ * discriminant) leaves a band of noise about a root that is wider than 32 DBL_EPSILON times the size
+ * of Dh's terms: the roots refined from different estimates differed by up to 9e-13 relative
+ * (zeta 3.025, kappa 30) against a bound of 1.6e-14, and 31 of 756 roots on the neumann plane
+ * were further from the converged poly Galerkin value (N = 128/256) than their bound, by up to 220
+ * times.  A few Newton steps on this Dh put the root within a rounding of the double result. */
+typedef long double complex neu_ldc;
+static neu_ldc neu_det_ld(neu_ldc mu, const neu_par *p) {
+  long double P0 = p->P0, Ge = p->Ge, gl = p->gl, Cz = p->Cz, rho0 = p->rho0, kap = p->kappa, D = p->D, lam = p->lam;
+  long double L = p->L;
+  neu_ldc G = P0 + mu * Ge, m0 = gl * mu / G, m1 = m0 * Cz, m2 = lam * rho0 * mu / (D * G);
+  neu_ldc m3 = (lam / D) * ((mu + kap) * lam + rho0 * mu * Cz / G);
+  neu_ldc half = 0.5L * (m0 - m3), delta = csqrtl(half * half + m1 * m2), mid = 0.5L * (m0 + m3);
+  neu_ldc nu1 = mid + delta, nu2 = mid - delta, z1 = csqrtl(nu1), z2 = csqrtl(nu2);
+  neu_ldc A = -half - delta, B = -half + delta;
+  neu_ldc sech12 = 1 / (ccoshl(z1 * L) * ccoshl(z2 * L));
+  if (!isfinite(cabsl(sech12)))
+    sech12 = 0;
+  neu_ldc tz1 = cabsl(z1 * L) < 1e-5L ? L * (1 - z1 * z1 * L * L / 3) : ctanhl(z1 * L) / z1;
+  neu_ldc tz2 = cabsl(z2 * L) < 1e-5L ? L * (1 - z2 * z2 * L * L / 3) : ctanhl(z2 * L) / z2;
+  return 2 * A * B * (1 - sech12) - A * A * tz1 * (nu2 * tz2) - B * B * (nu1 * tz1) * tz2;
+}
+
+/* A root x of D (from the double refinement) polished by Newton on neu_det_ld (real roots on the real
+ * axis), with its error bound *eabs (absolute): the noise band of neu_det_ld about the root, measured
+ * (not modelled): the largest deviation nu of Dh from its tangent at 16 points within 16 DBL_EPSILON |x|
+ * of x (along the axis for a real root, both directions for a complex one), over |Dh'|, doubled, plus
+ * the rounding of x to double; a root closer than that span to another shows as curvature in nu.  x
+ * unchanged and *eabs = -1 where Newton does not settle within 12 steps or moves x by more than 1e-8
+ * relative (another root, or a nearly double one: the double bound stands). */
+static double complex neu_polish(const neu_par *p, double complex x0, double *eabs) {
+  int real = cimag(x0) == 0, ok = 0;
+  neu_ldc x = x0, df = 0;
+  *eabs = -1;
+  for (int it = 0; it < 12 && !ok; it++) {
+    long double h = 1e-7L * cabsl(x);
+    neu_ldc f = neu_det_ld(x, p);
+    df = (neu_det_ld(x + h, p) - neu_det_ld(x - h, p)) / (2 * h);
+    if (real)
+      f = creall(f), df = creall(df);
+    neu_ldc dx = f / df;
+    if (!isfinite(cabsl(dx)))
+      return x0;
+    x -= dx;
+    if (cabsl(x - (neu_ldc)x0) > 1e-8L * cabsl((neu_ldc)x0))
+      return x0;
+    ok = it > 0 && cabsl(dx) <= 16 * DBL_EPSILON * cabsl(x);
+  }
+  if (!ok)
+    return x0;
+  double complex xd = real ? (double complex)(double)creall(x) : (double)creall(x) + I * (double)cimagl(x);
+  neu_ldc xs = real ? (neu_ldc)creal(xd) : (neu_ldc)xd, f0 = neu_det_ld(xs, p);
+  if (real)
+    f0 = creall(f0);
+  long double s = 2 * DBL_EPSILON * cabsl(xs), nu = cabsl(f0);
+  for (int j = -8; j <= 8; j++) {
+    for (int dir = 0; dir < (real ? 1 : 2); dir++) {
+      if (j == 0)
+        continue;
+      neu_ldc d = dir ? I * (j * s) : (neu_ldc)(j * s), f = neu_det_ld(xs + d, p);
+      if (real)
+        f = creall(f);
+      long double r = cabsl(f - (f0 + df * d));
+      nu = r > nu ? r : nu;
+    }
+  }
+  /* the rounding of the coefficients (lambda* and those derived from it, a few operations each): the change
+   * of Dh when each is moved by 4 DBL_EPSILON relative */
+  long double sens = 0;
+  for (int c = 0; c < 9; c++) {
+    neu_par q = *p;
+    double *v[9] = {&q.gl, &q.P0, &q.Ge, &q.Cz, &q.rho0, &q.kappa, &q.D, &q.lam, &q.L};
+    *v[c] *= 1 + 4 * DBL_EPSILON;
+    neu_ldc f = neu_det_ld(xs, &q);
+    sens += cabsl((real ? creall(f) : f) - f0);
+  }
+  if (!(cabsl(df) > 0) || !isfinite(nu) || !isfinite(sens))
+    return x0;
+  *eabs = (double)(2 * (nu + sens) / cabsl(df)) + DBL_EPSILON * cabs(xd);
+  return xd;
+}
+
 static int neu_refine_real(const neu_par *p, double mu0, double hmax, double *mu, double *width) {
   /* Bracket by expanding about the estimate (no further than hmax: half the
    * distance to the nearest other estimate), then Brent to 2e-16 relative;
@@ -593,11 +676,13 @@ static int neu_attempt(const gp_model *m, const neu_par *p, int K, int P, int Kx
       continue; /* not refined: the count below decides whether it mattered */
     if (fabs(cimag(mu)) <= 1e-13 * cabs(mu))
       mu = creal(mu);
+    double eld;
+    mu = neu_polish(p, mu, &eld);
     if (cabs(mu - e0) > 1e-3 * cabs(e0) + 1e-12)
       continue; /* converged to some other root: the estimate of that root refines it */
     if (neu_split(mu, p) < 1e-6)
       continue; /* a zero of (nu1 - nu2)^2, not of D */
-    double err = neu_err(p, mu);
+    double err = eld >= 0 ? eld : neu_err(p, mu);
     /* A real estimate that Newton took off the axis by less than the root's own error bound: a
      * (nearly) double real root, at which Dh's noise gives Newton a spurious imaginary part
      * (zeta 2.75, kappa 0: two real roots 1.5e-12 apart, refined to 0.73833426167 +- 2.2e-11 i with

@@ -40,3 +40,6 @@ add_test(NAME spectrum.track_located COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SO
 # c >= 0.95: the default against mpmath (rho0) and its suggested command for the neumann cluster
 add_test(NAME spectrum.clusters_c095 COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_clusters_c095.py
   $<TARGET_FILE:growphase_cli>)
+# the neumann relation's err against its roots by mpmath at 40 digits (a bound, not an estimate)
+add_test(NAME spectrum.neumann_err_mp COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_neumann_err_mp.py
+  $<TARGET_FILE:growphase_cli>)
