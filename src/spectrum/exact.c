@@ -741,6 +741,33 @@ static int neu_attempt(const gp_model *m, const neu_par *p, int K, int P, int Kx
     maxim = fmax(maxim, fabs(cimag(root[j].mu))), sc = fmax(sc, cabs(root[j].mu));
   double x0 = 0.5 * (creal(root[Kp - 1].mu) + creal(root[Kp].mu)), x1 = fmax(creal(root[0].mu), 0) + 0.5 * sc + 0.1;
   double y1 = 2 * maxim + sc + 0.1;
+  /* The contour must also hold the roots that the estimates at degree P cannot see: the neumann roots of
+   * high n lie near the bulk modes, the 2x2 systems of k = n pi/L0 (those of rho_bc = rho0), every one of
+   * which past the bound of active_modes.c is stable and real.  So the contour reaches past every bulk
+   * mode right of x0, as it does past the refined roots: zeta 3.7, kappa 1 has the unstable pair
+   * 0.196 +- 0.191i at n = 75, which p = 40 does not resolve; the contour about the refined roots
+   * (x <= 0.1) did not hold it, and the relation certified a stable spectrum (-4.2e-5 first). */
+  {
+    gp_model mb = *m;
+    mb.rho_bc = GP_RHO_BC_RHO0;
+    int nb = 0;
+    if (gp_spectrum_active_mode_bound(&mb, &nb)) {
+      snprintf(why, whylen, "no bound on the modes that may lie right of %g (%s)", x0, gp_last_error());
+      gp_clear_error();
+      return 1;
+    }
+    double bx = -INFINITY, by = 0, bs = 0;
+    for (int n = 1; n <= nb; n++) {
+      double re[2], im[2];
+      if (gp_spectrum_active_mode(&mb, n, re, im))
+        break;
+      for (int j = 0; j < 2; j++)
+        if (re[j] > x0)
+          bx = fmax(bx, re[j]), by = fmax(by, fabs(im[j])), bs = fmax(bs, hypot(re[j], im[j]));
+    }
+    if (bx > -INFINITY)
+      x1 = fmax(x1, fmax(bx, 0) + 0.5 * bs + 0.1), y1 = fmax(y1, 2 * by + bs + 0.1);
+  }
   if (!(x0 > acc)) {
     snprintf(why, whylen, "the first %d roots reach the accumulation point %g", Kp, acc);
     return 1;

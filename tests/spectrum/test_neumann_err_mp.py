@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""test_neumann_err_mp.py - spectrum.neumann_err_mp: the neumann dispersion relation's error bounds are bounds.
+"""test_neumann_err_mp.py - spectrum.neumann_err_mp: the neumann dispersion relation's error bounds are bounds, and
+its contour holds the unstable roots of high n.
 
 For points of the (zeta, kappa) plane of test_neumann_plane.c where the roots are small against kappa or against
 E/eta (the band of rounding noise about a root of the double-precision dispersion function is then wide: before,
@@ -80,6 +81,23 @@ for zeta, kappa, extra in points:
             bad += 1
             print("FAIL zeta %s kappa %s %s root %.17g%+.3gi: actual error %.2e > err %.2e" %
                   (zeta, kappa, " ".join(extra), e["re"], e["im"], act, e["err"]))
+# Completeness: the least-stable root where the unstable band lies at high n, beyond the estimates' degree
+# (zeta 3.7, kappa 1: the pair 0.196 +- 0.191i at n = 75; the relation's contour held only the roots refined from
+# p = 40 and the default certified a stable spectrum, -4.2e-5 first).  The default (whatever method it takes) must
+# agree with the poly Galerkin family at N = 256 (checked at 512, another discretisation) on the least-stable
+# value within the sum of their err, and on `stable` (the values there are members of nearly double pairs, 1e-13
+# apart, so findroot from one may land on the other: no mpmath check of them).
+for zeta, kappa in (("3.7", "1"), ("3.6", "1"), ("3.5", "0.3")):
+    d = run("zeta=" + zeta, "kappa=" + kappa, "rho_bc=neumann")
+    g = run("zeta=" + zeta, "kappa=" + kappa, "rho_bc=neumann", "--family", "poly", "--basis", "256", "--modes", "6")
+    e, f = d["eigenvalues"][0], g["eigenvalues"][0]
+    z, w = complex(e["re"], abs(e["im"])), complex(f["re"], abs(f["im"]))
+    ok = abs(z - w) <= (e["err"] + f["err"]) * abs(w) and d["stable"] == g["stable"] and e["resolved"]
+    n += 1
+    bad += not ok
+    print("%s zeta %s kappa %s: default (%s) %.15g%+.15gi err %.1e stable %s; poly N=256 %.15g%+.15gi err %.1e stable %s"
+          % ("ok" if ok else "FAIL", zeta, kappa, d["method"], z.real, z.imag, e["err"], d["stable"], w.real, w.imag,
+             f["err"], g["stable"]))
 print("%s: %d roots, %d with actual error above err (largest actual/err %.3g)" % ("PASS" if bad == 0 else "FAIL", n,
                                                                                   bad, worst))
 sys.exit(1 if bad else 0)
