@@ -495,11 +495,13 @@ static neu_ldc neu_det_ld(neu_ldc mu, const neu_par *p) {
  * (not modelled): the largest deviation nu of Dh from its tangent at 16 points within 16 DBL_EPSILON |x|
  * of x (along the axis for a real root, both directions for a complex one), over |Dh'|, doubled, plus
  * the rounding of x to double; a root closer than that span to another shows as curvature in nu.  x
- * unchanged and *eabs = -1 where Newton does not settle within 12 steps or moves x by more than 1e-8
+ * unchanged and *eabs = -1 where Newton does not settle (a step below 16 DBL_EPSILON relative, or one that no
+ * longer halves the last and is below 1e-10) within 12 steps or moves x by more than 1e-8
  * relative (another root, or a nearly double one: the double bound stands). */
 static double complex neu_polish(const neu_par *p, double complex x0, double *eabs) {
   int real = cimag(x0) == 0, ok = 0;
   neu_ldc x = x0, df = 0;
+  long double last = INFINITY;
   *eabs = -1;
   for (int it = 0; it < 12 && !ok; it++) {
     long double h = 1e-7L * cabsl(x);
@@ -513,7 +515,10 @@ static double complex neu_polish(const neu_par *p, double complex x0, double *ea
     x -= dx;
     if (cabsl(x - (neu_ldc)x0) > 1e-8L * cabsl((neu_ldc)x0))
       return x0;
-    ok = it > 0 && cabsl(dx) <= 16 * DBL_EPSILON * cabsl(x);
+    /* settled: below 16 DBL_EPSILON, or no longer shrinking (the noise of Dh, which the band below measures) */
+    long double ax = cabsl(dx);
+    ok = it > 0 && (ax <= 16 * DBL_EPSILON * cabsl(x) || (ax > 0.5L * last && ax <= 1e-10L * cabsl(x)));
+    last = ax;
   }
   if (!ok)
     return x0;
