@@ -314,10 +314,11 @@ void gp_spectrum_result_free(gp_spectrum_result *r);
  * (q complex for an oscillatory mode; the translation, n = 0, is deflated).
  * For the closed forms q = cos(n pi X'/L0) exactly, so n is the n of
  * k = n pi/L0 in MODEL.md and of `eval active_modes` (S3's unstable pair is
- * n = 7); both eigenvalues of one 2x2 mode system share n.  For the other
- * methods the eigenfunction comes from the polynomial Galerkin pencil at
- * the eigenvalue (inverse iteration), projected on a 1025-point grid with the
- * trapezoidal rule.  0 when it could not be determined. */
+ * n = 7); both eigenvalues of one 2x2 mode system share n.  Two parts under
+ * imposed stress: q is the dispersion relation's own eigenfunction at the
+ * eigenvalue.  Otherwise q comes from the polynomial Galerkin pencil at
+ * degree 48 at the eigenvalue (inverse iteration).  Projected on a 385-point
+ * grid with the trapezoidal rule, n <= 96.  0 when it could not be determined. */
 int gp_spectrum_mode_index(const gp_model *m, double re, double im, int *mode);
 
 /* ---- near the threshold (src/spectrum/scaling.c) -------------------------
