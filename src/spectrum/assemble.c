@@ -555,11 +555,11 @@ int gp_spectrum_assemble_base(const gp_model *m, const gp_spectrum_base *b, gp_s
  * results are the same to the last bit. */
 struct gp_spectrum_evaltab {
   int npts, nb, nq, nr, cosine, active;
-  int *part;           /* npts: part of each point (poly) */
-  int *gq[2], *gr[2];  /* poly: q and r index of local function l per part (-1: none); q index already - 1 */
-  double *val;         /* npts x nb: poly v[l]; cosine: cos(n pi X/L0), n = 1..p-1 */
-  double *rval;        /* cosine: npts x nr: the r basis functions */
-  double *wgt, wsum;   /* npts: trapezoidal weight times gamma lambda*, and their sum */
+  int *part;          /* npts: part of each point (poly) */
+  int *gq[2], *gr[2]; /* poly: q and r index of local function l per part (-1: none); q index already - 1 */
+  double *val;        /* npts x nb: poly v[l]; cosine: cos(n pi X/L0), n = 1..p-1 */
+  double *rval;       /* cosine: npts x nr: the r basis functions */
+  double *wgt, wsum;  /* npts: trapezoidal weight times gamma lambda*, and their sum */
 };
 
 gp_spectrum_evaltab *gp_spectrum_eval_plan(const gp_model *m, const gp_spectrum_system *s, int npts) {

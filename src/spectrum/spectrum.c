@@ -98,6 +98,22 @@ const char *gp_spectrum_method_name(gp_spectrum_method m) {
  * least-stable modes; sigma is put just right of them and nev is the
  * number of coarse eigenvalues in the disc about sigma that holds them,
  * so that the K least-stable modes are among the Ritz values returned. */
+static void plan_from(const gp_model *m, const gp_spectrum_eig *e, int nc, int K, gp_spectrum_arpack_opts *ao,
+                      gp_spectrum_eig *coarse) {
+  double scale = hypot(e[K - 1].re, e[K - 1].im) + hypot(e[0].re, e[0].im);
+  double sigma = fmax(0.0, e[0].re) + 0.05 * scale + 1e-300;
+  double R = 0;
+  for (int j = 0; j < K; j++)
+    R = fmax(R, hypot(e[j].re - sigma, e[j].im));
+  int cnt = 0;
+  for (int j = 0; j < nc; j++)
+    if (hypot(e[j].re - sigma, e[j].im) <= 1.05 * R)
+      cnt++;
+  ao->sigma = sigma;
+  ao->nev = cnt + 2 + (m->kappa == 0 && m->rho_bc == GP_RHO_BC_NEUMANN);
+  memcpy(coarse, e, (size_t)K * sizeof *e);
+}
+
 static int plan_shift(const gp_model *m, gp_spectrum_basis fam, int N, int K, gp_spectrum_arpack_opts *ao,
                       gp_spectrum_eig *coarse) {
   int Nc = N < 48 ? N : 48, dc, st, nc = 0;
@@ -115,20 +131,8 @@ static int plan_shift(const gp_model *m, gp_spectrum_basis fam, int N, int K, gp
     st = gp_spectrum_solve_dense(c, dc, e, &nc);
   if (!st && nc < K)
     st = gp_error(GP_EINVAL, "spectrum: the coarse solve has only %d modes, fewer than K = %d", nc, K);
-  if (!st) {
-    double scale = hypot(e[K - 1].re, e[K - 1].im) + hypot(e[0].re, e[0].im);
-    double sigma = fmax(0.0, e[0].re) + 0.05 * scale + 1e-300;
-    double R = 0;
-    for (int j = 0; j < K; j++)
-      R = fmax(R, hypot(e[j].re - sigma, e[j].im));
-    int cnt = 0;
-    for (int j = 0; j < nc; j++)
-      if (hypot(e[j].re - sigma, e[j].im) <= 1.05 * R)
-        cnt++;
-    ao->sigma = sigma;
-    ao->nev = cnt + 2 + (m->kappa == 0 && m->rho_bc == GP_RHO_BC_NEUMANN);
-    memcpy(coarse, e, (size_t)K * sizeof *e);
-  }
+  if (!st)
+    plan_from(m, e, nc, K, ao, coarse);
   gp_spectrum_system_free(c);
   free(e);
   return st;
@@ -141,7 +145,8 @@ static double dist_conj(const gp_spectrum_eig *a, const gp_spectrum_eig *b) {
 /* nvec: the dense solve computes eigenvectors and residuals of the first nvec
  * eigenvalues only (a level that is only compared against needs none). */
 static int solve_at(const gp_model *m, gp_spectrum_basis fam, gp_spectrum_solver solver, int N, int K, int nvec,
-                    gp_spectrum_eig *out, int *nout, int *dim, double *sigma_out, gp_spectrum_arpack_stat *ast) {
+                    const gp_spectrum_eig *prev, int nprev, gp_spectrum_eig *out, int *nout, int *dim,
+                    double *sigma_out, gp_spectrum_arpack_stat *ast) {
   int st, d;
   if ((st = gp_spectrum_system_dim(m, fam, N, &d)))
     return st;
@@ -161,10 +166,19 @@ static int solve_at(const gp_model *m, gp_spectrum_basis fam, gp_spectrum_solver
   }
   gp_spectrum_arpack_opts ao;
   gp_spectrum_arpack_defaults(&ao);
-  gp_spectrum_eig *coarse = NULL;
+  gp_spectrum_eig *coarse = NULL, *check = NULL;
   if (solver == GP_SOLVER_ARPACK && m->drive == GP_DRIVE_ACTIVE) {
     coarse = malloc((size_t)K * sizeof *coarse);
     st = coarse ? plan_shift(m, fam, N, K, &ao, coarse) : gp_error(GP_ENOMEM, "spectrum: no memory");
+    /* the completeness check below also against the ladder's previous level, which reaches modes the N = 48
+     * coarse solve does not (zeta = 3.7, kappa = 1, neumann: the 5th and 6th least stable are the n = 51
+     * pair, beyond the coarse window; the level at N = 768 missed them while its drift against the level
+     * before, which holds them, looked fine).  (As ARPACK's targets too, the real shift's Arnoldi stalled at
+     * N = 384 there: the coarse ones stay the targets.) */
+    if (!st && prev && nprev >= K && !(check = malloc((size_t)K * sizeof *check)))
+      st = gp_error(GP_ENOMEM, "spectrum: no memory");
+    if (check)
+      memcpy(check, prev, (size_t)K * sizeof *check);
   }
   if (!st)
     st = gp_spectrum_assemble(m, fam, N, s);
@@ -181,7 +195,7 @@ static int solve_at(const gp_model *m, gp_spectrum_basis fam, gp_spectrum_solver
   if (!st) /* never a partial or NaN spectrum */
     for (int j = 0; j < *nout; j++) {
       if (!isfinite(out[j].re) || !isfinite(out[j].im)) {
-        free(coarse);
+        free(coarse), free(check);
         return gp_error(GP_EOVERFLOW, "spectrum: eigenvalue %d is not finite", j + 1);
       }
       out[j].mode = 0;
@@ -193,17 +207,19 @@ static int solve_at(const gp_model *m, gp_spectrum_basis fam, gp_spectrum_solver
    * 5% of it; where one is missing, the ARPACK values below its real part
    * cannot be trusted to be the least stable (cond = INFINITY marks
    * them, and the caller's err becomes INFINITY). */
-  if (!st && coarse)
-    for (int c = 0; c < K - 2; c++) { /* the K - 2 wanted (the caller asks for 2 spare) */
+  for (int pass = 0; pass < 2; pass++) {
+    const gp_spectrum_eig *ref = pass ? check : coarse;
+    for (int c = 0; !st && ref && c < K - 2; c++) { /* the K - 2 wanted (the caller asks for 2 spare) */
       double best = INFINITY;
       for (int j = 0; j < *nout; j++)
-        best = fmin(best, dist_conj(&out[j], &coarse[c]));
-      if (best > 0.05 * hypot(coarse[c].re, coarse[c].im))
+        best = fmin(best, dist_conj(&out[j], &ref[c]));
+      if (best > 0.05 * hypot(ref[c].re, ref[c].im))
         for (int j = 0; j < *nout; j++)
-          if (out[j].re < coarse[c].re)
+          if (out[j].re < ref[c].re)
             out[j].cond = INFINITY;
     }
-  free(coarse);
+  }
+  free(coarse), free(check);
   return st;
 }
 
@@ -333,7 +349,7 @@ static int galerkin(const gp_model *m, const gp_spectrum_opts *o, gp_spectrum_so
   kx = kx > d0 - (solver == GP_SOLVER_ARPACK ? 3 : 0) ? (d0 - (solver == GP_SOLVER_ARPACK ? 3 : 0)) : kx;
   if (kx < K)
     kx = K;
-  if ((st = solve_at(m, fam, solver, N, kx, o->check ? 0 : K, eA, &nA, &dA, &r->sigma, &r->arpack)))
+  if ((st = solve_at(m, fam, solver, N, kx, o->check ? 0 : K, NULL, 0, eA, &nA, &dA, &r->sigma, &r->arpack)))
     goto out;
   r->nev = r->arpack.nev;
   if (nA < K) {
@@ -369,7 +385,10 @@ static int galerkin(const gp_model *m, const gp_spectrum_opts *o, gp_spectrum_so
     /* where the dense solve would take vectors by inverse iteration anyway (8 kx <= d2), none now: the
      * level may not be the last; the reported ones get theirs afterwards (vectors_pass) */
     int defer = solver == GP_SOLVER_DENSE && m->drive == GP_DRIVE_ACTIVE && 8 * kx <= d2;
-    st = solve_at(m, fam, solver, 2 * N, kx, defer ? 0 : K, eB, &nB, &dB, &r->sigma, &r->arpack);
+    /* ARPACK's shift from the level before (it reaches further than the coarse solve), once it has kx */
+    int use_prev = solver == GP_SOLVER_ARPACK && nA >= kx;
+    st = solve_at(m, fam, solver, 2 * N, kx, defer ? 0 : K, use_prev ? eA : NULL, use_prev ? nA : 0, eB, &nB, &dB,
+                  &r->sigma, &r->arpack);
     if (!st && nB < K)
       st = gp_error(GP_ENOCONV, "spectrum: only %d of the %d modes were found at N = %d", nB, K, 2 * N);
     if (st && ladder_arpack && solver == GP_SOLVER_ARPACK && N > first) {
@@ -683,11 +702,33 @@ int gp_spectrum_compute(const gp_model *m, const gp_spectrum_opts *o, gp_spectru
         note(cand.tried, sizeof cand.tried, "galerkin: failed (%s); ", gp_last_error());
       else
         memcpy(cand.tried, g.tried, sizeof cand.tried);
-      if (other_set)
+      if (other_set) {
+        /* the exact relation's set stands (its roots are complete: the closed form's every mode, the
+         * relation's argument-principle count); a member it did not certify takes galerkin's value where the
+         * two agree within both bounds and galerkin's is the smaller (zeta = 3.7, kappa = 1, neumann: the
+         * relation's nearly double pair at n = 75 has err 2.5e-7, the poly ladder's 1e-12, but the ladder's
+         * ARPACK level missed the n = 51 pair that the relation and the dense pencil have as 5th and 6th) */
+        int used[GP_SPECTRUM_MODES_MAX] = {0}, took = 0;
+        for (int j = 0; j < K; j++) {
+          gp_spectrum_eig *c = &cand.eig[j];
+          if (c->err <= tol)
+            continue;
+          for (int q = 0; q < K; q++) {
+            if (used[q] || !(g.eig[q].err < c->err) || !same_eigenvalues(&g.eig[q], c, 1))
+              continue;
+            used[q] = 1, took++;
+            *c = g.eig[q];
+            break;
+          }
+        }
+        if (took)
+          gp_spectrum_sort(cand.eig, K);
         note(cand.tried, sizeof cand.tried,
-             "galerkin's least-stable eigenvalues are not the %s's (beyond both error bounds: its modes do not "
-             "reach theirs), so the %s's are kept; ",
-             gp_spectrum_method_name(cand.method), gp_spectrum_method_name(cand.method));
+             "galerkin's least-stable set is not the %s's (beyond both error bounds: a window short of it, or "
+             "values ARPACK did not find), so the %s's set is kept, %d of its values from galerkin (where both "
+             "agree and galerkin's err is smaller); ",
+             gp_spectrum_method_name(cand.method), gp_spectrum_method_name(cand.method), took);
+      }
       *r = cand;
     }
   }
