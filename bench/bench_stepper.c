@@ -16,7 +16,8 @@
  *     against ark4 at tol 1e-6 (both converge to it: the same discretisation).
  *  4. ("levels" only) where the accurate scheme's time goes: one mesh level at a
  *     time, uniform, adaptive and split meshes, on S2 and sigma_b=3 eta=4.
- * Usage: bench_stepper [repeats] [arkode|levels]   ("arkode": section 3 only)
+ * Usage: bench_stepper [repeats] [arkode|levels]   ("arkode": section 3 only),
+ *        bench_stepper 1 one S2|sb3eta4 MESH DX  (one level, L at 20 rows)
  */
 #include <math.h>
 #include <stdio.h>
@@ -239,7 +240,7 @@ static void levels(int reps) {
   printf("%-16s %-8s %-8s %-16s %-6s %-5s %-5s %-7s %-7s %-6s %s\n", "case", "mesh", "dx", "L(T)", "steps", "rej",
          "ret", "remesh", "solves", "nodes", "s (median)");
   for (int c = 0; c < 2; c++)
-    for (int mesh = GP_MESH_UNIFORM; mesh <= GP_MESH_SPLIT; mesh++)
+    for (int mesh = GP_MESH_UNIFORM; mesh <= GP_MESH_ENDS; mesh++)
       for (double dx = 0.25; dx > 0.01; dx *= 0.5) {
         gp_stepper_opts o;
         gp_stepper_opts_init(&o);
@@ -272,8 +273,49 @@ static void levels(int reps) {
       }
 }
 
+/* One mesh level (bench_stepper 1 one CASE MESH DX; CASE S2 or sb3eta4, tol 1e-3): L at 20 rows ("row t L
+ * nodes"), then L(T), steps, rejected, retaken, remeshings, velocity solves, nodes and wall seconds, as levels(). */
+static void one_level(const char *cname, const char *mname, double dx) {
+  int s2 = strcmp(cname, "S2") == 0;
+  gp_model m = s2 ? model("zeta=10", "kappa=1") : model("sigma_b=3", "eta=4");
+  double T = s2 ? 20 : 100;
+  gp_stepper_opts o;
+  gp_stepper_opts_init(&o);
+  o.scheme = GP_SCHEME_ACCURATE;
+  o.mesh = (gp_mesh)gp_mesh_parse(mname);
+  o.tol = 1e-3;
+  o.dx = dx;
+  o.t_end = T;
+  o.every = T;
+  long cap;
+  gp_stepper_nodes_needed(&m, &o, &cap);
+  gp_stepper_state st = {0};
+  gp_stepper *s = gp_stepper_alloc((int)cap);
+  double t0 = now();
+  if (gp_stepper_init(s, &m, &o)) {
+    printf("failed: %s\n", gp_last_error());
+    gp_stepper_free(s);
+    return;
+  }
+  for (int k = 1; k <= 20; k++) {
+    if (gp_stepper_advance(s, T * k / 20.0) || gp_stepper_get(s, &st)) {
+      printf("failed: %s\n", gp_last_error());
+      gp_stepper_free(s);
+      return;
+    }
+    printf("row %g %.10f %d\n", st.t, st.L, st.nodes);
+  }
+  printf("%-8s %-8s %-8.5g %-16.10f %-6ld %-5ld %-5ld %-7ld %-7ld %-6d %.3g\n", cname, mname, dx, st.L, st.steps,
+         st.rejected, st.retaken, st.remeshes, st.rhs_evals, st.nodes, now() - t0);
+  gp_stepper_free(s);
+}
+
 int main(int argc, char **argv) {
   int reps = argc > 1 ? atoi(argv[1]) : 11;
+  if (argc > 5 && strcmp(argv[2], "one") == 0) {
+    one_level(argv[3], argv[4], atof(argv[5]));
+    return 0;
+  }
   if (reps < 1)
     reps = 1;
   if (argc > 2 && strcmp(argv[2], "arkode") == 0) {

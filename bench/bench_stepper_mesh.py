@@ -2,16 +2,17 @@
 """bench_stepper_mesh.py - the accurate scheme's uniform, adaptive and split meshes side by side, with the paper scheme.
 
 For each case: `growphase simulate CASE --t-end T --json` (paper scheme), then the same with
-`--scheme accurate --tol TOL --mesh uniform`, `--mesh adaptive` and `--mesh split`, alternated repeat by repeat so that the
-machine's load hits all three alike; the table gives the median of the runs' own `seconds` and the error of
+`--scheme accurate --tol TOL --mesh uniform`, `--mesh adaptive`, `--mesh split` and `--mesh ends` (--meshes), alternated repeat by repeat so that the
+machine's load hits all alike; the table gives the median CPU seconds (user + system) and the error of
 L(T) against a reference (the Chebyshev-DOP853 value of tests/stepper/reference_eulerian.py for S1, else a
 uniform accurate run at a 10-100x tighter tolerance, whose estimate is given).  TOL is 1e-4 L0 (the issue's
 setting).  A benchmark: nothing is asserted.
 
-usage: bench_stepper_mesh.py GROWPHASE [--repeats 3] [--cases S1,S2,...]
+usage: bench_stepper_mesh.py GROWPHASE [--repeats 3] [--cases S1,S2,...] [--meshes uniform,adaptive,split,ends]
 """
 import argparse
 import json
+import resource
 import statistics
 import subprocess
 
@@ -28,31 +29,37 @@ ap = argparse.ArgumentParser()
 ap.add_argument("growphase")
 ap.add_argument("--repeats", type=int, default=3)
 ap.add_argument("--cases", default=",".join(c[0] for c in CASES))
+ap.add_argument("--meshes", default="uniform,adaptive,split,ends")
 a = ap.parse_args()
+meshes = a.meshes.split(",")
 
 
 def sim(args, T, extra):
+    """The run's outputs and its CPU seconds (user + system of the child: a loaded machine disturbs them far less
+    than wall time)."""
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     r = subprocess.run([a.growphase, "simulate"] + args + ["--t-end", str(T), "--json"] + extra,
                        capture_output=True, text=True, check=True)
-    return json.loads(r.stdout)["outputs"]
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return json.loads(r.stdout)["outputs"], (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
 
 
-print("| case | T | tol | paper: error, s | uniform: error (estimate), levels, nodes, s "
-      "| adaptive: error (estimate), levels, nodes, s | split: error (estimate), levels, nodes, s "
-      "| uniform/adaptive time | uniform/split time | split/paper time | reference |")
-print("|---|---|---|---|---|---|---|---|---|---|---|")
+print("| case | T | tol | paper: error, CPU s | " + " | ".join(
+    "%s: error (estimate), levels, nodes, CPU s" % m for m in meshes) + " | " + " | ".join(
+        "%s/paper CPU" % m for m in meshes) + " | reference |")
+print("|---|---|---|---|" + "---|" * (2 * len(meshes)) + "---|")
 for name, args, T, tol, ref, src in CASES:
     if name not in a.cases.split(","):
         continue
-    kinds = {"paper": [], "uniform": ["--scheme", "accurate", "--tol", str(tol), "--mesh", "uniform"],
-             "adaptive": ["--scheme", "accurate", "--tol", str(tol), "--mesh", "adaptive"],
-             "split": ["--scheme", "accurate", "--tol", str(tol), "--mesh", "split"]}
+    kinds = {"paper": []}
+    for m in meshes:
+        kinds[m] = ["--scheme", "accurate", "--tol", str(tol), "--mesh", m]
     sec = {k: [] for k in kinds}
     last = {}
     for _ in range(a.repeats):
         for k, extra in kinds.items():
-            o = sim(args, T, extra)
-            sec[k].append(o["seconds"])
+            o, c = sim(args, T, extra)
+            sec[k].append(c)
             last[k] = o
     med = {k: statistics.median(v) for k, v in sec.items()}
 
@@ -61,7 +68,6 @@ for name, args, T, tol, ref, src in CASES:
         return "%.2g (%.2g), %d, %d, %.3g" % (abs(o["L_final"] - ref), o["L_err_max"], o["mesh_levels"],
                                              o["nodes_final"], med[k])
 
-    print("| %s | %g | %g | %.2g, %.3g | %s | %s | %s | %.2f | %.2f | %.1f | %s |" %
-          (name, T, tol, abs(last["paper"]["L_final"] - ref), med["paper"], acc("uniform"), acc("adaptive"),
-           acc("split"), med["uniform"] / med["adaptive"], med["uniform"] / med["split"], med["split"] / med["paper"],
-           src), flush=True)
+    print("| %s | %g | %g | %.2g, %.3g | %s | %s | %s |" %
+          (name, T, tol, abs(last["paper"]["L_final"] - ref), med["paper"], " | ".join(acc(m) for m in meshes),
+           " | ".join("%.2f" % (med[m] / med["paper"]) for m in meshes), src), flush=True)

@@ -61,10 +61,12 @@ typedef enum gp_mesh {
   GP_MESH_UNIFORM,  /* each part remeshed uniformly at dx when its largest element reaches dx */
   GP_MESH_ADAPTIVE, /* element sizes from dx (where the solution is most curved) to 16 dx, set at each
                        remeshing by equidistributing a second-derivative indicator (src/stepper/mesh.c) */
-  GP_MESH_SPLIT     /* ark4 only: uniform at the start, then each element longer than dx cut into equal
+  GP_MESH_SPLIT,    /* ark4 only: uniform at the start, then each element longer than dx cut into equal
                        pieces at the end of a step, no other node moved (src/stepper/mesh.c) */
+  GP_MESH_ENDS      /* ark4 only: elements of dx within 2 ell of the ends and the interface, graded to 8 dx
+                       in the interior, set at each remeshing (src/stepper/mesh.c) */
 } gp_mesh;
-/* "auto", "uniform", "adaptive", "split"; gp_mesh_parse returns -1 for an unknown name. */
+/* "auto", "uniform", "adaptive", "split", "ends"; gp_mesh_parse returns -1 for an unknown name. */
 const char *gp_mesh_name(gp_mesh m);
 int gp_mesh_parse(const char *name);
 

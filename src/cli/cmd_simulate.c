@@ -144,7 +144,7 @@ static int write_rows(FILE *f, const gp_stepper_traj *tr, int two, int accurate)
 
 static const char *const scheme_words[] = {"paper", "accurate", NULL};
 static const char *const integrator_words[] = {"auto", "rk8pd", "ark4", "arkode", NULL};
-static const char *const mesh_words[] = {"auto", "uniform", "adaptive", "split", NULL};
+static const char *const mesh_words[] = {"auto", "uniform", "adaptive", "split", "ends", NULL};
 
 int cmd_simulate(int argc, char **argv) {
   gp_stepper_opts o;

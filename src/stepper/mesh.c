@@ -51,9 +51,54 @@ int gp_stp_elements_for(double len, double dx) {
 #define GP_ADAPT_GRADE 2.0
 #define GP_ADAPT_WINDOW 0.5
 
+/* ---- meshes fine at the ends (--mesh ends) ----------------------------------
+ * L = x_r - x_l and dL/dt = v_r - v_l are set at the ends: on S2 to t = 20
+ * the level differences of L grow linearly in time from t ~ 4 (a difference
+ * in dL/dt), and with elements of dx within 2 ell of the ends and 2 dx
+ * (or dx/2) elsewhere L(20) moved by 3e-4 (2e-5) of a level difference of
+ * 0.032 between dx = 0.0625 and 0.03125 (bench_stepper 1 one, measured with
+ * a temporary switch): the bulk density pattern, which fills the tissue, is
+ * not what L's error comes from; its boundary layers at the ends are (rho
+ * from its trough to rho_bc within ~0.5 ell, v rising steeply).  So the
+ * target is g = 1 within GP_ENDS_WIDTH ell of the ends (and of the interface
+ * of two parts), GP_ENDS_COARSEN elsewhere, graded by GP_ADAPT_GRADE; g
+ * depends on the geometry only, so halving dx halves every element. */
+#define GP_ENDS_WIDTH 2.0
+#define GP_ENDS_COARSEN 8.0
+
+/* Grading of the targets tg in position (neighbouring targets within GP_ADAPT_GRADE). */
+static void adapt_grade(const gp_stepper *s, double *tg, double ell) {
+  const int n = s->n;
+  /* grading in position: tg_j <= tg_i + GP_ADAPT_GRADE |x_j - x_i|/ell, two sweeps */
+  const double slope = GP_ADAPT_GRADE / ell;
+  for (int i = 1; i < n; i++) {
+    double c = tg[i - 1] + slope * (s->x[i] - s->x[i - 1]);
+    tg[i] = tg[i] < c ? tg[i] : c;
+  }
+  for (int i = n - 2; i >= 0; i--) {
+    double c = tg[i + 1] + slope * (s->x[i + 1] - s->x[i]);
+    tg[i] = tg[i] < c ? tg[i] : c;
+  }
+}
+
 /* Target sizes g (in units of dx) at the nodes of the current mesh into tg. */
 static int adapt_target(gp_stepper *s, double *tg) {
   const int n = s->n;
+  double ell = s->m.part[0].ell;
+  if (s->m.nparts == 2 && s->m.part[1].ell < ell)
+    ell = s->m.part[1].ell;
+  if (s->o.mesh == GP_MESH_ENDS) {
+    const double xl = s->x[0], xr = s->x[n - 1], xi = s->x[s->nel_l], wd = GP_ENDS_WIDTH * ell;
+    const int two = s->m.nparts == 2;
+    for (int i = 0; i < n; i++) {
+      double dist = fmin(s->x[i] - xl, xr - s->x[i]);
+      if (two)
+        dist = fmin(dist, fabs(s->x[i] - xi));
+      tg[i] = dist < wd ? 1.0 : GP_ENDS_COARSEN;
+    }
+    adapt_grade(s, tg, ell);
+    return 0;
+  }
   int f = gp_stp_solve_velocity(s, s->x, s->c, s->v);
   if (f)
     return f;
@@ -112,9 +157,6 @@ static int adapt_target(gp_stepper *s, double *tg) {
    * and the grading are independent of dx (a maximum of w as the reference
    * was not: a kink in 1/lambda made it grow as dx shrank, which coarsened the
    * boundary layers and broke the convergence in dx) */
-  double ell = s->m.part[0].ell;
-  if (s->m.nparts == 2 && s->m.part[1].ell < ell)
-    ell = s->m.part[1].ell;
   const double W = GP_ADAPT_REF / ell;
   const double win = GP_ADAPT_WINDOW * ell;
   int k0 = 0, k1 = 0;
@@ -131,16 +173,7 @@ static int adapt_target(gp_stepper *s, double *tg) {
     double g = wi > 0 ? W / wi : GP_ADAPT_COARSEN;
     tg[i] = g < 1.0 ? 1.0 : g > GP_ADAPT_COARSEN ? GP_ADAPT_COARSEN : g;
   }
-  /* grading in position: tg_j <= tg_i + GP_ADAPT_GRADE |x_j - x_i|/ell, two sweeps */
-  const double slope = GP_ADAPT_GRADE / ell;
-  for (int i = 1; i < n; i++) {
-    double c = tg[i - 1] + slope * (s->x[i] - s->x[i - 1]);
-    tg[i] = tg[i] < c ? tg[i] : c;
-  }
-  for (int i = n - 2; i >= 0; i--) {
-    double c = tg[i + 1] + slope * (s->x[i + 1] - s->x[i]);
-    tg[i] = tg[i] < c ? tg[i] : c;
-  }
+  adapt_grade(s, tg, ell);
   return 0;
 }
 
@@ -157,7 +190,8 @@ int gp_stp_remesh(gp_stepper *s) {
   int nparts = s->m.nparts;
   int nodes_of[2][2] = {{0, s->nel_l}, {s->nel_l, n - 1}};
   int ne[2] = {0, 0}, total = 0;
-  const int adaptive = s->o.scheme == GP_SCHEME_ACCURATE && s->o.mesh == GP_MESH_ADAPTIVE;
+  const int adaptive =
+      s->o.scheme == GP_SCHEME_ACCURATE && (s->o.mesh == GP_MESH_ADAPTIVE || s->o.mesh == GP_MESH_ENDS);
   double *tg = s->w1, *cum = s->d;
   if (adaptive) {
     int f = adapt_target(s, tg);
@@ -317,7 +351,7 @@ double gp_stp_split_cap(double h_next, double h, double dx, double before, doubl
 }
 
 int gp_stp_needs_remesh(const gp_stepper *s) {
-  if (s->o.mesh == GP_MESH_ADAPTIVE)
+  if (s->o.mesh == GP_MESH_ADAPTIVE || s->o.mesh == GP_MESH_ENDS)
     return gp_stp_max_ratio(s, s->x) > 1.0;
   double lim = s->o.dx;
   for (int k = 0; k < s->n - 1; k++)

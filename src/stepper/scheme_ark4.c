@@ -177,7 +177,7 @@ static int ark_advance_to(gp_stepper *s, double tgt, double t_stop, int dense) {
       continue;
     }
     /* the largest element against dx, or on adaptive meshes the largest ratio to its allowed size against 1 */
-    const int adaptive = s->o.mesh == GP_MESH_ADAPTIVE, split = s->o.mesh == GP_MESH_SPLIT;
+    const int adaptive = s->o.mesh == GP_MESH_ADAPTIVE || s->o.mesh == GP_MESH_ENDS, split = s->o.mesh == GP_MESH_SPLIT;
     const double dref = adaptive ? 1.0 : s->o.dx;
     const double dm0 = adaptive ? gp_stp_max_ratio(s, s->x) : gp_stp_max_element(s->n, s->x),
                  dm1 = adaptive ? gp_stp_max_ratio(s, s->xo) : gp_stp_max_element(s->n, s->xo);

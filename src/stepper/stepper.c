@@ -149,12 +149,14 @@ const char *gp_mesh_name(gp_mesh m) {
     return "adaptive";
   case GP_MESH_SPLIT:
     return "split";
+  case GP_MESH_ENDS:
+    return "ends";
   }
   return "unknown";
 }
 
 int gp_mesh_parse(const char *name) {
-  for (int i = GP_MESH_AUTO; i <= GP_MESH_SPLIT; i++)
+  for (int i = GP_MESH_AUTO; i <= GP_MESH_ENDS; i++)
     if (name && strcmp(name, gp_mesh_name((gp_mesh)i)) == 0)
       return i;
   return -1;
@@ -329,8 +331,8 @@ int gp_stepper_init_test(gp_stepper *s, const gp_model *m, const gp_stepper_opts
   const double h_fixed = s->tst.h_fixed;
   if (!(h_fixed >= 0) || !isfinite(h_fixed))
     return gp_error(GP_EINVAL, "h_fixed = %g must be a finite number >= 0 (0: adaptive steps)", h_fixed);
-  if (op->mesh < GP_MESH_AUTO || op->mesh > GP_MESH_SPLIT)
-    return gp_error(GP_EINVAL, "mesh %d: one of auto, uniform, adaptive, split", (int)op->mesh);
+  if (op->mesh < GP_MESH_AUTO || op->mesh > GP_MESH_ENDS)
+    return gp_error(GP_EINVAL, "mesh %d: one of auto, uniform, adaptive, split, ends", (int)op->mesh);
   /* uniform meshes by default.  Split meshes take 3.2x fewer velocity solves on sigma_b=3 eta=4
    * (no step retaken to land on a remeshing), but their L depends on where the output times cut
    * the steps by 1.4e-6 on imposed-threshold at dx = 0.125 (uniform: 1e-8), and with the density
@@ -340,7 +342,7 @@ int gp_stepper_init_test(gp_stepper *s, const gp_model *m, const gp_stepper_opts
    * the remeshing instants at the level of the coarse levels' error (README). */
   if (op->mesh == GP_MESH_AUTO)
     op->mesh = GP_MESH_UNIFORM;
-  if ((op->mesh == GP_MESH_ADAPTIVE || op->mesh == GP_MESH_SPLIT) &&
+  if ((op->mesh == GP_MESH_ADAPTIVE || op->mesh == GP_MESH_SPLIT || op->mesh == GP_MESH_ENDS) &&
       !(op->scheme == GP_SCHEME_ACCURATE && op->integrator == GP_INTEGRATOR_ARK4))
     return gp_error(GP_EINVAL, "--mesh %s is for the accurate scheme's ark4 integrator only", gp_mesh_name(op->mesh));
   if (h_fixed > 0 && !(op->scheme == GP_SCHEME_ACCURATE && op->integrator == GP_INTEGRATOR_ARK4))
