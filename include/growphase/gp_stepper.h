@@ -57,7 +57,7 @@ int gp_stepper_ark_tableau(const double **ae, const double **ai, const double **
 
 /* The accurate scheme's meshes, both halved level by level until the error estimate meets tol. */
 typedef enum gp_mesh {
-  GP_MESH_AUTO = 0, /* uniform (the default) */
+  GP_MESH_AUTO = 0, /* ends with the accurate scheme's ark4 (adaptive steps), else uniform (the default) */
   GP_MESH_UNIFORM,  /* each part remeshed uniformly at dx when its largest element reaches dx */
   GP_MESH_ADAPTIVE, /* element sizes from dx (where the solution is most curved) to 16 dx, set at each
                        remeshing by equidistributing a second-derivative indicator (src/stepper/mesh.c) */
@@ -87,7 +87,7 @@ typedef struct gp_stepper_opts {
                                   with GP_EINTR, keeping the rows so far (for signal handlers) */
   struct gp_progress_hook *progress; /* if given, called at every output time with the pass's mesh level and t
                                         (gp_progress.h); a nonzero return stops the run there with GP_EINTR */
-  gp_mesh mesh;                      /* accurate: uniform or adaptive element sizes (default AUTO: uniform) */
+  gp_mesh mesh;                      /* accurate: the meshes (gp_mesh; default AUTO: ends with ark4, else uniform) */
   /* An initial state other than the uniform one (NULL: x = lambda_init X, rho = rho0).  One part only:
    * called by gp_stepper_init (so once per mesh level of the accurate scheme) for every node of the
    * initial mesh, with its material coordinate X in [-L0/2, L0/2] (left end first), it returns the

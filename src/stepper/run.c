@@ -256,7 +256,7 @@ int gp_stepper_run_test(const gp_model *m, const gp_stepper_opts *o, const gp_st
      * 1.5-4x below the actual error on two-part-moduli (tests/stepper, group
      * adaptive).  There the estimate is the level difference itself (no
      * Richardson gain assumed) and its running maximum over the rows so far. */
-    const int adaptive = tr->mesh == GP_MESH_ADAPTIVE, split = tr->mesh == GP_MESH_SPLIT || tr->mesh == GP_MESH_ENDS;
+    const int adaptive = tr->mesh == GP_MESH_ADAPTIVE || tr->mesh == GP_MESH_ENDS, split = tr->mesh == GP_MESH_SPLIT;
     if (adaptive)
       div = 1.0;
     /* Split meshes: the Richardson estimate, but its running maximum over the rows: their L

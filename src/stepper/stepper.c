@@ -339,9 +339,16 @@ int gp_stepper_init_test(gp_stepper *s, const gp_model *m, const gp_stepper_opts
    * they lose: S2's tissue flows through its pattern, so a split mesh merges and splits at almost
    * every step and each change starts a fast diffusive transient that the step control rejects.
    * Adaptive meshes are faster on some scenes (bench/bench_stepper_mesh.py) but their L depends on
-   * the remeshing instants at the level of the coarse levels' error (README). */
+   * the remeshing instants at the level of the coarse levels' error (README).
+   * With ark4 (adaptive steps) the default is the ends mesh: L and dL/dt are set at the ends, so
+   * elements of dx there and 8 dx inside give the uniform mesh's L at a fraction of its nodes (S2 to
+   * t = 20 at tol 1e-3: 7439 nodes against 22533, 1.65 against 3.7 CPU s, error 9e-5 against 4.2e-4;
+   * sigma_b=3 eta=4 to t = 100: 0.17 against 0.79 s), with the cautious estimate of adaptive meshes
+   * (the level difference, run.c), which held on all twelve reference scenes (README). */
   if (op->mesh == GP_MESH_AUTO)
-    op->mesh = GP_MESH_UNIFORM;
+    op->mesh = op->scheme == GP_SCHEME_ACCURATE && op->integrator == GP_INTEGRATOR_ARK4 && h_fixed == 0
+                   ? GP_MESH_ENDS
+                   : GP_MESH_UNIFORM;
   if ((op->mesh == GP_MESH_ADAPTIVE || op->mesh == GP_MESH_SPLIT || op->mesh == GP_MESH_ENDS) &&
       !(op->scheme == GP_SCHEME_ACCURATE && op->integrator == GP_INTEGRATOR_ARK4))
     return gp_error(GP_EINVAL, "--mesh %s is for the accurate scheme's ark4 integrator only", gp_mesh_name(op->mesh));

@@ -1211,6 +1211,136 @@ static void t_split(void) {
   }
 }
 
+/* Meshes fine at the ends (--mesh ends): elements of dx within 2 ell of the ends (and the interface),
+ * graded to 8 dx inside.  (1) Against the Chebyshev references (imposed-determinate at tol 1e-6, S1 at
+ * 1e-5): the error is below tol and the estimate is not optimistic (the reference is known to 1e-9).
+ * (2) Against uniform refinement at a 10x tighter tol on S2, a two-part scene and a large-eta one:
+ * within tol, and within the sum of the two estimates at every row.  (3) The premise, on S2 at one
+ * level: L(20) on the ends mesh is within 5% of a uniform level difference of the uniform mesh's L at
+ * the same dx (the interior's coarse elements are not what L's error comes from), with fewer than
+ * half the nodes.  (4) Refused where it is not implemented. */
+static void t_ends(void) {
+  const double ts[3] = {5, 10, 20};
+  struct {
+    const char *name;
+    const char *const *par;
+    const double *ref;
+    double tol;
+  } cases[] = {{"imposed-determinate", DET, REF_DET, 1e-6}, {"S1", S1, REF_S1, 1e-5}};
+  for (int c = 0; c < 2; c++) {
+    gp_model m = model(cases[c].par);
+    gp_stepper_opts o;
+    gp_stepper_opts_init(&o);
+    o.scheme = GP_SCHEME_ACCURATE;
+    o.mesh = GP_MESH_ENDS;
+    o.tol = cases[c].tol;
+    o.t_end = 20;
+    o.every = 5;
+    gp_stepper_traj tr;
+    check_true("ends-mesh run completes", run(&m, &o, &tr) == GP_OK);
+    check_true("  ... and reports its meshes as ends", tr.mesh == GP_MESH_ENDS);
+    for (int k = 0; k < 3; k++) {
+      char what[160];
+      double e = fabs(L_at(&tr, ts[k]) - cases[c].ref[k]), est = err_at(&tr, ts[k]);
+      printf("note: %s ends t = %g: error %.3g, estimate %.3g, tol %.3g (%d levels, dx %.4g, %d nodes)\n",
+             cases[c].name, ts[k], e, est, cases[c].tol, tr.levels, tr.dx_used, tr.nodes_final);
+      snprintf(what, sizeof what, "%s ends (tol %g) L(%g) vs Eulerian Chebyshev", cases[c].name, cases[c].tol, ts[k]);
+      check(what, L_at(&tr, ts[k]), cases[c].ref[k], cases[c].tol);
+      snprintf(what, sizeof what, "%s ends L(%g): the estimate bounds the error", cases[c].name, ts[k]);
+      check_true(what, e <= est + 1e-9);
+    }
+    gp_stepper_traj_free(&tr);
+  }
+  static const char *const S2P[] = {"zeta=10", "kappa=1", NULL};
+  static const char *const MOD[] = {"sigma_b=2", "E_l=1",     "E_r=1.25", "eta_l=1.5", "gamma_l=1.5",
+                                    "eta_r=1",   "gamma_r=1", "L_l0=15",  "L_r0=15",   NULL};
+  static const char *const ETA[] = {"sigma_b=3", "eta=4", NULL};
+  struct {
+    const char *name;
+    const char *const *par;
+    double T, tol;
+  } uc[] = {{"S2", S2P, 10, 1e-2}, {"two-part-moduli", MOD, 20, 3e-3}, {"sigma_b=3 eta=4", ETA, 40, 1e-3}};
+  for (int c = 0; c < 3; c++) {
+    gp_model m = model(uc[c].par);
+    gp_stepper_traj tr[2];
+    for (int k = 0; k < 2; k++) {
+      gp_stepper_opts o;
+      gp_stepper_opts_init(&o);
+      o.scheme = GP_SCHEME_ACCURATE;
+      o.mesh = k ? GP_MESH_UNIFORM : GP_MESH_ENDS;
+      o.tol = k ? 0.1 * uc[c].tol : uc[c].tol;
+      o.t_end = uc[c].T;
+      o.every = uc[c].T / 4;
+      check_true(k ? "uniform run completes" : "ends-mesh run completes", run(&m, &o, &tr[k]) == GP_OK);
+    }
+    double dmax = 0, slack = INFINITY;
+    for (size_t i = 0; i < tr[0].n && i < tr[1].n; i++) {
+      double d = fabs(tr[0].L[i] - tr[1].L[i]);
+      dmax = fmax(dmax, d);
+      slack = fmin(slack, tr[0].L_err[i] + tr[1].L_err[i] - d);
+      if (i > 0)
+        printf("note: %s t = %g: ends %.10f (est %.3g), uniform %.10f (est %.3g)\n", uc[c].name, tr[0].t[i],
+               tr[0].L[i], tr[0].L_err[i], tr[1].L[i], tr[1].L_err[i]);
+    }
+    char what[160];
+    snprintf(what, sizeof what, "%s: ends (tol %g) within tol of uniform (tol %g)", uc[c].name, uc[c].tol,
+             0.1 * uc[c].tol);
+    check(what, dmax, 0.0, uc[c].tol);
+    snprintf(what, sizeof what, "%s: |ends - uniform| <= the sum of their estimates at every row", uc[c].name);
+    check_true(what, slack >= 0);
+    gp_stepper_traj_free(&tr[0]);
+    gp_stepper_traj_free(&tr[1]);
+  }
+  /* the premise: S2 at one level, L(20) at dx = 0.03125 on both meshes and uniform at 0.0625 */
+  {
+    gp_model m = model(S2P);
+    double L[3];
+    int nodes[3];
+    const double dxs[3] = {0.03125, 0.03125, 0.0625};
+    for (int k = 0; k < 3; k++) {
+      gp_stepper_opts o;
+      gp_stepper_opts_init(&o);
+      o.scheme = GP_SCHEME_ACCURATE;
+      o.mesh = k ? GP_MESH_UNIFORM : GP_MESH_ENDS;
+      o.tol = 1e-3;
+      o.dx = dxs[k];
+      o.t_end = 20;
+      long cap;
+      gp_stepper_nodes_needed(&m, &o, &cap);
+      gp_stepper *s = gp_stepper_alloc((int)cap);
+      gp_stepper_state st = {0};
+      int ok = gp_stepper_init(s, &m, &o) == GP_OK && gp_stepper_advance(s, 20) == GP_OK &&
+               gp_stepper_get(s, &st) == GP_OK;
+      check_true("S2 one level completes", ok);
+      L[k] = st.L;
+      nodes[k] = st.nodes;
+      gp_stepper_free(s);
+    }
+    printf("note: S2 L(20) at dx = 0.03125: ends %.10f (%d nodes), uniform %.10f (%d nodes); uniform at 0.0625 "
+           "%.10f\n",
+           L[0], nodes[0], L[1], nodes[1], L[2]);
+    check_true("S2 at dx = 0.03125: |L_ends - L_uniform| <= 5% of the uniform level difference",
+               fabs(L[0] - L[1]) <= 0.05 * fabs(L[1] - L[2]));
+    check_true("S2 at dx = 0.03125: the ends mesh has fewer than half the uniform mesh's nodes",
+               2 * nodes[0] < nodes[1]);
+  }
+  {
+    gp_model m = model(S1);
+    gp_stepper_opts o;
+    gp_stepper_opts_init(&o);
+    o.scheme = GP_SCHEME_ACCURATE;
+    o.mesh = GP_MESH_ENDS;
+    o.integrator = GP_INTEGRATOR_RK8PD;
+    o.t_end = 1;
+    gp_stepper *s = gp_stepper_alloc(100);
+    check_true("ends mesh with rk8pd refused (GP_EINVAL)", gp_stepper_init(s, &m, &o) == GP_EINVAL);
+    o.scheme = GP_SCHEME_PAPER;
+    o.integrator = GP_INTEGRATOR_AUTO;
+    check_true("ends mesh with the paper scheme refused (GP_EINVAL)", gp_stepper_init(s, &m, &o) == GP_EINVAL);
+    gp_stepper_free(s);
+  }
+}
+
 int main(int argc, char **argv) {
   static const struct {
     const char *name;
@@ -1219,7 +1349,8 @@ int main(int argc, char **argv) {
                 {"two_part", t_two_part},   {"mixed", t_mixed},           {"active", t_active},
                 {"order", t_order},         {"properties", t_properties}, {"stability", t_stability},
                 {"moduli", t_moduli},       {"paths", t_paths},           {"ark", t_ark},
-                {"arkode", t_arkode},       {"adaptive", t_adaptive},     {"split", t_split}};
+                {"arkode", t_arkode},       {"adaptive", t_adaptive},     {"split", t_split},
+                {"ends", t_ends}};
   int ran = 0;
   for (size_t g = 0; g < sizeof groups / sizeof groups[0]; g++)
     if (argc < 2 || strcmp(argv[1], groups[g].name) == 0) {
