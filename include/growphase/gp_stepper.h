@@ -63,7 +63,7 @@ typedef enum gp_mesh {
                        remeshing by equidistributing a second-derivative indicator (src/stepper/mesh.c) */
   GP_MESH_SPLIT,    /* ark4 only: uniform at the start, then each element longer than dx cut into equal
                        pieces at the end of a step, no other node moved (src/stepper/mesh.c) */
-  GP_MESH_ENDS      /* ark4 only: elements of dx within 2 ell of the ends and the interface, graded to 8 dx
+  GP_MESH_ENDS      /* ark4 only: elements of dx within 2 ell of the ends and the interface, graded to 16 dx
                        in the interior, set at each remeshing (src/stepper/mesh.c) */
 } gp_mesh;
 /* "auto", "uniform", "adaptive", "split", "ends"; gp_mesh_parse returns -1 for an unknown name. */

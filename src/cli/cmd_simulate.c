@@ -215,7 +215,7 @@ int cmd_simulate(int argc, char **argv) {
        .def = "auto (ends with ark4, else uniform)",
        .help = "meshes of the accurate scheme: uniform, adaptive (element sizes from a curvature indicator), split "
                "(elements cut where they reach dx, no step retaken) or ends (elements of dx within 2 ell of the ends "
-               "and the interface, 8 dx inside: L is set there; fields inside coarser); adaptive, split and ends with "
+               "and the interface, 16 dx inside: L is set there; fields inside coarser); adaptive, split and ends with "
                "ark4 only",
        .cond = {{"scheme", 0x2u}},
        .why = "the paper scheme remeshes uniformly at the paper's dx"},

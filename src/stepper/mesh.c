@@ -55,16 +55,22 @@ int gp_stp_elements_for(double len, double dx) {
  * L = x_r - x_l and dL/dt = v_r - v_l are set at the ends: on S2 to t = 20
  * the level differences of L grow linearly in time from t ~ 4 (a difference
  * in dL/dt), and with elements of dx within 2 ell of the ends and 2 dx
- * (or dx/2) elsewhere L(20) moved by 3e-4 (2e-5) of a level difference of
- * 0.032 between dx = 0.0625 and 0.03125 (bench_stepper 1 one, measured with
- * a temporary switch): the bulk density pattern, which fills the tissue, is
+ * (or dx/2) elsewhere L(20) at dx = 0.0625 moved by 2.9e-4 (5.3e-5) against
+ * a level difference of 0.032 to dx = 0.03125 (bench_stepper 1 one, with a
+ * temporary switch): the bulk density pattern, which fills the tissue, is
  * not what L's error comes from; its boundary layers at the ends are (rho
- * from its trough to rho_bc within ~0.5 ell, v rising steeply).  So the
+ * from its trough to rho_bc within ~0.5 ell, v rising steeply).  The
+ * interior's size: on S2 to t = 100 (L = 544, where the interior holds most
+ * nodes) L at dx = 0.0156, 0.0078, 0.0039 moved by 6e-6, 2e-6, 4e-6 from 8 dx
+ * to 16 dx (1.1e-4, 1.5e-5, 2e-6 to 32 dx, with 630 rejected steps at the
+ * coarsest), against level differences of 8.9e-3 and 2.3e-3; 16 dx halves
+ * S2's nodes (S3 and two-part-mixed then happened to need a level more
+ * than with 8 dx: 0.035 against 0.024 s, 0.12 against 0.05 s).  So the
  * target is g = 1 within GP_ENDS_WIDTH ell of the ends (and of the interface
  * of two parts), GP_ENDS_COARSEN elsewhere, graded by GP_ADAPT_GRADE; g
  * depends on the geometry only, so halving dx halves every element. */
 #define GP_ENDS_WIDTH 2.0
-#define GP_ENDS_COARSEN 8.0
+#define GP_ENDS_COARSEN 16.0
 
 /* Grading of the targets tg in position (neighbouring targets within GP_ADAPT_GRADE). */
 static void adapt_grade(const gp_stepper *s, double *tg, double ell) {

@@ -1212,7 +1212,7 @@ static void t_split(void) {
 }
 
 /* Meshes fine at the ends (--mesh ends): elements of dx within 2 ell of the ends (and the interface),
- * graded to 8 dx inside.  (1) Against the Chebyshev references (imposed-determinate at tol 1e-6, S1 at
+ * graded to 16 dx inside.  (1) Against the Chebyshev references (imposed-determinate at tol 1e-6, S1 at
  * 1e-5): the error is below tol and the estimate is not optimistic (the reference is known to 1e-9).
  * (2) Against uniform refinement at a 10x tighter tol on S2, a two-part scene and a large-eta one:
  * within tol, and within the sum of the two estimates at every row.  (3) The premise, on S2 at one
