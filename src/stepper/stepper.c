@@ -341,9 +341,9 @@ int gp_stepper_init_test(gp_stepper *s, const gp_model *m, const gp_stepper_opts
    * Adaptive meshes are faster on some scenes (bench/bench_stepper_mesh.py) but their L depends on
    * the remeshing instants at the level of the coarse levels' error (README).
    * With ark4 (adaptive steps) the default is the ends mesh: L and dL/dt are set at the ends, so
-   * elements of dx there and 8 dx inside give the uniform mesh's L at a fraction of its nodes (S2 to
-   * t = 20 at tol 1e-3: 7439 nodes against 22533, 1.65 against 3.7 CPU s, error 9e-5 against 4.2e-4;
-   * sigma_b=3 eta=4 to t = 100: 0.17 against 0.79 s), with the cautious estimate of adaptive meshes
+   * elements of dx there and 16 dx inside give the uniform mesh's L at a fraction of its nodes (S2 to
+   * t = 20 at tol 1e-3: 4961 nodes against 22533, 1.16 against 3.63 CPU s, error 9e-5 against 4.2e-4;
+   * sigma_b=3 eta=4 to t = 100: 0.27 against 0.79 CPU s), with the cautious estimate of adaptive meshes
    * (the level difference, run.c), which held on all twelve reference scenes (README). */
   if (op->mesh == GP_MESH_AUTO)
     op->mesh = op->scheme == GP_SCHEME_ACCURATE && op->integrator == GP_INTEGRATOR_ARK4 && h_fixed == 0
