@@ -1279,8 +1279,8 @@ static void t_ends(void) {
       dmax = fmax(dmax, d);
       slack = fmin(slack, tr[0].L_err[i] + tr[1].L_err[i] - d);
       if (i > 0)
-        printf("note: %s t = %g: ends %.10f (est %.3g), uniform %.10f (est %.3g)\n", uc[c].name, tr[0].t[i],
-               tr[0].L[i], tr[0].L_err[i], tr[1].L[i], tr[1].L_err[i]);
+        printf("note: %s t = %g: ends %.10f (est %.3g), uniform %.10f (est %.3g)\n", uc[c].name, tr[0].t[i], tr[0].L[i],
+               tr[0].L_err[i], tr[1].L[i], tr[1].L_err[i]);
     }
     char what[160];
     snprintf(what, sizeof what, "%s: ends (tol %g) within tol of uniform (tol %g)", uc[c].name, uc[c].tol,
@@ -1309,8 +1309,8 @@ static void t_ends(void) {
       gp_stepper_nodes_needed(&m, &o, &cap);
       gp_stepper *s = gp_stepper_alloc((int)cap);
       gp_stepper_state st = {0};
-      int ok = gp_stepper_init(s, &m, &o) == GP_OK && gp_stepper_advance(s, 20) == GP_OK &&
-               gp_stepper_get(s, &st) == GP_OK;
+      int ok =
+          gp_stepper_init(s, &m, &o) == GP_OK && gp_stepper_advance(s, 20) == GP_OK && gp_stepper_get(s, &st) == GP_OK;
       check_true("S2 one level completes", ok);
       L[k] = st.L;
       nodes[k] = st.nodes;
@@ -1345,12 +1345,11 @@ int main(int argc, char **argv) {
   static const struct {
     const char *name;
     void (*fn)(void);
-  } groups[] = {{"reference", t_reference}, {"relaxation", t_relaxation}, {"growth", t_growth},
-                {"two_part", t_two_part},   {"mixed", t_mixed},           {"active", t_active},
-                {"order", t_order},         {"properties", t_properties}, {"stability", t_stability},
-                {"moduli", t_moduli},       {"paths", t_paths},           {"ark", t_ark},
-                {"arkode", t_arkode},       {"adaptive", t_adaptive},     {"split", t_split},
-                {"ends", t_ends}};
+  } groups[] = {
+      {"reference", t_reference}, {"relaxation", t_relaxation}, {"growth", t_growth}, {"two_part", t_two_part},
+      {"mixed", t_mixed},         {"active", t_active},         {"order", t_order},   {"properties", t_properties},
+      {"stability", t_stability}, {"moduli", t_moduli},         {"paths", t_paths},   {"ark", t_ark},
+      {"arkode", t_arkode},       {"adaptive", t_adaptive},     {"split", t_split},   {"ends", t_ends}};
   int ran = 0;
   for (size_t g = 0; g < sizeof groups / sizeof groups[0]; g++)
     if (argc < 2 || strcmp(argv[1], groups[g].name) == 0) {
