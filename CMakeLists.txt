@@ -167,6 +167,19 @@ if(GP_CLI_STATIC_OK)
     endif()
   endif()
   target_link_options(growphase_cli PRIVATE -no-pie -static-libgcc)
+  # OpenBLAS's constructor starts its thread pool before main, and the idle worker spins (sched_yield)
+  # for ~0.1 s: a second core busy through every short process (a third of `profile`'s CPU; on a loaded
+  # machine it competes with the main thread).  The linker routes that one call (memory.o's reference)
+  # to __wrap_blas_thread_init (src/cli/main.c), which does nothing before main; OpenBLAS's own lazy
+  # start (exec_blas: "blas_server_avail == 0") then starts the pool at the first BLAS call that uses
+  # threads.  Only with the pthread archive in which memory.o calls blas_server.o's blas_thread_init.
+  execute_process(COMMAND nm -A ${GP_A_OPENBLAS} OUTPUT_VARIABLE GP_OPENBLAS_NM ERROR_QUIET)
+  if(GP_OPENBLAS_NM MATCHES "memory\\.o: +U blas_thread_init" AND GP_OPENBLAS_NM MATCHES
+     "blas_server\\.o:[0-9a-f]+ T blas_thread_init" AND GP_OPENBLAS_NM MATCHES "blas_server\\.o:[0-9a-f]+ T exec_blas\n")
+    target_link_options(growphase_cli PRIVATE -Wl,--wrap=blas_thread_init)
+    target_compile_definitions(growphase_cli PRIVATE GP_LAZY_BLAS_THREADS=1)
+    message(STATUS "growphase: the CLI starts OpenBLAS's thread pool at its first threaded call")
+  endif()
   message(STATUS "growphase: the CLI links the static OpenBLAS, LAPACKE, ARPACK, GSL and inih archives")
 else()
   target_link_libraries(growphase_cli PRIVATE growphase_static PkgConfig::CJSON)

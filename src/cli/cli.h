@@ -31,7 +31,7 @@ int cli_blas_threads_set(int n);
 /* Add {"inputs": {every parameter the computation used, defaults included}} to a JSON object. */
 void cli_json_add_inputs(struct cJSON *root, const gp_params *p);
 /* Numbers formatted to round-trip (15 digits, 17 where needed). */
-void cli_num(char *buf, size_t n, double v);
+size_t cli_num(char *buf, size_t n, double v); /* returns the length written (n > 25 holds any number) */
 
 /* Files written whole or not at all: write to PATH.tmp.PID, fsync, rename. */
 typedef struct cli_atomic {

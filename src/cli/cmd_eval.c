@@ -230,13 +230,11 @@ int cmd_profile(int argc, char **argv) {
               off += (size_t)snprintf(t + off, cap - off, ",%s", r.out[o].name);
           t[off++] = '\n';
         }
-        cli_num(t + off, cap - off, val);
-        off += strlen(t + off);
+        off += cli_num(t + off, cap - off, val);
         for (int o = 0; o < r.nout; o++)
           if (r.out[o].kind == GP_OUT_NUM) {
             t[off++] = ',';
-            cli_num(t + off, cap - off, r.out[o].num);
-            off += strlen(t + off);
+            off += cli_num(t + off, cap - off, r.out[o].num);
           }
         t[off++] = '\n';
       }

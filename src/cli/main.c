@@ -84,7 +84,23 @@ static int help(int argc, char **argv) {
   return c->fn(2, sub);
 }
 
+#ifdef GP_LAZY_BLAS_THREADS
+/* OpenBLAS's constructor (gotoblas_init, before main) calls blas_thread_init, which starts the thread
+ * pool; its idle worker then spins on sched_yield for OpenBLAS's thread timeout (2^28 cycles, ~0.1 s
+ * here) before it sleeps, a second core busy through every short process.  The link routes that call
+ * here (-Wl,--wrap=blas_thread_init, CMakeLists.txt); before main it does nothing, so the pool stays
+ * unstarted and OpenBLAS starts it itself at the first BLAS call that uses threads (exec_blas checks
+ * blas_server_avail); the thread count (blas_cpu_number) is set as before. */
+int __real_blas_thread_init(void);
+int __wrap_blas_thread_init(void);
+static int main_entered;
+int __wrap_blas_thread_init(void) { return main_entered ? __real_blas_thread_init() : 0; }
+#endif
+
 int main(int argc, char **argv) {
+#ifdef GP_LAZY_BLAS_THREADS
+  main_entered = 1;
+#endif
 #if defined(__GLIBC__) && defined(M_MMAP_THRESHOLD) && defined(M_TRIM_THRESHOLD)
   /* The spectrum's pencils and LU copies (dimension 100 to 1000: 0.1 to 16 MB) are allocated and freed
    * level by level; above glibc's mmap threshold (128 kB at the start) each came fresh from mmap and was

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "core/shortest.h"
 #include "growphase/gp_status.h"
 
 int cli_fail(int status) {
@@ -27,7 +28,12 @@ int cli_usage_error(const char *fmt, ...) {
   return 2;
 }
 
-void cli_num(char *buf, size_t n, double v) { gp_format_double(buf, n, v); }
+/* gp_format_double's digits (core/shortest.c), and their length: no strlen per number on the
+ * profile's million rows. */
+size_t cli_num(char *buf, size_t n, double v) {
+  int len = gp_shortest_format(buf, n, v);
+  return n == 0 ? 0 : (size_t)len < n ? (size_t)len : n - 1;
+}
 
 static void value_text(const gp_out *o, char *buf, size_t n) {
   switch (o->kind) {

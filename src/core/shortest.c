@@ -223,6 +223,18 @@ static void ryu(uint64_t mantissa, int exponent, uint64_t *out, int *exp10) {
     output = vr + (uint64_t)((vr == vm && (!accept_bounds || !vm_tz)) || last >= 5);
   } else {
     int round_up = 0;
+    /* two digits at once while both go (Ryu's d2s.c: the usual case), then one at a time */
+    for (;;) {
+      uint64_t vp100 = vp / 100, vm100 = vm / 100;
+      if (vp100 <= vm100)
+        break;
+      uint64_t vr100 = vr / 100;
+      round_up = vr - 100 * vr100 >= 50;
+      vr = vr100;
+      vp = vp100;
+      vm = vm100;
+      removed += 2;
+    }
     for (;;) {
       uint64_t vp10 = vp / 10, vm10 = vm / 10;
       if (vp10 <= vm10)
@@ -240,6 +252,42 @@ static void ryu(uint64_t mantissa, int exponent, uint64_t *out, int *exp10) {
   *exp10 = e10 + removed;
 }
 
+/* Decimal length of v < 10^17 (v >= 1): comparisons, not a chain of divisions. */
+static int decimal_length17(uint64_t v) {
+  static const uint64_t p10[17] = {1ull,
+                                   10ull,
+                                   100ull,
+                                   1000ull,
+                                   10000ull,
+                                   100000ull,
+                                   1000000ull,
+                                   10000000ull,
+                                   100000000ull,
+                                   1000000000ull,
+                                   10000000000ull,
+                                   100000000000ull,
+                                   1000000000000ull,
+                                   10000000000000ull,
+                                   100000000000000ull,
+                                   1000000000000000ull,
+                                   10000000000000000ull};
+  int k = 17;
+  while (k > 1 && v < p10[k - 1])
+    k--;
+  return k;
+}
+
+static const char digit_pairs[] = "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+                                  "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+                                  "8081828384858687888990919293949596979899";
+
+/* The 4 digits of c < 10^4 at p[0..3]. */
+static void four_digits(char *p, uint32_t c) {
+  const uint32_t hi = c / 100, lo = c - 100 * hi;
+  memcpy(p, digit_pairs + 2 * hi, 2);
+  memcpy(p + 2, digit_pairs + 2 * lo, 2);
+}
+
 int gp_shortest_digits(double v, char digits[18], int *point) {
   pthread_once(&tables_once, make_tables);
   uint64_t bits;
@@ -249,39 +297,41 @@ int gp_shortest_digits(double v, char digits[18], int *point) {
   uint64_t out;
   int e10;
   ryu(mantissa, exponent, &out, &e10);
-  static const char pairs[] = "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
-                              "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
-                              "8081828384858687888990919293949596979899";
   while (out % 10 == 0 && out >= 10) { /* trailing zeros belong to the exponent */
     out /= 10;
     e10++;
   }
-  int k = out >= 10000000000000000ull ? 17 : 1;
-  for (uint64_t t = out; k < 17 && t >= 10; t /= 10)
-    k++;
-  int pos = k; /* two digits at a time, from the right */
-  while (out >= 100) {
-    unsigned d2 = (unsigned)(out % 100);
-    out /= 100;
+  const int k = decimal_length17(out);
+  /* From the right: 8 digits at a time in 32-bit arithmetic (two independent halves of 4), then
+   * the rest two at a time: short dependency chains instead of one division by 100 per pair. */
+  int pos = k;
+  while (pos > 8) {
+    const uint64_t q = out / 100000000u;
+    const uint32_t r = (uint32_t)(out - 100000000u * q), rh = r / 10000u;
+    out = q;
+    pos -= 8;
+    four_digits(digits + pos, rh);
+    four_digits(digits + pos + 4, r - 10000u * rh);
+  }
+  uint32_t o = (uint32_t)out; /* at most 8 digits left */
+  while (pos > 2) {
+    const uint32_t q = o / 100u, d2 = o - 100u * q;
+    o = q;
     pos -= 2;
-    digits[pos] = pairs[2 * d2];
-    digits[pos + 1] = pairs[2 * d2 + 1];
+    memcpy(digits + pos, digit_pairs + 2 * d2, 2);
   }
-  if (out >= 10) {
-    digits[0] = pairs[2 * out];
-    digits[1] = pairs[2 * out + 1];
-  } else {
-    digits[0] = (char)('0' + out);
-  }
+  if (pos == 2)
+    memcpy(digits, digit_pairs + 2 * o, 2);
+  else
+    digits[0] = (char)('0' + o);
   digits[k] = '\0';
   *point = e10 + k; /* v = 0.d1d2...dk x 10^point */
   return k;
 }
 
-void gp_shortest_format(char *buf, size_t size, double v) {
+int gp_shortest_format(char *buf, size_t size, double v) {
   if (!isfinite(v) || v == 0) {
-    snprintf(buf, size, "%.15g", v); /* "0", "-0", "inf", "nan": nothing to round */
-    return;
+    return snprintf(buf, size, "%.15g", v); /* "0", "-0", "inf", "nan": nothing to round */
   }
   uint64_t bits;
   memcpy(&bits, &v, sizeof bits);
@@ -295,12 +345,13 @@ void gp_shortest_format(char *buf, size_t size, double v) {
      * may not read back (2^-1017: 7.120236347223045e-307 against the loop's
      * 7.1202363472230444e-307).  Elsewhere the interval is symmetric and the
      * closest k-digit decimal is in it whenever any is. */
+    int len = 0;
     for (int prec = 15; prec <= 17; prec++) {
-      snprintf(buf, size, "%.*g", prec, v);
+      len = snprintf(buf, size, "%.*g", prec, v);
       if (strtod(buf, NULL) == v)
-        return;
+        break;
     }
-    return;
+    return len;
   }
   char d[18];
   int point;
@@ -345,9 +396,9 @@ void gp_shortest_format(char *buf, size_t size, double v) {
     n += k - X - 1;
   }
   if (size == 0)
-    return;
-  if ((size_t)n >= size)
-    n = (int)size - 1;
-  memcpy(buf, s, (size_t)n);
-  buf[n] = '\0';
+    return n;
+  int w = (size_t)n >= size ? (int)size - 1 : n;
+  memcpy(buf, s, (size_t)w);
+  buf[w] = '\0';
+  return n; /* as snprintf: the length of the whole string */
 }

@@ -8,7 +8,8 @@
  * closest to v among those: v ~ 0.d1...dk x 10^point; returns k (1..17). */
 int gp_shortest_digits(double v, char digits[18], int *point);
 /* v as "%.Pg" with P = max(15, k): the string the 15/16/17-digit snprintf and
- * strtod loop gives, without the loop. */
-void gp_shortest_format(char *buf, size_t size, double v);
+ * strtod loop gives, without the loop.  Returns its length (as snprintf: the
+ * whole string's, even when size cuts it). */
+int gp_shortest_format(char *buf, size_t size, double v);
 
 #endif
