@@ -8,6 +8,9 @@
  */
 #include <lapack.h>
 #include <math.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "growphase/gp_status.h"
 #include "stepper/stepper_impl.h"
@@ -22,12 +25,43 @@ static inline double regulation(double r, double rho_hat, double rs2) {
   return f;
 }
 
-/* Density and f at the nodes from the cell contents c and positions x. */
+/* Density and f at the nodes from the cell contents c and positions x.  The interior nodes two at a
+ * time in SSE2 where both take regulation's one-division form (0 <= rho < 1e150: the usual case),
+ * the same operations as the scalar loop (the same bits); a pair that does not is left to the
+ * scalar loop, which faults or scales in order as it always has. */
 int gp_stp_nodal_density(gp_stepper *s, const double *x, const double *c) {
   int n = s->n;
   const double rho_hat = s->m.rho_hat, rs2 = s->m.rho_s * s->m.rho_s;
   gp_stp_dual_lengths(n, x, s->M);
-  for (int i = 0; i < n; i++) {
+  int i = 0;
+#if defined(__SSE2__)
+  if (rs2 < 1e300) {
+    const double *restrict M = s->M;
+    double *restrict rho = s->rho, *restrict fn = s->fn;
+    const int lo = s->dirichlet ? 1 : 0, hi = s->dirichlet ? n - 1 : n; /* the nodes c/M gives */
+    if (lo == 1) {
+      if (!(n > 1))
+        goto scalar;
+      rho[0] = s->rho_bc;
+      if (!isfinite(rho[0]))
+        return s->fault = 2;
+      if (rho[0] < 0)
+        return s->fault = 3;
+      fn[0] = regulation(rho[0], rho_hat, rs2);
+    }
+    const __m128d vh = _mm_set1_pd(rho_hat), vs = _mm_set1_pd(rs2), zero = _mm_setzero_pd(),
+                  big = _mm_set1_pd(1e150);
+    for (i = lo; i + 2 <= hi; i += 2) {
+      const __m128d r = _mm_div_pd(_mm_loadu_pd(c + i), _mm_loadu_pd(M + i));
+      if (_mm_movemask_pd(_mm_and_pd(_mm_cmpge_pd(r, zero), _mm_cmplt_pd(r, big))) != 3)
+        break;
+      _mm_storeu_pd(rho + i, r);
+      _mm_storeu_pd(fn + i, _mm_div_pd(_mm_mul_pd(r, _mm_sub_pd(vh, r)), _mm_add_pd(_mm_mul_pd(r, r), vs)));
+    }
+  }
+scalar:
+#endif
+  for (; i < n; i++) {
     double r = c[i] / s->M[i];
     if (s->dirichlet && (i == 0 || i == n - 1))
       r = s->rho_bc;
@@ -118,7 +152,7 @@ static inline int minor_pivot(double d, double e, double *Pm1, double *Pm2, doub
  * Memory traffic: one pass forward, one back, over arrays in cache; one
  * division per element (1/dxe) and one per node (1/D).  Returns 0 or a fault
  * code as solve_velocity (4: a pivot D_i <= 0, as dptsv's info > 0). */
-int gp_stp_solve_velocity_fused(gp_stepper *s, const double *x, const double *vold, double dt, double *xn, double *v) {
+static int solve_velocity_sweep(gp_stepper *s, const double *x, const double *vold, double dt, double *xn, double *v) {
   const int n = s->n;
   s->fault = 0;
   double *restrict lf = s->lf, *restrict zf = s->zf;
@@ -182,6 +216,125 @@ int gp_stp_solve_velocity_fused(gp_stepper *s, const double *x, const double *vo
     if (f)
       return s->fault = f;
     v[n - 1] = (bk - lk * zprev) * invD;
+  }
+  for (int i = n - 2; i >= 0; i--)
+    v[i] = zf[i] - lf[i + 1] * v[i + 1];
+  s->rhs_evals++;
+  s->dxmax = dxmax;
+  if (!isfinite(v[0]) || !isfinite(v[n - 1]))
+    return s->fault = 2;
+  return 0;
+}
+
+/* The elements' entries of the velocity system, in a pass of its own with no dependence from element
+ * to element: each element's diagonal share dg = eta/dxe + 2 gamma dxe/6, off-diagonal
+ * of = gamma dxe/6 - eta/dxe and load se = E (1 - h/dxe) [- zeta (f_k + f_k+1)/2], two elements at a
+ * time in SSE2 (the x86-64 baseline; GCC does not vectorise the loop itself: the max and the checks
+ * are not IEEE-safe reductions for it).  The very operations of solve_velocity_sweep, each rounded
+ * once as there (IEEE division, products and sums are the same bits in a vector lane): the results
+ * are the same bits.  Returns 1 if an element is not positive or not finite (the caller then takes
+ * the sweep, which reports it in order), else 0, and the largest element in *dxmax. */
+static int element_entries(const gp_stepper *s, const double *restrict xe, double *restrict dg, double *restrict of,
+                           double *restrict sv, double *dxmax) {
+  const int n = s->n, active = s->active;
+  const double *restrict X = s->X, *restrict fn = s->fn;
+  const double zeta = s->m.zeta;
+  double mx = 0.0;
+  int bad = 0;
+  int k0 = 0;
+  for (int p = 0; p < s->m.nparts; p++) {
+    const int k1 = p == 0 ? s->nel_l : n - 1;
+    const double eta = s->m.part[p].eta, gam6 = s->m.part[p].gamma / 6.0, E = s->m.part[p].E;
+    int k = k0;
+#if defined(__SSE2__)
+    {
+      const __m128d veta = _mm_set1_pd(eta), vg6 = _mm_set1_pd(gam6), vE = _mm_set1_pd(E), one = _mm_set1_pd(1.0),
+                    two = _mm_set1_pd(2.0), half = _mm_set1_pd(0.5), vz = _mm_set1_pd(zeta), zero = _mm_setzero_pd(),
+                    inf = _mm_set1_pd(INFINITY);
+      __m128d vmx = _mm_setzero_pd(), ok = _mm_castsi128_pd(_mm_set1_epi32(-1));
+      for (; k + 2 <= k1; k += 2) {
+        const __m128d dxe = _mm_sub_pd(_mm_loadu_pd(xe + k + 1), _mm_loadu_pd(xe + k));
+        ok = _mm_and_pd(ok, _mm_and_pd(_mm_cmpgt_pd(dxe, zero), _mm_cmplt_pd(dxe, inf)));
+        vmx = _mm_max_pd(dxe, vmx);
+        const __m128d inv = _mm_div_pd(one, dxe), a = _mm_mul_pd(veta, inv), mm = _mm_mul_pd(vg6, dxe);
+        const __m128d h = _mm_sub_pd(_mm_loadu_pd(X + k + 1), _mm_loadu_pd(X + k));
+        __m128d se = _mm_sub_pd(vE, _mm_mul_pd(_mm_mul_pd(vE, h), inv));
+        if (active)
+          se = _mm_sub_pd(
+              se, _mm_mul_pd(_mm_mul_pd(vz, half), _mm_add_pd(_mm_loadu_pd(fn + k), _mm_loadu_pd(fn + k + 1))));
+        _mm_storeu_pd(dg + k, _mm_add_pd(a, _mm_mul_pd(two, mm)));
+        _mm_storeu_pd(of + k, _mm_sub_pd(mm, a));
+        _mm_storeu_pd(sv + k, se);
+      }
+      bad |= _mm_movemask_pd(ok) != 3;
+      double m2[2];
+      _mm_storeu_pd(m2, vmx);
+      mx = m2[0] > mx ? m2[0] : mx;
+      mx = m2[1] > mx ? m2[1] : mx;
+    }
+#endif
+    for (; k < k1; k++) {
+      const double dxe = xe[k + 1] - xe[k];
+      bad |= !(dxe > 0) | !(dxe < INFINITY);
+      mx = dxe > mx ? dxe : mx;
+      const double inv = 1.0 / dxe, a = eta * inv, mm = gam6 * dxe;
+      double se = E - E * (X[k + 1] - X[k]) * inv;
+      if (active)
+        se -= zeta * 0.5 * (fn[k] + fn[k + 1]);
+      dg[k] = a + 2.0 * mm;
+      of[k] = mm - a;
+      sv[k] = se;
+    }
+    k0 = k1;
+  }
+  *dxmax = mx;
+  return bad;
+}
+
+/* The solve of solve_velocity_sweep in three passes: the positions (with vold), the elements'
+ * entries (element_entries: its divisions vectorised), then the elimination, whose row-to-row
+ * recurrences are left with one division a row (the pivot's) instead of two, and the back
+ * substitution.  Every number is formed by the same operations in the same order as in the single
+ * sweep, so the velocity, the positions and dxmax are the same bits (tests/stepper: paper-scheme
+ * trajectories against the LAPACK reference path; `simulate SCENE --json --out` bytes unchanged on
+ * the twelve reference scenes).  Anything abnormal (an element not positive or not finite, a pivot
+ * out of order) is left to the sweep, which reports it as it always has. */
+int gp_stp_solve_velocity_fused(gp_stepper *s, const double *x, const double *vold, double dt, double *xn, double *v) {
+  const int n = s->n;
+  s->fault = 0;
+  const double *xe = x;
+  if (vold) {
+    for (int i = 0; i < n; i++)
+      xn[i] = x[i] + dt * vold[i];
+    xe = xn;
+  }
+  double *restrict dg = s->d, *restrict of = s->e, *restrict sv = s->b;
+  double dxmax;
+  if (element_entries(s, xe, dg, of, sv, &dxmax))
+    return solve_velocity_sweep(s, xe, NULL, 0.0, NULL, v);
+  double *restrict lf = s->lf, *restrict zf = s->zf;
+  const double sb = s->sb;
+  double Pm1 = 1.0, Pm2 = 0.0, lk = 0.0, zprev = 0.0;
+  double dprev = 0.0, bprev = -sb, eprev = 0.0;
+  for (int k = 0; k < n - 1; k++) {
+    const double dk = dprev + dg[k], bk = bprev + sv[k];
+    double invD;
+    if (minor_pivot(dk, eprev, &Pm1, &Pm2, &invD))
+      return solve_velocity_sweep(s, xe, NULL, 0.0, NULL, v);
+    const double z = bk - lk * zprev;
+    zf[k] = z * invD;
+    lk = of[k] * invD;
+    lf[k + 1] = lk;
+    zprev = z;
+    eprev = of[k];
+    dprev = dg[k];
+    bprev = -sv[k];
+  }
+  {
+    double invD;
+    if (minor_pivot(dprev, eprev, &Pm1, &Pm2, &invD))
+      return solve_velocity_sweep(s, xe, NULL, 0.0, NULL, v);
+    v[n - 1] = (bprev + sb - lk * zprev) * invD;
   }
   for (int i = n - 2; i >= 0; i--)
     v[i] = zf[i] - lf[i + 1] * v[i + 1];
@@ -277,15 +430,17 @@ int gp_stp_implicit_diffusion(gp_stepper *s, const double *x, double *c, double 
   int m = hi - lo + 1;
   double *d = s->d, *e = s->e, *b = s->w1;
   const double dtD = dt * D;
-  /* one division per element: its conductance dt D/dx serves both of its nodes */
-  double gl = lo > 0 ? dtD / (x[lo] - x[lo - 1]) : 0.0;
+  /* one division per element: its conductance dt D/dx serves both of its nodes (g[k], element k,
+   * in a loop of its own that the compiler vectorises; g[-1] = g[n-1] = 0 at the free ends) */
+  double *restrict g = s->zf; /* scratch here: the velocity solve's, free between solves */
+  for (int k = 0; k < n - 1; k++)
+    g[k] = dtD / (x[k + 1] - x[k]);
   for (int i = lo; i <= hi; i++) {
-    double gr = i < n - 1 ? dtD / (x[i + 1] - x[i]) : 0.0;
+    const double gl = i > 0 ? g[i - 1] : 0.0, gr = i < n - 1 ? g[i] : 0.0;
     d[i - lo] = s->M[i] + gl + gr;
     if (i < hi)
       e[i - lo] = -gr;
     b[i - lo] = c[i];
-    gl = gr;
   }
   if (s->dirichlet) {
     b[0] += dt * D / (x[1] - x[0]) * s->rho_bc;
@@ -311,6 +466,31 @@ int gp_stp_implicit_diffusion(gp_stepper *s, const double *x, double *c, double 
 }
 
 int gp_stp_check_state(gp_stepper *s, const double *x, const double *c) {
+#if defined(__SSE2__)
+  { /* the usual verdict (all well) two at a time; anything else from the loops below, in order */
+    const int n = s->n;
+    const __m128d zero = _mm_setzero_pd(), inf = _mm_set1_pd(INFINITY);
+    __m128d ok = _mm_castsi128_pd(_mm_set1_epi32(-1));
+    int k = 0;
+    for (; k + 2 <= n - 1; k += 2)
+      ok = _mm_and_pd(ok, _mm_cmpgt_pd(_mm_sub_pd(_mm_loadu_pd(x + k + 1), _mm_loadu_pd(x + k)), zero));
+    int good = _mm_movemask_pd(ok) == 3;
+    for (; good && k < n - 1; k++)
+      good = x[k + 1] - x[k] > 0;
+    if (good && s->active) {
+      int i = 0;
+      for (; i + 2 <= n; i += 2) {
+        const __m128d ci = _mm_loadu_pd(c + i);
+        ok = _mm_and_pd(ok, _mm_and_pd(_mm_cmpge_pd(ci, zero), _mm_cmplt_pd(ci, inf)));
+      }
+      good = _mm_movemask_pd(ok) == 3;
+      for (; good && i < n; i++)
+        good = c[i] >= 0 && c[i] < INFINITY;
+    }
+    if (good)
+      return 0;
+  }
+#endif
   for (int k = 0; k < s->n - 1; k++) {
     double dxe = x[k + 1] - x[k];
     if (!(dxe > 0))
