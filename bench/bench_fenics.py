@@ -74,17 +74,32 @@ def fenics_once(csv, args=()):
     r = subprocess.run(cmd, capture_output=True, text=True, check=True, cwd=SCRATCH)
     L = float(re.search(r"^L\([^)]*\) = (\S+)", r.stdout, re.M).group(1))
     loop = float(re.search(r"time loop = (\S+) s", r.stdout).group(1))
-    sps = float(re.search(r"steps/s = (\S+)", r.stdout).group(1))
-    return L, loop, sps, r.stdout
+    sps = float(re.search(r"steps/s = ([^,\s]+)", r.stdout).group(1))
+    m = re.search(r"its CPU = (\S+) s", r.stdout)
+    return L, loop, sps, r.stdout, float(m.group(1)) if m else float("nan")
+
+
+def gp_run(cmd):
+    """Run cmd: its standard output, wall time and CPU time (user + system of the process, from wait4)."""
+    with tempfile.TemporaryFile() as errf:
+        t0 = time.perf_counter()
+        p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=errf)
+        out = p.stdout.read()  # to EOF, then reap it ourselves: wait4 gives its rusage
+        _, status, ru = os.wait4(p.pid, 0)
+        wall = time.perf_counter() - t0
+        p.returncode = os.waitstatus_to_exitcode(status)
+        p.stdout.close()
+        if p.returncode != 0:
+            errf.seek(0)
+            raise subprocess.CalledProcessError(p.returncode, cmd, out, errf.read())
+    return out.decode(), wall, ru.ru_utime + ru.ru_stime
 
 
 def gp_once(args, full=False):
-    t0 = time.perf_counter()
-    r = subprocess.run([a.growphase, "simulate"] + args + ["--json"], capture_output=True, text=True, check=True)
-    wall = time.perf_counter() - t0
-    out = json.loads(r.stdout)["outputs"]
+    stdout, wall, cpu = gp_run([a.growphase, "simulate"] + args + ["--json"])
+    out = json.loads(stdout)["outputs"]
     if full:
-        return out, wall
+        return out, wall, cpu
     return out["L_final"], wall, out["seconds"], out.get("steps")
 
 
@@ -107,21 +122,24 @@ def scenes_table():
     print("`%s simulate S --t-end %s --json` (whole process and library loop, medians of %d, interleaved);"
           % (a.growphase, tt, per * a.fenics_repeats))
     print("same scheme on both sides: paper, dt = 1e-2 tau_min, dx <= 5e-2 ell_min\n")
-    hdr = ("scene", "steps", "nodes", "FEniCS s", "gp proc s", "gp loop s", "F/proc", "F/loop", "|dL|", "|dL_l|",
-           "|dL| natural")
-    fmt = "%-22s %6s %6s %9s %10s %10s %7s %8s %9s %9s %12s"
+    print("load average at the start: %.2f %.2f %.2f" % os.getloadavg())
+    hdr = ("scene", "steps", "nodes", "FEniCS s", "gp proc s", "gp loop s", "F/proc", "F/loop", "F cpu s", "gp cpu s",
+           "Fc/pc", "|dL|", "|dL_l|", "|dL| natural")
+    fmt = "%-22s %6s %6s %9s %10s %10s %7s %8s %9s %9s %7s %9s %9s %12s"
     print(fmt % hdr)
     t_start = time.perf_counter()
+    worst = {}
     for sc in names:
-        fen, walls, secs = [], [], []
+        fen, walls, secs, cpus = [], [], [], []
         gout = None
         for _ in range(a.fenics_repeats):
             fen.append(fenics_once(None, ["--scene", sc, "--t-end", tt]))
             for _ in range(per):
-                o, w = gp_once([sc, "--t-end", tt], full=True)
+                o, w, c = gp_once([sc, "--t-end", tt], full=True)
                 gout = o
                 walls.append(w)
                 secs.append(o["seconds"])
+                cpus.append(c)
         fL = fen[0][0]
         m = re.search(r"^L_l\([^)]*\) = ([^,\s]+)", fen[0][3], re.M)
         dLl = "%.2g" % abs(float(m.group(1)) - gout["L_l_final"]) if m and "L_l_final" in gout else "-"
@@ -131,14 +149,26 @@ def scenes_table():
             nat = "%.3g" % abs(fenics_once(None, ["--scene", sc, "--t-end", tt, "--density-mass", "consistent"])[0]
                                - gout["L_final"])
         fl = statistics.median(f[1] for f in fen)
-        gw, gs = statistics.median(walls), statistics.median(secs)
+        gw, gs, gc = statistics.median(walls), statistics.median(secs), statistics.median(cpus)
+        fc = statistics.median(f[4] for f in fen)
+        for key, r in (("F/proc", fl / gw), ("F/loop", fl / gs), ("Fc/pc", fc / gc)):
+            if key not in worst or r < worst[key][0]:
+                worst[key] = (r, sc)
         print(fmt % (sc, gout.get("steps"), nodes, "%.4f" % fl, "%.5f" % gw, "%.5f" % gs, "%.1f" % (fl / gw),
-                     "%.0f" % (fl / gs), "%.2g" % abs(gout["L_final"] - fL), dLl, nat), flush=True)
-    print("\nF/proc = FEniCS loop / growphase whole process; F/loop = FEniCS loop / growphase library loop;")
+                     "%.0f" % (fl / gs), "%.4f" % fc, "%.5f" % gc, "%.1f" % (fc / gc),
+                     "%.2g" % abs(gout["L_final"] - fL), dLl, nat), flush=True)
+    print("\nF/proc = FEniCS loop / growphase whole process (wall times; goal >= 50); F/loop = FEniCS loop / growphase")
+    print("library loop (wall; goal >= 100); both from the same runs, medians.  F cpu = the FEniCS loop's CPU time")
+    print("(its thread's), gp cpu = the growphase process's (user + system, wait4), Fc/pc their ratio: the same")
+    print("comparison less exposed to the machine's load (a short process waits for a core more than a long loop).")
     print("|dL| = |L_growphase(T) - L_FEniCS(T)|, the same discrete scheme (rounding only); |dL| natural: FEniCS")
     print("with its consistent-mass density forms (fenics_peer.py --density-mass consistent), another")
     print("discretisation of the same model (differs by O(dx^2)).  Bench wall time %.0f s." %
           (time.perf_counter() - t_start))
+    for key in ("F/proc", "F/loop", "Fc/pc"):
+        if key in worst:
+            print("lowest %-6s %.1f (%s)" % (key, worst[key][0], worst[key][1]))
+    print("load average at the end: %.2f %.2f %.2f" % os.getloadavg())
 
 
 if a.scenes:

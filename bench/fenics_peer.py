@@ -52,7 +52,7 @@ Dirichlet ends (D = 0 or rho_bc = neumann) the transferred rho is scaled to keep
 the total cell number, as growphase does.  This is the same discrete scheme as
 `growphase simulate SCENE` (paper scheme), so L(T) must agree with it to rounding.
 
-Prints L(T), the steps, the wall time of the time loop alone and steps/s;
+Prints L(T), the steps, the wall time of the time loop alone, steps/s and the loop's CPU time (its thread's);
 writes the trajectory (t, L [, L_l, L_r for two parts], every --every) as CSV
 with a header row.
 
@@ -370,6 +370,7 @@ out_every = max(1, int(round(a.every / dt)))
 rows = [row(0.0, prob)]
 remeshes = 0
 t0 = time.perf_counter()
+c0 = time.thread_time()  # this thread's CPU: not the idle BLAS/MPI threads a dolfin process may hold
 prob.solve_velocity()
 for k in range(1, nsteps + 1):
     prob.step(dt)
@@ -380,6 +381,7 @@ for k in range(1, nsteps + 1):
     if k % out_every == 0 or k == nsteps:
         rows.append(row(k * dt, prob))
 seconds = time.perf_counter() - t0
+cpu_seconds = time.thread_time() - c0
 
 L_end = rows[-1][1]
 if a.scene == "imposed-determinate":
@@ -398,7 +400,7 @@ if ACTIVE:
     rv = prob.rho.vector().get_local()
     print("rho in [%.10g, %.10g], cells = %.13g" % (rv.min(), rv.max(), prob.cells()))
 print("steps = %d, remeshes = %d" % (nsteps, remeshes))
-print("time loop = %.4f s, steps/s = %.1f" % (seconds, nsteps / seconds))
+print("time loop = %.4f s, steps/s = %.1f, its CPU = %.4f s" % (seconds, nsteps / seconds, cpu_seconds))
 if a.out:
     with open(a.out, "w") as f:
         f.write("t,L,L_l,L_r\n" if len(parts) == 2 else "t,L\n")

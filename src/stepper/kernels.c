@@ -555,3 +555,37 @@ int gp_stp_diffusion_newton(gp_stepper *s, const double *x, double g, double *bc
     bc[i] = s->M[i] * b[i - lo];
   return 0;
 }
+
+/* The least and largest stretch dx/dX over the elements, as gp_stepper_get's loop had them
+ * (lam < lmin ? lam : lmin, lam > lmax ? lam : lmax from INFINITY and 0): two elements at a time in
+ * SSE2, whose minpd/maxpd are those very comparisons (a NaN stretch is passed over as there); it runs
+ * at every output time, a division per element. */
+void gp_stp_stretch_range(const gp_stepper *s, double *lmin, double *lmax) {
+  const int n = s->n;
+  const double *restrict x = s->x, *restrict X = s->X;
+  double mn = INFINITY, mx = 0;
+  int k = 0;
+#if defined(__SSE2__)
+  __m128d vmn = _mm_set1_pd(INFINITY), vmx = _mm_setzero_pd();
+  for (; k + 2 <= n - 1; k += 2) {
+    const __m128d lam = _mm_div_pd(_mm_sub_pd(_mm_loadu_pd(x + k + 1), _mm_loadu_pd(x + k)),
+                                   _mm_sub_pd(_mm_loadu_pd(X + k + 1), _mm_loadu_pd(X + k)));
+    vmn = _mm_min_pd(lam, vmn);
+    vmx = _mm_max_pd(lam, vmx);
+  }
+  double a[2], b[2];
+  _mm_storeu_pd(a, vmn);
+  _mm_storeu_pd(b, vmx);
+  for (int j = 0; j < 2; j++) {
+    mn = a[j] < mn ? a[j] : mn;
+    mx = b[j] > mx ? b[j] : mx;
+  }
+#endif
+  for (; k < n - 1; k++) {
+    const double lam = (x[k + 1] - x[k]) / (X[k + 1] - X[k]);
+    mn = lam < mn ? lam : mn;
+    mx = lam > mx ? lam : mx;
+  }
+  *lmin = mn;
+  *lmax = mx;
+}

@@ -470,16 +470,8 @@ int gp_stepper_get(gp_stepper *s, gp_stepper_state *st) {
     st->L_l = st->L;
     st->L_r = 0;
   }
-  /* comparisons, not fmin/fmax: those are library calls at the baseline x86-64
-   * ISA, and this runs at every output time (1000 times a run by default) */
-  double lmin = INFINITY, lmax = 0;
-  for (int k = 0; k < n - 1; k++) {
-    double lam = (s->x[k + 1] - s->x[k]) / (s->X[k + 1] - s->X[k]);
-    lmin = lam < lmin ? lam : lmin;
-    lmax = lam > lmax ? lam : lmax;
-  }
-  st->lambda_min = lmin;
-  st->lambda_max = lmax;
+  /* this runs at every output time (1000 times a run by default): two elements at a time */
+  gp_stp_stretch_range(s, &st->lambda_min, &st->lambda_max);
   st->cells = 0;
   st->rho_min = st->rho_max = NAN;
   if (s->active) {
