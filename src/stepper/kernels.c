@@ -435,12 +435,24 @@ int gp_stp_implicit_diffusion(gp_stepper *s, const double *x, double *c, double 
   double *restrict g = s->zf; /* scratch here: the velocity solve's, free between solves */
   for (int k = 0; k < n - 1; k++)
     g[k] = dtD / (x[k + 1] - x[k]);
-  for (int i = lo; i <= hi; i++) {
-    const double gl = i > 0 ? g[i - 1] : 0.0, gr = i < n - 1 ? g[i] : 0.0;
-    d[i - lo] = s->M[i] + gl + gr;
-    if (i < hi)
-      e[i - lo] = -gr;
+  /* the free ends (no element beyond them) apart, so that the interior loop has no branches */
+  const double *restrict M = s->M;
+  const int i0 = lo > 0 ? lo : 1, i1 = hi < n - 1 ? hi : n - 2;
+  if (lo == 0) {
+    d[0] = M[0] + 0.0 + g[0];
+    if (0 < hi)
+      e[0] = -g[0];
+    b[0] = c[0];
+  }
+  for (int i = i0; i <= i1; i++) {
+    d[i - lo] = M[i] + g[i - 1] + g[i];
     b[i - lo] = c[i];
+  }
+  for (int i = i0; i <= i1 && i < hi; i++)
+    e[i - lo] = -g[i];
+  if (hi == n - 1) {
+    d[hi - lo] = M[hi] + g[hi - 1] + 0.0;
+    b[hi - lo] = c[hi];
   }
   if (s->dirichlet) {
     b[0] += dt * D / (x[1] - x[0]) * s->rho_bc;

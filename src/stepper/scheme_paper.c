@@ -100,8 +100,11 @@ static int paper_advance(gp_stepper *s, double tgt, double t_stop, int dense) {
                       "the paper scheme blew up in the step after t = %.9g (the last good time, step %ld): %s. "
                       "dt = %.3g; the forward-Euler limit of the last good state is dt <= %.3g; lower --dt",
                       s->t, s->steps, gp_stp_fault_text(f), dt, gp_stepper_dt_limit(s, NULL));
-    /* the fused imposed step measured the largest element as it went */
-    if (!s->active && !s->tst.lapack ? s->dxmax > s->o.dx : gp_stp_needs_remesh(s)) {
+    /* the fused velocity solve measured the largest element as it went (the imposed step's, and the
+     * active step's solve for the new state's velocity): no scan of the mesh; an adaptive mesh's
+     * (active) and the LAPACK reference path's test as before */
+    const int measured = !s->tst.lapack && (!s->active || s->o.mesh != GP_MESH_ADAPTIVE);
+    if (measured ? s->dxmax > s->o.dx : gp_stp_needs_remesh(s)) {
       int st = gp_stp_remesh(s);
       if (st)
         return st;
