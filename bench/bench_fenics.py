@@ -18,7 +18,10 @@ one row per scene to --t-end (default 20), the same scheme on both sides:
 `bench/fenics_peer.py --scene SCENE` (its time loop, median of --fenics-repeats)
 against `growphase simulate SCENE --t-end T --json` (whole process and the
 library's "seconds", medians of --repeats, interleaved with the FEniCS runs),
-both ratios and |L_growphase - L_FEniCS| (and |L_l| for two parts); for the
+both ratios and |L_growphase - L_FEniCS| (and |L_l| for two parts), and the same
+comparison in CPU time (FEniCS's loop thread against the growphase process from
+wait4, and against its loop's CPU estimated as the process's less that of a
+one-step run of the same command), which a loaded machine distorts less; for the
 active scenes also |L| of one FEniCS run with its natural consistent-mass
 density forms (--density-mass consistent; --no-natural skips it), a
 different discretisation, to show how far that is from the scheme.
@@ -124,13 +127,13 @@ def scenes_table():
     print("same scheme on both sides: paper, dt = 1e-2 tau_min, dx <= 5e-2 ell_min\n")
     print("load average at the start: %.2f %.2f %.2f" % os.getloadavg())
     hdr = ("scene", "steps", "nodes", "FEniCS s", "gp proc s", "gp loop s", "F/proc", "F/loop", "F cpu s", "gp cpu s",
-           "Fc/pc", "|dL|", "|dL_l|", "|dL| natural")
-    fmt = "%-22s %6s %6s %9s %10s %10s %7s %8s %9s %9s %7s %9s %9s %12s"
+           "Fc/pc", "Fc/lc", "|dL|", "|dL_l|", "|dL| natural")
+    fmt = "%-22s %6s %6s %9s %10s %10s %7s %8s %9s %9s %7s %7s %9s %9s %12s"
     print(fmt % hdr)
     t_start = time.perf_counter()
     worst = {}
     for sc in names:
-        fen, walls, secs, cpus = [], [], [], []
+        fen, walls, secs, cpus, fixed = [], [], [], [], []
         gout = None
         for _ in range(a.fenics_repeats):
             fen.append(fenics_once(None, ["--scene", sc, "--t-end", tt]))
@@ -140,6 +143,9 @@ def scenes_table():
                 walls.append(w)
                 secs.append(o["seconds"])
                 cpus.append(c)
+                # the same command for one step and one output row: the process's fixed CPU cost
+                fixed.append(gp_run([a.growphase, "simulate", sc, "--t-end", "1e-9", "--every", "1e-9",
+                                     "--json"])[2])
         fL = fen[0][0]
         m = re.search(r"^L_l\([^)]*\) = ([^,\s]+)", fen[0][3], re.M)
         dLl = "%.2g" % abs(float(m.group(1)) - gout["L_l_final"]) if m and "L_l_final" in gout else "-"
@@ -151,21 +157,25 @@ def scenes_table():
         fl = statistics.median(f[1] for f in fen)
         gw, gs, gc = statistics.median(walls), statistics.median(secs), statistics.median(cpus)
         fc = statistics.median(f[4] for f in fen)
-        for key, r in (("F/proc", fl / gw), ("F/loop", fl / gs), ("Fc/pc", fc / gc)):
+        lc = gc - statistics.median(fixed)  # the loop's CPU, estimated
+        for key, r in (("F/proc", fl / gw), ("F/loop", fl / gs), ("Fc/pc", fc / gc), ("Fc/lc", fc / lc)):
             if key not in worst or r < worst[key][0]:
                 worst[key] = (r, sc)
         print(fmt % (sc, gout.get("steps"), nodes, "%.4f" % fl, "%.5f" % gw, "%.5f" % gs, "%.1f" % (fl / gw),
                      "%.0f" % (fl / gs), "%.4f" % fc, "%.5f" % gc, "%.1f" % (fc / gc),
+                     "%.0f" % (fc / lc),
                      "%.2g" % abs(gout["L_final"] - fL), dLl, nat), flush=True)
     print("\nF/proc = FEniCS loop / growphase whole process (wall times; goal >= 50); F/loop = FEniCS loop / growphase")
     print("library loop (wall; goal >= 100); both from the same runs, medians.  F cpu = the FEniCS loop's CPU time")
     print("(its thread's), gp cpu = the growphase process's (user + system, wait4), Fc/pc their ratio: the same")
-    print("comparison less exposed to the machine's load (a short process waits for a core more than a long loop).")
+    print("comparison less exposed to the machine's load (a short process waits for a core more than a long loop);")
+    print("Fc/lc: against growphase's loop CPU, estimated as the process's CPU less that of the same command run for")
+    print("one step (--t-end 1e-9 --every 1e-9: start-up, set-up, output), medians.")
     print("|dL| = |L_growphase(T) - L_FEniCS(T)|, the same discrete scheme (rounding only); |dL| natural: FEniCS")
     print("with its consistent-mass density forms (fenics_peer.py --density-mass consistent), another")
     print("discretisation of the same model (differs by O(dx^2)).  Bench wall time %.0f s." %
           (time.perf_counter() - t_start))
-    for key in ("F/proc", "F/loop", "Fc/pc"):
+    for key in ("F/proc", "F/loop", "Fc/pc", "Fc/lc"):
         if key in worst:
             print("lowest %-6s %.1f (%s)" % (key, worst[key][0], worst[key][1]))
     print("load average at the end: %.2f %.2f %.2f" % os.getloadavg())
