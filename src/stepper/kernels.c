@@ -49,8 +49,7 @@ int gp_stp_nodal_density(gp_stepper *s, const double *x, const double *c) {
         return s->fault = 3;
       fn[0] = regulation(rho[0], rho_hat, rs2);
     }
-    const __m128d vh = _mm_set1_pd(rho_hat), vs = _mm_set1_pd(rs2), zero = _mm_setzero_pd(),
-                  big = _mm_set1_pd(1e150);
+    const __m128d vh = _mm_set1_pd(rho_hat), vs = _mm_set1_pd(rs2), zero = _mm_setzero_pd(), big = _mm_set1_pd(1e150);
     for (i = lo; i + 2 <= hi; i += 2) {
       const __m128d r = _mm_div_pd(_mm_loadu_pd(c + i), _mm_loadu_pd(M + i));
       if (_mm_movemask_pd(_mm_and_pd(_mm_cmpge_pd(r, zero), _mm_cmplt_pd(r, big))) != 3)
@@ -260,8 +259,8 @@ static int element_entries(const gp_stepper *s, const double *restrict xe, doubl
         const __m128d h = _mm_sub_pd(_mm_loadu_pd(X + k + 1), _mm_loadu_pd(X + k));
         __m128d se = _mm_sub_pd(vE, _mm_mul_pd(_mm_mul_pd(vE, h), inv));
         if (active)
-          se = _mm_sub_pd(
-              se, _mm_mul_pd(_mm_mul_pd(vz, half), _mm_add_pd(_mm_loadu_pd(fn + k), _mm_loadu_pd(fn + k + 1))));
+          se = _mm_sub_pd(se,
+                          _mm_mul_pd(_mm_mul_pd(vz, half), _mm_add_pd(_mm_loadu_pd(fn + k), _mm_loadu_pd(fn + k + 1))));
         _mm_storeu_pd(dg + k, _mm_add_pd(a, _mm_mul_pd(two, mm)));
         _mm_storeu_pd(of + k, _mm_sub_pd(mm, a));
         _mm_storeu_pd(sv + k, se);
