@@ -21,6 +21,7 @@
  * of their lengths, one of their bytes per chunk) and writes them in grid
  * order: the file is the serial one, byte for byte.
  */
+#define _DEFAULT_SOURCE /* pwritev (glibc) under -std=c11 */
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
@@ -148,9 +149,10 @@ typedef struct sbuf {
   int oom;
 } sbuf;
 
-static void sb_put(sbuf *b, const char *s, size_t l) {
+/* Room for l more bytes and a NUL: 0, or -1 (out of memory, remembered). */
+static int sb_reserve(sbuf *b, size_t l) {
   if (b->oom)
-    return;
+    return -1;
   if (b->n + l + 1 > b->cap) {
     size_t cap = b->cap ? 2 * b->cap : 4096;
     while (cap < b->n + l + 1)
@@ -158,16 +160,29 @@ static void sb_put(sbuf *b, const char *s, size_t l) {
     char *q = realloc(b->p, cap);
     if (!q) {
       b->oom = 1;
-      return;
+      return -1;
     }
     b->p = q;
     b->cap = cap;
   }
+  return 0;
+}
+static void sb_put(sbuf *b, const char *s, size_t l) {
+  if (sb_reserve(b, l) != 0)
+    return;
   memcpy(b->p + b->n, s, l);
   b->n += l;
   b->p[b->n] = '\0';
 }
 static void sb_str(sbuf *b, const char *s) { sb_put(b, s, strlen(s)); }
+/* A number, formatted in place (cli_num: the shortest digits that read back to v). */
+static void sb_num(sbuf *b, double v) {
+  enum { ROOM = 40 };
+  if (sb_reserve(b, ROOM) != 0)
+    return;
+  cli_num(b->p + b->n, ROOM, v);
+  b->n += strlen(b->p + b->n);
+}
 
 /* Evaluate point i and append its CSV row (with newline) to b; returns 1 if the point failed. */
 static int eval_row(const sweep *sw, long i, sbuf *b) {
@@ -181,10 +196,8 @@ static int eval_row(const sweep *sw, long i, sbuf *b) {
     st = gp_params_set_value(&p, sw->ax[a].id, vals[a]);
   if (!st) /* ARPACK, the one solver that is not reentrant, serialises itself (src/spectrum/arpack.c) */
     st = gp_quantity_eval(sw->q, &p, &sw->qo, &r);
-  char buf[40];
   for (int a = 0; a < sw->nax; a++) {
-    cli_num(buf, sizeof buf, vals[a]);
-    sb_str(b, buf);
+    sb_num(b, vals[a]);
     sb_put(b, ",", 1);
   }
   sb_str(b, st ? "failed" : "ok");
@@ -195,8 +208,7 @@ static int eval_row(const sweep *sw, long i, sbuf *b) {
                                                                                     : gp_result_get(&r, sw->cols[c]);
     sb_put(b, ",", 1);
     if (o && o->kind == GP_OUT_NUM) {
-      cli_num(buf, sizeof buf, o->num);
-      sb_str(b, buf);
+      sb_num(b, o->num);
     } else if (o && o->kind == GP_OUT_WORD) {
       sb_str(b, o->word);
     } else if (o && o->kind == GP_OUT_BOOL) {
@@ -264,8 +276,9 @@ static long resume_scan(const char *path, char *header, size_t hsize) {
   ssize_t n;
   header[0] = '\0';
   while ((n = getline(&line, &cap, f)) > 0) {
-    if (line[n - 1] != '\n')
-      break; /* a partial line: dropped */
+    if (line[n - 1] != '\n' || memchr(line, '\0', (size_t)n))
+      break; /* a partial line, or one with a hole (MPI ranks write their blocks at offsets; a rank killed
+              * mid-chunk leaves zeros): dropped, with everything after it */
     if (rows < 0)
       snprintf(header, hsize, "%s", line);
     rows++;
@@ -294,8 +307,10 @@ static int open_output(const char *out, int resume, const char *header, long tot
                       out);
     if (done > total)
       return gp_error(GP_EINVAL, "sweep: %s has %ld rows, more than this sweep's %ld points", out, done, total);
-    *start = done; /* whole data rows already written */
-    *fd = open(out, O_WRONLY | O_APPEND);
+    *start = done;             /* whole data rows already written */
+    *fd = open(out, O_WRONLY); /* not O_APPEND: under MPI the ranks pwritev at offsets, which O_APPEND ignores */
+    if (*fd >= 0 && lseek(*fd, 0, SEEK_END) < 0)
+      *fd = -1;
     if (*fd >= 0 && !old[0] && write_all(*fd, header) != 0)
       *fd = -1;
   } else {
@@ -308,140 +323,548 @@ static int open_output(const char *out, int resume, const char *header, long tot
   return GP_OK;
 }
 
-/* ---- one chunk of points --------------------------------------------------
- * The chunk [c0, c1) is cut into blocks of bs consecutive points (bs = 1 for
- * costly points, whose chunks are small; hundreds for cheap ones), block k
- * belonging to rank k mod nranks.  Each rank's OpenMP threads evaluate and
- * format its blocks (dynamic schedule over blocks), each block into its own
- * buffer; rank 0 receives the other ranks' blocks in one gather of their
- * lengths and one of their bytes and lays them out in grid order.  The
- * blocks depend only on the chunk, so the text is the serial text. */
-typedef struct chunk_out {
-  struct iovec *iov; /* rank 0: the chunk's rows in grid order, block by block */
-  long niov;
-  char **own; /* the buffers iov points into */
-  long nown;
-  long failed; /* rank 0: rows with status failed */
-  int bad;     /* 1: out of memory (on any rank); 2: a point skipped after a signal */
-} chunk_out;
+/* ---- the run: chunks through a pipeline ------------------------------------
+ * The points go in chunks [c0, c1), each cut into blocks of bs consecutive
+ * points (bs = 1 for costly points, whose chunks are small; thousands for
+ * cheap ones).  Blocks are dealt to the ranks in rounds of nranks, the order
+ * reversed every other round (0 1, 1 0, 0 1, ...: a cost that grows along the
+ * grid is not always given to the same rank); each rank's OpenMP threads
+ * evaluate and format its blocks (dynamic schedule), each block into its own
+ * buffer, kept from chunk to chunk.  The text depends only on the points, so
+ * it is the serial text whatever --jobs, ranks and chunks.
+ *
+ * A chunk is written while the next one is computed: in each parallel region
+ * the master thread first writes the chunk before (one writev; fsync at most
+ * once a second) and then joins the other threads on this region's blocks.
+ * With --jobs 1 and one rank this is the serial order, compute then write.
+ *
+ * Under MPI a chunk's control data (every block's byte count, failed rows,
+ * flags for a signal, a failed write or memory, and the region's seconds) go
+ * to every rank in one nonblocking all-gather, posted when the chunk is done
+ * and completed only after the next chunk is computed, so that no rank waits
+ * for another's chunk unless it is a whole chunk behind.  Into a regular file
+ * that every rank opens on rank 0's host, each rank then writes its own blocks
+ * at their offsets (pwritev: no bytes gathered); otherwise (standard output,
+ * another host) rank 0 gathers the bytes (a nonblocking gather, completed a
+ * chunk later) and writes them.  Every decision (the chunk size from the
+ * slowest rank's seconds, whether to stop) is taken from the gathered data, so
+ * every rank takes it alike and posts the same collectives.  Waiting ranks
+ * sleep between MPI_Test calls (not MPI's busy polling, which took the core
+ * that another rank or the writer needed). */
+enum { F_OOM = 1, F_SIGNAL = 2, F_IO = 4 };
+enum { ST_FREE, ST_POSTED, ST_BYTES, ST_READY };
+enum { MODE_LOCAL, MODE_PWRITE, MODE_GATHER };
+#define NSLOTS 5
 
-static void chunk_free(chunk_out *co) {
-  for (long j = 0; j < co->nown; j++)
-    free(co->own[j]);
-  free(co->own);
-  free(co->iov);
+typedef struct slot {
+  int stage;
+  long q, c0, c1, bs, nb, mine;
+  sbuf *blk; /* this rank's blocks: buffers kept from chunk to chunk */
+  long *bfail;
+  int *bflag;
+  long cap;                           /* entries of blk, bfail, bflag */
+  long nfail;                         /* this rank's failed rows */
+  int flags;                          /* this rank's F_* */
+  double secs;                        /* this rank's region seconds */
+  long allfail, *len, len_cap, bytes; /* every rank: failed rows, each block's bytes, the chunk's */
+  int allflags;                       /* every rank's F_* */
+  double maxsecs;                     /* the slowest rank's region seconds */
+  off_t off0;                         /* MODE_PWRITE: where the chunk starts in the file */
+  long bytes_iter;                    /* MODE_GATHER: the iteration that posted the gather */
+#ifdef GP_HAVE_MPI
+  long *meta, *allmeta, meta_cap, allmeta_cap;
+  int *mc, *md, *bc, *bd; /* per rank: counts and displacements (kept until the collective completes) */
+  MPI_Request mreq, breq;
+  sbuf cat; /* MODE_GATHER: this rank's blocks, concatenated */
+  char *all;
+  size_t all_cap;
+#endif
+} slot;
+
+typedef struct runner {
+  const sweep *sw;
+  int jobs, rank, nranks, mode;
+  int fd, fd_reg;   /* fd_reg: a regular file, fsync'ed */
+  off_t next_off;   /* MODE_PWRITE: where the next chunk starts */
+  double last_sync; /* when the file was last fsync'ed */
+  int write_errno;  /* this rank's failed write (errno), 0 if none */
+  int polling;      /* MPI: the master thread tests the requests between its blocks */
+  slot s[NSLOTS];
+  struct iovec *iov;
+  long iov_cap;
+  long *cur;    /* MODE_GATHER, rank 0: per rank, the bytes of its blocks laid out so far */
+  double *busy; /* per thread: CPU seconds evaluating, formatting and writing */
+  double write_cpu, wait_wall;
+} runner;
+
+static double thread_cpu(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
 static long block_size(long len, int jobs, int nranks) {
   long bs = len / (64L * jobs * nranks);
   return bs < 1 ? 1 : bs;
 }
+/* Block k's rank: rounds of nranks blocks, every other round in reverse. */
+static int block_owner(long k, int nranks) {
+  int pos = (int)(k % nranks);
+  return (k / nranks) % 2 ? nranks - 1 - pos : pos;
+}
+/* Rank r's j-th block (it has one per round), and how many of nb it has. */
+static long block_of(long j, int r, int nranks) { return j * nranks + (j % 2 ? nranks - 1 - r : r); }
+static long block_count(long nb, int r, int nranks) {
+  long f = nb / nranks, rem = nb % nranks;
+  return f + ((f % 2 ? nranks - 1 - r : r) < rem);
+}
 
-static void run_chunk(const sweep *sw, long c0, long c1, int jobs, int rank, int nranks, chunk_out *co) {
-  long len = c1 - c0, bs = block_size(len, jobs, nranks), nb = (len + bs - 1) / bs;
-  long mine = rank < nb ? (nb - rank + nranks - 1) / nranks : 0;
-  sbuf *blk = calloc((size_t)(mine ? mine : 1), sizeof *blk);
-  long *nfail = calloc((size_t)(mine ? mine : 1), sizeof *nfail);
-  int bad = !blk || !nfail;
-  memset(co, 0, sizeof *co);
-#pragma omp parallel for schedule(dynamic, 1) reduction(| : bad)
-  for (long j = 0; j < mine; j++) {
-    if (bad)
-      continue;
-    long k = rank + j * nranks, i0 = c0 + k * bs, i1 = i0 + bs < c1 ? i0 + bs : c1;
-    for (long i = i0; i < i1; i++) {
-      if (stop_signal) {
-        bad |= 2; /* the chunk is not written */
-        break;
-      }
-      nfail[j] += eval_row(sw, i, &blk[j]);
+static int grow(void **p, long *cap, long need, size_t size) {
+  if (need <= *cap)
+    return 0;
+  long c = *cap ? *cap : 16;
+  while (c < need)
+    c *= 2;
+  void *q = realloc(*p, (size_t)c * size);
+  if (!q)
+    return -1;
+  *p = q;
+  *cap = c;
+  return 0;
+}
+
+/* Set a free slot up for the chunk [c0, c1): returns 0, or F_OOM (then the slot has no blocks). */
+static int slot_setup(runner *R, slot *s, long q, long c0, long c1) {
+  s->q = q, s->c0 = c0, s->c1 = c1;
+  s->bs = block_size(c1 - c0, R->jobs, R->nranks);
+  s->nb = (c1 - c0 + s->bs - 1) / s->bs;
+  s->mine = block_count(s->nb, R->rank, R->nranks);
+  s->nfail = 0, s->flags = 0, s->secs = 0, s->allfail = 0, s->allflags = 0, s->maxsecs = 0, s->bytes = 0;
+  if (s->mine > s->cap) { /* more blocks: new buffers start empty */
+    long cap = s->cap ? s->cap : 16;
+    while (cap < s->mine)
+      cap *= 2;
+    sbuf *b = realloc(s->blk, (size_t)cap * sizeof *b);
+    if (b) {
+      memset(b + s->cap, 0, (size_t)(cap - s->cap) * sizeof *b);
+      s->blk = b;
     }
-    bad |= blk[j].oom;
+    long *f = b ? realloc(s->bfail, (size_t)cap * sizeof *f) : NULL;
+    if (f)
+      s->bfail = f;
+    int *g = f ? realloc(s->bflag, (size_t)cap * sizeof *g) : NULL;
+    if (g)
+      s->bflag = g, s->cap = cap;
   }
-  if (nranks == 1) {
-    co->iov = calloc((size_t)(mine ? mine : 1), sizeof *co->iov);
-    co->own = calloc((size_t)(mine ? mine : 1), sizeof *co->own);
-    bad |= !co->iov || !co->own;
-    for (long j = 0; j < mine && co->iov && co->own; j++) {
-      co->own[co->nown++] = blk[j].p; /* handed over */
-      co->iov[co->niov++] = (struct iovec){blk[j].p, blk[j].n};
-      blk[j].p = NULL;
-      co->failed += nfail[j];
+  void *l = s->len;
+  if (s->cap < s->mine || grow(&l, &s->len_cap, s->nb, sizeof *s->len) != 0) {
+    s->mine = 0; /* evaluates nothing, and says so */
+    s->flags = F_OOM;
+    return F_OOM;
+  }
+  s->len = l;
+  return 0;
+}
+
+static void slot_free(slot *s) {
+  for (long j = 0; j < s->cap; j++)
+    free(s->blk[j].p);
+  free(s->blk), free(s->bfail), free(s->bflag), free(s->len);
+#ifdef GP_HAVE_MPI
+  free(s->meta), free(s->allmeta), free(s->mc), free(s->md), free(s->bc), free(s->bd), free(s->cat.p), free(s->all);
+#endif
+}
+
+/* Write iov[0..n) at offset off (pwritev, IOV_MAX at a time; partial writes continued). */
+static int pwrite_iov(int fd, struct iovec *iov, long n, off_t off) {
+  while (n > 0) {
+    int k = n < IOV_MAX ? (int)n : IOV_MAX;
+    ssize_t w = pwritev(fd, iov, k, off);
+    if (w < 0) {
+      if (errno == EINTR)
+        continue;
+      return -1;
     }
+    off += w;
+    while (n > 0 && (size_t)w >= iov->iov_len) {
+      w -= (ssize_t)iov->iov_len;
+      iov++, n--;
+    }
+    if (n > 0 && w > 0) {
+      iov->iov_base = (char *)iov->iov_base + w;
+      iov->iov_len -= (size_t)w;
+    }
+  }
+  return 0;
+}
+
+/* Write this rank's part of a chunk whose control data every rank has (stage ST_READY); 0 or -1 (errno). */
+static int write_slot(runner *R, slot *s) {
+  void *v = R->iov;
+  if (grow(&v, &R->iov_cap, s->nb + 1, sizeof *R->iov) != 0) {
+    errno = ENOMEM;
+    return -1;
+  }
+  R->iov = v;
+  long n = 0;
+  int rc = 0;
+  if (R->mode == MODE_LOCAL) {
+    for (long j = 0; j < s->mine; j++)
+      if (s->blk[j].n)
+        R->iov[n++] = (struct iovec){s->blk[j].p, s->blk[j].n};
+    rc = write_iov(R->fd, R->iov, n);
+  } else if (R->mode == MODE_PWRITE) {
+    /* this rank's blocks at their offsets, runs of adjacent ones in one pwritev */
+    off_t off = s->off0, run = 0;
+    for (long k = 0, j = 0; k < s->nb && !rc; k++) {
+      if (block_owner(k, R->nranks) == R->rank) {
+        if (n == 0)
+          run = off;
+        if (s->blk[j].n)
+          R->iov[n++] = (struct iovec){s->blk[j].p, s->blk[j].n};
+        j++;
+      } else if (n) {
+        rc = pwrite_iov(R->fd, R->iov, n, run);
+        n = 0;
+      }
+      off += s->len[k];
+    }
+    if (n && !rc)
+      rc = pwrite_iov(R->fd, R->iov, n, run);
   }
 #ifdef GP_HAVE_MPI
-  else {
-    /* this rank's blocks, concatenated, and their lengths; then its failures and its bad flag */
-    sbuf cat = {0};
-    long *meta = calloc((size_t)mine + 2, sizeof *meta);
-    bad |= meta == NULL;
-    for (long j = 0; j < mine && meta; j++) {
-      sb_put(&cat, blk[j].p ? blk[j].p : "", blk[j].n);
-      meta[j] = (long)blk[j].n;
-      meta[mine] += nfail[j];
+  else if (R->rank == 0) { /* MODE_GATHER: rank r's j-th block follows its blocks before it */
+    memset(R->cur, 0, (size_t)R->nranks * sizeof *R->cur);
+    for (long k = 0; k < s->nb; k++) {
+      int r = block_owner(k, R->nranks);
+      if (s->len[k])
+        R->iov[n++] = (struct iovec){s->all + s->bd[r] + R->cur[r], (size_t)s->len[k]};
+      R->cur[r] += s->len[k];
     }
-    bad |= cat.oom;
-    if (meta)
-      meta[mine + 1] = bad;
-    int *mc = NULL, *md = NULL, *bc = NULL, *bd = NULL;
-    long *allmeta = NULL;
-    char *all = NULL;
-    if (rank == 0) {
-      mc = calloc((size_t)nranks, sizeof *mc), md = calloc((size_t)nranks, sizeof *md);
-      bc = calloc((size_t)nranks, sizeof *bc), bd = calloc((size_t)nranks, sizeof *bd);
-      long tot = 0;
-      for (int r = 0; r < nranks && mc && md; r++) {
-        md[r] = (int)tot;
-        mc[r] = (int)((r < nb ? (nb - r + nranks - 1) / nranks : 0) + 2);
-        tot += mc[r];
-      }
-      allmeta = calloc((size_t)tot, sizeof *allmeta);
-    }
-    long dummy[2] = {0, 1};
-    MPI_Gatherv(meta ? meta : dummy, meta ? (int)mine + 2 : 2, MPI_LONG, allmeta, mc, md, MPI_LONG, 0, MPI_COMM_WORLD);
-    long tot = 0;
-    if (rank == 0) {
-      for (int r = 0; r < nranks && allmeta && bc && bd; r++) {
-        long b = 0;
-        for (int j = 0; j < mc[r] - 2; j++)
-          b += allmeta[md[r] + j];
-        bc[r] = (int)b;
-        bd[r] = (int)tot;
-        tot += b;
-        co->failed += allmeta[md[r] + mc[r] - 2];
-        bad |= (int)allmeta[md[r] + mc[r] - 1];
-      }
-      all = malloc((size_t)tot + 1);
-      bad |= !allmeta || !bc || !bd || !all;
-    }
-    MPI_Gatherv(cat.p ? cat.p : "", (int)cat.n, MPI_CHAR, all, bc, bd, MPI_CHAR, 0, MPI_COMM_WORLD);
-    if (rank == 0 && !bad) {
-      /* block k is rank k mod nranks's block k / nranks */
-      long *cur = calloc((size_t)nranks, sizeof *cur);
-      co->iov = calloc((size_t)nb, sizeof *co->iov);
-      co->own = malloc(sizeof *co->own);
-      bad |= !cur || !co->iov || !co->own;
-      if (co->own) {
-        co->own[co->nown++] = all; /* handed over */
-        all = NULL;
-      }
-      for (long k = 0; k < nb && !bad; k++) {
-        int r = (int)(k % nranks);
-        long l = allmeta[md[r] + k / nranks];
-        co->iov[co->niov++] = (struct iovec){co->own[0] + bd[r] + cur[r], (size_t)l};
-        cur[r] += l;
-      }
-      free(cur);
-    }
-    free(all), free(allmeta), free(mc), free(md), free(bc), free(bd), free(meta), free(cat.p);
+    rc = write_iov(R->fd, R->iov, n);
   }
 #endif
-  for (long j = 0; j < mine && blk; j++)
-    free(blk[j].p);
-  free(blk);
-  free(nfail);
-  co->bad = bad;
+  if (!rc && R->fd_reg && sweep_now() - R->last_sync >= 1.0) {
+    rc = fsync(R->fd);
+    R->last_sync = sweep_now();
+  }
+  return rc;
 }
+
+#ifdef GP_HAVE_MPI
+/* Complete a request, sleeping between tests (MPI's own wait polls a core flat out). */
+static void mpi_wait_idle(runner *R, MPI_Request *r) {
+  double t0 = sweep_now();
+  long ns = 10000;
+  for (;;) {
+    int done = 0;
+    MPI_Test(r, &done, MPI_STATUS_IGNORE);
+    if (done)
+      break;
+    struct timespec d = {0, ns};
+    nanosleep(&d, NULL);
+    if (ns < 500000)
+      ns *= 2;
+  }
+  R->wait_wall += sweep_now() - t0;
+}
+/* Let the pending collectives progress (the master thread, between its blocks). */
+static void mpi_poke(runner *R) {
+  for (int i = 0; i < NSLOTS; i++) {
+    int done;
+    if (R->s[i].stage == ST_POSTED)
+      MPI_Test(&R->s[i].mreq, &done, MPI_STATUS_IGNORE);
+    else if (R->s[i].stage == ST_BYTES)
+      MPI_Test(&R->s[i].breq, &done, MPI_STATUS_IGNORE);
+  }
+}
+static void mpi_oom(void) {
+  fprintf(stderr, "growphase: error: sweep: out of memory for the ranks' control data\n");
+  MPI_Abort(MPI_COMM_WORLD, 5);
+}
+#endif
+
+/* One parallel region: the master writes w (if any), then every thread evaluates s's blocks (if any). */
+static void region(runner *R, slot *w, slot *s, int *werr) {
+  const sweep *sw = R->sw;
+  long mine = s ? s->mine : 0;
+  double t0 = sweep_now();
+  *werr = 0;
+#pragma omp parallel
+  {
+    int tid = 0;
+#ifdef _OPENMP
+    tid = omp_get_thread_num();
+#endif
+    double c0 = thread_cpu();
+#pragma omp master
+    {
+      if (w && !R->write_errno && write_slot(R, w) != 0)
+        *werr = errno ? errno : EIO;
+      R->write_cpu += thread_cpu() - c0;
+    }
+#pragma omp for schedule(dynamic, 1) nowait
+    for (long j = 0; j < mine; j++) {
+      long k = block_of(j, R->rank, R->nranks), i0 = s->c0 + k * s->bs, i1 = i0 + s->bs < s->c1 ? i0 + s->bs : s->c1;
+      sbuf *b = &s->blk[j];
+      b->n = 0, b->oom = 0;
+      s->bfail[j] = 0, s->bflag[j] = 0;
+      for (long i = i0; i < i1; i++) {
+        if (stop_signal) {
+          s->bflag[j] |= F_SIGNAL; /* the chunk is not written */
+          break;
+        }
+        s->bfail[j] += eval_row(sw, i, b);
+      }
+      if (b->oom)
+        s->bflag[j] |= F_OOM;
+#ifdef GP_HAVE_MPI
+      if (R->polling && tid == 0)
+        mpi_poke(R);
+#endif
+    }
+    if (tid < R->jobs)
+      R->busy[tid] += thread_cpu() - c0;
+  }
+  if (s) {
+    for (long j = 0; j < mine; j++)
+      s->nfail += s->bfail[j], s->flags |= s->bflag[j];
+    s->secs = sweep_now() - t0;
+  }
+}
+
+/* The chunk's control data to every rank: at once with one rank, else posted (ST_POSTED). */
+static void exchange_post(runner *R, slot *s) {
+  if (R->nranks == 1) {
+    s->bytes = 0;
+    for (long k = 0; k < s->nb; k++)
+      s->bytes += s->len[k] = k < s->mine ? (long)s->blk[k].n : 0;
+    s->allfail = s->nfail, s->allflags = s->flags, s->maxsecs = s->secs;
+    s->stage = ST_READY;
+    return;
+  }
+#ifdef GP_HAVE_MPI
+  int n = R->nranks;
+  void *m = s->meta, *am = s->allmeta;
+  if (grow(&m, &s->meta_cap, s->mine + 3, sizeof *s->meta) ||
+      grow(&am, &s->allmeta_cap, s->nb + 3L * n, sizeof *s->allmeta))
+    mpi_oom();
+  s->meta = m, s->allmeta = am;
+  if (!s->mc && (!(s->mc = malloc((size_t)n * sizeof *s->mc)) || !(s->md = malloc((size_t)n * sizeof *s->md)) ||
+                 !(s->bc = malloc((size_t)n * sizeof *s->bc)) || !(s->bd = malloc((size_t)n * sizeof *s->bd))))
+    mpi_oom();
+  for (long j = 0; j < s->mine; j++)
+    s->meta[j] = (long)s->blk[j].n;
+  s->meta[s->mine] = s->nfail;
+  s->meta[s->mine + 1] = s->flags;
+  s->meta[s->mine + 2] = (long)(1e6 * s->secs);
+  for (int r = 0, d = 0; r < n; r++) {
+    s->mc[r] = (int)block_count(s->nb, r, n) + 3;
+    s->md[r] = d;
+    d += s->mc[r];
+  }
+  MPI_Iallgatherv(s->meta, (int)s->mine + 3, MPI_LONG, s->allmeta, s->mc, s->md, MPI_LONG, MPI_COMM_WORLD, &s->mreq);
+  s->stage = ST_POSTED;
+#endif
+}
+
+#ifdef GP_HAVE_MPI
+/* Complete the control data; in MODE_GATHER post the gather of the bytes of a chunk to be written. */
+static void exchange_finish(runner *R, slot *s, long stop_at, long iter) {
+  int n = R->nranks;
+  mpi_wait_idle(R, &s->mreq);
+  s->allfail = 0, s->allflags = 0, s->maxsecs = 0, s->bytes = 0;
+  for (int r = 0; r < n; r++) {
+    const long *m = s->allmeta + s->md[r];
+    int c = s->mc[r] - 3;
+    s->allfail += m[c];
+    s->allflags |= (int)m[c + 1];
+    if (1e-6 * (double)m[c + 2] > s->maxsecs)
+      s->maxsecs = 1e-6 * (double)m[c + 2];
+  }
+  for (long k = 0; k < s->nb; k++) {
+    int r = block_owner(k, n);
+    s->bytes += s->len[k] = s->allmeta[s->md[r] + k / n];
+  }
+  if (R->mode == MODE_PWRITE) {
+    s->off0 = R->next_off;
+    R->next_off += s->bytes;
+  }
+  if (R->mode != MODE_GATHER || s->allflags || s->q >= stop_at) {
+    s->stage = ST_READY;
+    return;
+  }
+  s->cat.n = 0;
+  for (long j = 0; j < s->mine; j++)
+    sb_put(&s->cat, s->blk[j].p ? s->blk[j].p : "", s->blk[j].n);
+  if (s->cat.oom)
+    mpi_oom();
+  if (R->rank == 0) {
+    long tot = 0;
+    for (int r = 0; r < n; r++) {
+      long b = 0;
+      for (int j = 0; j < s->mc[r] - 3; j++)
+        b += s->allmeta[s->md[r] + j];
+      s->bc[r] = (int)b, s->bd[r] = (int)tot;
+      tot += b;
+    }
+    if (tot + 1 > (long)s->all_cap) {
+      free(s->all);
+      s->all_cap = (size_t)tot + 1;
+      if (!(s->all = malloc(s->all_cap)))
+        mpi_oom();
+    }
+  }
+  MPI_Igatherv(s->cat.p ? s->cat.p : "", (int)s->cat.n, MPI_CHAR, s->all, s->bc, s->bd, MPI_CHAR, 0, MPI_COMM_WORLD,
+               &s->breq);
+  s->bytes_iter = iter;
+  s->stage = ST_BYTES;
+}
+#endif
+
+typedef struct run_result {
+  long failed;  /* rows with status failed, written */
+  int flags;    /* F_* of any rank */
+  int io_errno; /* this rank's failed write */
+} run_result;
+
+/* Run the sweep from point start; rank 0's progress in prog. */
+static void run_sweep(runner *R, long start, cli_progress *prog, run_result *res) {
+  const sweep *sw = R->sw;
+  long stop_at = LONG_MAX, next_write = 0, nq = 0, c_next = start, iter = 0;
+  long chunk = 8L * R->jobs * R->nranks;
+  double last_secs = 1.0; /* the latest chunk's seconds that every rank knows */
+  memset(res, 0, sizeof *res);
+  for (;; iter++) {
+    slot *w = NULL, *s = NULL;
+    for (int i = 0; i < NSLOTS; i++)
+      if (R->s[i].stage == ST_READY && R->s[i].q == next_write && R->s[i].q < stop_at)
+        w = &R->s[i];
+    if (stop_at == LONG_MAX && c_next < sw->total) {
+      /* Chunks grow (doubling, up to 2^18 points) until one takes ~0.1 s: cheap points are not throttled
+       * by a parallel region and a collective per handful of rows, while an interruption still loses at
+       * most a few tenths of a second of work.  The chunk size does not change the file. */
+      if (c_next > start && last_secs < 0.1 && chunk < (1L << 18))
+        chunk *= 2;
+      for (int i = 0; i < NSLOTS && !s; i++)
+        if (R->s[i].stage == ST_FREE)
+          s = &R->s[i];
+      if (s) {
+        long c1 = c_next + chunk < sw->total ? c_next + chunk : sw->total;
+        slot_setup(R, s, nq++, c_next, c1);
+        c_next = c1;
+      }
+    }
+    int pending = 0;
+    for (int i = 0; i < NSLOTS; i++)
+      pending |= R->s[i].stage == ST_POSTED || R->s[i].stage == ST_BYTES;
+    if (!w && !s && !pending)
+      break;
+    int werr = 0;
+    region(R, w, s, &werr);
+    if (w) {
+      if (werr && !R->write_errno)
+        R->write_errno = werr;
+      if (!werr && !R->write_errno) {
+        res->failed += w->allfail;
+        if (prog->on)
+          cli_progress_count(prog, w->c1 - w->c0);
+      }
+      w->stage = ST_FREE;
+      next_write++;
+    }
+    /* every slot not written (stop_at) is dropped once its collectives are complete */
+    for (int i = 0; i < NSLOTS; i++)
+      if (R->s[i].stage == ST_READY && R->s[i].q >= stop_at)
+        R->s[i].stage = ST_FREE;
+    if (s) {
+      if (R->write_errno)
+        s->flags |= F_IO;
+      exchange_post(R, s);
+    }
+#ifdef GP_HAVE_MPI
+    /* gathers posted an iteration ago, then the control data of every chunk but the one just posted
+     * (all of them once nothing more is computed), in chunk order */
+    for (long q = next_write; q < nq; q++)
+      for (int i = 0; i < NSLOTS; i++) {
+        slot *t = &R->s[i];
+        if (t->q != q || t->stage == ST_FREE || t->stage == ST_READY)
+          continue;
+        if (t->stage == ST_BYTES && (t->bytes_iter < iter || !s)) {
+          mpi_wait_idle(R, &t->breq);
+          t->stage = ST_READY;
+        } else if (t->stage == ST_POSTED && t != s) {
+          exchange_finish(R, t, stop_at, iter);
+          if (t->allflags && q < stop_at)
+            stop_at = q;
+          last_secs = t->maxsecs;
+          res->flags |= t->allflags;
+        }
+      }
+#endif
+    if (s && s->stage == ST_READY) { /* one rank: known at once */
+      if (s->allflags && s->q < stop_at)
+        stop_at = s->q;
+      last_secs = s->maxsecs;
+      res->flags |= s->allflags;
+    }
+    if (R->write_errno && R->nranks == 1 && nq < stop_at)
+      stop_at = nq;
+  }
+  if (R->fd_reg && !R->write_errno && fsync(R->fd) != 0)
+    R->write_errno = errno;
+#ifdef GP_HAVE_MPI
+  if (R->nranks > 1) { /* whether any rank's write failed (its last chunks were not in any control data) */
+    int mine = R->write_errno ? F_IO : 0, any = 0;
+    MPI_Request rq;
+    MPI_Iallreduce(&mine, &any, 1, MPI_INT, MPI_BOR, MPI_COMM_WORLD, &rq);
+    mpi_wait_idle(R, &rq);
+    res->flags |= any;
+  }
+#endif
+  res->io_errno = R->write_errno;
+}
+
+#ifdef GP_HAVE_MPI
+/* MODE_PWRITE when rank 0 writes a regular file that every rank opens, on rank 0's host, as the same
+ * file (device and inode); else MODE_GATHER (standard output, or ranks on other hosts, where the same
+ * path may be another file or a network file system's cache). */
+static void mpi_choose_mode(runner *R, const char *path) {
+  long info[4] = {0, 0, 0, 0}; /* regular, device, inode, where the data start */
+  char p[4200] = "", host[MPI_MAX_PROCESSOR_NAME + 1] = "", host0[MPI_MAX_PROCESSOR_NAME + 1] = "";
+  int hl = 0;
+  MPI_Get_processor_name(host, &hl);
+  struct stat st;
+  if (R->rank == 0) {
+    if (path && fstat(R->fd, &st) == 0 && S_ISREG(st.st_mode) && strlen(path) < sizeof p) {
+      info[0] = 1, info[1] = (long)st.st_dev, info[2] = (long)st.st_ino, info[3] = (long)R->next_off;
+      snprintf(p, sizeof p, "%s", path);
+    }
+    memcpy(host0, host, sizeof host0);
+  }
+  MPI_Bcast(info, 4, MPI_LONG, 0, MPI_COMM_WORLD);
+  MPI_Bcast(p, (int)sizeof p, MPI_CHAR, 0, MPI_COMM_WORLD);
+  MPI_Bcast(host0, (int)sizeof host0, MPI_CHAR, 0, MPI_COMM_WORLD);
+  int ok = (int)info[0];
+  if (ok && R->rank != 0) {
+    R->fd = strcmp(host, host0) == 0 ? open(p, O_WRONLY) : -1;
+    ok = R->fd >= 0 && fstat(R->fd, &st) == 0 && (long)st.st_dev == info[1] && (long)st.st_ino == info[2];
+  }
+  int all = 0;
+  MPI_Allreduce(&ok, &all, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  if (all) {
+    R->mode = MODE_PWRITE;
+    R->next_off = (off_t)info[3];
+    R->fd_reg = 1;
+  } else {
+    R->mode = MODE_GATHER;
+    if (R->rank != 0 && R->fd >= 0)
+      close(R->fd);
+    if (R->rank != 0)
+      R->fd = -1, R->fd_reg = 0;
+  }
+}
+#endif
 
 /* The method options a quantity may take (gp_quantity.h), each applying to the
  * quantities whose mask has its bit (filled in from the quantity table). */
@@ -649,18 +1072,20 @@ int cmd_sweep(int argc, char **argv) {
   if (sw.total > 100000000)
     return cli_fail(gp_error(GP_EINVAL, "sweep: %ld points is more than the limit of 1e8", sw.total));
 
-  int rank = 0, nranks = 1;
+  int rank = 0, nranks = 1, provided = 0;
 #ifdef GP_HAVE_MPI
   int inited = 0;
   MPI_Initialized(&inited);
   if (!inited)
-    MPI_Init(NULL, NULL);
+    MPI_Init_thread(NULL, NULL, MPI_THREAD_FUNNELED, &provided); /* MPI from the main (master) thread only */
+  else
+    MPI_Query_thread(&provided);
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &nranks);
   if (nranks > 1 && rank != 0)
     out = NULL; /* only rank 0 writes */
 #endif
-  (void)rank;
+  (void)rank, (void)provided;
 
   /* Output columns: from the first point that evaluates (the probe). */
   for (long i = 0; i < sw.total && sw.ncols == 0; i++) {
@@ -731,65 +1156,61 @@ int cmd_sweep(int argc, char **argv) {
   cli_progress_begin(&prog, "sweep", "points", sw.total);
   prog.on = prog.on && rank == 0 && (out || !isatty(STDOUT_FILENO));
   prog.done = start;
-  long chunk = 8L * jobs * nranks;
-  long failed = 0;
-  int io_error = 0;
-  double last_chunk_seconds = 1.0;
-  for (long c0 = start; c0 < sw.total; c0 += chunk) {
-    /* Chunks grow (doubling, up to 2^18 points) until one takes ~0.1 s: cheap closed forms are not
-     * throttled by a parallel region, a round of collectives and an fsync per handful of rows, while
-     * an interruption still loses at most ~0.2 s of work.  The chunk size does not change the file. */
-    if (c0 > start && last_chunk_seconds < 0.1 && chunk < (1L << 18))
-      chunk *= 2;
-    if (nranks == 1 && (stop_signal || io_error))
-      break;
-#ifdef GP_HAVE_MPI
-    if (nranks > 1) {
-      /* rank 0 decides for everyone (the chunk, and whether to stop), so that no rank waits for a
-       * gather that never comes */
-      long ctl[2] = {chunk, (stop_signal ? 1 : 0) | (io_error ? 2 : 0)};
-      MPI_Bcast(ctl, 2, MPI_LONG, 0, MPI_COMM_WORLD);
-      chunk = ctl[0];
-      if (ctl[1]) {
-        if ((ctl[1] & 1) && !stop_signal)
-          stop_signal = SIGTERM;
-        break;
-      }
-    }
-#endif
-    double chunk_t0 = sweep_now();
-    long c1 = c0 + chunk < sw.total ? c0 + chunk : sw.total;
-    chunk_out co;
-    run_chunk(&sw, c0, c1, jobs, rank, nranks, &co);
-    if (rank != 0) {
-      chunk_free(&co);
-      continue;
-    }
-    if ((co.bad & 2) && !stop_signal)
-      stop_signal = SIGTERM; /* another rank was signalled */
-    if ((co.bad & 1) && !stop_signal)
-      io_error = 2;
-    /* the chunk's rows, in grid order, in one write; none of them once a signal has come */
-    if (!io_error && !stop_signal) {
-      failed += co.failed;
-      if (write_iov(fd, co.iov, co.niov) != 0)
-        io_error = 1;
-      if (out && fsync(fd) != 0)
-        io_error = 1;
-    }
-    chunk_free(&co);
-    last_chunk_seconds = sweep_now() - chunk_t0;
-    if (prog.on)
-      cli_progress_count(&prog, c1 - c0);
+  runner R;
+  memset(&R, 0, sizeof R);
+  R.sw = &sw, R.jobs = jobs, R.rank = rank, R.nranks = nranks, R.fd = rank == 0 ? fd : -1, R.mode = MODE_LOCAL;
+  R.busy = calloc((size_t)jobs, sizeof *R.busy);
+  R.cur = calloc((size_t)nranks, sizeof *R.cur);
+  R.last_sync = sweep_now();
+  struct stat fst;
+  if (rank == 0 && fstat(fd, &fst) == 0 && S_ISREG(fst.st_mode)) {
+    R.fd_reg = 1; /* fsync'ed; a pipe or a terminal is not */
+    R.next_off = lseek(fd, 0, SEEK_CUR);
   }
-  cli_progress_end(&prog);
+  if (!R.busy || !R.cur)
+    return cli_fail(gp_error(GP_ENOMEM, "sweep: out of memory"));
 #ifdef GP_HAVE_MPI
+  if (nranks > 1) {
+    R.polling = provided >= MPI_THREAD_FUNNELED;
+    mpi_choose_mode(&R, out);
+  }
+#endif
+  double loop_t0 = sweep_now();
+  run_result res;
+  run_sweep(&R, start, &prog, &res);
+  cli_progress_end(&prog);
+  if (getenv("GROWPHASE_SWEEP_STATS")) { /* bench/bench_sweep.sh: each thread's busy CPU time, per rank */
+    char busy[1024] = "";
+    size_t bo = 0;
+    for (int t = 0; t < jobs && bo + 24 < sizeof busy; t++)
+      bo += (size_t)snprintf(busy + bo, sizeof busy - bo, "%s%.4f", t ? "," : "", R.busy[t]);
+    fprintf(stderr,
+            "growphase: sweep stats: rank=%d nranks=%d jobs=%d mode=%s loop_wall=%.4f wait_wall=%.4f "
+            "write_cpu=%.4f busy_cpu=%s\n",
+            rank, nranks, jobs,
+            R.mode == MODE_LOCAL    ? "local"
+            : R.mode == MODE_PWRITE ? "pwrite"
+                                    : "gather",
+            sweep_now() - loop_t0, R.wait_wall, R.write_cpu, busy);
+  }
+  for (int i = 0; i < NSLOTS; i++)
+    slot_free(&R.s[i]);
+  free(R.iov), free(R.busy), free(R.cur);
+  long failed = res.failed;
+  if ((res.flags & F_SIGNAL) && !stop_signal)
+    stop_signal = SIGTERM; /* another rank was signalled */
+  int io_error = res.io_errno || (res.flags & F_IO) ? 1 : (res.flags & F_OOM) ? 2 : 0;
+#ifdef GP_HAVE_MPI
+  if (rank != 0 && R.fd >= 0)
+    close(R.fd);
   MPI_Finalize();
 #endif
   if (rank != 0)
     return stop_signal ? 128 + (int)stop_signal : 0;
-  if (out && close(fd) != 0)
+  if (out && close(fd) != 0 && !io_error) {
     io_error = 1;
+    res.io_errno = errno;
+  }
   if (nc_out) { /* the table as netCDF, or nothing */
     int nst = io_error || stop_signal ? GP_OK : csv_to_netcdf(csv_tmp, nc_out, &sw, sw.q->name);
     unlink(csv_tmp);
@@ -805,7 +1226,8 @@ int cmd_sweep(int argc, char **argv) {
     out = nc_out;
   }
   if (io_error == 1)
-    return cli_fail(gp_error(GP_EIO, "sweep: write to %s failed: %s", out ? out : "stdout", strerror(errno)));
+    return cli_fail(gp_error(GP_EIO, "sweep: write to %s failed: %s", out ? out : "stdout",
+                             res.io_errno ? strerror(res.io_errno) : "on another rank"));
   if (io_error == 2)
     return cli_fail(gp_error(GP_ENOMEM, "sweep: out of memory"));
   if (stop_signal) {
