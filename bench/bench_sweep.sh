@@ -1,49 +1,101 @@
 #!/usr/bin/env bash
-# bench_sweep.sh - sweep throughput (points per second) for a closed-form, a
-# spectrum and a time-stepper quantity: serial, --jobs 2 and two MPI ranks,
-# side by side in one run, the three interleaved (serial, jobs, MPI, serial,
-# ...), medians of 3 wall times, and the speed-ups over serial.  Also checks
-# that the three CSVs are the same bytes.  A benchmark: prints, asserts nothing.
-# usage: bench/bench_sweep.sh [build-dir] [mpi-build-dir]
+# bench_sweep.sh - sweep scaling for a closed-form, a spectrum and a time-stepper quantity: serial
+# (--jobs 1), --jobs 2, and one and two MPI ranks (mpirun -np 1 / -np 2 --bind-to none), the four
+# alternated round after round (ROUNDS, default 5), sweeps sized to several seconds of serial work so
+# that start-up is a small part.  Prints per quantity: the median wall time of each, the medians of the
+# per-round ratios (runs side by side), the MPI ratio net of `mpirun -np K growphase --version`'s
+# start-up (median, measured alternated in the same run), and the CPU-independent figures from
+# GROWPHASE_SWEEP_STATS: every thread's busy CPU time (evaluating, formatting, writing), summed per
+# run, and the speed-up they allow, serial busy time over the busiest thread's (what the run would
+# take with a core per thread: the serial fraction and load imbalance, not the machine's load).
+# Also checks that every CSV is the serial one, byte for byte.  A benchmark: prints, asserts nothing.
+# Output goes to OUT_DIR (default /dev/shm, a tmpfs: the disk, shared with the other processes, is not
+# measured; OUT_DIR=/tmp measures it too).
+# usage: bench/bench_sweep.sh [build-dir] [mpi-build-dir]   (env: ROUNDS, OUT_DIR, SIZE=small|full)
 set -u
 b=${1:-build}; bm=${2:-build-mpi}
 gp=$b/growphase; gpm=$bm/growphase
-tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+rounds=${ROUNDS:-5}
+base=${OUT_DIR:-/dev/shm}; [ -d "$base" ] && [ -w "$base" ] || base=${TMPDIR:-/tmp}
+tmp=$(mktemp -d "$base/bench_sweep.XXXXXX"); trap 'rm -rf "$tmp"' EXIT
 mpi_ok=0; [ -x "$gpm" ] && command -v mpirun >/dev/null && mpi_ok=1
-median3() { printf '%s\n' "$@" | sort -g | sed -n 2p; }
-secs() { # out cmd...: wall seconds of one run
-  local o=$1; shift
+mpi=(mpirun --allow-run-as-root --oversubscribe --bind-to none)
+median() { printf '%s\n' "$@" | sort -g | awk '{a[NR]=$1} END{if (NR%2) print a[(NR+1)/2]; else print (a[NR/2]+a[NR/2+1])/2}'; }
+# run TAG OUT cmd...: one run; appends "wall cpu busy_sum busy_max" to $tmp/TAG.t
+run() {
+  local tag=$1 o=$2; shift 2
   local t0 t1; t0=$(date +%s.%N)
-  "$@" --out "$o" >/dev/null 2>&1
+  GROWPHASE_SWEEP_STATS=1 /usr/bin/time -f '%U %S' -o "$tmp/time" "$@" --out "$o" 2>"$tmp/err" >/dev/null
   t1=$(date +%s.%N)
-  awk -v a="$t0" -v b="$t1" 'BEGIN{print b - a}'
+  awk -v a="$t0" -v b="$t1" -v tf="$tmp/time" '
+    /sweep stats:/ { for (i = 1; i <= NF; i++) if ($i ~ /^busy_cpu=/) { split(substr($i, 10), v, ",");
+                       for (k in v) { s += v[k]; if (v[k] > m) m = v[k] } } }
+    END { getline l < tf; split(l, c, " "); printf "%.4f %.4f %.4f %.4f\n", b - a, c[1] + c[2], s, m }' \
+    "$tmp/err" >> "$tmp/$tag.t"
 }
-printf '%-44s %10s %10s %12s %8s %8s %6s\n' "quantity (points)" "serial" "--jobs 2" "mpirun -np 2" "x jobs" "x MPI" "same"
+col() { awk -v c="$2" '{print $c}' "$tmp/$1.t"; }            # col TAG N: column N of every round
+ratios() { # ratios A B CA CB: per round, A's column CA over B's column CB (CB defaults to CA)
+  paste "$tmp/$1.t" "$tmp/$2.t" | awk -v c="$3" -v d="${4:-$3}" '{print $c / $(d + 4)}'; }
+startup() { # medians of mpirun -np 1 / -np 2 growphase --version, alternated
+  local a=() c=() t0 t1
+  for _ in $(seq "$rounds"); do
+    t0=$(date +%s.%N); "${mpi[@]}" -np 1 "$gpm" --version >/dev/null 2>&1; t1=$(date +%s.%N)
+    a+=("$(awk -v x="$t0" -v y="$t1" 'BEGIN{print y - x}')")
+    t0=$(date +%s.%N); "${mpi[@]}" -np 2 "$gpm" --version >/dev/null 2>&1; t1=$(date +%s.%N)
+    c+=("$(awk -v x="$t0" -v y="$t1" 'BEGIN{print y - x}')")
+  done
+  s1=$(median "${a[@]}"); s2=$(median "${c[@]}")
+}
 line() { # label n args...
   local label=$1 n=$2; shift 2
-  local s=() j=() m=()
-  for k in 1 2 3; do
-    s+=("$(secs "$tmp/s.csv" "$gp" sweep "$@")")
-    j+=("$(secs "$tmp/j.csv" "$gp" sweep "$@" --jobs 2)")
+  rm -f "$tmp"/{s,j,m1,m2}.t
+  local same=yes
+  for _ in $(seq "$rounds"); do
+    run s "$tmp/s.csv" "$gp" sweep "$@"
+    run j "$tmp/j.csv" "$gp" sweep "$@" --jobs 2
+    cmp -s "$tmp/s.csv" "$tmp/j.csv" || same=NO; rm -f "$tmp/j.csv"
     if [ $mpi_ok = 1 ]; then
-      m+=("$(secs "$tmp/m.csv" mpirun --allow-run-as-root --oversubscribe -np 2 "$gpm" sweep "$@")")
+      run m1 "$tmp/m.csv" "${mpi[@]}" -np 1 "$gpm" sweep "$@"
+      cmp -s "$tmp/s.csv" "$tmp/m.csv" || same=NO; rm -f "$tmp/m.csv"
+      run m2 "$tmp/m.csv" "${mpi[@]}" -np 2 "$gpm" sweep "$@"
+      cmp -s "$tmp/s.csv" "$tmp/m.csv" || same=NO; rm -f "$tmp/m.csv"
     fi
   done
-  local ms mj mm; ms=$(median3 "${s[@]}"); mj=$(median3 "${j[@]}")
-  local same=yes; cmp -s "$tmp/s.csv" "$tmp/j.csv" || same=NO
-  printf '%-44s %10.1f %10.1f' "$label ($n)" "$(awk -v n="$n" -v t="$ms" 'BEGIN{print n/t}')" \
-    "$(awk -v n="$n" -v t="$mj" 'BEGIN{print n/t}')"
+  rm -f "$tmp/s.csv"
+  local ws wj xj cs cj bs bj ij
+  ws=$(median $(col s 1)); wj=$(median $(col j 1)); xj=$(median $(ratios s j 1))
+  cs=$(median $(col s 2)); cj=$(median $(col j 2))
+  bs=$(median $(col s 3)); bj=$(median $(col j 3)); ij=$(median $(ratios s j 3 4))
+  printf '%s, %s points\n' "$label" "$n"
+  printf '  %-14s %8s %8s %9s %9s %9s\n' "" "wall s" "x wall" "CPU s" "busy s" "x busy"
+  printf '  %-14s %8.3f %8s %9.3f %9.3f %9s\n' "serial" "$ws" "" "$cs" "$bs" ""
+  printf '  %-14s %8.3f %8.2f %9.3f %9.3f %9.2f   (over serial)\n' "--jobs 2" "$wj" "$xj" "$cj" "$bj" "$ij"
   if [ $mpi_ok = 1 ]; then
-    mm=$(median3 "${m[@]}"); cmp -s "$tmp/s.csv" "$tmp/m.csv" || same=NO
-    printf ' %12.1f %8.2f %8.2f' "$(awk -v n="$n" -v t="$mm" 'BEGIN{print n/t}')" \
-      "$(awk -v a="$ms" -v b="$mj" 'BEGIN{print a/b}')" "$(awk -v a="$ms" -v b="$mm" 'BEGIN{print a/b}')"
-  else
-    printf ' %12s %8.2f %8s' "n/a" "$(awk -v a="$ms" -v b="$mj" 'BEGIN{print a/b}')" "n/a"
+    local w1 w2 x2 xn c1 c2 b1 b2 i2
+    w1=$(median $(col m1 1)); w2=$(median $(col m2 1)); x2=$(median $(ratios m1 m2 1))
+    xn=$(median $(paste "$tmp/m1.t" "$tmp/m2.t" | awk -v a="$s1" -v b="$s2" '{print ($1 - a) / ($5 - b)}'))
+    c1=$(median $(col m1 2)); c2=$(median $(col m2 2))
+    b1=$(median $(col m1 3)); b2=$(median $(col m2 3)); i2=$(median $(ratios m1 m2 3 4))
+    printf '  %-14s %8.3f %8s %9.3f %9.3f %9s\n' "mpirun -np 1" "$w1" "" "$c1" "$b1" ""
+    printf '  %-14s %8.3f %8.2f %9.3f %9.3f %9.2f   (over -np 1; wall net of start-up: %.2f)\n' \
+      "mpirun -np 2" "$w2" "$x2" "$c2" "$b2" "$i2" "$xn"
   fi
-  printf ' %6s\n' "$same"
+  printf '  same bytes as serial: %s\n' "$same"
 }
-line "closed form: two_part" 200000 two-part-moduli --vary L_l=0.01:100:1000 --vary L_r=0.01:100:200 --quantity two_part
-line "spectrum: two-part-moduli (certified default)" 200 two-part-moduli --vary sigma_b=0.05:0.95:200 --quantity spectrum
-line "simulation: time-stepper to t = 20" 16 S1 --vary zeta=0.4:12:4 --vary kappa=0.1:10:4:log t=20 --quantity simulation
-echo "points per second (higher is better), medians of 3 wall times; x: speed-up over serial; same: the CSVs are"
-echo "byte-identical; 2 cores; load average at the end: $(cut -d' ' -f1-3 /proc/loadavg)"
+if [ "${SIZE:-full}" = small ]; then nc=(1000 300) ns=200 nz=4; else nc=(2000 1500) ns=2000 nz=8; fi
+echo "bench_sweep: $rounds rounds, output in $base ($(df -T "$base" | awk 'NR==2{print $2}')), $(nproc) cores," \
+  "load average at the start: $(cut -d' ' -f1-3 /proc/loadavg)"
+if [ $mpi_ok = 1 ]; then
+  startup
+  printf 'start-up (median): mpirun -np 1 growphase --version %.3f s, -np 2 %.3f s\n' "$s1" "$s2"
+fi
+line "closed form: two_part" $((nc[0] * nc[1])) two-part-moduli --vary "L_l=0.01:100:${nc[0]}" \
+  --vary "L_r=0.01:100:${nc[1]}" --quantity two_part
+line "spectrum: two-part-moduli (certified default)" "$ns" two-part-moduli --vary "sigma_b=0.05:0.95:$ns" \
+  --quantity spectrum
+line "simulation: time-stepper to t = 20" $((nz * nz)) S1 --vary "zeta=0.4:12:$nz" --vary "kappa=0.1:10:$nz:log" \
+  t=20 --quantity simulation
+echo "wall s, CPU s (user + sys of the whole process, mpirun's included), busy s (the threads' CPU time"
+echo "evaluating, formatting and writing, summed): medians of $rounds alternated rounds; x wall: median of the"
+echo "per-round wall-time ratios; x busy: serial (or -np 1) busy time over the busiest thread's or rank's in the"
+echo "same round (the speed-up with a free core per thread); load average at the end: $(cut -d' ' -f1-3 /proc/loadavg)"

@@ -32,6 +32,32 @@ ok "time-stepper sweep: serial and --jobs 2 identical" 'cmp -s "$tmp/f1.csv" "$t
 head -n 5 "$tmp/f1.csv" > "$tmp/f3.csv"
 "$gp" sweep "${fig[@]}" --jobs 2 --out "$tmp/f3.csv" --resume 2>/dev/null
 ok "time-stepper sweep resumed gives the same CSV" 'cmp -s "$tmp/f1.csv" "$tmp/f3.csv"'
+# Many chunks and blocks: a closed-form sweep of 40000 points (chunks grow to thousands of points, cut
+# into blocks written as one writev per chunk): --jobs 1, 2, 3 and standard output give the same bytes;
+# three rows against the same points swept alone (one point, one block: none of the chunking).
+many=(two-part-moduli --vary L_l=0.01:100:400 --vary L_r=0.01:100:100 --quantity two_part)
+"$gp" sweep "${many[@]}" --out "$tmp/m1.csv" 2>/dev/null
+"$gp" sweep "${many[@]}" --jobs 2 --out "$tmp/m2.csv" 2>/dev/null
+"$gp" sweep "${many[@]}" --jobs 3 --out "$tmp/m3.csv" 2>/dev/null
+"$gp" sweep "${many[@]}" --jobs 2 2>/dev/null | cat > "$tmp/m4.csv"
+ok "40000 points: --jobs 1, 2, 3 and stdout give identical CSV" \
+  'cmp -s "$tmp/m1.csv" "$tmp/m2.csv" && cmp -s "$tmp/m1.csv" "$tmp/m3.csv" && cmp -s "$tmp/m1.csv" "$tmp/m4.csv"'
+ok "40000 points: header and 40000 rows" '[ "$(wc -l < "$tmp/m1.csv")" -eq 40001 ]'
+single_ok=1
+for k in 1 23457 40000; do
+  row=$(sed -n "$((k + 1))p" "$tmp/m1.csv"); ll=${row%%,*}; rest=${row#*,}; lr=${rest%%,*}
+  one=$("$gp" sweep two-part-moduli --vary "L_l=$ll:$ll:1" --vary "L_r=$lr:$lr:1" --quantity two_part 2>/dev/null | sed -n 2p)
+  [ "$one" = "$row" ] || { single_ok=0; echo "row $k: $row"; echo "alone: $one"; }
+done
+ok "rows 1, 23457 and 40000 equal the points swept alone" '[ $single_ok = 1 ]'
+# A file whose rows end in a hole (zeros, as a killed MPI rank writing its blocks at offsets leaves it)
+# and then more rows: --resume keeps the rows before the hole and writes the rest.
+{ head -n 20001 "$tmp/m1.csv"; head -c 4096 /dev/zero; sed -n 21000,21100p "$tmp/m1.csv"; } > "$tmp/hole.csv"
+"$gp" sweep "${many[@]}" --jobs 2 --out "$tmp/hole.csv" --resume 2>/dev/null
+ok "resume after a hole reproduces the whole sweep" 'cmp -s "$tmp/m1.csv" "$tmp/hole.csv"'
+"$gp" sweep "${args[@]}" --jobs 2 --out /dev/null 2>/dev/null; rc=$?
+ok "--out /dev/null (not fsync-able) exits 0" '[ $rc -eq 0 ]'
+rm -f "$tmp"/m[1-4].csv "$tmp/hole.csv"
 # SIGINT in the middle of a long sweep: exit 130, whole rows only.  Time-stepper points (~3 ms each,
 # 100000 of them: minutes of work) so that no machine finishes before the signal; the signal is sent
 # once rows have appeared (polled, up to 60 s), not after a fixed sleep.
