@@ -21,10 +21,11 @@
  * of their lengths, one of their bytes per chunk) and writes them in grid
  * order: the file is the serial one, byte for byte.
  */
-#define _DEFAULT_SOURCE /* pwritev (glibc) under -std=c11 */
+#define _GNU_SOURCE /* pwritev, sched_getaffinity (glibc) under -std=c11 */
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
+#include <sched.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -1148,6 +1149,14 @@ int cmd_sweep(int argc, char **argv) {
   cli_blas_threads_set(1);
 #ifdef _OPENMP
   omp_set_num_threads(jobs);
+  cpu_set_t cpus;
+  if (rank == 0 && jobs > 1 && sched_getaffinity(0, sizeof cpus, &cpus) == 0 && CPU_COUNT(&cpus) < jobs)
+    fprintf(stderr,
+            "growphase: note: this process may run on %d core(s), fewer than --jobs %d: the threads share them%s\n",
+            CPU_COUNT(&cpus), jobs,
+            nranks > 1 || getenv("OMPI_COMM_WORLD_SIZE")
+                ? " (mpirun binds each rank to a core: add --bind-to none, or --map-by slot:PE=J)"
+                : "");
 #else
   if (jobs > 1)
     fprintf(stderr, "growphase: note: built without OpenMP; --jobs %d runs serially\n", jobs);
