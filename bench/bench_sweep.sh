@@ -20,7 +20,9 @@ base=${OUT_DIR:-/dev/shm}; [ -d "$base" ] && [ -w "$base" ] || base=${TMPDIR:-/t
 tmp=$(mktemp -d "$base/bench_sweep.XXXXXX"); trap 'rm -rf "$tmp"' EXIT
 mpi_ok=0; [ -x "$gpm" ] && command -v mpirun >/dev/null && mpi_ok=1
 mpi=(mpirun --allow-run-as-root --oversubscribe --bind-to none)
-median() { printf '%s\n' "$@" | sort -g | awk '{a[NR]=$1} END{if (NR%2) print a[(NR+1)/2]; else print (a[NR/2]+a[NR/2+1])/2}'; }
+median() { # (nan if any is: a binary without GROWPHASE_SWEEP_STATS has no busy times)
+  printf '%s\n' "$@" | sort -g | awk '$1 == "nan" {n = 1} {a[NR] = $1}
+    END {if (n) print "nan"; else if (NR % 2) print a[(NR + 1) / 2]; else print (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
 # run TAG OUT cmd...: one run; appends "wall cpu busy_sum busy_max" to $tmp/TAG.t
 run() {
   local tag=$1 o=$2; shift 2
@@ -35,7 +37,7 @@ run() {
 }
 col() { awk -v c="$2" '{print $c}' "$tmp/$1.t"; }            # col TAG N: column N of every round
 ratios() { # ratios A B CA CB: per round, A's column CA over B's column CB (CB defaults to CA)
-  paste "$tmp/$1.t" "$tmp/$2.t" | awk -v c="$3" -v d="${4:-$3}" '{print $c / $(d + 4)}'; }
+  paste "$tmp/$1.t" "$tmp/$2.t" | awk -v c="$3" -v d="${4:-$3}" '{print ($(d + 4) > 0 ? $c / $(d + 4) : "nan")}'; }
 startup() { # medians of mpirun -np 1 / -np 2 growphase --version, alternated
   local a=() c=() t0 t1
   for _ in $(seq "$rounds"); do
