@@ -6,8 +6,10 @@
 # per-round ratios (runs side by side), the MPI ratio net of `mpirun -np K growphase --version`'s
 # start-up (median, measured alternated in the same run), and the CPU-independent figures from
 # GROWPHASE_SWEEP_STATS: every thread's busy CPU time (evaluating, formatting, writing), summed per
-# run, and the speed-up they allow, serial busy time over the busiest thread's (what the run would
-# take with a core per thread: the serial fraction and load imbalance, not the machine's load).
+# run, and the speed-up they allow: the serial busy time over the parallel run's critical path, the
+# sum over its parallel regions of the busiest thread's CPU time, the most of any rank (what the run
+# would take with a free core per thread: the serial fraction and the load imbalance at every
+# region's end count, the machine's load does not).
 # Also checks that every CSV is the serial one, byte for byte.  A benchmark: prints, asserts nothing.
 # Output goes to OUT_DIR (default /dev/shm, a tmpfs: the disk, shared with the other processes, is not
 # measured; OUT_DIR=/tmp measures it too).
@@ -23,15 +25,16 @@ mpi=(mpirun --allow-run-as-root --oversubscribe --bind-to none)
 median() { # (nan if any is: a binary without GROWPHASE_SWEEP_STATS has no busy times)
   printf '%s\n' "$@" | sort -g | awk '$1 == "nan" {n = 1} {a[NR] = $1}
     END {if (n) print "nan"; else if (NR % 2) print a[(NR + 1) / 2]; else print (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
-# run TAG OUT cmd...: one run; appends "wall cpu busy_sum busy_max" to $tmp/TAG.t
+# run TAG OUT cmd...: one run; appends "wall cpu busy_sum critical_path" to $tmp/TAG.t
 run() {
   local tag=$1 o=$2; shift 2
   local t0 t1; t0=$(date +%s.%N)
   GROWPHASE_SWEEP_STATS=1 /usr/bin/time -f '%U %S' -o "$tmp/time" "$@" --out "$o" 2>"$tmp/err" >/dev/null
   t1=$(date +%s.%N)
   awk -v a="$t0" -v b="$t1" -v tf="$tmp/time" '
-    /sweep stats:/ { for (i = 1; i <= NF; i++) if ($i ~ /^busy_cpu=/) { split(substr($i, 10), v, ",");
-                       for (k in v) { s += v[k]; if (v[k] > m) m = v[k] } } }
+    /sweep stats:/ { for (i = 1; i <= NF; i++) {
+                       if ($i ~ /^busy_cpu=/) { split(substr($i, 10), v, ","); for (k in v) s += v[k] }
+                       if ($i ~ /^crit_cpu=/ && substr($i, 10) + 0 > m) m = substr($i, 10) + 0 } }
     END { getline l < tf; split(l, c, " "); printf "%.4f %.4f %.4f %.4f\n", b - a, c[1] + c[2], s, m }' \
     "$tmp/err" >> "$tmp/$tag.t"
 }
@@ -99,5 +102,6 @@ line "simulation: time-stepper to t = 20" $((nz * nz)) S1 --vary "zeta=0.4:12:$n
   t=20 --quantity simulation
 echo "wall s, CPU s (user + sys of the whole process, mpirun's included), busy s (the threads' CPU time"
 echo "evaluating, formatting and writing, summed): medians of $rounds alternated rounds; x wall: median of the"
-echo "per-round wall-time ratios; x busy: serial (or -np 1) busy time over the busiest thread's or rank's in the"
-echo "same round (the speed-up with a free core per thread); load average at the end: $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "per-round wall-time ratios; x busy: serial (or -np 1) busy time over the critical path of the same round (the"
+echo "sum over parallel regions of the busiest thread's CPU time, the most of any rank: the speed-up with a free core"
+echo "per thread); load average at the end: $(cut -d' ' -f1-3 /proc/loadavg)"

@@ -393,8 +393,10 @@ typedef struct runner {
   slot s[NSLOTS];
   struct iovec *iov;
   long iov_cap;
-  long *cur;    /* MODE_GATHER, rank 0: per rank, the bytes of its blocks laid out so far */
-  double *busy; /* per thread: CPU seconds evaluating, formatting and writing */
+  long *cur;     /* MODE_GATHER, rank 0: per rank, the bytes of its blocks laid out so far */
+  double *busy;  /* per thread: CPU seconds evaluating, formatting and writing */
+  double *rbusy; /* per thread: the same in the current region */
+  double crit;   /* the sum over regions of the busiest thread's CPU seconds: the time with a core per thread */
   double write_cpu, wait_wall;
 } runner;
 
@@ -625,8 +627,15 @@ static void region(runner *R, slot *w, slot *s, int *werr) {
 #endif
     }
     if (tid < R->jobs)
-      R->busy[tid] += thread_cpu() - c0;
+      R->rbusy[tid] = thread_cpu() - c0;
   }
+  double most = 0;
+  for (int t = 0; t < R->jobs; t++) {
+    R->busy[t] += R->rbusy[t];
+    most = R->rbusy[t] > most ? R->rbusy[t] : most;
+    R->rbusy[t] = 0;
+  }
+  R->crit += most;
   if (s) {
     for (long j = 0; j < mine; j++)
       s->nfail += s->bfail[j], s->flags |= s->bflag[j];
@@ -1169,6 +1178,7 @@ int cmd_sweep(int argc, char **argv) {
   memset(&R, 0, sizeof R);
   R.sw = &sw, R.jobs = jobs, R.rank = rank, R.nranks = nranks, R.fd = rank == 0 ? fd : -1, R.mode = MODE_LOCAL;
   R.busy = calloc((size_t)jobs, sizeof *R.busy);
+  R.rbusy = calloc((size_t)jobs, sizeof *R.rbusy);
   R.cur = calloc((size_t)nranks, sizeof *R.cur);
   R.last_sync = sweep_now();
   struct stat fst;
@@ -1176,7 +1186,7 @@ int cmd_sweep(int argc, char **argv) {
     R.fd_reg = 1; /* fsync'ed; a pipe or a terminal is not */
     R.next_off = lseek(fd, 0, SEEK_CUR);
   }
-  if (!R.busy || !R.cur)
+  if (!R.busy || !R.rbusy || !R.cur)
     return cli_fail(gp_error(GP_ENOMEM, "sweep: out of memory"));
 #ifdef GP_HAVE_MPI
   if (nranks > 1) {
@@ -1195,16 +1205,16 @@ int cmd_sweep(int argc, char **argv) {
       bo += (size_t)snprintf(busy + bo, sizeof busy - bo, "%s%.4f", t ? "," : "", R.busy[t]);
     fprintf(stderr,
             "growphase: sweep stats: rank=%d nranks=%d jobs=%d mode=%s loop_wall=%.4f wait_wall=%.4f "
-            "write_cpu=%.4f busy_cpu=%s\n",
+            "write_cpu=%.4f crit_cpu=%.4f busy_cpu=%s\n",
             rank, nranks, jobs,
             R.mode == MODE_LOCAL    ? "local"
             : R.mode == MODE_PWRITE ? "pwrite"
                                     : "gather",
-            sweep_now() - loop_t0, R.wait_wall, R.write_cpu, busy);
+            sweep_now() - loop_t0, R.wait_wall, R.write_cpu, R.crit, busy);
   }
   for (int i = 0; i < NSLOTS; i++)
     slot_free(&R.s[i]);
-  free(R.iov), free(R.busy), free(R.cur);
+  free(R.iov), free(R.busy), free(R.rbusy), free(R.cur);
   long failed = res.failed;
   if ((res.flags & F_SIGNAL) && !stop_signal)
     stop_signal = SIGTERM; /* another rank was signalled */
