@@ -13,7 +13,8 @@
 # Also checks that every CSV is the serial one, byte for byte.  A benchmark: prints, asserts nothing.
 # Output goes to OUT_DIR (default /dev/shm, a tmpfs: the disk, shared with the other processes, is not
 # measured; OUT_DIR=/tmp measures it too).
-# usage: bench/bench_sweep.sh [build-dir] [mpi-build-dir]   (env: ROUNDS, OUT_DIR, SIZE=small|full)
+# usage: bench/bench_sweep.sh [build-dir] [mpi-build-dir]
+#        (env: ROUNDS, OUT_DIR, SIZE=small|full, ONLY=closed|spectrum|simulation)
 set -u
 b=${1:-build}; bm=${2:-build-mpi}
 gp=$b/growphase; gpm=$bm/growphase
@@ -94,11 +95,12 @@ if [ $mpi_ok = 1 ]; then
   startup
   printf 'start-up (median): mpirun -np 1 growphase --version %.3f s, -np 2 %.3f s\n' "$s1" "$s2"
 fi
-line "closed form: two_part" $((nc[0] * nc[1])) two-part-moduli --vary "L_l=0.01:100:${nc[0]}" \
+want() { [ -z "${ONLY:-}" ] || [ "$ONLY" = "$1" ]; }
+want closed && line "closed form: two_part" $((nc[0] * nc[1])) two-part-moduli --vary "L_l=0.01:100:${nc[0]}" \
   --vary "L_r=0.01:100:${nc[1]}" --quantity two_part
-line "spectrum: two-part-moduli (certified default)" "$ns" two-part-moduli --vary "sigma_b=0.05:0.95:$ns" \
+want spectrum && line "spectrum: two-part-moduli (certified default)" "$ns" two-part-moduli --vary "sigma_b=0.05:0.95:$ns" \
   --quantity spectrum
-line "simulation: time-stepper to t = 20" $((nz * nz)) S1 --vary "zeta=0.4:12:$nz" --vary "kappa=0.1:10:$nz:log" \
+want simulation && line "simulation: time-stepper to t = 20" $((nz * nz)) S1 --vary "zeta=0.4:12:$nz" --vary "kappa=0.1:10:$nz:log" \
   t=20 --quantity simulation
 echo "wall s, CPU s (user + sys of the whole process, mpirun's included), busy s (the threads' CPU time"
 echo "evaluating, formatting and writing, summed): medians of $rounds alternated rounds; x wall: median of the"

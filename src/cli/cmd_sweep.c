@@ -407,7 +407,7 @@ static double thread_cpu(void) {
 }
 
 static long block_size(long len, int jobs, int nranks) {
-  long bs = len / (64L * jobs * nranks);
+  long bs = len / (256L * jobs * nranks); /* ~1 ms of closed forms in a full chunk: short tails at a region's end */
   return bs < 1 ? 1 : bs;
 }
 /* Block k's rank: rounds of nranks blocks, every other round in reverse. */
