@@ -352,7 +352,7 @@ static int open_output(const char *out, int resume, const char *header, long tot
  * every rank takes it alike and posts the same collectives.  Waiting ranks
  * sleep between MPI_Test calls (not MPI's busy polling, which took the core
  * that another rank or the writer needed). */
-enum { F_OOM = 1, F_SIGNAL = 2, F_IO = 4 };
+enum { F_OOM = 1, F_SIGNAL = 2, F_IO = 4, F_STALL = 8 };
 enum { ST_FREE, ST_POSTED, ST_BYTES, ST_READY };
 enum { MODE_LOCAL, MODE_PWRITE, MODE_GATHER };
 #define NSLOTS 5
@@ -761,7 +761,11 @@ static void run_sweep(runner *R, long start, cli_progress *prog, run_result *res
           s = &R->s[i];
       if (s) {
         long c1 = c_next + chunk < sw->total ? c_next + chunk : sw->total;
-        slot_setup(R, s, nq++, c_next, c1);
+        if (slot_setup(R, s, nq++, c_next, c1) != 0 && R->nranks > 1) {
+#ifdef GP_HAVE_MPI
+          mpi_oom(); /* the other ranks expect this rank's block counts */
+#endif
+        }
         c_next = c1;
       }
     }
@@ -821,6 +825,8 @@ static void run_sweep(runner *R, long start, cli_progress *prog, run_result *res
     if (R->write_errno && R->nranks == 1 && nq < stop_at)
       stop_at = nq;
   }
+  if (stop_at == LONG_MAX && (c_next < sw->total || next_write < nq))
+    res->flags |= F_STALL; /* cannot happen (a chunk needs at most 4 of the NSLOTS slots); said if it does */
   if (R->fd_reg && !R->write_errno && fsync(R->fd) != 0)
     R->write_errno = errno;
 #ifdef GP_HAVE_MPI
@@ -1218,7 +1224,7 @@ int cmd_sweep(int argc, char **argv) {
   long failed = res.failed;
   if ((res.flags & F_SIGNAL) && !stop_signal)
     stop_signal = SIGTERM; /* another rank was signalled */
-  int io_error = res.io_errno || (res.flags & F_IO) ? 1 : (res.flags & F_OOM) ? 2 : 0;
+  int io_error = res.io_errno || (res.flags & F_IO) ? 1 : (res.flags & F_OOM) ? 2 : (res.flags & F_STALL) ? 3 : 0;
 #ifdef GP_HAVE_MPI
   if (rank != 0 && R.fd >= 0)
     close(R.fd);
@@ -1249,6 +1255,8 @@ int cmd_sweep(int argc, char **argv) {
                              res.io_errno ? strerror(res.io_errno) : "on another rank"));
   if (io_error == 2)
     return cli_fail(gp_error(GP_ENOMEM, "sweep: out of memory"));
+  if (io_error == 3)
+    return cli_fail(gp_error(GP_EIO, "sweep: internal error: the chunk pipeline stopped before the last point"));
   if (stop_signal) {
     fprintf(stderr, "growphase: interrupted by signal %d: %s holds whole rows only; rerun with --resume to continue\n",
             (int)stop_signal, out ? out : "the output");
