@@ -6,20 +6,21 @@
  * evaluated in parallel with OpenMP and written as CSV with a header row, in
  * grid order whatever the number of threads or ranks.  The points go in
  * chunks, each cut into blocks of consecutive points that the threads
- * evaluate and format into their own buffers; a chunk's rows are written in
- * one writev(2) and the file is fsync'ed after every chunk (chunks grow until
- * one takes ~0.1 s), so an interrupted sweep leaves only whole rows;
- * --resume drops a partial last line, checks the header and continues after
- * the last whole row.  A point that fails becomes a row with status "failed"
- * and the message, never an invented value.  ARPACK, the one solver that is
- * not reentrant, serialises its own iteration (src/spectrum/arpack.c), so the
- * points of every quantity run concurrently.
+ * evaluate and format into their own buffers; a chunk's rows are written
+ * (one writev) while the next chunk is computed, and the file is fsync'ed at
+ * most once a second (chunks grow until one takes ~0.1 s), so an interrupted
+ * sweep leaves only whole rows; --resume drops a partial last line (or a line
+ * with a hole), checks the header and continues after the last whole row.  A
+ * point that fails becomes a row with status "failed" and the message, never
+ * an invented value.  ARPACK, the one solver that is not reentrant,
+ * serialises its own iteration (src/spectrum/arpack.c), so the points of
+ * every quantity run concurrently.
  *
  * Built with -DGP_MPI=ON and launched as `mpirun -np K growphase sweep ...`,
- * the blocks of each chunk are dealt round-robin to the ranks (each still
- * using its OpenMP threads); rank 0 gathers the formatted blocks (one gather
- * of their lengths, one of their bytes per chunk) and writes them in grid
- * order: the file is the serial one, byte for byte.
+ * the blocks of each chunk are dealt to the ranks (each still using its
+ * OpenMP threads); into a file each rank writes its own blocks at their
+ * offsets, to standard output rank 0 gathers them: the file is the serial
+ * one, byte for byte (the pipeline: "the run" below).
  */
 #define _GNU_SOURCE /* pwritev, sched_getaffinity (glibc) under -std=c11 */
 #include <errno.h>
