@@ -11,6 +11,9 @@
 # would take with a free core per thread: the serial fraction and the load imbalance at every
 # region's end count, the machine's load does not).
 # Also checks that every CSV is the serial one, byte for byte.  A benchmark: prints, asserts nothing.
+# The capacity lines (start and end) say what the machine gives this session: with other sessions busy
+# and the kernel's autogroup scheduling, two threads get no more CPU than one, and no wall ratio can
+# exceed 1 whatever the program does; then only the busy figures measure the sweep.
 # Output goes to OUT_DIR (default /dev/shm, a tmpfs: the disk, shared with the other processes, is not
 # measured; OUT_DIR=/tmp measures it too).
 # usage: bench/bench_sweep.sh [build-dir] [mpi-build-dir]
@@ -52,6 +55,15 @@ startup() { # medians of mpirun -np 1 / -np 2 growphase --version, alternated
   done
   s1=$(median "${a[@]}"); s2=$(median "${c[@]}")
 }
+capacity() { # CPU seconds per second that one and two busy loops of this session get (2 s each)
+  local one two
+  /usr/bin/time -f '%U %S' -o "$tmp/cap" timeout 2 sh -c 'while :; do :; done'
+  one=$(tail -1 "$tmp/cap" | awk '{print ($1 + $2) / 2}')
+  /usr/bin/time -f '%U %S' -o "$tmp/cap" sh -c 'timeout 2 sh -c "while :; do :; done" & timeout 2 sh -c "while :; do :; done"; wait'
+  two=$(tail -1 "$tmp/cap" | awk '{print ($1 + $2) / 2}')
+  printf 'capacity: one busy loop gets %.2f CPU s per s, two get %.2f (wall ratios can show at most %.2fx)\n' \
+    "$one" "$two" "$(awk -v a="$one" -v b="$two" 'BEGIN{print (a > 0 ? b / a : 0)}')"
+}
 line() { # label n args...
   local label=$1 n=$2; shift 2
   rm -f "$tmp"/{s,j,m1,m2}.t
@@ -91,6 +103,7 @@ line() { # label n args...
 if [ "${SIZE:-full}" = small ]; then nc=(1000 300) ns=200 nz=4; else nc=(2000 1500) ns=2000 nz=8; fi
 echo "bench_sweep: $rounds rounds, output in $base ($(df -T "$base" | awk 'NR==2{print $2}')), $(nproc) cores," \
   "load average at the start: $(cut -d' ' -f1-3 /proc/loadavg)"
+capacity
 if [ $mpi_ok = 1 ]; then
   startup
   printf 'start-up (median): mpirun -np 1 growphase --version %.3f s, -np 2 %.3f s\n' "$s1" "$s2"
@@ -107,3 +120,4 @@ echo "evaluating, formatting and writing, summed): medians of $rounds alternated
 echo "per-round wall-time ratios; x busy: serial (or -np 1) busy time over the critical path of the same round (the"
 echo "sum over parallel regions of the busiest thread's CPU time, the most of any rank: the speed-up with a free core"
 echo "per thread); load average at the end: $(cut -d' ' -f1-3 /proc/loadavg)"
+capacity

@@ -367,10 +367,10 @@ typedef struct slot {
   long cap;                           /* entries of blk, bfail, bflag */
   long nfail;                         /* this rank's failed rows */
   int flags;                          /* this rank's F_* */
-  double secs;                        /* this rank's region seconds */
+  double secs;                        /* this rank's region: the busiest thread's CPU seconds */
   long allfail, *len, len_cap, bytes; /* every rank: failed rows, each block's bytes, the chunk's */
   int allflags;                       /* every rank's F_* */
-  double maxsecs;                     /* the slowest rank's region seconds */
+  double maxsecs;                     /* the most of secs over the ranks */
   off_t off0;                         /* MODE_PWRITE: where the chunk starts in the file */
   long bytes_iter;                    /* MODE_GATHER: the iteration that posted the gather */
 #ifdef GP_HAVE_MPI
@@ -588,11 +588,24 @@ static void mpi_oom(void) {
 }
 #endif
 
-/* One parallel region: the master writes w (if any), then every thread evaluates s's blocks (if any). */
+/* The master thread writes w once per region. */
+static void do_write(runner *R, slot *w, int *done, int *werr) {
+  if (*done)
+    return;
+  *done = 1;
+  double c0 = thread_cpu();
+  if (w && !R->write_errno && write_slot(R, w) != 0)
+    *werr = errno ? errno : EIO;
+  R->write_cpu += thread_cpu() - c0;
+}
+
+/* One parallel region: every thread evaluates s's blocks (if any), the master writing w (if any) first,
+ * or, on rank r of n, before its first block at or past r/n of them: the ranks' writes into one file
+ * (which the kernel serialises on its inode) come at different times instead of all at once. */
 static void region(runner *R, slot *w, slot *s, int *werr) {
   const sweep *sw = R->sw;
-  long mine = s ? s->mine : 0;
-  double t0 = sweep_now();
+  long mine = s ? s->mine : 0, at = mine * R->rank / R->nranks;
+  int wdone = 0;
   *werr = 0;
 #pragma omp parallel
   {
@@ -601,14 +614,10 @@ static void region(runner *R, slot *w, slot *s, int *werr) {
     tid = omp_get_thread_num();
 #endif
     double c0 = thread_cpu();
-#pragma omp master
-    {
-      if (w && !R->write_errno && write_slot(R, w) != 0)
-        *werr = errno ? errno : EIO;
-      R->write_cpu += thread_cpu() - c0;
-    }
 #pragma omp for schedule(dynamic, 1) nowait
     for (long j = 0; j < mine; j++) {
+      if (tid == 0 && j >= at)
+        do_write(R, w, &wdone, werr);
       long k = block_of(j, R->rank, R->nranks), i0 = s->c0 + k * s->bs, i1 = i0 + s->bs < s->c1 ? i0 + s->bs : s->c1;
       sbuf *b = &s->blk[j];
       b->n = 0, b->oom = 0;
@@ -627,6 +636,8 @@ static void region(runner *R, slot *w, slot *s, int *werr) {
         mpi_poke(R);
 #endif
     }
+    if (tid == 0)
+      do_write(R, w, &wdone, werr); /* if the master took no block at or past `at` */
     if (tid < R->jobs)
       R->rbusy[tid] = thread_cpu() - c0;
   }
@@ -640,7 +651,7 @@ static void region(runner *R, slot *w, slot *s, int *werr) {
   if (s) {
     for (long j = 0; j < mine; j++)
       s->nfail += s->bfail[j], s->flags |= s->bflag[j];
-    s->secs = sweep_now() - t0;
+    s->secs = most; /* CPU, not wall: on a loaded machine wall time would keep the chunks small */
   }
 }
 
@@ -752,9 +763,10 @@ static void run_sweep(runner *R, long start, cli_progress *prog, run_result *res
       if (R->s[i].stage == ST_READY && R->s[i].q == next_write && R->s[i].q < stop_at)
         w = &R->s[i];
     if (stop_at == LONG_MAX && c_next < sw->total) {
-      /* Chunks grow (doubling, up to 2^18 points) until one takes ~0.1 s: cheap points are not throttled
-       * by a parallel region and a collective per handful of rows, while an interruption still loses at
-       * most a few tenths of a second of work.  The chunk size does not change the file. */
+      /* Chunks grow (doubling, up to 2^18 points) until one takes ~0.1 s of CPU time on the busiest
+       * thread of the slowest rank: cheap points are not throttled by a parallel region and a collective
+       * per handful of rows, while an interruption still loses only a few tenths of a second of work
+       * (more on a loaded machine).  The chunk size does not change the file. */
       if (c_next > start && last_secs < 0.1 && chunk < (1L << 18))
         chunk *= 2;
       for (int i = 0; i < NSLOTS && !s; i++)
