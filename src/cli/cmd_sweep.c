@@ -763,11 +763,13 @@ static void run_sweep(runner *R, long start, cli_progress *prog, run_result *res
       if (R->s[i].stage == ST_READY && R->s[i].q == next_write && R->s[i].q < stop_at)
         w = &R->s[i];
     if (stop_at == LONG_MAX && c_next < sw->total) {
-      /* Chunks grow (doubling, up to 2^18 points) until one takes ~0.1 s of CPU time on the busiest
+      /* Chunks grow (doubling, up to 2^16 points: ~14 MB of closed-form rows, which are still in cache
+       * when they are written; 2^18 took 1.68x rather than 1.89x serial CPU on the critical path with
+       * --jobs 2, and more with 2 ranks) until one takes ~0.1 s of CPU time on the busiest
        * thread of the slowest rank: cheap points are not throttled by a parallel region and a collective
        * per handful of rows, while an interruption still loses only a few tenths of a second of work
        * (more on a loaded machine).  The chunk size does not change the file. */
-      if (c_next > start && last_secs < 0.1 && chunk < (1L << 18))
+      if (c_next > start && last_secs < 0.1 && chunk < (1L << 16))
         chunk *= 2;
       for (int i = 0; i < NSLOTS && !s; i++)
         if (R->s[i].stage == ST_FREE)
