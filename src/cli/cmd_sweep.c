@@ -755,7 +755,7 @@ static void run_sweep(runner *R, long start, cli_progress *prog, run_result *res
   const sweep *sw = R->sw;
   long stop_at = LONG_MAX, next_write = 0, nq = 0, c_next = start, iter = 0;
   long chunk = 8L * R->jobs * R->nranks;
-  double last_secs = 1.0; /* the latest chunk's seconds that every rank knows */
+  double last_secs = 1.0; /* the latest chunk's maxsecs that every rank knows */
   memset(res, 0, sizeof *res);
   for (;; iter++) {
     slot *w = NULL, *s = NULL;
