@@ -4,16 +4,19 @@
  * crossing points located by Brent's method (GSL; Brent, Algorithms for
  * Minimization without Derivatives, 1973, Ch. 4).  See gp_spectrum.h.
  */
+#include <complex.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_roots.h>
 #include <lapacke.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "growphase/gp_spectrum.h"
 #include "growphase/gp_status.h"
 #include "core/gsl_init.h"
+#include "spectrum/count.h"
 #include "spectrum/spectrum_impl.h"
 
 void gp_track_opts_defaults(gp_track_opts *o) {
@@ -524,6 +527,402 @@ out:
   return st;
 }
 
+/* ---- the neumann dispersion relation (active, rho_bc = neumann, one part) --
+ * count.c: the relation factors into an even and an odd class; every
+ * eigenvalue with re >= 0 has |mu| <= R (proven there), and with kappa > 0
+ * no real root crosses re = 0, so every change of the unstable count is a
+ * complex pair crossing the imaginary axis.  At each value the unstable
+ * count of each class is the argument-principle count on [0, R'] x [-R', R']
+ * (two rectangles, R' = 1.1 R + 0.01 and 1.37 R' + 0.013, that must agree),
+ * and the complex roots near the axis (the strip |re| < w, im > eps) are
+ * found by argument-principle bisection and Newton.  Between values, each
+ * strip root is continued by Newton (and each new one back); one whose real
+ * part changes sign is a crossing, located by Brent on re mu(p) to xtol.
+ * The crossings of each class must add up to the change of its count; an
+ * interval where they do not (or a root that moves more than w/2, or one
+ * continued onto another) is halved, up to NEU_DEPTH times, before "cannot
+ * tell". */
+enum { NEU_SUB = 4, NEU_DEPTH = 14, NEU_ROOTS = 400 };
+
+typedef struct neu_state {
+  double p;
+  int N[2], pairs[2], ns[2];
+  double Rp[2], w[2], eps[2];
+  double complex s[2][NEU_ROOTS];
+} neu_state;
+
+static int neu_rel_at(const gp_params *p0, int id, double v, int cls, gp_neu_rel *rel) {
+  gp_model m;
+  int st = model_at(p0, id, v, &m);
+  return st ? st : gp_neu_rel_of(&m, cls, rel);
+}
+
+static int neu_census(const gp_params *p0, int id, double v, neu_state *S) {
+  S->p = v;
+  const char *pn = gp_param_info_of(id)->name;
+  for (int c = 0; c < 2; c++) {
+    gp_neu_rel rel;
+    int st = neu_rel_at(p0, id, v, c, &rel);
+    if (st)
+      return st;
+    double R = gp_neu_bound(&rel);
+    /* the unstable count: two rectangles about the bounded region must agree (edges moved where one cannot be
+     * used: a sample at the relation's noise floor) */
+    static const double fac[4] = {1.1, 1.37, 1.6, 1.23};
+    int got = 0, cnt[4], ok = 0;
+    for (int f = 0; f < 4 && !ok; f++) {
+      double Rp = fac[f] * R + 0.01 * (1 + f);
+      if (gp_neu_count(&rel, 0, Rp, -Rp, Rp, &cnt[got]))
+        continue;
+      if (got == 0)
+        S->Rp[c] = Rp;
+      for (int g = 0; g < got; g++)
+        ok |= cnt[g] == cnt[got];
+      got++;
+    }
+    if (!ok)
+      return gp_error(GP_ENOCONV,
+                      "track: cannot tell the unstable count at %s = %.17g (%s class): no two rectangles about "
+                      "|mu| <= %g gave the same argument-principle count (a root on the imaginary axis there?)",
+                      pn, v, c ? "odd" : "even", R);
+    S->N[c] = cnt[got - 1];
+    double Rp = S->Rp[c];
+    /* the complex roots near the axis */
+    ok = 0;
+    double w = 0.02 * Rp, eps = 1e-6 * Rp;
+    for (int t = 0; t < 6 && !ok; t++, w *= 1.13, eps *= 1.7) {
+      int cs, cp;
+      if (gp_neu_count(&rel, -w, w, eps, Rp, &cs) || cs > NEU_ROOTS ||
+          gp_neu_roots_in(&rel, -w, w, eps, Rp, cs, S->s[c], NEU_ROOTS, &S->ns[c]) ||
+          gp_neu_count(&rel, 0, Rp, eps, Rp, &cp))
+        continue;
+      S->w[c] = w, S->eps[c] = eps, S->pairs[c] = cp;
+      ok = 1;
+    }
+    if (!ok)
+      return gp_error(GP_ENOCONV,
+                      "track: cannot tell the roots near the imaginary axis at %s = %.17g (%s class): the "
+                      "argument-principle bisection of six strips about re = 0 did not isolate them",
+                      pn, v, c ? "odd" : "even");
+  }
+  return GP_OK;
+}
+
+typedef struct neu_ctx {
+  const gp_params *p0;
+  int id, cls, failed;
+  double pa, pb;
+  double complex ma, mb, last;
+} neu_ctx;
+
+static double neu_re_at(double x, void *vp) {
+  neu_ctx *c = vp;
+  gp_neu_rel rel;
+  double t = (x - c->pa) / (c->pb - c->pa);
+  double complex guess = c->ma + t * (c->mb - c->ma), mu;
+  if (neu_rel_at(c->p0, c->id, x, c->cls, &rel) ||
+      gp_neu_newton(&rel, guess, 0.5 * cabs(c->mb - c->ma) + 1e-3 * cabs(guess) + 1e-9, &mu)) {
+    c->failed = 1;
+    return NAN;
+  }
+  c->last = mu;
+  return creal(mu);
+}
+
+/* one crossing of class cls between (pa, ma) and (pb, mb), located by Brent on re mu(p) */
+static int neu_locate(const gp_params *p0, int id, int cls, const gp_track_opts *o, gsl_root_fsolver *sv, double pa,
+                      double complex ma, double pb, double complex mb, gp_track_event *ev) {
+  neu_ctx c = {p0, id, cls, 0, pa, pb, ma, mb, 0};
+  gsl_function F = {neu_re_at, &c};
+  double lo = fmin(pa, pb), hi = fmax(pa, pb), root;
+  int ok = 0;
+  if (gsl_root_fsolver_set(sv, &F, lo, hi) == GSL_SUCCESS && !c.failed)
+    for (int it = 0; it < 300 && !ok && !c.failed; it++) {
+      if (gsl_root_fsolver_iterate(sv) != GSL_SUCCESS)
+        break;
+      lo = gsl_root_fsolver_x_lower(sv), hi = gsl_root_fsolver_x_upper(sv);
+      ok = hi - lo <= o->xtol * fmax(fabs(lo), 1.0);
+    }
+  if (!ok || c.failed)
+    return 1;
+  root = gsl_root_fsolver_root(sv);
+  neu_re_at(root, &c);
+  if (c.failed)
+    return 1;
+  gp_neu_rel rel;
+  int st = neu_rel_at(p0, id, root, cls, &rel);
+  if (st)
+    return st;
+  double mag = fmax(1.0, cabs(c.last));
+  *ev = (gp_track_event){.type = GP_TRACK_CROSSING,
+                         .param = root,
+                         .bracket = hi - lo,
+                         .re = creal(c.last),
+                         .im = fabs(cimag(c.last)),
+                         .mode = -1,
+                         .to_complex = creal(mb) > 0,
+                         .mode_index = gp_neu_mode_index(&rel, c.last),
+                         .freq = fabs(cimag(c.last)),
+                         .counted = 1,
+                         .located = fabs(creal(c.last)) <= 1e-8 * mag};
+  return GP_OK;
+}
+
+typedef struct neu_out {
+  gp_track_event *ev;
+  int n, cap;
+  double complex *mub; /* the event's root at the right end of its interval */
+  int *cls;
+} neu_out;
+
+static int neu_push(neu_out *q, const gp_track_event *e, double complex mub, int cls) {
+  if (q->n == q->cap) {
+    int nc = q->cap ? 2 * q->cap : 64;
+    gp_track_event *a = realloc(q->ev, (size_t)nc * sizeof *a);
+    if (a)
+      q->ev = a;
+    double complex *b = realloc(q->mub, (size_t)nc * sizeof *b);
+    if (b)
+      q->mub = b;
+    int *c = realloc(q->cls, (size_t)nc * sizeof *c);
+    if (c)
+      q->cls = c;
+    if (!a || !b || !c)
+      return gp_error(GP_ENOMEM, "track: no memory for %d events", nc);
+    q->cap = nc;
+  }
+  q->ev[q->n] = *e, q->mub[q->n] = mub, q->cls[q->n] = cls, q->n++;
+  return GP_OK;
+}
+
+static int in_strip(double complex z, const neu_state *S, int c) {
+  return fabs(creal(z)) < S->w[c] && cimag(z) > S->eps[c] && cimag(z) < S->Rp[c];
+}
+
+/* The crossings between states A and B (class c) appended to q; 1: the interval must be halved (or, at the
+ * depth limit, *why says why it cannot tell). */
+static int neu_interval(const gp_params *p0, int id, const gp_track_opts *o, gsl_root_fsolver *sv, const neu_state *A,
+                        const neu_state *B, int c, neu_out *q, char *why, size_t nwhy) {
+  gp_neu_rel ra, rb;
+  int st, n0 = q->n, net = 0;
+  if ((st = neu_rel_at(p0, id, A->p, c, &ra)) || (st = neu_rel_at(p0, id, B->p, c, &rb)))
+    return st;
+  double step = 0.5 * fmin(A->w[c], B->w[c]);
+  char matched[NEU_ROOTS];
+  memset(matched, 0, sizeof matched);
+  for (int k = 0; k < A->ns[c]; k++) {
+    double complex a = A->s[c][k], b;
+    if (gp_neu_newton(&rb, a, step, &b)) {
+      snprintf(why, nwhy, "the root %.10g%+.10gi did not continue by Newton within %.3g", creal(a), cimag(a), step);
+      return 1;
+    }
+    int j = -1;
+    for (int m = 0; m < B->ns[c]; m++)
+      if (cabs(B->s[c][m] - b) <= 1e-8 * fmax(cabs(b), 1e-3))
+        j = m;
+    if (in_strip(b, B, c) && j < 0) {
+      snprintf(why, nwhy, "the root %.10g%+.10gi continued onto no root of the next strip", creal(a), cimag(a));
+      return 1;
+    }
+    if (j >= 0) {
+      if (matched[j]++) {
+        snprintf(why, nwhy, "two roots continued onto one (%.10g%+.10gi)", creal(b), cimag(b));
+        return 1;
+      }
+    }
+    if ((creal(a) > 0) != (creal(b) > 0)) {
+      gp_track_event e;
+      if ((st = neu_locate(p0, id, c, o, sv, A->p, a, B->p, b, &e))) {
+        if (st == 1)
+          snprintf(why, nwhy, "Brent on re mu did not converge for the root %.10g%+.10gi", creal(a), cimag(a));
+        return st;
+      }
+      if ((st = neu_push(q, &e, b, c)))
+        return st;
+      net += creal(b) > 0 ? 1 : -1;
+    }
+  }
+  for (int m = 0; m < B->ns[c]; m++) {
+    if (matched[m])
+      continue;
+    double complex b = B->s[c][m], a;
+    if (gp_neu_newton(&ra, b, step, &a)) {
+      snprintf(why, nwhy, "the root %.10g%+.10gi did not continue back by Newton within %.3g", creal(b), cimag(b),
+               step);
+      return 1;
+    }
+    if (in_strip(a, A, c)) {
+      snprintf(why, nwhy, "the root %.10g%+.10gi continues back into the strip but no root there reached it",
+               creal(b), cimag(b));
+      return 1;
+    }
+    if ((creal(a) > 0) != (creal(b) > 0)) {
+      gp_track_event e;
+      if ((st = neu_locate(p0, id, c, o, sv, A->p, a, B->p, b, &e))) {
+        if (st == 1)
+          snprintf(why, nwhy, "Brent on re mu did not converge for the root %.10g%+.10gi", creal(b), cimag(b));
+        return st;
+      }
+      if ((st = neu_push(q, &e, b, c)))
+        return st;
+      net += creal(b) > 0 ? 1 : -1;
+    }
+  }
+  if (2 * net != B->N[c] - A->N[c]) {
+    snprintf(why, nwhy,
+             "the %s class's unstable count goes %d -> %d but the crossings found near the axis add up to %+d (a "
+             "pair crossing with frequency below %.1e, or faster than the strip is wide)",
+             c ? "odd" : "even", A->N[c], B->N[c], 2 * net, A->eps[c]);
+    q->n = n0;
+    return 1;
+  }
+  return GP_OK;
+}
+
+/* (A, B] by NEU_SUB pieces, each halved while neu_interval asks (to NEU_DEPTH) */
+static int neu_span(const gp_params *p0, int id, const gp_track_opts *o, gsl_root_fsolver *sv, const neu_state *A,
+                    const neu_state *B, int depth, neu_out *q, neu_state *scratch) {
+  char why[300] = "";
+  int n0 = q->n, st = GP_OK;
+  for (int c = 0; c < 2 && !st; c++)
+    st = neu_interval(p0, id, o, sv, A, B, c, q, why, sizeof why);
+  if (st != 1)
+    return st;
+  q->n = n0;
+  if (depth >= NEU_DEPTH)
+    return gp_error(GP_ENOCONV,
+                    "track: cannot tell the crossings between %s = %.17g and %.17g: %s, down to intervals of %.3g",
+                    gp_param_info_of(id)->name, A->p, B->p, why, fabs(B->p - A->p));
+  neu_state *M = scratch;
+  if ((st = neu_census(p0, id, 0.5 * (A->p + B->p), M)))
+    return st;
+  if ((st = neu_span(p0, id, o, sv, A, M, depth + 1, q, scratch + 1)))
+    return st;
+  return neu_span(p0, id, o, sv, M, B, depth + 1, q, scratch + 1);
+}
+
+static int cmp_event(const void *a, const void *b) {
+  double x = ((const gp_track_event *)a)->param, y = ((const gp_track_event *)b)->param;
+  return x < y ? -1 : x > y;
+}
+
+static int neu_track(const gp_params *p, int id, const double *values, int n, const gp_track_opts *o,
+                     gp_track_result *r) {
+  int K = o->nmodes, KC = K + 32, st = GP_OK;
+  size_t nk = (size_t)n * KC;
+  neu_state *S = malloc((NEU_DEPTH + 4) * sizeof *S); /* [0]: left end, [1]: right end, [2]: piece, then scratch */
+  double complex *col = malloc((size_t)KC * sizeof *col);
+  int *ccls = malloc((size_t)KC * sizeof *ccls), *alive = malloc((size_t)KC * sizeof *alive);
+  neu_out q = {0};
+  gsl_root_fsolver *sv = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+  r->param = malloc((size_t)n * sizeof *r->param);
+  r->re = malloc(nk * sizeof *r->re);
+  r->im = malloc(nk * sizeof *r->im);
+  r->overlap = malloc(nk * sizeof *r->overlap);
+  r->mode_index = malloc(nk * sizeof *r->mode_index);
+  r->unstable = malloc((size_t)n * sizeof *r->unstable);
+  r->pairs = malloc((size_t)n * sizeof *r->pairs);
+  if (!S || !col || !ccls || !alive || !sv || !r->param || !r->re || !r->im || !r->overlap || !r->mode_index ||
+      !r->unstable || !r->pairs) {
+    st = gp_error(GP_ENOMEM, "track: no memory for %d steps", n);
+    goto out;
+  }
+  for (size_t k = 0; k < nk; k++)
+    r->re[k] = r->im[k] = r->overlap[k] = NAN, r->mode_index[k] = 0;
+  r->method = GP_METHOD_DISPERSION;
+  gp_gsl_init();
+  int Kc = 0;
+  for (int i = 0; i < n && !st; i++) {
+    neu_state *B = &S[1];
+    if ((st = neu_census(p, id, values[i], B)))
+      break;
+    if (i == 0) { /* the K strip roots with the largest real parts (of both classes) */
+      int used[2][NEU_ROOTS];
+      memset(used, 0, sizeof used);
+      for (Kc = 0; Kc < K; Kc++) {
+        int bc = -1, bk = -1;
+        for (int c = 0; c < 2; c++)
+          for (int k = 0; k < B->ns[c]; k++)
+            if (!used[c][k] && (bc < 0 || creal(B->s[c][k]) > creal(B->s[bc][bk])))
+              bc = c, bk = k;
+        if (bc < 0)
+          break;
+        used[bc][bk] = 1, col[Kc] = B->s[bc][bk], ccls[Kc] = bc, alive[Kc] = 1;
+      }
+    } else {
+      /* pieces of (values[i-1], values[i]]; the columns continued piece by piece */
+      for (int s = 1; s <= NEU_SUB && !st; s++) {
+        neu_state *P = &S[2];
+        double v = s == NEU_SUB ? values[i] : values[i - 1] + (values[i] - values[i - 1]) * s / NEU_SUB;
+        if (s == NEU_SUB)
+          *P = *B;
+        else if ((st = neu_census(p, id, v, P)))
+          break;
+        int n0 = q.n;
+        if ((st = neu_span(p, id, o, sv, &S[0], P, 0, &q, &S[3])))
+          break;
+        for (int j = 0; j < Kc; j++) {
+          gp_neu_rel rel;
+          double complex mu;
+          if (alive[j] && (neu_rel_at(p, id, v, ccls[j], &rel) || gp_neu_newton(&rel, col[j], P->w[ccls[j]], &mu)))
+            alive[j] = 0;
+          else if (alive[j])
+            col[j] = mu;
+        }
+        for (int e = n0; e < q.n; e++) /* a crossing's root joins the tracked columns */
+          if (Kc < KC) {
+            q.ev[e].mode = Kc;
+            col[Kc] = q.mub[e], ccls[Kc] = q.cls[e], alive[Kc] = 1;
+            Kc++;
+          }
+        S[0] = *P;
+      }
+      if (st)
+        break;
+    }
+    S[0] = *B;
+    r->param[i] = values[i];
+    r->unstable[i] = B->N[0] + B->N[1];
+    r->pairs[i] = B->pairs[0] + B->pairs[1];
+    r->pairs_min_im = fmax(r->pairs_min_im, fmax(B->eps[0], B->eps[1]));
+    for (int j = 0; j < Kc; j++) {
+      gp_neu_rel rel;
+      size_t a = (size_t)i * KC + j;
+      if (!alive[j] || neu_rel_at(p, id, values[i], ccls[j], &rel))
+        continue;
+      r->re[a] = creal(col[j]), r->im[a] = cimag(col[j]), r->overlap[a] = 1;
+      r->mode_index[a] = gp_neu_mode_index(&rel, col[j]);
+    }
+    r->nsteps = i + 1;
+  }
+  if (!st) {
+    /* the columns compacted to stride Kc; events in parameter order */
+    if (Kc == 0)
+      Kc = 1;
+    for (int i = 0; i < r->nsteps; i++)
+      for (int j = 0; j < Kc; j++) {
+        size_t a = (size_t)i * Kc + j, b = (size_t)i * KC + j;
+        r->re[a] = r->re[b], r->im[a] = r->im[b], r->overlap[a] = r->overlap[b], r->mode_index[a] = r->mode_index[b];
+      }
+    r->K = Kc;
+    int desc = values[1] < values[0];
+    qsort(q.ev, (size_t)q.n, sizeof *q.ev, cmp_event);
+    for (int e = 0; e < q.n; e++) {
+      const gp_track_event *x = &q.ev[desc ? q.n - 1 - e : e];
+      if (r->nevents < GP_TRACK_EVENTS_MAX)
+        r->ev[r->nevents++] = *x;
+      else
+        r->events_dropped++;
+    }
+  }
+out:
+  if (st)
+    gp_track_result_free(r);
+  free(S), free(col), free(ccls), free(alive), free(q.ev), free(q.mub), free(q.cls);
+  gsl_root_fsolver_free(sv);
+  return st;
+}
+
 int gp_spectrum_track(const gp_params *p, int id, const double *values, int n, const gp_track_opts *o,
                       gp_track_result *r) {
   memset(r, 0, sizeof *r);
@@ -543,6 +942,15 @@ int gp_spectrum_track(const gp_params *p, int id, const double *values, int n, c
   gp_model m;
   if ((st = model_at(p, id, values[0], &m)))
     return st;
+  /* rho_bc = neumann: the dispersion relation's counts over the whole right half-plane (count.c) */
+  int neu = !o->fixed;
+  for (int i = 0; i < n && neu; i++) {
+    gp_model mi;
+    gp_neu_rel rel;
+    neu = !model_at(p, id, values[i], &mi) && !gp_neu_rel_of(&mi, 0, &rel);
+  }
+  if (neu)
+    return neu_track(p, id, values, n, o, r);
   int dim, closed = !o->fixed && m.drive == GP_DRIVE_ACTIVE && m.nparts == 1 && m.rho_bc == GP_RHO_BC_RHO0;
   int nbmax = 0;
   if (closed) {

@@ -1,0 +1,312 @@
+/*
+ * count.c - counting the eigenvalues of the active one-part model with
+ * rho_bc = neumann by its exact dispersion relation, over the whole right
+ * half-plane (for `track`).
+ *
+ * Symmetry.  With S = delta sigma, w = q_X and u = (S, r), u'' = M(mu) u
+ * (exact.c), S = 0 and r_X = 0 at both ends.  The reflection X' -> L0 - X'
+ * maps q -> -q, S -> S, r -> r and keeps the equations and the end
+ * conditions, so every eigenfunction is even or odd about the midpoint and
+ * the relation factors into one per class on the half interval
+ * Y = X' - L0/2 in [-ell, ell], ell = L0/2:
+ *   even (cls 0): u = v1 cosh(z1 Y)/cosh(z1 ell) - v2 cosh(z2 Y)/cosh(z2 ell),
+ *   odd  (cls 1): u = v1 sinh(z1 Y)/sinh(z1 ell) - v2 sinh(z2 Y)/sinh(z2 ell),
+ * v_j = (m12, nu_j - m11) the eigenvectors of M, z_j^2 = nu_j (S(ell) = 0 is
+ * built in; r_X(ell) = 0 is the relation).  With A = nu2 - m11,
+ * B = nu1 - m11, t_j = tanh(z_j ell) and delta = nu1 - nu2 (Sylvester's
+ * formula for the 2x2 functions of M, as in exact.c):
+ *   D_even = c1 c2 H_even, H_even = (B z1 t1 - A z2 t2)/delta,
+ *   D_odd  = c1 c2 H_odd,  H_odd  = (B t2/z2 - A t1/z1)/delta,
+ * c_j = cosh(z_j ell).  D_even and D_odd are entire in mu away from G = 0
+ * (even in each z_j, symmetric in nu1 <-> nu2), and their product is the
+ * full relation of exact.c up to a non-vanishing factor.  Coincident roots
+ * of the two classes (which cross without interacting) are then simple
+ * roots of separate functions; the two boundary modes at the ends
+ * (mu = 1.4288406088 at zeta 3.9, 7e-13 apart) are one root of each.
+ *
+ * Bound (proven).  Test S_X = gl mu q (gl = gamma lambda*) with q and the
+ * density equation lambda* (mu + kappa) r + rho0 mu q_X - (D/lambda*) r_XX = 0
+ * with r; the end conditions remove the boundary terms:
+ *   gl mu |q|^2 + G |q_X|^2 = Cz z,                               (1)
+ *   lambda* (mu + kappa) |r|^2 + (D/lambda*) |r_X|^2 + rho0 mu conj(z) = 0,  (2)
+ * z = int conj(q_X) r, G = E/lambda*^2 + mu eta/lambda*, Cz = zeta f'(rho0).
+ * For re mu >= 0, mu != 0: by (2) mu (lambda* |r|^2 + rho0 conj z) is real
+ * and <= 0, so re(lambda* |r|^2 + rho0 conj z) <= 0 and
+ * lambda* |r|^2 <= rho0 |z| <= rho0 |q_X| |r|, |r| <= (rho0/lambda*) |q_X|;
+ * by (1), |mu| (eta/lambda*) |q_X|^2 <= |mu (gl |q|^2 + (eta/lambda*) |q_X|^2)
+ * + (E/lambda*^2) |q_X|^2| = |Cz| |z| <= |Cz| (rho0/lambda*) |q_X|^2
+ * (|mu a + b| >= |mu| a for a, b >= 0 and re mu >= 0).  So
+ *   |mu| <= R = rho0 |zeta f'(rho0)|/eta
+ * for every eigenvalue with re mu >= 0 (q_X = 0 forces q = 0 and then r = 0
+ * for kappa > 0).  With kappa > 0, mu = 0 is no eigenvalue (S'' = 0 and
+ * r'' = (lambda*^2 kappa/D) r with the end conditions leave only 0), so no
+ * real root crosses the imaginary axis: every change of the unstable count
+ * is a complex pair crossing it (a Hopf point).
+ *
+ * Counting.  The number of roots of a class with re > 0 is the winding
+ * number of log D_class = log H + log c1 + log c2 (no poles; the modulus in
+ * logarithms) along the rectangle [0, R'] x [-R', R'], R' > R, sampled
+ * adaptively (each piece turning by less than pi/4 and |D| changing by
+ * less than a factor 4), with M and 2M samples per edge that must agree; a
+ * sample where H is at its rounding noise (1e3 DBL_EPSILON of its terms)
+ * makes the contour unusable (1), and the caller moves it.
+ *
+ * Mode index (gp_spectrum_mode_index's definition: the n maximising
+ * |int_0^L0 q cos(n pi X'/L0)|).  For the even class q ~ z1 sinh(z1 Y)/c1 -
+ * z2 sinh(z2 Y)/c2 is odd about the midpoint (only odd n), for the odd class
+ * q ~ z1 cosh(z1 Y)/s1 - z2 cosh(z2 Y)/s2 is even (even n); in both the
+ * integrals are elementary and give c_n ~ k^2/((nu1 + k^2)(nu2 + k^2)),
+ * k = n pi/L0, maximised over n of the class's parity.
+ */
+#include <complex.h>
+#include <float.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "growphase/gp_status.h"
+#include "spectrum/count.h"
+
+int gp_neu_rel_of(const gp_model *m, int cls, gp_neu_rel *r) {
+  if (!(m->drive == GP_DRIVE_ACTIVE && m->nparts == 1 && m->rho_bc == GP_RHO_BC_NEUMANN && m->D > 0 && m->kappa > 0))
+    return gp_error(GP_EDOM, "count: the neumann relation count needs the active one-part model with D > 0, kappa > 0");
+  double lam;
+  int st = gp_model_steady_stretch(m, 0, &lam);
+  if (st)
+    return st;
+  const gp_part *pt = &m->part[0];
+  *r = (gp_neu_rel){.gl = pt->gamma * lam,
+                    .P0 = pt->E / (lam * lam),
+                    .Ge = pt->eta / lam,
+                    .Cz = m->zeta * m->df0,
+                    .rho0 = m->rho0,
+                    .kappa = m->kappa,
+                    .D = m->D,
+                    .lam = lam,
+                    .ell = 0.5 * m->L0,
+                    .L0 = m->L0,
+                    .cls = cls};
+  return GP_OK;
+}
+
+double gp_neu_bound(const gp_neu_rel *r) { return r->rho0 * fabs(r->Cz) / (r->lam * r->Ge); }
+
+typedef struct neu_eval {
+  double complex nu1, nu2, z1, z2, A, B;
+} neu_eval;
+
+static void neu_nus(const gp_neu_rel *p, double complex mu, neu_eval *e) {
+  double complex G = p->P0 + mu * p->Ge;
+  double complex m0 = p->gl * mu / G, m1 = m0 * p->Cz, m2 = p->lam * p->rho0 * mu / (p->D * G);
+  double complex m3 = (p->lam / p->D) * ((mu + p->kappa) * p->lam + p->rho0 * mu * p->Cz / G);
+  double complex half = 0.5 * (m0 - m3), delta = csqrt(half * half + m1 * m2), mid = 0.5 * (m0 + m3);
+  e->nu1 = mid + delta, e->nu2 = mid - delta;
+  e->z1 = csqrt(e->nu1), e->z2 = csqrt(e->nu2);
+  e->A = -half - delta, e->B = -half + delta;
+}
+
+/* tanh(z ell)/z, even in z */
+static double complex tanc(double complex z, double ell) {
+  return cabs(z * ell) < 1e-5 ? ell * (1 - z * z * ell * ell / 3) : ctanh(z * ell) / z;
+}
+
+/* numerator of H and the size of its terms */
+static double complex neu_num(const gp_neu_rel *p, const neu_eval *e, double *terms) {
+  double complex a, b;
+  if (p->cls == 0)
+    a = e->B * e->z1 * ctanh(e->z1 * p->ell), b = e->A * e->z2 * ctanh(e->z2 * p->ell);
+  else
+    a = e->B * tanc(e->z2, p->ell), b = e->A * tanc(e->z1, p->ell);
+  if (terms)
+    *terms = cabs(a) + cabs(b);
+  return a - b;
+}
+
+double complex gp_neu_h(const gp_neu_rel *p, double complex mu) {
+  neu_eval e;
+  neu_nus(p, mu, &e);
+  return neu_num(p, &e, NULL) / (e.nu1 - e.nu2);
+}
+
+static double complex log_cosh(double complex w) {
+  return creal(w) >= 0 ? w + clog(0.5 * (1 + cexp(-2 * w))) : -w + clog(0.5 * (1 + cexp(2 * w)));
+}
+
+/* a sample of log D on a contour, with w_j = z_j ell (the phases of the cosh factors) */
+typedef struct neu_sample {
+  double complex mu, l, w1, w2;
+} neu_sample;
+
+static neu_sample neu_logD(const gp_neu_rel *p, double complex mu, int *bad) {
+  neu_eval e;
+  neu_nus(p, mu, &e);
+  double T;
+  double complex num = neu_num(p, &e, &T), dl = e.nu1 - e.nu2;
+  neu_sample s = {mu, clog(num) - clog(dl) + log_cosh(e.z1 * p->ell) + log_cosh(e.z2 * p->ell), e.z1 * p->ell,
+                  e.z2 * p->ell};
+  if (!(cabs(num) > 1e3 * DBL_EPSILON * T) || !(cabs(dl) > 1e-8 * (cabs(e.nu1) + cabs(e.nu2))) ||
+      !isfinite(creal(s.l)) || !isfinite(cimag(s.l)))
+    *bad = 1;
+  return s;
+}
+
+static double wrap_pi(double d) { return d - 2 * M_PI * nearbyint(d / (2 * M_PI)); }
+
+/* change of w_j between two samples, up to the sign of z_j and the order of the pair (branch cuts) */
+static double w_change(const neu_sample *a, const neu_sample *b) {
+  double d[2];
+  for (int o = 0; o < 2; o++) {
+    double complex b1 = o ? b->w2 : b->w1, b2 = o ? b->w1 : b->w2;
+    d[o] = fmin(cabs(b1 - a->w1), cabs(b1 + a->w1)) + fmin(cabs(b2 - a->w2), cabs(b2 + a->w2));
+  }
+  return fmin(d[0], d[1]);
+}
+
+/* Change of arg D from a to b, subdividing until each piece turns by less than pi/4, |D| changes by less
+ * than a factor 4 and the cosh factors' arguments z_j ell move by less than 1/2 together (their phase turns
+ * at the rate |d(z ell)/d mu|, ~ 300 per unit of mu near c -> 1: sampled more coarsely, a whole turn of
+ * the wrapped difference is invisible) */
+static double arg_change(const gp_neu_rel *p, const neu_sample *a, const neu_sample *b, int depth, int *bad) {
+  double dphi = wrap_pi(cimag(b->l) - cimag(a->l)), lr = fabs(creal(b->l) - creal(a->l));
+  if (fabs(dphi) < M_PI / 4 && lr < 1.4 && w_change(a, b) < 0.5)
+    return dphi;
+  if (depth > 44) {
+    *bad = 1;
+    return dphi;
+  }
+  neu_sample m = neu_logD(p, 0.5 * (a->mu + b->mu), bad);
+  if (*bad)
+    return 0;
+  return arg_change(p, a, &m, depth + 1, bad) + arg_change(p, &m, b, depth + 1, bad);
+}
+
+static int winding(const gp_neu_rel *p, double x0, double x1, double y0, double y1, int M, double *wind) {
+  double complex c[5] = {x0 + I * y0, x1 + I * y0, x1 + I * y1, x0 + I * y1, x0 + I * y0};
+  double total = 0;
+  int bad = 0;
+  for (int k = 0; k < 4 && !bad; k++) {
+    neu_sample a = neu_logD(p, c[k], &bad);
+    for (int i = 0; i < M && !bad; i++) {
+      neu_sample b = neu_logD(p, i + 1 == M ? c[k + 1] : c[k] + (c[k + 1] - c[k]) * (i + 1) / M, &bad);
+      if (bad)
+        break;
+      total += arg_change(p, &a, &b, 0, &bad);
+      a = b;
+    }
+  }
+  *wind = total / (2 * M_PI);
+  return bad;
+}
+
+int gp_neu_count(const gp_neu_rel *p, double x0, double x1, double y0, double y1, int *count) {
+  double w1 = NAN, w2;
+  for (int M = 16; M <= 1024; M *= 2) {
+    if (winding(p, x0, x1, y0, y1, M, &w2))
+      return 1;
+    if (isfinite(w1) && fabs(w1 - w2) < 0.25 && fabs(w2 - nearbyint(w2)) < 0.1) {
+      *count = (int)lround(w2);
+      return *count >= 0 ? GP_OK : 1;
+    }
+    w1 = w2;
+  }
+  return 1;
+}
+
+int gp_neu_newton(const gp_neu_rel *p, double complex mu0, double maxmove, double complex *mu) {
+  double complex x = mu0;
+  double last = INFINITY;
+  for (int it = 0; it < 60; it++) {
+    double s = fmax(cabs(x), 1e-3), h = 1e-7 * s;
+    double complex f = gp_neu_h(p, x), df = (gp_neu_h(p, x + h) - gp_neu_h(p, x - h)) / (2 * h);
+    double complex dx = f / df;
+    if (!isfinite(creal(dx)) || !isfinite(cimag(dx)))
+      return 1;
+    x -= dx;
+    if (cabs(x - mu0) > maxmove)
+      return 1;
+    double rel = cabs(dx) / s;
+    if (rel <= 1e-13 || (rel >= last && last < 1e-9)) {
+      *mu = x;
+      return GP_OK;
+    }
+    last = rel;
+  }
+  return 1;
+}
+
+static int in_box(double complex z, double x0, double x1, double y0, double y1) {
+  return creal(z) > x0 && creal(z) < x1 && cimag(z) > y0 && cimag(z) < y1;
+}
+
+/* roots in the box with known count c; appended to out */
+static int roots_rec(const gp_neu_rel *p, double x0, double x1, double y0, double y1, int c, double complex *out,
+                     int cap, int *n, int depth) {
+  if (c == 0)
+    return GP_OK;
+  double w = x1 - x0, h = y1 - y0;
+  if (c == 1) { /* Newton from the centre, and from the box's quarter points */
+    double complex st[5] = {0.5 * (x0 + x1) + I * 0.5 * (y0 + y1), x0 + 0.25 * w + I * (y0 + 0.25 * h),
+                            x0 + 0.75 * w + I * (y0 + 0.25 * h), x0 + 0.25 * w + I * (y0 + 0.75 * h),
+                            x0 + 0.75 * w + I * (y0 + 0.75 * h)};
+    for (int k = 0; k < 5; k++) {
+      double complex mu;
+      if (!gp_neu_newton(p, st[k], 2 * hypot(w, h), &mu) && in_box(mu, x0, x1, y0, y1)) {
+        if (*n >= cap)
+          return 1;
+        out[(*n)++] = mu;
+        return GP_OK;
+      }
+    }
+  }
+  if (depth > 40)
+    return 1;
+  /* split the longer side; the cut moved off a root (a bad contour) */
+  static const double fr[5] = {0.5, 0.4713, 0.5287, 0.4417, 0.5583};
+  for (int k = 0; k < 5; k++) {
+    int ca, cb;
+    if (w >= h) {
+      double xm = x0 + fr[k] * w;
+      if (gp_neu_count(p, x0, xm, y0, y1, &ca) || gp_neu_count(p, xm, x1, y0, y1, &cb) || ca + cb != c)
+        continue;
+      if (roots_rec(p, x0, xm, y0, y1, ca, out, cap, n, depth + 1))
+        return 1;
+      return roots_rec(p, xm, x1, y0, y1, cb, out, cap, n, depth + 1);
+    } else {
+      double ym = y0 + fr[k] * h;
+      if (gp_neu_count(p, x0, x1, y0, ym, &ca) || gp_neu_count(p, x0, x1, ym, y1, &cb) || ca + cb != c)
+        continue;
+      if (roots_rec(p, x0, x1, y0, ym, ca, out, cap, n, depth + 1))
+        return 1;
+      return roots_rec(p, x0, x1, ym, y1, cb, out, cap, n, depth + 1);
+    }
+  }
+  return 1;
+}
+
+int gp_neu_roots_in(const gp_neu_rel *p, double x0, double x1, double y0, double y1, int count, double complex *out,
+                    int cap, int *n) {
+  *n = 0;
+  int st = roots_rec(p, x0, x1, y0, y1, count, out, cap, n, 0);
+  if (st || *n != count)
+    return 1;
+  for (int a = 0; a < *n; a++)
+    for (int b = 0; b < a; b++)
+      if (cabs(out[a] - out[b]) <= 1e-10 * fmax(cabs(out[a]), 1e-3))
+        return 1;
+  return GP_OK;
+}
+
+int gp_neu_mode_index(const gp_neu_rel *p, double complex mu) {
+  neu_eval e;
+  neu_nus(p, mu, &e);
+  double kmax = 2 * sqrt(fmax(cabs(e.nu1), cabs(e.nu2))) + 20 * M_PI / p->L0;
+  int nmax = (int)fmin(kmax * p->L0 / M_PI, 400000.0), best = 0;
+  double bv = -1;
+  for (int n = p->cls == 0 ? 1 : 2; n <= nmax; n += 2) {
+    double k = n * M_PI / p->L0, k2 = k * k;
+    double v = k2 / (cabs(e.nu1 + k2) * cabs(e.nu2 + k2));
+    if (v > bv)
+      bv = v, best = n;
+  }
+  return best;
+}

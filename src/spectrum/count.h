@@ -1,0 +1,35 @@
+/* count.h - counting the roots of the neumann dispersion relation (count.c), private to the spectrum module. */
+#ifndef GP_SPECTRUM_COUNT_H
+#define GP_SPECTRUM_COUNT_H
+
+#include <complex.h>
+
+#include "growphase/gp_model.h"
+
+/* The relation of one symmetry class (cls 0: S, r even about the midpoint; 1: odd) of the active one-part
+ * model with rho_bc = neumann (count.c). */
+typedef struct gp_neu_rel {
+  double gl, P0, Ge, Cz, rho0, kappa, D, lam, ell; /* ell = L0/2 */
+  double L0;
+  int cls;
+} gp_neu_rel;
+
+/* GP_EDOM unless m is the active one-part model with rho_bc = neumann, D > 0 and kappa > 0. */
+int gp_neu_rel_of(const gp_model *m, int cls, gp_neu_rel *r);
+/* The proven bound: every eigenvalue with re >= 0 has |mu| <= rho0 |zeta f'(rho0)|/eta (count.c). */
+double gp_neu_bound(const gp_neu_rel *r);
+/* The class's scaled relation H (zeros: the class's eigenvalues; poles where cosh(z_j ell) = 0). */
+double complex gp_neu_h(const gp_neu_rel *r, double complex mu);
+/* Roots in the rectangle [x0, x1] x [y0, y1] by the argument principle on log D (no poles); GP_OK, or 1 when
+ * the contour cannot be used (a sample at the noise floor, or the winding did not settle). */
+int gp_neu_count(const gp_neu_rel *r, double x0, double x1, double y0, double y1, int *count);
+/* Newton on H from mu0; GP_OK when converged (|step| <= 1e-13 |mu|) within `maxmove` of mu0, else 1. */
+int gp_neu_newton(const gp_neu_rel *r, double complex mu0, double maxmove, double complex *mu);
+/* The roots in a rectangle: argument-principle bisection and Newton.  *n the number found (at most cap);
+ * GP_OK when they are `count` distinct roots (the count of the box), 1 otherwise. */
+int gp_neu_roots_in(const gp_neu_rel *r, double x0, double x1, double y0, double y1, int count, double complex *out,
+                    int cap, int *n);
+/* Mode index of root mu (gp_spectrum_mode_index's definition, the dominant cosine of q, in closed form). */
+int gp_neu_mode_index(const gp_neu_rel *r, double complex mu);
+
+#endif
