@@ -212,20 +212,28 @@ int gp_neu_count(const gp_neu_rel *p, double x0, double x1, double y0, double y1
   return 1;
 }
 
+/* Newton on D itself (entire: no poles, unlike H, whose poles near c -> 1 crowd the roots so that Newton on
+ * H left a root's basin after a parameter step of 2.5e-4), scaled by |D(x)| at each iterate: the step
+ * D/D' does not depend on the scale. */
 int gp_neu_newton(const gp_neu_rel *p, double complex mu0, double maxmove, double complex *mu) {
   double complex x = mu0;
   double last = INFINITY;
-  for (int it = 0; it < 60; it++) {
+  for (int it = 0; it < 80; it++) {
     double s = fmax(cabs(x), 1e-3), h = 1e-7 * s;
-    double complex f = gp_neu_h(p, x), df = (gp_neu_h(p, x + h) - gp_neu_h(p, x - h)) / (2 * h);
+    int bad = 0;
+    neu_sample a = neu_logD(p, x, &bad), b = neu_logD(p, x + h, &bad), c = neu_logD(p, x - h, &bad);
+    double sc = creal(a.l);
+    double complex f = cexp(I * cimag(a.l)), df = (cexp(b.l - sc) - cexp(c.l - sc)) / (2 * h);
     double complex dx = f / df;
     if (!isfinite(creal(dx)) || !isfinite(cimag(dx)))
       return 1;
+    if (cabs(dx) > 0.5 * maxmove) /* damped: no jump out of the region */
+      dx *= 0.5 * maxmove / cabs(dx);
     x -= dx;
     if (cabs(x - mu0) > maxmove)
       return 1;
     double rel = cabs(dx) / s;
-    if (rel <= 1e-13 || (rel >= last && last < 1e-9)) {
+    if (rel <= 1e-14 || (rel >= last && last < 1e-10)) {
       *mu = x;
       return GP_OK;
     }
