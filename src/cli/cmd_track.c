@@ -164,6 +164,9 @@ int cmd_track(int argc, char **argv) {
   char method[80];
   if (r.method == GP_METHOD_CLOSED_FORM)
     snprintf(method, sizeof method, "closed_form (every mode's 2x2 system, n <= %d counted)", r.modes_counted);
+  else if (r.method == GP_METHOD_DISPERSION)
+    snprintf(method, sizeof method, "dispersion (argument principle over re > 0; pairs with im > %.1e)",
+             r.pairs_min_im);
   else
     snprintf(method, sizeof method, "galerkin %s N = %d", gp_spectrum_basis_name(o.basis), o.nbasis);
   if (json) {
@@ -172,10 +175,14 @@ int cmd_track(int argc, char **argv) {
     cJSON_AddStringToObject(root, "parameter", pname);
     cJSON_AddNumberToObject(root, "modes", K);
     cJSON_AddNumberToObject(root, "basis", o.nbasis);
-    cJSON_AddStringToObject(root, "method", r.method == GP_METHOD_CLOSED_FORM ? "closed_form" : "galerkin");
+    cJSON_AddStringToObject(root, "method", r.method == GP_METHOD_CLOSED_FORM  ? "closed_form"
+                                            : r.method == GP_METHOD_DISPERSION ? "dispersion"
+                                                                               : "galerkin");
+    if (r.method == GP_METHOD_DISPERSION)
+      cJSON_AddNumberToObject(root, "pairs_min_im", r.pairs_min_im);
     cJSON_AddStringToObject(root, "method_detail", method);
     cJSON_AddNumberToObject(root, "events_dropped", r.events_dropped);
-    if (r.method != GP_METHOD_CLOSED_FORM) {
+    if (r.method == GP_METHOD_GALERKIN) {
       cJSON_AddBoolToObject(root, "counts_complete", !(r.band_reach > r.basis_reach));
       cJSON_AddNumberToObject(root, "basis_reach", r.basis_reach);
       if (r.band_reach > 0)

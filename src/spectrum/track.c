@@ -557,7 +557,10 @@ static int neu_rel_at(const gp_params *p0, int id, double v, int cls, gp_neu_rel
   return st ? st : gp_neu_rel_of(&m, cls, rel);
 }
 
-static int neu_census(const gp_params *p0, int id, double v, neu_state *S) {
+/* prev (may be NULL): a state nearby whose strip roots, continued by Newton, are tried first (the strip's
+ * count decides; argument-principle bisection only where they do not make it up); pairs: count the complex
+ * pairs with re > 0 (grid values only) */
+static int neu_census(const gp_params *p0, int id, double v, neu_state *S, const neu_state *prev, int pairs) {
   S->p = v;
   const char *pn = gp_param_info_of(id)->name;
   for (int c = 0; c < 2; c++) {
@@ -590,11 +593,27 @@ static int neu_census(const gp_params *p0, int id, double v, neu_state *S) {
     /* the complex roots near the axis */
     ok = 0;
     double w = 0.02 * Rp, eps = 1e-6 * Rp;
+    if (prev) /* the same strip as the state it continues (one contour along a piece) */
+      w = prev->w[c], eps = prev->eps[c];
     for (int t = 0; t < 6 && !ok; t++, w *= 1.13, eps *= 1.7) {
-      int cs, cp;
-      if (gp_neu_count(&rel, -w, w, eps, Rp, &cs) || cs > NEU_ROOTS ||
-          gp_neu_roots_in(&rel, -w, w, eps, Rp, cs, S->s[c], NEU_ROOTS, &S->ns[c]) ||
-          gp_neu_count(&rel, 0, Rp, eps, Rp, &cp))
+      int cs, cp = 0, nc = 0;
+      if (gp_neu_count(&rel, -w, w, eps, Rp, &cs) || cs > NEU_ROOTS)
+        continue;
+      for (int k = 0; prev && k < prev->ns[c] && nc <= cs; k++) {
+        double complex mu;
+        if (gp_neu_newton(&rel, prev->s[c][k], 0.5 * w, &mu) || !(fabs(creal(mu)) < w && cimag(mu) > eps && cimag(mu) < Rp))
+          continue;
+        int dup = 0;
+        for (int j = 0; j < nc && !dup; j++)
+          dup = cabs(S->s[c][j] - mu) <= 1e-8 * fmax(cabs(mu), 1e-3);
+        if (!dup && nc < NEU_ROOTS)
+          S->s[c][nc++] = mu;
+      }
+      if (nc == cs)
+        S->ns[c] = nc;
+      else if (gp_neu_roots_in(&rel, -w, w, eps, Rp, cs, S->s[c], NEU_ROOTS, &S->ns[c]))
+        continue;
+      if (pairs && gp_neu_count(&rel, 0, Rp, eps, Rp, &cp))
         continue;
       S->w[c] = w, S->eps[c] = eps, S->pairs[c] = cp;
       ok = 1;
@@ -794,7 +813,7 @@ static int neu_span(const gp_params *p0, int id, const gp_track_opts *o, gsl_roo
                     "track: cannot tell the crossings between %s = %.17g and %.17g: %s, down to intervals of %.3g",
                     gp_param_info_of(id)->name, A->p, B->p, why, fabs(B->p - A->p));
   neu_state *M = scratch;
-  if ((st = neu_census(p0, id, 0.5 * (A->p + B->p), M)))
+  if ((st = neu_census(p0, id, 0.5 * (A->p + B->p), M, A, 0)))
     return st;
   if ((st = neu_span(p0, id, o, sv, A, M, depth + 1, q, scratch + 1)))
     return st;
@@ -834,7 +853,7 @@ static int neu_track(const gp_params *p, int id, const double *values, int n, co
   int Kc = 0;
   for (int i = 0; i < n && !st; i++) {
     neu_state *B = &S[1];
-    if ((st = neu_census(p, id, values[i], B)))
+    if (i == 0 && (st = neu_census(p, id, values[i], B, NULL, 1)))
       break;
     if (i == 0) { /* the K strip roots with the largest real parts (of both classes) */
       int used[2][NEU_ROOTS];
@@ -854,10 +873,10 @@ static int neu_track(const gp_params *p, int id, const double *values, int n, co
       for (int s = 1; s <= NEU_SUB && !st; s++) {
         neu_state *P = &S[2];
         double v = s == NEU_SUB ? values[i] : values[i - 1] + (values[i] - values[i - 1]) * s / NEU_SUB;
-        if (s == NEU_SUB)
-          *P = *B;
-        else if ((st = neu_census(p, id, v, P)))
+        if ((st = neu_census(p, id, v, P, &S[0], s == NEU_SUB)))
           break;
+        if (s == NEU_SUB)
+          *B = *P;
         int n0 = q.n;
         if ((st = neu_span(p, id, o, sv, &S[0], P, 0, &q, &S[3])))
           break;

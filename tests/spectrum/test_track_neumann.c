@@ -149,7 +149,7 @@ static void path(const char *name, const char *fixed, const char *vary, double a
 }
 
 int main(void) {
-  path("neumann, zeta 2.3..3.1 at kappa 0.1", "kappa=0.1", "zeta", 2.3, 3.1, 128, 60);
+  path("neumann, zeta 2.3..3.1 at kappa 0.1", "kappa=0.1", "zeta", 2.3, 3.1, 128, 40);
   path("neumann, kappa 0.02..1 at zeta 3", "zeta=3", "kappa", 0.02, 1, 128, 40);
   /* near c -> 1: one grid point against the pencil at N = 320 and 352 (dimension 641 and 705) */
   {

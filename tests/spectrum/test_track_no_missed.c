@@ -4,8 +4,9 @@
  * reference is the 2x2 closed form of every mode n = 1..20 (the number of
  * eigenvalues with re > 0) at 200 parameter values per path, independent of
  * the pencil; rho_bc = neumann: the dense cosine pencil (track's own
- * discretisation, N = 48) at 200 values, so the test checks the
- * continuation, not the discretisation.  Every interval of the fine scan in
+ * discretisation with --basis 48, forced: the default is the dispersion
+ * relation, tested in test_track_neumann.c) at 200 values, so the test
+ * checks the continuation, not the discretisation.  Every interval of the fine scan in
  * which the count changes must hold a crossing event of track (run on only
  * 8 steps per path, following K = 6 modes), within one fine step: zero
  * missed changes of stability.  The located crossing must also have
@@ -74,6 +75,9 @@ static void path(const char *name, const char *fixed, const char *rho_bc, const 
     v[i] = a + (b - a) * i / 7.0;
   gp_track_opts o;
   gp_track_opts_defaults(&o);
+  /* neumann: the pencil path (--basis 48), whose continuation this scan checks; the default (the dispersion
+   * relation, count.c) is checked against the poly pencil in spectrum.track_neumann */
+  o.fixed = strstr(rho_bc, "neumann") != NULL;
   gp_track_result r;
   char what[300];
   int st = gp_spectrum_track(&p, id, v, 8, &o, &r);
