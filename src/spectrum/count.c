@@ -128,8 +128,12 @@ double complex gp_neu_h(const gp_neu_rel *p, double complex mu) {
   return neu_num(p, &e, NULL) / (e.nu1 - e.nu2);
 }
 
+/* log |z| + i arg z: glibc's clog takes a slow exact path (a sort in __x2y2m1) near |z| = 1, where the
+ * counts need no more than the argument and the modulus to a few ulps */
+static double complex flog(double complex z) { return log(cabs(z)) + I * carg(z); }
+
 static double complex log_cosh(double complex w) {
-  return creal(w) >= 0 ? w + clog(0.5 * (1 + cexp(-2 * w))) : -w + clog(0.5 * (1 + cexp(2 * w)));
+  return creal(w) >= 0 ? w + flog(0.5 * (1 + cexp(-2 * w))) : -w + flog(0.5 * (1 + cexp(2 * w)));
 }
 
 /* a sample of log D on a contour, with w_j = z_j ell (the phases of the cosh factors) */
@@ -142,7 +146,7 @@ static neu_sample neu_logD(const gp_neu_rel *p, double complex mu, int *bad) {
   neu_nus(p, mu, &e);
   double T;
   double complex num = neu_num(p, &e, &T), dl = e.nu1 - e.nu2;
-  neu_sample s = {mu, clog(num) - clog(dl) + log_cosh(e.z1 * p->ell) + log_cosh(e.z2 * p->ell), e.z1 * p->ell,
+  neu_sample s = {mu, flog(num) - flog(dl) + log_cosh(e.z1 * p->ell) + log_cosh(e.z2 * p->ell), e.z1 * p->ell,
                   e.z2 * p->ell};
   if (!(cabs(num) > 1e3 * DBL_EPSILON * T) || !(cabs(dl) > 1e-8 * (cabs(e.nu1) + cabs(e.nu2))) ||
       !isfinite(creal(s.l)) || !isfinite(cimag(s.l)))

@@ -732,6 +732,11 @@ static int neu_interval(const gp_params *p0, int id, const gp_track_opts *o, gsl
   for (int k = 0; k < A->ns[c]; k++) {
     double complex a = A->s[c][k], b;
     if (gp_neu_newton(&rb, a, step, &b)) {
+      /* a root away from the axis that does not continue (a pair about to split into two real roots at the
+       * strip's bottom edge, zeta 3.8347 at kappa 0.1: -0.0134 + 2.3e-4 i) cannot cross in this piece unless it
+       * moves by more than its distance to the axis; the count check below decides */
+      if (fabs(creal(a)) > 0.25 * A->w[c])
+        continue;
       snprintf(why, nwhy, "the root %.10g%+.10gi did not continue by Newton within %.3g", creal(a), cimag(a), step);
       return 1;
     }
@@ -766,6 +771,8 @@ static int neu_interval(const gp_params *p0, int id, const gp_track_opts *o, gsl
       continue;
     double complex b = B->s[c][m], a;
     if (gp_neu_newton(&ra, b, step, &a)) {
+      if (fabs(creal(b)) > 0.25 * B->w[c]) /* as above */
+        continue;
       snprintf(why, nwhy, "the root %.10g%+.10gi did not continue back by Newton within %.3g", creal(b), cimag(b),
                step);
       return 1;
