@@ -10,28 +10,149 @@
  * and each equation separately, giving the 2x2 system of gp_spectrum.h.
  * Its Jacobian has det = P kD/G > 0, so a mode is unstable exactly when the
  * trace -(P + c Q)/G - kD (c = rho0 k/lambda*) is positive.
+ *
+ * Accuracy near c = s/E -> 1 (s = zeta f(rho0)): lambda* = E/(E - s) amplifies a relative error of s by
+ * s/(E - s) (40000x at zeta = 3.9999), and f(rho0) rounded to double has a few ulps.  So f(rho0), s, E - s
+ * and lambda* are formed here in double-double (closed/dd.h) from the double inputs, and lambda* is rounded
+ * once: every entry then carries a few ulps, independent of 1/(1 - c).  f'(rho0) is formed in
+ * double-double too (its numerator cancels where f' changes sign), with an absolute error bound.
  */
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "closed/dd.h"
 #include "growphase/gp_spectrum.h"
 #include "growphase/gp_status.h"
 #include "spectrum/spectrum_impl.h"
 
-int gp_spectrum_active_mode_jac(const gp_model *m, int n, double J[4], double *tr, double *det) {
-  double lam;
-  int st = gp_model_steady_stretch(m, 0, &lam);
+/* Unit roundoff of double-double: every operation below (Dekker/Knuth with fma) is within 8 DDU relative of
+ * its exact result (for the sloppy sum: of |a| + |b|); DDU = 2^-104 (the true figures are ~2^-105 .. 2^-104
+ * for one operation, Joldes, Muller, Popescu, ACM TOMS 2017; 8x covers several in a row). */
+#define DDU 0x1p-104
+
+static dd dd_prod(double a, double b) {
+  double p = a * b;
+  dd r = {p, fma(a, b, -p)};
+  return r;
+}
+
+static dd dd_add(dd a, dd b) {
+  dd s = dd_diff(a.hi, -b.hi); /* two_sum(a.hi, b.hi), exact */
+  double e = s.lo + (a.lo + b.lo);
+  double h = s.hi + e;
+  dd r = {h, e - (h - s.hi)};
+  return r;
+}
+
+static dd dd_neg(dd a) {
+  dd r = {-a.hi, -a.lo};
+  return r;
+}
+
+static dd dd_div(dd a, dd b) {
+  double q1 = a.hi / b.hi;
+  dd r = dd_add(a, dd_neg(dd_mul(dd_from(q1), b)));
+  double q2 = (r.hi + r.lo) / b.hi;
+  double h = q1 + q2;
+  dd o = {h, q2 - (h - q1)};
+  return o;
+}
+
+/* The per-model quantities of the modes: lambda* (one rounding of the double-double value), f'(rho0) and
+ * their error bounds.  ulam: relative error of lam beyond its final rounding (the double-double error of
+ * E - s, amplified by (E + |s|)/(E - s)); adf: absolute error of df0. */
+typedef struct mode_ctx {
+  double lam, df0, ulam, adf;
+  double E, eta, gamma, zeta, rho0, kappa, D, L0;
+} mode_ctx;
+
+static int mode_ctx_init(const gp_model *m, mode_ctx *c) {
+  double lam0;
+  int st = gp_model_steady_stretch(m, 0, &lam0); /* the domain check and its message */
   if (st)
     return st;
   const gp_part *pt = &m->part[0];
-  double k = n * M_PI / m->L0;
-  double G = pt->gamma * lam + pt->eta * k * k / lam;
-  double P = pt->E * k * k / (lam * lam);
-  double Q = m->zeta * m->df0 * k;
-  double kD = m->kappa + m->D * k * k / (lam * lam);
-  double c = m->rho0 * k / lam;
+  c->E = pt->E, c->eta = pt->eta, c->gamma = pt->gamma, c->zeta = m->zeta, c->rho0 = m->rho0;
+  c->kappa = m->kappa, c->D = m->D, c->L0 = m->L0;
+  double big = fmax(m->rho0, m->rho_s);
+  if (!(big > 0 && isfinite(big) && m->rho_s > 0 && isfinite(m->rho_hat))) {
+    /* not reached for validated inputs: the double values, with the old amplified bound */
+    c->lam = lam0, c->df0 = m->df0;
+    c->ulam = 4 * DBL_EPSILON * (1 + fabs(lam0 - 1)), c->adf = 8 * DBL_EPSILON * fabs(m->df0);
+    return GP_OK;
+  }
+  /* f is invariant under scaling rho, rho_hat, rho_s by t = 2^-e (exact), f' scales by t */
+  int e = ilogb(big);
+  double t = ldexp(1.0, -e), r = m->rho0 * t, rs = m->rho_s * t, h = m->rho_hat * t;
+  dd den = dd_add(dd_prod(r, r), dd_prod(rs, rs)); /* in [1, 8) */
+  dd f = dd_div(dd_mul(dd_from(r), dd_diff(h, r)), den);
+  /* f' = (h (rs - r)(rs + r) - 2 r rs^2)/den^2, the two terms may cancel */
+  dd t1 = dd_mul(dd_from(h), dd_mul(dd_diff(rs, r), dd_diff(rs, -r)));
+  dd t2 = dd_mul(dd_from(2 * r), dd_prod(rs, rs));
+  dd den2 = dd_mul(den, den);
+  dd df = dd_div(dd_add(t1, dd_neg(t2)), den2);
+  c->df0 = (df.hi + df.lo) * t;
+  /* each of t1, t2 within 8 DDU relative (two products of exact sums), their sum within 8 DDU (|t1| + |t2|),
+   * den2 and the division 8 DDU each: 40 DDU (|t1| + |t2|)/den2, then the rounding to double (half an ulp) */
+  c->adf = (40 * DDU * (fabs(t1.hi) + fabs(t2.hi)) / den2.hi) * t * (1 + 1e-15) + 0.5 * DBL_EPSILON * fabs(c->df0);
+  /* s = zeta f (f within 24 DDU: a product, a sum of positives, a quotient; s 32 DDU), E - s within
+   * 32 DDU |s| + 8 DDU (E + |s|), lambda* = E/(E - s) within that over E - s plus 8 DDU */
+  double dim = m->nparts == 1 ? m->d : 1;
+  dd Ed = dd_prod(dim, pt->E), s = dd_mul(dd_from(m->zeta), f);
+  dd gap = dd_add(Ed, dd_neg(s));
+  if (!(gap.hi > 0))
+    return gp_error(GP_EDOM, "no steady state: s = zeta f(rho0) = %.17g is not below E = %.17g in double-double",
+                    s.hi, Ed.hi);
+  dd lam = dd_div(Ed, gap);
+  c->lam = lam.hi + lam.lo;
+  c->ulam = (40 * DDU * (fabs(Ed.hi) + fabs(s.hi)) / gap.hi + 8 * DDU) * (1 + 1e-15);
+  return GP_OK;
+}
+
+typedef struct mode_ent {
+  double G, P, Q, kD, c, k;
+} mode_ent;
+
+static void mode_entries(const mode_ctx *x, int n, mode_ent *o) {
+  double lam = x->lam, k = n * M_PI / x->L0;
+  o->G = x->gamma * lam + x->eta * k * k / lam;
+  o->P = x->E * k * k / (lam * lam);
+  o->Q = x->zeta * x->df0 * k;
+  o->kD = x->kappa + x->D * k * k / (lam * lam);
+  o->c = x->rho0 * k / lam;
+  o->k = k;
+}
+
+static void mode_roots(double tr, double det, double re[2], double im[2]) {
+  double h = 0.5 * tr;
+  double disc = h * h - det;
+  if (disc >= 0) {
+    double sq = sqrt(disc);
+    /* the root of larger magnitude, h + sign(h) sqrt(disc), without cancellation; the other from the product
+     * det (was h - sign(h) sqrt(disc): the smaller root by cancellation and the larger as det over it, off by
+     * 3.7e-12 relative at zeta = 3.9999 kappa = 0.1, n = 237247, where det/h^2 = 3e-5) */
+    double big = h + copysign(sq, h == 0 ? -1.0 : h);
+    double small = big != 0 ? det / big : 0.0;
+    re[0] = fmax(big, small);
+    re[1] = fmin(big, small);
+    im[0] = im[1] = 0.0;
+  } else {
+    re[0] = re[1] = h;
+    im[0] = sqrt(-disc);
+    im[1] = -im[0];
+  }
+}
+
+int gp_spectrum_active_mode_jac(const gp_model *m, int n, double J[4], double *tr, double *det) {
+  mode_ctx x;
+  int st = mode_ctx_init(m, &x);
+  if (st)
+    return st;
+  mode_ent e;
+  mode_entries(&x, n, &e);
+  double P = e.P, Q = e.Q, G = e.G, kD = e.kD, c = e.c;
   /* J = [[-P/G, -Q/G], [-c P/G, -c Q/G - kD]] */
   J[0] = -P / G, J[1] = -Q / G, J[2] = -c * P / G, J[3] = -c * Q / G - kD;
   *tr = -(P + c * Q) / G - kD;
@@ -44,47 +165,49 @@ int gp_spectrum_active_mode(const gp_model *m, int n, double re[2], double im[2]
   int st = gp_spectrum_active_mode_jac(m, n, J, &tr, &det);
   if (st)
     return st;
-  double h = 0.5 * tr;
-  double disc = h * h - det;
-  if (disc >= 0) {
-    double sq = sqrt(disc);
-    double big = h - copysign(sq, h == 0 ? -1.0 : h); /* the root of larger magnitude */
-    double small = big != 0 ? det / big : 0.0;
-    re[0] = fmax(big, small);
-    re[1] = fmin(big, small);
-    im[0] = im[1] = 0.0;
-  } else {
-    re[0] = re[1] = h;
-    im[0] = sqrt(-disc);
-    im[1] = -im[0];
-  }
+  mode_roots(tr, det, re, im);
   return GP_OK;
 }
 
-/* A bound on the absolute rounding error of both roots of mode n from gp_spectrum_active_mode: the
- * entries are formed with a relative error below u = 16 DBL_EPSILON (1 + 2 |lambda* - 1|) each (lambda* - 1 =
- * s/(E - s): the rounding of s amplified), before their sums, so the
- * trace -(P + c Q)/G - kD is off by up to u (|P| + |c Q|)/G + u kD (the sum cancels near c -> 1: at
- * zeta = 3.9, n = 238, 1.9 - 1.4 = 0.5), det = P kD/G (positive factors) by u det; the roots
- * h +- sqrt(h^2 - det) then move by dh = dtr/2 plus ddisc/(2 sqrt|disc|) (or sqrt(ddisc) near a double
- * root), ddisc = 2 |h| dh + u det + 8 DBL_EPSILON (h^2 + det), and their own rounding
- * 8 DBL_EPSILON (|h| + sqrt|disc|).  (Before, the trace's cancellation was left out and the bound,
- * 2.2e-15 relative there, was exceeded 3.4x against mpmath: tests/spectrum/test_clusters_c095.py.) */
-double gp_spectrum_active_mode_errabs(const gp_model *m, int n) {
-  double lam;
-  if (gp_model_steady_stretch(m, 0, &lam))
-    return INFINITY;
-  const gp_part *pt = &m->part[0];
-  /* lambda* = E/(E - s) carries the rounding of s = zeta f(rho0) amplified by s/(E - s) (19x at c = 0.95),
-   * and the entries depend on lambda* up to its square: u grows by that factor */
-  double k = n * M_PI / m->L0, u = 16 * DBL_EPSILON * (1 + 2 * fabs(lam - 1));
-  double G = pt->gamma * lam + pt->eta * k * k / lam, P = pt->E * k * k / (lam * lam), Q = m->zeta * m->df0 * k;
-  double kD = m->kappa + m->D * k * k / (lam * lam), c = m->rho0 * k / lam;
-  double tr = -(P + c * Q) / G - kD, det = P * kD / G, h = 0.5 * tr, disc = h * h - det;
-  double dh = 0.5 * u * ((fabs(P) + fabs(c * Q)) / G + kD);
-  double dd = 2 * fabs(h) * dh + u * det + 8 * DBL_EPSILON * (h * h + det);
+/* A bound on the absolute rounding error of both roots of mode n from gp_spectrum_active_mode, against the
+ * exact roots for the double inputs.  With u = DBL_EPSILON/2 (the unit roundoff):
+ *  - lambda* is within u + ulam relative (its double-double value rounded once; ulam ~ 1e-27 at zeta 3.9999:
+ *    mode_ctx_init), k = n M_PI/L0 within 3 u (M_PI within u of pi, two roundings);
+ *  - so G = gamma lam + eta k^2/lam (a sum of positives: 3 roundings + 2 dk + dlam at most) within 11 u,
+ *    P = E k^2/lam^2 within 4 u + 2 dk + 2 dlam = 12 u, kD within 12 u, c = rho0 k/lam within 6 u,
+ *    Q = zeta df0 k within 5 u + adf |zeta k| (df0's absolute error), c Q within 12 u + |c zeta k| adf;
+ *    all of these are below ue = 16 DBL_EPSILON = 32 u (plus 4 ulam for the powers of lam, second order
+ *    products of ~1e-15 terms included in the margin);
+ *  - the trace -(P + c Q)/G - kD: the sum P + c Q (which may cancel), its quotient by G and the subtraction of
+ *    kD (which cancels where the mode is near neutral: at zeta = 3.9, n = 238, 1.9 - 1.4 = 0.5) are each
+ *    bounded by the absolute values, so tr is within ue ((|P| + |c Q|)/G + kD) + |c zeta k| adf/G, and
+ *    det = P kD/G (positive factors) within ue det;
+ *  - the roots h +- sqrt(h^2 - det), h = tr/2, move by dh plus ddisc/(2 sqrt|disc|) (or sqrt(ddisc) near
+ *    a double root), ddisc = 2 |h| dh + ue det + 8 DBL_EPSILON (h^2 + det), plus their own rounding
+ *    8 DBL_EPSILON (|h| + sqrt|disc|).
+ * Before, lambda* was formed from s = zeta f(rho0) in double and ue carried a factor 1 + 2 |lambda* - 1| (the
+ * rounding of s amplified): 5.1e-10 at zeta = 3.9999 for an actual error 3.7e-12 (that of a neighbouring
+ * cluster member, the ranking being within err); tests/spectrum/test_clusters_c095.py checks this bound
+ * against mpmath at c = 0.95 .. 0.999998 and at f(rho0) not a short binary fraction. */
+static double mode_errabs(const mode_ctx *x, const mode_ent *e) {
+  double k = e->k;
+  double ue = 16 * DBL_EPSILON + 4 * x->ulam;
+  double G = e->G, P = e->P, cQ = e->c * e->Q, kD = e->kD;
+  double tr = -(P + cQ) / G - kD, det = P * kD / G, h = 0.5 * tr, disc = h * h - det;
+  double dq = fabs(e->c * x->zeta * k) * x->adf / G * (1 + 64 * DBL_EPSILON);
+  double dh = 0.5 * (ue * ((fabs(P) + fabs(cQ)) / G + kD) + dq);
+  double dd_ = 2 * fabs(h) * dh + ue * det + 8 * DBL_EPSILON * (h * h + det);
   double sd = sqrt(fabs(disc));
-  return dh + (sd > 0 ? fmin(dd / (2 * sd), sqrt(dd)) : sqrt(dd)) + 8 * DBL_EPSILON * (fabs(h) + sd);
+  return dh + (sd > 0 ? fmin(dd_ / (2 * sd), sqrt(dd_)) : sqrt(dd_)) + 8 * DBL_EPSILON * (fabs(h) + sd);
+}
+
+double gp_spectrum_active_mode_errabs(const gp_model *m, int n) {
+  mode_ctx x;
+  if (mode_ctx_init(m, &x))
+    return INFINITY;
+  mode_ent e;
+  mode_entries(&x, n, &e);
+  return mode_errabs(&x, &e);
 }
 
 /* In x = k^2, with a = gamma lambda*, b = eta/lambda*, p = E/lambda*^2, d = D/lambda*^2 and
