@@ -216,7 +216,7 @@ double gp_spectrum_active_mode_errabs(const gp_model *m, int n) {
  * between the roots of A x^2 + B x + C, and tr^2 < 4 det exactly where the quartic
  * R(x) = (A x^2 + B x + C)^2 - 4 p x (kappa + d x)(a + b x) is negative; its positive roots are
  * below Fujiwara's bound 2 max(|c3/c4|, |c2/c4|^(1/2), |c1/c4|^(1/3), |c0/(2 c4)|^(1/4)). */
-int gp_spectrum_active_mode_bound(const gp_model *m, int *nmax) {
+static int mode_bound(const gp_model *m, double limit, int *nmax) {
   double lam;
   int st = gp_model_steady_stretch(m, 0, &lam);
   if (st)
@@ -246,10 +246,132 @@ int gp_spectrum_active_mode_bound(const gp_model *m, int *nmax) {
     xcx = 2 * fmax(fabs(c1 / c2), sqrt(fabs(c0 / (2 * c2))));
   }
   double x = fmax(xtr, xcx) * (1 + 1e-9), n = sqrt(x) * m->L0 / M_PI;
-  if (!(n < 1e7))
+  if (!(n < limit))
     return gp_error(GP_EDOM,
                     "the 2x2 modes of rho_bc = rho0 may be unstable or complex up to n = %.3g: too many to count", n);
   *nmax = (int)n + 1;
+  return GP_OK;
+}
+
+int gp_spectrum_active_mode_bound(const gp_model *m, int *nmax) { return mode_bound(m, 1e7, nmax); }
+
+/* The least-stable K eigenvalues of modes 1..nend by branch and bound: over modes n1..n2 (x = k^2 in
+ * [x1, x2]) h = tr/2 = num(x)/(2 G(x)) with num = -(A x^2 + B x + C) concave (A >= 0) and G = a + b x > 0
+ * increasing, so h <= h_up = max num/(2 G(x1)) (or over 2 G(x2) where max num < 0), and det = p x (kappa +
+ * d x)/G >= det_lo = p x1 (kappa + d x1)/G(x2).  A root's real part is h (complex pair) or h +- sqrt(h^2 -
+ * det); for h < 0 both are negative (det > 0), for 0 <= h <= h_up the larger is at most h_up + sqrt(max(h_up^2 -
+ * det_lo, 0)) (increasing in h there, decreasing in det).  That bound, widened by 1e-10 of the terms of num
+ * (their rounding and the coefficients', far below) and 1e-12 relative, prunes a range once it is below the
+ * K-th largest value found so far (less 1e-9 of it, covering that value's own err); only while that value is
+ * positive, so a stable spectrum is scanned mode by mode as before.  zeta = 3.9999 kappa = 0.1: ~ 10^3 modes
+ * evaluated of 7 10^5. */
+typedef struct bb_state {
+  const mode_ctx *x;
+  double a, b, p, d, A, B, Babs, C, kap;
+  gp_spectrum_eig *buf;
+  int nbuf, cap, K;
+  double thr;
+  long evals;
+} bb_state;
+
+static double bb_x(const bb_state *q, double n) {
+  double k = n * M_PI / q->x->L0;
+  return k * k;
+}
+
+static double bb_upper(const bb_state *q, int n1, int n2) {
+  double x1 = bb_x(q, n1) * (1 - 1e-15), x2 = bb_x(q, n2) * (1 + 1e-15), xc;
+  if (q->A > 0)
+    xc = fmin(fmax(-q->B / (2 * q->A), x1), x2);
+  else
+    xc = q->B < 0 ? x2 : x1;
+  double num = -((q->A * xc + q->B) * xc + q->C);
+  num += 1e-10 * ((q->A * x2 + q->Babs) * x2 + fabs(q->C));
+  double G1 = (q->a + q->b * x1) * (1 - 1e-15), G2 = (q->a + q->b * x2) * (1 + 1e-15);
+  double hup = num / (2 * (num >= 0 ? G1 : G2));
+  if (hup < 0)
+    return -0.0; /* every root there has a negative real part */
+  double dlo = q->p * x1 * (q->kap + q->d * x1) / G2 * (1 - 1e-12);
+  return (hup + sqrt(fmax(hup * hup - dlo, 0))) * (1 + 1e-12);
+}
+
+static void bb_flush(bb_state *q) {
+  gp_spectrum_sort(q->buf, q->nbuf);
+  if (q->nbuf >= q->K)
+    q->nbuf = q->K, q->thr = q->buf[q->K - 1].re;
+}
+
+static void bb_eval(bb_state *q, int n) {
+  mode_ent e;
+  mode_entries(q->x, n, &e);
+  double tr = -(e.P + e.c * e.Q) / e.G - e.kD, det = e.P * e.kD / e.G, re[2], im[2];
+  mode_roots(tr, det, re, im);
+  double eabs = mode_errabs(q->x, &e);
+  q->evals++;
+  for (int j = 0; j < 2; j++) {
+    if (!(re[j] >= q->thr))
+      continue;
+    if (q->nbuf == q->cap)
+      bb_flush(q);
+    double a = hypot(re[j], im[j]);
+    q->buf[q->nbuf++] = (gp_spectrum_eig){.re = re[j],
+                                          .im = im[j],
+                                          .residual = 0,
+                                          .drift = NAN,
+                                          .resolved = 1,
+                                          .cond = NAN,
+                                          .err = a > 0 ? eabs / a : INFINITY,
+                                          .mode = n};
+  }
+}
+
+static int bb_prunable(const bb_state *q, double ub) { return q->thr > 0 && ub < q->thr * (1 - 1e-9); }
+
+static void bb_range(bb_state *q, int n1, int n2, double ub) {
+  if (bb_prunable(q, ub))
+    return;
+  if (n2 - n1 < 32) {
+    for (int n = n1; n <= n2; n++)
+      bb_eval(q, n);
+    return;
+  }
+  int mid = n1 + (n2 - n1) / 2;
+  double u1 = bb_upper(q, n1, mid), u2 = bb_upper(q, mid + 1, n2);
+  if (u1 >= u2) {
+    bb_range(q, n1, mid, u1);
+    bb_range(q, mid + 1, n2, u2);
+  } else {
+    bb_range(q, mid + 1, n2, u2);
+    bb_range(q, n1, mid, u1);
+  }
+}
+
+int gp_spectrum_active_modes_top(const gp_model *m, int K, gp_spectrum_eig *out, long *evals) {
+  mode_ctx x;
+  int st = mode_ctx_init(m, &x), nb = 0;
+  if (st)
+    return st;
+  if (mode_bound(m, 1e9, &nb))
+    nb = 0; /* as before: the modes up to 4 K + 2000 (their err says what they are worth) */
+  double nend = (double)nb + 4.0 * K + 2000;
+  if (!(nend < 2e9))
+    return gp_error(GP_EDOM, "spectrum exact: %.3g modes of rho_bc = rho0 to search: too many", nend);
+  bb_state q = {.x = &x, .K = K, .cap = 4 * K + 64, .thr = -INFINITY};
+  double lam = x.lam;
+  q.a = x.gamma * lam, q.b = x.eta / lam, q.p = x.E / (lam * lam), q.d = x.D / (lam * lam), q.kap = x.kappa;
+  double sg = -(q.p + x.rho0 / lam * x.zeta * x.df0);
+  q.A = q.d * q.b, q.B = q.kap * q.b + q.d * q.a - sg, q.C = q.kap * q.a;
+  q.Babs = q.kap * q.b + q.d * q.a + q.p + fabs(x.rho0 / lam * x.zeta) * (fabs(x.df0) + x.adf);
+  q.buf = malloc((size_t)q.cap * sizeof *q.buf);
+  if (!q.buf)
+    return gp_error(GP_ENOMEM, "spectrum exact: no memory for %d modes", q.cap);
+  bb_range(&q, 1, (int)nend, INFINITY);
+  bb_flush(&q);
+  for (int j = 0; j < K; j++)
+    out[j] = q.buf[j];
+  free(q.buf);
+  if (evals)
+    *evals = q.evals;
   return GP_OK;
 }
 

@@ -863,7 +863,6 @@ int gp_spectrum_exact(const gp_model *m, int K, gp_spectrum_eig *out, int *count
 
 int gp_spectrum_exact_base(const gp_model *m, const gp_spectrum_base *b, int K, gp_spectrum_eig *out, int *count) {
   const double *lam = b->lambda;
-  int st = GP_OK;
   if (K < 1)
     return gp_error(GP_EINVAL, "spectrum exact: number of modes K = %d must be >= 1", K);
   if (count)
@@ -889,40 +888,9 @@ int gp_spectrum_exact_base(const gp_model *m, const gp_spectrum_base *b, int K, 
   if (m->drive == GP_DRIVE_IMPOSED)
     return exact_two_part(m, lam, K, out, count);
   if (m->nparts == 1 && m->rho_bc == GP_RHO_BC_RHO0) {
-    /* The 2x2 closed forms; the least-stable K among modes 1..nmax. */
-    int nb = 0, nmax; /* every mode past the bound is stable and real (active_modes.c); was 4 K + 2000 alone */
-    if (gp_spectrum_active_mode_bound(m, &nb))
-      nb = 0;
-    nmax = nb + 4 * K + 2000;
-    gp_spectrum_eig *all = malloc(2 * (size_t)nmax * sizeof *all);
-    if (!all)
-      return gp_error(GP_ENOMEM, "spectrum exact: no memory for %d modes", nmax);
-    for (int n = 1; n <= nmax && !st; n++) {
-      double re[2], im[2];
-      st = gp_spectrum_active_mode(m, n, re, im);
-      /* Rounding of the 2x2 roots h +- sqrt(h^2 - det): the discriminant is
-       * perturbed by ~ 8 DBL_EPSILON (h^2 + |det|), which moves a root by
-       * that over 2 sqrt|disc| (or its square root at a double root). */
-      double eabs = gp_spectrum_active_mode_errabs(m, n); /* with the entries' rounding (active_modes.c) */
-      for (int j = 0; j < 2; j++) {
-        double a = hypot(re[j], im[j]);
-        all[2 * (n - 1) + j] = (gp_spectrum_eig){.re = re[j],
-                                                 .im = im[j],
-                                                 .residual = 0,
-                                                 .drift = NAN,
-                                                 .resolved = 1,
-                                                 .cond = NAN,
-                                                 .err = a > 0 ? eabs / a : INFINITY,
-                                                 .mode = n};
-      }
-    }
-    if (!st) {
-      gp_spectrum_sort(all, 2 * nmax);
-      for (int j = 0; j < K; j++)
-        out[j] = all[j];
-    }
-    free(all);
-    return st;
+    /* The 2x2 closed forms; the least-stable K over every mode, by branch and bound (active_modes.c; was
+     * every mode up to the bound + 4 K + 2000 evaluated and sorted: 1.4 M at zeta 3.9999, 2 s). */
+    return gp_spectrum_active_modes_top(m, K, out, NULL);
   }
   if (m->nparts == 1 && m->rho_bc == GP_RHO_BC_NEUMANN)
     return exact_neumann(m, lam, K, out, count);

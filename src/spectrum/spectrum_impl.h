@@ -141,5 +141,8 @@ int gp_spectrum_active_mode_jac(const gp_model *m, int n, double J[4], double *t
 int gp_spectrum_active_mode_bound(const gp_model *m, int *nmax);
 /* Absolute rounding error bound of both roots of mode n (active_modes.c). */
 double gp_spectrum_active_mode_errabs(const gp_model *m, int n);
+/* The least-stable K eigenvalues (with err, mode index) over every mode, by branch and bound on the trace and
+ * determinant over ranges of n (active_modes.c); *evals (if not NULL) the modes evaluated. */
+int gp_spectrum_active_modes_top(const gp_model *m, int K, gp_spectrum_eig *out, long *evals);
 
 #endif
