@@ -306,21 +306,36 @@ static void bb_eval(bb_state *q, int n) {
   mode_entries(q->x, n, &e);
   double tr = -(e.P + e.c * e.Q) / e.G - e.kD, det = e.P * e.kD / e.G, re[2], im[2];
   mode_roots(tr, det, re, im);
-  double eabs = mode_errabs(q->x, &e);
+  double eabs = mode_errabs(q->x, &e), err[2];
+  for (int j = 0; j < 2; j++) {
+    double a = hypot(re[j], im[j]);
+    err[j] = a > 0 ? eabs / a : INFINITY;
+  }
+  /* A real pair's smaller root is det over the larger (mode_roots), and so is the exact one (the product of the
+   * exact roots is the exact det, whether they are real or a pair): its relative error is at most det's (ue,
+   * mode_errabs) plus the larger root's, eabs/(|big| - eabs), plus the division's rounding.  The absolute
+   * bound alone made it useless where |small| << |h| (stable modes near c -> 1: err 58 at -9.9e-17). */
+  if (im[0] == 0 && re[0] != 0 && re[1] != 0) {
+    int ib = fabs(re[0]) >= fabs(re[1]) ? 0 : 1;
+    double big = fabs(re[ib]);
+    if (eabs < 0.5 * big) {
+      double eb = eabs / (big - eabs), es = (16 * DBL_EPSILON + 4 * q->x->ulam + eb + 2 * DBL_EPSILON) * (1 + 1e-10);
+      err[1 - ib] = fmin(err[1 - ib], es);
+    }
+  }
   q->evals++;
   for (int j = 0; j < 2; j++) {
     if (!(re[j] >= q->thr))
       continue;
     if (q->nbuf == q->cap)
       bb_flush(q);
-    double a = hypot(re[j], im[j]);
     q->buf[q->nbuf++] = (gp_spectrum_eig){.re = re[j],
                                           .im = im[j],
                                           .residual = 0,
                                           .drift = NAN,
                                           .resolved = 1,
                                           .cond = NAN,
-                                          .err = a > 0 ? eabs / a : INFINITY,
+                                          .err = err[j],
                                           .mode = n};
   }
 }

@@ -67,12 +67,86 @@ for zeta, kappa, K, nref in (("3.8", "0", 6, NREF), ("3.9", "0.1", 12, NREF), ("
             "PASS" if ok else "FAIL", zeta, kappa, d["method"], mu.real, mu.imag, e["mode_index"],
             mp.nstr(want, 17), n, float(err), e["err"]))
 
-# zeta 3.9999 (c 0.999975): the least stable are n ~ 237000, where the closed form's rounding bound (5e-10) is
-# above tol and every basis is far too small: the default fell back on the poly ladder, whose window (n <= ~400)
-# holds only stable modes, and returned re = -1.5e-15, "stable" - the unstable tissue called stable.  Now it must
-# keep the closed form's values (flagged if err > tol), each within its err of the reference, and stable = false.
-# The reference: the top of the 2x2 systems' largest root over n, found on a geometric grid of n and then over
-# every integer within 3000 of the best.
+# Near c -> 1 (c = 0.999 .. 0.9999975): the least stable are n ~ 14/(1 - c) (237000 at zeta 3.9999, 2.37e6 at
+# 3.99999).  History: the closed form's bound was 5.1e-10 there (above tol: the values were flagged), its larger
+# root came from det over the cancelling smaller one (3.7e-12 off), and at zeta 3.99999 kappa 0.1 its mode
+# search gave up (bound past n = 1e7) and returned modes 1..3.  Now: every value certified (err <= 1e-10),
+# each within its err of the 40-digit value of its own mode, and the K values are the K largest over all
+# modes.  The reference: the largest root of the 2x2 system over continuous n, located on a geometric grid
+# over 1..1e8 (one band) and refined by golden-section search, then every integer within 400 of the top; f and
+# f' of the double inputs exactly (rho_hat = 1.7, rho0 = 0.9: f(rho0) = 0.3977900552486... is not a short
+# binary fraction, so the double f(rho0) carries a rounding that lambda* = E/(E - s) amplifies by 1/(1 - c)).
+def mode_ref(zeta, kappa, E=1, eta=1, gamma=1, L0=10, D=0.1, rho0=1, rho_hat=1.5, rho_s=1):
+    zeta, kappa, D = mp.mpf(float(zeta)), mp.mpf(float(kappa)), mp.mpf(float(D))
+    r, h, rs = mp.mpf(float(rho0)), mp.mpf(float(rho_hat)), mp.mpf(float(rho_s))
+    f0 = r * (h - r) / (r * r + rs * rs)
+    df0 = (h * (rs * rs - r * r) - 2 * r * rs * rs) / (r * r + rs * rs) ** 2
+    lam = E / (E - zeta * f0)
+
+    def roots(n):
+        k = n * mp.pi / L0
+        G = gamma * lam + eta * k * k / lam
+        P, Q = E * k * k / lam ** 2, zeta * df0 * k
+        kD, c = kappa + D * k * k / lam ** 2, r * k / lam
+        a11, a12, a21, a22 = -P / G, -Q / G, -c * P / G, -c * Q / G - kD
+        tr, sq = a11 + a22, mp.sqrt(mp.mpc((a11 - a22) ** 2 + 4 * a12 * a21))
+        return (tr + sq) / 2, (tr - sq) / 2
+    return roots, zeta * f0 / E
+
+
+def top_ref(roots, K):
+    top = lambda n: roots(n)[0].real
+    grid = [10 ** (8 * i / 2000.0) for i in range(2001)]
+    vals = [top(n) for n in grid]
+    b = max(range(len(grid)), key=lambda i: vals[i])
+    lo, hi = grid[max(b - 1, 0)], grid[min(b + 1, len(grid) - 1)]
+    g = (mp.sqrt(5) - 1) / 2
+    for _ in range(80):
+        m1, m2 = hi - g * (hi - lo), lo + g * (hi - lo)
+        if top(m1) >= top(m2):
+            hi = m2
+        else:
+            lo = m1
+    best = int(round((lo + hi) / 2))
+    out = []
+    for n in range(max(1, best - 400), best + 401):
+        out += [(v, n) for v in roots(n)]
+    out.sort(key=lambda t: (-t[0].real, -t[0].imag))
+    return out[:K], best
+
+
+NEAR1 = [("3.996", "0.1", {}), ("3.99996", "0.1", {}), ("3.9999", "0.1", {}), ("3.9999", "1", {}),
+         ("3.99999", "0.1", {}), ("3.99999", "1", {})]
+for c in ("0.999", "0.99999"):
+    for kap in ("0.1", "0.3", "1"):
+        NEAR1.append(("%.17g" % (float(c) / (0.9 * 0.8 / 1.81)), kap, {"rho_hat": "1.7", "rho0": "0.9"}))
+for zeta, kappa, extra in NEAR1:
+    K = 4
+    args = ["zeta=" + zeta, "kappa=" + kappa] + ["%s=%s" % kv for kv in extra.items()]
+    d = run(*args, "--modes", str(K))
+    roots, c = mode_ref(zeta, kappa, **{k: float(v) for k, v in extra.items()})
+    ref, best = top_ref(roots, K)
+    want = ref[0][0].real < 0  # stable (kappa 1 at rho_hat 1.7: the smaller roots then need a relative bound)
+    ok = d["method"] == "closed_form" and d["stable"] is want
+    bad += not ok
+    print("%s %s (c = 1 - %.2g): method %s, stable %s (want closed_form, %s); the top over continuous n at %d" % (
+        "PASS" if ok else "FAIL", " ".join(args), float(1 - c), d["method"], d["stable"], want, best))
+    for j, e in enumerate(d["eigenvalues"]):
+        mu = mp.mpc(complex(e["re"], e["im"]))
+        own = min(roots(e["mode_index"]), key=lambda v: abs(v - mu))
+        act = abs(mu - own) / abs(own)
+        rank = abs(mu - ref[j][0]) / abs(ref[j][0])
+        # the bound: within err of its own mode's value; the least stable: the j-th largest overall within 2 err
+        # (sorted lists of values each moved by at most err differ rank by rank by at most that)
+        ok = act <= e["err"] and rank <= 2 * e["err"] and e["resolved"] and e["err"] <= 1e-10
+        bad += not ok
+        print("%s   %.17g n = %d: rel. error %.1e (err %.1e, %s, %.2g of err); rank %d of the reference: %s n = %d" % (
+            "PASS" if ok else "FAIL", e["re"], e["mode_index"], float(act), e["err"],
+            "resolved" if e["resolved"] else "unresolved", float(act) / e["err"], j + 1,
+            mp.nstr(ref[j][0].real, 17), ref[j][1]))
+
+# the reference of the next block: the top of the 2x2 systems' largest root over n, on a geometric grid of n and then
+# over every integer within 3000 of the best
 def top_modes(zeta, kappa, K, E=1, eta=1, gamma=1, L0=10, D=0.1, rho0=1, rho_hat=1.5, rho_s=1):
     mp.mp.dps = 30
     zeta, kappa, D, rho_hat = mp.mpf(float(zeta)), mp.mpf(float(kappa)), mp.mpf(D), mp.mpf(rho_hat)
@@ -95,23 +169,6 @@ def top_modes(zeta, kappa, K, E=1, eta=1, gamma=1, L0=10, D=0.1, rho0=1, rho_hat
     mp.mp.dps = 40
     return vals[:K + 20]
 
-
-d = run("zeta=3.9999", "kappa=0.1", "--modes", "4")
-ref = top_modes("3.9999", "0.1", 4)
-ok = d["method"] == "closed_form" and d["stable"] is False
-bad += not ok
-print("%s zeta 3.9999 kappa 0.1: method %s, stable %s (want closed_form, false)" % (
-    "PASS" if ok else "FAIL", d["method"], d["stable"]))
-for j, e in enumerate(d["eigenvalues"]):
-    mu, (want, n) = complex(e["re"], e["im"]), ref[j]
-    err = abs(mp.mpc(mu) - want) / abs(want)
-    # members of the cluster are ~1e-11 apart, below err: the mode must be one whose value is within err of mu
-    near = [m for (v, m) in ref if abs(mp.mpc(mu) - v) / abs(v) <= e["err"]]
-    ok = err <= e["err"] and e["mode_index"] in near and e["resolved"] == (e["err"] <= 1e-10)
-    bad += not ok
-    print("%s zeta 3.9999 kappa 0.1: %.16g n = %d vs reference %s n = %d: rel. error %.1e (err %.1e, %s)" % (
-        "PASS" if ok else "FAIL", mu.real, e["mode_index"], mp.nstr(want, 17), n, float(err), e["err"],
-        "resolved" if e["resolved"] else "unresolved"))
 
 # A Galerkin window that does not reach a locally unstable band: neumann (zeta 3.995) and two nearly equal parts
 # (zeta 3.9999) have, in their interiors, the homogeneous rho0 tissue's modes; the reference above puts its least
