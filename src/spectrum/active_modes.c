@@ -271,7 +271,8 @@ typedef struct bb_state {
   gp_spectrum_eig *buf;
   int nbuf, cap, K;
   double thr;
-  long evals;
+  long evals, cap_evals;
+  int abandoned;
 } bb_state;
 
 static double bb_x(const bb_state *q, double n) {
@@ -343,8 +344,12 @@ static void bb_eval(bb_state *q, int n) {
 static int bb_prunable(const bb_state *q, double ub) { return q->thr > 0 && ub < q->thr * (1 - 1e-9); }
 
 static void bb_range(bb_state *q, int n1, int n2, double ub) {
-  if (bb_prunable(q, ub))
+  if (bb_prunable(q, ub) || q->abandoned)
     return;
+  if (q->evals > q->cap_evals) {
+    q->abandoned = 1;
+    return;
+  }
   if (n2 - n1 < 32) {
     for (int n = n1; n <= n2; n++)
       bb_eval(q, n);
@@ -363,15 +368,15 @@ static void bb_range(bb_state *q, int n1, int n2, double ub) {
 
 int gp_spectrum_active_modes_top(const gp_model *m, int K, gp_spectrum_eig *out, long *evals) {
   mode_ctx x;
-  int st = mode_ctx_init(m, &x), nb = 0;
+  int st = mode_ctx_init(m, &x), nb = 0, nobound = 0;
   if (st)
     return st;
   if (mode_bound(m, 1e9, &nb))
-    nb = 0; /* as before: the modes up to 4 K + 2000 (their err says what they are worth) */
+    nb = 0, nobound = 1; /* the modes up to 4 K + 2000, flagged below */
   double nend = (double)nb + 4.0 * K + 2000;
   if (!(nend < 2e9))
     return gp_error(GP_EDOM, "spectrum exact: %.3g modes of rho_bc = rho0 to search: too many", nend);
-  bb_state q = {.x = &x, .K = K, .cap = 4 * K + 64, .thr = -INFINITY};
+  bb_state q = {.x = &x, .K = K, .cap = 4 * K + 64, .thr = -INFINITY, .cap_evals = 20000000};
   double lam = x.lam;
   q.a = x.gamma * lam, q.b = x.eta / lam, q.p = x.E / (lam * lam), q.d = x.D / (lam * lam), q.kap = x.kappa;
   double sg = -(q.p + x.rho0 / lam * x.zeta * x.df0);
@@ -382,8 +387,15 @@ int gp_spectrum_active_modes_top(const gp_model *m, int K, gp_spectrum_eig *out,
     return gp_error(GP_ENOMEM, "spectrum exact: no memory for %d modes", q.cap);
   bb_range(&q, 1, (int)nend, INFINITY);
   bb_flush(&q);
-  for (int j = 0; j < K; j++)
+  for (int j = 0; j < K; j++) {
     out[j] = q.buf[j];
+    /* not every mode that may be less stable was looked at (no mode bound, or a stable spectrum, where
+     * nothing prunes, with more than 2e7 modes to scan): the values are right for their modes but may not
+     * be the least stable, so they are not certified (before, the nb = 0 fallback certified modes 1..3 at
+     * zeta = 3.99999 kappa = 0.1, where n = 2372508 has re = 1.1056) */
+    if (nobound || q.abandoned)
+      out[j].err = INFINITY, out[j].resolved = 0;
+  }
   free(q.buf);
   if (evals)
     *evals = q.evals;
