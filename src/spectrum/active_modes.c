@@ -263,8 +263,8 @@ int gp_spectrum_active_mode_bound(const gp_model *m, int *nmax) { return mode_bo
  * det_lo, 0)) (increasing in h there, decreasing in det).  That bound, widened by 1e-10 of the terms of num
  * (their rounding and the coefficients', far below) and 1e-12 relative, prunes a range once it is below the
  * K-th largest value found so far (less 1e-9 of it, covering that value's own err); only while that value is
- * positive, so a stable spectrum is scanned mode by mode as before.  zeta = 3.9999 kappa = 0.1: ~ 10^3 modes
- * evaluated of 7 10^5. */
+ * positive, so a stable spectrum is scanned mode by mode as before.  zeta = 3.9999 kappa = 0.1: 5006 modes
+ * evaluated of 1.08 10^6 (1.18 s -> < 0.01 s CPU); zeta = 3.99999: 21007 (the mode bound is past 1e7). */
 typedef struct bb_state {
   const mode_ctx *x;
   double a, b, p, d, A, B, Babs, C, kap;
