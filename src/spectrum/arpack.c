@@ -509,6 +509,12 @@ int gp_spectrum_solve_arpack_near(const gp_spectrum_system *s, int K, const gp_s
     else
       R = fmax(R, fabs(targets[t].re - o->sigma));
   }
+  if (ncomplex && R == 0) { /* no real target: the disc through the nearest ones, whole (nev through a
+                              * cluster of equal |theta| stalls the iteration) */
+    R = INFINITY;
+    for (int t = 0; t < nt; t++)
+      R = fmin(R, hypot(targets[t].re - o->sigma, targets[t].im));
+  }
   if (ncomplex) {
     int cnt = 0;
     for (int t = 0; t < nt; t++)

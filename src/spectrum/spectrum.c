@@ -114,11 +114,23 @@ static void plan_from(const gp_model *m, const gp_spectrum_eig *e, int nc, int K
   memcpy(coarse, e, (size_t)K * sizeof *e);
 }
 
-static int plan_shift(const gp_model *m, gp_spectrum_basis fam, int N, int K, gp_spectrum_arpack_opts *ao,
+static double local_band_beyond(const gp_model *m, int N, int *part, double *n_hi);
+
+/* wide: no level before this one to take targets from (a forced pair): the coarse solve goes on to 96, 192,
+ * ... while the active model's locally unstable band reaches past its window n <= Nc/2 (the least stable may
+ * be there: zeta = 3.7, kappa = 1, neumann, n = 51), up to dense dimension 512 and N/2. */
+static int plan_shift(const gp_model *m, gp_spectrum_basis fam, int N, int K, int wide, gp_spectrum_arpack_opts *ao,
                       gp_spectrum_eig *coarse) {
-  int Nc = N < 48 ? N : 48, dc, st, nc = 0;
+  int Nc = N < 48 ? N : 48, dc, st, nc = 0, lp;
+  double nh;
   if ((st = gp_spectrum_system_dim(m, fam, Nc, &dc)))
     return st;
+  while (wide && m->drive == GP_DRIVE_ACTIVE && 4 * Nc <= N && local_band_beyond(m, Nc, &lp, &nh) > 1) {
+    int d2;
+    if (gp_spectrum_system_dim(m, fam, 2 * Nc, &d2) || d2 > 512)
+      break;
+    Nc *= 2, dc = d2;
+  }
   gp_spectrum_system *c = gp_spectrum_system_alloc(dc);
   gp_spectrum_eig *e = malloc((size_t)dc * sizeof *e);
   if (!c || !e) {
@@ -166,16 +178,32 @@ static int solve_at(const gp_model *m, gp_spectrum_basis fam, gp_spectrum_solver
   }
   gp_spectrum_arpack_opts ao;
   gp_spectrum_arpack_defaults(&ao);
-  gp_spectrum_eig *coarse = NULL, *check = NULL;
+  gp_spectrum_eig *coarse = NULL, *check = NULL, *tg = NULL;
+  int ntg = 0;
   if (solver == GP_SOLVER_ARPACK && m->drive == GP_DRIVE_ACTIVE) {
+    int have_prev = prev && nprev >= K;
     coarse = malloc((size_t)K * sizeof *coarse);
-    st = coarse ? plan_shift(m, fam, N, K, &ao, coarse) : gp_error(GP_ENOMEM, "spectrum: no memory");
-    /* the completeness check below also against the ladder's previous level, which reaches modes the N = 48
-     * coarse solve does not (zeta = 3.7, kappa = 1, neumann: the 5th and 6th least stable are the n = 51
-     * pair, beyond the coarse window; the level at N = 768 missed them while its drift against the level
-     * before, which holds them, looked fine).  (As ARPACK's targets too, the real shift's Arnoldi stalled at
-     * N = 384 there: the coarse ones stay the targets.) */
-    if (!st && prev && nprev >= K && !(check = malloc((size_t)K * sizeof *check)))
+    tg = malloc((size_t)(K + (have_prev ? nprev : 0)) * sizeof *tg);
+    st = coarse && tg ? plan_shift(m, fam, N, K, !have_prev, &ao, coarse) : gp_error(GP_ENOMEM, "spectrum: no memory");
+    /* ARPACK's targets: the coarse solve's K least stable and the previous level's, which reach modes the
+     * N = 48 coarse solve does not (zeta = 3.7, kappa = 1, neumann: the 5th and 6th least stable are the n =
+     * 51 pair, beyond the coarse window; the level at N = 768 missed them while its drift against the level
+     * before looked fine).  The real shift stays planned from the coarse values (its disc, through the
+     * farthest real target, keeps clear of the complex ones: planned from the previous level's, its Arnoldi
+     * stalled at N = 384); a complex target it does not return gets its own complex shift (arpack.c).  The
+     * completeness check below is against both. */
+    if (!st) {
+      memcpy(tg, coarse, (size_t)K * sizeof *tg);
+      ntg = K;
+      for (int j = 0; have_prev && j < nprev; j++) {
+        int dup = 0;
+        for (int t = 0; t < ntg && !dup; t++)
+          dup = dist_conj(&prev[j], &tg[t]) <= 1e-3 * hypot(prev[j].re, prev[j].im);
+        if (!dup && prev[j].im > 0)
+          tg[ntg++] = prev[j];
+      }
+    }
+    if (!st && have_prev && !(check = malloc((size_t)K * sizeof *check)))
       st = gp_error(GP_ENOMEM, "spectrum: no memory");
     if (check)
       memcpy(check, prev, (size_t)K * sizeof *check);
@@ -184,7 +212,7 @@ static int solve_at(const gp_model *m, gp_spectrum_basis fam, gp_spectrum_solver
     st = gp_spectrum_assemble(m, fam, N, s);
   if (!st) {
     if (solver == GP_SOLVER_ARPACK) {
-      st = gp_spectrum_solve_arpack_near(s, K, &ao, coarse, coarse ? K : 0, ast, out, nout); /* arpack.c */
+      st = gp_spectrum_solve_arpack_near(s, K, &ao, tg, ntg, ast, out, nout); /* arpack.c */
       if (sigma_out)
         *sigma_out = ast->sigma;
     } else {
@@ -195,7 +223,7 @@ static int solve_at(const gp_model *m, gp_spectrum_basis fam, gp_spectrum_solver
   if (!st) /* never a partial or NaN spectrum */
     for (int j = 0; j < *nout; j++) {
       if (!isfinite(out[j].re) || !isfinite(out[j].im)) {
-        free(coarse), free(check);
+        free(coarse), free(check), free(tg);
         return gp_error(GP_EOVERFLOW, "spectrum: eigenvalue %d is not finite", j + 1);
       }
       out[j].mode = 0;
@@ -219,7 +247,7 @@ static int solve_at(const gp_model *m, gp_spectrum_basis fam, gp_spectrum_solver
             out[j].cond = INFINITY;
     }
   }
-  free(coarse), free(check);
+  free(coarse), free(check), free(tg);
   return st;
 }
 
