@@ -391,7 +391,7 @@ static int galerkin(const gp_model *m, const gp_spectrum_opts *o, gp_spectrum_so
     goto out;
   }
   double cfac = 2.0, worst = INFINITY;
-  int first = N;
+  int first = N, NA = N; /* NA: the basis of eA (the reference; a level that lost values is not) */
   gp_spectrum_solver solver0 = solver, solverA = solver; /* the first level's and eA's solvers */
   for (;;) {
     int d2;
@@ -425,7 +425,7 @@ static int galerkin(const gp_model *m, const gp_spectrum_opts *o, gp_spectrum_so
       note(r->tried, sizeof r->tried, "galerkin poly N = %d (arpack): failed (%s); ", 2 * N, gp_last_error());
       gp_clear_error();
       gp_spectrum_eig *t = eA;
-      eA = eB, eB = t, nB = nA, dB = dA, N /= 2, st = GP_OK;
+      eA = eB, eB = t, nB = nA, dB = dA, N = NA / 2, st = GP_OK;
       solver = solverA, r->solver = solverA;
       worst = 0;
       for (int j = 0; j < K; j++)
@@ -442,11 +442,44 @@ static int galerkin(const gp_model *m, const gp_spectrum_opts *o, gp_spectrum_so
       eB[j].err = cfac * dr + 16 * DBL_EPSILON * (1 + cond);
       worst = fmax(worst, eB[j].err);
     }
+    /* The drift the other way round: every one of the level before's K least stable that was itself well
+     * converged (err <= 1e-5; a first level has none) needs a value here within 16 err + 1e-8 of it (relative;
+     * neighbours in a cluster are 1e-3 apart and more: zeta = 3.7, kappa = 1, neumann, n = 51, 0.6%), else the
+     * values below it are not certified (a solve that misses a mode, ARPACK's, still matches its found
+     * values to the level before: zeta = 3.7, kappa = 1, neumann, the n = 51 pair at N = 768), and the
+     * level before stays the reference of the next one. */
+    int lost = 0;
+    for (int c = 0; c < K && c < nA; c++) {
+      double a = hypot(eA[c].re, eA[c].im), best = INFINITY;
+      if (!(eA[c].err <= 1e-5) || !(eA[c].re > eB[nB - 1].re)) /* or pushed out of this level's window */
+        continue;
+      for (int j = 0; j < nB; j++)
+        best = fmin(best, dist_conj(&eB[j], &eA[c]));
+      if (best <= (16 * eA[c].err + 1e-8) * a)
+        continue;
+      lost++;
+      for (int j = 0; j < K; j++)
+        if (eB[j].re < eA[c].re)
+          eB[j].err = INFINITY, worst = INFINITY;
+    }
+    if (lost)
+      note(r->tried, sizeof r->tried, "galerkin %s N = %d (%s) lacks %d of N = %d's converged values; ",
+           gp_spectrum_basis_name(fam), 2 * N, gp_spectrum_solver_name(solver), lost, NA);
     int d4 = 0;
     if (!(worst <= tol) && escalate && !gp_spectrum_system_dim(m, fam, 4 * N, &d4) &&
         d4 <= (ladder_arpack ? GP_SPECTRUM_LADDER_ARPACK_CAP : dim_cap) && 4 * N <= GP_SPECTRUM_NBASIS_MAX) {
+      int flagged = 0; /* solve_at's completeness check against the level before (cond = INFINITY) */
+      for (int j = 0; j < nB; j++)
+        flagged |= isinf(eB[j].cond);
+      if (flagged && !lost)
+        note(r->tried, sizeof r->tried, "galerkin %s N = %d (%s) lacks a value of N = %d's; ", gp_spectrum_basis_name(fam),
+             2 * N, gp_spectrum_solver_name(solver), NA);
+      if (lost || flagged) { /* the level before stays the reference (its values, at its N) */
+        N *= 2;
+        continue;
+      }
       gp_spectrum_eig *t = eA;
-      eA = eB, eB = t, nA = nB, dA = dB, N *= 2;
+      eA = eB, eB = t, nA = nB, dA = dB, N *= 2, NA = N;
       solverA = solver;
       continue;
     }
