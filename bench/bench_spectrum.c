@@ -302,7 +302,7 @@ static int poly_case(const bcase *c, int target, int runs, double *ratio_med, do
         if (!s->symmetric && plan(&m, K, &ao, coarse))
           return fprintf(stderr, "%s: shift plan: %s\n", c->name, gp_last_error()), 1;
         /* the complex-shift completion where the real shift missed a coarse value (arpack.c) */
-        if (gp_spectrum_solve_arpack_near(s, K, &ao, coarse, s->symmetric ? 0 : K, &ast, e, &ne))
+        if (gp_spectrum_solve_arpack_near(s, K, &ao, coarse, s->symmetric ? 0 : K, K, &ast, e, &ne))
           return fprintf(stderr, "%s: arpack: %s\n", c->name, gp_last_error()), 1;
         ta[r] = now() - w0, ca[r] = cpu() - c0;
         bw = ast.banded ? ast.bandwidth : -1;

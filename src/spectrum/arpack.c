@@ -452,6 +452,8 @@ static int solve_cshift(const gp_spectrum_system *s, gp_band_op *bop, double nA,
       xr[i] = creal(z[(size_t)j * n + i]), xi[i] = cimag(z[(size_t)j * n + i]);
     gp_spectrum_eig x = {0};
     x.re = creal(mu), x.im = cimag(mu), x.drift = NAN, x.cond = NAN;
+    if (si == 0 && fabs(x.im) <= 1e-12 * cabs(mu)) /* a real shift's real eigenvalue (the pencil is real) */
+      x.im = 0;
     x.residual = gp_band_residual(bop, nA, nB, x.re, x.im, xr, xi, rv);
     e[(*ne)++] = x;
     if (x.im != 0) {
@@ -475,13 +477,16 @@ out:
 /* Complex-shift Ritz pairs are kept only with a residual below this: the
  * converged ones have ~1e-16, an unconverged one 1e-5 or more. */
 #define CSHIFT_RES 1e-10
+/* An accurate target (a finer level's value, err ~1e-8 and better) counts as found within this: members
+ * of a real cluster are 4.6e-4 apart (zeta = 3.6, kappa = 0.5, neumann: 0.25494 and 0.25482). */
+#define NEAR_ACC 1e-6
 
 static double dist_c(const gp_spectrum_eig *a, const gp_spectrum_eig *b) {
   return fmin(hypot(a->re - b->re, a->im - b->im), hypot(a->re - b->re, a->im + b->im));
 }
 
 int gp_spectrum_solve_arpack_near(const gp_spectrum_system *s, int K, const gp_spectrum_arpack_opts *o,
-                                  const gp_spectrum_eig *targets, int nt, gp_spectrum_arpack_stat *stat,
+                                  const gp_spectrum_eig *targets, int nt, int nplan, gp_spectrum_arpack_stat *stat,
                                   gp_spectrum_eig *out, int *nout) {
   if (s->symmetric || nt <= 0 || !targets)
     return gp_spectrum_solve_arpack(s, K, o, stat, out, nout);
@@ -503,7 +508,9 @@ int gp_spectrum_solve_arpack_near(const gp_spectrum_system *s, int K, const gp_s
   gp_spectrum_arpack_opts o2 = *o;
   int ncomplex = 0;
   double R = 0;
-  for (int t = 0; t < nt; t++) {
+  if (nplan > nt)
+    nplan = nt;
+  for (int t = 0; t < nplan; t++) {
     if (targets[t].im != 0)
       ncomplex++;
     else
@@ -512,12 +519,12 @@ int gp_spectrum_solve_arpack_near(const gp_spectrum_system *s, int K, const gp_s
   if (ncomplex && R == 0) { /* no real target: the disc through the nearest ones, whole (nev through a
                               * cluster of equal |theta| stalls the iteration) */
     R = INFINITY;
-    for (int t = 0; t < nt; t++)
+    for (int t = 0; t < nplan; t++)
       R = fmin(R, hypot(targets[t].re - o->sigma, targets[t].im));
   }
   if (ncomplex) {
     int cnt = 0;
-    for (int t = 0; t < nt; t++)
+    for (int t = 0; t < nplan; t++)
       cnt += hypot(targets[t].re - o->sigma, targets[t].im) <= 1.05 * R;
     o2.nev = cnt + 2 + s->extra_neutral;
   }
@@ -534,7 +541,8 @@ int gp_spectrum_solve_arpack_near(const gp_spectrum_system *s, int K, const gp_s
     double best = INFINITY;
     for (int j = 0; j < *nout; j++)
       best = fmin(best, dist_c(&out[j], &targets[t]));
-    missing += targets[t].im > 0 && best > NEAR_TOL * hypot(targets[t].re, targets[t].im);
+    missing += (t >= nplan ? targets[t].im >= 0 : targets[t].im > 0) &&
+               best > (t >= nplan ? NEAR_ACC : NEAR_TOL) * hypot(targets[t].re, targets[t].im);
   }
   if (!missing) {
     gp_band_free(&bop);
@@ -552,12 +560,12 @@ int gp_spectrum_solve_arpack_near(const gp_spectrum_system *s, int K, const gp_s
   memcpy(u, out, (size_t)m * sizeof *u);
   double nA = gp_band_fnorm(&bop, 0), nB = gp_band_fnorm(&bop, 1);
   for (int t = 0; t < nt && !st; t++) {
-    if (!(targets[t].im > 0))
+    if (!(targets[t].im > 0 || (t >= nplan && targets[t].im == 0)))
       continue;
     double best = INFINITY;
     for (int j = 0; j < m; j++)
       best = fmin(best, dist_c(&u[j], &targets[t]));
-    if (best <= NEAR_TOL * hypot(targets[t].re, targets[t].im))
+    if (best <= (t >= nplan ? NEAR_ACC : NEAR_TOL) * hypot(targets[t].re, targets[t].im))
       continue;
     int ng = 0;
     /* Off the target by 2% of its modulus: a shift on an eigenvalue (the
@@ -565,6 +573,11 @@ int gp_spectrum_solve_arpack_near(const gp_spectrum_system *s, int K, const gp_s
      * the other Ritz values with residuals of 1e-4 (S3, neumann). */
     double off = 0.02 * hypot(targets[t].re, targets[t].im);
     st = solve_cshift(s, &bop, nA, nB, targets[t].re + off, targets[t].im, NEV_C, o->maxiter, got, &ng);
+    if (st == GP_EARPACK && t >= nplan) { /* a completing shift that did not converge: the target stays
+                                           * missing, and the caller's completeness checks flag it */
+      gp_clear_error();
+      st = GP_OK, ng = 0;
+    }
     for (int k = 0; k < ng && !st; k++) {
       int dup = !(got[k].residual <= CSHIFT_RES); /* not converged: dropped */
       for (int j = 0; j < m && !dup; j++)

@@ -190,7 +190,8 @@ static int solve_at(const gp_model *m, gp_spectrum_basis fam, gp_spectrum_solver
      * 51 pair, beyond the coarse window; the level at N = 768 missed them while its drift against the level
      * before looked fine).  The real shift stays planned from the coarse values (its disc, through the
      * farthest real target, keeps clear of the complex ones: planned from the previous level's, its Arnoldi
-     * stalled at N = 384); a complex target it does not return gets its own complex shift (arpack.c).  The
+     * stalled at N = 384; widened to the previous level's real ones, zeta = 3.6, kappa = 0.5, neumann stalled
+     * at N = 384); a previous level's value it does not return gets its own shift (arpack.c).  The
      * completeness check below is against both. */
     if (!st) {
       memcpy(tg, coarse, (size_t)K * sizeof *tg);
@@ -199,7 +200,7 @@ static int solve_at(const gp_model *m, gp_spectrum_basis fam, gp_spectrum_solver
         int dup = 0;
         for (int t = 0; t < ntg && !dup; t++)
           dup = dist_conj(&prev[j], &tg[t]) <= 1e-3 * hypot(prev[j].re, prev[j].im);
-        if (!dup && prev[j].im > 0)
+        if (!dup && prev[j].im >= 0)
           tg[ntg++] = prev[j];
       }
     }
@@ -212,7 +213,7 @@ static int solve_at(const gp_model *m, gp_spectrum_basis fam, gp_spectrum_solver
     st = gp_spectrum_assemble(m, fam, N, s);
   if (!st) {
     if (solver == GP_SOLVER_ARPACK) {
-      st = gp_spectrum_solve_arpack_near(s, K, &ao, tg, ntg, ast, out, nout); /* arpack.c */
+      st = gp_spectrum_solve_arpack_near(s, K, &ao, tg, ntg, K, ast, out, nout); /* arpack.c */
       if (sigma_out)
         *sigma_out = ast->sigma;
     } else {

@@ -124,9 +124,11 @@ void gp_band_mv_z(const gp_band_op *op, int which, const lapack_complex_double *
  * eigenvalue within 5% of it gets a shift-invert solve about itself
  * (znaupd, mode 1), whose values and their conjugates join the set.  The
  * least-stable K of the union are returned.  Symmetric pencils, or no
- * targets: gp_spectrum_solve_arpack. */
+ * targets: gp_spectrum_solve_arpack.  targets[nplan..nt-1] (accurate values,
+ * e.g. a finer level's) only complete the set: each one missing, real or
+ * complex, gets a shift of its own; they do not widen the real shift's disc. */
 int gp_spectrum_solve_arpack_near(const gp_spectrum_system *s, int K, const gp_spectrum_arpack_opts *o,
-                                  const gp_spectrum_eig *targets, int nt, gp_spectrum_arpack_stat *stat,
+                                  const gp_spectrum_eig *targets, int nt, int nplan, gp_spectrum_arpack_stat *stat,
                                   gp_spectrum_eig *out, int *nout);
 
 /* Jacobian of the 2x2 system of mode n >= 1 (active model, rho_bc = rho0, one
