@@ -43,3 +43,6 @@ add_test(NAME spectrum.clusters_c095 COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SO
 # the neumann relation's err against its roots by mpmath at 40 digits (a bound, not an estimate)
 add_test(NAME spectrum.neumann_err_mp COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_neumann_err_mp.py
   $<TARGET_FILE:growphase_cli>)
+# the ladder's ARPACK levels (no certified exact relation) against the dense pencil, complete and by rank
+add_test(NAME spectrum.arpack_complete COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_arpack_complete.py
+  $<TARGET_FILE:growphase_cli>)
