@@ -633,7 +633,8 @@ static int cmp_root(const void *pa, const void *pb) {
 
 /* One attempt: Galerkin estimates at degree P (Kx of them), refined on Dh,
  * then counted.  Returns GP_OK with the roots when the count agrees, 1 when
- * it does not (*why says how), another status on a hard failure. */
+ * it does not (*why says how), 2 when no degree can make it agree (given up), another status on a hard
+ * failure. */
 static int neu_attempt(const gp_model *m, const neu_par *p, int K, int P, int Kx, neu_root *root, int *nroot,
                        int *count, char *why, size_t whylen) {
   int dim, ne = 0, st;
@@ -762,13 +763,24 @@ static int neu_attempt(const gp_model *m, const neu_par *p, int K, int P, int Kx
       return 1;
     }
     double bx = -INFINITY, by = 0, bs = 0;
+    long nright = 0;
     for (int n = 1; n <= nb; n++) {
       double re[2], im[2];
       if (gp_spectrum_active_mode(&mb, n, re, im))
         break;
       for (int j = 0; j < 2; j++)
         if (re[j] > x0)
-          bx = fmax(bx, re[j]), by = fmax(by, fabs(im[j])), bs = fmax(bs, hypot(re[j], im[j]));
+          bx = fmax(bx, re[j]), by = fmax(by, fabs(im[j])), bs = fmax(bs, hypot(re[j], im[j])), nright++;
+    }
+    /* The roots of high n lie near the bulk modes: with far more of those right of x0 than the estimates
+     * at any degree tried can refine (4 K + 40), no count can agree; give up now, with the reason, instead
+     * of counting ~1e4-1e5 roots on every contour at every degree (zeta = 3.9999, kappa = 0.1: 290 s) */
+    if (nright > 4 * (long)(4 * K + 40) + 100) {
+      snprintf(why, whylen,
+               "about %ld bulk modes (rho0 tissue) lie right of x = %g, the vertical side of the contour, far more "
+               "than the %d roots the Galerkin estimates can refine",
+               nright, x0, 4 * K + 40);
+      return 2;
     }
     if (bx > -INFINITY)
       x1 = fmax(x1, fmax(bx, 0) + 0.5 * bs + 0.1), y1 = fmax(y1, 2 * by + bs + 0.1);
@@ -824,9 +836,9 @@ static int exact_neumann(const gp_model *m, const double lam[2], int K, gp_spect
     return gp_error(GP_ENOMEM, "spectrum exact: no memory");
   char why[400] = "";
   gp_gsl_init(); /* GSL's aborting handler off, once (core/gsl_init.c) */
-  for (int a = 0; a < 5 && st == 1; a++)
+  for (int a = 0; a < 5 && st == 1; a++) /* 2: given up (no degree can do better) */
     st = neu_attempt(m, &p, K, Ps[a], a == 0 ? K + 8 : (a == 1 ? 2 * K + 16 : Kmax), root, &nr, &cnt, why, sizeof why);
-  if (st == 1)
+  if (st == 1 || st == 2)
     st = gp_error(GP_ENOCONV,
                   "spectrum exact: %s; the neumann dispersion relation could not certify the roots here: use "
                   "--family poly (the Galerkin path, certified by its N-to-2N drift)",
