@@ -29,6 +29,7 @@ void gp_stepper_traj_init(gp_stepper_traj *tr) {
   tr->dx_used = tr->dt_used = tr->tol = NAN;
   tr->dt_limit[0] = tr->dt_limit[1] = NAN;
   tr->observed_order = NAN;
+  tr->time_err = NAN;
   tr->dt_limit_by[0] = tr->dt_limit_by[1] = "";
   tr->dt_limit_term[0] = tr->dt_limit_term[1] = GP_DT_VISCOUS;
 }
@@ -299,6 +300,51 @@ int gp_stepper_run_test(const gp_model *m, const gp_stepper_opts *o, const gp_st
     prev2 = prev;
     prev = *tr;
     *tr = tmp;
+  }
+  /* The time integration's error.  The level differences cannot see it: both levels share it (the
+   * integrators hold it per step to gp_stp_atol, 1e-3 tol per component), and once the level skip
+   * has taken the spatial error far below tol it is what is left (S2 with D = 1 to t = 20 at tol
+   * 1e-3: error 1.4e-4 against a level-difference estimate of 6.6e-5).  So the last level is run
+   * again at a 10x tighter time tolerance; its rows are the ones returned, and the estimate of their
+   * time error is the difference of the two runs, |L(atol) - L(atol/10)| (which bounds the tighter
+   * run's error when the time error falls by 2x or more for 10x in atol, i.e. as atol^q with q >= 0.3;
+   * tolerance proportionality is q = 1, the difference then being 9x that error), with its running
+   * maximum over the rows, added to the spatial estimate.  Not with fixed steps (test knob). */
+  if (!st && !(to && to->h_fixed > 0)) {
+    gp_stepper_test_opts tt;
+    if (to)
+      tt = *to;
+    else
+      gp_stepper_test_opts_init(&tt);
+    tt.atol_scale = 0.1 * (tt.atol_scale > 0 ? tt.atol_scale : 1.0);
+    gp_stepper_traj fine;
+    gp_stepper_traj_init(&fine);
+    if (snap && snap(NULL, -1.0, ud))
+      st = gp_error(GP_EINTR, "stopped by the snapshot writer");
+    if (!st)
+      st = run_once(m, &lo, &tt, &fine, snap, ud);
+    if (!st && fine.n != tr->n)
+      st = gp_error(GP_EINVAL, "the time-error pass gave %zu rows against %zu", fine.n, tr->n);
+    if (!st) {
+      steps += fine.steps;
+      rej += fine.rejected;
+      ret += fine.retaken;
+      rem += fine.remeshes;
+      rhs += fine.rhs_evals;
+      double et = 0, etmax = 0;
+      for (size_t i = 0; i < fine.n; i++) {
+        et = fmax(et, fabs(fine.L[i] - tr->L[i]));
+        etmax = et;
+        fine.L_err[i] = tr->L_err[i] + et;
+      }
+      fine.levels = tr->levels;
+      fine.observed_order = tr->observed_order;
+      fine.time_err = etmax;
+      gp_stepper_traj tmp = *tr;
+      *tr = fine;
+      fine = tmp;
+    }
+    gp_stepper_traj_free(&fine);
   }
   gp_stepper_traj_free(&prev2);
   gp_stepper_traj_free(&prev);

@@ -149,7 +149,7 @@ static int ark_advance_to(gp_stepper *s, double tgt, double t_stop, int dense) {
       return gp_error(GP_ENOMEM, "no memory for the ARK4 stages (%d nodes)", s->cap);
     s->ark_k0 = 0;
   }
-  const double hfix = s->tst.h_fixed, atol = 1e-3 * s->o.tol;
+  const double hfix = s->tst.h_fixed, atol = gp_stp_atol(s);
   double *kE0 = s->ark, *kI0 = s->ark + (size_t)(2 * ARK_S) * s->cap;
   if (!(s->h > 0))
     s->h = hfix > 0 ? hfix : 1e-3 * gp_stp_min_tau(&s->m);

@@ -219,7 +219,7 @@ static int ak_setup(gp_stepper *s) {
     fl = ARKStepSetTableNum(a->mem, a->implicit ? ARKODE_ARK436L2SA_DIRK_6_3_4 : ARKODE_DIRK_NONE,
                             ARKODE_ARK436L2SA_ERK_6_3_4);
   if (!fl)
-    fl = ARKStepSStolerances(a->mem, 0.0, 1e-3 * s->o.tol);
+    fl = ARKStepSStolerances(a->mem, 0.0, gp_stp_atol(s));
   if (!fl)
     fl = ARKStepSetMaxNumSteps(a->mem, 100000000L);
   if (!fl)

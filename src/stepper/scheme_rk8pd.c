@@ -53,7 +53,7 @@ static int ode_setup(gp_stepper *s) {
   s->gs = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, s->ydim);
   /* Per-step error per component below 1e-3 tol: L = x_r - x_l accumulates it
    * over the run (checked against tol by the mesh-refinement loop). */
-  s->gc = gsl_odeiv2_control_standard_new(1e-3 * s->o.tol, 0.0, 1.0, 0.0);
+  s->gc = gsl_odeiv2_control_standard_new(gp_stp_atol(s), 0.0, 1.0, 0.0);
   s->ge = gsl_odeiv2_evolve_alloc(s->ydim);
   if (!s->gs || !s->gc || !s->ge) {
     ode_free(s);

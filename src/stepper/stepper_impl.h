@@ -102,6 +102,8 @@ int gp_stepper_advance_dense(gp_stepper *s, double tgt, double t_stop, gp_steppe
 
 /* ---- stepper.c ---------------------------------------------------------- */
 double gp_stp_min_tau(const gp_model *m);
+/* The accurate integrators' absolute tolerance per component: 1e-3 tol (times tst.atol_scale if set). */
+double gp_stp_atol(const gp_stepper *s);
 
 /* ---- mesh.c: the mesh and remeshing --------------------------------------- */
 /* Dual-cell lengths M_i of the current positions. */

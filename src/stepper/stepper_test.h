@@ -15,6 +15,9 @@ typedef struct gp_stepper_test_opts {
                              kept for benchmarks and tests); 0 (default): the fused single-sweep
                              LDL^T solve, which gives the same velocities to rounding (~1e-15) */
   int explicit_diffusion; /* paper scheme: forward Euler for diffusion too (limit D dt/dx^2 <= 1/2) */
+  double atol_scale;      /* accurate: the integrators' absolute tolerance is 1e-3 tol times this
+                             (0, the default: 1); gp_stepper_run uses 0.1 on its last level to
+                             measure the time integration's error (run.c) */
 } gp_stepper_test_opts;
 
 /* Defaults: all off (the library's behaviour without test knobs). */
