@@ -1341,6 +1341,60 @@ static void t_ends(void) {
   }
 }
 
+/* The time integration's error in the estimate (issue 15): with D = 1, S2's level differences converge
+ * at order 2 and the level skip takes the spatial error far below tol; what is left is the time
+ * integration's error, which both levels share and their difference cannot see (before the time-error
+ * term: error 1.4e-4 against an estimate of 6.6e-5 at tol 1e-3).  Against uniform refinement at a 10x
+ * tighter tol (independent: another mesh, another tolerance, its own estimate), at every row the
+ * difference is within the two estimates' sum, and within tol; the same for S2 with D = 4 and for
+ * sigma_b=3 eta=4 (t = 100).  The time-error term itself is reported (time_err, finite, positive,
+ * and part of L_err).  The reference scenes against the Chebyshev references are group ends. */
+static void t_timeerr(void) {
+  static const char *const S2D1[] = {"zeta=10", "kappa=1", "D=1", NULL};
+  static const char *const S2D4[] = {"zeta=10", "kappa=1", "D=4", NULL};
+  static const char *const ETA[] = {"sigma_b=3", "eta=4", NULL};
+  struct {
+    const char *name;
+    const char *const *par;
+    double T, tol;
+  } uc[] = {{"S2 D=1", S2D1, 20, 1e-3}, {"S2 D=4", S2D4, 20, 1e-3}, {"sigma_b=3 eta=4", ETA, 100, 1e-3}};
+  for (int c = 0; c < 3; c++) {
+    gp_model m = model(uc[c].par);
+    gp_stepper_traj tr[2];
+    for (int k = 0; k < 2; k++) {
+      gp_stepper_opts o;
+      gp_stepper_opts_init(&o);
+      o.scheme = GP_SCHEME_ACCURATE;
+      o.mesh = k ? GP_MESH_UNIFORM : GP_MESH_AUTO;
+      o.tol = k ? 0.1 * uc[c].tol : uc[c].tol;
+      o.t_end = uc[c].T;
+      o.every = uc[c].T / 4;
+      check_true(k ? "uniform run completes" : "default-mesh run completes", run(&m, &o, &tr[k]) == GP_OK);
+    }
+    double dmax = 0, slack = INFINITY;
+    for (size_t i = 0; i < tr[0].n && i < tr[1].n; i++) {
+      double d = fabs(tr[0].L[i] - tr[1].L[i]);
+      dmax = fmax(dmax, d);
+      slack = fmin(slack, tr[0].L_err[i] + tr[1].L_err[i] - d);
+      if (i > 0)
+        printf("note: %s t = %g: default %.10f (est %.3g), uniform %.10f (est %.3g), difference %.3g\n", uc[c].name,
+               tr[0].t[i], tr[0].L[i], tr[0].L_err[i], tr[1].L[i], tr[1].L_err[i], d);
+    }
+    printf("note: %s: time-error terms %.3g (default), %.3g (uniform reference)\n", uc[c].name, tr[0].time_err,
+           tr[1].time_err);
+    char what[160];
+    snprintf(what, sizeof what, "%s: a time-error term is reported and is part of L_err", uc[c].name);
+    check_true(what, isfinite(tr[0].time_err) && tr[0].time_err > 0 && tr[0].L_err[tr[0].n - 1] >= tr[0].time_err);
+    snprintf(what, sizeof what, "%s: default (tol %g) within tol of uniform (tol %g)", uc[c].name, uc[c].tol,
+             0.1 * uc[c].tol);
+    check(what, dmax, 0.0, uc[c].tol);
+    snprintf(what, sizeof what, "%s: |default - uniform| <= the sum of their estimates at every row", uc[c].name);
+    check_true(what, slack >= 0);
+    gp_stepper_traj_free(&tr[0]);
+    gp_stepper_traj_free(&tr[1]);
+  }
+}
+
 int main(int argc, char **argv) {
   static const struct {
     const char *name;
@@ -1349,7 +1403,8 @@ int main(int argc, char **argv) {
       {"reference", t_reference}, {"relaxation", t_relaxation}, {"growth", t_growth}, {"two_part", t_two_part},
       {"mixed", t_mixed},         {"active", t_active},         {"order", t_order},   {"properties", t_properties},
       {"stability", t_stability}, {"moduli", t_moduli},         {"paths", t_paths},   {"ark", t_ark},
-      {"arkode", t_arkode},       {"adaptive", t_adaptive},     {"split", t_split},   {"ends", t_ends}};
+      {"arkode", t_arkode},       {"adaptive", t_adaptive},     {"split", t_split},   {"ends", t_ends},
+      {"timeerr", t_timeerr}};
   int ran = 0;
   for (size_t g = 0; g < sizeof groups / sizeof groups[0]; g++)
     if (argc < 2 || strcmp(argv[1], groups[g].name) == 0) {
