@@ -2,7 +2,9 @@
  * run.c - whole runs of the material-mesh stepper: output rows every DT_OUT,
  * and for the accurate scheme the control of the spatial error.
  *
- * Accurate scheme: the time error is held far below tol by an embedded pair:
+ * Accurate scheme: the time error is held below tol by an embedded pair (and
+ * measured: the last level is run again at a 10x tighter time tolerance, the
+ * difference added to the estimate, gp_stepper_run_test):
  * the additive ARK4(3)6L[2]SA with the diffusion implicit (the default,
  * stepper.c) or Dormand-Prince 8(5,3) (gsl_odeiv2_step_rk8pd; Hairer,
  * Norsett & Wanner, "Solving ODEs I", II.5 and II.10).  The P1 space discretisation is second
