@@ -323,8 +323,12 @@ int gp_stepper_run_test(const gp_model *m, const gp_stepper_opts *o, const gp_st
     gp_stepper_traj_init(&fine);
     if (snap && snap(NULL, -1.0, ud))
       st = gp_error(GP_EINTR, "stopped by the snapshot writer");
+    /* no progress reports: the pass is no new mesh level (gp_progress_stepper counts a level at each
+     * finer dx and would start a new run at the same dx); o->stop is still honoured */
+    gp_stepper_opts lt = lo;
+    lt.progress = NULL;
     if (!st)
-      st = run_once(m, &lo, &tt, &fine, snap, ud);
+      st = run_once(m, &lt, &tt, &fine, snap, ud);
     if (!st && fine.n != tr->n)
       st = gp_error(GP_EINVAL, "the time-error pass gave %zu rows against %zu", fine.n, tr->n);
     if (!st) {

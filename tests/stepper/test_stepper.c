@@ -1344,7 +1344,8 @@ static void t_ends(void) {
 /* The time integration's error in the estimate (issue 15): with D = 1, S2's level differences converge
  * at order 2 and the level skip takes the spatial error far below tol; what is left is the time
  * integration's error, which both levels share and their difference cannot see (before the time-error
- * term: error 1.4e-4 against an estimate of 6.6e-5 at tol 1e-3).  Against uniform refinement at a 10x
+ * term: error 1.4e-4 against an estimate of 6.6e-5 at tol 1e-3 and t = 20; at t = 10, the time used here
+ * to keep the uniform reference's cost down, 8.4e-5 against 3.6e-5).  Against uniform refinement at a 10x
  * tighter tol (independent: another mesh, another tolerance, its own estimate), at every row the
  * difference is within the two estimates' sum, and within tol; the same for S2 with D = 4 and for
  * sigma_b=3 eta=4 (t = 100).  The time-error term itself is reported (time_err, finite, positive,
@@ -1357,7 +1358,7 @@ static void t_timeerr(void) {
     const char *name;
     const char *const *par;
     double T, tol;
-  } uc[] = {{"S2 D=1", S2D1, 20, 1e-3}, {"S2 D=4", S2D4, 20, 1e-3}, {"sigma_b=3 eta=4", ETA, 100, 1e-3}};
+  } uc[] = {{"S2 D=1", S2D1, 10, 1e-3}, {"S2 D=4", S2D4, 10, 1e-3}, {"sigma_b=3 eta=4", ETA, 100, 1e-3}};
   for (int c = 0; c < 3; c++) {
     gp_model m = model(uc[c].par);
     gp_stepper_traj tr[2];
