@@ -1345,7 +1345,7 @@ static void t_ends(void) {
  * at order 2 and the level skip takes the spatial error far below tol; what is left is the time
  * integration's error, which both levels share and their difference cannot see (before the time-error
  * term: error 1.4e-4 against an estimate of 6.6e-5 at tol 1e-3 and t = 20; at t = 10, the time used here
- * to keep the uniform reference's cost down, 8.4e-5 against 3.6e-5).  Against uniform refinement at a 10x
+ * to keep the uniform reference's cost down, 8.7e-5 against 3.6e-5 + 1.2e-5, the reference's).  Against uniform refinement at a 10x
  * tighter tol (independent: another mesh, another tolerance, its own estimate), at every row the
  * difference is within the two estimates' sum, and within tol; the same for S2 with D = 4 and for
  * sigma_b=3 eta=4 (t = 100).  The time-error term itself is reported (time_err, finite, positive,
