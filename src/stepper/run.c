@@ -312,45 +312,61 @@ int gp_stepper_run_test(const gp_model *m, const gp_stepper_opts *o, const gp_st
    * run's error when the time error falls by 2x or more for 10x in atol, i.e. as atol^q with q >= 0.3;
    * tolerance proportionality is q = 1, the difference then being 9x that error), with its running
    * maximum over the rows, added to the spatial estimate.  Not with fixed steps (test knob). */
-  if (!st && !(to && to->h_fixed > 0)) {
+  /* When the sum is above tol (S3 to t = 400 at tol 1e-3: a time term of 8.8e-4), the pass is repeated
+   * at 10x tighter again (up to 1e-3 of the ladder's atol), the difference now taken between the last
+   * two passes; above tol after that, the estimate is reported as it is. */
+  if (!st && !(to && to->h_fixed > 0) && tr->n > 0) {
     gp_stepper_test_opts tt;
     if (to)
       tt = *to;
     else
       gp_stepper_test_opts_init(&tt);
-    tt.atol_scale = 0.1 * (tt.atol_scale > 0 ? tt.atol_scale : 1.0);
-    gp_stepper_traj fine;
-    gp_stepper_traj_init(&fine);
-    if (snap && snap(NULL, -1.0, ud))
-      st = gp_error(GP_EINTR, "stopped by the snapshot writer");
+    double scale = tt.atol_scale > 0 ? tt.atol_scale : 1.0;
+    double *sp = malloc(tr->n * sizeof(double)); /* the spatial estimate */
+    if (!sp)
+      st = gp_error(GP_ENOMEM, "no memory for %zu output rows", tr->n);
+    for (size_t i = 0; !st && i < tr->n; i++)
+      sp[i] = tr->L_err[i];
     /* no progress reports: the pass is no new mesh level (gp_progress_stepper counts a level at each
      * finer dx and would start a new run at the same dx); o->stop is still honoured */
     gp_stepper_opts lt = lo;
     lt.progress = NULL;
-    if (!st)
-      st = run_once(m, &lt, &tt, &fine, snap, ud);
-    if (!st && fine.n != tr->n)
-      st = gp_error(GP_EINVAL, "the time-error pass gave %zu rows against %zu", fine.n, tr->n);
-    if (!st) {
-      steps += fine.steps;
-      rej += fine.rejected;
-      ret += fine.retaken;
-      rem += fine.remeshes;
-      rhs += fine.rhs_evals;
-      double et = 0, etmax = 0;
-      for (size_t i = 0; i < fine.n; i++) {
-        et = fmax(et, fabs(fine.L[i] - tr->L[i]));
-        etmax = et;
-        fine.L_err[i] = tr->L_err[i] + et;
+    for (int pass = 0; !st && pass < 3; pass++) {
+      scale *= 0.1;
+      tt.atol_scale = scale;
+      gp_stepper_traj fine;
+      gp_stepper_traj_init(&fine);
+      if (snap && snap(NULL, -1.0, ud))
+        st = gp_error(GP_EINTR, "stopped by the snapshot writer");
+      if (!st)
+        st = run_once(m, &lt, &tt, &fine, snap, ud);
+      if (!st && fine.n != tr->n)
+        st = gp_error(GP_EINVAL, "the time-error pass gave %zu rows against %zu", fine.n, tr->n);
+      double total = 0;
+      if (!st) {
+        steps += fine.steps;
+        rej += fine.rejected;
+        ret += fine.retaken;
+        rem += fine.remeshes;
+        rhs += fine.rhs_evals;
+        double et = 0;
+        for (size_t i = 0; i < fine.n; i++) {
+          et = fmax(et, fabs(fine.L[i] - tr->L[i]));
+          fine.L_err[i] = sp[i] + et;
+          total = fmax(total, fine.L_err[i]);
+        }
+        fine.levels = tr->levels;
+        fine.observed_order = tr->observed_order;
+        fine.time_err = et;
+        gp_stepper_traj tmp = *tr;
+        *tr = fine;
+        fine = tmp;
       }
-      fine.levels = tr->levels;
-      fine.observed_order = tr->observed_order;
-      fine.time_err = etmax;
-      gp_stepper_traj tmp = *tr;
-      *tr = fine;
-      fine = tmp;
+      gp_stepper_traj_free(&fine);
+      if (st || total <= lo.tol)
+        break;
     }
-    gp_stepper_traj_free(&fine);
+    free(sp);
   }
   gp_stepper_traj_free(&prev2);
   gp_stepper_traj_free(&prev);
