@@ -2,7 +2,9 @@
  * run.c - whole runs of the material-mesh stepper: output rows every DT_OUT,
  * and for the accurate scheme the control of the spatial error.
  *
- * Accurate scheme: the time error is held far below tol by an embedded pair:
+ * Accurate scheme: the time error is held below tol by an embedded pair (and
+ * measured: the last level is run again at a 10x tighter time tolerance, the
+ * difference added to the estimate, gp_stepper_run_test):
  * the additive ARK4(3)6L[2]SA with the diffusion implicit (the default,
  * stepper.c) or Dormand-Prince 8(5,3) (gsl_odeiv2_step_rk8pd; Hairer,
  * Norsett & Wanner, "Solving ODEs I", II.5 and II.10).  The P1 space discretisation is second
@@ -29,6 +31,7 @@ void gp_stepper_traj_init(gp_stepper_traj *tr) {
   tr->dx_used = tr->dt_used = tr->tol = NAN;
   tr->dt_limit[0] = tr->dt_limit[1] = NAN;
   tr->observed_order = NAN;
+  tr->time_err = NAN;
   tr->dt_limit_by[0] = tr->dt_limit_by[1] = "";
   tr->dt_limit_term[0] = tr->dt_limit_term[1] = GP_DT_VISCOUS;
 }
@@ -299,6 +302,71 @@ int gp_stepper_run_test(const gp_model *m, const gp_stepper_opts *o, const gp_st
     prev2 = prev;
     prev = *tr;
     *tr = tmp;
+  }
+  /* The time integration's error.  The level differences cannot see it: both levels share it (the
+   * integrators hold it per step to gp_stp_atol, 1e-3 tol per component), and once the level skip
+   * has taken the spatial error far below tol it is what is left (S2 with D = 1 to t = 20 at tol
+   * 1e-3: error 1.4e-4 against a level-difference estimate of 6.6e-5).  So the last level is run
+   * again at a 10x tighter time tolerance; its rows are the ones returned, and the estimate of their
+   * time error is the difference of the two runs, |L(atol) - L(atol/10)| (which bounds the tighter
+   * run's error when the time error falls by 2x or more for 10x in atol, i.e. as atol^q with q >= 0.3;
+   * tolerance proportionality is q = 1, the difference then being 9x that error), with its running
+   * maximum over the rows, added to the spatial estimate.  Not with fixed steps (test knob). */
+  /* When the sum is above tol (S3 to t = 400 at tol 1e-3: a time term of 8.8e-4), the pass is repeated
+   * at 10x tighter again (up to 1e-3 of the ladder's atol), the difference now taken between the last
+   * two passes; above tol after that, the estimate is reported as it is. */
+  if (!st && !(to && to->h_fixed > 0) && tr->n > 0) {
+    gp_stepper_test_opts tt;
+    if (to)
+      tt = *to;
+    else
+      gp_stepper_test_opts_init(&tt);
+    double scale = tt.atol_scale > 0 ? tt.atol_scale : 1.0;
+    double *sp = malloc(tr->n * sizeof(double)); /* the spatial estimate */
+    if (!sp)
+      st = gp_error(GP_ENOMEM, "no memory for %zu output rows", tr->n);
+    for (size_t i = 0; !st && i < tr->n; i++)
+      sp[i] = tr->L_err[i];
+    /* no progress reports: the pass is no new mesh level (gp_progress_stepper counts a level at each
+     * finer dx and would start a new run at the same dx); o->stop is still honoured */
+    gp_stepper_opts lt = lo;
+    lt.progress = NULL;
+    for (int pass = 0; !st && pass < 3; pass++) {
+      scale *= 0.1;
+      tt.atol_scale = scale;
+      gp_stepper_traj fine;
+      gp_stepper_traj_init(&fine);
+      if (snap && snap(NULL, -1.0, ud))
+        st = gp_error(GP_EINTR, "stopped by the snapshot writer");
+      if (!st)
+        st = run_once(m, &lt, &tt, &fine, snap, ud);
+      if (!st && fine.n != tr->n)
+        st = gp_error(GP_EINVAL, "the time-error pass gave %zu rows against %zu", fine.n, tr->n);
+      double total = 0;
+      if (!st) {
+        steps += fine.steps;
+        rej += fine.rejected;
+        ret += fine.retaken;
+        rem += fine.remeshes;
+        rhs += fine.rhs_evals;
+        double et = 0;
+        for (size_t i = 0; i < fine.n; i++) {
+          et = fmax(et, fabs(fine.L[i] - tr->L[i]));
+          fine.L_err[i] = sp[i] + et;
+          total = fmax(total, fine.L_err[i]);
+        }
+        fine.levels = tr->levels;
+        fine.observed_order = tr->observed_order;
+        fine.time_err = et;
+        gp_stepper_traj tmp = *tr;
+        *tr = fine;
+        fine = tmp;
+      }
+      gp_stepper_traj_free(&fine);
+      if (st || total <= lo.tol)
+        break;
+    }
+    free(sp);
   }
   gp_stepper_traj_free(&prev2);
   gp_stepper_traj_free(&prev);
