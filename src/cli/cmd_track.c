@@ -249,7 +249,10 @@ int cmd_track(int argc, char **argv) {
       while (i0 < r.nsteps - 1 && isnan(r.re[(size_t)i0 * K + j]))
         i0++;
       int n0 = r.mode_index[(size_t)i0 * K + j];
-      printf("  col %-2d n = %-3d (re, im)%6s", j + 1, n0 > 0 ? n0 : 0, "");
+      char nb[16] = "?"; /* a column with no value at any grid point (only at its events) */
+      if (n0 > 0)
+        snprintf(nb, sizeof nb, "%d", n0);
+      printf("  col %-2d n = %-3s (re, im)%6s", j + 1, nb, "");
     }
     printf("  min overlap  unstable  pairs\n");
     for (int i = 0; i < r.nsteps; i++) {
