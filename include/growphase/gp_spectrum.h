@@ -443,14 +443,14 @@ typedef struct gp_track_result {
   int *pairs;      /* nsteps: complex pairs over the whole resolved spectrum */
   int nevents;
   gp_track_event ev[GP_TRACK_EVENTS_MAX];
-  int method;         /* GP_METHOD_CLOSED_FORM (every mode's 2x2 system), GP_METHOD_DISPERSION (rho_bc = neumann:
+  int method;          /* GP_METHOD_CLOSED_FORM (every mode's 2x2 system), GP_METHOD_DISPERSION (rho_bc = neumann:
                        * argument-principle counts of the relation, count.c) or GP_METHOD_GALERKIN (the pencil) */
-  int modes_counted;  /* closed form: the largest mode bound n_max along the grid (modes beyond are stable, real) */
-  int events_dropped; /* events found beyond GP_TRACK_EVENTS_MAX (not stored) */
-  int unresolved;     /* Galerkin: events whose count change could not be resolved (located = 0) */
-  int band_reach;     /* Galerkin, active one part (neumann): the largest mode bound of the rho0 mode systems
+  int modes_counted;   /* closed form: the largest mode bound n_max along the grid (modes beyond are stable, real) */
+  int events_dropped;  /* events found beyond GP_TRACK_EVENTS_MAX (not stored) */
+  int unresolved;      /* Galerkin: events whose count change could not be resolved (located = 0) */
+  int band_reach;      /* Galerkin, active one part (neumann): the largest mode bound of the rho0 mode systems
                        * on the grid (a predictor of how far unstable or complex modes reach), else 0 */
-  int basis_reach;    /* Galerkin: the modes the counts resolve (n <= N/2) */
+  int basis_reach;     /* Galerkin: the modes the counts resolve (n <= N/2) */
   double pairs_min_im; /* GP_METHOD_DISPERSION (neumann, count.c): `pairs` counts only the complex pairs with
                         * re > 0 and im > pairs_min_im (no bound is proven for the stable complex roots); else 0 */
 } gp_track_result;

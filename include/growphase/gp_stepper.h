@@ -166,7 +166,7 @@ typedef struct gp_stepper_traj {
   gp_dt_term dt_limit_term[2]; /* the same term as data */
   int failed;                  /* 1 if the run stopped early (blow-up); t[n-1] is the last good time */
   char message[256];
-  gp_mesh mesh; /* accurate: the meshes used (AUTO resolved) */
+  gp_mesh mesh;    /* accurate: the meshes used (AUTO resolved) */
   double time_err; /* accurate: the estimate of the time integration's error in L, the largest over the rows
                       (|L(atol) - L(atol/10)| on the last level, or between
                       its two tightest passes when the sum was above tol; included in L_err), NAN if none */

@@ -170,9 +170,10 @@ int cmd_track(int argc, char **argv) {
     cJSON_AddStringToObject(root, "parameter", pname);
     cJSON_AddNumberToObject(root, "modes", K);
     cJSON_AddNumberToObject(root, "basis", o.nbasis);
-    cJSON_AddStringToObject(root, "method", r.method == GP_METHOD_CLOSED_FORM  ? "closed_form"
-                                            : r.method == GP_METHOD_DISPERSION ? "dispersion"
-                                                                               : "galerkin");
+    cJSON_AddStringToObject(root, "method",
+                            r.method == GP_METHOD_CLOSED_FORM  ? "closed_form"
+                            : r.method == GP_METHOD_DISPERSION ? "dispersion"
+                                                               : "galerkin");
     if (r.method == GP_METHOD_DISPERSION)
       cJSON_AddNumberToObject(root, "pairs_min_im", r.pairs_min_im);
     cJSON_AddStringToObject(root, "method_detail", method);

@@ -103,8 +103,8 @@ static int mode_ctx_init(const gp_model *m, mode_ctx *c) {
   dd Ed = dd_prod(dim, pt->E), s = dd_mul(dd_from(m->zeta), f);
   dd gap = dd_add(Ed, dd_neg(s));
   if (!(gap.hi > 0))
-    return gp_error(GP_EDOM, "no steady state: s = zeta f(rho0) = %.17g is not below E = %.17g in double-double",
-                    s.hi, Ed.hi);
+    return gp_error(GP_EDOM, "no steady state: s = zeta f(rho0) = %.17g is not below E = %.17g in double-double", s.hi,
+                    Ed.hi);
   dd lam = dd_div(Ed, gap);
   c->lam = lam.hi + lam.lo;
   c->ulam = (40 * DDU * (fabs(Ed.hi) + fabs(s.hi)) / gap.hi + 8 * DDU) * (1 + 1e-15);
@@ -330,14 +330,8 @@ static void bb_eval(bb_state *q, int n) {
       continue;
     if (q->nbuf == q->cap)
       bb_flush(q);
-    q->buf[q->nbuf++] = (gp_spectrum_eig){.re = re[j],
-                                          .im = im[j],
-                                          .residual = 0,
-                                          .drift = NAN,
-                                          .resolved = 1,
-                                          .cond = NAN,
-                                          .err = err[j],
-                                          .mode = n};
+    q->buf[q->nbuf++] = (gp_spectrum_eig){
+        .re = re[j], .im = im[j], .residual = 0, .drift = NAN, .resolved = 1, .cond = NAN, .err = err[j], .mode = n};
   }
 }
 

@@ -835,7 +835,7 @@ static int exact_neumann(const gp_model *m, const double lam[2], int K, gp_spect
   if (!root)
     return gp_error(GP_ENOMEM, "spectrum exact: no memory");
   char why[400] = "";
-  gp_gsl_init(); /* GSL's aborting handler off, once (core/gsl_init.c) */
+  gp_gsl_init();                         /* GSL's aborting handler off, once (core/gsl_init.c) */
   for (int a = 0; a < 5 && st == 1; a++) /* 2: given up (no degree can do better) */
     st = neu_attempt(m, &p, K, Ps[a], a == 0 ? K + 8 : (a == 1 ? 2 * K + 16 : Kmax), root, &nr, &cnt, why, sizeof why);
   if (st == 1 || st == 2)

@@ -473,8 +473,8 @@ static int galerkin(const gp_model *m, const gp_spectrum_opts *o, gp_spectrum_so
       for (int j = 0; j < nB; j++)
         flagged |= isinf(eB[j].cond);
       if (flagged && !lost)
-        note(r->tried, sizeof r->tried, "galerkin %s N = %d (%s) lacks a value of N = %d's; ", gp_spectrum_basis_name(fam),
-             2 * N, gp_spectrum_solver_name(solver), NA);
+        note(r->tried, sizeof r->tried, "galerkin %s N = %d (%s) lacks a value of N = %d's; ",
+             gp_spectrum_basis_name(fam), 2 * N, gp_spectrum_solver_name(solver), NA);
       if (lost || flagged) { /* the level before stays the reference (its values, at its N) */
         N *= 2;
         continue;

@@ -601,7 +601,8 @@ static int neu_census(const gp_params *p0, int id, double v, neu_state *S, const
         continue;
       for (int k = 0; prev && k < prev->ns[c] && nc <= cs; k++) {
         double complex mu;
-        if (gp_neu_newton(&rel, prev->s[c][k], 0.5 * w, &mu) || !(fabs(creal(mu)) < w && cimag(mu) > eps && cimag(mu) < Rp))
+        if (gp_neu_newton(&rel, prev->s[c][k], 0.5 * w, &mu) ||
+            !(fabs(creal(mu)) < w && cimag(mu) > eps && cimag(mu) < Rp))
           continue;
         int dup = 0;
         for (int j = 0; j < nc && !dup; j++)
@@ -778,8 +779,8 @@ static int neu_interval(const gp_params *p0, int id, const gp_track_opts *o, gsl
       return 1;
     }
     if (in_strip(a, A, c)) {
-      snprintf(why, nwhy, "the root %.10g%+.10gi continues back into the strip but no root there reached it",
-               creal(b), cimag(b));
+      snprintf(why, nwhy, "the root %.10g%+.10gi continues back into the strip but no root there reached it", creal(b),
+               cimag(b));
       return 1;
     }
     if ((creal(a) > 0) != (creal(b) > 0)) {

@@ -55,9 +55,7 @@
 
 void gp_stepper_test_opts_init(gp_stepper_test_opts *t) { memset(t, 0, sizeof *t); }
 
-double gp_stp_atol(const gp_stepper *s) {
-  return 1e-3 * s->o.tol * (s->tst.atol_scale > 0 ? s->tst.atol_scale : 1.0);
-}
+double gp_stp_atol(const gp_stepper *s) { return 1e-3 * s->o.tol * (s->tst.atol_scale > 0 ? s->tst.atol_scale : 1.0); }
 
 void gp_stepper_opts_init(gp_stepper_opts *o) {
   memset(o, 0, sizeof *o);

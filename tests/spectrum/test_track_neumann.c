@@ -99,11 +99,12 @@ static void path(const char *name, const char *fixed, const char *vary, double a
     gp_model m0 = model_with(&p, vary, e->param - d), m1 = model_with(&p, vary, e->param + d);
     gp_model mm = model_with(&p, vary, e->param);
     double complex w0 = nearest(&m0, N, z), w1 = nearest(&m1, N, z), wm = nearest(&mm, N, z);
-    int ok = e->type == GP_TRACK_CROSSING && e->located && (creal(w0) > 0) != (creal(w1) > 0) &&
-             cabs(wm - z) <= 1e-8 && e->mode_index >= 1;
+    int ok = e->type == GP_TRACK_CROSSING && e->located && (creal(w0) > 0) != (creal(w1) > 0) && cabs(wm - z) <= 1e-8 &&
+             e->mode_index >= 1;
     if (!ok && wrong++ < 5)
-      printf("FAIL detail: %s: event n = %d at %.15g, freq %.12g: pencil %.3e%+.12fi .. %.3e%+.12fi, at it %.3e%+.12fi\n",
-             name, e->mode_index, e->param, e->freq, creal(w0), cimag(w0), creal(w1), cimag(w1), creal(wm), cimag(wm));
+      printf(
+          "FAIL detail: %s: event n = %d at %.15g, freq %.12g: pencil %.3e%+.12fi .. %.3e%+.12fi, at it %.3e%+.12fi\n",
+          name, e->mode_index, e->param, e->freq, creal(w0), cimag(w0), creal(w1), cimag(w1), creal(wm), cimag(wm));
   }
   snprintf(what, sizeof what, "%s: every one of %d crossings is where the pencil's eigenvalue crosses (+-1e-8)", name,
            r.nevents);

@@ -1400,12 +1400,12 @@ int main(int argc, char **argv) {
   static const struct {
     const char *name;
     void (*fn)(void);
-  } groups[] = {
-      {"reference", t_reference}, {"relaxation", t_relaxation}, {"growth", t_growth}, {"two_part", t_two_part},
-      {"mixed", t_mixed},         {"active", t_active},         {"order", t_order},   {"properties", t_properties},
-      {"stability", t_stability}, {"moduli", t_moduli},         {"paths", t_paths},   {"ark", t_ark},
-      {"arkode", t_arkode},       {"adaptive", t_adaptive},     {"split", t_split},   {"ends", t_ends},
-      {"timeerr", t_timeerr}};
+  } groups[] = {{"reference", t_reference}, {"relaxation", t_relaxation}, {"growth", t_growth},
+                {"two_part", t_two_part},   {"mixed", t_mixed},           {"active", t_active},
+                {"order", t_order},         {"properties", t_properties}, {"stability", t_stability},
+                {"moduli", t_moduli},       {"paths", t_paths},           {"ark", t_ark},
+                {"arkode", t_arkode},       {"adaptive", t_adaptive},     {"split", t_split},
+                {"ends", t_ends},           {"timeerr", t_timeerr}};
   int ran = 0;
   for (size_t g = 0; g < sizeof groups / sizeof groups[0]; g++)
     if (argc < 2 || strcmp(argv[1], groups[g].name) == 0) {
