@@ -939,8 +939,7 @@ int main(int argc, char **argv) {
   for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
     if (!strcmp(c, cases[i].name)) {
       cases[i].fn();
-      printf("%d of %d checks failed\n", fails, checks);
-      return fails ? 1 : 0;
+      return check_summary();
     }
   fprintf(stderr, "unknown case '%s'\n", c);
   return 2;

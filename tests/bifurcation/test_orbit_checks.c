@@ -122,6 +122,5 @@ int main(int argc, char **argv) {
     fprintf(stderr, "unknown case %s\n", argv[1]);
     return 2;
   }
-  printf("%d checks, %d failed\n", checks, fails);
-  return fails ? 1 : 0;
+  return check_summary();
 }

@@ -33,21 +33,30 @@ def run(*args):
     return json.loads(p.stdout)
 
 
-def rho0_reference(zeta, kappa, nref, E=1, eta=1, gamma=1, L0=10, D=0.1, rho0=1, rho_hat=1.5, rho_s=1):
-    # the doubles the program reads (3.8 is 3.79999999999999982...; 1 - c = 0.05 amplifies that 20x in lambda*)
-    zeta, kappa, D, rho_hat = mp.mpf(float(zeta)), mp.mpf(float(kappa)), mp.mpf(D), mp.mpf(rho_hat)
-    f = lambda r: r * (rho_hat - r) / (r * r + rho_s * rho_s)
-    f0, df0 = f(mp.mpf(rho0)), mp.diff(f, mp.mpf(rho0))
+def mode_ref(zeta, kappa, E=1, eta=1, gamma=1, L0=10, D=0.1, rho0=1, rho_hat=1.5, rho_s=1):
+    zeta, kappa, D = mp.mpf(float(zeta)), mp.mpf(float(kappa)), mp.mpf(float(D))
+    r, h, rs = mp.mpf(float(rho0)), mp.mpf(float(rho_hat)), mp.mpf(float(rho_s))
+    f0 = r * (h - r) / (r * r + rs * rs)
+    df0 = (h * (rs * rs - r * r) - 2 * r * rs * rs) / (r * r + rs * rs) ** 2
     lam = E / (E - zeta * f0)
-    out = []
-    for n in range(1, nref + 1):
+
+    def roots(n):
         k = n * mp.pi / L0
         G = gamma * lam + eta * k * k / lam
         P, Q = E * k * k / lam ** 2, zeta * df0 * k
-        kD, c = kappa + D * k * k / lam ** 2, rho0 * k / lam
+        kD, c = kappa + D * k * k / lam ** 2, r * k / lam
         a11, a12, a21, a22 = -P / G, -Q / G, -c * P / G, -c * Q / G - kD
         tr, sq = a11 + a22, mp.sqrt(mp.mpc((a11 - a22) ** 2 + 4 * a12 * a21))
-        out += [((tr + sq) / 2, n), ((tr - sq) / 2, n)]
+        return (tr + sq) / 2, (tr - sq) / 2
+    return roots, zeta * f0 / E
+
+
+def rho0_reference(zeta, kappa, nref, **kw):
+    # every mode n = 1..nref, both roots, least stable first
+    roots, _ = mode_ref(zeta, kappa, **kw)
+    out = []
+    for n in range(1, nref + 1):
+        out += [(v, n) for v in roots(n)]
     out.sort(key=lambda t: (-t[0].real, -t[0].imag))
     return out
 
@@ -76,24 +85,6 @@ for zeta, kappa, K, nref in (("3.8", "0", 6, NREF), ("3.9", "0.1", 12, NREF), ("
 # over 1..1e8 (one band) and refined by golden-section search, then every integer within 400 of the top; f and
 # f' of the double inputs exactly (rho_hat = 1.7, rho0 = 0.9: f(rho0) = 0.3977900552486... is not a short
 # binary fraction, so the double f(rho0) carries a rounding that lambda* = E/(E - s) amplifies by 1/(1 - c)).
-def mode_ref(zeta, kappa, E=1, eta=1, gamma=1, L0=10, D=0.1, rho0=1, rho_hat=1.5, rho_s=1):
-    zeta, kappa, D = mp.mpf(float(zeta)), mp.mpf(float(kappa)), mp.mpf(float(D))
-    r, h, rs = mp.mpf(float(rho0)), mp.mpf(float(rho_hat)), mp.mpf(float(rho_s))
-    f0 = r * (h - r) / (r * r + rs * rs)
-    df0 = (h * (rs * rs - r * r) - 2 * r * rs * rs) / (r * r + rs * rs) ** 2
-    lam = E / (E - zeta * f0)
-
-    def roots(n):
-        k = n * mp.pi / L0
-        G = gamma * lam + eta * k * k / lam
-        P, Q = E * k * k / lam ** 2, zeta * df0 * k
-        kD, c = kappa + D * k * k / lam ** 2, r * k / lam
-        a11, a12, a21, a22 = -P / G, -Q / G, -c * P / G, -c * Q / G - kD
-        tr, sq = a11 + a22, mp.sqrt(mp.mpc((a11 - a22) ** 2 + 4 * a12 * a21))
-        return (tr + sq) / 2, (tr - sq) / 2
-    return roots, zeta * f0 / E
-
-
 def top_ref(roots, K):
     top = lambda n: roots(n)[0].real
     grid = [10 ** (8 * i / 2000.0) for i in range(2001)]
@@ -145,29 +136,6 @@ for zeta, kappa, extra in NEAR1:
             "resolved" if e["resolved"] else "unresolved", float(act) / e["err"], j + 1,
             mp.nstr(ref[j][0].real, 17), ref[j][1]))
 
-# the reference of the next block: the top of the 2x2 systems' largest root over n, on a geometric grid of n and then
-# over every integer within 3000 of the best
-def top_modes(zeta, kappa, K, E=1, eta=1, gamma=1, L0=10, D=0.1, rho0=1, rho_hat=1.5, rho_s=1):
-    mp.mp.dps = 30
-    zeta, kappa, D, rho_hat = mp.mpf(float(zeta)), mp.mpf(float(kappa)), mp.mpf(D), mp.mpf(rho_hat)
-    f = lambda r: r * (rho_hat - r) / (r * r + rho_s * rho_s)
-    f0, df0 = f(mp.mpf(rho0)), mp.diff(f, mp.mpf(rho0))
-    lam = E / (E - zeta * f0)
-
-    def top(n):
-        k = n * mp.pi / L0
-        G = gamma * lam + eta * k * k / lam
-        P, Q = E * k * k / lam ** 2, zeta * df0 * k
-        kD, c = kappa + D * k * k / lam ** 2, rho0 * k / lam
-        a11, a12, a21, a22 = -P / G, -Q / G, -c * P / G, -c * Q / G - kD
-        tr, sq = a11 + a22, mp.sqrt(mp.mpc((a11 - a22) ** 2 + 4 * a12 * a21))
-        return (tr + sq) / 2
-    grid = sorted({int(round(10 ** (7 * i / 4000.0))) for i in range(4001)})
-    best = max(grid, key=lambda n: top(n).real)
-    vals = [(top(n), n) for n in range(max(1, best - 3000), best + 3001)]
-    vals.sort(key=lambda t: -t[0].real)
-    mp.mp.dps = 40
-    return vals[:K + 20]
 
 
 # A Galerkin window that does not reach a locally unstable band: neumann (zeta 3.995) and two nearly equal parts
@@ -180,7 +148,7 @@ for args, zeta, L0 in ((("zeta=3.995", "kappa=0.1", "rho_bc=neumann", "--modes",
                        (("zeta=3.9999", "kappa=0.1", "E_l=1", "E_r=1.0001", "L_l0=5", "L_r0=5", "--modes", "2"),
                         "3.9999", 5)):
     d = run(*args)
-    top = top_modes(zeta, "0.1", 1, L0=L0)[0]
+    top = top_ref(mode_ref(zeta, "0.1", L0=L0)[0], 1)[0][0]
     reach = (d.get("N") or 0) / 2
     ok = (top[0].real > 0 and top[1] > reach and d["stable"] is not True and
           not any(e["resolved"] for e in d["eigenvalues"]) and "locally unstable" in d["tried"])
