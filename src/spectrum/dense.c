@@ -161,17 +161,6 @@ double gp_spectrum_cond_sym(const double *A, const double *B, int n, const doubl
   return aa / fabs(xa) + bb / fabs(xb);
 }
 
-static int cmp_eig(const void *pa, const void *pb) {
-  const gp_spectrum_eig *a = pa, *b = pb;
-  if (a->re != b->re)
-    return a->re > b->re ? -1 : 1;
-  if (a->im != b->im)
-    return a->im > b->im ? -1 : 1;
-  return 0;
-}
-
-void gp_spectrum_sort(gp_spectrum_eig *e, int n) { qsort(e, (size_t)n, sizeof *e, cmp_eig); }
-
 /* Index sort for the dggev output (re descending, im descending). */
 typedef struct idx_eig {
   double re, im;
