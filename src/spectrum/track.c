@@ -719,6 +719,26 @@ static int in_strip(double complex z, const neu_state *S, int c) {
   return fabs(creal(z)) < S->w[c] && cimag(z) > S->eps[c] && cimag(z) < S->Rp[c];
 }
 
+/* Root a at A continued to b at B (class c): where re changes sign, the crossing located, appended to q and
+ * counted in *net (+1 a loss of stability); `named` is the root a failure names. */
+static int neu_cross(const gp_params *p0, int id, const gp_track_opts *o, gsl_root_fsolver *sv, const neu_state *A,
+                     const neu_state *B, int c, double complex a, double complex b, double complex named, neu_out *q,
+                     int *net, char *why, size_t nwhy) {
+  if ((creal(a) > 0) == (creal(b) > 0))
+    return GP_OK;
+  gp_track_event e;
+  int st = neu_locate(p0, id, c, o, sv, A->p, a, B->p, b, &e);
+  if (st) {
+    if (st == 1)
+      snprintf(why, nwhy, "Brent on re mu did not converge for the root %.10g%+.10gi", creal(named), cimag(named));
+    return st;
+  }
+  if ((st = neu_push(q, &e, b, c)))
+    return st;
+  *net += creal(b) > 0 ? 1 : -1;
+  return GP_OK;
+}
+
 /* The crossings between states A and B (class c) appended to q; 1: the interval must be halved (or, at the
  * depth limit, *why says why it cannot tell). */
 static int neu_interval(const gp_params *p0, int id, const gp_track_opts *o, gsl_root_fsolver *sv, const neu_state *A,
@@ -755,17 +775,8 @@ static int neu_interval(const gp_params *p0, int id, const gp_track_opts *o, gsl
         return 1;
       }
     }
-    if ((creal(a) > 0) != (creal(b) > 0)) {
-      gp_track_event e;
-      if ((st = neu_locate(p0, id, c, o, sv, A->p, a, B->p, b, &e))) {
-        if (st == 1)
-          snprintf(why, nwhy, "Brent on re mu did not converge for the root %.10g%+.10gi", creal(a), cimag(a));
-        return st;
-      }
-      if ((st = neu_push(q, &e, b, c)))
-        return st;
-      net += creal(b) > 0 ? 1 : -1;
-    }
+    if ((st = neu_cross(p0, id, o, sv, A, B, c, a, b, a, q, &net, why, nwhy)))
+      return st;
   }
   for (int m = 0; m < B->ns[c]; m++) {
     if (matched[m])
@@ -783,17 +794,8 @@ static int neu_interval(const gp_params *p0, int id, const gp_track_opts *o, gsl
                cimag(b));
       return 1;
     }
-    if ((creal(a) > 0) != (creal(b) > 0)) {
-      gp_track_event e;
-      if ((st = neu_locate(p0, id, c, o, sv, A->p, a, B->p, b, &e))) {
-        if (st == 1)
-          snprintf(why, nwhy, "Brent on re mu did not converge for the root %.10g%+.10gi", creal(b), cimag(b));
-        return st;
-      }
-      if ((st = neu_push(q, &e, b, c)))
-        return st;
-      net += creal(b) > 0 ? 1 : -1;
-    }
+    if ((st = neu_cross(p0, id, o, sv, A, B, c, a, b, b, q, &net, why, nwhy)))
+      return st;
   }
   if (2 * net != B->N[c] - A->N[c]) {
     snprintf(why, nwhy,
