@@ -1097,7 +1097,9 @@ static double split_one(const gp_model *m, double dx, double T, int targets) {
   gp_stepper_free(s);
   return e ? NAN : st.L;
 }
-static void t_split(void) {
+/* The mesh's runs of imposed-determinate (tol 1e-6) and S1 (1e-5) to t = 20 against the Eulerian Chebyshev
+ * references at t = 5, 10, 20: within tol, the estimate bounding the error (the reference to 1e-9). */
+static void cheb_checks(gp_mesh mesh, const char *label, const char *word) {
   const double ts[3] = {5, 10, 20};
   struct {
     const char *name;
@@ -1110,25 +1112,32 @@ static void t_split(void) {
     gp_stepper_opts o;
     gp_stepper_opts_init(&o);
     o.scheme = GP_SCHEME_ACCURATE;
-    o.mesh = GP_MESH_SPLIT;
+    o.mesh = mesh;
     o.tol = cases[c].tol;
     o.t_end = 20;
     o.every = 5;
     gp_stepper_traj tr;
-    check_true("split run completes", run(&m, &o, &tr) == GP_OK);
-    check_true("  ... and reports its meshes as split", tr.mesh == GP_MESH_SPLIT);
+    char what[160];
+    snprintf(what, sizeof what, "%s run completes", label);
+    check_true(what, run(&m, &o, &tr) == GP_OK);
+    snprintf(what, sizeof what, "  ... and reports its meshes as %s", word);
+    check_true(what, tr.mesh == mesh);
     for (int k = 0; k < 3; k++) {
-      char what[160];
       double e = fabs(L_at(&tr, ts[k]) - cases[c].ref[k]), est = err_at(&tr, ts[k]);
-      printf("note: %s split t = %g: error %.3g, estimate %.3g, tol %.3g (%d levels, dx %.4g, %d nodes)\n",
-             cases[c].name, ts[k], e, est, cases[c].tol, tr.levels, tr.dx_used, tr.nodes_final);
-      snprintf(what, sizeof what, "%s split (tol %g) L(%g) vs Eulerian Chebyshev", cases[c].name, cases[c].tol, ts[k]);
+      printf("note: %s %s t = %g: error %.3g, estimate %.3g, tol %.3g (%d levels, dx %.4g, %d nodes)\n", cases[c].name,
+             word, ts[k], e, est, cases[c].tol, tr.levels, tr.dx_used, tr.nodes_final);
+      snprintf(what, sizeof what, "%s %s (tol %g) L(%g) vs Eulerian Chebyshev", cases[c].name, word, cases[c].tol,
+               ts[k]);
       check(what, L_at(&tr, ts[k]), cases[c].ref[k], cases[c].tol);
-      snprintf(what, sizeof what, "%s split L(%g): the estimate bounds the error", cases[c].name, ts[k]);
+      snprintf(what, sizeof what, "%s %s L(%g): the estimate bounds the error", cases[c].name, word, ts[k]);
       check_true(what, e <= est + 1e-9);
     }
     gp_stepper_traj_free(&tr);
   }
+}
+
+static void t_split(void) {
+  cheb_checks(GP_MESH_SPLIT, "split", "split");
   {
     static const char *const ETA[] = {"sigma_b=3", "eta=4", NULL};
     gp_model m = model(ETA);
@@ -1220,37 +1229,7 @@ static void t_split(void) {
  * the same dx (the interior's coarse elements are not what L's error comes from), with fewer than
  * half the nodes.  (4) Refused where it is not implemented. */
 static void t_ends(void) {
-  const double ts[3] = {5, 10, 20};
-  struct {
-    const char *name;
-    const char *const *par;
-    const double *ref;
-    double tol;
-  } cases[] = {{"imposed-determinate", DET, REF_DET, 1e-6}, {"S1", S1, REF_S1, 1e-5}};
-  for (int c = 0; c < 2; c++) {
-    gp_model m = model(cases[c].par);
-    gp_stepper_opts o;
-    gp_stepper_opts_init(&o);
-    o.scheme = GP_SCHEME_ACCURATE;
-    o.mesh = GP_MESH_ENDS;
-    o.tol = cases[c].tol;
-    o.t_end = 20;
-    o.every = 5;
-    gp_stepper_traj tr;
-    check_true("ends-mesh run completes", run(&m, &o, &tr) == GP_OK);
-    check_true("  ... and reports its meshes as ends", tr.mesh == GP_MESH_ENDS);
-    for (int k = 0; k < 3; k++) {
-      char what[160];
-      double e = fabs(L_at(&tr, ts[k]) - cases[c].ref[k]), est = err_at(&tr, ts[k]);
-      printf("note: %s ends t = %g: error %.3g, estimate %.3g, tol %.3g (%d levels, dx %.4g, %d nodes)\n",
-             cases[c].name, ts[k], e, est, cases[c].tol, tr.levels, tr.dx_used, tr.nodes_final);
-      snprintf(what, sizeof what, "%s ends (tol %g) L(%g) vs Eulerian Chebyshev", cases[c].name, cases[c].tol, ts[k]);
-      check(what, L_at(&tr, ts[k]), cases[c].ref[k], cases[c].tol);
-      snprintf(what, sizeof what, "%s ends L(%g): the estimate bounds the error", cases[c].name, ts[k]);
-      check_true(what, e <= est + 1e-9);
-    }
-    gp_stepper_traj_free(&tr);
-  }
+  cheb_checks(GP_MESH_ENDS, "ends-mesh", "ends");
   static const char *const S2P[] = {"zeta=10", "kappa=1", NULL};
   static const char *const MOD[] = {"sigma_b=2", "E_l=1",     "E_r=1.25", "eta_l=1.5", "gamma_l=1.5",
                                     "eta_r=1",   "gamma_r=1", "L_l0=15",  "L_r0=15",   NULL};
