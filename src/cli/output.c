@@ -77,6 +77,8 @@ void cli_print_table(FILE *f, const gp_result *r) {
   }
   if (r->method[0])
     fprintf(f, "%-*s  %s\n", w, "method", r->method);
+  if (r->reason[0]) /* why that method, or (simulate) why the verdict, e.g. why it is undecided */
+    fprintf(f, "%-*s  %s\n", w, "reason", r->reason);
   if (r->assumptions[0])
     fprintf(f, "%-*s  %s\n", w, "assumes", r->assumptions);
 }
