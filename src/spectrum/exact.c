@@ -812,6 +812,138 @@ static int neu_attempt(const gp_model *m, const neu_par *p, int K, int P, int Kx
   return GP_OK;
 }
 
+/* ---- mode index from the relation's own eigenfunction ---------------------
+ *
+ * The problem is symmetric about the centre, Y = X' - L0/2 (constant coefficients, S = r_X = 0 at both
+ * ends), so a simple root's eigenfunction is even or odd in Y.  With v_j the eigenvectors of M(mu),
+ * z_j = sqrt(nu_j) (Re z_j >= 0) and h = L0/2, u = (S, r) is
+ *   even S: sum_j a_j v_j e^{-z_j h} cosh(z_j Y),  odd S: sum_j b_j v_j e^{-z_j h} sinh(z_j Y),
+ * and S(h) = r_X(h) = 0 leave the 2x2 systems (cp_j = 1 + e^{-2 z_j h}, cm_j = 1 - e^{-2 z_j h})
+ *   even: [v_10 cp_1, v_20 cp_2; v_11 z_1 cm_1, v_21 z_2 cm_2] a = 0,
+ *   odd:  [v_10 cm_1, v_20 cm_2; v_11 z_1 cp_1, v_21 z_2 cp_2] b = 0
+ * (their determinants are the two factors of D).  The displacement is q = S_X/(gamma lambda* mu), so
+ *   q ~ sum_j a_j v_j0 z_j (e^{z_j(Y - h)} - e^{-z_j(Y + h)})   (even S; odd S: b_j and +),
+ * every exponent of real part <= 0 and no division (cosh(z h) may vanish): this two-ended form does
+ * not overflow or lose the boundary layers however long the tissue (the shooting form from X' = 0
+ * grows like e^{z L0}).  The index is then the one definition's (gp_spectrum_mode_index: the dominant
+ * trapezoidal cosine coefficient, n <= 96 on 385 points) on this q instead of on the poly P = 48
+ * pencil's eigenvector by inverse iteration (spectrum.c's pass, 27% of a default neumann spectrum's
+ * instructions).  1 (left to that pass, unchanged) where the answer could depend on which
+ * eigenfunction is used: nu_1 ~ nu_2 (eigenvectors ill-conditioned), a parity that is not clear (a
+ * root of the other parity within ~1e-7), q at the rounding level of its terms (a density-only mode),
+ * a second cosine coefficient within 1% of the first, or n > 16 (the P = 48 pencil stops resolving
+ * the eigenfunctions at n ~ 23: its indices there are not the relation's).  Test
+ * spectrum.neumann_modes: the same index as the Galerkin route on a grid of the plane. */
+enum { NEU_MODE_NPG = 385, NEU_MODE_NMAX = 96 }; /* spectrum.c's MODE_NPG, MODE_NMAX (P = 48) */
+
+/* The pieces of the even/odd forms at mu: z_j, v_j (form[j]: which of the two eigenvector forms, chosen
+ * here when < 0), cp_j = 1 + e^{-2 z_j h} = 2 e^{-z_j h} cosh(z_j h), cm_j = 1 - e^{-2 z_j h}, and the
+ * determinants of the even and odd systems.  nu_1 - m11 = B = delta - half, nu_2 - m11 = A = -half - delta,
+ * nu_1 - m22 = -A, nu_2 - m22 = -B and A B = -m12 m21: the one of A, B without cancellation is formed
+ * directly, the other from the product; likewise the smaller nu from nu_1 nu_2 = det M. */
+typedef struct neu_sym_t {
+  double complex z[2], v[2][2], cp[2], cm[2], T[2][2][2]; /* T[odd]: the system */
+} neu_sym_t;
+
+static void neu_sym(const neu_par *p, double complex mu, int form[2], neu_sym_t *s) {
+  double complex m[4];
+  neu_M(mu, p, m);
+  double complex half = 0.5 * (m[0] - m[3]), delta = csqrt(half * half + m[1] * m[2]), pr = m[1] * m[2], A, B;
+  if (cabs(half + delta) >= cabs(delta - half))
+    A = -half - delta, B = -pr / A;
+  else
+    B = delta - half, A = -pr / B;
+  double complex nu[2] = {m[0] + B, m[0] + A};
+  if (cabs(nu[0]) < cabs(nu[1]))
+    nu[0] = (m[0] * m[3] - pr) / nu[1];
+  else if (cabs(nu[0]) > 0)
+    nu[1] = (m[0] * m[3] - pr) / nu[0];
+  double h = 0.5 * p->L;
+  for (int j = 0; j < 2; j++) {
+    double complex a0 = m[1], a1 = j ? A : B, b0 = j ? -B : -A, b1 = m[2];
+    if (form[j] < 0)
+      form[j] = cabs(b0) + cabs(b1) > cabs(a0) + cabs(a1);
+    s->v[j][0] = form[j] ? b0 : a0, s->v[j][1] = form[j] ? b1 : a1;
+    s->z[j] = csqrt(nu[j]);
+    double complex g = cexp(-2 * s->z[j] * h);
+    s->cp[j] = 1 + g, s->cm[j] = 1 - g;
+    s->T[0][0][j] = s->v[j][0] * s->cp[j], s->T[0][1][j] = s->v[j][1] * s->z[j] * s->cm[j];
+    s->T[1][0][j] = s->v[j][0] * s->cm[j], s->T[1][1][j] = s->v[j][1] * s->z[j] * s->cp[j];
+  }
+}
+
+static double complex det2(double complex (*T)[2]) { return T[0][0] * T[1][1] - T[0][1] * T[1][0]; }
+
+static int neu_mode(const neu_par *p, double complex mu, const double *ctab, int *mode) {
+  if (!(neu_split(mu, p) >= 1e-6))
+    return 1;
+  int form[2] = {-1, -1};
+  neu_sym_t s, s1;
+  neu_sym(p, mu, form, &s);
+  /* The parity: the determinant that vanishes at mu, i.e. that grows by far when mu moves by 1e-7
+   * relative (a simple root known to ~1e-14: |det(mu)|/|det(mu + d)| ~ 1e-7), while the other stays
+   * (ratio ~ 1 unless a root of that parity lies within ~d: then neither is taken). */
+  neu_sym(p, mu + 1e-7 * cabs(mu), form, &s1);
+  double rho[2];
+  for (int o = 0; o < 2; o++)
+    rho[o] = cabs(det2(s.T[o])) / cabs(det2(s1.T[o]));
+  int odd = rho[1] < rho[0];
+  if (!(rho[odd] <= 1e-3 && rho[!odd] >= 0.5) || !(cabs(s.v[0][0]) + cabs(s.v[0][1]) > 0) ||
+      !(cabs(s.v[1][0]) + cabs(s.v[1][1]) > 0))
+    return 1;
+  /* the null vector from the row that is least reduced by cancellation relative to its terms' size */
+  double complex(*T)[2] = s.T[odd];
+  double sz[2];
+  for (int r = 0; r < 2; r++) {
+    double nat = 0;
+    for (int j = 0; j < 2; j++)
+      nat += 2 * cabs(s.v[j][r]) * (r ? cabs(s.z[j]) : 1);
+    sz[r] = (cabs(T[r][0]) + cabs(T[r][1])) / (nat + DBL_MIN);
+  }
+  int row = sz[1] > sz[0];
+  double complex c[2] = {T[row][1], -T[row][0]}, w[2];
+  for (int j = 0; j < 2; j++)
+    w[j] = c[j] * s.v[j][0] * s.z[j];
+  /* q on the half grid k <= N/2 (N = npg - 1): q is odd about the centre for an even S, even for an odd
+   * S, so c_n vanishes for n of the other parity and is twice the half sum otherwise (the point k = N/2
+   * once); the trapezoidal weights (1/2 at k = 0) folded into q.  The mean that spectrum.c removes is
+   * left: the trapezoidal cosine sums of a constant vanish for 1 <= n < 2N. */
+  enum { N = NEU_MODE_NPG - 1, NH = N / 2 };
+  double qr[NH + 1], qi[NH + 1], qmax = 0, tmax = 0, h = 0.5 * p->L;
+  for (int k = 0; k <= NH; k++) {
+    double Y = p->L * k / N - h;
+    double complex q = 0;
+    for (int j = 0; j < 2; j++) {
+      double complex e = cexp(s.z[j] * (Y - h)), f = cexp(-s.z[j] * (Y + h)), term = w[j] * (odd ? e + f : e - f);
+      q += term;
+      tmax = fmax(tmax, cabs(term));
+    }
+    qmax = fmax(qmax, cabs(q));
+    double wk = k == 0 ? 1.0 : k == NH ? 0.5 : 2.0; /* 2 x the trapezoidal weight, the centre once */
+    qr[k] = wk * creal(q), qi[k] = wk * cimag(q);
+  }
+  if (!(qmax > 1e-8 * tmax) || !isfinite(qmax))
+    return 1;
+  double best = -1, second = -1;
+  int n0 = 0;
+  for (int n = odd ? 2 : 1; n <= NEU_MODE_NMAX; n += 2) {
+    double cr = 0, ci = 0;
+    for (int k = 0, ik = 0; k <= NH; k++, ik = ik + n >= 2 * N ? ik + n - 2 * N : ik + n)
+      cr += ctab[ik] * qr[k], ci += ctab[ik] * qi[k];
+    double a = hypot(cr, ci);
+    if (a > best)
+      second = best, best = a, n0 = n;
+    else if (a > second)
+      second = a;
+  }
+  /* n <= 16: the poly P = 48 pencil's eigenfunctions agree with these up to n = 22 on the test's grid
+   * (1416 roots; from n = 23 on its index is not the relation's: it no longer resolves them) */
+  if (!(second < 0.99 * best) || n0 > 16)
+    return 1;
+  *mode = n0;
+  return GP_OK;
+}
+
 static int exact_neumann(const gp_model *m, const double lam[2], int K, gp_spectrum_eig *out, int *count) {
   const gp_part *pt = &m->part[0];
   neu_par p = {.gl = pt->gamma * lam[0],
@@ -860,6 +992,22 @@ static int exact_neumann(const gp_model *m, const double lam[2], int K, gp_spect
       }
     if (k < K)
       st = gp_error(GP_ENOCONV, "spectrum exact: only %d of the %d roots asked for were found", k, K);
+    /* mode indices from the relation's eigenfunction (simple roots; a conjugate shares its root's) */
+    double ctab[2 * (NEU_MODE_NPG - 1)];
+    for (int i = 0; i < 2 * (NEU_MODE_NPG - 1); i++) /* cos(pi i/(npg - 1)) over one period */
+      ctab[i] = cos(M_PI * i / (NEU_MODE_NPG - 1));
+    for (int j = 0; j < K && !st; j++) {
+      if (j > 0 && out[j].im != 0 && out[j].re == out[j - 1].re && out[j].im == -out[j - 1].im) {
+        out[j].mode = out[j - 1].mode;
+        continue;
+      }
+      int simple = 1, mj = 0;
+      for (int i = 0; i < nr; i++)
+        if (creal(root[i].mu) == out[j].re && cimag(root[i].mu) == out[j].im)
+          simple = root[i].mult == 1;
+      if (simple && neu_mode(&p, out[j].re + I * out[j].im, ctab, &mj) == GP_OK)
+        out[j].mode = mj;
+    }
   }
   free(root);
   return st;

@@ -26,7 +26,7 @@ set_tests_properties(spectrum.cli_small_basis_two_part PROPERTIES PASS_REGULAR_E
 add_test(NAME spectrum.cli_scaling COMMAND growphase_cli scaling --eps 0.5:1e-8:8 --json)
 set_tests_properties(spectrum.cli_scaling PROPERTIES PASS_REGULAR_EXPRESSION "\"coefficient\":.*\"points\":")
 # spectrum.certificates, spectrum.neumann_plane: error bounds and the exact relation on the plane
-foreach(t certificates neumann_plane track_no_missed track_neumann scaling_bound)
+foreach(t certificates neumann_plane neumann_modes track_no_missed track_neumann scaling_bound)
   add_executable(test_spectrum_${t} test_${t}.c)
   target_link_libraries(test_spectrum_${t} PRIVATE growphase_static)
   add_test(NAME spectrum.${t} COMMAND test_spectrum_${t})
