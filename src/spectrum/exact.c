@@ -354,37 +354,52 @@ static double arg_change(double complex a, double complex la, double complex b, 
   return arg_change(a, la, m, lm, p, depth + 1, bad) + arg_change(m, lm, b, lb, p, depth + 1, bad);
 }
 
-/* (1/2 pi) times the change of arg D along the rectangle, M samples per edge. */
-static int neu_winding(const neu_par *p, double x0, double x1, double y0, double y1, int M, double *wind) {
+/* (1/2 pi) times the change of arg D along the rectangle, M samples per edge (*wind), and from the same
+ * samples with M/2 per edge (*whalf, M even): the coarse piece between samples 2i and 2i + 2 is taken
+ * whole where it turns by less than pi/4 and |D| changes by less than a factor 4, and is otherwise split
+ * at sample 2i + 1 into the two fine pieces, which is what arg_change does with it (it splits at the
+ * midpoint, the same point up to a rounding); so the coarse winding needs no samples of its own (it was a
+ * pass of its own: a third of the contour's evaluations). */
+static int neu_winding(const neu_par *p, double x0, double x1, double y0, double y1, int M, double *wind,
+                       double *whalf) {
   double complex corner[5] = {x0 + I * y0, x1 + I * y0, x1 + I * y1, x0 + I * y1, x0 + I * y0};
-  double total = 0;
+  double total = 0, half = 0;
   int bad = 0;
   for (int e = 0; e < 4 && !bad; e++) {
-    double complex a = corner[e], la = neu_logD(a, p, &bad);
+    double complex a = corner[e], la = neu_logD(a, p, &bad), la2 = la;
+    double c_prev = 0;
     for (int i = 0; i < M && !bad; i++) {
       double complex b = corner[e] + (corner[e + 1] - corner[e]) * (i + 1) / M, lb = neu_logD(b, p, &bad);
       if (bad)
         break;
-      total += arg_change(a, la, b, lb, p, 0, &bad);
+      double c = arg_change(a, la, b, lb, p, 0, &bad);
+      total += c;
+      if (i % 2 == 0)
+        c_prev = c;
+      else {
+        double dphi = wrap_pi(cimag(lb) - cimag(la2)), lr = fabs(creal(lb) - creal(la2));
+        half += fabs(dphi) < M_PI / 4 && lr < 1.4 ? dphi : c_prev + c;
+        la2 = lb;
+      }
       a = b, la = lb;
     }
   }
-  *wind = total / (2 * M_PI);
+  *wind = total / (2 * M_PI), *whalf = half / (2 * M_PI);
   return bad;
 }
 
 /* Zeros of D in the rectangle by the argument principle: the winding number
- * is computed with M and 2M samples per edge, M doubled from 64 until both
- * agree and are integers (up to 8192 samples per edge). */
+ * is computed with M/2 and M samples per edge (one pass, neu_winding), M
+ * doubled from 128 until both agree and are integers (up to 4096 samples
+ * per edge). */
 static int neu_count_form(const neu_par *p, int form, double x0, double x1, double y0, double y1, int *count) {
   double w1 = NAN, w2 = NAN;
   int ok = 0;
   neu_form = form;
-  for (int M = 64; M <= 4096 && !ok; M *= 2) {
-    if (neu_winding(p, x0, x1, y0, y1, M, &w2))
+  for (int M = 128; M <= 4096 && !ok; M *= 2) { /* w1: the winding with M/2 samples per edge */
+    if (neu_winding(p, x0, x1, y0, y1, M, &w2, &w1))
       return 1; /* a sample at the noise floor: this contour cannot be used */
     ok = isfinite(w1) && fabs(w1 - w2) < 0.25 && fabs(w2 - nearbyint(w2)) < 0.1;
-    w1 = w2;
   }
   if (!ok)
     return 1;
