@@ -317,7 +317,8 @@ void gp_spectrum_result_free(gp_spectrum_result *r);
  * k = n pi/L0 in MODEL.md and of `eval active_modes` (S3's unstable pair is
  * n = 7); both eigenvalues of one 2x2 mode system share n.  Two parts under
  * imposed stress: q is the dispersion relation's own eigenfunction at the
- * eigenvalue.  Otherwise q comes from the polynomial Galerkin pencil at
+ * eigenvalue; so for the neumann relation's roots (one part, rho_bc =
+ * neumann) where that gives n <= 16 without a near-tie (exact.c).  Otherwise q comes from the polynomial Galerkin pencil at
  * degree 48 at the eigenvalue (inverse iteration).  Projected on a 385-point
  * grid with the trapezoidal rule, n <= 96.  0 when it could not be determined. */
 int gp_spectrum_mode_index(const gp_model *m, double re, double im, int *mode);
