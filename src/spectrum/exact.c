@@ -231,6 +231,10 @@ typedef struct neu_par {
   double gl, P0, Ge, Cz, rho0, kappa, D, lam, L;
 } neu_par;
 
+/* count.c's proven bound on the eigenvalues with re >= 0: |mu| <= rho0 |zeta f'(rho0)|/eta
+ * (Ge = eta/lambda*, Cz = zeta f'(rho0)); as gp_neu_bound. */
+static double neu_bound(const neu_par *p) { return p->rho0 * fabs(p->Cz) / (p->lam * p->Ge); }
+
 /* M(mu) and, multiplied by G, its characteristic polynomial pieces. */
 static void neu_M(double complex mu, const neu_par *p, double complex m[4]) {
   double complex G = p->P0 + mu * p->Ge;
@@ -799,6 +803,16 @@ static int neu_attempt(const gp_model *m, const neu_par *p, int K, int P, int Kx
     }
     if (bx > -INFINITY)
       x1 = fmax(x1, fmax(bx, 0) + 0.5 * bs + 0.1), y1 = fmax(y1, 2 * by + bs + 0.1);
+  }
+  /* And every unstable root, wherever the estimates are: each eigenvalue with re >= 0 has
+   * |mu| <= R = rho0 |zeta f'(rho0)|/eta (proven in count.c), so the contour reaches past R on the right
+   * and above and below.  Without it the count's completeness rested on the degree-P estimates seeing
+   * every unstable root: with the estimates started at P = 24, zeta 3.575 kappa 1 had its contour end at
+   * x ~ 0.1, the unstable pairs 0.1528 +- 0.2879i (n = 53) outside it, and was certified stable. */
+  {
+    double R = 1.05 * neu_bound(p) + 0.01;
+    if (isfinite(R))
+      x1 = fmax(x1, R), y1 = fmax(y1, R);
   }
   if (!(x0 > acc)) {
     snprintf(why, whylen, "the first %d roots reach the accumulation point %g", Kp, acc);

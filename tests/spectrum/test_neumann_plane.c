@@ -90,6 +90,28 @@ static void point(const char *extra1, const char *extra2, double zeta, double ka
       check_true(what, 0);
     }
   }
+  /* Completeness: each of the pencil's K least stable that is converged (degrees 48 and 64 within 1e-8)
+   * must be among the relation's roots (within the same tolerance).  The check above cannot see a root the
+   * relation missed: zeta 3.3, kappa 0, D = 1 (and L0 = 30) certified 0.0239 +- 0.0819i as least stable
+   * while the two boundary modes 0.59659512 (one of each symmetry class) lay right of its contour. */
+  for (int j = 0; j < K && j < n64; j++) {
+    double a = hypot(g64[j].re, g64[j].im), drift = nearest(g48, n48, &g64[j]) / a;
+    if (!(drift <= 1e-8))
+      continue;
+    double best = INFINITY;
+    for (int i = 0; i < K; i++) {
+      double d = hypot(g64[j].re - ex[i].re, fabs(g64[j].im) - fabs(ex[i].im)) / a;
+      best = fmin(best, d / fmax(2e-10, 2 * (ex[i].err + drift)));
+    }
+    if (!(best <= 1)) {
+      worst_bad++;
+      snprintf(
+          what, sizeof what,
+          "zeta %g kappa %g %s %s: the pencil's %d-th least stable %.12g%+.12gi is not among the relation's %d roots",
+          zeta, kappa, extra1 ? extra1 : "", extra2 ? extra2 : "", j + 1, g64[j].re, g64[j].im, K);
+      check_true(what, 0);
+    }
+  }
 }
 
 int main(void) {
@@ -112,6 +134,8 @@ int main(void) {
   static const double kap3[4] = {0, 0.1, 1, 100};
   for (int j = 0; j < 4; j++, npts++)
     point(NULL, NULL, 3.6, kap3[j]);
+  /* near-double boundary modes right of the estimates' contour (missed before the bound R reached it) */
+  point("D=1", NULL, 3.3, 0), point("L0=30", NULL, 3.3, 0), npts += 2;
   char what[200];
   snprintf(what, sizeof what, "%d points: the exact relation refused at %d (none allowed), disagreed at %d roots", npts,
            fails, worst_bad);
