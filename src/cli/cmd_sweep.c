@@ -619,18 +619,23 @@ static void region(runner *R, slot *w, slot *s, int *werr) {
       if (tid == 0 && j >= at)
         do_write(R, w, &wdone, werr);
       long k = block_of(j, R->rank, R->nranks), i0 = s->c0 + k * s->bs, i1 = i0 + s->bs < s->c1 ? i0 + s->bs : s->c1;
-      sbuf *b = &s->blk[j];
-      b->n = 0, b->oom = 0;
-      s->bfail[j] = 0, s->bflag[j] = 0;
+      /* The block's buffer, failures and flags in locals, stored once at its end: adjacent blocks' sbufs
+       * and counters share cache lines, and the threads updating them row by row (two evaluating
+       * adjacent blocks at once) took 1.7x the serial CPU time per closed-form point with --jobs 2. */
+      sbuf b = s->blk[j];
+      long nfail = 0;
+      int flag = 0;
+      b.n = 0, b.oom = 0;
       for (long i = i0; i < i1; i++) {
         if (stop_signal) {
-          s->bflag[j] |= F_SIGNAL; /* the chunk is not written */
+          flag |= F_SIGNAL; /* the chunk is not written */
           break;
         }
-        s->bfail[j] += eval_row(sw, i, b);
+        nfail += eval_row(sw, i, &b);
       }
-      if (b->oom)
-        s->bflag[j] |= F_OOM;
+      if (b.oom)
+        flag |= F_OOM;
+      s->blk[j] = b, s->bfail[j] = nfail, s->bflag[j] = flag;
 #ifdef GP_HAVE_MPI
       if (R->polling && tid == 0)
         mpi_poke(R);
