@@ -226,11 +226,19 @@ void cli_atomic_abort(cli_atomic *a) {
 /* Weak: the CLI links OpenBLAS (statically, or through the library); with another BLAS these are NULL. */
 extern void openblas_set_num_threads(int) __attribute__((weak));
 extern int openblas_get_num_threads(void) __attribute__((weak));
+extern int blas_thread_shutdown_(void) __attribute__((weak)); /* OpenBLAS's (pthread build); no-op if no pool */
 
 int cli_blas_threads_set(int n) {
   if (n <= 0 || !openblas_set_num_threads || !openblas_get_num_threads)
     return 0;
   int before = openblas_get_num_threads();
   openblas_set_num_threads(n);
+  /* One thread: the pool's workers would get no work, but OpenBLAS 0.3.21's openblas_set_num_threads
+   * starts the pool if it is not running (the CLI defers its start, src/cli/main.c), and each idle
+   * worker then spins on sched_yield for ~0.1 s before it sleeps: a core taken from sweep's threads
+   * (closed-form points with --jobs 2: 0.11 s of a 0.65 s sweep's wall time beyond its busiest thread).
+   * Stopped here; OpenBLAS starts the pool again itself if a later call asks for threads. */
+  if (n == 1 && blas_thread_shutdown_)
+    blas_thread_shutdown_();
   return before;
 }
