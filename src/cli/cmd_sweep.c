@@ -182,8 +182,7 @@ static void sb_num(sbuf *b, double v) {
   enum { ROOM = 40 };
   if (sb_reserve(b, ROOM) != 0)
     return;
-  cli_num(b->p + b->n, ROOM, v);
-  b->n += strlen(b->p + b->n);
+  b->n += cli_num(b->p + b->n, ROOM, v); /* its length: a strlen read back the row being written */
 }
 
 /* Evaluate point i and append its CSV row (with newline) to b; returns 1 if the point failed. */
