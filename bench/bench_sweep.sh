@@ -3,8 +3,10 @@
 # (--jobs 1), --jobs 2, and one and two MPI ranks (mpirun -np 1 / -np 2 --bind-to none), the four
 # alternated round after round (ROUNDS, default 5), sweeps sized to several seconds of serial work so
 # that start-up is a small part.  Prints per quantity: the median wall time of each, the medians of the
-# per-round ratios (runs side by side), the MPI ratio net of `mpirun -np K growphase --version`'s
-# start-up (median, measured alternated in the same run), and the CPU-independent figures from
+# per-round ratios (runs side by side), the MPI ratio net of the start-up of `mpirun -np K growphase
+# sweep` of one point (median, measured alternated in the same run: mpirun, MPI_Init and MPI_Finalize,
+# ~0.3-0.5 s with Open MPI 4.1, and the sweep's set-up; `--version` alone calls no MPI_Init and took
+# ~0.1 s of those), and the CPU-independent figures from
 # GROWPHASE_SWEEP_STATS: every thread's busy CPU time (evaluating, formatting, writing), summed per
 # run, and the speed-up they allow: the serial busy time over the parallel run's critical path, the
 # sum over its parallel regions of the busiest thread's CPU time, the most of any rank (what the run
@@ -16,6 +18,7 @@
 # exceed 1 whatever the program does; then only the busy figures measure the sweep.
 # Output goes to OUT_DIR (default /dev/shm, a tmpfs: the disk, shared with the other processes, is not
 # measured; OUT_DIR=/tmp measures it too).
+# Not under chrt -f or another real-time policy: the capacity check's busy loops would never yield.
 # usage: bench/bench_sweep.sh [build-dir] [mpi-build-dir]
 #        (env: ROUNDS, OUT_DIR, SIZE=small|full, ONLY=closed|spectrum|simulation)
 set -u
@@ -45,12 +48,12 @@ run() {
 col() { awk -v c="$2" '{print $c}' "$tmp/$1.t"; }            # col TAG N: column N of every round
 ratios() { # ratios A B CA CB: per round, A's column CA over B's column CB (CB defaults to CA)
   paste "$tmp/$1.t" "$tmp/$2.t" | awk -v c="$3" -v d="${4:-$3}" '{print ($(d + 4) > 0 ? $c / $(d + 4) : "nan")}'; }
-startup() { # medians of mpirun -np 1 / -np 2 growphase --version, alternated
-  local a=() c=() t0 t1
+startup() { # medians of mpirun -np 1 / -np 2 growphase sweep of one point, alternated
+  local a=() c=() t0 t1 one=(sweep two-part-moduli --vary L_l=1:1:1 --vary L_r=1:1:1 --quantity two_part --out "$tmp/one.csv")
   for _ in $(seq "$rounds"); do
-    t0=$(date +%s.%N); "${mpi[@]}" -np 1 "$gpm" --version >/dev/null 2>&1; t1=$(date +%s.%N)
+    t0=$(date +%s.%N); "${mpi[@]}" -np 1 "$gpm" "${one[@]}" >/dev/null 2>&1; t1=$(date +%s.%N)
     a+=("$(awk -v x="$t0" -v y="$t1" 'BEGIN{print y - x}')")
-    t0=$(date +%s.%N); "${mpi[@]}" -np 2 "$gpm" --version >/dev/null 2>&1; t1=$(date +%s.%N)
+    t0=$(date +%s.%N); "${mpi[@]}" -np 2 "$gpm" "${one[@]}" >/dev/null 2>&1; t1=$(date +%s.%N)
     c+=("$(awk -v x="$t0" -v y="$t1" 'BEGIN{print y - x}')")
   done
   s1=$(median "${a[@]}"); s2=$(median "${c[@]}")
@@ -106,7 +109,7 @@ echo "bench_sweep: $rounds rounds, output in $base ($(df -T "$base" | awk 'NR==2
 capacity
 if [ $mpi_ok = 1 ]; then
   startup
-  printf 'start-up (median): mpirun -np 1 growphase --version %.3f s, -np 2 %.3f s\n' "$s1" "$s2"
+  printf 'start-up (median): mpirun -np 1 growphase sweep (one point) %.3f s, -np 2 %.3f s\n' "$s1" "$s2"
 fi
 want() { [ -z "${ONLY:-}" ] || [ "$ONLY" = "$1" ]; }
 want closed && line "closed form: two_part" $((nc[0] * nc[1])) two-part-moduli --vary "L_l=0.01:100:${nc[0]}" \
