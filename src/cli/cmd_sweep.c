@@ -767,16 +767,17 @@ static void run_sweep(runner *R, long start, cli_progress *prog, run_result *res
       if (R->s[i].stage == ST_READY && R->s[i].q == next_write && R->s[i].q < stop_at)
         w = &R->s[i];
     if (stop_at == LONG_MAX && c_next < sw->total) {
-      /* Chunks grow (doubling, up to 2^14 points: ~1.6 MB of closed-form rows, still in the cache when
-       * they are written) until one takes ~0.1 s of CPU time on the busiest thread of the slowest rank:
-       * cheap points are not throttled by a parallel region and a collective per handful of rows, while
-       * an interruption still loses only a few tenths of a second of work (more on a loaded machine).
-       * The cap, for 1,000,000 two_part points on two free cores (medians of 5): serial, --jobs 2's
-       * critical path, -np 1 and -np 2's took 0.920, 0.463, 0.907 and 0.495 s with 2^16; 0.826, 0.411,
-       * 0.814 and 0.446 s with 2^14; 2^13 0.818, 0.399, 0.795 and 0.474 s (more collectives per second
-       * cost two ranks more than the cache gains); 2^18 more CPU than 2^16 on every parallel run.
-       * The chunk size does not change the file. */
-      if (c_next > start && last_secs < 0.1 && chunk < (1L << 14))
+      /* Chunks grow (doubling, up to 2^16 points: ~14 MB of closed-form rows, which are still in cache
+       * when they are written; 2^18 took 1.68x rather than 1.89x serial CPU on the critical path with
+       * --jobs 2, and more with 2 ranks) until one takes ~0.1 s of CPU time on the busiest
+       * thread of the slowest rank: cheap points are not throttled by a parallel region and a collective
+       * per handful of rows, while an interruption still loses only a few tenths of a second of work
+       * (more on a loaded machine).  2^14 took 10-11% less CPU per point on two free cores (1,000,000
+       * two_part points: serial 0.826 against 0.920 s, --jobs 2's critical path 0.411 against 0.463 s),
+       * but 4x the regions, and at each region's end libgomp's idle thread spins (~9 ms here) before it
+       * sleeps: on a loaded machine that took the session's own CPU share (3.71 against 2.45 CPU s for
+       * 3,000,000 points with --jobs 2, load 17).  The chunk size does not change the file. */
+      if (c_next > start && last_secs < 0.1 && chunk < (1L << 16))
         chunk *= 2;
       for (int i = 0; i < NSLOTS && !s; i++)
         if (R->s[i].stage == ST_FREE)
