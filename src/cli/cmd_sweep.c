@@ -182,8 +182,7 @@ static void sb_num(sbuf *b, double v) {
   enum { ROOM = 40 };
   if (sb_reserve(b, ROOM) != 0)
     return;
-  cli_num(b->p + b->n, ROOM, v);
-  b->n += strlen(b->p + b->n);
+  b->n += cli_num(b->p + b->n, ROOM, v); /* its length: a strlen read back the row being written */
 }
 
 /* Evaluate point i and append its CSV row (with newline) to b; returns 1 if the point failed. */
@@ -619,18 +618,23 @@ static void region(runner *R, slot *w, slot *s, int *werr) {
       if (tid == 0 && j >= at)
         do_write(R, w, &wdone, werr);
       long k = block_of(j, R->rank, R->nranks), i0 = s->c0 + k * s->bs, i1 = i0 + s->bs < s->c1 ? i0 + s->bs : s->c1;
-      sbuf *b = &s->blk[j];
-      b->n = 0, b->oom = 0;
-      s->bfail[j] = 0, s->bflag[j] = 0;
+      /* The block's buffer, failures and flags in locals, stored once at its end: adjacent blocks' sbufs
+       * and counters share cache lines, and the threads updating them row by row (two evaluating
+       * adjacent blocks at once) took 1.7x the serial CPU time per closed-form point with --jobs 2. */
+      sbuf b = s->blk[j];
+      long nfail = 0;
+      int flag = 0;
+      b.n = 0, b.oom = 0;
       for (long i = i0; i < i1; i++) {
         if (stop_signal) {
-          s->bflag[j] |= F_SIGNAL; /* the chunk is not written */
+          flag |= F_SIGNAL; /* the chunk is not written */
           break;
         }
-        s->bfail[j] += eval_row(sw, i, b);
+        nfail += eval_row(sw, i, &b);
       }
-      if (b->oom)
-        s->bflag[j] |= F_OOM;
+      if (b.oom)
+        flag |= F_OOM;
+      s->blk[j] = b, s->bfail[j] = nfail, s->bflag[j] = flag;
 #ifdef GP_HAVE_MPI
       if (R->polling && tid == 0)
         mpi_poke(R);
@@ -768,7 +772,11 @@ static void run_sweep(runner *R, long start, cli_progress *prog, run_result *res
        * --jobs 2, and more with 2 ranks) until one takes ~0.1 s of CPU time on the busiest
        * thread of the slowest rank: cheap points are not throttled by a parallel region and a collective
        * per handful of rows, while an interruption still loses only a few tenths of a second of work
-       * (more on a loaded machine).  The chunk size does not change the file. */
+       * (more on a loaded machine).  2^14 took 10-11% less CPU per point on two free cores (1,000,000
+       * two_part points: serial 0.826 against 0.920 s, --jobs 2's critical path 0.411 against 0.463 s),
+       * but 4x the regions, and at each region's end libgomp's idle thread spins (~9 ms here) before it
+       * sleeps: on a loaded machine that took the session's own CPU share (3.71 against 2.45 CPU s for
+       * 3,000,000 points with --jobs 2, load 17).  The chunk size does not change the file. */
       if (c_next > start && last_secs < 0.1 && chunk < (1L << 16))
         chunk *= 2;
       for (int i = 0; i < NSLOTS && !s; i++)
