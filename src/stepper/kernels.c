@@ -600,3 +600,363 @@ void gp_stp_stretch_range(const gp_stepper *s, double *lmin, double *lmax) {
   *lmin = mn;
   *lmax = mx;
 }
+
+/* 1/r0 when x/r0 == x*(1/r0) for every x (r0 a power of two whose reciprocal is finite: both are the
+ * exact x 2^-k rounded once), else 0 (divide). */
+static double exact_reciprocal(double r0) {
+  int ex;
+  if (!(r0 > 0) || !isfinite(r0) || frexp(r0, &ex) != 0.5)
+    return 0.0;
+  const double q = 1.0 / r0;
+  return isfinite(q) && q * r0 == 1.0 ? q : 0.0;
+}
+
+/* The invariants of gp_stp_paper_active_step's passes. */
+typedef struct { /* (no restrict on the members: GCC 12 then finds no vector type for their loads) */
+  const double *x, *c, *v, *X;
+  double *rho, *fn;
+  double *xo, *co, *M, *dg, *of, *sv, *wb, *lf, *vi, *g, *dxe, *vn;
+  double sb, dt, dtD, kap, r0, ir0, rbc, eta, gam6, E, rho_hat, rs2, zh;
+  int n, dir, lo, hi, m;
+} pa_ctx;
+
+/* 1 if every a[i] (i < k) is >= 0 (> 0 when `pos`) and finite, else 0: two at a time in SSE2, an OR
+ * of comparisons the vectoriser leaves scalar when written as one. */
+static inline __attribute__((always_inline)) int pa_all_within(const double *restrict a, int k, int pos) {
+  int i = 0;
+#if defined(__SSE2__)
+  const __m128d zero = _mm_setzero_pd(), inf = _mm_set1_pd(INFINITY);
+  __m128d ok = _mm_castsi128_pd(_mm_set1_epi32(-1));
+  if (pos)
+    for (; i + 2 <= k; i += 2) {
+      const __m128d q = _mm_loadu_pd(a + i);
+      ok = _mm_and_pd(ok, _mm_and_pd(_mm_cmpgt_pd(q, zero), _mm_cmplt_pd(q, inf)));
+    }
+  else
+    for (; i + 2 <= k; i += 2) {
+      const __m128d q = _mm_loadu_pd(a + i);
+      ok = _mm_and_pd(ok, _mm_and_pd(_mm_cmpge_pd(q, zero), _mm_cmplt_pd(q, inf)));
+    }
+  if (_mm_movemask_pd(ok) != 3)
+    return 0;
+#endif
+  for (; i < k; i++)
+    if (!(pos ? a[i] > 0 : a[i] >= 0) || !(a[i] < INFINITY))
+      return 0;
+  return 1;
+}
+
+/* 1 if every a[i] (i < k) is >= 0 and below `top` (as pa_all_within). */
+static inline __attribute__((always_inline)) int pa_all_below(const double *restrict a, int k, double top) {
+  int i = 0;
+#if defined(__SSE2__)
+  const __m128d zero = _mm_setzero_pd(), tp = _mm_set1_pd(top);
+  __m128d ok = _mm_castsi128_pd(_mm_set1_epi32(-1));
+  for (; i + 2 <= k; i += 2) {
+    const __m128d q = _mm_loadu_pd(a + i);
+    ok = _mm_and_pd(ok, _mm_and_pd(_mm_cmpge_pd(q, zero), _mm_cmplt_pd(q, tp)));
+  }
+  if (_mm_movemask_pd(ok) != 3)
+    return 0;
+#endif
+  for (; i < k; i++)
+    if (!(a[i] >= 0) || !(a[i] < top))
+      return 0;
+  return 1;
+}
+
+/* Each element's length, conductance dt D/dxe and the velocity system's entries and load (as
+ * element_entries; its arguments plain pointers: GCC 12 vectorises this loop only so). */
+static inline __attribute__((always_inline)) void pa_elements(int n, const double *restrict X,
+                                                              const double *restrict xo, double *restrict dxe,
+                                                              double *restrict g, double *restrict dg,
+                                                              double *restrict of, double *restrict sv, double dtD,
+                                                              double eta, double gam6, double E) {
+  for (int k = 0; k < n - 1; k++) {
+    const double h = xo[k + 1] - xo[k];
+    dxe[k] = h;
+    g[k] = dtD / h;
+    const double inv = 1.0 / h, a = eta * inv, mm = gam6 * h;
+    dg[k] = a + 2.0 * mm;
+    of[k] = mm - a;
+    sv[k] = E - E * (X[k + 1] - X[k]) * inv;
+  }
+}
+
+/* The nodal density and f of regulation's one-division form at nodes lo..hi (as nodal_density). */
+static inline __attribute__((always_inline)) void pa_density(int lo, int hi, const double *restrict co,
+                                                             const double *restrict M, double *restrict rho,
+                                                             double *restrict fn, double rho_hat, double rs2) {
+  for (int i = lo; i <= hi; i++) {
+    const double r = co[i] / M[i];
+    rho[i] = r;
+    fn[i] = r * (rho_hat - r) / (r * r + rs2);
+  }
+}
+
+/* The passes with no recurrence, written for the compiler's vectoriser (each value by the same
+ * operations as the scalar code: a vector lane rounds as a scalar does, no FMA under -std=c11).
+ * Pass 1: positions, turnover contents and their check, each element's length, its conductance
+ * dt D/dxe, 1/dxe, the velocity system's entries and load, the dual lengths.  Returns the OR of
+ * the checks (nonzero: something abnormal). */
+static inline __attribute__((always_inline)) int pa_pass1_body(const pa_ctx *C) {
+  const int n = C->n;
+  const double *restrict x = C->x, *restrict c = C->c, *restrict v = C->v, *restrict X = C->X, *restrict rho = C->rho;
+  double *restrict xo = C->xo, *restrict wb = C->wb, *restrict g = C->g, *restrict dg = C->dg, *restrict of = C->of,
+                   *restrict sv = C->sv, *restrict M = C->M, *restrict dxe = C->dxe;
+  const double dt = C->dt, kap = C->kap, r0 = C->r0, ir0 = C->ir0, dtD = C->dtD, eta = C->eta, gam6 = C->gam6, E = C->E;
+  int bad = 0;
+  for (int i = 0; i < n; i++)
+    xo[i] = x[i] + dt * v[i];
+  if (ir0 != 0.0)
+    for (int i = 0; i < n; i++)
+      wb[i] = c[i] + dt * (kap * c[i] * (1.0 - rho[i] * ir0));
+  else
+    for (int i = 0; i < n; i++)
+      wb[i] = c[i] + dt * (kap * c[i] * (1.0 - rho[i] / r0));
+  if (C->dir) { /* keep c = rho_bc M at the end nodes */
+    wb[0] = c[0] + dt * (C->rbc * 0.5 * (v[1] - v[0]));
+    wb[n - 1] = c[n - 1] + dt * (C->rbc * 0.5 * (v[n - 1] - v[n - 2]));
+  }
+  bad |= !pa_all_within(wb, n, 0);
+  pa_elements(n, X, xo, dxe, g, dg, of, sv, dtD, eta, gam6, E);
+  bad |= !pa_all_within(dxe, n - 1, 1);
+  M[0] = 0.5 * (xo[1] - xo[0]);
+  for (int i = 1; i < n - 1; i++)
+    M[i] = 0.5 * (xo[i + 1] - xo[i - 1]);
+  M[n - 1] = 0.5 * (xo[n - 1] - xo[n - 2]);
+  return bad;
+}
+
+/* Pass 4: the new contents' check, the nodal density and f of the new state (the unknown nodes;
+ * the Dirichlet ends by the caller), the velocity system's loads.  Returns the OR of the checks
+ * (contents finite and >= 0, density in regulation's one-division range 0 <= rho < 1e150). */
+static inline __attribute__((always_inline)) int pa_pass4_body(const pa_ctx *C) {
+  const int n = C->n, lo = C->lo, hi = C->hi;
+  const double *restrict co = C->co, *restrict M = C->M;
+  double *restrict rho = C->rho, *restrict fn = C->fn, *restrict sv = C->sv;
+  const double rho_hat = C->rho_hat, rs2 = C->rs2, zh = C->zh;
+  int bad = 0;
+  bad |= !pa_all_within(co, n, 0);
+  pa_density(lo, hi, co, M, rho, fn, rho_hat, rs2);
+  bad |= !pa_all_below(rho + lo, hi - lo + 1, 1e150);
+  if (C->dir) {
+    rho[0] = rho[n - 1] = C->rbc;
+    fn[0] = fn[n - 1] = C->rbc * (rho_hat - C->rbc) / (C->rbc * C->rbc + rs2);
+    bad |= !(C->rbc >= 0) | !(C->rbc < 1e150);
+  }
+  for (int k = 0; k < n - 1; k++)
+    sv[k] -= zh * (fn[k] + fn[k + 1]);
+  return bad;
+}
+
+/* Passes 1-6 of gp_stp_paper_active_step: 0 and the largest element in *dxmax, or 1. */
+static inline __attribute__((always_inline)) int pa_step_body(const pa_ctx *C, double *dxmax_out) {
+  const int n = C->n, dir = C->dir;
+  if (pa_pass1_body(C)) /* reads rho (the current state's) */
+    return 1;
+  { /* (2) forward */
+    const int lo = C->lo, hi = C->hi, m = C->m;
+    const double *restrict M = C->M, *restrict g = C->g, *restrict dg = C->dg;
+    double *restrict wb = C->wb, *restrict lf = C->lf, *restrict vi = C->vi, *restrict of = C->of;
+    double Pm1 = 1.0, Pm2 = 0.0, ep = 0.0, l = 0.0, zp = 0.0; /* the diffusion's (spd_tridiag_solve) */
+    double Qm1 = 1.0, Qm2 = 0.0, dprev = 0.0, eprev = 0.0;    /* the velocity's pivots */
+    int bad = 0;
+    for (int i = 0; i < n; i++) {
+      const int row = i >= lo && i <= hi, last = i == n - 1;
+      const double gl = i > 0 ? g[i - 1] : 0.0, gr = last ? 0.0 : g[i];
+      const double dgi = last ? 0.0 : dg[i], ofi = last ? 0.0 : of[i];
+      double P = 1.0, p1 = 1.0;
+      if (row)
+        P = (M[i] + gl + gr) * Pm1 - (ep * ep) * Pm2, p1 = Pm1;
+      const double dk = last ? dprev : dprev + dgi;
+      double Q = dk * Qm1 - (eprev * eprev) * Qm2, q1 = Qm1;
+      bad |= !(P > 0) | !(Q > 0);
+      double iv[2];
+#if defined(__SSE2__)
+      _mm_storeu_pd(iv, _mm_div_pd(_mm_set_pd(q1, p1), _mm_set_pd(Q, P)));
+#else
+      iv[0] = p1 / P;
+      iv[1] = q1 / Q;
+#endif
+      if (row) {
+        if (P > 0x1p600 || P < 0x1p-600) {
+          const double sc = P > 1.0 ? 0x1p-600 : 0x1p600;
+          P *= sc;
+          p1 *= sc;
+        }
+        Pm2 = p1;
+        Pm1 = P;
+        const int r = i - lo;
+        double b = wb[i];
+        if (dir && r == 0)
+          b += gl * C->rbc;
+        if (dir && r == m - 1)
+          b += gr * C->rbc;
+        const double z = b - l * zp;
+        zp = z;
+        wb[r] = z * iv[0];
+        if (r < m - 1) {
+          ep = -gr;
+          l = ep * iv[0];
+          lf[r + 1] = l;
+        }
+      }
+      if (Q > 0x1p600 || Q < 0x1p-600) {
+        const double sc = Q > 1.0 ? 0x1p-600 : 0x1p600;
+        Q *= sc;
+        q1 *= sc;
+      }
+      Qm2 = q1;
+      Qm1 = Q;
+      vi[i] = iv[1]; /* 1/D_i of the velocity's LDL^T */
+      if (!last) {
+        of[i] = ofi * iv[1]; /* now its multiplier l_{i+1} */
+        eprev = ofi;
+        dprev = dgi;
+      }
+    }
+    if (bad)
+      return 1;
+  }
+  double dxmax = 0.0;
+  { /* (3) backward */
+    const int lo = C->lo, hi = C->hi, m = C->m;
+    const double *restrict M = C->M, *restrict lf = C->lf, *restrict dxe = C->dxe;
+    double *restrict wb = C->wb, *restrict co = C->co;
+    double wn = 0.0;
+    for (int i = n - 1; i >= 0; i--) {
+      if (i < n - 1)
+        dxmax = dxe[i] > dxmax ? dxe[i] : dxmax;
+      if (i >= lo && i <= hi) {
+        const int k = i - lo;
+        double w = wb[k];
+        if (k < m - 1)
+          w -= lf[k + 1] * wn;
+        wb[k] = w;
+        wn = w;
+        co[i] = M[i] * w;
+      } else
+        co[i] = C->rbc * M[i];
+    }
+  }
+  if (pa_pass4_body(C))
+    return 1;
+  { /* (5) the velocity's right side through its L (1/D_k in zf from pass 2), (6) the back substitution */
+    const double *restrict sv = C->sv, *restrict vl = C->of;
+    double *restrict zf = C->vi, *restrict vn = C->vn;
+    const double sb = C->sb;
+    double lk = 0.0, zprev = 0.0, bprev = -sb;
+    for (int k = 0; k < n - 1; k++) {
+      const double bk = bprev + sv[k];
+      const double z = bk - lk * zprev;
+      zf[k] = z * zf[k];
+      lk = vl[k];
+      zprev = z;
+      bprev = -sv[k];
+    }
+    vn[n - 1] = (bprev + sb - lk * zprev) * zf[n - 1];
+    for (int i = n - 2; i >= 0; i--)
+      vn[i] = zf[i] - vl[i] * vn[i + 1];
+    if (!isfinite(vn[0]) || !isfinite(vn[n - 1]))
+      return 1;
+  }
+  *dxmax_out = dxmax;
+  return 0;
+}
+
+static int pa_step_base(const pa_ctx *C, double *dxmax) { return pa_step_body(C, dxmax); }
+#if defined(__x86_64__) && defined(__GNUC__)
+/* The same passes compiled for wider vectors (and 32 vector registers with AVX-512), chosen at run
+ * time: a division takes one vector instruction whatever its width here (AMD Zen 4/5), so 8 lanes
+ * divide 4x faster than SSE2's 2. */
+__attribute__((target("avx2"))) static int pa_step_avx2(const pa_ctx *C, double *dxmax) {
+  return pa_step_body(C, dxmax);
+}
+__attribute__((target("avx512f"))) static int pa_step_avx512(const pa_ctx *C, double *dxmax) {
+  return pa_step_body(C, dxmax);
+}
+#endif
+
+/* One step of the paper scheme on an active one-part model with backward-Euler diffusion (D > 0),
+ * from a state whose velocity v, nodal density rho and f fn are current, in six passes instead of
+ * sixteen: (1) the passes without a recurrence before the solves, vectorised (pa_pass1_body); (2)
+ * forward: the diffusion system's rows and their elimination and the velocity system's pivots
+ * (both divisions in one SSE2 instruction); (3) backward: the diffusion's back substitution and
+ * the new contents c = M rho; (4) vectorised: their check, the new nodal density and f, the
+ * velocity system's loads (pa_pass4_body); (5) the velocity's right side through its L; (6) its
+ * back substitution into w2.  Every number is formed by the very operations, in the same order, of
+ * gp_stp_density_rate, gp_stp_check_state, gp_stp_implicit_diffusion (spd_tridiag_solve) and
+ * gp_stp_solve_velocity (nodal_density, element_entries, the elimination; rho/r0 as rho*(1/r0)
+ * only where r0 is a power of two, where the two are the same bits), so the new state, its
+ * velocity, density and dxmax are the same bits.  Returns 0 with the new state in xo, co, its
+ * velocity in w2 and M, rho, fn, dxmax of it (the caller swaps); 1 on anything else (a check that
+ * fails, a density outside regulation's one-division form, a pivot out of order, too few nodes),
+ * with M, rho and fn of the current state restored and x, c, v untouched: the caller then takes
+ * the step by the passes, which report any fault in order as they always have. */
+int gp_stp_paper_active_step(gp_stepper *s, double dt) {
+  const int n = s->n;
+  if (!s->active || s->tst.lapack || s->tst.explicit_diffusion || s->m.nparts != 1 || s->nel_l != n - 1 || n < 8 ||
+      !(s->m.D > 0))
+    return 1;
+  const double rs2 = s->m.rho_s * s->m.rho_s;
+  if (!(rs2 < 1e300))
+    return 1;
+  const int dir = s->dirichlet;
+  const pa_ctx C = {.x = s->x,
+                    .c = s->c,
+                    .v = s->v,
+                    .X = s->X,
+                    .rho = s->rho,
+                    .fn = s->fn,
+                    .xo = s->xo,
+                    .co = s->co,
+                    .M = s->M,
+                    .dg = s->d,
+                    .of = s->e,
+                    .sv = s->b,
+                    .wb = s->w1,
+                    .lf = s->lf,
+                    .vi = s->zf,
+                    .g = s->co,   /* the conductances, read in pass 2 before pass 3 writes co */
+                    .dxe = s->fn, /* the elements' lengths, read in pass 3 before pass 4 writes fn */
+                    .vn = s->w2,
+                    .sb = s->sb,
+                    .dt = dt,
+                    .dtD = dt * s->m.D,
+                    .kap = s->m.kappa,
+                    .r0 = s->m.rho0,
+                    .ir0 = exact_reciprocal(s->m.rho0),
+                    .rbc = s->rho_bc,
+                    .eta = s->m.part[0].eta,
+                    .gam6 = s->m.part[0].gamma / 6.0,
+                    .E = s->m.part[0].E,
+                    .rho_hat = s->m.rho_hat,
+                    .rs2 = rs2,
+                    .zh = s->m.zeta * 0.5,
+                    .n = n,
+                    .dir = dir,
+                    .lo = dir ? 1 : 0,
+                    .hi = dir ? n - 2 : n - 1,
+                    .m = dir ? n - 2 : n};
+  double dxmax;
+  int bad;
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (__builtin_cpu_supports("avx512f"))
+    bad = pa_step_avx512(&C, &dxmax);
+  else if (__builtin_cpu_supports("avx2"))
+    bad = pa_step_avx2(&C, &dxmax);
+  else
+#endif
+    bad = pa_step_base(&C, &dxmax);
+  if (bad)
+    goto restore;
+  s->fault = 0;
+  s->rhs_evals++;
+  s->dxmax = dxmax;
+  return 0;
+restore:
+  /* the current state's M, density and f (the same bits: it had them from this very computation) */
+  gp_stp_nodal_density(s, s->x, s->c);
+  return 1;
+}

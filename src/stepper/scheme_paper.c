@@ -38,6 +38,21 @@ static int paper_step(gp_stepper *s) {
     return paper_step_imposed(s);
   int n = s->n;
   double dt = s->o.dt;
+  if (s->vvalid && !gp_stp_paper_active_step(s, dt)) {
+    /* the whole step in four sweeps (kernels.c), the same bits as the passes below */
+    double *t = s->x;
+    s->x = s->xo;
+    s->xo = t;
+    t = s->c;
+    s->c = s->co;
+    s->co = t;
+    t = s->v;
+    s->v = s->w2;
+    s->w2 = t;
+    s->steps++;
+    s->t = s->t0 + (double)(s->steps - s->steps0) * dt;
+    return 0;
+  }
   if (!s->vvalid) {
     int f = gp_stp_solve_velocity(s, s->x, s->c, s->v);
     if (f)
