@@ -763,6 +763,60 @@ static inline __attribute__((always_inline)) int pa_step_body(const pa_ctx *C, d
     double Qm1 = 1.0, Qm2 = 0.0, dprev = 0.0, eprev = 0.0;    /* the velocity's pivots */
     int bad = 0;
     for (int i = 0; i < n; i++) {
+#if defined(__SSE2__)
+      if (i == 2) {
+        /* the interior nodes 2..n-3 (each an unknown of the diffusion, none next to a Dirichlet end, not
+         * the last): the two pivot recurrences as the two lanes of one vector, the same operations */
+        __m128d PM1 = _mm_set_pd(Qm1, Pm1), PM2 = _mm_set_pd(Qm2, Pm2), okv = _mm_castsi128_pd(_mm_set1_epi32(-1));
+        const __m128d zero = _mm_setzero_pd(), big = _mm_set1_pd(0x1p600), small = _mm_set1_pd(0x1p-600);
+        double gl = g[1];
+        for (; i < n - 2; i++) {
+          const double gr = g[i], dgi = dg[i], ofi = of[i];
+          const double d = M[i] + gl + gr, dk = dprev + dgi;
+          const __m128d E = _mm_set_pd(eprev, ep);
+          __m128d PQ = _mm_sub_pd(_mm_mul_pd(_mm_set_pd(dk, d), PM1), _mm_mul_pd(_mm_mul_pd(E, E), PM2));
+          okv = _mm_and_pd(okv, _mm_cmpgt_pd(PQ, zero));
+          const __m128d IV = _mm_div_pd(PM1, PQ); /* [1/D of the diffusion's row, 1/D of the velocity's] */
+          __m128d P1 = PM1;
+          if (_mm_movemask_pd(_mm_or_pd(_mm_cmpgt_pd(PQ, big), _mm_cmplt_pd(PQ, small)))) {
+            double pq[2], p1v[2];
+            _mm_storeu_pd(pq, PQ);
+            _mm_storeu_pd(p1v, P1);
+            for (int j = 0; j < 2; j++)
+              if (pq[j] > 0x1p600 || pq[j] < 0x1p-600) {
+                const double sc = pq[j] > 1.0 ? 0x1p-600 : 0x1p600;
+                pq[j] *= sc;
+                p1v[j] *= sc;
+              }
+            PQ = _mm_loadu_pd(pq);
+            P1 = _mm_loadu_pd(p1v);
+          }
+          PM2 = P1;
+          PM1 = PQ;
+          const double iv0 = _mm_cvtsd_f64(IV);
+          const double z = wb[i] - l * zp;
+          zp = z;
+          wb[i - lo] = z * iv0;
+          ep = -gr;
+          const __m128d LM = _mm_mul_pd(_mm_set_pd(ofi, ep), IV); /* [l of the diffusion, l of the velocity] */
+          l = _mm_cvtsd_f64(LM);
+          lf[i - lo + 1] = l;
+          _mm_storeh_pd(of + i, LM);
+          _mm_storeh_pd(vi + i, IV);
+          eprev = ofi;
+          dprev = dgi;
+          gl = gr;
+        }
+        double t[2];
+        _mm_storeu_pd(t, PM1);
+        Pm1 = t[0];
+        Qm1 = t[1];
+        _mm_storeu_pd(t, PM2);
+        Pm2 = t[0];
+        Qm2 = t[1];
+        bad |= _mm_movemask_pd(okv) != 3;
+      }
+#endif
       const int row = i >= lo && i <= hi, last = i == n - 1;
       const double gl = i > 0 ? g[i - 1] : 0.0, gr = last ? 0.0 : g[i];
       const double dgi = last ? 0.0 : dg[i], ofi = last ? 0.0 : of[i];
