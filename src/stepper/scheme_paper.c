@@ -38,8 +38,16 @@ static int paper_step(gp_stepper *s) {
     return paper_step_imposed(s);
   int n = s->n;
   double dt = s->o.dt;
+  if (!s->vvalid && s->active && !s->tst.lapack) {
+    /* (after a remesh) the current velocity first, as below, so that this step too can take the
+     * six-pass path; v is then the current state's, whatever the step does */
+    int f = gp_stp_solve_velocity(s, s->x, s->c, s->v);
+    if (f)
+      return f;
+    s->vvalid = 1;
+  }
   if (s->vvalid && !gp_stp_paper_active_step(s, dt)) {
-    /* the whole step in four sweeps (kernels.c), the same bits as the passes below */
+    /* the whole step in six passes (kernels.c), the same bits as the passes below */
     double *t = s->x;
     s->x = s->xo;
     s->xo = t;

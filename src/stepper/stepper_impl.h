@@ -147,7 +147,7 @@ int gp_stp_implicit_diffusion(gp_stepper *s, const double *x, double *c, double 
 int gp_stp_diffusion_newton(gp_stepper *s, const double *x, double g, double *bc);
 /* 0 if the mesh is monotone and the contents finite and >= 0, else a fault. */
 int gp_stp_check_state(gp_stepper *s, const double *x, const double *c);
-/* The paper scheme's active step (one part, implicit diffusion) in four sweeps: 0 with the new state in
+/* The paper scheme's active step (one part, implicit diffusion) in six passes: 0 with the new state in
  * xo, co and its velocity in w2 (the same bits as the passes); 1: not taken, the current state intact. */
 int gp_stp_paper_active_step(gp_stepper *s, double dt);
 /* The least and largest stretch dx/dX of the elements (kernels.c). */
