@@ -751,7 +751,7 @@ static inline __attribute__((always_inline)) int pa_pass4_body(const pa_ctx *C) 
 }
 
 /* Passes 1-6 of gp_stp_paper_active_step: 0 and the largest element in *dxmax, or 1. */
-static inline __attribute__((always_inline)) int pa_step_body(const pa_ctx *C, double *dxmax_out) {
+static int pa_step_body(const pa_ctx *C, double *dxmax_out) {
   const int n = C->n, dir = C->dir;
   if (pa_pass1_body(C)) /* reads rho (the current state's) */
     return 1;
@@ -919,24 +919,11 @@ static inline __attribute__((always_inline)) int pa_step_body(const pa_ctx *C, d
   return 0;
 }
 
-static int pa_step_base(const pa_ctx *C, double *dxmax) { return pa_step_body(C, dxmax); }
-#if defined(__x86_64__) && defined(__GNUC__)
-/* The same passes compiled for wider vectors (and 32 vector registers with AVX-512), chosen at run
- * time: a division takes one vector instruction whatever its width here (AMD Zen 4/5), so 8 lanes
- * divide 4x faster than SSE2's 2. */
-__attribute__((target("avx2"))) static int pa_step_avx2(const pa_ctx *C, double *dxmax) {
-  return pa_step_body(C, dxmax);
-}
-__attribute__((target("avx512f"))) static int pa_step_avx512(const pa_ctx *C, double *dxmax) {
-  return pa_step_body(C, dxmax);
-}
-#endif
-
 /* One step of the paper scheme on an active one-part model with backward-Euler diffusion (D > 0),
  * from a state whose velocity v, nodal density rho and f fn are current, in six passes instead of
  * sixteen: (1) the passes without a recurrence before the solves, vectorised (pa_pass1_body); (2)
- * forward: the diffusion system's rows and their elimination and the velocity system's pivots
- * (both divisions in one SSE2 instruction); (3) backward: the diffusion's back substitution and
+ * forward: the diffusion system's rows and their elimination and the velocity system's pivots,
+ * the two pivot recurrences as the lanes of one SSE2 vector (one division for both); (3) backward: the diffusion's back substitution and
  * the new contents c = M rho; (4) vectorised: their check, the new nodal density and f, the
  * velocity system's loads (pa_pass4_body); (5) the velocity's right side through its L; (6) its
  * back substitution into w2.  Every number is formed by the very operations, in the same order, of
@@ -947,7 +934,9 @@ __attribute__((target("avx512f"))) static int pa_step_avx512(const pa_ctx *C, do
  * velocity in w2 and M, rho, fn, dxmax of it (the caller swaps); 1 on anything else (a check that
  * fails, a density outside regulation's one-division form, a pivot out of order, too few nodes),
  * with M, rho and fn of the current state restored and x, c, v untouched: the caller then takes
- * the step by the passes, which report any fault in order as they always have. */
+ * the step by the passes, which report any fault in order as they always have.  (Compiling the
+ * passes for AVX2 or AVX-512 as well, chosen at run time, measured no faster on this Zen 5: S2
+ * 51.3-54.0 ms CPU under SSE2 against 51.9-54.7 ms with AVX-512, 7 alternated runs; not kept.) */
 int gp_stp_paper_active_step(gp_stepper *s, double dt) {
   const int n = s->n;
   if (!s->active || s->tst.lapack || s->tst.explicit_diffusion || s->m.nparts != 1 || s->nel_l != n - 1 || n < 8 ||
@@ -994,15 +983,7 @@ int gp_stp_paper_active_step(gp_stepper *s, double dt) {
                     .hi = dir ? n - 2 : n - 1,
                     .m = dir ? n - 2 : n};
   double dxmax;
-  int bad;
-#if defined(__x86_64__) && defined(__GNUC__)
-  if (__builtin_cpu_supports("avx512f"))
-    bad = pa_step_avx512(&C, &dxmax);
-  else if (__builtin_cpu_supports("avx2"))
-    bad = pa_step_avx2(&C, &dxmax);
-  else
-#endif
-    bad = pa_step_base(&C, &dxmax);
+  const int bad = pa_step_body(&C, &dxmax);
   if (bad)
     goto restore;
   s->fault = 0;
