@@ -111,6 +111,19 @@ static int mode_ctx_init(const gp_model *m, mode_ctx *c) {
   return GP_OK;
 }
 
+/* lambda*_a of part a and f'(rho0), each from its double-double value rounded once (the Galerkin assembly's
+ * coefficients, assemble.c): mode_ctx_init on the model with part a in place of part 0. */
+int gp_spectrum_active_coef(const gp_model *m, int a, double *lam, double *df0) {
+  gp_model c = *m;
+  c.part[0] = m->part[a];
+  mode_ctx x;
+  int st = mode_ctx_init(&c, &x);
+  if (st)
+    return st;
+  *lam = x.lam, *df0 = x.df0;
+  return GP_OK;
+}
+
 typedef struct mode_ent {
   double G, P, Q, kD, c, k;
 } mode_ent;

@@ -94,6 +94,49 @@ static void start_vector(double *r, int n) {
 }
 
 /* pre: a band plan of s made by the caller (kept), or NULL (planned here). */
+/* The rounding bound cond of the m eigenvalues e of a general pencil (gp_spectrum_cond_from): right and left
+ * vectors by inverse iteration at each value, on a band LU (banded) or a dense one; a conjugate takes its
+ * partner's.  The Ritz vectors give no left vectors, and without them the err had only 16 DBL_EPSILON for the
+ * pencil's rounding (shift-invert ARPACK 4.5e-11 off at c = 1 - 1e-7, kappa 0.01, for err 1.2e-14). */
+static int general_conds(const gp_spectrum_system *s, gp_band_op *bp, int banded, gp_spectrum_eig *e, int m) {
+  if (s->symmetric || m <= 0)
+    return GP_OK;
+  int n = s->dim, st = GP_OK;
+  void *C = NULL, *piv = NULL;
+  double *w = NULL;
+  if (!banded) {
+    C = malloc((size_t)n * (size_t)n * sizeof(double complex));
+    piv = malloc((size_t)n * sizeof(lapack_int));
+    w = malloc(14 * (size_t)n * sizeof *w);
+    if (!C || !piv || !w) {
+      free(C), free(piv), free(w);
+      return gp_error(GP_ENOMEM, "spectrum: no memory for the rounding bounds (dimension %d)", n);
+    }
+  }
+  for (int j = 0; j < m && !st; j++) {
+    if (j > 0 && e[j].im != 0 && e[j].re == e[j - 1].re && e[j].im == -e[j - 1].im) {
+      e[j].cond = e[j - 1].cond;
+      continue;
+    }
+    int cst;
+    if (banded) {
+      cst = gp_band_cond_gen(bp, e[j].re, e[j].im, &e[j].cond);
+    } else {
+      double *xr = w, *xi = w + n, *yr = w + 2 * n, *yi = w + 3 * n, *work = w + 4 * n;
+      cst = gp_spectrum_inverse_vector(s, e[j].re, e[j].im, C, piv, xr, xi, yr, yi, work);
+      if (!cst)
+        e[j].cond = gp_spectrum_cond_gen(s->A, s->B, n, e[j].re, e[j].im, xr, e[j].im != 0 ? xi : NULL, yr,
+                                         e[j].im != 0 ? yi : NULL, w + 8 * n);
+    }
+    if (cst == GP_ENOMEM)
+      st = cst;
+    else if (cst) /* no vectors at this value: no bound (err infinite) */
+      e[j].cond = INFINITY, gp_clear_error();
+  }
+  free(C), free(piv), free(w);
+  return st;
+}
+
 static int solve_real(const gp_spectrum_system *s, int K, const gp_spectrum_arpack_opts *o,
                       gp_spectrum_arpack_stat *stat_out, gp_spectrum_eig *out, int *nout, gp_band_op *pre) {
   gp_spectrum_arpack_stat stat_local, *stat = stat_out ? stat_out : &stat_local;
@@ -343,6 +386,10 @@ factored:;
                            : gp_spectrum_residual(s->A, s->B, n, nA, nB, e[j].re, e[j].im, xr, xi, tmp);
     e[j].cond = s->symmetric ? gp_spectrum_cond_sym(s->A, s->B, n, xr) : NAN;
   }
+  if (!s->symmetric && (st = general_conds(s, bp, sparse, e, m))) {
+    free(e), free(col), free(cj);
+    goto done;
+  }
   if (extra && m > 0) { /* drop the exact neutral mode */
     int jmin = 0;
     for (int j = 1; j < m; j++)
@@ -461,6 +508,7 @@ static int solve_cshift(const gp_spectrum_system *s, gp_band_op *bop, double nA,
       e[(*ne)++] = x;
     }
   }
+  st = general_conds(s, bop, 1, e, *ne);
 out:
   if (locked)
     pthread_mutex_unlock(&arpack_lock);

@@ -175,7 +175,11 @@ static void fill_coef(const gp_model *m, const double lam[2], coef *c) {
     c->wW[a] = lam[a];
     c->wKD[a] = m->D / lam[a];
   }
-  c->wC = m->zeta * m->df0;
+  /* zeta f'(rho0), f' from double-double (its numerator cancels where f' changes sign) */
+  double lam0, df0 = m->df0;
+  if (m->drive == GP_DRIVE_ACTIVE && gp_spectrum_active_coef(m, 0, &lam0, &df0))
+    df0 = m->df0, gp_clear_error();
+  c->wC = m->zeta * df0;
   c->rho0 = m->rho0;
   c->kappa = m->kappa;
   if (m->nparts == 1) {
@@ -466,14 +470,26 @@ static int assemble_poly(const gp_model *m, const coef *c, int p, int nqf, int n
 
 /* ---- deflation and driver -------------------------------------------------- */
 
+/* The active model's s = zeta f(rho0) is a rounded double, and lambda* = E/(E - s) formed from it is off by
+ * s/(E - s) times its rounding: at c = 1 - 1e-3 (issue 12: zeta = 2.5113749999999997, rho_hat 1.7, rho0 0.9)
+ * the pencil's entries, and mu_n ~ lambda*^-3, were 2.8e-13 off while the err (rounding relative to the
+ * assembled pencil, and the N-vs-2N drift, which the same entries at N and 2N do not see) said 3.6e-15.  So
+ * the active model's lambda* comes from its double-double value (active_modes.c), rounded once, and eps from
+ * it; the imposed drive's s = sigma_b is an input (exact), and E - s is formed with one rounding (fma). */
 int gp_spectrum_base_of(const gp_model *m, gp_spectrum_base *b) {
   int st = gp_spectrum_check_model(m, b->lambda);
   if (st)
     return st;
   for (int a = 0; a < 2; a++) {
     const gp_part *pt = &m->part[m->nparts == 1 ? 0 : a];
-    double Ed = (m->nparts == 1 ? m->d : 1) * pt->E;
+    double Ed = (m->nparts == 1 ? m->d : 1) * pt->E, df0;
     b->eps[a] = fma(-1.0, m->s, Ed) / Ed;
+    if (m->drive != GP_DRIVE_ACTIVE)
+      continue;
+    /* the exact s at or above E though its double is below: no steady state (refused, with the message) */
+    if ((st = gp_spectrum_active_coef(m, m->nparts == 1 ? 0 : a, &b->lambda[a], &df0)))
+      return st;
+    b->eps[a] = 1.0 / b->lambda[a];
   }
   return GP_OK;
 }

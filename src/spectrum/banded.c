@@ -24,6 +24,7 @@
  * without arithmetic.
  */
 #include <complex.h>
+#include <float.h>
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
@@ -361,4 +362,82 @@ void gp_band_mv_z(const gp_band_op *op, int which, const double complex *x, doub
   for (int j = 0; j < n; j++)
     for (int q = cp[j]; q < cp[j + 1]; q++)
       y[ri[q]] += v[q] * x[j];
+}
+
+/* ---- the rounding bound of an eigenvalue of a general pencil (dense.c's gp_spectrum_cond_from) ---- */
+
+int gp_band_cond_gen(const gp_band_op *op, double mr, double mi, double *cond) {
+  int n = op->n, kl = op->kl, ku = op->ku, ldab = 2 * kl + ku + 1;
+  double complex *F = calloc((size_t)ldab * (size_t)n, sizeof *F), *v = malloc(3 * (size_t)n * sizeof *v);
+  lapack_int *piv = malloc((size_t)n * sizeof *piv);
+  double *w = malloc(10 * (size_t)n * sizeof *w);
+  int st = GP_OK;
+  if (!F || !v || !piv || !w) {
+    st = gp_error(GP_ENOMEM, "spectrum: no memory for the rounding bound (dimension %d)", n);
+    goto out;
+  }
+  /* P (A - mu B) P' in band form, LU; an exactly singular one at mu (1 + 4 eps) */
+  for (int tries = 0;; tries++) {
+    memset(F, 0, (size_t)ldab * (size_t)n * sizeof *F);
+    for (int k = 0; k < 2; k++)
+      for (int j = 0; j < n; j++)
+        for (int q = op->cp[k][j]; q < op->cp[k][j + 1]; q++) {
+          int pi = op->iperm[op->ri[k][q]], pj = op->iperm[j];
+          double val = op->val[k][q];
+          F[(size_t)pj * ldab + (size_t)(kl + ku + pi - pj)] += k ? -(mr + I * mi) * val : val;
+        }
+    lapack_int info = LAPACKE_zgbtrf(LAPACK_COL_MAJOR, n, n, kl, ku, F, ldab, piv);
+    if (info == 0)
+      break;
+    if (info < 0 || tries == 2) {
+      st = gp_error(GP_ELAPACK, "spectrum: zgbtrf at mu = %g%+gi failed (info = %d)", mr, mi, (int)info);
+      goto out;
+    }
+    mr *= 1 + 4 * DBL_EPSILON, mi *= 1 + 4 * DBL_EPSILON;
+  }
+  /* x: (A - mu B) x <- B x; y: (A - mu B)^H y <- B' y; three steps each from a fixed start, in band order */
+  double complex *x = v, *y = v + n, *t = v + 2 * n;
+  for (int pass = 0; pass < 2; pass++) {
+    double complex *z = pass ? y : x;
+    for (int i = 0; i < n; i++)
+      z[i] = 0.5 + 0.5 * sin(1.0 + i);
+    for (int it = 0; it < 3; it++) {
+      /* t = B z (pass 0) or B' z (pass 1), in the original order, then permuted */
+      memset(t, 0, (size_t)n * sizeof *t);
+      for (int j = 0; j < n; j++)
+        for (int q = op->cp[1][j]; q < op->cp[1][j + 1]; q++) {
+          int i = op->ri[1][q];
+          if (pass)
+            t[op->iperm[j]] += op->val[1][q] * z[op->iperm[i]];
+          else
+            t[op->iperm[i]] += op->val[1][q] * z[op->iperm[j]];
+        }
+      LAPACKE_zgbtrs_work(LAPACK_COL_MAJOR, pass ? 'C' : 'N', n, kl, ku, 1, F, ldab, piv, t, n);
+      double sc = 0;
+      for (int i = 0; i < n; i++)
+        sc = fmax(sc, cabs(t[i]));
+      if (!(sc > 0) || !isfinite(sc)) {
+        st = gp_error(GP_ELAPACK, "spectrum: inverse iteration at mu = %g%+gi broke down", mr, mi);
+        goto out;
+      }
+      for (int i = 0; i < n; i++)
+        z[i] = t[i] / sc;
+    }
+  }
+  /* back to the original order (z[iperm[i]] is unknown i) and the products */
+  double *xr = w, *xi = w + n, *yr = w + 2 * n, *yi = w + 3 * n, *axr = w + 4 * n, *axi = w + 5 * n, *bxr = w + 6 * n,
+         *bxi = w + 7 * n, *aax = w + 8 * n, *abx = w + 9 * n;
+  for (int i = 0; i < n; i++) {
+    double complex a = x[op->iperm[i]], b = y[op->iperm[i]];
+    xr[i] = creal(a), xi[i] = cimag(a), yr[i] = creal(b), yi[i] = cimag(b);
+  }
+  csc_mv(op, 0, xr, axr, 0), csc_mv(op, 0, xi, axi, 0), csc_mv(op, 1, xr, bxr, 0), csc_mv(op, 1, xi, bxi, 0);
+  double *ax = (double *)t; /* |x|, in t's storage */
+  for (int i = 0; i < n; i++)
+    ax[i] = hypot(xr[i], xi[i]);
+  csc_mv(op, 0, ax, aax, 1), csc_mv(op, 1, ax, abx, 1);
+  *cond = gp_spectrum_cond_from(n, mr, mi, axr, axi, bxr, bxi, aax, abx, yr, yi);
+out:
+  free(F), free(v), free(piv), free(w);
+  return st;
 }

@@ -57,6 +57,13 @@ void gp_spectrum_gemv(int n, const double *M, const double *x, double *y) {
   dgemv_("N", &n, &n, &alpha, M, &n, x, &one, &beta, y, &one, 1);
 }
 
+/* y = M' x. */
+static void gemv_t(int n, const double *M, const double *x, double *y) {
+  const int one = 1;
+  const double alpha = 1.0, beta = 0.0;
+  dgemv_("T", &n, &n, &alpha, M, &n, x, &one, &beta, y, &one, 1);
+}
+
 void gp_spectrum_bandwidth(const double *M, int n, int *kl, int *ku) {
   int l = 0, u = 0;
   for (int j = 0; j < n; j++) {
@@ -161,6 +168,60 @@ double gp_spectrum_cond_sym(const double *A, const double *B, int n, const doubl
   return aa / fabs(xa) + bb / fabs(xb);
 }
 
+/* The rounding bound of an eigenvalue mu of a general pencil, from its right vector x and left vector y
+ * (y^H A = mu y^H B), in units of DBL_EPSILON relative to |mu| (as cond of a symmetric pencil):
+ *   (|y|'|A||x| + |mu| |y|'|B||x|) / (|mu| |y^H B x|)   the componentwise condition of mu under relative
+ *                                                       perturbations of the entries (their assembly's rounding;
+ *                                                       Higham and Higham, SIAM J. Matrix Anal. Appl. 20 (1998)
+ *                                                       493, Sec. 3), plus
+ *   |y^H (A x - mu B x)| / (|mu| |y^H B x|) / (8 DBL_EPSILON)
+ * the first-order distance from mu to the assembled pencil's eigenvalue (exact where x is its eigenvector:
+ * then A x - mu B x = (mu0 - mu) B x), counted twice by the caller's 16 DBL_EPSILON (1 + cond).  The second
+ * term is what the solver's own error leaves: QZ returned mu 1.8e-11 off (relative) at c = 1 - 1e-5 (kappa 1,
+ * rho_hat 1.7, rho0 0.9, cosine N = 128) for a normwise residual 1.6e-28, the eigenvalue being ~1e16 times as
+ * sensitive to normwise perturbations.  From the products A x, B x, |A||x|, |B||x| (axi, bxi, xi-parts and
+ * yi NULL for real ones). */
+double gp_spectrum_cond_from(int n, double mr, double mi, const double *axr, const double *axi, const double *bxr,
+                             const double *bxi, const double *aax, const double *abx, const double *yr,
+                             const double *yi) {
+  double s1r = 0, s1i = 0, s2r = 0, s2i = 0, a1 = 0, b1 = 0;
+  for (int i = 0; i < n; i++) {
+    double ai = axi ? axi[i] : 0, bi = bxi ? bxi[i] : 0, vi = yi ? yi[i] : 0;
+    double rr = axr[i] - (mr * bxr[i] - mi * bi), ri = ai - (mr * bi + mi * bxr[i]);
+    s1r += yr[i] * rr + vi * ri, s1i += yr[i] * ri - vi * rr;
+    s2r += yr[i] * bxr[i] + vi * bi, s2i += yr[i] * bi - vi * bxr[i];
+    double ay = hypot(yr[i], vi);
+    a1 += ay * aax[i], b1 += ay * abx[i];
+  }
+  double amu = hypot(mr, mi), den = amu * hypot(s2r, s2i);
+  if (!(den > 0))
+    return INFINITY;
+  return (a1 + amu * b1) / den + hypot(s1r, s1i) / (8 * DBL_EPSILON * den);
+}
+
+/* gp_spectrum_cond_from on the dense A, B; work 6 n. */
+double gp_spectrum_cond_gen(const double *A, const double *B, int n, double mr, double mi, const double *xr,
+                            const double *xi, const double *yr, const double *yi, double *work) {
+  double *axr = work, *axi = work + n, *bxr = work + 2 * n, *bxi = work + 3 * n, *aax = work + 4 * n,
+         *abx = work + 5 * n;
+  gp_spectrum_gemv(n, A, xr, axr);
+  gp_spectrum_gemv(n, B, xr, bxr);
+  if (xi) {
+    gp_spectrum_gemv(n, A, xi, axi);
+    gp_spectrum_gemv(n, B, xi, bxi);
+  }
+  memset(aax, 0, 2 * (size_t)n * sizeof *aax);
+  for (int j = 0; j < n; j++) {
+    double ax = xi ? hypot(xr[j], xi[j]) : fabs(xr[j]);
+    const double *Aj = A + (size_t)j * n, *Bj = B + (size_t)j * n;
+    if (ax == 0)
+      continue;
+    for (int i = 0; i < n; i++)
+      aax[i] += fabs(Aj[i]) * ax, abx[i] += fabs(Bj[i]) * ax;
+  }
+  return gp_spectrum_cond_from(n, mr, mi, axr, xi ? axi : NULL, bxr, xi ? bxi : NULL, aax, abx, yr, yi);
+}
+
 /* Index sort for the dggev output (re descending, im descending). */
 typedef struct idx_eig {
   double re, im;
@@ -255,8 +316,51 @@ static lapack_int lu_complex(int n, double complex *C, lapack_int *piv) {
   return info;
 }
 
+static void start(double *v, int n) {
+  uint64_t r = 0x9E3779B97F4A7C15ull;
+  for (int i = 0; i < n; i++) {
+    r ^= r << 13, r ^= r >> 7, r ^= r << 17;
+    v[i] = 0.5 + (double)(r >> 11) * 0x1p-53;
+  }
+}
+
+/* The left vector y (y^H (A - mu B) = 0) by three steps of (A - mu B)^H y <- B' y on the LU in C. */
+static int left_vector(const gp_spectrum_system *s, double mi, const double complex *C, const lapack_int *piv,
+                       double *yr, double *yi, double *work) {
+  int n = s->dim;
+  double complex *y = (double complex *)work; /* 2n doubles */
+  double *bt = work + 2 * n;                  /* 2n doubles */
+  start(yr, n);
+  memset(yi, 0, (size_t)n * sizeof *yi);
+  for (int it = 0; it < 3; it++) {
+    gemv_t(n, s->B, yr, bt);
+    if (mi != 0)
+      gemv_t(n, s->B, yi, bt + n);
+    double scale = 0;
+    if (mi == 0) {
+      LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'T', n, 1, (const double *)C, n, piv, bt, n);
+      for (int i = 0; i < n; i++)
+        scale = fmax(scale, fabs(bt[i]));
+      for (int i = 0; i < n; i++)
+        yr[i] = bt[i] / scale;
+    } else {
+      for (int i = 0; i < n; i++)
+        y[i] = bt[i] + I * bt[n + i];
+      LAPACKE_zgetrs_work(LAPACK_COL_MAJOR, 'C', n, 1, C, n, piv, y, n);
+      for (int i = 0; i < n; i++)
+        scale = fmax(scale, cabs(y[i]));
+      for (int i = 0; i < n; i++)
+        yr[i] = creal(y[i]) / scale, yi[i] = cimag(y[i]) / scale;
+    }
+    if (!(scale > 0) || !isfinite(scale))
+      return gp_error(GP_ELAPACK, "spectrum: inverse iteration for the left vector broke down");
+  }
+  return GP_OK;
+}
+
+/* yr, yi (NULL: none): the left vector too, from the same LU. */
 static int inverse_vector(const gp_spectrum_system *s, double mr, double mi, double complex *C, lapack_int *piv,
-                          double *xr, double *xi, double *work) {
+                          double *xr, double *xi, double *yr, double *yi, double *work) {
   int n = s->dim;
   size_t nn = (size_t)n * (size_t)n;
   double complex *y = (double complex *)work; /* 2n doubles */
@@ -309,14 +413,14 @@ static int inverse_vector(const gp_spectrum_system *s, double mr, double mi, dou
       if (!(scale > 0) || !isfinite(scale))
         return gp_error(GP_ELAPACK, "spectrum: inverse iteration for mu = %g%+gi broke down", mr, mi);
     }
-    return GP_OK;
+    return yr ? left_vector(s, mi, C, piv, yr, yi, work) : GP_OK;
   }
   return gp_error(GP_ELAPACK, "spectrum: A - mu B is exactly singular for mu = %g%+gi and its neighbours", mr, mi);
 }
 
 int gp_spectrum_inverse_vector(const gp_spectrum_system *s, double mr, double mi, void *C, void *piv, double *xr,
-                               double *xi, double *work) {
-  return inverse_vector(s, mr, mi, C, piv, xr, xi, work);
+                               double *xi, double *yr, double *yi, double *work) {
+  return inverse_vector(s, mr, mi, C, piv, xr, xi, yr, yi, work);
 }
 
 int gp_spectrum_solve_dense(const gp_spectrum_system *s, int K, gp_spectrum_eig *out, int *nout) {
@@ -409,15 +513,16 @@ static int solve_dense(const gp_spectrum_system *s, int K, int nvec, gp_dense_fo
     int few = 8 * K <= n || nvec == 0;
     memcpy(a, s->A, nn * sizeof *a);
     memcpy(b, s->B, nn * sizeof *b);
-    double *ar = malloc(3 * (size_t)n * sizeof *ar), *vr = few ? NULL : malloc(nn * sizeof *vr);
+    double *ar = malloc(3 * (size_t)n * sizeof *ar), *vr = few ? NULL : malloc(2 * nn * sizeof *vr);
+    double *vl = few ? NULL : vr + nn, *cw = malloc(8 * (size_t)n * sizeof *cw); /* cw: left vector, products */
     idx_eig *ix = malloc((size_t)n * sizeof *ix);
-    if (!ar || (!few && !vr) || !ix) {
-      free(ar), free(vr), free(ix), free(a), free(b), free(work);
+    if (!ar || (!few && !vr) || !ix || !cw) {
+      free(ar), free(vr), free(ix), free(a), free(b), free(work), free(cw);
       return gp_error(GP_ENOMEM, "spectrum: no memory for dggev eigenvectors (dimension %d)", n);
     }
     double *ai = ar + n, *be = ar + 2 * n;
-    lapack_int info =
-        LAPACKE_dggev(LAPACK_COL_MAJOR, 'N', few ? 'N' : 'V', n, a, n, b, n, ar, ai, be, NULL, 1, few ? NULL : vr, n);
+    lapack_int info = LAPACKE_dggev(LAPACK_COL_MAJOR, few ? 'N' : 'V', few ? 'N' : 'V', n, a, n, b, n, ar, ai, be, vl,
+                                    few ? 1 : n, vr, few ? 1 : n);
     if (info != 0) {
       st = gp_error(GP_ELAPACK, "spectrum: dggev failed (info = %d: %s)", (int)info,
                     info <= n ? "the QZ iteration failed" : "an error in dhgeqz/dtgevc");
@@ -486,32 +591,42 @@ static int solve_dense(const gp_spectrum_system *s, int K, int nvec, gp_dense_fo
             /* The conjugate of the previous mode takes the conjugate vector. */
             int again = !(k > 0 && ix[j].im != 0 && ix[j].re == ix[j - 1].re && ix[j].im == -ix[j - 1].im);
             if (again)
-              st = inverse_vector(s, ix[j].re, ix[j].im, C, piv, vv, vv + n, iwork);
+              st = inverse_vector(s, ix[j].re, ix[j].im, C, piv, vv, vv + n, cw, cw + n, iwork);
             else
               for (int r = 0; r < n; r++)
-                vv[n + r] = -vv[n + r];
+                vv[n + r] = -vv[n + r], cw[n + r] = -cw[n + r];
             if (st)
               break;
             xr = vv;
             xim = ix[j].im != 0 ? vv + n : NULL;
           } else {
             xr = vr + (size_t)ix[j].col * n;
+            memcpy(cw, vl + (size_t)ix[j].col * n, (size_t)n * sizeof *cw);
+            memset(cw + n, 0, (size_t)n * sizeof *cw);
             if (ix[j].conj) {
-              /* VR(:, col) + i VR(:, col + 1) belongs to the eigenvalue whose im has the sign of ai[col]. */
+              /* VR(:, col) + i VR(:, col + 1) belongs to the eigenvalue whose im has the sign of ai[col]; VL
+               * alike (LAPACK's dggev: u(j) = VL(:, j) + i VL(:, j + 1), u(j)^H A = mu(j) u(j)^H B). */
               double sgn = (ai[ix[j].col] > 0) == (ix[j].im > 0) ? 1.0 : -1.0;
-              for (int r = 0; r < n; r++)
+              for (int r = 0; r < n; r++) {
                 xi[r] = sgn * vr[(size_t)(ix[j].col + 1) * n + r];
+                cw[n + r] = sgn * vl[(size_t)(ix[j].col + 1) * n + r];
+              }
               xim = xi;
             }
           }
           out[k].residual = gp_spectrum_residual(s->A, s->B, n, nA, nB, ix[j].re, ix[j].im, xr, xim, work);
+          /* the rounding bound of the values a caller reports (nvec, at most GP_SPECTRUM_MODES_MAX): a whole
+           * spectrum (brute-force counts, K = n - 2) would spend 3 O(n^2) passes on each */
+          if (k < nvec && k < GP_SPECTRUM_MODES_MAX)
+            out[k].cond =
+                gp_spectrum_cond_gen(s->A, s->B, n, ix[j].re, ix[j].im, xr, xim, cw, xim ? cw + n : NULL, cw + 2 * n);
         }
         if (!st)
           *nout = k;
         free(C), free(piv), free(vv), free(iwork);
       }
     }
-    free(ar), free(vr), free(ix);
+    free(ar), free(vr), free(ix), free(cw);
   }
   free(a), free(b), free(work);
   return st;

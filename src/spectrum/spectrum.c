@@ -228,8 +228,7 @@ static int solve_at(const gp_model *m, gp_spectrum_basis fam, gp_spectrum_solver
         return gp_error(GP_EOVERFLOW, "spectrum: eigenvalue %d is not finite", j + 1);
       }
       out[j].mode = 0;
-      out[j].err = NAN;
-      out[j].cond = NAN;
+      out[j].err = NAN; /* cond: the solver's (NAN where it has none yet) */
     }
   /* Completeness of the shift-invert solve: every one of the K least-stable
    * eigenvalues of the coarse dense solve needs an ARPACK eigenvalue within
@@ -489,9 +488,17 @@ static int galerkin(const gp_model *m, const gp_spectrum_opts *o, gp_spectrum_so
   memcpy(r->eig, eB, (size_t)K * sizeof *eB);
   r->n = K, r->dim = dB, r->nbasis = 2 * N;
   r->checked = 1;
-  /* residuals of the reported values on their pencil (poly 48: with the mode index, later) */
-  if (!(fam == GP_BASIS_POLY && 2 * N == 48) && (st = vectors_pass(m, fam, 2 * N, r, 0, 0, 1)))
+  /* residuals of the reported values on their pencil (poly 48: with the mode index, later; the active model's
+   * now, with the mode index: their rounding bound, cond, needs the vectors) */
+  if (!(fam == GP_BASIS_POLY && 2 * N == 48 && m->drive != GP_DRIVE_ACTIVE) &&
+      (st = vectors_pass(m, fam, 2 * N, r, fam == GP_BASIS_POLY && 2 * N == 48, 0, 1)))
     goto out;
+  /* the rounding bound of the values whose cond the level did not have (vectors deferred to vectors_pass) */
+  for (int j = 0; j < K; j++) {
+    gp_spectrum_eig *e = &r->eig[j];
+    if (!isnan(e->cond))
+      e->err = fmax(e->err, cfac * e->drift + 16 * DBL_EPSILON * (1 + e->cond));
+  }
   note(r->tried, sizeof r->tried, "galerkin %s N = %d..%d (%s%s): largest err %.1e; ", gp_spectrum_basis_name(fam),
        first, 2 * N, gp_spectrum_solver_name(solver0), solver != solver0 ? ", then arpack in band form" : "", worst);
 out:
@@ -584,7 +591,8 @@ static int vectors_pass(const gp_model *m, gp_spectrum_basis fam, int P, gp_spec
                         int want_ef, int want_res) {
   int need = 0, need_res = 0;
   for (int j = 0; j < r->n; j++)
-    need |= want_mode && r->eig[j].mode == 0, need_res |= want_res && isnan(r->eig[j].residual);
+    need |= want_mode && r->eig[j].mode == 0,
+        need_res |= want_res && (isnan(r->eig[j].residual) || (m->drive == GP_DRIVE_ACTIVE && isnan(r->eig[j].cond)));
   if (!need && !want_ef && !need_res)
     return GP_OK;
   int dim, st, npg = 8 * P + 1, nmax = 2 * P, npe = GP_SPECTRUM_EF_POINTS;
@@ -594,7 +602,7 @@ static int vectors_pass(const gp_model *m, gp_spectrum_basis fam, int P, gp_spec
   gp_spectrum_evaltab *tg = NULL, *te = NULL;
   double complex *C = malloc((size_t)dim * dim * sizeof *C);
   lapack_int *piv = malloc((size_t)dim * sizeof *piv);
-  double *w = malloc((6 * (size_t)dim + 6 * (size_t)npg) * sizeof *w);
+  double *w = malloc((14 * (size_t)dim + 6 * (size_t)npg) * sizeof *w);
   size_t nef = (size_t)r->n * npe;
   if (want_ef) {
     r->ef_u_re = calloc(4 * nef, sizeof *r->ef_u_re);
@@ -613,7 +621,8 @@ static int vectors_pass(const gp_model *m, gp_spectrum_basis fam, int P, gp_spec
     goto out;
   }
   double nA = need_res ? gp_spectrum_fnorm(s->A, dim) : 0, nB = need_res ? gp_spectrum_fnorm(s->B, dim) : 0;
-  double *xr = w, *xi = w + dim, *work = w + 2 * dim, *g = w + 6 * dim;
+  double *xr = w, *xi = w + dim, *work = w + 2 * dim, *yr = w + 6 * dim, *yi = w + 7 * dim, *cw = w + 8 * dim;
+  double *g = w + 14 * dim;
   double *qr = g, *qi = g + npg, *rr = g + 2 * npg, *ri = g + 3 * npg, *ctab = g + 4 * npg;
   for (int k = 0; need && k < 2 * (npg - 1); k++) /* cos(pi k/(npg - 1)) over one period */
     ctab[k] = cos(M_PI * k / (npg - 1));
@@ -625,6 +634,8 @@ static int vectors_pass(const gp_model *m, gp_spectrum_basis fam, int P, gp_spec
         e->mode = r->eig[j - 1].mode;
       if (need_res && isnan(e->residual))
         e->residual = r->eig[j - 1].residual;
+      if (need_res && isnan(e->cond))
+        e->cond = r->eig[j - 1].cond;
       if (want_ef)
         for (int i = 0; i < npe; i++) {
           size_t a = (size_t)j * npe + i, b = (size_t)(j - 1) * npe + i;
@@ -633,13 +644,16 @@ static int vectors_pass(const gp_model *m, gp_spectrum_basis fam, int P, gp_spec
         }
       continue;
     }
-    int res_here = need_res && isnan(e->residual);
-    if ((e->mode || !want_mode) && !want_ef && !res_here)
+    int res_here = need_res && isnan(e->residual), cond_here = need_res && !s->symmetric && isnan(e->cond);
+    if ((e->mode || !want_mode) && !want_ef && !res_here && !cond_here)
       continue;
-    if ((st = gp_spectrum_inverse_vector(s, e->re, e->im, C, piv, xr, xi, work)))
+    if ((st = gp_spectrum_inverse_vector(s, e->re, e->im, C, piv, xr, xi, cond_here ? yr : NULL, yi, work)))
       goto out;
     if (res_here) /* as the dense solve computes it (dense.c) */
       e->residual = gp_spectrum_residual(s->A, s->B, dim, nA, nB, e->re, e->im, xr, e->im != 0 ? xi : NULL, work);
+    if (cond_here) /* the rounding bound of a general pencil's value (dense.c) */
+      e->cond = gp_spectrum_cond_gen(s->A, s->B, dim, e->re, e->im, xr, e->im != 0 ? xi : NULL, yr,
+                                     e->im != 0 ? yi : NULL, cw);
     if (want_mode && !e->mode) {
       gp_spectrum_eval_tab(tg, xr, e->im != 0 ? xi : NULL, qr, qi, rr, ri);
       e->mode = dominant_index(qr, qi, npg, nmax, ctab);

@@ -15,6 +15,11 @@
  * assembly and the exact solver (GP_EDOM, GP_EINVAL with a message). */
 int gp_spectrum_check_model(const gp_model *m, double lambda[2]);
 
+/* The active model's lambda*_a (part a) and f'(rho0) from double-double (active_modes.c): each within a few
+ * ulps however close s = zeta f(rho0) is to E_a, where E_a/(E_a - s) with s in double amplifies the rounding
+ * of s by s/(E_a - s). */
+int gp_spectrum_active_coef(const gp_model *m, int a, double *lam, double *df0);
+
 /* Frobenius norm of an n x n column-major matrix. */
 double gp_spectrum_fnorm(const double *M, int n);
 /* ||A x - mu B x|| / ((||A|| + |mu| ||B||) ||x||) for x = xr + i xi (xi may be NULL),
@@ -69,9 +74,20 @@ void gp_spectrum_eval_tab_free(gp_spectrum_evaltab *t);
 int gp_spectrum_exact_two_part_q(const gp_model *m, const gp_spectrum_base *b, double nu, int npts, double *q);
 
 /* Eigenvector of the pencil for a known eigenvalue mr + i mi by inverse
- * iteration (dense.c); C n x n complex scratch, piv n, work 4 n; xr, xi n. */
+ * iteration (dense.c); C n x n complex scratch, piv n, work 4 n; xr, xi n;
+ * yr, yi n: the left vector too (y^H A = mu y^H B), or NULL. */
 int gp_spectrum_inverse_vector(const gp_spectrum_system *s, double mr, double mi, void *C, void *piv, double *xr,
-                               double *xi, double *work);
+                               double *xi, double *yr, double *yi, double *work);
+/* The rounding bound of an eigenvalue of a general pencil in units of DBL_EPSILON relative to |mu| (dense.c):
+ * its componentwise condition from the right and left vectors plus its first-order distance to the pencil's
+ * eigenvalue, |y^H (A x - mu B x)|/|y^H B x|, over 8 DBL_EPSILON |mu|; from the products A x, B x, |A||x|,
+ * |B||x| (the imaginary parts NULL for a real x, yi NULL for a real y), or (cond_gen) on the dense A, B with
+ * work 6 n. */
+double gp_spectrum_cond_from(int n, double mr, double mi, const double *axr, const double *axi, const double *bxr,
+                             const double *bxi, const double *aax, const double *abx, const double *yr,
+                             const double *yi);
+double gp_spectrum_cond_gen(const double *A, const double *B, int n, double mr, double mi, const double *xr,
+                            const double *xi, const double *yr, const double *yi, double *work);
 
 /* gp_spectrum_solve_dense (inverted form) with eigenvectors and residuals
  * for the first nvec <= K eigenvalues only (general pencils; the others'
@@ -103,6 +119,9 @@ int gp_band_plan(const gp_spectrum_system *s, gp_band_op *op);
 int gp_band_factor(gp_band_op *op, double sigma, int *info);
 /* y <- F^{-1} y in place (F as factored). */
 void gp_band_solve(gp_band_op *op, double *y);
+/* The rounding bound (gp_spectrum_cond_from) of an eigenvalue mu = mr + i mi of the general pencil in band
+ * form, from its right and left vectors by inverse iteration on a band LU of A - mu B of its own. */
+int gp_band_cond_gen(const gp_band_op *op, double mr, double mi, double *cond);
 /* y = A x (which = 0) or B x (which = 1) from the compressed columns. */
 void gp_band_mv(const gp_band_op *op, int which, const double *x, double *y);
 /* Frobenius norm of A (0) or B (1). */

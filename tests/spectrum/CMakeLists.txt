@@ -46,3 +46,6 @@ add_test(NAME spectrum.neumann_err_mp COMMAND /usr/bin/python3 ${CMAKE_CURRENT_S
 # the ladder's ARPACK levels (no certified exact relation) against the dense pencil, complete and by rank
 add_test(NAME spectrum.arpack_complete COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_arpack_complete.py
   $<TARGET_FILE:growphase_cli>)
+# near the threshold (c = 1 - 1e-3 .. 1e-7), every forced solver and family: err bounds the error (mpmath, exact)
+add_test(NAME spectrum.threshold_err_mp COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_threshold_err_mp.py
+  $<TARGET_FILE:growphase_cli>)
