@@ -386,10 +386,7 @@ factored:;
                            : gp_spectrum_residual(s->A, s->B, n, nA, nB, e[j].re, e[j].im, xr, xi, tmp);
     e[j].cond = s->symmetric ? gp_spectrum_cond_sym(s->A, s->B, n, xr) : NAN;
   }
-  if (!s->symmetric && (st = general_conds(s, bp, sparse, e, m))) {
-    free(e), free(col), free(cj);
-    goto done;
-  }
+
   if (extra && m > 0) { /* drop the exact neutral mode */
     int jmin = 0;
     for (int j = 1; j < m; j++)
@@ -399,6 +396,11 @@ factored:;
   }
   gp_spectrum_sort(e, m);
   int k = m < K ? m : K;
+  /* the rounding bounds of the k returned (all m Ritz values: 1.34x the CPU time of zeta=3.8 kappa=0 neumann) */
+  if (!s->symmetric && (st = general_conds(s, bp, sparse, e, k))) {
+    free(e), free(col), free(cj);
+    goto done;
+  }
   if (k < K && m < K) {
     st = gp_error(GP_EARPACK,
                   "spectrum: ARPACK returned %d of the %d modes asked for; raise ncv or use --solver "

@@ -514,15 +514,19 @@ static int solve_dense(const gp_spectrum_system *s, int K, int nvec, gp_dense_fo
     memcpy(a, s->A, nn * sizeof *a);
     memcpy(b, s->B, nn * sizeof *b);
     double *ar = malloc(3 * (size_t)n * sizeof *ar), *vr = few ? NULL : malloc(2 * nn * sizeof *vr);
-    double *vl = few ? NULL : vr + nn, *cw = malloc(8 * (size_t)n * sizeof *cw); /* cw: left vector, products */
+    /* left vectors (the rounding bounds, cond) for a caller that reports its values, nvec <= MODES_MAX; not for
+     * a whole spectrum (brute-force counts, K = n - 2: VL and the bounds were 1.23x the CPU time of
+     * spectrum.track_neumann) */
+    int left = !few && nvec <= GP_SPECTRUM_MODES_MAX;
+    double *vl = left ? vr + nn : NULL, *cw = malloc(8 * (size_t)n * sizeof *cw); /* cw: left vector, products */
     idx_eig *ix = malloc((size_t)n * sizeof *ix);
     if (!ar || (!few && !vr) || !ix || !cw) {
       free(ar), free(vr), free(ix), free(a), free(b), free(work), free(cw);
       return gp_error(GP_ENOMEM, "spectrum: no memory for dggev eigenvectors (dimension %d)", n);
     }
     double *ai = ar + n, *be = ar + 2 * n;
-    lapack_int info = LAPACKE_dggev(LAPACK_COL_MAJOR, few ? 'N' : 'V', few ? 'N' : 'V', n, a, n, b, n, ar, ai, be, vl,
-                                    few ? 1 : n, vr, few ? 1 : n);
+    lapack_int info = LAPACKE_dggev(LAPACK_COL_MAJOR, left ? 'V' : 'N', few ? 'N' : 'V', n, a, n, b, n, ar, ai, be, vl,
+                                    left ? n : 1, vr, few ? 1 : n);
     if (info != 0) {
       st = gp_error(GP_ELAPACK, "spectrum: dggev failed (info = %d: %s)", (int)info,
                     info <= n ? "the QZ iteration failed" : "an error in dhgeqz/dtgevc");
@@ -601,23 +605,25 @@ static int solve_dense(const gp_spectrum_system *s, int K, int nvec, gp_dense_fo
             xim = ix[j].im != 0 ? vv + n : NULL;
           } else {
             xr = vr + (size_t)ix[j].col * n;
-            memcpy(cw, vl + (size_t)ix[j].col * n, (size_t)n * sizeof *cw);
-            memset(cw + n, 0, (size_t)n * sizeof *cw);
+            if (left) {
+              memcpy(cw, vl + (size_t)ix[j].col * n, (size_t)n * sizeof *cw);
+              memset(cw + n, 0, (size_t)n * sizeof *cw);
+            }
             if (ix[j].conj) {
               /* VR(:, col) + i VR(:, col + 1) belongs to the eigenvalue whose im has the sign of ai[col]; VL
                * alike (LAPACK's dggev: u(j) = VL(:, j) + i VL(:, j + 1), u(j)^H A = mu(j) u(j)^H B). */
               double sgn = (ai[ix[j].col] > 0) == (ix[j].im > 0) ? 1.0 : -1.0;
               for (int r = 0; r < n; r++) {
                 xi[r] = sgn * vr[(size_t)(ix[j].col + 1) * n + r];
-                cw[n + r] = sgn * vl[(size_t)(ix[j].col + 1) * n + r];
+                if (left)
+                  cw[n + r] = sgn * vl[(size_t)(ix[j].col + 1) * n + r];
               }
               xim = xi;
             }
           }
           out[k].residual = gp_spectrum_residual(s->A, s->B, n, nA, nB, ix[j].re, ix[j].im, xr, xim, work);
-          /* the rounding bound of the values a caller reports (nvec, at most GP_SPECTRUM_MODES_MAX): a whole
-           * spectrum (brute-force counts, K = n - 2) would spend 3 O(n^2) passes on each */
-          if (k < nvec && k < GP_SPECTRUM_MODES_MAX)
+          /* the rounding bound of the values a caller reports (the first nvec) */
+          if (left && k < nvec)
             out[k].cond =
                 gp_spectrum_cond_gen(s->A, s->B, n, ix[j].re, ix[j].im, xr, xim, cw, xim ? cw + n : NULL, cw + 2 * n);
         }
