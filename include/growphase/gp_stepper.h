@@ -168,8 +168,8 @@ typedef struct gp_stepper_traj {
   char message[256];
   gp_mesh mesh;    /* accurate: the meshes used (AUTO resolved) */
   double time_err; /* accurate: the estimate of the time integration's error in L, the largest over the rows
-                      (|L(atol) - L(atol/10)| on the last level, or between
-                      its two tightest passes when the sum was above tol; included in L_err), NAN if none */
+                      (|L(10 atol) - L(atol)| on the last level, or, when the sum was above tol,
+                      |L(atol) - L(atol/10)| or between the two tightest passes; included in L_err), NAN if none */
 } gp_stepper_traj;
 void gp_stepper_traj_init(gp_stepper_traj *tr);
 void gp_stepper_traj_free(gp_stepper_traj *tr);

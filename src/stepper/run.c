@@ -307,14 +307,20 @@ int gp_stepper_run_test(const gp_model *m, const gp_stepper_opts *o, const gp_st
    * integrators hold it per step to gp_stp_atol, 1e-3 tol per component), and once the level skip
    * has taken the spatial error far below tol it is what is left (S2 with D = 1 to t = 20 at tol
    * 1e-3: error 1.4e-4 against a level-difference estimate of 6.6e-5).  So the last level is run
-   * again at a 10x tighter time tolerance; its rows are the ones returned, and the estimate of their
-   * time error is the difference of the two runs, |L(atol) - L(atol/10)| (which bounds the tighter
-   * run's error when the time error falls by 2x or more for 10x in atol, i.e. as atol^q with q >= 0.3;
-   * tolerance proportionality is q = 1, the difference then being 9x that error), with its running
-   * maximum over the rows, added to the spatial estimate.  Not with fixed steps (test knob). */
-  /* When the sum is above tol (S3 to t = 400 at tol 1e-3: a time term of 8.8e-4), the pass is repeated
-   * at 10x tighter again (up to 1e-3 of the ladder's atol), the difference now taken between the last
-   * two passes; above tol after that, the estimate is reported as it is. */
+   * again at a 10x looser time tolerance, and the time error of the last level's rows (the ones
+   * returned) is estimated by the difference of the two runs, |L(10 atol) - L(atol)|, with its running
+   * maximum over the rows, added to the spatial estimate.  It bounds err(atol) when the time error
+   * grows by 2x or more for 10x in atol, i.e. as atol^q with q >= 0.3: |L(10 a) - L(a)| >=
+   * err(10 a) - err(a) = (10^q - 1) err(a); tolerance proportionality is q = 1, the difference then
+   * being 9x the error.  The looser run takes ~10^(-1/4) = 0.56x the steps of the level (ARK4's steps
+   * go as atol^(1/4)), where a run at 10x tighter took 1.8x (S2 to t = 100 at tol 1e-3: 13220 steps
+   * against 6396).  Not with fixed steps (test knob). */
+  /* When the sum is above tol, or the looser run fails, the level is run again at 10x tighter instead
+   * (its rows then returned, the estimate the difference |L(atol) - L(atol/10)|, which bounds the
+   * tighter run's error under the same q >= 0.3), repeated at 10x tighter again while the sum stays
+   * above tol (up to 1e-3 of the ladder's atol: S3 to t = 400 at tol 1e-3 had a time term of 8.8e-4),
+   * the difference then taken between the last two passes; above tol after that, the estimate is
+   * reported as it is. */
   if (!st && !(to && to->h_fixed > 0) && tr->n > 0) {
     gp_stepper_test_opts tt;
     if (to)
@@ -331,7 +337,39 @@ int gp_stepper_run_test(const gp_model *m, const gp_stepper_opts *o, const gp_st
      * finer dx and would start a new run at the same dx); o->stop is still honoured */
     gp_stepper_opts lt = lo;
     lt.progress = NULL;
-    for (int pass = 0; !st && pass < 3; pass++) {
+    int done = 0;
+    if (!st) {
+      /* the looser run: no snapshots (the returned rows and fields are the level's own) */
+      gp_stepper_traj loose;
+      gp_stepper_traj_init(&loose);
+      tt.atol_scale = 10.0 * scale;
+      int sl = run_once(m, &lt, &tt, &loose, NULL, NULL);
+      if (sl == GP_EINTR)
+        st = sl;
+      steps += loose.steps;
+      rej += loose.rejected;
+      ret += loose.retaken;
+      rem += loose.remeshes;
+      rhs += loose.rhs_evals;
+      if (!sl && loose.n == tr->n) {
+        double et = 0, total = 0;
+        for (size_t i = 0; i < tr->n; i++) {
+          et = fmax(et, fabs(loose.L[i] - tr->L[i]));
+          total = fmax(total, sp[i] + et);
+        }
+        if (total <= lo.tol) {
+          et = 0;
+          for (size_t i = 0; i < tr->n; i++) {
+            et = fmax(et, fabs(loose.L[i] - tr->L[i]));
+            tr->L_err[i] = sp[i] + et;
+          }
+          tr->time_err = et;
+          done = 1;
+        }
+      }
+      gp_stepper_traj_free(&loose);
+    }
+    for (int pass = 0; !st && !done && pass < 3; pass++) {
       scale *= 0.1;
       tt.atol_scale = scale;
       gp_stepper_traj fine;

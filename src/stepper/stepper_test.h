@@ -16,8 +16,9 @@ typedef struct gp_stepper_test_opts {
                              LDL^T solve, which gives the same velocities to rounding (~1e-15) */
   int explicit_diffusion; /* paper scheme: forward Euler for diffusion too (limit D dt/dx^2 <= 1/2) */
   double atol_scale;      /* accurate: the integrators' absolute tolerance is 1e-3 tol times this
-                             (0, the default: 1); gp_stepper_run uses 0.1 on its last level to
-                             measure the time integration's error (run.c) */
+                             (0, the default: 1); gp_stepper_run uses 10 (and 0.1 when that
+                             estimate is too large) on its last level to measure the time
+                             integration's error (run.c) */
 } gp_stepper_test_opts;
 
 /* Defaults: all off (the library's behaviour without test knobs). */

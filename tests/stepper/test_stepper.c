@@ -1375,6 +1375,69 @@ static void t_timeerr(void) {
   }
 }
 
+/* The time-error term bounds the time error of the rows returned (run.c: the last level is run again at a
+ * 10x looser time tolerance and |L(10 atol) - L(atol)| is the estimate, a bound when the time error goes
+ * as atol^q with q >= 0.3).  Independent reference: the same mesh (the last level's dx and mesh kind)
+ * integrated at a 100x tighter time tolerance, its steps ending at every output time (no Hermite
+ * interpolation, which is part of the returned rows' time error); the spatial error is the same in both
+ * and cancels.  At every row the difference is at most the reported time_err.  The reference's own time
+ * error (below 1/100^0.3 = 1/4 of the returned rows' under the same assumption, 1/100 under tolerance
+ * proportionality) is the only slack, and it is in the difference, not added to the bound. */
+static void t_timebound(void) {
+  static const char *const S2D1[] = {"zeta=10", "kappa=1", "D=1", NULL};
+  static const char *const S2[] = {"zeta=10", "kappa=1", NULL};
+  static const char *const ETA[] = {"sigma_b=3", "eta=4", NULL};
+  struct {
+    const char *name;
+    const char *const *par;
+    double T, tol;
+  } uc[] = {{"S2 D=1", S2D1, 10, 1e-3}, {"S2", S2, 20, 1e-3}, {"sigma_b=3 eta=4", ETA, 100, 1e-3}};
+  for (int c = 0; c < 3; c++) {
+    gp_model m = model(uc[c].par);
+    gp_stepper_traj tr;
+    gp_stepper_opts o;
+    gp_stepper_opts_init(&o);
+    o.scheme = GP_SCHEME_ACCURATE;
+    o.tol = uc[c].tol;
+    o.t_end = uc[c].T;
+    o.every = uc[c].T / 8;
+    check_true("default run completes", run(&m, &o, &tr) == GP_OK);
+    gp_stepper_opts r = o;
+    r.dx = tr.dx_used;
+    r.mesh = tr.mesh;
+    gp_stepper_test_opts to;
+    gp_stepper_test_opts_init(&to);
+    to.atol_scale = 0.01;
+    long cap;
+    int st = gp_stepper_nodes_needed(&m, &r, &cap);
+    gp_stepper *s = st ? NULL : gp_stepper_alloc((int)cap);
+    st = s ? gp_stepper_init_test(s, &m, &r, &to) : GP_ENOMEM;
+    double dmax = 0;
+    int ok = !st && tr.n == 9 && isfinite(tr.time_err) && tr.time_err > 0;
+    for (size_t i = 1; ok && i < tr.n; i++) {
+      gp_stepper_state ss;
+      ok = gp_stepper_advance(s, tr.t[i]) == GP_OK && gp_stepper_get(s, &ss) == GP_OK;
+      if (!ok)
+        printf("note: reference failed: %s\n", gp_last_error());
+      double d = ok ? fabs(ss.L - tr.L[i]) : NAN;
+      if (ok)
+        printf("note: %s t = %g: returned %.10f, reference (atol/100) %.10f, difference %.3g\n", uc[c].name, tr.t[i],
+               tr.L[i], ss.L, d);
+      dmax = fmax(dmax, d);
+    }
+    gp_stepper_free(s);
+    char what[200];
+    snprintf(what, sizeof what, "%s (dx %.3g): the reference at 100x tighter time tolerance runs", uc[c].name,
+             tr.dx_used);
+    check_true(what, ok);
+    printf("note: %s: time error against the reference %.3g, time_err %.3g, L_err %.3g\n", uc[c].name, dmax,
+           tr.time_err, tr.L_err[tr.n - 1]);
+    snprintf(what, sizeof what, "%s: the time error of the rows is within the reported time_err", uc[c].name);
+    check_true(what, ok && dmax <= tr.time_err);
+    gp_stepper_traj_free(&tr);
+  }
+}
+
 int main(int argc, char **argv) {
   static const struct {
     const char *name;
@@ -1384,7 +1447,7 @@ int main(int argc, char **argv) {
                 {"order", t_order},         {"properties", t_properties}, {"stability", t_stability},
                 {"moduli", t_moduli},       {"paths", t_paths},           {"ark", t_ark},
                 {"arkode", t_arkode},       {"adaptive", t_adaptive},     {"split", t_split},
-                {"ends", t_ends},           {"timeerr", t_timeerr}};
+                {"ends", t_ends},           {"timeerr", t_timeerr},       {"timebound", t_timebound}};
   int ran = 0;
   for (size_t g = 0; g < sizeof groups / sizeof groups[0]; g++)
     if (argc < 2 || strcmp(argv[1], groups[g].name) == 0) {
