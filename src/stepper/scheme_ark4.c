@@ -90,16 +90,33 @@ static int ark_step(gp_stepper *s, double h, double atol, double *xn, double *cn
     s->ark_k0 = 1;
   }
   for (int i = 1; i < ARK_S; i++) {
-    for (int q = 0; q < n; q++) {
-      double ax = 0, ac = 0;
-      for (int j = 0; j < i; j++) {
-        ax += ARK_AE[i][j] * kE[j][q];
-        if (act)
-          ac += ARK_AE[i][j] * kE[j][n + q] + ARK_AI[i][j] * kI[j][q];
+    /* the stage state, one stage's rates at a time over the nodes (contiguous, vectorised; the
+     * zero coefficients skipped) */
+    {
+      const double a0 = h * ARK_AE[i][0];
+      const double *k0 = kE[0];
+      for (int q = 0; q < n; q++)
+        Xs[q] = s->x[q] + a0 * k0[q];
+      for (int j = 1; j < i; j++) {
+        const double a = h * ARK_AE[i][j];
+        const double *kj = kE[j];
+        if (a != 0)
+          for (int q = 0; q < n; q++)
+            Xs[q] += a * kj[q];
       }
-      Xs[q] = s->x[q] + h * ax;
-      if (act)
-        Cs[q] = s->c[q] + h * ac;
+    }
+    if (act) {
+      const double a0 = h * ARK_AE[i][0], b0 = h * ARK_AI[i][0];
+      const double *k0 = kE[0] + n, *l0 = kI[0];
+      for (int q = 0; q < n; q++)
+        Cs[q] = s->c[q] + a0 * k0[q] + b0 * l0[q];
+      for (int j = 1; j < i; j++) {
+        const double a = h * ARK_AE[i][j], b = h * ARK_AI[i][j];
+        const double *kj = kE[j] + n, *lj = kI[j];
+        if (a != 0 || b != 0)
+          for (int q = 0; q < n; q++)
+            Cs[q] += a * kj[q] + b * lj[q];
+      }
     }
     for (int k = 0; k < n - 1; k++)
       if (!(Xs[k + 1] - Xs[k] > 0))
@@ -113,25 +130,59 @@ static int ark_step(gp_stepper *s, double h, double atol, double *xn, double *cn
     if (f)
       return f;
   }
-  double emax = 0;
-  for (int q = 0; q < n; q++) {
-    double sx = 0, ex = 0, sc = 0, ec = 0;
-    for (int j = 0; j < ARK_S; j++) {
-      sx += ARK_B[j] * kE[j][q];
-      ex += (ARK_B[j] - ARK_BH[j]) * kE[j][q];
-      if (act) {
-        double k = kE[j][n + q] + kI[j][q];
-        sc += ARK_B[j] * k;
-        ec += (ARK_B[j] - ARK_BH[j]) * k;
-      }
+  /* the solution and the embedded difference, as above; the largest |difference| without fmax (a libm
+   * call per component), a NaN carried by the sum `bad` instead */
+  double emax = 0, bad = 0;
+  {
+    double *ex = s->w1;
+    const double b0 = h * ARK_B[0], e0 = h * (ARK_B[0] - ARK_BH[0]);
+    const double *k0 = kE[0];
+    for (int q = 0; q < n; q++) {
+      xn[q] = s->x[q] + b0 * k0[q];
+      ex[q] = e0 * k0[q];
     }
-    xn[q] = s->x[q] + h * sx;
-    emax = fmax(emax, fabs(h * ex));
-    if (act) {
-      cn[q] = s->c[q] + h * sc;
-      emax = fmax(emax, fabs(h * ec));
+    for (int j = 1; j < ARK_S; j++) {
+      const double b = h * ARK_B[j], e = h * (ARK_B[j] - ARK_BH[j]);
+      const double *kj = kE[j];
+      if (b != 0 || e != 0)
+        for (int q = 0; q < n; q++) {
+          xn[q] += b * kj[q];
+          ex[q] += e * kj[q];
+        }
+    }
+    for (int q = 0; q < n; q++) {
+      double a = fabs(ex[q]);
+      emax = a > emax ? a : emax;
+      bad += ex[q];
     }
   }
+  if (act) {
+    double *ec = s->w1;
+    const double b0 = h * ARK_B[0], e0 = h * (ARK_B[0] - ARK_BH[0]);
+    const double *k0 = kE[0] + n, *l0 = kI[0];
+    for (int q = 0; q < n; q++) {
+      double k = k0[q] + l0[q];
+      cn[q] = s->c[q] + b0 * k;
+      ec[q] = e0 * k;
+    }
+    for (int j = 1; j < ARK_S; j++) {
+      const double b = h * ARK_B[j], e = h * (ARK_B[j] - ARK_BH[j]);
+      const double *kj = kE[j] + n, *lj = kI[j];
+      if (b != 0 || e != 0)
+        for (int q = 0; q < n; q++) {
+          double k = kj[q] + lj[q];
+          cn[q] += b * k;
+          ec[q] += e * k;
+        }
+    }
+    for (int q = 0; q < n; q++) {
+      double a = fabs(ec[q]);
+      emax = a > emax ? a : emax;
+      bad += ec[q];
+    }
+  }
+  if (!isfinite(bad))
+    return 2;
   *err = emax / atol;
   if (!isfinite(*err))
     return 2;
