@@ -204,8 +204,6 @@ static int ark_advance_to(gp_stepper *s, double tgt, double t_stop, int dense) {
   double *kE0 = s->ark, *kI0 = s->ark + (size_t)(2 * ARK_S) * s->cap;
   if (!(s->h > 0))
     s->h = hfix > 0 ? hfix : 1e-3 * gp_stp_min_tau(&s->m);
-  if (!(s->h_free > 0))
-    s->h_free = s->h;
   while (s->t < tgt - 1e-12 * (1.0 + fabs(tgt))) {
     double h = s->h, rest = t_stop - s->t;
     int last = h >= rest;
@@ -222,7 +220,6 @@ static int ark_advance_to(gp_stepper *s, double tgt, double t_stop, int dense) {
       s->rejected++;
       double fac = f ? 0.25 : fmax(0.2, 0.9 * pow(err, -0.25));
       s->h = h * fac;
-      s->h_free = s->h;
       if (!(s->h > 1e-14 * (1.0 + fabs(s->t))))
         return gp_error(GP_EUNSTABLE,
                         "the accurate scheme (ark4) failed at t = %.9g (last good time): %s; step size %.3g; the state "
@@ -238,8 +235,6 @@ static int ark_advance_to(gp_stepper *s, double tgt, double t_stop, int dense) {
     /* (split meshes: no instant to locate, elements longer than dx are cut after the step) */
     double shorten = hfix > 0 || split ? 1.0 : gp_stp_remesh_shorten(dref, dm0, dm1);
     if (shorten < 1.0) { /* overshot the remeshing size: retake the step shorter */
-      s->ov_t = s->t + h;
-      s->ov_r = dm1;
       s->h = h * shorten;
       s->retaken++;
       continue;
@@ -264,32 +259,14 @@ static int ark_advance_to(gp_stepper *s, double tgt, double t_stop, int dense) {
     s->vvalid = 0;
     if (hfix == 0) {
       double fac = err > 0 ? fmin(4.0, fmax(0.2, 0.9 * pow(err, -0.25))) : 4.0;
-      /* a step cut short, to land on t_stop or on a remeshing instant (the cap below, or retaken
-       * shorter), does not shrink the next one when its error would not have: the next proposal is
-       * then at least the error control's last one (without this, the steps after each remeshing
-       * grew back from the cut one by 4x a step: sigma_b=3 eta=4 to t = 100 at tol 1e-3 took 3943
-       * steps for 685 remeshings) */
-      double hn = h * fac;
-      if (h < s->h_free && fac >= 1.0)
-        hn = fmax(hn, s->h_free);
-      s->h = s->h_free = hn;
+      /* a step shortened to land on t_stop does not shrink the next one */
+      s->h = last ? fmax(s->h, h * fac) : h * fac;
       /* split meshes: the next step ends near the instant the largest element reaches dx (to
        * GP_SPLIT_SLACK), so that the split, at the end of the step that crosses it, comes at an
        * instant set by the solution, not by the output times' cuts (imposed-threshold's L(200) at
        * dx = 0.125 between 1 and 1000 targets: 3.4e-6 without the cap, 1.4e-6 with it; uniform
        * meshes with the located remeshing 1e-8) */
-      if (split)
-        s->h = gp_stp_split_cap(s->h, h, dref, dm0, dm1);
-      else if (s->ov_t > s->t && s->ov_r > dm1) {
-        /* a retaken step fell short of the remeshing size: the overshot attempt's end, ahead, brackets
-         * the instant, and the secant through it is the better prediction (the largest element's growth
-         * is not linear over a long step: sigma_b=3 eta=4, 0.838 -> 1.041 over 0.433, the linear
-         * retake landing at 0.9965 and the step after it, extrapolated from that retake's growth,
-         * overshooting again to 1.00037) */
-        double g = (s->ov_r - dm1) / (s->ov_t - s->t);
-        s->h = gp_stp_remesh_cap(s->h, 1.0, dref, dm1 - g, dm1);
-      } else
-        s->h = gp_stp_remesh_cap(s->h, h, dref, dm0, dm1);
+      s->h = split ? gp_stp_split_cap(s->h, h, dref, dm0, dm1) : gp_stp_remesh_cap(s->h, h, dref, dm0, dm1);
     }
     if (dense) {
       /* the velocity at the step's end: the next step's first stage, on this mesh */
@@ -315,7 +292,6 @@ static int ark_advance_to(gp_stepper *s, double tgt, double t_stop, int dense) {
       s->ark_k0 = 0;
       if (st)
         return st;
-      s->ov_t = NAN;
     }
   }
   return GP_OK;

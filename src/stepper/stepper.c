@@ -374,8 +374,6 @@ int gp_stepper_init_test(gp_stepper *s, const gp_model *m, const gp_stepper_opts
   s->ark_k0 = 0;
   s->hm_valid = 0;
   s->h = 0;
-  s->h_free = 0;
-  s->ov_t = s->ov_r = NAN;
 
   /* Initial mesh: x in (-L0/2, L0/2) times lambda_init, left part first. */
   int ne[2];

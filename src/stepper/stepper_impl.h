@@ -80,11 +80,8 @@ struct gp_stepper {
   gsl_odeiv2_evolve *ge;
   gsl_odeiv2_system sys;
   double h;
-  double h_free;     /* accurate, ARK4: the error control's last proposal, before any cut to a remeshing or t_stop */
-  double ov_t, ov_r; /* accurate, ARK4: the end time and largest ratio of the last attempt that overshot
-                        the remeshing size (NAN: none since the last remeshing) */
-  long rejected;     /* accurate: rejected trial steps */
-  long retaken;      /* accurate: steps retaken shorter to remesh when the largest element reaches dx */
+  long rejected; /* accurate: rejected trial steps */
+  long retaken;  /* accurate: steps retaken shorter to remesh when the largest element reaches dx */
   /* accurate, ARK4: stage rates kE[6] (2 cap each: velocity, then explicit
    * content rate), kI[6] (cap each: diffusion) and the stage state (2 cap) */
   double *ark;
