@@ -2,11 +2,14 @@
 """bench_stepper_scenes.py - the twelve reference scenes: the paper scheme and the accurate scheme at tol 1e-4 L0
 (two-part scenes: L0 = 30) on uniform and ends meshes, alternated run by run, CPU seconds (user + system of the
 child, medians of REPEATS), errors of L(T) against a uniform accurate run at tol/100 (S2: the uniform run at
-tol 1e-4, estimate 2.6e-5, as bench_stepper_mesh.py).  A benchmark: nothing is asserted.
+tol 1e-4, estimate 2.6e-5, as bench_stepper_mesh.py); and the goal's measure (issue 15: within 3x of the paper
+scheme's time at 10x smaller error or better): the ends mesh at tol_g = the paper scheme's error / 10 (one
+significant digit, rounded down; the estimate, <= tol_g, then guarantees 10x), its error, CPU s and ratio to the
+paper scheme's.  A benchmark: nothing is asserted.
 
 usage: bench_stepper_scenes.py GROWPHASE [REPEATS] [SCENE,SCENE,...]
 """
-import json, resource, subprocess, sys, statistics
+import json, math, resource, subprocess, sys, statistics
 G = sys.argv[1]
 reps = int(sys.argv[2]) if len(sys.argv) > 2 else 1
 SC = [("imposed-determinate", 300, 1e-3), ("imposed-threshold", 200, 1e-3), ("imposed-indeterminate", 100, 1e-3),
@@ -19,8 +22,8 @@ def sim(args):
     r = subprocess.run([G, "simulate"] + args + ["--json"], capture_output=True, text=True, check=True)
     r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
     return json.loads(r.stdout)["outputs"], r1.ru_utime - r0.ru_utime + r1.ru_stime - r0.ru_stime
-print("| scene | T | tol | ref L (est) | paper: err, CPU s | uniform: err (est), CPU s | ends: err (est), nodes, CPU s | uniform/paper | ends/paper | paper err / ends err |")
-print("|---|---|---|---|---|---|---|---|---|---|")
+print("| scene | T | tol | ref L (est) | paper: err, CPU s | uniform: err (est), CPU s | ends: err (est), nodes, CPU s | uniform/paper | ends/paper | paper err / ends err | tol_g | ends at tol_g: err (est), CPU s | /paper |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 for name, T, tol in SC:
     if only and name not in only: continue
     base = [name, "--t-end", str(T)]
@@ -29,15 +32,21 @@ for name, T, tol in SC:
     else:
         o, _ = sim(base + ["--scheme", "accurate", "--tol", str(tol / 100), "--mesh", "uniform"])
         ref, rest = o["L_final"], o["L_err_max"]
-    cpu = {"p": [], "u": [], "e": []}
+    o, _ = sim(base)
+    ep = abs(o["L_final"] - ref) / 10
+    d = 10.0**math.floor(math.log10(ep))
+    tg = math.floor(ep / d * (1 + 1e-12)) * d
+    cpu = {"p": [], "u": [], "e": [], "g": []}
     last = {}
     for _ in range(reps):
         for k, ex in (("p", []), ("u", ["--scheme", "accurate", "--tol", str(tol), "--mesh", "uniform"]),
-                      ("e", ["--scheme", "accurate", "--tol", str(tol), "--mesh", "ends"])):
+                      ("e", ["--scheme", "accurate", "--tol", str(tol), "--mesh", "ends"]),
+                      ("g", ["--scheme", "accurate", "--tol", "%.0e" % tg, "--mesh", "ends"])):
             o, c = sim(base + ex)
             cpu[k].append(c); last[k] = o
     m = {k: statistics.median(v) for k, v in cpu.items()}
     er = {k: abs(last[k]["L_final"] - ref) for k in last}
-    print("| %s | %g | %g | %.10g (%.2g) | %.2g, %.3g | %.2g (%.2g), %.3g | %.2g (%.2g), %d, %.3g | %.2f | %.2f | %.0f |" % (
+    print("| %s | %g | %g | %.10g (%.2g) | %.2g, %.3g | %.2g (%.2g), %.3g | %.2g (%.2g), %d, %.3g | %.2f | %.2f | %.0f | %.0e | %.2g (%.2g), %.3g | %.2f |" % (
         name, T, tol, ref, rest, er["p"], m["p"], er["u"], last["u"]["L_err_max"], m["u"], er["e"], last["e"]["L_err_max"],
-        last["e"]["nodes_final"], m["e"], m["u"] / m["p"], m["e"] / m["p"], er["p"] / max(er["e"], 1e-300)), flush=True)
+        last["e"]["nodes_final"], m["e"], m["u"] / m["p"], m["e"] / m["p"], er["p"] / max(er["e"], 1e-300), tg, er["g"],
+        last["g"]["L_err_max"], m["g"], m["g"] / m["p"]), flush=True)
