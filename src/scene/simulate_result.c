@@ -99,7 +99,7 @@ int gp_simulate_result(gp_result *r, const gp_model *m, const gp_stepper_opts *o
   if (accurate) {
     GP_TRY(e, gp_result_num(r, "tol", tr->tol));
     GP_TRY(e, gp_result_num(r, "L_err_max", emax));
-    /* its time-integration part (the last level against itself at a 10x tighter time tolerance) */
+    /* its time-integration part (the last level against itself at a 10x looser time tolerance, or a tighter one when the sum was above tol: gp_stepper_run_test) */
     GP_TRY(e, num_or_null(r, "L_err_time", tr->time_err));
     GP_TRY(e, gp_result_num(r, "mesh_levels", tr->levels));
     GP_TRY(e, num_or_null(r, "observed_order_in_dx", tr->observed_order));

@@ -3,7 +3,7 @@
  * and for the accurate scheme the control of the spatial error.
  *
  * Accurate scheme: the time error is held below tol by an embedded pair (and
- * measured: the last level is run again at a 10x tighter time tolerance, the
+ * measured: the last level is run again at a 10x looser time tolerance, or a tighter one when the sum is above tol, the
  * difference added to the estimate, gp_stepper_run_test):
  * the additive ARK4(3)6L[2]SA with the diffusion implicit (the default,
  * stepper.c) or Dormand-Prince 8(5,3) (gsl_odeiv2_step_rk8pd; Hairer,
