@@ -85,7 +85,8 @@ int gp_neu_rel_of(const gp_model *m, int cls, gp_neu_rel *r) {
                     .lam = lam,
                     .ell = 0.5 * m->L0,
                     .L0 = m->L0,
-                    .cls = cls};
+                    .cls = cls,
+                    .work = NULL};
   return GP_OK;
 }
 
@@ -143,6 +144,8 @@ typedef struct neu_sample {
 
 static neu_sample neu_logD(const gp_neu_rel *p, double complex mu, int *bad) {
   neu_eval e;
+  if (p->work)
+    ++*p->work;
   neu_nus(p, mu, &e);
   double T;
   double complex num = neu_num(p, &e, &T), dl = e.nu1 - e.nu2;
@@ -250,11 +253,30 @@ static int in_box(double complex z, double x0, double x1, double y0, double y1) 
   return creal(z) > x0 && creal(z) < x1 && cimag(z) > y0 && cimag(z) < y1;
 }
 
+typedef struct known_roots {
+  const double complex *z;
+  int n;
+} known_roots;
+
 /* roots in the box with known count c; appended to out */
 static int roots_rec(const gp_neu_rel *p, double x0, double x1, double y0, double y1, int c, double complex *out,
-                     int cap, int *n, int depth) {
+                     int cap, int *n, int depth, const known_roots *kr) {
   if (c == 0)
     return GP_OK;
+  if (kr) { /* c roots in the box and c distinct known roots inside it: they are its roots */
+    int k = 0;
+    for (int j = 0; j < kr->n; j++)
+      k += in_box(kr->z[j], x0, x1, y0, y1);
+    if (k == c) {
+      for (int j = 0; j < kr->n; j++)
+        if (in_box(kr->z[j], x0, x1, y0, y1)) {
+          if (*n >= cap)
+            return 1;
+          out[(*n)++] = kr->z[j];
+        }
+      return GP_OK;
+    }
+  }
   double w = x1 - x0, h = y1 - y0;
   if (c == 1) { /* Newton from the centre, and from the box's quarter points */
     double complex st[5] = {0.5 * (x0 + x1) + I * 0.5 * (y0 + y1), x0 + 0.25 * w + I * (y0 + 0.25 * h),
@@ -280,25 +302,25 @@ static int roots_rec(const gp_neu_rel *p, double x0, double x1, double y0, doubl
       double xm = x0 + fr[k] * w;
       if (gp_neu_count(p, x0, xm, y0, y1, &ca) || gp_neu_count(p, xm, x1, y0, y1, &cb) || ca + cb != c)
         continue;
-      if (roots_rec(p, x0, xm, y0, y1, ca, out, cap, n, depth + 1))
+      if (roots_rec(p, x0, xm, y0, y1, ca, out, cap, n, depth + 1, kr))
         return 1;
-      return roots_rec(p, xm, x1, y0, y1, cb, out, cap, n, depth + 1);
+      return roots_rec(p, xm, x1, y0, y1, cb, out, cap, n, depth + 1, kr);
     } else {
       double ym = y0 + fr[k] * h;
       if (gp_neu_count(p, x0, x1, y0, ym, &ca) || gp_neu_count(p, x0, x1, ym, y1, &cb) || ca + cb != c)
         continue;
-      if (roots_rec(p, x0, x1, y0, ym, ca, out, cap, n, depth + 1))
+      if (roots_rec(p, x0, x1, y0, ym, ca, out, cap, n, depth + 1, kr))
         return 1;
-      return roots_rec(p, x0, x1, ym, y1, cb, out, cap, n, depth + 1);
+      return roots_rec(p, x0, x1, ym, y1, cb, out, cap, n, depth + 1, kr);
     }
   }
   return 1;
 }
 
-int gp_neu_roots_in(const gp_neu_rel *p, double x0, double x1, double y0, double y1, int count, double complex *out,
-                    int cap, int *n) {
+static int roots_known(const gp_neu_rel *p, double x0, double x1, double y0, double y1, int count,
+                       const known_roots *kr, double complex *out, int cap, int *n) {
   *n = 0;
-  int st = roots_rec(p, x0, x1, y0, y1, count, out, cap, n, 0);
+  int st = roots_rec(p, x0, x1, y0, y1, count, out, cap, n, 0, kr);
   if (st || *n != count)
     return 1;
   for (int a = 0; a < *n; a++)
@@ -306,6 +328,21 @@ int gp_neu_roots_in(const gp_neu_rel *p, double x0, double x1, double y0, double
       if (cabs(out[a] - out[b]) <= 1e-10 * fmax(cabs(out[a]), 1e-3))
         return 1;
   return GP_OK;
+}
+
+int gp_neu_roots_in(const gp_neu_rel *p, double x0, double x1, double y0, double y1, int count, double complex *out,
+                    int cap, int *n) {
+  return roots_known(p, x0, x1, y0, y1, count, NULL, out, cap, n);
+}
+
+int gp_neu_roots_known(const gp_neu_rel *p, double x0, double x1, double y0, double y1, int count,
+                       const double complex *known, int nk, double complex *out, int cap, int *n) {
+  for (int a = 0; a < nk; a++) /* the pruning needs distinct roots */
+    for (int b = 0; b < a; b++)
+      if (cabs(known[a] - known[b]) <= 1e-10 * fmax(cabs(known[a]), 1e-3))
+        return roots_known(p, x0, x1, y0, y1, count, NULL, out, cap, n);
+  known_roots kr = {known, nk};
+  return roots_known(p, x0, x1, y0, y1, count, &kr, out, cap, n);
 }
 
 int gp_neu_mode_index(const gp_neu_rel *p, double complex mu) {

@@ -12,6 +12,7 @@ typedef struct gp_neu_rel {
   double gl, P0, Ge, Cz, rho0, kappa, D, lam, ell; /* ell = L0/2 */
   double L0;
   int cls;
+  long *work; /* when set, incremented at each evaluation of the relation (the caller's work budget) */
 } gp_neu_rel;
 
 /* GP_EDOM unless m is the active one-part model with rho_bc = neumann, D > 0 and kappa > 0. */
@@ -29,6 +30,10 @@ int gp_neu_newton(const gp_neu_rel *r, double complex mu0, double maxmove, doubl
  * GP_OK when they are `count` distinct roots (the count of the box), 1 otherwise. */
 int gp_neu_roots_in(const gp_neu_rel *r, double x0, double x1, double y0, double y1, int count, double complex *out,
                     int cap, int *n);
+/* As gp_neu_roots_in, given nk distinct roots `known` (Newton-converged): a sub-box whose count equals the number
+ * of known roots inside it is not subdivided (those are its roots), so the bisection only isolates the others. */
+int gp_neu_roots_known(const gp_neu_rel *r, double x0, double x1, double y0, double y1, int count,
+                       const double complex *known, int nk, double complex *out, int cap, int *n);
 /* Mode index of root mu (gp_spectrum_mode_index's definition, the dominant cosine of q, in closed form). */
 int gp_neu_mode_index(const gp_neu_rel *r, double complex mu);
 

@@ -551,10 +551,28 @@ typedef struct neu_state {
   double complex s[2][NEU_ROOTS];
 } neu_state;
 
+/* The work budget of one neu_track run: evaluations of the relation (about 0.4 us each).  Near c -> 1 the
+ * number of roots grows like lambda* (about 1e5 unstable at zeta 3.999, kappa 0.1) and the crossings with it;
+ * where a grid interval would cost more than the budget, track says it cannot tell instead of running for hours. */
+#define NEU_BUDGET 150000000L
+static _Thread_local long *neu_work;
+
 static int neu_rel_at(const gp_params *p0, int id, double v, int cls, gp_neu_rel *rel) {
   gp_model m;
   int st = model_at(p0, id, v, &m);
-  return st ? st : gp_neu_rel_of(&m, cls, rel);
+  if (!st && !(st = gp_neu_rel_of(&m, cls, rel)))
+    rel->work = neu_work;
+  return st;
+}
+
+static int neu_over_budget(int id, double a, double b) {
+  if (!neu_work || *neu_work <= NEU_BUDGET)
+    return GP_OK;
+  return gp_error(GP_ENOCONV,
+                  "track: cannot tell the crossings between %s = %.17g and %.17g within the work budget (%.1e "
+                  "evaluations of the dispersion relation): the roots by the imaginary axis are too many there "
+                  "(c -> 1); give a path that stays further from c = 1 or fewer grid values",
+                  gp_param_info_of(id)->name, a, b, (double)NEU_BUDGET);
 }
 
 /* prev (may be NULL): a state nearby whose strip roots, continued by Newton, are tried first (the strip's
@@ -612,8 +630,13 @@ static int neu_census(const gp_params *p0, int id, double v, neu_state *S, const
       }
       if (nc == cs)
         S->ns[c] = nc;
-      else if (gp_neu_roots_in(&rel, -w, w, eps, Rp, cs, S->s[c], NEU_ROOTS, &S->ns[c]))
-        continue;
+      else {
+        /* bisection isolates only the roots the continued ones do not account for */
+        double complex tmp[NEU_ROOTS];
+        if (gp_neu_roots_known(&rel, -w, w, eps, Rp, cs, S->s[c], nc, tmp, NEU_ROOTS, &S->ns[c]))
+          continue;
+        memcpy(S->s[c], tmp, (size_t)S->ns[c] * sizeof *tmp);
+      }
       if (pairs && gp_neu_count(&rel, 0, Rp, eps, Rp, &cp))
         continue;
       S->w[c] = w, S->eps[c] = eps, S->pairs[c] = cp;
@@ -631,28 +654,39 @@ static int neu_census(const gp_params *p0, int id, double v, neu_state *S, const
 typedef struct neu_ctx {
   const gp_params *p0;
   int id, cls, failed;
-  double pa, pb;
+  double pa, pb, lastx;
   double complex ma, mb, last;
+  int have;
 } neu_ctx;
 
+static int neu_follow(const gp_params *p0, int id, int c, double pa, double complex a, double pb, double maxmove,
+                      double complex *b);
+
+/* re mu(x) on the branch through (pa, ma) and (pb, mb): followed by substeps from the nearest point of the
+ * branch already known (an end or the last evaluation), so that Brent sees one continuous function */
 static double neu_re_at(double x, void *vp) {
   neu_ctx *c = vp;
-  gp_neu_rel rel;
-  double t = (x - c->pa) / (c->pb - c->pa);
-  double complex guess = c->ma + t * (c->mb - c->ma), mu;
-  if (neu_rel_at(c->p0, c->id, x, c->cls, &rel) ||
-      gp_neu_newton(&rel, guess, 0.5 * cabs(c->mb - c->ma) + 1e-3 * cabs(guess) + 1e-9, &mu)) {
+  double xs = c->pa;
+  double complex ms = c->ma, mu;
+  if (fabs(c->pb - x) < fabs(xs - x))
+    xs = c->pb, ms = c->mb;
+  if (c->have && fabs(c->lastx - x) < fabs(xs - x))
+    xs = c->lastx, ms = c->last;
+  double move = 0.5 * cabs(c->mb - c->ma) + 1e-3 * cabs(ms) + 1e-9;
+  if (x == xs)
+    mu = ms;
+  else if (neu_follow(c->p0, c->id, c->cls, xs, ms, x, move, &mu)) {
     c->failed = 1;
     return NAN;
   }
-  c->last = mu;
+  c->last = mu, c->lastx = x, c->have = 1;
   return creal(mu);
 }
 
 /* one crossing of class cls between (pa, ma) and (pb, mb), located by Brent on re mu(p) */
 static int neu_locate(const gp_params *p0, int id, int cls, const gp_track_opts *o, gsl_root_fsolver *sv, double pa,
                       double complex ma, double pb, double complex mb, gp_track_event *ev) {
-  neu_ctx c = {p0, id, cls, 0, pa, pb, ma, mb, 0};
+  neu_ctx c = {p0, id, cls, 0, pa, pb, pa, ma, mb, ma, 0};
   gsl_function F = {neu_re_at, &c};
   double lo = fmin(pa, pb), hi = fmax(pa, pb), root;
   int ok = 0;
@@ -739,6 +773,35 @@ static int neu_cross(const gp_params *p0, int id, const gp_track_opts *o, gsl_ro
   return GP_OK;
 }
 
+/* Root a of class c at parameter pa continued to pb: Newton at substeps of the parameter with a secant
+ * predictor, each substep halved (to 1/1024 of the interval) where Newton does not converge within maxmove of
+ * the prediction (near c -> 1 the roots by the real axis lie ~1e-4 apart, and a single Newton step over a piece
+ * left the basin; the whole interval was then halved, each half with a new census). */
+static int neu_follow(const gp_params *p0, int id, int c, double pa, double complex a, double pb, double maxmove,
+                      double complex *b) {
+  double x = pa, h = pb - pa, hmin = fabs(pb - pa) / 1024;
+  double complex mu = a, v = 0;
+  for (int it = 0; it < 4096; it++) {
+    if (fabs(h) > fabs(pb - x))
+      h = pb - x;
+    gp_neu_rel rel;
+    double complex guess = mu + v * h, z;
+    int st = neu_rel_at(p0, id, x + h, c, &rel);
+    if (st)
+      return st;
+    if (!gp_neu_newton(&rel, guess, maxmove, &z)) {
+      v = (z - mu) / h, mu = z, x += h;
+      if (x == pb) {
+        *b = mu;
+        return GP_OK;
+      }
+      h *= 2;
+    } else if (fabs(h *= 0.25) < hmin)
+      return 1;
+  }
+  return 1;
+}
+
 /* The crossings between states A and B (class c) appended to q; 1: the interval must be halved (or, at the
  * depth limit, *why says why it cannot tell). */
 static int neu_interval(const gp_params *p0, int id, const gp_track_opts *o, gsl_root_fsolver *sv, const neu_state *A,
@@ -752,7 +815,9 @@ static int neu_interval(const gp_params *p0, int id, const gp_track_opts *o, gsl
   memset(matched, 0, sizeof matched);
   for (int k = 0; k < A->ns[c]; k++) {
     double complex a = A->s[c][k], b;
-    if (gp_neu_newton(&rb, a, step, &b)) {
+    if ((st = neu_follow(p0, id, c, A->p, a, B->p, step, &b)) > 1)
+      return st;
+    if (st) {
       /* a root away from the axis that does not continue (a pair about to split into two real roots at the
        * strip's bottom edge, zeta 3.8347 at kappa 0.1: -0.0134 + 2.3e-4 i) cannot cross in this piece unless it
        * moves by more than its distance to the axis; the count check below decides */
@@ -765,12 +830,18 @@ static int neu_interval(const gp_params *p0, int id, const gp_track_opts *o, gsl
     for (int m = 0; m < B->ns[c]; m++)
       if (cabs(B->s[c][m] - b) <= 1e-8 * fmax(cabs(b), 1e-3))
         j = m;
+    /* a root that stays on one side, away from the axis at both ends, has no crossing to give; where it went
+     * among the roots by the real axis (a pair splitting there, ~1e-4 apart near c -> 1) the backward loop and
+     * the count check below see */
+    int far = (creal(a) > 0) == (creal(b) > 0) && fabs(creal(a)) > 0.25 * A->w[c] && fabs(creal(b)) > 0.25 * B->w[c];
+    if (far && j < 0)
+      continue;
     if (in_strip(b, B, c) && j < 0) {
       snprintf(why, nwhy, "the root %.10g%+.10gi continued onto no root of the next strip", creal(a), cimag(a));
       return 1;
     }
     if (j >= 0) {
-      if (matched[j]++) {
+      if (matched[j]++ && !far) {
         snprintf(why, nwhy, "two roots continued onto one (%.10g%+.10gi)", creal(b), cimag(b));
         return 1;
       }
@@ -782,13 +853,17 @@ static int neu_interval(const gp_params *p0, int id, const gp_track_opts *o, gsl
     if (matched[m])
       continue;
     double complex b = B->s[c][m], a;
-    if (gp_neu_newton(&ra, b, step, &a)) {
+    if ((st = neu_follow(p0, id, c, B->p, b, A->p, step, &a)) > 1)
+      return st;
+    if (st) {
       if (fabs(creal(b)) > 0.25 * B->w[c]) /* as above */
         continue;
       snprintf(why, nwhy, "the root %.10g%+.10gi did not continue back by Newton within %.3g", creal(b), cimag(b),
                step);
       return 1;
     }
+    if ((creal(a) > 0) == (creal(b) > 0) && fabs(creal(a)) > 0.25 * A->w[c] && fabs(creal(b)) > 0.25 * B->w[c])
+      continue; /* as above: no crossing from this root */
     if (in_strip(a, A, c)) {
       snprintf(why, nwhy, "the root %.10g%+.10gi continues back into the strip but no root there reached it", creal(b),
                cimag(b));
@@ -822,6 +897,8 @@ static int neu_span(const gp_params *p0, int id, const gp_track_opts *o, gsl_roo
     return gp_error(GP_ENOCONV,
                     "track: cannot tell the crossings between %s = %.17g and %.17g: %s, down to intervals of %.3g",
                     gp_param_info_of(id)->name, A->p, B->p, why, fabs(B->p - A->p));
+  if ((st = neu_over_budget(id, A->p, B->p)))
+    return st;
   neu_state *M = scratch;
   if ((st = neu_census(p0, id, 0.5 * (A->p + B->p), M, A, 0)))
     return st;
@@ -861,8 +938,11 @@ static int neu_track(const gp_params *p, int id, const double *values, int n, co
   r->method = GP_METHOD_DISPERSION;
   gp_gsl_init();
   int Kc = 0;
+  long work = 0;
+  neu_work = &work;
   for (int i = 0; i < n && !st; i++) {
     neu_state *B = &S[1];
+    work = 0; /* the budget is per grid interval */
     if (i == 0 && (st = neu_census(p, id, values[i], B, NULL, 1)))
       break;
     if (i == 0) { /* the K strip roots with the largest real parts (of both classes) */
@@ -888,12 +968,12 @@ static int neu_track(const gp_params *p, int id, const double *values, int n, co
         if (s == NEU_SUB)
           *B = *P;
         int n0 = q.n;
-        if ((st = neu_span(p, id, o, sv, &S[0], P, 0, &q, &S[3])))
+        if ((st = neu_span(p, id, o, sv, &S[0], P, 0, &q, &S[3])) ||
+            (st = neu_over_budget(id, values[i - 1], values[i])))
           break;
-        for (int j = 0; j < Kc; j++) {
-          gp_neu_rel rel;
+        for (int j = 0; j < Kc; j++) { /* continued by substeps (one Newton over the piece jumped roots) */
           double complex mu;
-          if (alive[j] && (neu_rel_at(p, id, v, ccls[j], &rel) || gp_neu_newton(&rel, col[j], P->w[ccls[j]], &mu)))
+          if (alive[j] && neu_follow(p, id, ccls[j], S[0].p, col[j], v, P->w[ccls[j]], &mu))
             alive[j] = 0;
           else if (alive[j])
             col[j] = mu;
@@ -945,6 +1025,7 @@ static int neu_track(const gp_params *p, int id, const double *values, int n, co
     }
   }
 out:
+  neu_work = NULL;
   if (st)
     gp_track_result_free(r);
   free(S), free(col), free(ccls), free(alive), free(q.ev), free(q.mub), free(q.cls);
