@@ -86,7 +86,8 @@ int gp_neu_rel_of(const gp_model *m, int cls, gp_neu_rel *r) {
                     .ell = 0.5 * m->L0,
                     .L0 = m->L0,
                     .cls = cls,
-                    .work = NULL};
+                    .work = NULL,
+                    .budget = 0};
   return GP_OK;
 }
 
@@ -144,8 +145,8 @@ typedef struct neu_sample {
 
 static neu_sample neu_logD(const gp_neu_rel *p, double complex mu, int *bad) {
   neu_eval e;
-  if (p->work)
-    ++*p->work;
+  if (p->work && ++*p->work > p->budget)
+    *bad = 1;
   neu_nus(p, mu, &e);
   double T;
   double complex num = neu_num(p, &e, &T), dl = e.nu1 - e.nu2;

@@ -12,7 +12,8 @@ typedef struct gp_neu_rel {
   double gl, P0, Ge, Cz, rho0, kappa, D, lam, ell; /* ell = L0/2 */
   double L0;
   int cls;
-  long *work; /* when set, incremented at each evaluation of the relation (the caller's work budget) */
+  long *work;  /* when set, incremented at each evaluation of the relation (the caller's work budget) */
+  long budget; /* with work: past it every contour is unusable (the counts return 1) */
 } gp_neu_rel;
 
 /* GP_EDOM unless m is the active one-part model with rho_bc = neumann, D > 0 and kappa > 0. */

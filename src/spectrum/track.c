@@ -554,14 +554,14 @@ typedef struct neu_state {
 /* The work budget of one neu_track run: evaluations of the relation (about 0.4 us each).  Near c -> 1 the
  * number of roots grows like lambda* (about 1e5 unstable at zeta 3.999, kappa 0.1) and the crossings with it;
  * where a grid interval would cost more than the budget, track says it cannot tell instead of running for hours. */
-#define NEU_BUDGET 150000000L
+#define NEU_BUDGET 50000000L
 static _Thread_local long *neu_work;
 
 static int neu_rel_at(const gp_params *p0, int id, double v, int cls, gp_neu_rel *rel) {
   gp_model m;
   int st = model_at(p0, id, v, &m);
   if (!st && !(st = gp_neu_rel_of(&m, cls, rel)))
-    rel->work = neu_work;
+    rel->work = neu_work, rel->budget = NEU_BUDGET;
   return st;
 }
 
@@ -571,7 +571,7 @@ static int neu_over_budget(int id, double a, double b) {
   return gp_error(GP_ENOCONV,
                   "track: cannot tell the crossings between %s = %.17g and %.17g within the work budget (%.1e "
                   "evaluations of the dispersion relation): the roots by the imaginary axis are too many there "
-                  "(c -> 1); give a path that stays further from c = 1 or fewer grid values",
+                  "(c -> 1); give a path that stays further from c = 1 or a finer grid",
                   gp_param_info_of(id)->name, a, b, (double)NEU_BUDGET);
 }
 
@@ -767,7 +767,12 @@ static int neu_cross(const gp_params *p0, int id, const gp_track_opts *o, gsl_ro
       snprintf(why, nwhy, "Brent on re mu did not converge for the root %.10g%+.10gi", creal(named), cimag(named));
     return st;
   }
-  if ((st = neu_push(q, &e, b, c)))
+  /* the column that joins holds the located root continued to B (b itself may lie on another branch: the
+   * 0.4..2.3 path's n = 15 column read 3.5e-3+0.4535i at zeta 2.3, the root continued is 0.0211+0.4397i) */
+  double complex mb = NAN;
+  if (neu_follow(p0, id, c, e.param, e.re + I * copysign(e.im, cimag(b)), B->p, 0.5 * fmin(A->w[c], B->w[c]), &mb))
+    mb = NAN;
+  if ((st = neu_push(q, &e, mb, c)))
     return st;
   *net += creal(b) > 0 ? 1 : -1;
   return GP_OK;
@@ -775,13 +780,18 @@ static int neu_cross(const gp_params *p0, int id, const gp_track_opts *o, gsl_ro
 
 /* Root a of class c at parameter pa continued to pb: Newton at substeps of the parameter with a secant
  * predictor, each substep halved (to 1/1024 of the interval) where Newton does not converge within maxmove of
- * the prediction (near c -> 1 the roots by the real axis lie ~1e-4 apart, and a single Newton step over a piece
+ * the prediction or misses the secant prediction (near c -> 1 the roots by the real axis lie ~1e-4 apart, and a single Newton step over a piece
  * left the basin; the whole interval was then halved, each half with a new census). */
 static int neu_follow(const gp_params *p0, int id, int c, double pa, double complex a, double pb, double maxmove,
                       double complex *b) {
-  double x = pa, h = pb - pa, hmin = fabs(pb - pa) / 1024;
+  if (pa == pb) {
+    *b = a;
+    return GP_OK;
+  }
+  double x = pa, h = (pb - pa) / 64, hmin = fabs(pb - pa) / 65536;
   double complex mu = a, v = 0;
-  for (int it = 0; it < 4096; it++) {
+  int first = 1;
+  for (int it = 0; it < 8192; it++) {
     if (fabs(h) > fabs(pb - x))
       h = pb - x;
     gp_neu_rel rel;
@@ -789,7 +799,11 @@ static int neu_follow(const gp_params *p0, int id, int c, double pa, double comp
     int st = neu_rel_at(p0, id, x + h, c, &rel);
     if (st)
       return st;
-    if (!gp_neu_newton(&rel, guess, maxmove, &z)) {
+    /* accepted where the secant prediction is good to a fifth of the step's move (a jump onto another root
+     * misses it by the whole move): a step of the whole piece with no prediction landed on other roots */
+    if (!gp_neu_newton(&rel, guess, maxmove, &z) &&
+        (first || cabs(z - guess) <= 0.2 * cabs(z - mu) + 1e-12 * fmax(cabs(z), 1e-3))) {
+      first = 0;
       v = (z - mu) / h, mu = z, x += h;
       if (x == pb) {
         *b = mu;
@@ -915,6 +929,8 @@ static int cmp_event(const void *a, const void *b) {
 static int neu_track(const gp_params *p, int id, const double *values, int n, const gp_track_opts *o,
                      gp_track_result *r) {
   int K = o->nmodes, KC = K + 32, st = GP_OK;
+  long work = 0;
+  double nb0 = values[0], nb1 = values[0]; /* the interval the budget is spent on */
   size_t nk = (size_t)n * KC;
   neu_state *S = malloc((NEU_DEPTH + 4) * sizeof *S); /* [0]: left end, [1]: right end, [2]: piece, then scratch */
   double complex *col = malloc((size_t)KC * sizeof *col);
@@ -938,11 +954,11 @@ static int neu_track(const gp_params *p, int id, const double *values, int n, co
   r->method = GP_METHOD_DISPERSION;
   gp_gsl_init();
   int Kc = 0;
-  long work = 0;
   neu_work = &work;
   for (int i = 0; i < n && !st; i++) {
     neu_state *B = &S[1];
     work = 0; /* the budget is per grid interval */
+    nb0 = values[i > 0 ? i - 1 : 0], nb1 = values[i];
     if (i == 0 && (st = neu_census(p, id, values[i], B, NULL, 1)))
       break;
     if (i == 0) { /* the K strip roots with the largest real parts (of both classes) */
@@ -979,9 +995,15 @@ static int neu_track(const gp_params *p, int id, const double *values, int n, co
             col[j] = mu;
         }
         for (int e = n0; e < q.n; e++) /* a crossing's root joins the tracked columns */
-          if (Kc < KC) {
+          if (Kc < KC && !isnan(creal(q.mub[e]))) {
+            /* followed from the event to the piece's end v (an event of a halved piece has mub at the half's end) */
+            const gp_track_event *x = &q.ev[e];
+            double complex mv;
+            if (neu_follow(p, id, q.cls[e], x->param, x->re + I * copysign(x->im, cimag(q.mub[e])), v, P->w[q.cls[e]],
+                           &mv))
+              continue;
             q.ev[e].mode = Kc;
-            col[Kc] = q.mub[e], ccls[Kc] = q.cls[e], alive[Kc] = 1;
+            col[Kc] = mv, ccls[Kc] = q.cls[e], alive[Kc] = 1;
             Kc++;
           }
         S[0] = *P;
@@ -1025,6 +1047,8 @@ static int neu_track(const gp_params *p, int id, const double *values, int n, co
     }
   }
 out:
+  if (st && work > NEU_BUDGET) /* a count or a continuation that stopped at the budget: say so */
+    st = neu_over_budget(id, nb0, nb1);
   neu_work = NULL;
   if (st)
     gp_track_result_free(r);

@@ -149,7 +149,78 @@ static void path(const char *name, const char *fixed, const char *vary, double a
   gp_track_result_free(&r);
 }
 
+/* Each event's column at the next grid value is the event's root continued: the pencil's eigenvalue followed
+ * from i freq at the event in 400 steps (nearest eigenvalue, poly N = 64: its values here agree with N + 32
+ * to < 1e-10) must be within 1e-7 of the column (or the column is NaN, shown as not continued).  One Newton step per piece jumped to another root (the 0.4..2.3
+ * path's n = 6 column read 4.8e-4+0.2357i at zeta 1.757; its continuation is 6.35e-3+0.2327i). */
+static void columns(void) {
+  gp_params p;
+  gp_params_init(&p);
+  gp_params_assign(&p, "kappa=0.1");
+  gp_params_assign(&p, "rho_bc=neumann");
+  double v[8];
+  for (int i = 0; i < 8; i++)
+    v[i] = 0.4 + (2.3 - 0.4) * i / 7.0;
+  gp_track_opts o;
+  gp_track_opts_defaults(&o);
+  gp_track_result r;
+  int st = gp_spectrum_track(&p, gp_param_lookup("zeta"), v, 8, &o, &r), bad = 0, checked = 0, dead = 0;
+  check_true("neumann, zeta 0.4..2.3: track ran", st == GP_OK);
+  if (st)
+    return;
+  for (int q = 0; q < r.nevents; q++) {
+    const gp_track_event *e = &r.ev[q];
+    int i = 0;
+    while (i < 8 && v[i] <= e->param)
+      i++;
+    if (i == 8 || e->mode < 0)
+      continue;
+    double complex z = I * e->freq, c = r.re[(size_t)i * r.K + e->mode] + I * r.im[(size_t)i * r.K + e->mode];
+    for (int s = 1; s <= 400; s++) {
+      gp_model m = model_with(&p, "zeta", e->param + (v[i] - e->param) * s / 400);
+      z = nearest(&m, 64, z);
+    }
+    if (cimag(c) < 0)
+      c = conj(c);
+    if (isnan(creal(c))) { /* a column not continued is shown as such ("-"), no number to check */
+      dead++;
+      continue;
+    }
+    checked++;
+    if (!(cabs(z - c) <= 1e-7) && bad++ < 5)
+      printf("FAIL detail: event at zeta %.12g (col %d): at %g the column is %.10g%+.10gi, the pencil's "
+             "continuation %.10g%+.10gi\n",
+             e->param, e->mode, v[i], creal(c), cimag(c), creal(z), cimag(z));
+  }
+  char what[200];
+  snprintf(what, sizeof what,
+           "neumann, zeta 0.4..2.3: %d event columns are the event's root continued (1e-7), %d not continued", checked,
+           dead);
+  check_true(what, bad == 0 && checked > 0);
+  gp_track_result_free(&r);
+}
+
+/* Near c -> 1 (zeta 3.9..3.999 at kappa 0.1: lambda* up to 4000, ~1e5 unstable roots, no reference can check
+ * them): track must refuse with "cannot tell" (the work budget), never return events it could not prove. */
+static void near_c1(void) {
+  gp_params p;
+  gp_params_init(&p);
+  gp_params_assign(&p, "kappa=0.1");
+  gp_params_assign(&p, "rho_bc=neumann");
+  double v[4] = {3.9, 3.933, 3.966, 3.999};
+  gp_track_opts o;
+  gp_track_opts_defaults(&o);
+  gp_track_result r;
+  int st = gp_spectrum_track(&p, gp_param_lookup("zeta"), v, 4, &o, &r);
+  check_true("neumann, zeta 3.9..3.999: track says it cannot tell (GP_ENOCONV)",
+             st == GP_ENOCONV && strstr(gp_last_error(), "cannot tell"));
+  if (!st)
+    gp_track_result_free(&r);
+}
+
 int main(void) {
+  columns();
+  near_c1();
   path("neumann, zeta 2.3..3.1 at kappa 0.1", "kappa=0.1", "zeta", 2.3, 3.1, 128, 40);
   path("neumann, kappa 0.02..1 at zeta 3", "zeta=3", "kappa", 0.02, 1, 128, 40);
   /* near c -> 1: one grid point against the pencil at N = 320 and 352 (dimension 641 and 705) */
