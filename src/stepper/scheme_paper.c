@@ -8,6 +8,13 @@
 #include "growphase/gp_status.h"
 #include "stepper/stepper_impl.h"
 
+/* Exchanges two of the stepper's buffers (the state and its next value). */
+static inline void swap_buf(double **a, double **b) {
+  double *t = *a;
+  *a = *b;
+  *b = t;
+}
+
 /* Imposed model, fused path: the position update, the new velocity's
  * assembly and forward elimination in one sweep, the back substitution in a
  * second (solve_velocity_fused).  On a fault the state and its velocity are
@@ -22,12 +29,8 @@ static int paper_step_imposed(gp_stepper *s) {
   int f = gp_stp_solve_velocity_fused(s, s->x, s->v, s->o.dt, s->xo, s->w2);
   if (f)
     return f;
-  double *t = s->x;
-  s->x = s->xo;
-  s->xo = t;
-  t = s->v;
-  s->v = s->w2;
-  s->w2 = t;
+  swap_buf(&s->x, &s->xo);
+  swap_buf(&s->v, &s->w2);
   s->steps++;
   s->t = s->t0 + (double)(s->steps - s->steps0) * s->o.dt;
   return 0;
@@ -48,15 +51,9 @@ static int paper_step(gp_stepper *s) {
   }
   if (s->vvalid && !gp_stp_paper_active_step(s, dt)) {
     /* the whole step in six passes (kernels.c), the same bits as the passes below */
-    double *t = s->x;
-    s->x = s->xo;
-    s->xo = t;
-    t = s->c;
-    s->c = s->co;
-    s->co = t;
-    t = s->v;
-    s->v = s->w2;
-    s->w2 = t;
+    swap_buf(&s->x, &s->xo);
+    swap_buf(&s->c, &s->co);
+    swap_buf(&s->v, &s->w2);
     s->steps++;
     s->t = s->t0 + (double)(s->steps - s->steps0) * dt;
     return 0;
@@ -83,25 +80,16 @@ static int paper_step(gp_stepper *s) {
     if ((f = gp_stp_check_state(s, s->xo, s->co)))
       return f;
   }
-  double *t;
-  t = s->x;
-  s->x = s->xo;
-  s->xo = t;
-  t = s->c;
-  s->c = s->co;
-  s->co = t;
+  swap_buf(&s->x, &s->xo);
+  swap_buf(&s->c, &s->co);
   s->steps++;
   s->t = s->t0 + (double)(s->steps - s->steps0) * dt;
   /* the velocity of the new state, for dL/dt and the next step */
   f = gp_stp_solve_velocity(s, s->x, s->c, s->v);
   if (f) {
     /* undo: the new state has no velocity */
-    t = s->x;
-    s->x = s->xo;
-    s->xo = t;
-    t = s->c;
-    s->c = s->co;
-    s->co = t;
+    swap_buf(&s->x, &s->xo);
+    swap_buf(&s->c, &s->co);
     s->steps--;
     s->t = s->t0 + (double)(s->steps - s->steps0) * dt;
     s->vvalid = 0;

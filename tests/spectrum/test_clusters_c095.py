@@ -20,6 +20,8 @@ import sys
 
 import mpmath as mp
 
+from mp_active import mode_roots
+
 mp.mp.dps = 40
 NREF = 4000
 gp = sys.argv[1]
@@ -33,22 +35,7 @@ def run(*args):
     return json.loads(p.stdout)
 
 
-def mode_ref(zeta, kappa, E=1, eta=1, gamma=1, L0=10, D=0.1, rho0=1, rho_hat=1.5, rho_s=1):
-    zeta, kappa, D = mp.mpf(float(zeta)), mp.mpf(float(kappa)), mp.mpf(float(D))
-    r, h, rs = mp.mpf(float(rho0)), mp.mpf(float(rho_hat)), mp.mpf(float(rho_s))
-    f0 = r * (h - r) / (r * r + rs * rs)
-    df0 = (h * (rs * rs - r * r) - 2 * r * rs * rs) / (r * r + rs * rs) ** 2
-    lam = E / (E - zeta * f0)
-
-    def roots(n):
-        k = n * mp.pi / L0
-        G = gamma * lam + eta * k * k / lam
-        P, Q = E * k * k / lam ** 2, zeta * df0 * k
-        kD, c = kappa + D * k * k / lam ** 2, r * k / lam
-        a11, a12, a21, a22 = -P / G, -Q / G, -c * P / G, -c * Q / G - kD
-        tr, sq = a11 + a22, mp.sqrt(mp.mpc((a11 - a22) ** 2 + 4 * a12 * a21))
-        return (tr + sq) / 2, (tr - sq) / 2
-    return roots, zeta * f0 / E
+mode_ref = mode_roots  # (roots, c): the 2x2 systems by mpmath (mp_active.py)
 
 
 def rho0_reference(zeta, kappa, nref, **kw):

@@ -25,6 +25,8 @@ import sys
 
 import mpmath as mp
 
+from mp_active import f_df, mode_roots
+
 mp.mp.dps = 40
 gp = sys.argv[1]
 
@@ -36,30 +38,11 @@ def run(*args):
     return json.loads(p.stdout), None
 
 
-def f_df(rho0, rho_hat, rho_s):
-    r, h, rs = mp.mpf(rho0), mp.mpf(rho_hat), mp.mpf(rho_s)
-    f0 = r * (h - r) / (r * r + rs * rs)
-    df0 = (h * (rs * rs - r * r) - 2 * r * rs * rs) / (r * r + rs * rs) ** 2
-    return f0, df0
-
-
 def active_ref(p, nmax):
     """Every eigenvalue of modes n = 1..nmax of the rho0 tissue (MODEL.md's 2x2 systems), exact for the doubles."""
-    E, eta, gamma, L0 = (mp.mpf(p.get(k, d)) for k, d in (("E", 1), ("eta", 1), ("gamma", 1), ("L0", 10)))
-    zeta, kappa, D = mp.mpf(p["zeta"]), mp.mpf(p.get("kappa", 1)), mp.mpf(p.get("D", 0.1))
-    r = mp.mpf(p.get("rho0", 1))
-    f0, df0 = f_df(p.get("rho0", 1), p.get("rho_hat", 1.5), p.get("rho_s", 1))
-    lam = E / (E - zeta * f0)
-    out = []
-    for n in range(1, nmax + 1):
-        k = n * mp.pi / L0
-        G = gamma * lam + eta * k * k / lam
-        P, Q = E * k * k / lam ** 2, zeta * df0 * k
-        kD, c = kappa + D * k * k / lam ** 2, r * k / lam
-        a11, a12, a21, a22 = -P / G, -Q / G, -c * P / G, -c * Q / G - kD
-        tr, sq = a11 + a22, mp.sqrt(mp.mpc((a11 - a22) ** 2 + 4 * a12 * a21))
-        out += [(tr + sq) / 2, (tr - sq) / 2]
-    return out
+    kw = {k: p[k] for k in ("E", "eta", "gamma", "L0", "D", "rho0", "rho_hat", "rho_s") if k in p}
+    roots, _ = mode_roots(p["zeta"], p.get("kappa", 1), **kw)
+    return [v for n in range(1, nmax + 1) for v in roots(n)]
 
 
 def imposed_ref(p, nmax):
