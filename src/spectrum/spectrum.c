@@ -764,6 +764,23 @@ int gp_spectrum_compute(const gp_model *m, const gp_spectrum_opts *o, gp_spectru
     memset(&g, 0, sizeof g);
     memcpy(g.tried, r->tried, sizeof g.tried);
     st = galerkin(m, o, solver, fam, N0, escalate, 512, tol, &g);
+    /* ARPACK chosen here (not forced) and failed (no convergence: zeta 3.5, kappa 0.0566, neumann, poly
+     * N = 192, K = 64, 2 of 4 Ritz values after 501 restarts): the dense solve of the same pencil instead,
+     * where it fits, and `tried` says so */
+    int dfit = 0;
+    if (st == GP_EARPACK && o->solver == GP_SOLVER_AUTO && solver == GP_SOLVER_ARPACK &&
+        !gp_spectrum_system_dim(m, fam, 2 * N0, &dfit) &&
+        bytes_needed(dfit, GP_SOLVER_DENSE) <= GP_SPECTRUM_MEM_LIMIT) {
+      char why[256];
+      snprintf(why, sizeof why, "%s", gp_last_error());
+      gp_clear_error();
+      memset(&g, 0, sizeof g);
+      memcpy(g.tried, r->tried, sizeof g.tried);
+      note(g.tried, sizeof g.tried, "galerkin %s N = %d..%d (arpack): failed (%s); dense instead; ",
+           gp_spectrum_basis_name(fam), N0, 2 * N0, why);
+      solver = GP_SOLVER_DENSE;
+      st = galerkin(m, o, solver, fam, N0, escalate, 512, tol, &g);
+    }
     if (st && !have_cand)
       return st;
     int other_set = !st && have_cand && !same_eigenvalues(g.eig, cand.eig, K);

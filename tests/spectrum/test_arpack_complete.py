@@ -85,6 +85,29 @@ for model, opts, ref_opts, solver in CASES:
     if not bad:
         print("ok %s: %d values as the dense pencil's" % (name, len(ev)))
 
+# A solver chosen by `auto` that fails falls back: zeta 3.5, kappa 0.0566, neumann at poly N = 192, K = 64 (more
+# than 64 unstable modes) took ARPACK in band form, which gave up (2 of 4 Ritz values after 501 restarts) and the
+# command exited 3; the same pencil's dense QZ has every value.  Now the answer must come (exit 0), be the dense
+# pencil's (the same numbers: the same solve), and if ARPACK was tried and failed, `tried` must say so.
+FALL = ["zeta=3.5", "kappa=0.056585928943178064", "rho_bc=neumann", "--family", "poly", "--basis", "192",
+        "--modes", "64"]
+p = subprocess.run([gp, "spectrum", *FALL, "--json"], capture_output=True, text=True)
+q = subprocess.run([gp, "spectrum", *FALL, "--solver", "dense", "--json"], capture_output=True, text=True)
+if p.returncode != 0 or q.returncode != 0:
+    print("FAIL fallback: auto exit %d (%s), dense exit %d" % (p.returncode, p.stderr.strip(), q.returncode))
+    bad += 1
+else:
+    a, b = json.loads(p.stdout), json.loads(q.stdout)
+    far = [j for j, (x, y) in enumerate(zip(a["eigenvalues"], b["eigenvalues"]))
+           if abs(complex(x["re"], x["im"]) - complex(y["re"], y["im"])) > 1e-12 * abs(complex(y["re"], y["im"]))]
+    said = "(arpack): failed" in a["tried"]
+    if len(a["eigenvalues"]) != len(b["eigenvalues"]) or (said and (far or a["solver"] != "dense")):
+        print("FAIL fallback: solver %s, %d of %d values differ from the dense solve's; tried: %s"
+              % (a["solver"], len(far), len(b["eigenvalues"]), a["tried"]))
+        bad += 1
+    else:
+        print("ok fallback: solver %s (%s)" % (a["solver"], "after ARPACK failed" if said else "ARPACK converged"))
+
 if bad:
     raise SystemExit("%d failures" % bad)
 print("all cases agree with the dense pencil")

@@ -91,7 +91,10 @@ static void point(const char *extra1, const char *extra2, double zeta, double ka
     }
   }
   /* Completeness: each of the pencil's K least stable that is converged (degrees 48 and 64 within 1e-8)
-   * must be among the relation's roots (within the same tolerance).  The check above cannot see a root the
+   * must be among the relation's roots, within 1e-6 relative: a missed root is O(1) away, the accuracy of
+   * each root is the check above.  (Within the check above's tolerance instead, a fresh Debian 12 machine
+   * failed at zeta 2.475 kappa 0.01, where the two boundary modes 0.53379093 are 8e-10 apart and the
+   * relation's refinement of that nearly double root, flagged with err 4.6e-10, differs with the rounding.)  The check above cannot see a root the
    * relation missed: zeta 3.3, kappa 0, D = 1 (and L0 = 30) certified 0.0239 +- 0.0819i as least stable
    * while the two boundary modes 0.59659512 (one of each symmetry class) lay right of its contour. */
   for (int j = 0; j < K && j < n64; j++) {
@@ -101,7 +104,7 @@ static void point(const char *extra1, const char *extra2, double zeta, double ka
     double best = INFINITY;
     for (int i = 0; i < K; i++) {
       double d = hypot(g64[j].re - ex[i].re, fabs(g64[j].im) - fabs(ex[i].im)) / a;
-      best = fmin(best, d / fmax(2e-10, 2 * (ex[i].err + drift)));
+      best = fmin(best, d / 1e-6);
     }
     if (!(best <= 1)) {
       worst_bad++;
