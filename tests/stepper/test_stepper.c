@@ -950,6 +950,41 @@ static double err_at(const gp_stepper_traj *tr, double t) {
       return tr->L_err[i];
   return NAN;
 }
+/* A mesh against uniform refinement (independent: another mesh, a 10x tighter tol, its own estimate):
+ * `name` on mesh `mesh` (called `label`) at tol and the uniform mesh at tol/10, rows every T/4; at every
+ * row the difference is within tol and within the sum of the two estimates.  The runs are left in tr[0]
+ * (the mesh) and tr[1] (uniform) for the caller's own checks; the caller frees them. */
+static void vs_uniform(const char *name, const char *const *par, double T, double tol, gp_mesh mesh, const char *label,
+                       gp_stepper_traj tr[2]) {
+  gp_model m = model(par);
+  for (int k = 0; k < 2; k++) {
+    gp_stepper_opts o;
+    gp_stepper_opts_init(&o);
+    o.scheme = GP_SCHEME_ACCURATE;
+    o.mesh = k ? GP_MESH_UNIFORM : mesh;
+    o.tol = k ? 0.1 * tol : tol;
+    o.t_end = T;
+    o.every = T / 4;
+    char what[160];
+    snprintf(what, sizeof what, "%s run completes", k ? "uniform" : label);
+    check_true(what, run(&m, &o, &tr[k]) == GP_OK);
+  }
+  double dmax = 0, slack = INFINITY;
+  for (size_t i = 0; i < tr[0].n && i < tr[1].n; i++) {
+    double d = fabs(tr[0].L[i] - tr[1].L[i]);
+    dmax = fmax(dmax, d);
+    slack = fmin(slack, tr[0].L_err[i] + tr[1].L_err[i] - d);
+    if (i > 0)
+      printf("note: %s t = %g: %s %.10f (est %.3g), uniform %.10f (est %.3g), difference %.3g\n", name, tr[0].t[i],
+             label, tr[0].L[i], tr[0].L_err[i], tr[1].L[i], tr[1].L_err[i], d);
+  }
+  char what[160];
+  snprintf(what, sizeof what, "%s: %s (tol %g) within tol of uniform (tol %g)", name, label, tol, 0.1 * tol);
+  check(what, dmax, 0.0, tol);
+  snprintf(what, sizeof what, "%s: |%s - uniform| <= the sum of their estimates at every row", name, label);
+  check_true(what, slack >= 0);
+}
+
 static void t_adaptive(void) {
   const double ts[3] = {5, 10, 20};
   struct {
@@ -994,33 +1029,8 @@ static void t_adaptive(void) {
     double T, tol;
   } uc[] = {{"two-part-moduli", MOD, 20, 3e-3}, {"sigma_b=3 eta=4", ETA, 40, 1e-3}};
   for (int c = 0; c < 2; c++) {
-    gp_model m = model(uc[c].par);
     gp_stepper_traj tr[2];
-    for (int k = 0; k < 2; k++) {
-      gp_stepper_opts o;
-      gp_stepper_opts_init(&o);
-      o.scheme = GP_SCHEME_ACCURATE;
-      o.mesh = k ? GP_MESH_UNIFORM : GP_MESH_ADAPTIVE;
-      o.tol = k ? 0.1 * uc[c].tol : uc[c].tol;
-      o.t_end = uc[c].T;
-      o.every = uc[c].T / 4;
-      check_true(k ? "uniform run completes" : "adaptive run completes", run(&m, &o, &tr[k]) == GP_OK);
-    }
-    double dmax = 0, slack = INFINITY;
-    for (size_t i = 0; i < tr[0].n && i < tr[1].n; i++) {
-      double d = fabs(tr[0].L[i] - tr[1].L[i]);
-      dmax = fmax(dmax, d);
-      slack = fmin(slack, tr[0].L_err[i] + tr[1].L_err[i] - d);
-      if (i > 0)
-        printf("note: %s t = %g: adaptive %.10f (est %.3g), uniform %.10f (est %.3g)\n", uc[c].name, tr[0].t[i],
-               tr[0].L[i], tr[0].L_err[i], tr[1].L[i], tr[1].L_err[i]);
-    }
-    char what[160];
-    snprintf(what, sizeof what, "%s: adaptive (tol %g) within tol of uniform (tol %g)", uc[c].name, uc[c].tol,
-             0.1 * uc[c].tol);
-    check(what, dmax, 0.0, uc[c].tol);
-    snprintf(what, sizeof what, "%s: |adaptive - uniform| <= the sum of their estimates at every row", uc[c].name);
-    check_true(what, slack >= 0);
+    vs_uniform(uc[c].name, uc[c].par, uc[c].T, uc[c].tol, GP_MESH_ADAPTIVE, "adaptive", tr);
     gp_stepper_traj_free(&tr[0]);
     gp_stepper_traj_free(&tr[1]);
   }
@@ -1140,31 +1150,10 @@ static void t_split(void) {
   cheb_checks(GP_MESH_SPLIT, "split", "split");
   {
     static const char *const ETA[] = {"sigma_b=3", "eta=4", NULL};
-    gp_model m = model(ETA);
     gp_stepper_traj tr[2];
-    for (int k = 0; k < 2; k++) {
-      gp_stepper_opts o;
-      gp_stepper_opts_init(&o);
-      o.scheme = GP_SCHEME_ACCURATE;
-      o.mesh = k ? GP_MESH_UNIFORM : GP_MESH_SPLIT;
-      o.tol = k ? 1e-4 : 1e-3;
-      o.t_end = 40;
-      o.every = 10;
-      check_true(k ? "uniform run completes" : "split run completes", run(&m, &o, &tr[k]) == GP_OK);
-    }
-    double dmax = 0, slack = INFINITY;
-    for (size_t i = 0; i < tr[0].n && i < tr[1].n; i++) {
-      double d = fabs(tr[0].L[i] - tr[1].L[i]);
-      dmax = fmax(dmax, d);
-      slack = fmin(slack, tr[0].L_err[i] + tr[1].L_err[i] - d);
-      if (i > 0)
-        printf("note: sigma_b=3 eta=4 t = %g: split %.10f (est %.3g), uniform %.10f (est %.3g)\n", tr[0].t[i],
-               tr[0].L[i], tr[0].L_err[i], tr[1].L[i], tr[1].L_err[i]);
-    }
+    vs_uniform("sigma_b=3 eta=4", ETA, 40, 1e-3, GP_MESH_SPLIT, "split", tr);
     printf("note: sigma_b=3 eta=4 split: %ld steps, %ld retaken; uniform at 10x tighter tol: %ld steps, %ld retaken\n",
            tr[0].steps, tr[0].retaken, tr[1].steps, tr[1].retaken);
-    check("sigma_b=3 eta=4: split (tol 1e-3) within tol of uniform (tol 1e-4)", dmax, 0.0, 1e-3);
-    check_true("sigma_b=3 eta=4: |split - uniform| <= the sum of their estimates at every row", slack >= 0);
     check_true("split meshes retake no step", tr[0].retaken == 0);
     gp_stepper_traj_free(&tr[0]);
     gp_stepper_traj_free(&tr[1]);
@@ -1240,33 +1229,8 @@ static void t_ends(void) {
     double T, tol;
   } uc[] = {{"S2", S2P, 10, 1e-2}, {"two-part-moduli", MOD, 20, 3e-3}, {"sigma_b=3 eta=4", ETA, 40, 1e-3}};
   for (int c = 0; c < 3; c++) {
-    gp_model m = model(uc[c].par);
     gp_stepper_traj tr[2];
-    for (int k = 0; k < 2; k++) {
-      gp_stepper_opts o;
-      gp_stepper_opts_init(&o);
-      o.scheme = GP_SCHEME_ACCURATE;
-      o.mesh = k ? GP_MESH_UNIFORM : GP_MESH_ENDS;
-      o.tol = k ? 0.1 * uc[c].tol : uc[c].tol;
-      o.t_end = uc[c].T;
-      o.every = uc[c].T / 4;
-      check_true(k ? "uniform run completes" : "ends-mesh run completes", run(&m, &o, &tr[k]) == GP_OK);
-    }
-    double dmax = 0, slack = INFINITY;
-    for (size_t i = 0; i < tr[0].n && i < tr[1].n; i++) {
-      double d = fabs(tr[0].L[i] - tr[1].L[i]);
-      dmax = fmax(dmax, d);
-      slack = fmin(slack, tr[0].L_err[i] + tr[1].L_err[i] - d);
-      if (i > 0)
-        printf("note: %s t = %g: ends %.10f (est %.3g), uniform %.10f (est %.3g)\n", uc[c].name, tr[0].t[i], tr[0].L[i],
-               tr[0].L_err[i], tr[1].L[i], tr[1].L_err[i]);
-    }
-    char what[160];
-    snprintf(what, sizeof what, "%s: ends (tol %g) within tol of uniform (tol %g)", uc[c].name, uc[c].tol,
-             0.1 * uc[c].tol);
-    check(what, dmax, 0.0, uc[c].tol);
-    snprintf(what, sizeof what, "%s: |ends - uniform| <= the sum of their estimates at every row", uc[c].name);
-    check_true(what, slack >= 0);
+    vs_uniform(uc[c].name, uc[c].par, uc[c].T, uc[c].tol, GP_MESH_ENDS, "ends", tr);
     gp_stepper_traj_free(&tr[0]);
     gp_stepper_traj_free(&tr[1]);
   }
@@ -1339,37 +1303,13 @@ static void t_timeerr(void) {
     double T, tol;
   } uc[] = {{"S2 D=1", S2D1, 10, 1e-3}, {"S2 D=4", S2D4, 10, 1e-3}, {"sigma_b=3 eta=4", ETA, 100, 1e-3}};
   for (int c = 0; c < 3; c++) {
-    gp_model m = model(uc[c].par);
     gp_stepper_traj tr[2];
-    for (int k = 0; k < 2; k++) {
-      gp_stepper_opts o;
-      gp_stepper_opts_init(&o);
-      o.scheme = GP_SCHEME_ACCURATE;
-      o.mesh = k ? GP_MESH_UNIFORM : GP_MESH_AUTO;
-      o.tol = k ? 0.1 * uc[c].tol : uc[c].tol;
-      o.t_end = uc[c].T;
-      o.every = uc[c].T / 4;
-      check_true(k ? "uniform run completes" : "default-mesh run completes", run(&m, &o, &tr[k]) == GP_OK);
-    }
-    double dmax = 0, slack = INFINITY;
-    for (size_t i = 0; i < tr[0].n && i < tr[1].n; i++) {
-      double d = fabs(tr[0].L[i] - tr[1].L[i]);
-      dmax = fmax(dmax, d);
-      slack = fmin(slack, tr[0].L_err[i] + tr[1].L_err[i] - d);
-      if (i > 0)
-        printf("note: %s t = %g: default %.10f (est %.3g), uniform %.10f (est %.3g), difference %.3g\n", uc[c].name,
-               tr[0].t[i], tr[0].L[i], tr[0].L_err[i], tr[1].L[i], tr[1].L_err[i], d);
-    }
+    vs_uniform(uc[c].name, uc[c].par, uc[c].T, uc[c].tol, GP_MESH_AUTO, "default", tr);
     printf("note: %s: time-error terms %.3g (default), %.3g (uniform reference)\n", uc[c].name, tr[0].time_err,
            tr[1].time_err);
     char what[160];
     snprintf(what, sizeof what, "%s: a time-error term is reported and is part of L_err", uc[c].name);
     check_true(what, isfinite(tr[0].time_err) && tr[0].time_err > 0 && tr[0].L_err[tr[0].n - 1] >= tr[0].time_err);
-    snprintf(what, sizeof what, "%s: default (tol %g) within tol of uniform (tol %g)", uc[c].name, uc[c].tol,
-             0.1 * uc[c].tol);
-    check(what, dmax, 0.0, uc[c].tol);
-    snprintf(what, sizeof what, "%s: |default - uniform| <= the sum of their estimates at every row", uc[c].name);
-    check_true(what, slack >= 0);
     gp_stepper_traj_free(&tr[0]);
     gp_stepper_traj_free(&tr[1]);
   }
