@@ -43,6 +43,21 @@
  * real root crosses the imaginary axis: every change of the unstable count
  * is a complex pair crossing it (a Hopf point).
  *
+ * Bound on the non-real eigenvalues (proven).  With P = gl |q|^2 +
+ * (eta/lambda*) |q_X|^2 > 0, Q = |q_X|^2 and E' = E/lambda*^2, (1) reads
+ * mu P + E' Q = Cz z; put conj z into (2): lambda* (mu + kappa) |r|^2 +
+ * (D/lambda*) |r_X|^2 + (rho0/Cz) (|mu|^2 P + mu E' Q) = 0.  Its imaginary
+ * part is im mu (lambda* |r|^2 + (rho0/Cz) E' Q) = 0, so for im mu != 0:
+ * Cz >= 0 is impossible (every eigenvalue is then real), and with Cz = -C < 0
+ * lambda* |r|^2 = (rho0/C) E' Q; its real part then gives
+ *   |mu|^2 P = kappa E' Q + (C D/(rho0 lambda*)) |r_X|^2.
+ * The real part of (2) bounds (D/lambda*) |r_X|^2 <= lambda* (|mu| + kappa)
+ * |r|^2 + rho0 |mu| |z|, |z| <= sqrt(Q) |r|, and P >= (eta/lambda*) Q:
+ *   (eta/lambda*) |mu|^2 <= 2 kappa E' + |mu| (E' + sqrt(C rho0 E'/lambda*)),
+ * a quadratic whose positive root bounds |mu| (gp_neu_complex_bound;
+ * `spectrum.neumann_complex_bound` checks it against the pencil's converged
+ * non-real eigenvalues on 108 points: largest |mu|/bound 0.974).
+ *
  * Counting.  The number of roots of a class with re > 0 is the winding
  * number of log D_class = log H + log c1 + log c2 (no poles; the modulus in
  * logarithms) along the rectangle [0, R'] x [-R', R'], R' > R, sampled
@@ -92,6 +107,13 @@ int gp_neu_rel_of(const gp_model *m, int cls, gp_neu_rel *r) {
 }
 
 double gp_neu_bound(const gp_neu_rel *r) { return r->rho0 * fabs(r->Cz) / (r->lam * r->Ge); }
+
+double gp_neu_complex_bound(const gp_neu_rel *r) {
+  if (!(r->Cz < 0))
+    return 0; /* Cz >= 0: every eigenvalue is real */
+  double C = -r->Cz, B = r->P0 + sqrt(C * r->rho0 * r->P0 / r->lam);
+  return (B + sqrt(B * B + 8 * r->Ge * r->kappa * r->P0)) / (2 * r->Ge);
+}
 
 typedef struct neu_eval {
   double complex nu1, nu2, z1, z2, A, B;

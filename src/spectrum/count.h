@@ -20,6 +20,9 @@ typedef struct gp_neu_rel {
 int gp_neu_rel_of(const gp_model *m, int cls, gp_neu_rel *r);
 /* The proven bound: every eigenvalue with re >= 0 has |mu| <= rho0 |zeta f'(rho0)|/eta (count.c). */
 double gp_neu_bound(const gp_neu_rel *r);
+/* The proven bound on the non-real eigenvalues: every eigenvalue with im mu != 0 has |mu| <= this (count.c);
+ * 0 when zeta f'(rho0) >= 0 (every eigenvalue real). */
+double gp_neu_complex_bound(const gp_neu_rel *r);
 /* The class's scaled relation H (zeros: the class's eigenvalues; poles where cosh(z_j ell) = 0). */
 double complex gp_neu_h(const gp_neu_rel *r, double complex mu);
 /* Roots in the rectangle [x0, x1] x [y0, y1] by the argument principle on log D (no poles); GP_OK, or 1 when
