@@ -34,6 +34,7 @@
 #include "growphase/gp_spectrum.h"
 #include "growphase/gp_status.h"
 #include "core/gsl_init.h"
+#include "spectrum/count.h"
 #include "spectrum/spectrum_impl.h"
 
 typedef struct two_part {
@@ -813,6 +814,25 @@ static int neu_attempt(const gp_model *m, const neu_par *p, int K, int P, int Kx
     double R = 1.05 * neu_bound(p) + 0.01;
     if (isfinite(R))
       x1 = fmax(x1, R), y1 = fmax(y1, R);
+  }
+  /* And every stable root right of x0: the real ones are on [x0, 0), every non-real one has |mu| <= Rc
+   * (count.c's second bound), so the contour reaches past Rc above and below.  Without it a stable pair
+   * with re in (x0, 0) and |im| beyond the estimates' reach could be missed, and the order of the stable
+   * roots (not the verdict) would be wrong. */
+  {
+    gp_neu_rel rel = {.gl = p->gl,
+                      .P0 = p->P0,
+                      .Ge = p->Ge,
+                      .Cz = p->Cz,
+                      .rho0 = p->rho0,
+                      .kappa = p->kappa,
+                      .D = p->D,
+                      .lam = p->lam,
+                      .ell = 0.5 * p->L,
+                      .L0 = p->L};
+    double Rc = 1.05 * gp_neu_complex_bound(&rel) + 0.01;
+    if (isfinite(Rc) && x0 < 0)
+      y1 = fmax(y1, Rc);
   }
   if (!(x0 > acc)) {
     snprintf(why, whylen, "the first %d roots reach the accumulation point %g", Kp, acc);
