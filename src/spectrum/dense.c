@@ -21,6 +21,7 @@
 
 #include "growphase/gp_spectrum.h"
 #include "growphase/gp_status.h"
+#include "spectrum/sort.h"
 #include "spectrum/spectrum_impl.h"
 
 double gp_spectrum_fnorm(const double *M, int n) {
@@ -231,11 +232,7 @@ typedef struct idx_eig {
 
 static int cmp_idx(const void *pa, const void *pb) {
   const idx_eig *a = pa, *b = pb;
-  if (a->re != b->re)
-    return a->re > b->re ? -1 : 1;
-  if (a->im != b->im)
-    return a->im > b->im ? -1 : 1;
-  return 0;
+  return gp_spectrum_order(a->re, a->im, b->re, b->im);
 }
 
 /* Inverted symmetric pencil, K < n wanted modes: B x = theta K_E x with

@@ -6,14 +6,19 @@
 #include <stdlib.h>
 
 #include "growphase/gp_spectrum.h"
+#include "spectrum/sort.h"
+
+int gp_spectrum_order(double are, double aim, double bre, double bim) {
+  if (are != bre)
+    return are > bre ? -1 : 1;
+  if (aim != bim)
+    return aim > bim ? -1 : 1;
+  return 0;
+}
 
 static int cmp_eig(const void *pa, const void *pb) {
   const gp_spectrum_eig *a = pa, *b = pb;
-  if (a->re != b->re)
-    return a->re > b->re ? -1 : 1;
-  if (a->im != b->im)
-    return a->im > b->im ? -1 : 1;
-  return 0;
+  return gp_spectrum_order(a->re, a->im, b->re, b->im);
 }
 
 void gp_spectrum_sort(gp_spectrum_eig *e, int n) { qsort(e, (size_t)n, sizeof *e, cmp_eig); }
