@@ -6,6 +6,9 @@
  */
 #include <math.h>
 #include <string.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "growphase/gp_status.h"
 #include "stepper/stepper_impl.h"
@@ -319,28 +322,42 @@ double gp_stp_max_element(int n, const double *x) {
  * transfer error, depended on the step sequence: imposed-threshold's L(200)
  * moved by 3e-4 at dx = 0.125 between 36 long steps and 1004 short ones, so
  * the mesh-halving estimate could not converge below that. */
-#define GP_REMESH_LOCATE 1e-4
 /* Split meshes: steps aim at the largest element's reaching dx (1 + GP_SPLIT_SLACK). */
 #ifndef GP_SPLIT_SLACK
 #define GP_SPLIT_SLACK 1e-3
 #endif
-double gp_stp_remesh_shorten(double dx, double before, double after) {
-  if (!(after > dx * (1.0 + GP_REMESH_LOCATE)) || !(before < dx))
+
+/* The window `loc` (GP_REMESH_LOCATE, or wider with ark4: gp_stp_remesh_window in stepper.c): the
+ * remeshing happens with the largest element (ratio) in [dx, dx (1 + loc)].  The predictions below
+ * take the largest element to grow exponentially (at a constant strain rate: ln(size) linear in time,
+ * which is what a stretching element does), aiming at dx (1 + loc/2): the linear prediction they
+ * replace fell short of the convex growth and overshot by 3-5% of dx, so that with a 1% window every
+ * remeshing step was retaken (sigma_b=3 eta=4 at dx = 0.0078: 123 retakes in 251 steps, none now). */
+double gp_stp_remesh_shorten(double dx, double loc, double before, double after) {
+  if (!(after > dx * (1.0 + loc)) || !(before < dx))
     return 1.0;
-  double f = (dx * (1.0 + 0.5 * GP_REMESH_LOCATE) - before) / (after - before);
+  const double aim = dx * (1.0 + 0.5 * loc);
+  double f = before > 0 ? log(aim / before) / log(after / before) : (aim - before) / (after - before);
   return f < 0.02 ? 0.02 : f > 0.98 ? 0.98 : f;
 }
 
 /* After an accepted step of length h in which the largest element went from
- * `before` to `after`: the next step, no longer than the linear prediction of
- * when it reaches the remeshing size (so that steps land on the remeshing
+ * `before` to `after`: the next step, no longer than the predicted instant it
+ * reaches the remeshing size (so that steps land on the remeshing
  * instead of overshooting it and being retaken). */
-double gp_stp_remesh_cap(double h_next, double h, double dx, double before, double after) {
-  double g = (after - before) / h;
-  if (!(g > 0) || !(after < dx))
+double gp_stp_remesh_cap(double h_next, double h, double dx, double loc, double before, double after) {
+  if (!(after > before) || !(after < dx))
     return h_next;
-  double hc = (dx * (1.0 + 0.5 * GP_REMESH_LOCATE) - after) / g;
+  const double aim = dx * (1.0 + 0.5 * loc);
+  double hc = before > 0 ? h * log(aim / after) / log(after / before) : (aim - after) * h / (after - before);
   return hc < h_next ? hc : h_next;
+}
+
+double gp_stp_remesh_first(double h_next, double h, double dx, double loc, double before, double after, double now) {
+  if (!(before > 0) || !(after > before) || !(now > 0) || !(now < dx))
+    return h_next;
+  double hc = h * log(dx * (1.0 + 0.5 * loc) / now) / log(after / before);
+  return hc > 0 && hc < h_next ? hc : h_next;
 }
 
 /* After an accepted step of length h in which the largest element went from `before` to `after`:
@@ -366,9 +383,24 @@ int gp_stp_needs_remesh(const gp_stepper *s) {
   return 0;
 }
 
+/* Two elements at a time in SSE2: the same divisions and comparisons (maxpd keeps the running maximum
+ * when a ratio is NaN, as the scalar `d > m ? d : m`), so the same value. */
 double gp_stp_max_ratio(const gp_stepper *s, const double *x) {
   double m = 0;
-  for (int k = 0; k < s->n - 1; k++) {
+  int k = 0;
+#if defined(__SSE2__)
+  {
+    const double *restrict ha = s->ha;
+    __m128d vm = _mm_setzero_pd();
+    for (; k + 2 <= s->n - 1; k += 2)
+      vm = _mm_max_pd(_mm_div_pd(_mm_sub_pd(_mm_loadu_pd(x + k + 1), _mm_loadu_pd(x + k)), _mm_loadu_pd(ha + k)), vm);
+    double a[2];
+    _mm_storeu_pd(a, vm);
+    m = a[0] > m ? a[0] : m;
+    m = a[1] > m ? a[1] : m;
+  }
+#endif
+  for (; k < s->n - 1; k++) {
     double d = (x[k + 1] - x[k]) / s->ha[k];
     m = d > m ? d : m;
   }

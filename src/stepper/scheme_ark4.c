@@ -204,6 +204,7 @@ static int ark_advance_to(gp_stepper *s, double tgt, double t_stop, int dense) {
   double *kE0 = s->ark, *kI0 = s->ark + (size_t)(2 * ARK_S) * s->cap;
   if (!(s->h > 0))
     s->h = hfix > 0 ? hfix : 1e-3 * gp_stp_min_tau(&s->m);
+  double dm0c = NAN; /* the largest element (ratio) of s->x, once computed */
   while (s->t < tgt - 1e-12 * (1.0 + fabs(tgt))) {
     double h = s->h, rest = t_stop - s->t;
     int last = h >= rest;
@@ -230,10 +231,12 @@ static int ark_advance_to(gp_stepper *s, double tgt, double t_stop, int dense) {
     /* the largest element against dx, or on adaptive meshes the largest ratio to its allowed size against 1 */
     const int adaptive = s->o.mesh == GP_MESH_ADAPTIVE || s->o.mesh == GP_MESH_ENDS, split = s->o.mesh == GP_MESH_SPLIT;
     const double dref = adaptive ? 1.0 : s->o.dx;
-    const double dm0 = adaptive ? gp_stp_max_ratio(s, s->x) : gp_stp_max_element(s->n, s->x),
-                 dm1 = adaptive ? gp_stp_max_ratio(s, s->xo) : gp_stp_max_element(s->n, s->xo);
+    /* (the state's own value is the last accepted step's end value, or the remeshed mesh's: kept in dm0c) */
+    if (isnan(dm0c))
+      dm0c = adaptive ? gp_stp_max_ratio(s, s->x) : gp_stp_max_element(s->n, s->x);
+    const double dm0 = dm0c, dm1 = adaptive ? gp_stp_max_ratio(s, s->xo) : gp_stp_max_element(s->n, s->xo);
     /* (split meshes: no instant to locate, elements longer than dx are cut after the step) */
-    double shorten = hfix > 0 || split ? 1.0 : gp_stp_remesh_shorten(dref, dm0, dm1);
+    double shorten = hfix > 0 || split ? 1.0 : gp_stp_remesh_shorten(dref, s->remesh_loc, dm0, dm1);
     if (shorten < 1.0) { /* overshot the remeshing size: retake the step shorter */
       s->h = h * shorten;
       s->retaken++;
@@ -254,6 +257,7 @@ static int ark_advance_to(gp_stepper *s, double tgt, double t_stop, int dense) {
       s->co = t;
     }
     s->t = last ? t_stop : s->t + h;
+    dm0c = dm1;
     s->steps++;
     s->ark_k0 = 0;
     s->vvalid = 0;
@@ -266,7 +270,8 @@ static int ark_advance_to(gp_stepper *s, double tgt, double t_stop, int dense) {
        * instant set by the solution, not by the output times' cuts (imposed-threshold's L(200) at
        * dx = 0.125 between 1 and 1000 targets: 3.4e-6 without the cap, 1.4e-6 with it; uniform
        * meshes with the located remeshing 1e-8) */
-      s->h = split ? gp_stp_split_cap(s->h, h, dref, dm0, dm1) : gp_stp_remesh_cap(s->h, h, dref, dm0, dm1);
+      s->h =
+          split ? gp_stp_split_cap(s->h, h, dref, dm0, dm1) : gp_stp_remesh_cap(s->h, h, dref, s->remesh_loc, dm0, dm1);
     }
     if (dense) {
       /* the velocity at the step's end: the next step's first stage, on this mesh */
@@ -283,15 +288,23 @@ static int ark_advance_to(gp_stepper *s, double tgt, double t_stop, int dense) {
     if (split) {
       long r0 = s->remeshes;
       int st = gp_stp_split(s);
-      if (s->remeshes != r0)
+      if (s->remeshes != r0) {
         s->ark_k0 = 0;
+        dm0c = NAN;
+      }
       if (st)
         return st;
-    } else if (gp_stp_needs_remesh(s)) {
+    } else if (dm1 > dref) { /* gp_stp_needs_remesh: the largest element (ratio) of the state above dref */
       int st = gp_stp_remesh(s);
       s->ark_k0 = 0;
       if (st)
         return st;
+      /* the first step on the new mesh aimed at its remeshing instant too: the largest element (ratio)
+       * taken to grow at the relative rate of the step that ended here (without it, that step had no
+       * growth to go by and overshot the next remeshing size, and was retaken: once per remeshing) */
+      dm0c = adaptive ? gp_stp_max_ratio(s, s->x) : gp_stp_max_element(s->n, s->x);
+      if (hfix == 0)
+        s->h = gp_stp_remesh_first(s->h, h, dref, s->remesh_loc, dm0, dm1, dm0c);
     }
   }
   return GP_OK;

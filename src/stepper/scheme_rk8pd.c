@@ -104,7 +104,7 @@ static int accurate_advance_to(gp_stepper *s, double tgt, double t_stop, int den
                       s->t, s->fault ? gp_stp_fault_text(s->fault) : "the integrator could not take a step", s->h);
     }
     const double dmax1 = gp_stp_max_element(s->n, s->y);
-    double shorten = gp_stp_remesh_shorten(s->o.dx, dmax0, dmax1);
+    double shorten = gp_stp_remesh_shorten(s->o.dx, GP_REMESH_LOCATE, dmax0, dmax1);
     if (shorten < 1.0) { /* overshot the remeshing size: retake the step shorter from the last state */
       s->h = (t - s->t) * shorten;
       memcpy(s->y, s->x, (size_t)s->n * sizeof(double));
@@ -115,7 +115,7 @@ static int accurate_advance_to(gp_stepper *s, double tgt, double t_stop, int den
       s->retaken++;
       continue;
     }
-    s->h = gp_stp_remesh_cap(s->h, t - s->t, s->o.dx, dmax0, dmax1);
+    s->h = gp_stp_remesh_cap(s->h, t - s->t, s->o.dx, GP_REMESH_LOCATE, dmax0, dmax1);
     s->t = t;
     s->steps++;
     ode_unpack(s);

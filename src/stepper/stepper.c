@@ -179,6 +179,19 @@ static double min_ell(const gp_model *m) {
   return l;
 }
 
+/* ark4's remeshing window (mesh.c, gp_stp_remesh_shorten): the largest element is let reach
+ * dx (1 + loc) with loc = 10 tol/ell in [GP_REMESH_LOCATE, 1e-2], not GP_REMESH_LOCATE = 1e-4 at every
+ * tol.  Where the remeshing happens inside the window moves L (the transfer error depends on the
+ * instant): imposed-threshold to t = 200 at dx = 0.125, one output time against 1000, moved by 6e-5
+ * with loc = 1e-2 (ctest -R stepper.ark holds it to 1e-6 at tol 1e-7, where loc is 1e-4); the
+ * window therefore scales with tol.  A wider window lets the steps run past the remeshing instant
+ * less often retaken: sigma_b=3 eta=4 to t = 100 at tol 1e-3 (loc 5e-3) took 714 steps and 189
+ * retakes per level at 1e-4, 257 and none at 1e-2 (same L to 4e-7). */
+double gp_stp_remesh_window(const gp_stepper_opts *o, const gp_model *m) {
+  double w = 10.0 * o->tol / min_ell(m);
+  return w > 1e-2 ? 1e-2 : w < GP_REMESH_LOCATE ? GP_REMESH_LOCATE : w;
+}
+
 double gp_stepper_dt_limit_term(gp_stepper *s, gp_dt_term *term) {
   /* Forward Euler is stable while dt * (largest decay rate) <= 2.  The rates:
    *  - viscous relaxation: the generalised eigenvalues of K_E q = mu (M + K_eta) q
@@ -330,6 +343,7 @@ int gp_stepper_init_test(gp_stepper *s, const gp_model *m, const gp_stepper_opts
    * the reference scenes at the default 1000 rows, similar at 20 rows) */
   if (op->integrator == GP_INTEGRATOR_AUTO)
     op->integrator = GP_INTEGRATOR_ARK4;
+  s->remesh_loc = op->integrator == GP_INTEGRATOR_ARK4 ? gp_stp_remesh_window(op, m) : GP_REMESH_LOCATE;
   const double h_fixed = s->tst.h_fixed;
   if (!(h_fixed >= 0) || !isfinite(h_fixed))
     return gp_error(GP_EINVAL, "h_fixed = %g must be a finite number >= 0 (0: adaptive steps)", h_fixed);

@@ -70,6 +70,7 @@ struct gp_stepper {
   double *w1, *w2;   /* scratch */
   double *lf, *zf;   /* fused solve: LDL^T multipliers l_i and scaled right sides z_i/D_i */
   double *ha;        /* adaptive meshes: each element's allowed size (remesh when one reaches it) */
+  double remesh_loc; /* ark4: the remeshing window (gp_stp_remesh_window) */
   double dxmax;      /* largest element of the state x (paper scheme, fused path) */
   int vvalid;        /* v is the velocity of the current state */
   /* accurate scheme, rk8pd: y = [x, c] */
@@ -115,10 +116,19 @@ int gp_stp_elements_for(double len, double dx);
 /* Remesh each part to a uniform mesh at spacing <= dx/GP_BUILD_RATIO. */
 int gp_stp_remesh(gp_stepper *s);
 double gp_stp_max_element(int n, const double *x);
+/* The accurate scheme's remeshing instant: located with the largest element (ratio) in [dx, dx (1 + loc)],
+ * loc = GP_REMESH_LOCATE (rk8pd, arkode) or s->remesh_loc (ark4: gp_stp_remesh_window). */
+#define GP_REMESH_LOCATE 1e-4
+/* The window for ark4 from the options (stepper.c). */
+double gp_stp_remesh_window(const gp_stepper_opts *o, const gp_model *m);
 /* Accurate scheme: the factor by which to retake a step that overshot the remeshing size (1: none). */
-double gp_stp_remesh_shorten(double dx, double before, double after);
+double gp_stp_remesh_shorten(double dx, double loc, double before, double after);
 /* Accurate scheme: the next step capped at the predicted remeshing instant. */
-double gp_stp_remesh_cap(double h_next, double h, double dx, double before, double after);
+double gp_stp_remesh_cap(double h_next, double h, double dx, double loc, double before, double after);
+/* Accurate scheme: the first step after a remeshing, capped at the instant its largest element (`now`)
+ * reaches the remeshing size at the relative growth rate of the step of length h that went from
+ * `before` to `after`. */
+double gp_stp_remesh_first(double h_next, double h, double dx, double loc, double before, double after, double now);
 int gp_stp_needs_remesh(const gp_stepper *s);
 /* Split meshes: cut every element longer than dx into equal pieces (no transfer error; mesh.c). */
 int gp_stp_split(gp_stepper *s);
