@@ -335,8 +335,91 @@ int gp_stp_solve_velocity_fused(gp_stepper *s, const double *x, const double *vo
       return solve_velocity_sweep(s, xe, NULL, 0.0, NULL, v);
     v[n - 1] = (bprev + sb - lk * zprev) * invD;
   }
-  for (int i = n - 2; i >= 0; i--)
-    v[i] = zf[i] - lf[i + 1] * v[i + 1];
+  /* the same operations with the unknown carried in a register (through v, not restrict, each was
+   * reloaded from the store just made: twice the chain's latency); the same bits */
+  double vi = v[n - 1];
+  for (int i = n - 2; i >= 0; i--) {
+    vi = zf[i] - lf[i + 1] * vi;
+    v[i] = vi;
+  }
+  s->rhs_evals++;
+  s->dxmax = dxmax;
+  if (!isfinite(v[0]) || !isfinite(v[n - 1]))
+    return s->fault = 2;
+  return 0;
+}
+
+/* The accurate scheme's solve: the system of gp_stp_solve_velocity_fused eliminated from both ends at
+ * once, towards the middle row m = n/2 (a twisted factorisation, "burn at both ends"): rows 0..m-1
+ * from the top as there, rows n-1..m+1 from the bottom in the same loop (the same LDL^T recurrence,
+ * minor_pivot, on the reversed system), the middle unknown from its Schur complement
+ * g = d_m - e_{m-1}^2/D_{m-1} - e_m^2/D'_{m+1} (> 0 for an SPD matrix), and the two back
+ * substitutions outwards, again in one loop.  The two halves' recurrences are independent, so the
+ * processor runs them side by side: the elimination's time was that of one chain of dependent
+ * multiplies and subtractions through all n rows, now through n/2.  The rounding is that of LDL^T on
+ * each half (not the same bits as the one-way sweep: the paper scheme keeps that one).  Anything
+ * abnormal is left to the sweep, which reports it in order, as the one-way solve does.  n >= 8. */
+static int solve_velocity_twisted(gp_stepper *s, const double *x, double *v) {
+  const int n = s->n, m = n / 2;
+  s->fault = 0;
+  double *restrict dg = s->d, *restrict of = s->e, *restrict sv = s->b;
+  double dxmax;
+  if (element_entries(s, x, dg, of, sv, &dxmax))
+    return solve_velocity_sweep(s, x, NULL, 0.0, NULL, v);
+  double *restrict lf = s->lf, *restrict zf = s->zf; /* top half at 0..m, bottom half at m+1..n-1 */
+  const double sb = s->sb;
+  /* top: row k from its two elements k-1, k; bottom: row j from j-1, j (the last row's load sb) */
+  double Pm1 = 1.0, Pm2 = 0.0, lk = 0.0, zprev = 0.0, dprev = 0.0, bprev = -sb, eprev = 0.0;
+  double Qm1 = 1.0, Qm2 = 0.0, uk = 0.0, wnext = 0.0, dnext = 0.0, bnext = sb, enext = 0.0;
+  for (int k = 0; k < m || k < n - 1 - m; k++) {
+    if (k < m) {
+      const double dk = dprev + dg[k], bk = bprev + sv[k];
+      double invD;
+      if (minor_pivot(dk, eprev, &Pm1, &Pm2, &invD))
+        return solve_velocity_sweep(s, x, NULL, 0.0, NULL, v);
+      const double z = bk - lk * zprev;
+      zf[k] = z * invD;
+      lk = of[k] * invD;
+      lf[k + 1] = lk;
+      zprev = z;
+      eprev = of[k];
+      dprev = dg[k];
+      bprev = -sv[k];
+    }
+    const int j = n - 1 - k;
+    if (j > m) {
+      const double dj = dg[j - 1] + dnext, bj = -sv[j - 1] + bnext;
+      double invD;
+      if (minor_pivot(dj, enext, &Qm1, &Qm2, &invD))
+        return solve_velocity_sweep(s, x, NULL, 0.0, NULL, v);
+      const double w = bj - uk * wnext;
+      zf[j] = w * invD;
+      uk = of[j - 1] * invD;
+      lf[j] = uk;
+      wnext = w;
+      enext = of[j - 1];
+      dnext = dg[j - 1];
+      bnext = sv[j - 1];
+    }
+  }
+  const double dm = dg[m - 1] + dg[m], bm = -sv[m - 1] + sv[m];
+  const double g = dm - of[m - 1] * lf[m] - of[m] * lf[m + 1];
+  if (!(g > 0) || !(g < INFINITY))
+    return solve_velocity_sweep(s, x, NULL, 0.0, NULL, v);
+  v[m] = (bm - of[m - 1] * zf[m - 1] - of[m] * zf[m + 1]) / g;
+  /* (the unknowns carried in registers: through v the compiler reloaded each one from the store just
+   * made, v not being restrict, which doubled the chain's latency) */
+  double vu = v[m], vd = v[m];
+  for (int k = 1; k <= m || m + k <= n - 1; k++) {
+    if (k <= m) {
+      vu = zf[m - k] - lf[m - k + 1] * vu;
+      v[m - k] = vu;
+    }
+    if (m + k <= n - 1) {
+      vd = zf[m + k] - lf[m + k] * vd;
+      v[m + k] = vd;
+    }
+  }
   s->rhs_evals++;
   s->dxmax = dxmax;
   if (!isfinite(v[0]) || !isfinite(v[n - 1]))
@@ -354,6 +437,8 @@ int gp_stp_solve_velocity(gp_stepper *s, const double *x, const double *c, doubl
     if (f)
       return f;
   }
+  if (s->o.scheme == GP_SCHEME_ACCURATE && s->n >= 8)
+    return solve_velocity_twisted(s, x, v);
   return gp_stp_solve_velocity_fused(s, x, NULL, 0.0, NULL, v);
 }
 
@@ -411,8 +496,12 @@ static int spd_tridiag_solve(int m, const double *d, const double *e, double *b,
       w[k + 1] = l;
     }
   }
-  for (int k = m - 2; k >= 0; k--)
-    b[k] -= w[k + 1] * b[k + 1];
+  /* (the unknown carried in a register, as in the velocity solve's back substitution; the same bits) */
+  double bk = b[m - 1];
+  for (int k = m - 2; k >= 0; k--) {
+    bk = b[k] - w[k + 1] * bk;
+    b[k] = bk;
+  }
   return 0;
 }
 
