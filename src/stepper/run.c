@@ -26,6 +26,9 @@
 #include "growphase/gp_stepper.h"
 #include "stepper/stepper_impl.h"
 
+/* The level skip's prediction takes the order to be at least P1's asymptotic 2 (run.c, below). */
+#define GP_SKIP_ORDER 2.0
+
 void gp_stepper_traj_init(gp_stepper_traj *tr) {
   memset(tr, 0, sizeof *tr);
   tr->dx_used = tr->dt_used = tr->tol = NAN;
@@ -286,8 +289,14 @@ int gp_stepper_run_test(const gp_model *m, const gp_stepper_opts *o, const gp_st
      * levels 4 h.., 2 h', h' with the skip's ratio, order_of).  A level's time goes with its nodes
      * (S2: the steps per level are almost the same at every dx), so the ladder cost about twice its
      * finest level; this skips the levels between. */
+    /* The prediction takes the order to be at least 2 (GP_SKIP_ORDER, P1's asymptotic order) even where the
+     * coarse levels show less (1.5..2): a prediction that falls short costs one plain halving more (a
+     * quarter of the last level's nodes), one that is too fine costs twice the last level and its
+     * time-error pass.  With the observed order, two-part-mixed to t = 20 at tol 2e-4 (the order 1.5 of
+     * dx = 0.5, 0.25, 0.125) went on to dx = 0.00195 with an estimate of 5e-5; with 2 it stops at
+     * 0.0039 with 1.9e-4 (error 5e-5 against the uniform reference at tol 2e-6), 0.22 -> 0.11 CPU s. */
     if (level >= 2 && !jumped && a == 2.0 && b == 2.0 && praw >= 1.5 && praw <= 2.5 && emax > lo.tol) {
-      int k = (int)ceil(log2(emax / (0.7 * lo.tol)) / praw);
+      int k = (int)ceil(log2(emax / (0.7 * lo.tol)) / fmax(praw, GP_SKIP_ORDER));
       if (k >= 3)
         next = exp2(-(double)(k - 1));
     }
