@@ -32,7 +32,9 @@ static inline double regulation(double r, double rho_hat, double rs2) {
 int gp_stp_nodal_density(gp_stepper *s, const double *x, const double *c) {
   int n = s->n;
   const double rho_hat = s->m.rho_hat, rs2 = s->m.rho_s * s->m.rho_s;
-  gp_stp_dual_lengths(n, x, s->M);
+  if (!s->M_fresh) /* (ark4's implicit stages have just made them for this x) */
+    gp_stp_dual_lengths(n, x, s->M);
+  s->M_fresh = 0;
   int i = 0;
 #if defined(__SSE2__)
   if (rs2 < 1e300) {
@@ -505,6 +507,60 @@ static int spd_tridiag_solve(int m, const double *d, const double *e, double *b,
   return 0;
 }
 
+/* The system of spd_tridiag_solve eliminated from both ends at once towards the middle row q = m/2,
+ * as solve_velocity_twisted (the accurate scheme's: two independent recurrences, the middle unknown
+ * from its Schur complement, the two back substitutions in one loop).  w: scratch of length m.
+ * Returns 0, or 4 / 2 as spd_tridiag_solve.  m >= 8. */
+static int spd_tridiag_solve_twisted(int m, const double *restrict d, const double *restrict e, double *restrict b,
+                                     double *restrict w) {
+  const int q = m / 2;
+  double Pm1 = 1.0, Pm2 = 0.0, ep = 0.0, l = 0.0, zp = 0.0;
+  double Qm1 = 1.0, Qm2 = 0.0, en = 0.0, u = 0.0, zn = 0.0;
+  for (int k = 0; k < q || k < m - 1 - q; k++) {
+    if (k < q) {
+      double invD;
+      const int f = minor_pivot(d[k], ep, &Pm1, &Pm2, &invD);
+      if (f)
+        return f;
+      const double z = b[k] - l * zp;
+      zp = z;
+      b[k] = z * invD;
+      ep = e[k];
+      l = ep * invD; /* l_{k+1} */
+      w[k + 1] = l;
+    }
+    const int j = m - 1 - k;
+    if (j > q) {
+      double invD;
+      const int f = minor_pivot(d[j], en, &Qm1, &Qm2, &invD);
+      if (f)
+        return f;
+      const double z = b[j] - u * zn;
+      zn = z;
+      b[j] = z * invD;
+      en = e[j - 1];
+      u = en * invD; /* the multiplier of row j on row j - 1 */
+      w[j] = u;
+    }
+  }
+  const double g = d[q] - e[q - 1] * w[q] - e[q] * w[q + 1];
+  if (!(g > 0))
+    return isfinite(g) ? 4 : 2;
+  double bu = (b[q] - e[q - 1] * b[q - 1] - e[q] * b[q + 1]) / g, bd = bu;
+  b[q] = bu;
+  for (int k = 1; k <= q || q + k <= m - 1; k++) {
+    if (k <= q) {
+      bu = b[q - k] - w[q - k + 1] * bu;
+      b[q - k] = bu;
+    }
+    if (q + k <= m - 1) {
+      bd = b[q + k] - w[q + k] * bd;
+      b[q + k] = bd;
+    }
+  }
+  return 0;
+}
+
 /* Backward-Euler diffusion on the mesh x: given contents cs (after turnover),
  * solve M rho + dt K rho = cs for rho (end nodes fixed if Dirichlet), set c = M rho. */
 int gp_stp_implicit_diffusion(gp_stepper *s, const double *x, double *c, double dt) {
@@ -552,7 +608,9 @@ int gp_stp_implicit_diffusion(gp_stepper *s, const double *x, double *c, double 
     if (info != 0)
       return s->fault = 4;
   } else {
-    int f = spd_tridiag_solve(m, d, e, b, s->lf);
+    /* the accurate scheme's from both ends (the paper scheme keeps the one-way solve's bits) */
+    int f = s->o.scheme == GP_SCHEME_ACCURATE && m >= 8 ? spd_tridiag_solve_twisted(m, d, e, b, s->lf)
+                                                        : spd_tridiag_solve(m, d, e, b, s->lf);
     if (f)
       return s->fault = f;
   }
@@ -610,14 +668,21 @@ int gp_stp_check_state(gp_stepper *s, const double *x, const double *c) {
 void gp_stp_diffusion_rate(gp_stepper *s, const double *x, double *dc) {
   int n = s->n;
   const double D = s->m.D;
-  for (int i = 0; i < n; i++)
-    dc[i] = 0.0;
-  if (D > 0)
-    for (int k = 0; k < n - 1; k++) {
-      double F = D * (s->rho[k + 1] - s->rho[k]) / (x[k + 1] - x[k]);
-      dc[k] += F;
-      dc[k + 1] -= F;
-    }
+  if (D > 0 && n > 1) {
+    /* the fluxes F_k of the elements first, in a loop of their own that the compiler vectorises
+     * (a division each), then dc_i = F_i - F_{i-1}: the same sums as accumulating each flux into
+     * its two nodes (0 - F_{i-1} + F_i), the same bits */
+    const double *restrict rho = s->rho;
+    double *restrict F = s->zf; /* scratch: the velocity solve's, free between solves */
+    for (int k = 0; k < n - 1; k++)
+      F[k] = D * (rho[k + 1] - rho[k]) / (x[k + 1] - x[k]);
+    dc[0] = 0.0 + F[0];
+    for (int i = 1; i < n - 1; i++)
+      dc[i] = -F[i - 1] + F[i];
+    dc[n - 1] = 0.0 - F[n - 2];
+  } else
+    for (int i = 0; i < n; i++)
+      dc[i] = 0.0;
   if (s->dirichlet)
     dc[0] = dc[n - 1] = 0.0;
 }

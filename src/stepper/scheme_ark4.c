@@ -125,6 +125,7 @@ static int ark_step(gp_stepper *s, double h, double atol, double *xn, double *cn
       int f = gp_stp_implicit_diffusion(s, Xs, Cs, h * ARK_GAMMA);
       if (f)
         return f;
+      s->M_fresh = 1; /* its dual lengths are those of Xs: the velocity solve's nodal density takes them */
     }
     int f = ark_rates(s, Xs, Cs, kE[i], kI[i]);
     if (f)

@@ -377,6 +377,8 @@ int gp_stepper_init_test(gp_stepper *s, const gp_model *m, const gp_stepper_opts
   s->rho_bc = m->rho_bc == GP_RHO_BC_ZERO ? 0.0 : m->rho0;
   s->t = 0;
   s->steps = s->remeshes = s->rhs_evals = 0;
+  s->getc_valid = 0;
+  s->M_fresh = 0;
   s->t0 = 0;
   s->steps0 = 0;
   s->vvalid = 0;
@@ -495,18 +497,38 @@ int gp_stepper_get(gp_stepper *s, gp_stepper_state *st) {
     st->L_l = st->L;
     st->L_r = 0;
   }
-  /* this runs at every output time (1000 times a run by default): two elements at a time */
-  gp_stp_stretch_range(s, &st->lambda_min, &st->lambda_max);
-  st->cells = 0;
-  st->rho_min = st->rho_max = NAN;
-  if (s->active) {
-    st->rho_min = INFINITY;
-    st->rho_max = -INFINITY;
-    for (int i = 0; i < n; i++) {
-      st->cells += s->c[i];
-      st->rho_min = s->rho[i] < st->rho_min ? s->rho[i] : st->rho_min;
-      st->rho_max = s->rho[i] > st->rho_max ? s->rho[i] : st->rho_max;
+  /* this runs at every output time (1000 times a run by default): two elements at a time; and with
+   * dense output most rows fall inside one step (S3 to t = 40 at tol 8e-5: 130 steps for 1000 rows), so
+   * the loops over the nodes are kept for the state they were made for (its t, remeshings and nodes:
+   * every step moves t, every remeshing or split counts; gp_stepper_init clears it) */
+  if (s->getc_valid && s->getc_t == s->t && s->getc_remeshes == s->remeshes && s->getc_n == n) {
+    st->lambda_min = s->getc[0];
+    st->lambda_max = s->getc[1];
+    st->cells = s->getc[2];
+    st->rho_min = s->getc[3];
+    st->rho_max = s->getc[4];
+  } else {
+    gp_stp_stretch_range(s, &st->lambda_min, &st->lambda_max);
+    st->cells = 0;
+    st->rho_min = st->rho_max = NAN;
+    if (s->active) {
+      st->rho_min = INFINITY;
+      st->rho_max = -INFINITY;
+      for (int i = 0; i < n; i++) {
+        st->cells += s->c[i];
+        st->rho_min = s->rho[i] < st->rho_min ? s->rho[i] : st->rho_min;
+        st->rho_max = s->rho[i] > st->rho_max ? s->rho[i] : st->rho_max;
+      }
     }
+    s->getc[0] = st->lambda_min;
+    s->getc[1] = st->lambda_max;
+    s->getc[2] = st->cells;
+    s->getc[3] = st->rho_min;
+    s->getc[4] = st->rho_max;
+    s->getc_t = s->t;
+    s->getc_remeshes = s->remeshes;
+    s->getc_n = n;
+    s->getc_valid = 1;
   }
   st->nodes = n;
   st->steps = s->steps;

@@ -90,8 +90,13 @@ struct gp_stepper {
   /* dense output: the last accepted step's two ends, at the left end, interface, right end */
   double hm_t0, hm_t1, hm_x0[3], hm_v0[3], hm_x1[3], hm_v1[3];
   int hm_valid;
-  void *ak;  /* accurate, ARKODE: the integrator's state (scheme_arkode.c) */
-  int fault; /* last rhs fault: 0 none, 1 lambda <= 0, 2 not finite, 3 rho < 0 */
+  void *ak;    /* accurate, ARKODE: the integrator's state (scheme_arkode.c) */
+  int fault;   /* last rhs fault: 0 none, 1 lambda <= 0, 2 not finite, 3 rho < 0 */
+  int M_fresh; /* s->M holds the dual lengths of the positions the next gp_stp_nodal_density is given (ark4) */
+  /* gp_stepper_get's loops over the nodes for the state at getc_t, getc_remeshes, getc_n (stepper.c) */
+  int getc_valid, getc_n;
+  long getc_remeshes;
+  double getc_t, getc[5];
 };
 
 /* Advance the accurate scheme's adaptive ark4 integrator until its time is at
