@@ -3,9 +3,9 @@
 (two-part scenes: L0 = 30) on uniform and ends meshes, alternated run by run, CPU seconds (user + system of the
 child, medians of REPEATS), errors of L(T) against a uniform accurate run at tol/100 (S2: the uniform run at
 tol 1e-4, estimate 2.6e-5, as bench_stepper_mesh.py); and the goal's measure (issue 15: within 3x of the paper
-scheme's time at 10x smaller error or better): the ends mesh at tol_g = the paper scheme's error / 10 (one
-significant digit, rounded down; the estimate, <= tol_g, then guarantees 10x), its error, CPU s and ratio to the
-paper scheme's.  A benchmark: nothing is asserted.
+scheme's time at 10x smaller error or better): the ends mesh at tol_g = the paper scheme's error / 10 (two
+significant digits, rounded down; the estimate, <= tol_g, then guarantees 10x; until 0.2.0 one digit), its error,
+CPU s and ratio to the paper scheme's.  A benchmark: nothing is asserted.
 
 usage: bench_stepper_scenes.py GROWPHASE [REPEATS] [SCENE,SCENE,...]
 """
@@ -34,19 +34,19 @@ for name, T, tol in SC:
         ref, rest = o["L_final"], o["L_err_max"]
     o, _ = sim(base)
     ep = abs(o["L_final"] - ref) / 10
-    d = 10.0**math.floor(math.log10(ep))
+    d = 10.0**(math.floor(math.log10(ep)) - 1)
     tg = math.floor(ep / d * (1 + 1e-12)) * d
     cpu = {"p": [], "u": [], "e": [], "g": []}
     last = {}
     for _ in range(reps):
         for k, ex in (("p", []), ("u", ["--scheme", "accurate", "--tol", str(tol), "--mesh", "uniform"]),
                       ("e", ["--scheme", "accurate", "--tol", str(tol), "--mesh", "ends"]),
-                      ("g", ["--scheme", "accurate", "--tol", "%.0e" % tg, "--mesh", "ends"])):
+                      ("g", ["--scheme", "accurate", "--tol", "%.1e" % tg, "--mesh", "ends"])):
             o, c = sim(base + ex)
             cpu[k].append(c); last[k] = o
     m = {k: statistics.median(v) for k, v in cpu.items()}
     er = {k: abs(last[k]["L_final"] - ref) for k in last}
-    print("| %s | %g | %g | %.10g (%.2g) | %.2g, %.3g | %.2g (%.2g), %.3g | %.2g (%.2g), %d, %.3g | %.2f | %.2f | %.0f | %.0e | %.2g (%.2g), %.3g | %.2f |" % (
+    print("| %s | %g | %g | %.10g (%.2g) | %.2g, %.3g | %.2g (%.2g), %.3g | %.2g (%.2g), %d, %.3g | %.2f | %.2f | %.0f | %.1e | %.2g (%.2g), %.3g | %.2f |" % (
         name, T, tol, ref, rest, er["p"], m["p"], er["u"], last["u"]["L_err_max"], m["u"], er["e"], last["e"]["L_err_max"],
         last["e"]["nodes_final"], m["e"], m["u"] / m["p"], m["e"] / m["p"], er["p"] / max(er["e"], 1e-300), tg, er["g"],
         last["g"]["L_err_max"], m["g"], m["g"] / m["p"]), flush=True)
