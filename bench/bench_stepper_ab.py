@@ -9,7 +9,7 @@ usage: bench_stepper_ab.py GROWPHASE_A GROWPHASE_B [--repeats 3] [--mesh auto] [
 """
 import argparse
 import json
-import os
+import resource
 import statistics
 import subprocess
 
@@ -25,13 +25,13 @@ a = ap.parse_args()
 
 
 def run(exe, args, T, tol):
-    t0 = os.times()
+    # getrusage: microseconds (os.times() counts clock ticks, 10 ms: the paper scheme's runs take 20-60 ms)
+    t0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     acc = ["--scheme", "accurate", "--tol", str(tol), "--mesh", a.mesh] if tol else []
     r = subprocess.run([exe, "simulate"] + args + ["--t-end", str(T)] + acc + ["--json"], capture_output=True,
                        text=True, check=True)
-    t1 = os.times()
-    return json.loads(r.stdout)["outputs"], (t1.children_user - t0.children_user) + (t1.children_system -
-                                                                                      t0.children_system)
+    t1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return json.loads(r.stdout)["outputs"], (t1.ru_utime - t0.ru_utime) + (t1.ru_stime - t0.ru_stime)
 
 
 print("| case | A: levels, solves, CPU s (median) | B: levels, solves, CPU s (median) | B/A CPU | L(T) A, B | estimate A, B |"
