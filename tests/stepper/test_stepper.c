@@ -506,6 +506,44 @@ static void t_paths(void) {
     /* adaptive steps: rounding moves the step sizes, so agreement is to well within tol, not to rounding */
     snprintf(what, sizeof what, "%s accurate scheme (tol 1e-4) L(10): fused sweep vs LAPACK dptsv path", names[k]);
     check(what, L[1][0] - L[1][1], 0.0, 1e-2 * 1e-4);
+    /* The accurate scheme's own solves (velocity and diffusion eliminated from both ends, kernels.c) against
+     * dptsv to rounding: fixed steps on one mesh level (no step control to amplify rounding), an odd and
+     * an even node count (151 and 152 nodes for one part; 451 and 453 for the two parts), over 200 steps
+     * and any remeshing they cross.  Rounding of ~1e-16 per solve, growing at most linearly over the steps
+     * here: 1e-12 relative leaves a factor of ~50 over 2e-14 accumulated. */
+    for (int q = 0; q < 2; q++) {
+      double Lf[2];
+      int nodes = 0;
+      for (int path = 0; path < 2; path++) {
+        gp_stepper_opts o;
+        gp_stepper_opts_init(&o);
+        o.scheme = GP_SCHEME_ACCURATE;
+        o.tol = 1e-4;
+        o.dx = q ? 0.0999 : 0.1;
+        o.t_end = 2;
+        gp_stepper_test_opts to;
+        gp_stepper_test_opts_init(&to);
+        to.lapack = path;
+        to.h_fixed = 0.01;
+        long cap;
+        gp_stepper_nodes_needed(&m, &o, &cap);
+        gp_stepper *s = gp_stepper_alloc((int)cap);
+        gp_stepper_state st;
+        Lf[path] = NAN;
+        if (!gp_stepper_init_test(s, &m, &o, &to) && !gp_stepper_get(s, &st)) {
+          nodes = st.nodes;
+          if (!gp_stepper_advance(s, 2.0) && !gp_stepper_get(s, &st))
+            Lf[path] = st.L;
+        }
+        if (isnan(Lf[path]))
+          printf("note: run status: %s\n", gp_last_error());
+        gp_stepper_free(s);
+      }
+      snprintf(what, sizeof what,
+               "%s accurate scheme, fixed steps, %d initial nodes: L(2) twisted solves vs LAPACK dptsv (relative)",
+               names[k], nodes);
+      check(what, Lf[0] / Lf[1] - 1.0, 0.0, 1e-12);
+    }
   }
 }
 
