@@ -32,7 +32,9 @@ static inline double regulation(double r, double rho_hat, double rs2) {
 int gp_stp_nodal_density(gp_stepper *s, const double *x, const double *c) {
   int n = s->n;
   const double rho_hat = s->m.rho_hat, rs2 = s->m.rho_s * s->m.rho_s;
-  gp_stp_dual_lengths(n, x, s->M);
+  if (!s->M_fresh) /* (ark4's implicit stages have just made them for this x) */
+    gp_stp_dual_lengths(n, x, s->M);
+  s->M_fresh = 0;
   int i = 0;
 #if defined(__SSE2__)
   if (rs2 < 1e300) {
@@ -335,8 +337,91 @@ int gp_stp_solve_velocity_fused(gp_stepper *s, const double *x, const double *vo
       return solve_velocity_sweep(s, xe, NULL, 0.0, NULL, v);
     v[n - 1] = (bprev + sb - lk * zprev) * invD;
   }
-  for (int i = n - 2; i >= 0; i--)
-    v[i] = zf[i] - lf[i + 1] * v[i + 1];
+  /* the same operations with the unknown carried in a register (through v, not restrict, each was
+   * reloaded from the store just made: twice the chain's latency); the same bits */
+  double vi = v[n - 1];
+  for (int i = n - 2; i >= 0; i--) {
+    vi = zf[i] - lf[i + 1] * vi;
+    v[i] = vi;
+  }
+  s->rhs_evals++;
+  s->dxmax = dxmax;
+  if (!isfinite(v[0]) || !isfinite(v[n - 1]))
+    return s->fault = 2;
+  return 0;
+}
+
+/* The accurate scheme's solve: the system of gp_stp_solve_velocity_fused eliminated from both ends at
+ * once, towards the middle row m = n/2 (a twisted factorisation, "burn at both ends"): rows 0..m-1
+ * from the top as there, rows n-1..m+1 from the bottom in the same loop (the same LDL^T recurrence,
+ * minor_pivot, on the reversed system), the middle unknown from its Schur complement
+ * g = d_m - e_{m-1}^2/D_{m-1} - e_m^2/D'_{m+1} (> 0 for an SPD matrix), and the two back
+ * substitutions outwards, again in one loop.  The two halves' recurrences are independent, so the
+ * processor runs them side by side: the elimination's time was that of one chain of dependent
+ * multiplies and subtractions through all n rows, now through n/2.  The rounding is that of LDL^T on
+ * each half (not the same bits as the one-way sweep: the paper scheme keeps that one).  Anything
+ * abnormal is left to the sweep, which reports it in order, as the one-way solve does.  n >= 8. */
+static int solve_velocity_twisted(gp_stepper *s, const double *x, double *v) {
+  const int n = s->n, m = n / 2;
+  s->fault = 0;
+  double *restrict dg = s->d, *restrict of = s->e, *restrict sv = s->b;
+  double dxmax;
+  if (element_entries(s, x, dg, of, sv, &dxmax))
+    return solve_velocity_sweep(s, x, NULL, 0.0, NULL, v);
+  double *restrict lf = s->lf, *restrict zf = s->zf; /* top half at 0..m, bottom half at m+1..n-1 */
+  const double sb = s->sb;
+  /* top: row k from its two elements k-1, k; bottom: row j from j-1, j (the last row's load sb) */
+  double Pm1 = 1.0, Pm2 = 0.0, lk = 0.0, zprev = 0.0, dprev = 0.0, bprev = -sb, eprev = 0.0;
+  double Qm1 = 1.0, Qm2 = 0.0, uk = 0.0, wnext = 0.0, dnext = 0.0, bnext = sb, enext = 0.0;
+  for (int k = 0; k < m || k < n - 1 - m; k++) {
+    if (k < m) {
+      const double dk = dprev + dg[k], bk = bprev + sv[k];
+      double invD;
+      if (minor_pivot(dk, eprev, &Pm1, &Pm2, &invD))
+        return solve_velocity_sweep(s, x, NULL, 0.0, NULL, v);
+      const double z = bk - lk * zprev;
+      zf[k] = z * invD;
+      lk = of[k] * invD;
+      lf[k + 1] = lk;
+      zprev = z;
+      eprev = of[k];
+      dprev = dg[k];
+      bprev = -sv[k];
+    }
+    const int j = n - 1 - k;
+    if (j > m) {
+      const double dj = dg[j - 1] + dnext, bj = -sv[j - 1] + bnext;
+      double invD;
+      if (minor_pivot(dj, enext, &Qm1, &Qm2, &invD))
+        return solve_velocity_sweep(s, x, NULL, 0.0, NULL, v);
+      const double w = bj - uk * wnext;
+      zf[j] = w * invD;
+      uk = of[j - 1] * invD;
+      lf[j] = uk;
+      wnext = w;
+      enext = of[j - 1];
+      dnext = dg[j - 1];
+      bnext = sv[j - 1];
+    }
+  }
+  const double dm = dg[m - 1] + dg[m], bm = -sv[m - 1] + sv[m];
+  const double g = dm - of[m - 1] * lf[m] - of[m] * lf[m + 1];
+  if (!(g > 0) || !(g < INFINITY))
+    return solve_velocity_sweep(s, x, NULL, 0.0, NULL, v);
+  v[m] = (bm - of[m - 1] * zf[m - 1] - of[m] * zf[m + 1]) / g;
+  /* (the unknowns carried in registers: through v the compiler reloaded each one from the store just
+   * made, v not being restrict, which doubled the chain's latency) */
+  double vu = v[m], vd = v[m];
+  for (int k = 1; k <= m || m + k <= n - 1; k++) {
+    if (k <= m) {
+      vu = zf[m - k] - lf[m - k + 1] * vu;
+      v[m - k] = vu;
+    }
+    if (m + k <= n - 1) {
+      vd = zf[m + k] - lf[m + k] * vd;
+      v[m + k] = vd;
+    }
+  }
   s->rhs_evals++;
   s->dxmax = dxmax;
   if (!isfinite(v[0]) || !isfinite(v[n - 1]))
@@ -354,6 +439,8 @@ int gp_stp_solve_velocity(gp_stepper *s, const double *x, const double *c, doubl
     if (f)
       return f;
   }
+  if (s->o.scheme == GP_SCHEME_ACCURATE && s->n >= 8)
+    return solve_velocity_twisted(s, x, v);
   return gp_stp_solve_velocity_fused(s, x, NULL, 0.0, NULL, v);
 }
 
@@ -411,8 +498,66 @@ static int spd_tridiag_solve(int m, const double *d, const double *e, double *b,
       w[k + 1] = l;
     }
   }
-  for (int k = m - 2; k >= 0; k--)
-    b[k] -= w[k + 1] * b[k + 1];
+  /* (the unknown carried in a register, as in the velocity solve's back substitution; the same bits) */
+  double bk = b[m - 1];
+  for (int k = m - 2; k >= 0; k--) {
+    bk = b[k] - w[k + 1] * bk;
+    b[k] = bk;
+  }
+  return 0;
+}
+
+/* The system of spd_tridiag_solve eliminated from both ends at once towards the middle row q = m/2,
+ * as solve_velocity_twisted (the accurate scheme's: two independent recurrences, the middle unknown
+ * from its Schur complement, the two back substitutions in one loop).  w: scratch of length m.
+ * Returns 0, or 4 / 2 as spd_tridiag_solve.  m >= 8. */
+static int spd_tridiag_solve_twisted(int m, const double *restrict d, const double *restrict e, double *restrict b,
+                                     double *restrict w) {
+  const int q = m / 2;
+  double Pm1 = 1.0, Pm2 = 0.0, ep = 0.0, l = 0.0, zp = 0.0;
+  double Qm1 = 1.0, Qm2 = 0.0, en = 0.0, u = 0.0, zn = 0.0;
+  for (int k = 0; k < q || k < m - 1 - q; k++) {
+    if (k < q) {
+      double invD;
+      const int f = minor_pivot(d[k], ep, &Pm1, &Pm2, &invD);
+      if (f)
+        return f;
+      const double z = b[k] - l * zp;
+      zp = z;
+      b[k] = z * invD;
+      ep = e[k];
+      l = ep * invD; /* l_{k+1} */
+      w[k + 1] = l;
+    }
+    const int j = m - 1 - k;
+    if (j > q) {
+      double invD;
+      const int f = minor_pivot(d[j], en, &Qm1, &Qm2, &invD);
+      if (f)
+        return f;
+      const double z = b[j] - u * zn;
+      zn = z;
+      b[j] = z * invD;
+      en = e[j - 1];
+      u = en * invD; /* the multiplier of row j on row j - 1 */
+      w[j] = u;
+    }
+  }
+  const double g = d[q] - e[q - 1] * w[q] - e[q] * w[q + 1];
+  if (!(g > 0))
+    return isfinite(g) ? 4 : 2;
+  double bu = (b[q] - e[q - 1] * b[q - 1] - e[q] * b[q + 1]) / g, bd = bu;
+  b[q] = bu;
+  for (int k = 1; k <= q || q + k <= m - 1; k++) {
+    if (k <= q) {
+      bu = b[q - k] - w[q - k + 1] * bu;
+      b[q - k] = bu;
+    }
+    if (q + k <= m - 1) {
+      bd = b[q + k] - w[q + k] * bd;
+      b[q + k] = bd;
+    }
+  }
   return 0;
 }
 
@@ -463,7 +608,9 @@ int gp_stp_implicit_diffusion(gp_stepper *s, const double *x, double *c, double 
     if (info != 0)
       return s->fault = 4;
   } else {
-    int f = spd_tridiag_solve(m, d, e, b, s->lf);
+    /* the accurate scheme's from both ends (the paper scheme keeps the one-way solve's bits) */
+    int f = s->o.scheme == GP_SCHEME_ACCURATE && m >= 8 ? spd_tridiag_solve_twisted(m, d, e, b, s->lf)
+                                                        : spd_tridiag_solve(m, d, e, b, s->lf);
     if (f)
       return s->fault = f;
   }
@@ -521,14 +668,21 @@ int gp_stp_check_state(gp_stepper *s, const double *x, const double *c) {
 void gp_stp_diffusion_rate(gp_stepper *s, const double *x, double *dc) {
   int n = s->n;
   const double D = s->m.D;
-  for (int i = 0; i < n; i++)
-    dc[i] = 0.0;
-  if (D > 0)
-    for (int k = 0; k < n - 1; k++) {
-      double F = D * (s->rho[k + 1] - s->rho[k]) / (x[k + 1] - x[k]);
-      dc[k] += F;
-      dc[k + 1] -= F;
-    }
+  if (D > 0 && n > 1) {
+    /* the fluxes F_k of the elements first, in a loop of their own that the compiler vectorises
+     * (a division each), then dc_i = F_i - F_{i-1}: the same sums as accumulating each flux into
+     * its two nodes (0 - F_{i-1} + F_i), the same bits */
+    const double *restrict rho = s->rho;
+    double *restrict F = s->zf; /* scratch: the velocity solve's, free between solves */
+    for (int k = 0; k < n - 1; k++)
+      F[k] = D * (rho[k + 1] - rho[k]) / (x[k + 1] - x[k]);
+    dc[0] = 0.0 + F[0];
+    for (int i = 1; i < n - 1; i++)
+      dc[i] = -F[i - 1] + F[i];
+    dc[n - 1] = 0.0 - F[n - 2];
+  } else
+    for (int i = 0; i < n; i++)
+      dc[i] = 0.0;
   if (s->dirichlet)
     dc[0] = dc[n - 1] = 0.0;
 }

@@ -179,6 +179,19 @@ static double min_ell(const gp_model *m) {
   return l;
 }
 
+/* ark4's remeshing window (mesh.c, gp_stp_remesh_shorten): the largest element is let reach
+ * dx (1 + loc) with loc = 10 tol/ell in [GP_REMESH_LOCATE, 1e-2], not GP_REMESH_LOCATE = 1e-4 at every
+ * tol.  Where the remeshing happens inside the window moves L (the transfer error depends on the
+ * instant): imposed-threshold to t = 200 at dx = 0.125, one output time against 1000, moved by 6e-5
+ * with loc = 1e-2 (ctest -R stepper.ark holds it to 1e-6 at tol 1e-7, where loc is 1e-4); the
+ * window therefore scales with tol.  A wider window lets the steps run past the remeshing instant
+ * less often retaken: sigma_b=3 eta=4 to t = 100 at tol 1e-3 (loc 5e-3) took 714 steps and 189
+ * retakes per level at 1e-4, 257 and none at 1e-2 (same L to 4e-7). */
+double gp_stp_remesh_window(const gp_stepper_opts *o, const gp_model *m) {
+  double w = 10.0 * o->tol / min_ell(m);
+  return w > 1e-2 ? 1e-2 : w < GP_REMESH_LOCATE ? GP_REMESH_LOCATE : w;
+}
+
 double gp_stepper_dt_limit_term(gp_stepper *s, gp_dt_term *term) {
   /* Forward Euler is stable while dt * (largest decay rate) <= 2.  The rates:
    *  - viscous relaxation: the generalised eigenvalues of K_E q = mu (M + K_eta) q
@@ -330,6 +343,7 @@ int gp_stepper_init_test(gp_stepper *s, const gp_model *m, const gp_stepper_opts
    * the reference scenes at the default 1000 rows, similar at 20 rows) */
   if (op->integrator == GP_INTEGRATOR_AUTO)
     op->integrator = GP_INTEGRATOR_ARK4;
+  s->remesh_loc = op->integrator == GP_INTEGRATOR_ARK4 ? gp_stp_remesh_window(op, m) : GP_REMESH_LOCATE;
   const double h_fixed = s->tst.h_fixed;
   if (!(h_fixed >= 0) || !isfinite(h_fixed))
     return gp_error(GP_EINVAL, "h_fixed = %g must be a finite number >= 0 (0: adaptive steps)", h_fixed);
@@ -363,6 +377,8 @@ int gp_stepper_init_test(gp_stepper *s, const gp_model *m, const gp_stepper_opts
   s->rho_bc = m->rho_bc == GP_RHO_BC_ZERO ? 0.0 : m->rho0;
   s->t = 0;
   s->steps = s->remeshes = s->rhs_evals = 0;
+  s->getc_valid = 0;
+  s->M_fresh = 0;
   s->t0 = 0;
   s->steps0 = 0;
   s->vvalid = 0;
@@ -481,18 +497,38 @@ int gp_stepper_get(gp_stepper *s, gp_stepper_state *st) {
     st->L_l = st->L;
     st->L_r = 0;
   }
-  /* this runs at every output time (1000 times a run by default): two elements at a time */
-  gp_stp_stretch_range(s, &st->lambda_min, &st->lambda_max);
-  st->cells = 0;
-  st->rho_min = st->rho_max = NAN;
-  if (s->active) {
-    st->rho_min = INFINITY;
-    st->rho_max = -INFINITY;
-    for (int i = 0; i < n; i++) {
-      st->cells += s->c[i];
-      st->rho_min = s->rho[i] < st->rho_min ? s->rho[i] : st->rho_min;
-      st->rho_max = s->rho[i] > st->rho_max ? s->rho[i] : st->rho_max;
+  /* this runs at every output time (1000 times a run by default): two elements at a time; and with
+   * dense output most rows fall inside one step (S3 to t = 40 at tol 8e-5: 130 steps for 1000 rows), so
+   * the loops over the nodes are kept for the state they were made for (its t, remeshings and nodes:
+   * every step moves t, every remeshing or split counts; gp_stepper_init clears it) */
+  if (s->getc_valid && s->getc_t == s->t && s->getc_remeshes == s->remeshes && s->getc_n == n) {
+    st->lambda_min = s->getc[0];
+    st->lambda_max = s->getc[1];
+    st->cells = s->getc[2];
+    st->rho_min = s->getc[3];
+    st->rho_max = s->getc[4];
+  } else {
+    gp_stp_stretch_range(s, &st->lambda_min, &st->lambda_max);
+    st->cells = 0;
+    st->rho_min = st->rho_max = NAN;
+    if (s->active) {
+      st->rho_min = INFINITY;
+      st->rho_max = -INFINITY;
+      for (int i = 0; i < n; i++) {
+        st->cells += s->c[i];
+        st->rho_min = s->rho[i] < st->rho_min ? s->rho[i] : st->rho_min;
+        st->rho_max = s->rho[i] > st->rho_max ? s->rho[i] : st->rho_max;
+      }
     }
+    s->getc[0] = st->lambda_min;
+    s->getc[1] = st->lambda_max;
+    s->getc[2] = st->cells;
+    s->getc[3] = st->rho_min;
+    s->getc[4] = st->rho_max;
+    s->getc_t = s->t;
+    s->getc_remeshes = s->remeshes;
+    s->getc_n = n;
+    s->getc_valid = 1;
   }
   st->nodes = n;
   st->steps = s->steps;
