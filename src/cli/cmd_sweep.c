@@ -1115,9 +1115,16 @@ int cmd_sweep(int argc, char **argv) {
 #ifdef GP_HAVE_MPI
   int inited = 0;
   MPI_Initialized(&inited);
-  if (!inited)
+  if (!inited) {
+    /* Open MPI 4.1 picks its point-to-point layer (pml) by opening every one it has, cm with the psm,
+     * psm2 and ofi transports and ucx among them, each probing for fabric hardware: ~0.2 s of MPI_Init
+     * on a machine without any (0.28 -> 0.07 s, two ranks, Open MPI 4.1.4). A sweep exchanges a few
+     * rows of results per chunk, which ob1 (shared memory within a node, TCP between nodes) carries
+     * well, so default to it; a pml the user chose (OMPI_MCA_pml set, e.g. =ucx) is kept. Other MPIs
+     * ignore the variable. */
+    setenv("OMPI_MCA_pml", "ob1", 0);
     MPI_Init_thread(NULL, NULL, MPI_THREAD_FUNNELED, &provided); /* MPI from the main (master) thread only */
-  else
+  } else
     MPI_Query_thread(&provided);
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &nranks);
