@@ -683,17 +683,6 @@ static inline __attribute__((always_inline)) void pa_elements(int n, const doubl
   }
 }
 
-/* The nodal density and f of regulation's one-division form at nodes lo..hi (as nodal_density). */
-static inline __attribute__((always_inline)) void pa_density(int lo, int hi, const double *restrict co,
-                                                             const double *restrict M, double *restrict rho,
-                                                             double *restrict fn, double rho_hat, double rs2) {
-  for (int i = lo; i <= hi; i++) {
-    const double r = co[i] / M[i];
-    rho[i] = r;
-    fn[i] = r * (rho_hat - r) / (r * r + rs2);
-  }
-}
-
 /* The passes with no recurrence, written for the compiler's vectoriser (each value by the same
  * operations as the scalar code: a vector lane rounds as a scalar does, no FMA under -std=c11).
  * Pass 1: positions, turnover contents and their check, each element's length, its conductance
@@ -725,28 +714,6 @@ static inline __attribute__((always_inline)) int pa_pass1_body(const pa_ctx *C) 
   for (int i = 1; i < n - 1; i++)
     M[i] = 0.5 * (xo[i + 1] - xo[i - 1]);
   M[n - 1] = 0.5 * (xo[n - 1] - xo[n - 2]);
-  return bad;
-}
-
-/* Pass 4: the new contents' check, the nodal density and f of the new state (the unknown nodes;
- * the Dirichlet ends by the caller), the velocity system's loads.  Returns the OR of the checks
- * (contents finite and >= 0, density in regulation's one-division range 0 <= rho < 1e150). */
-static inline __attribute__((always_inline)) int pa_pass4_body(const pa_ctx *C) {
-  const int n = C->n, lo = C->lo, hi = C->hi;
-  const double *restrict co = C->co, *restrict M = C->M;
-  double *restrict rho = C->rho, *restrict fn = C->fn, *restrict sv = C->sv;
-  const double rho_hat = C->rho_hat, rs2 = C->rs2, zh = C->zh;
-  int bad = 0;
-  bad |= !pa_all_within(co, n, 0);
-  pa_density(lo, hi, co, M, rho, fn, rho_hat, rs2);
-  bad |= !pa_all_below(rho + lo, hi - lo + 1, 1e150);
-  if (C->dir) {
-    rho[0] = rho[n - 1] = C->rbc;
-    fn[0] = fn[n - 1] = C->rbc * (rho_hat - C->rbc) / (C->rbc * C->rbc + rs2);
-    bad |= !(C->rbc >= 0) | !(C->rbc < 1e150);
-  }
-  for (int k = 0; k < n - 1; k++)
-    sv[k] -= zh * (fn[k] + fn[k + 1]);
   return bad;
 }
 
@@ -874,28 +841,93 @@ static int pa_step_body(const pa_ctx *C, double *dxmax_out) {
       return 1;
   }
   double dxmax = 0.0;
-  { /* (3) backward */
+  { /* (3) backward, with (4) in its shadow: the diffusion's back substitution, the new contents, their
+     * check, the new nodal density and f (as nodal_density), the velocity system's loads: the same
+     * operations on each value as when (4) was a vectorised pass of its own, in the chain's idle
+     * slots; only the checks' order differs, and they only raise a flag */
     const int lo = C->lo, hi = C->hi, m = C->m;
-    const double *restrict M = C->M, *restrict lf = C->lf, *restrict dxe = C->dxe;
-    double *restrict wb = C->wb, *restrict co = C->co;
-    double wn = 0.0;
-    for (int i = n - 1; i >= 0; i--) {
-      if (i < n - 1)
-        dxmax = dxe[i] > dxmax ? dxe[i] : dxmax;
-      if (i >= lo && i <= hi) {
+    const double *restrict M = C->M, *restrict lf = C->lf;
+    double *restrict wb = C->wb, *restrict co = C->co, *restrict rho = C->rho, *restrict sv = C->sv;
+    double *fe = C->fn; /* = C->dxe: element i's length, read before node i's new f overwrites it */
+    const double rho_hat = C->rho_hat, rs2 = C->rs2, zh = C->zh, rbc = C->rbc;
+    const double fbc = rbc * (rho_hat - rbc) / (rbc * rbc + rs2);
+    int ok = 1;
+    double wn = 0.0, fnext = 0.0;
+    /* one node, as below two at a time */
+#define PA_BACK_ROW(i)                                                                                                 \
+  do {                                                                                                                 \
+    double f;                                                                                                          \
+    if ((i) < n - 1)                                                                                                   \
+      dxmax = fe[(i)] > dxmax ? fe[(i)] : dxmax;                                                                       \
+    if ((i) >= lo && (i) <= hi) {                                                                                      \
+      const int k = (i)-lo;                                                                                            \
+      double w = wb[k];                                                                                                \
+      if (k < m - 1)                                                                                                   \
+        w -= lf[k + 1] * wn;                                                                                           \
+      wb[k] = w;                                                                                                       \
+      wn = w;                                                                                                          \
+      const double ci = M[(i)] * w;                                                                                    \
+      co[(i)] = ci;                                                                                                    \
+      const double r = ci / M[(i)];                                                                                    \
+      rho[(i)] = r;                                                                                                    \
+      f = r * (rho_hat - r) / (r * r + rs2);                                                                           \
+      ok &= (ci >= 0) & (ci < INFINITY) & (r >= 0) & (r < 1e150);                                                      \
+    } else {                                                                                                           \
+      const double ci = rbc * M[(i)];                                                                                  \
+      co[(i)] = ci;                                                                                                    \
+      rho[(i)] = rbc;                                                                                                  \
+      f = fbc;                                                                                                         \
+      ok &= (ci >= 0) & (ci < INFINITY) & (rbc >= 0) & (rbc < 1e150);                                                  \
+    }                                                                                                                  \
+    fe[(i)] = f;                                                                                                       \
+    if ((i) < n - 1)                                                                                                   \
+      sv[(i)] -= zh * (f + fnext);                                                                                     \
+    fnext = f;                                                                                                         \
+  } while (0)
+    int i = n - 1;
+#if defined(__SSE2__)
+    /* the rows above the last with a subtraction (k < m - 1) by themselves; then nodes i and i - 1
+     * together while both are interior rows below the top one: their two chain links scalar, the
+     * rest of them in the lanes of SSE2 vectors (lane 0 node i - 1, lane 1 node i) */
+    for (; i >= 0 && !(i >= lo && i < hi); i--)
+      PA_BACK_ROW(i);
+    if (i >= lo + 1 && i < hi) {
+      const __m128d RH = _mm_set1_pd(rho_hat), RS2 = _mm_set1_pd(rs2), ZH = _mm_set1_pd(zh), zero = _mm_setzero_pd(),
+                    inf = _mm_set1_pd(INFINITY), big = _mm_set1_pd(1e150);
+      __m128d okv = _mm_castsi128_pd(_mm_set1_epi32(-1)), vdx = _mm_set1_pd(dxmax);
+      for (; i - 1 >= lo; i -= 2) {
         const int k = i - lo;
-        double w = wb[k];
-        if (k < m - 1)
-          w -= lf[k + 1] * wn;
-        wb[k] = w;
-        wn = w;
-        co[i] = M[i] * w;
-      } else
-        co[i] = C->rbc * M[i];
+        const double w1 = wb[k] - lf[k + 1] * wn;
+        wb[k] = w1;
+        const double w0 = wb[k - 1] - lf[k] * w1;
+        wb[k - 1] = w0;
+        wn = w0;
+        const __m128d Mv = _mm_loadu_pd(M + i - 1);
+        const __m128d CI = _mm_mul_pd(Mv, _mm_set_pd(w1, w0));
+        _mm_storeu_pd(co + i - 1, CI);
+        const __m128d R = _mm_div_pd(CI, Mv);
+        _mm_storeu_pd(rho + i - 1, R);
+        const __m128d F = _mm_div_pd(_mm_mul_pd(R, _mm_sub_pd(RH, R)), _mm_add_pd(_mm_mul_pd(R, R), RS2));
+        vdx = _mm_max_pd(_mm_loadu_pd(fe + i - 1), vdx); /* the lengths (all > 0, finite): any order */
+        _mm_storeu_pd(fe + i - 1, F);
+        const __m128d FN = _mm_shuffle_pd(F, _mm_set_sd(fnext), 1); /* [f_i, f_{i+1}] */
+        _mm_storeu_pd(sv + i - 1, _mm_sub_pd(_mm_loadu_pd(sv + i - 1), _mm_mul_pd(ZH, _mm_add_pd(F, FN))));
+        fnext = _mm_cvtsd_f64(F);
+        okv = _mm_and_pd(okv, _mm_and_pd(_mm_and_pd(_mm_cmpge_pd(CI, zero), _mm_cmplt_pd(CI, inf)),
+                                         _mm_and_pd(_mm_cmpge_pd(R, zero), _mm_cmplt_pd(R, big))));
+      }
+      double dd[2];
+      _mm_storeu_pd(dd, vdx);
+      dxmax = dd[0] > dd[1] ? dd[0] : dd[1];
+      ok &= _mm_movemask_pd(okv) == 3;
     }
+#endif
+    for (; i >= 0; i--)
+      PA_BACK_ROW(i);
+#undef PA_BACK_ROW
+    if (!ok)
+      return 1;
   }
-  if (pa_pass4_body(C))
-    return 1;
   { /* (5) the velocity's right side through its L (1/D_k in zf from pass 2), (6) the back substitution */
     const double *restrict sv = C->sv, *restrict vl = C->of;
     double *restrict zf = C->vi, *restrict vn = C->vn;
