@@ -717,10 +717,93 @@ static inline __attribute__((always_inline)) int pa_pass1_body(const pa_ctx *C) 
   return bad;
 }
 
+#if defined(__SSE2__)
+/* Pass 1 as one loop, two nodes and their two elements at a time in SSE2: the same values by the
+ * same operations as pa_pass1_body (each xo[k+2] formed twice, the same bits both times), whose
+ * element loop is bound by its two divisions while the other loops (positions, turnover, dual
+ * lengths, checks) ran after it; here they run beside them.  The nodes and elements the vector
+ * loop leaves (the last two or three) by the scalar code of pa_pass1_body. */
+static inline __attribute__((always_inline)) int pa_pass1_sse(const pa_ctx *C) {
+  const int n = C->n;
+  const double *restrict x = C->x, *restrict c = C->c, *restrict v = C->v, *restrict X = C->X, *restrict rho = C->rho;
+  double *restrict xo = C->xo, *restrict wb = C->wb, *restrict g = C->g, *restrict dg = C->dg, *restrict of = C->of,
+                   *restrict sv = C->sv, *restrict M = C->M, *restrict dxe = C->dxe;
+  const double dt = C->dt, kap = C->kap, r0 = C->r0, ir0 = C->ir0, dtD = C->dtD, eta = C->eta, gam6 = C->gam6, E = C->E;
+  const __m128d DT = _mm_set1_pd(dt), KAP = _mm_set1_pd(kap), R0 = _mm_set1_pd(r0), IR0 = _mm_set1_pd(ir0),
+                DTD = _mm_set1_pd(dtD), ETA = _mm_set1_pd(eta), GAM6 = _mm_set1_pd(gam6), EE = _mm_set1_pd(E),
+                ONE = _mm_set1_pd(1.0), TWO = _mm_set1_pd(2.0), HALF = _mm_set1_pd(0.5), zero = _mm_setzero_pd(),
+                inf = _mm_set1_pd(INFINITY);
+  __m128d okv = _mm_castsi128_pd(_mm_set1_epi32(-1));
+  /* with Dirichlet ends node 0's turnover content is replaced below: not checked here */
+  __m128d skip0 = C->dir ? _mm_castsi128_pd(_mm_set_epi32(0, 0, -1, -1)) : zero;
+  const int mul = ir0 != 0.0;
+  int k = 0;
+  __m128d XOp = zero; /* xo[k-2..k-1] */
+  for (; k + 2 <= n - 1; k += 2) {
+    const __m128d XO0 = _mm_add_pd(_mm_loadu_pd(x + k), _mm_mul_pd(DT, _mm_loadu_pd(v + k)));
+    const __m128d XO1 = _mm_add_pd(_mm_loadu_pd(x + k + 1), _mm_mul_pd(DT, _mm_loadu_pd(v + k + 1)));
+    _mm_storeu_pd(xo + k, XO0);
+    const __m128d CC = _mm_loadu_pd(c + k), RR = _mm_loadu_pd(rho + k);
+    const __m128d Q = mul ? _mm_mul_pd(RR, IR0) : _mm_div_pd(RR, R0);
+    const __m128d WB = _mm_add_pd(CC, _mm_mul_pd(DT, _mm_mul_pd(_mm_mul_pd(KAP, CC), _mm_sub_pd(ONE, Q))));
+    _mm_storeu_pd(wb + k, WB);
+    const __m128d H = _mm_sub_pd(XO1, XO0);
+    _mm_storeu_pd(dxe + k, H);
+    _mm_storeu_pd(g + k, _mm_div_pd(DTD, H));
+    const __m128d INV = _mm_div_pd(ONE, H), A = _mm_mul_pd(ETA, INV), MM = _mm_mul_pd(GAM6, H);
+    _mm_storeu_pd(dg + k, _mm_add_pd(A, _mm_mul_pd(TWO, MM)));
+    _mm_storeu_pd(of + k, _mm_sub_pd(MM, A));
+    const __m128d DX = _mm_sub_pd(_mm_loadu_pd(X + k + 1), _mm_loadu_pd(X + k));
+    _mm_storeu_pd(sv + k, _mm_sub_pd(EE, _mm_mul_pd(_mm_mul_pd(EE, DX), INV)));
+    /* M[k..k+1] = 0.5 (xo[k+1..k+2] - xo[k-1..k]); M[0] (an end) is set after the loop */
+    _mm_storeu_pd(M + k, _mm_mul_pd(HALF, _mm_sub_pd(XO1, _mm_shuffle_pd(XOp, XO0, 1))));
+    XOp = XO0;
+    const __m128d okw = _mm_or_pd(_mm_and_pd(_mm_cmpge_pd(WB, zero), _mm_cmplt_pd(WB, inf)), skip0);
+    okv = _mm_and_pd(okv, _mm_and_pd(okw, _mm_and_pd(_mm_cmpgt_pd(H, zero), _mm_cmplt_pd(H, inf))));
+    skip0 = zero;
+  }
+  int bad = _mm_movemask_pd(okv) != 3;
+  /* the rest as pa_pass1_body */
+  for (int i = k; i < n; i++)
+    xo[i] = x[i] + dt * v[i];
+  if (ir0 != 0.0)
+    for (int i = k; i < n; i++)
+      wb[i] = c[i] + dt * (kap * c[i] * (1.0 - rho[i] * ir0));
+  else
+    for (int i = k; i < n; i++)
+      wb[i] = c[i] + dt * (kap * c[i] * (1.0 - rho[i] / r0));
+  if (C->dir) { /* keep c = rho_bc M at the end nodes */
+    wb[0] = c[0] + dt * (C->rbc * 0.5 * (v[1] - v[0]));
+    wb[n - 1] = c[n - 1] + dt * (C->rbc * 0.5 * (v[n - 1] - v[n - 2]));
+    bad |= !(wb[0] >= 0) || !(wb[0] < INFINITY);
+  }
+  bad |= !pa_all_within(wb + k, n - k, 0);
+  for (int e = k; e < n - 1; e++) {
+    const double h = xo[e + 1] - xo[e];
+    dxe[e] = h;
+    g[e] = dtD / h;
+    const double inv = 1.0 / h, a = eta * inv, mm = gam6 * h;
+    dg[e] = a + 2.0 * mm;
+    of[e] = mm - a;
+    sv[e] = E - E * (X[e + 1] - X[e]) * inv;
+  }
+  bad |= !pa_all_within(dxe + k, n - 1 - k, 1);
+  M[0] = 0.5 * (xo[1] - xo[0]);
+  for (int i = k > 1 ? k : 1; i < n - 1; i++)
+    M[i] = 0.5 * (xo[i + 1] - xo[i - 1]);
+  M[n - 1] = 0.5 * (xo[n - 1] - xo[n - 2]);
+  return bad;
+}
+#endif
+
 /* Passes 1-6 of gp_stp_paper_active_step: 0 and the largest element in *dxmax, or 1. */
 static int pa_step_body(const pa_ctx *C, double *dxmax_out) {
   const int n = C->n, dir = C->dir;
-  if (pa_pass1_body(C)) /* reads rho (the current state's) */
+#if defined(__SSE2__)
+  if (pa_pass1_sse(C)) /* reads rho (the current state's) */
+#else
+  if (pa_pass1_body(C))
+#endif
     return 1;
   { /* (2) forward */
     const int lo = C->lo, hi = C->hi, m = C->m;
