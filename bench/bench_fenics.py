@@ -15,8 +15,8 @@ Medians over --repeats runs; nothing is asserted (a benchmark, not a test).
 
 With --scenes all|LIST (comma-separated scene names of data/scenes), instead,
 one row per scene to --t-end (default 20), the same scheme on both sides:
-`bench/fenics_peer.py --scene SCENE` (its time loop, median of --fenics-repeats)
-against `growphase simulate SCENE --t-end T --json` (whole process and the
+`bench/fenics_peer.py --scene SCENE --every E` (its time loop, median of --fenics-repeats)
+against `growphase simulate SCENE --t-end T --every E --json` (whole process and the
 library's "seconds", medians of --repeats, interleaved with the FEniCS runs),
 both ratios and |L_growphase - L_FEniCS| (and |L_l| for two parts), and the same
 comparison in CPU time (FEniCS's loop thread against the growphase process from
@@ -27,7 +27,10 @@ density forms (--density-mass consistent; --no-natural skips it), a
 different discretisation, to show how far that is from the scheme.
 
 usage: bench_fenics.py GROWPHASE [--repeats N] [--fenics-repeats K] [--csv OUT.csv]
-                       [--scenes all|LIST [--t-end T] [--no-natural]]
+                       [--scenes all|LIST [--t-end T] [--every E] [--no-natural]]
+  --every: the per-scene runs' output interval, the same on both sides (default 0.1, FEniCS's
+  default: 200 rows to t = 20; growphase's own default is t_end/1000, 1000 rows, each with its
+  stretch range and density range over the mesh, which FEniCS's rows do not compute)
   --csv: also write FEniCS's trajectory (t, L) there (imposed-determinate section only)
   (data/figures/fenics_imposed_determinate.csv is the committed one).
 Needs Debian's python3-dolfin for /usr/bin/python3; without it, says so and exits 0.
@@ -55,6 +58,8 @@ ap.add_argument("--csv", default=None)
 ap.add_argument("--scenes", default=None, help="all, or a comma-separated list of scenes: the per-scene table")
 ap.add_argument("--t-end", type=float, default=20.0, help="end time of the per-scene runs")
 ap.add_argument("--no-natural", action="store_true", help="per-scene table: skip the consistent-mass FEniCS run")
+ap.add_argument("--every", type=float, default=0.1,
+                help="per-scene table: the output interval of both sides (FEniCS's default; growphase's is t_end/1000)")
 a = ap.parse_args()
 
 probe = subprocess.run(["/usr/bin/python3", "-c", "import dolfin"], capture_output=True, text=True)
@@ -119,12 +124,14 @@ def scenes_table():
         names = [n for n in a.scenes.split(",") if n]
     T = a.t_end
     tt = "%g" % T
+    ev = "%g" % a.every
     per = max(1, a.repeats // a.fenics_repeats)
-    print("per-scene: bench/fenics_peer.py --scene S --t-end %s (FEniCS time loop, median of %d) against"
-          % (tt, a.fenics_repeats))
-    print("`%s simulate S --t-end %s --json` (whole process and library loop, medians of %d, interleaved);"
-          % (a.growphase, tt, per * a.fenics_repeats))
-    print("same scheme on both sides: paper, dt = 1e-2 tau_min, dx <= 5e-2 ell_min\n")
+    print("per-scene: bench/fenics_peer.py --scene S --t-end %s --every %s (FEniCS time loop, median of %d) against"
+          % (tt, ev, a.fenics_repeats))
+    print("`%s simulate S --t-end %s --every %s --json` (whole process and library loop, medians of %d,"
+          % (a.growphase, tt, ev, per * a.fenics_repeats))
+    print("interleaved); same scheme on both sides: paper, dt = 1e-2 tau_min, dx <= 5e-2 ell_min; the same")
+    print("output rows on both sides: one every %s (--every; FEniCS's default, growphase's is t_end/1000)\n" % ev)
     print("load average at the start: %.2f %.2f %.2f" % os.getloadavg())
     hdr = ("scene", "steps", "nodes", "FEniCS s", "gp proc s", "gp loop s", "F/proc", "F/loop", "F cpu s", "gp cpu s",
            "Fc/pc", "Fc/lc", "|dL|", "|dL_l|", "|dL| natural")
@@ -136,9 +143,9 @@ def scenes_table():
         fen, walls, secs, cpus, fixed = [], [], [], [], []
         gout = None
         for _ in range(a.fenics_repeats):
-            fen.append(fenics_once(None, ["--scene", sc, "--t-end", tt]))
+            fen.append(fenics_once(None, ["--scene", sc, "--t-end", tt, "--every", ev]))
             for _ in range(per):
-                o, w, c = gp_once([sc, "--t-end", tt], full=True)
+                o, w, c = gp_once([sc, "--t-end", tt, "--every", ev], full=True)
                 gout = o
                 walls.append(w)
                 secs.append(o["seconds"])
