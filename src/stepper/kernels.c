@@ -11,6 +11,9 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#include <immintrin.h>
+#endif
 
 #include "growphase/gp_status.h"
 #include "stepper/stepper_impl.h"
@@ -718,6 +721,46 @@ static inline __attribute__((always_inline)) int pa_pass1_body(const pa_ctx *C) 
 }
 
 #if defined(__SSE2__)
+/* Pass 1 from node k on (the nodes and elements a vector loop left), and the Dirichlet ends, by the
+ * scalar code of pa_pass1_body; its checks' OR (the vector loop's are the caller's). */
+static inline __attribute__((always_inline)) int pa_pass1_tail(const pa_ctx *C, int k) {
+  const int n = C->n;
+  const double *restrict x = C->x, *restrict c = C->c, *restrict v = C->v, *restrict X = C->X, *restrict rho = C->rho;
+  double *restrict xo = C->xo, *restrict wb = C->wb, *restrict g = C->g, *restrict dg = C->dg, *restrict of = C->of,
+                   *restrict sv = C->sv, *restrict M = C->M, *restrict dxe = C->dxe;
+  const double dt = C->dt, kap = C->kap, r0 = C->r0, ir0 = C->ir0, dtD = C->dtD, eta = C->eta, gam6 = C->gam6, E = C->E;
+  int bad = 0;
+  for (int i = k; i < n; i++)
+    xo[i] = x[i] + dt * v[i];
+  if (ir0 != 0.0)
+    for (int i = k; i < n; i++)
+      wb[i] = c[i] + dt * (kap * c[i] * (1.0 - rho[i] * ir0));
+  else
+    for (int i = k; i < n; i++)
+      wb[i] = c[i] + dt * (kap * c[i] * (1.0 - rho[i] / r0));
+  if (C->dir) { /* keep c = rho_bc M at the end nodes */
+    wb[0] = c[0] + dt * (C->rbc * 0.5 * (v[1] - v[0]));
+    wb[n - 1] = c[n - 1] + dt * (C->rbc * 0.5 * (v[n - 1] - v[n - 2]));
+    bad |= !(wb[0] >= 0) || !(wb[0] < INFINITY);
+  }
+  bad |= !pa_all_within(wb + k, n - k, 0);
+  for (int e = k; e < n - 1; e++) {
+    const double h = xo[e + 1] - xo[e];
+    dxe[e] = h;
+    g[e] = dtD / h;
+    const double inv = 1.0 / h, a = eta * inv, mm = gam6 * h;
+    dg[e] = a + 2.0 * mm;
+    of[e] = mm - a;
+    sv[e] = E - E * (X[e + 1] - X[e]) * inv;
+  }
+  bad |= !pa_all_within(dxe + k, n - 1 - k, 1);
+  M[0] = 0.5 * (xo[1] - xo[0]);
+  for (int i = k > 1 ? k : 1; i < n - 1; i++)
+    M[i] = 0.5 * (xo[i + 1] - xo[i - 1]);
+  M[n - 1] = 0.5 * (xo[n - 1] - xo[n - 2]);
+  return bad;
+}
+
 /* Pass 1 as one loop, two nodes and their two elements at a time in SSE2: the same values by the
  * same operations as pa_pass1_body (each xo[k+2] formed twice, the same bits both times), whose
  * element loop is bound by its two divisions while the other loops (positions, turnover, dual
@@ -762,44 +805,75 @@ static inline __attribute__((always_inline)) int pa_pass1_sse(const pa_ctx *C) {
     okv = _mm_and_pd(okv, _mm_and_pd(okw, _mm_and_pd(_mm_cmpgt_pd(H, zero), _mm_cmplt_pd(H, inf))));
     skip0 = zero;
   }
-  int bad = _mm_movemask_pd(okv) != 3;
-  /* the rest as pa_pass1_body */
-  for (int i = k; i < n; i++)
-    xo[i] = x[i] + dt * v[i];
-  if (ir0 != 0.0)
-    for (int i = k; i < n; i++)
-      wb[i] = c[i] + dt * (kap * c[i] * (1.0 - rho[i] * ir0));
-  else
-    for (int i = k; i < n; i++)
-      wb[i] = c[i] + dt * (kap * c[i] * (1.0 - rho[i] / r0));
-  if (C->dir) { /* keep c = rho_bc M at the end nodes */
-    wb[0] = c[0] + dt * (C->rbc * 0.5 * (v[1] - v[0]));
-    wb[n - 1] = c[n - 1] + dt * (C->rbc * 0.5 * (v[n - 1] - v[n - 2]));
-    bad |= !(wb[0] >= 0) || !(wb[0] < INFINITY);
-  }
-  bad |= !pa_all_within(wb + k, n - k, 0);
-  for (int e = k; e < n - 1; e++) {
-    const double h = xo[e + 1] - xo[e];
-    dxe[e] = h;
-    g[e] = dtD / h;
-    const double inv = 1.0 / h, a = eta * inv, mm = gam6 * h;
-    dg[e] = a + 2.0 * mm;
-    of[e] = mm - a;
-    sv[e] = E - E * (X[e + 1] - X[e]) * inv;
-  }
-  bad |= !pa_all_within(dxe + k, n - 1 - k, 1);
-  M[0] = 0.5 * (xo[1] - xo[0]);
-  for (int i = k > 1 ? k : 1; i < n - 1; i++)
-    M[i] = 0.5 * (xo[i + 1] - xo[i - 1]);
-  M[n - 1] = 0.5 * (xo[n - 1] - xo[n - 2]);
-  return bad;
+  return (_mm_movemask_pd(okv) != 3) | pa_pass1_tail(C, k);
 }
+#endif
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+/* pa_pass1_sse four nodes at a time, for CPUs with AVX2 (chosen at run time; the same operations,
+ * no FMA: -std=c11 does not contract, and the function's target has no FMA) */
+__attribute__((target("avx2"))) static int pa_pass1_avx2(const pa_ctx *C) {
+  const int n = C->n;
+  const double *restrict x = C->x, *restrict c = C->c, *restrict v = C->v, *restrict X = C->X, *restrict rho = C->rho;
+  double *restrict xo = C->xo, *restrict wb = C->wb, *restrict g = C->g, *restrict dg = C->dg, *restrict of = C->of,
+                   *restrict sv = C->sv, *restrict M = C->M, *restrict dxe = C->dxe;
+  const __m256d DT = _mm256_set1_pd(C->dt), KAP = _mm256_set1_pd(C->kap), R0 = _mm256_set1_pd(C->r0),
+                IR0 = _mm256_set1_pd(C->ir0), DTD = _mm256_set1_pd(C->dtD), ETA = _mm256_set1_pd(C->eta),
+                GAM6 = _mm256_set1_pd(C->gam6), EE = _mm256_set1_pd(C->E), ONE = _mm256_set1_pd(1.0),
+                TWO = _mm256_set1_pd(2.0), HALF = _mm256_set1_pd(0.5), zero = _mm256_setzero_pd(),
+                inf = _mm256_set1_pd(INFINITY);
+  __m256d okv = _mm256_castsi256_pd(_mm256_set1_epi32(-1));
+  __m256d skip0 = C->dir ? _mm256_castsi256_pd(_mm256_set_epi64x(0, 0, 0, -1)) : zero;
+  const int mul = C->ir0 != 0.0;
+  int k = 0;
+  __m256d XOp = zero; /* xo[k-4..k-1] */
+  for (; k + 4 <= n - 1; k += 4) {
+    const __m256d XO0 = _mm256_add_pd(_mm256_loadu_pd(x + k), _mm256_mul_pd(DT, _mm256_loadu_pd(v + k)));
+    const __m256d XO1 = _mm256_add_pd(_mm256_loadu_pd(x + k + 1), _mm256_mul_pd(DT, _mm256_loadu_pd(v + k + 1)));
+    _mm256_storeu_pd(xo + k, XO0);
+    const __m256d CC = _mm256_loadu_pd(c + k), RR = _mm256_loadu_pd(rho + k);
+    const __m256d Q = mul ? _mm256_mul_pd(RR, IR0) : _mm256_div_pd(RR, R0);
+    const __m256d WB =
+        _mm256_add_pd(CC, _mm256_mul_pd(DT, _mm256_mul_pd(_mm256_mul_pd(KAP, CC), _mm256_sub_pd(ONE, Q))));
+    _mm256_storeu_pd(wb + k, WB);
+    const __m256d H = _mm256_sub_pd(XO1, XO0);
+    _mm256_storeu_pd(dxe + k, H);
+    _mm256_storeu_pd(g + k, _mm256_div_pd(DTD, H));
+    const __m256d INV = _mm256_div_pd(ONE, H), A = _mm256_mul_pd(ETA, INV), MM = _mm256_mul_pd(GAM6, H);
+    _mm256_storeu_pd(dg + k, _mm256_add_pd(A, _mm256_mul_pd(TWO, MM)));
+    _mm256_storeu_pd(of + k, _mm256_sub_pd(MM, A));
+    const __m256d DX = _mm256_sub_pd(_mm256_loadu_pd(X + k + 1), _mm256_loadu_pd(X + k));
+    _mm256_storeu_pd(sv + k, _mm256_sub_pd(EE, _mm256_mul_pd(_mm256_mul_pd(EE, DX), INV)));
+    /* xo[k-1..k+2]: [XOp3, XO0_0, XO0_1, XO0_2]; M[0] (an end) is set by the tail */
+    const __m256d XOm = _mm256_shuffle_pd(_mm256_permute2f128_pd(XOp, XO0, 0x21), XO0, 5);
+    _mm256_storeu_pd(M + k, _mm256_mul_pd(HALF, _mm256_sub_pd(XO1, XOm)));
+    XOp = XO0;
+    const __m256d okw =
+        _mm256_or_pd(_mm256_and_pd(_mm256_cmp_pd(WB, zero, _CMP_GE_OQ), _mm256_cmp_pd(WB, inf, _CMP_LT_OQ)), skip0);
+    okv = _mm256_and_pd(
+        okv, _mm256_and_pd(okw, _mm256_and_pd(_mm256_cmp_pd(H, zero, _CMP_GT_OQ), _mm256_cmp_pd(H, inf, _CMP_LT_OQ))));
+    skip0 = zero;
+  }
+  return (_mm256_movemask_pd(okv) != 15) | pa_pass1_tail(C, k);
+}
+
+static int pa_avx2(void) {
+  static int have = -1;
+  if (have < 0) {
+    __builtin_cpu_init();
+    have = __builtin_cpu_supports("avx2") != 0;
+  }
+  return have;
+}
+#define PA_HAVE_AVX2 1
 #endif
 
 /* Passes 1-6 of gp_stp_paper_active_step: 0 and the largest element in *dxmax, or 1. */
 static int pa_step_body(const pa_ctx *C, double *dxmax_out) {
   const int n = C->n, dir = C->dir;
-#if defined(__SSE2__)
+#if defined(PA_HAVE_AVX2)
+  if (pa_avx2() ? pa_pass1_avx2(C) : pa_pass1_sse(C)) /* reads rho (the current state's) */
+#elif defined(__SSE2__)
   if (pa_pass1_sse(C)) /* reads rho (the current state's) */
 #else
   if (pa_pass1_body(C))
