@@ -857,6 +857,58 @@ __attribute__((target("avx2"))) static int pa_pass1_avx2(const pa_ctx *C) {
   return (_mm256_movemask_pd(okv) != 15) | pa_pass1_tail(C, k);
 }
 
+/* The fused pass 3 (diffusion back substitution) and 4 of pa_step_body four nodes at a time (lane 0
+ * node i - 3 .. lane 3 node i), from node i < hi down while i - 3 >= lo, as its two-node SSE2 loop
+ * does with two: the four chain links scalar, the rest in AVX2 lanes.  Returns the next i; wn,
+ * fnext, dxmax, ok carried as there. */
+__attribute__((target("avx2"))) static int pa_back4_avx2(const pa_ctx *C, int i, double *wn_io, double *fnext_io,
+                                                         double *dxmax_io, int *ok_io) {
+  const int lo = C->lo;
+  const double *restrict M = C->M, *restrict lf = C->lf;
+  double *restrict wb = C->wb, *restrict co = C->co, *restrict rho = C->rho, *restrict sv = C->sv, *restrict fe = C->fn;
+  const __m256d RH = _mm256_set1_pd(C->rho_hat), RS2 = _mm256_set1_pd(C->rs2), ZH = _mm256_set1_pd(C->zh),
+                zero = _mm256_setzero_pd(), inf = _mm256_set1_pd(INFINITY), big = _mm256_set1_pd(1e150);
+  __m256d okv = _mm256_castsi256_pd(_mm256_set1_epi32(-1)), vdx = _mm256_set1_pd(*dxmax_io);
+  double wn = *wn_io, fnext = *fnext_io;
+  for (; i - 3 >= lo; i -= 4) {
+    const int k = i - lo;
+    const double w3 = wb[k] - lf[k + 1] * wn;
+    wb[k] = w3;
+    const double w2 = wb[k - 1] - lf[k] * w3;
+    wb[k - 1] = w2;
+    const double w1 = wb[k - 2] - lf[k - 1] * w2;
+    wb[k - 2] = w1;
+    const double w0 = wb[k - 3] - lf[k - 2] * w1;
+    wb[k - 3] = w0;
+    wn = w0;
+    const __m256d Mv = _mm256_loadu_pd(M + i - 3);
+    const __m256d CI = _mm256_mul_pd(Mv, _mm256_set_pd(w3, w2, w1, w0));
+    _mm256_storeu_pd(co + i - 3, CI);
+    const __m256d R = _mm256_div_pd(CI, Mv);
+    _mm256_storeu_pd(rho + i - 3, R);
+    const __m256d F = _mm256_div_pd(_mm256_mul_pd(R, _mm256_sub_pd(RH, R)), _mm256_add_pd(_mm256_mul_pd(R, R), RS2));
+    vdx = _mm256_max_pd(_mm256_loadu_pd(fe + i - 3), vdx); /* the lengths (all > 0, finite): any order */
+    _mm256_storeu_pd(fe + i - 3, F);
+    /* [f_{i-2}, f_{i-1}, f_i, f_{i+1}] */
+    const __m256d FN = _mm256_blend_pd(_mm256_permute4x64_pd(F, 0xF9), _mm256_set1_pd(fnext), 8);
+    _mm256_storeu_pd(sv + i - 3, _mm256_sub_pd(_mm256_loadu_pd(sv + i - 3), _mm256_mul_pd(ZH, _mm256_add_pd(F, FN))));
+    fnext = _mm256_cvtsd_f64(F);
+    okv = _mm256_and_pd(
+        okv, _mm256_and_pd(_mm256_and_pd(_mm256_cmp_pd(CI, zero, _CMP_GE_OQ), _mm256_cmp_pd(CI, inf, _CMP_LT_OQ)),
+                           _mm256_and_pd(_mm256_cmp_pd(R, zero, _CMP_GE_OQ), _mm256_cmp_pd(R, big, _CMP_LT_OQ))));
+  }
+  double dd[4];
+  _mm256_storeu_pd(dd, vdx);
+  double mx = dd[0];
+  for (int j = 1; j < 4; j++)
+    mx = dd[j] > mx ? dd[j] : mx;
+  *dxmax_io = mx;
+  *wn_io = wn;
+  *fnext_io = fnext;
+  *ok_io &= _mm256_movemask_pd(okv) == 15;
+  return i;
+}
+
 static int pa_avx2(void) {
   static int have = -1;
   if (have < 0) {
@@ -1048,6 +1100,10 @@ static int pa_step_body(const pa_ctx *C, double *dxmax_out) {
      * rest of them in the lanes of SSE2 vectors (lane 0 node i - 1, lane 1 node i) */
     for (; i >= 0 && !(i >= lo && i < hi); i--)
       PA_BACK_ROW(i);
+#if defined(PA_HAVE_AVX2)
+    if (i >= lo + 3 && i < hi && pa_avx2())
+      i = pa_back4_avx2(C, i, &wn, &fnext, &dxmax, &ok);
+#endif
     if (i >= lo + 1 && i < hi) {
       const __m128d RH = _mm_set1_pd(rho_hat), RS2 = _mm_set1_pd(rs2), ZH = _mm_set1_pd(zh), zero = _mm_setzero_pd(),
                     inf = _mm_set1_pd(INFINITY), big = _mm_set1_pd(1e150);
