@@ -1165,23 +1165,26 @@ static int pa_step_body(const pa_ctx *C, double *dxmax_out) {
 }
 
 /* One step of the paper scheme on an active one-part model with backward-Euler diffusion (D > 0),
- * from a state whose velocity v, nodal density rho and f fn are current, in six passes instead of
- * sixteen: (1) the passes without a recurrence before the solves, vectorised (pa_pass1_body); (2)
- * forward: the diffusion system's rows and their elimination and the velocity system's pivots,
- * the two pivot recurrences as the lanes of one SSE2 vector (one division for both); (3) backward: the diffusion's back substitution and
- * the new contents c = M rho; (4) vectorised: their check, the new nodal density and f, the
- * velocity system's loads (pa_pass4_body); (5) the velocity's right side through its L; (6) its
- * back substitution into w2.  Every number is formed by the very operations, in the same order, of
- * gp_stp_density_rate, gp_stp_check_state, gp_stp_implicit_diffusion (spd_tridiag_solve) and
- * gp_stp_solve_velocity (nodal_density, element_entries, the elimination; rho/r0 as rho*(1/r0)
- * only where r0 is a power of two, where the two are the same bits), so the new state, its
- * velocity, density and dxmax are the same bits.  Returns 0 with the new state in xo, co, its
- * velocity in w2 and M, rho, fn, dxmax of it (the caller swaps); 1 on anything else (a check that
- * fails, a density outside regulation's one-division form, a pivot out of order, too few nodes),
- * with M, rho and fn of the current state restored and x, c, v untouched: the caller then takes
- * the step by the passes, which report any fault in order as they always have.  (Compiling the
- * passes for AVX2 or AVX-512 as well, chosen at run time, measured no faster on this Zen 5: S2
- * 51.3-54.0 ms CPU under SSE2 against 51.9-54.7 ms with AVX-512, 7 alternated runs; not kept.) */
+ * from a state whose velocity v, nodal density rho and f fn are current, in five passes instead of
+ * sixteen: (1) the work without a recurrence before the solves, one loop two nodes at a time in
+ * SSE2, four under AVX2 (pa_pass1_sse, pa_pass1_avx2); (2) forward: the diffusion system's rows and
+ * their elimination and the velocity system's pivots, the two pivot recurrences as the lanes of one
+ * SSE2 vector (one division for both); (3) backward: the diffusion's back substitution, and in its
+ * chain's idle slots the new contents c = M rho, their check, the new nodal density and f and the
+ * velocity system's loads, two nodes at a time in SSE2 (four under AVX2); (4) the velocity's right
+ * side through its L; (5) its back substitution into w2.  Every number is formed by the very
+ * operations, in the same order, of gp_stp_density_rate, gp_stp_check_state,
+ * gp_stp_implicit_diffusion (spd_tridiag_solve) and gp_stp_solve_velocity (nodal_density,
+ * element_entries, the elimination; rho/r0 as rho*(1/r0) only where r0 is a power of two, where
+ * the two are the same bits; no FMA), so the new state, its velocity, density and dxmax are the
+ * same bits.  Returns 0 with the new state in xo, co, its velocity in w2 and M, rho, fn, dxmax of
+ * it (the caller swaps); 1 on anything else (a check that fails, a density outside regulation's
+ * one-division form, a pivot out of order, too few nodes), with M, rho and fn of the current state
+ * restored and x, c, v untouched: the caller then takes the step by the passes, which report any
+ * fault in order as they always have.  (AVX2 and AVX-512 copies of the six separate passes
+ * measured no faster on this Zen 5, S2 51.3-54.0 ms CPU under SSE2 against 51.9-54.7 ms with
+ * AVX-512; the fused pass 1 is bound by its instructions, not its loads, and AVX2 took S2 from
+ * 46.6 to 43.4 ms.) */
 int gp_stp_paper_active_step(gp_stepper *s, double dt) {
   const int n = s->n;
   if (!s->active || s->tst.lapack || s->tst.explicit_diffusion || s->m.nparts != 1 || s->nel_l != n - 1 || n < 8 ||
