@@ -909,14 +909,9 @@ __attribute__((target("avx2"))) static int pa_back4_avx2(const pa_ctx *C, int i,
   return i;
 }
 
-static int pa_avx2(void) {
-  static int have = -1;
-  if (have < 0) {
-    __builtin_cpu_init();
-    have = __builtin_cpu_supports("avx2") != 0;
-  }
-  return have;
-}
+/* 1 if the CPU has AVX2 (libgcc's CPU model, set by its constructor: a load, no state of ours, so
+ * safe from the sweep's threads) */
+static int pa_avx2(void) { return __builtin_cpu_supports("avx2") != 0; }
 #define PA_HAVE_AVX2 1
 #endif
 
