@@ -11,6 +11,9 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#include <immintrin.h>
+#endif
 
 #include "growphase/gp_status.h"
 #include "stepper/stepper_impl.h"
@@ -837,17 +840,6 @@ static inline __attribute__((always_inline)) void pa_elements(int n, const doubl
   }
 }
 
-/* The nodal density and f of regulation's one-division form at nodes lo..hi (as nodal_density). */
-static inline __attribute__((always_inline)) void pa_density(int lo, int hi, const double *restrict co,
-                                                             const double *restrict M, double *restrict rho,
-                                                             double *restrict fn, double rho_hat, double rs2) {
-  for (int i = lo; i <= hi; i++) {
-    const double r = co[i] / M[i];
-    rho[i] = r;
-    fn[i] = r * (rho_hat - r) / (r * r + rs2);
-  }
-}
-
 /* The passes with no recurrence, written for the compiler's vectoriser (each value by the same
  * operations as the scalar code: a vector lane rounds as a scalar does, no FMA under -std=c11).
  * Pass 1: positions, turnover contents and their check, each element's length, its conductance
@@ -882,32 +874,211 @@ static inline __attribute__((always_inline)) int pa_pass1_body(const pa_ctx *C) 
   return bad;
 }
 
-/* Pass 4: the new contents' check, the nodal density and f of the new state (the unknown nodes;
- * the Dirichlet ends by the caller), the velocity system's loads.  Returns the OR of the checks
- * (contents finite and >= 0, density in regulation's one-division range 0 <= rho < 1e150). */
-static inline __attribute__((always_inline)) int pa_pass4_body(const pa_ctx *C) {
-  const int n = C->n, lo = C->lo, hi = C->hi;
-  const double *restrict co = C->co, *restrict M = C->M;
-  double *restrict rho = C->rho, *restrict fn = C->fn, *restrict sv = C->sv;
-  const double rho_hat = C->rho_hat, rs2 = C->rs2, zh = C->zh;
+#if defined(__SSE2__)
+/* Pass 1 from node k on (the nodes and elements a vector loop left), and the Dirichlet ends, by the
+ * scalar code of pa_pass1_body; its checks' OR (the vector loop's are the caller's). */
+static inline __attribute__((always_inline)) int pa_pass1_tail(const pa_ctx *C, int k) {
+  const int n = C->n;
+  const double *restrict x = C->x, *restrict c = C->c, *restrict v = C->v, *restrict X = C->X, *restrict rho = C->rho;
+  double *restrict xo = C->xo, *restrict wb = C->wb, *restrict g = C->g, *restrict dg = C->dg, *restrict of = C->of,
+                   *restrict sv = C->sv, *restrict M = C->M, *restrict dxe = C->dxe;
+  const double dt = C->dt, kap = C->kap, r0 = C->r0, ir0 = C->ir0, dtD = C->dtD, eta = C->eta, gam6 = C->gam6, E = C->E;
   int bad = 0;
-  bad |= !pa_all_within(co, n, 0);
-  pa_density(lo, hi, co, M, rho, fn, rho_hat, rs2);
-  bad |= !pa_all_below(rho + lo, hi - lo + 1, 1e150);
-  if (C->dir) {
-    rho[0] = rho[n - 1] = C->rbc;
-    fn[0] = fn[n - 1] = C->rbc * (rho_hat - C->rbc) / (C->rbc * C->rbc + rs2);
-    bad |= !(C->rbc >= 0) | !(C->rbc < 1e150);
+  for (int i = k; i < n; i++)
+    xo[i] = x[i] + dt * v[i];
+  if (ir0 != 0.0)
+    for (int i = k; i < n; i++)
+      wb[i] = c[i] + dt * (kap * c[i] * (1.0 - rho[i] * ir0));
+  else
+    for (int i = k; i < n; i++)
+      wb[i] = c[i] + dt * (kap * c[i] * (1.0 - rho[i] / r0));
+  if (C->dir) { /* keep c = rho_bc M at the end nodes */
+    wb[0] = c[0] + dt * (C->rbc * 0.5 * (v[1] - v[0]));
+    wb[n - 1] = c[n - 1] + dt * (C->rbc * 0.5 * (v[n - 1] - v[n - 2]));
+    bad |= !(wb[0] >= 0) || !(wb[0] < INFINITY);
   }
-  for (int k = 0; k < n - 1; k++)
-    sv[k] -= zh * (fn[k] + fn[k + 1]);
+  bad |= !pa_all_within(wb + k, n - k, 0);
+  for (int e = k; e < n - 1; e++) {
+    const double h = xo[e + 1] - xo[e];
+    dxe[e] = h;
+    g[e] = dtD / h;
+    const double inv = 1.0 / h, a = eta * inv, mm = gam6 * h;
+    dg[e] = a + 2.0 * mm;
+    of[e] = mm - a;
+    sv[e] = E - E * (X[e + 1] - X[e]) * inv;
+  }
+  bad |= !pa_all_within(dxe + k, n - 1 - k, 1);
+  M[0] = 0.5 * (xo[1] - xo[0]);
+  for (int i = k > 1 ? k : 1; i < n - 1; i++)
+    M[i] = 0.5 * (xo[i + 1] - xo[i - 1]);
+  M[n - 1] = 0.5 * (xo[n - 1] - xo[n - 2]);
   return bad;
 }
+
+/* Pass 1 as one loop, two nodes and their two elements at a time in SSE2: the same values by the
+ * same operations as pa_pass1_body (each xo[k+2] formed twice, the same bits both times), whose
+ * element loop is bound by its two divisions while the other loops (positions, turnover, dual
+ * lengths, checks) ran after it; here they run beside them.  The nodes and elements the vector
+ * loop leaves (the last two or three) by the scalar code of pa_pass1_body. */
+static inline __attribute__((always_inline)) int pa_pass1_sse(const pa_ctx *C) {
+  const int n = C->n;
+  const double *restrict x = C->x, *restrict c = C->c, *restrict v = C->v, *restrict X = C->X, *restrict rho = C->rho;
+  double *restrict xo = C->xo, *restrict wb = C->wb, *restrict g = C->g, *restrict dg = C->dg, *restrict of = C->of,
+                   *restrict sv = C->sv, *restrict M = C->M, *restrict dxe = C->dxe;
+  const double dt = C->dt, kap = C->kap, r0 = C->r0, ir0 = C->ir0, dtD = C->dtD, eta = C->eta, gam6 = C->gam6, E = C->E;
+  const __m128d DT = _mm_set1_pd(dt), KAP = _mm_set1_pd(kap), R0 = _mm_set1_pd(r0), IR0 = _mm_set1_pd(ir0),
+                DTD = _mm_set1_pd(dtD), ETA = _mm_set1_pd(eta), GAM6 = _mm_set1_pd(gam6), EE = _mm_set1_pd(E),
+                ONE = _mm_set1_pd(1.0), TWO = _mm_set1_pd(2.0), HALF = _mm_set1_pd(0.5), zero = _mm_setzero_pd(),
+                inf = _mm_set1_pd(INFINITY);
+  __m128d okv = _mm_castsi128_pd(_mm_set1_epi32(-1));
+  /* with Dirichlet ends node 0's turnover content is replaced below: not checked here */
+  __m128d skip0 = C->dir ? _mm_castsi128_pd(_mm_set_epi32(0, 0, -1, -1)) : zero;
+  const int mul = ir0 != 0.0;
+  int k = 0;
+  __m128d XOp = zero; /* xo[k-2..k-1] */
+  for (; k + 2 <= n - 1; k += 2) {
+    const __m128d XO0 = _mm_add_pd(_mm_loadu_pd(x + k), _mm_mul_pd(DT, _mm_loadu_pd(v + k)));
+    const __m128d XO1 = _mm_add_pd(_mm_loadu_pd(x + k + 1), _mm_mul_pd(DT, _mm_loadu_pd(v + k + 1)));
+    _mm_storeu_pd(xo + k, XO0);
+    const __m128d CC = _mm_loadu_pd(c + k), RR = _mm_loadu_pd(rho + k);
+    const __m128d Q = mul ? _mm_mul_pd(RR, IR0) : _mm_div_pd(RR, R0);
+    const __m128d WB = _mm_add_pd(CC, _mm_mul_pd(DT, _mm_mul_pd(_mm_mul_pd(KAP, CC), _mm_sub_pd(ONE, Q))));
+    _mm_storeu_pd(wb + k, WB);
+    const __m128d H = _mm_sub_pd(XO1, XO0);
+    _mm_storeu_pd(dxe + k, H);
+    _mm_storeu_pd(g + k, _mm_div_pd(DTD, H));
+    const __m128d INV = _mm_div_pd(ONE, H), A = _mm_mul_pd(ETA, INV), MM = _mm_mul_pd(GAM6, H);
+    _mm_storeu_pd(dg + k, _mm_add_pd(A, _mm_mul_pd(TWO, MM)));
+    _mm_storeu_pd(of + k, _mm_sub_pd(MM, A));
+    const __m128d DX = _mm_sub_pd(_mm_loadu_pd(X + k + 1), _mm_loadu_pd(X + k));
+    _mm_storeu_pd(sv + k, _mm_sub_pd(EE, _mm_mul_pd(_mm_mul_pd(EE, DX), INV)));
+    /* M[k..k+1] = 0.5 (xo[k+1..k+2] - xo[k-1..k]); M[0] (an end) is set after the loop */
+    _mm_storeu_pd(M + k, _mm_mul_pd(HALF, _mm_sub_pd(XO1, _mm_shuffle_pd(XOp, XO0, 1))));
+    XOp = XO0;
+    const __m128d okw = _mm_or_pd(_mm_and_pd(_mm_cmpge_pd(WB, zero), _mm_cmplt_pd(WB, inf)), skip0);
+    okv = _mm_and_pd(okv, _mm_and_pd(okw, _mm_and_pd(_mm_cmpgt_pd(H, zero), _mm_cmplt_pd(H, inf))));
+    skip0 = zero;
+  }
+  return (_mm_movemask_pd(okv) != 3) | pa_pass1_tail(C, k);
+}
+#endif
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+/* pa_pass1_sse four nodes at a time, for CPUs with AVX2 (chosen at run time; the same operations,
+ * no FMA: -std=c11 does not contract, and the function's target has no FMA) */
+__attribute__((target("avx2"))) static int pa_pass1_avx2(const pa_ctx *C) {
+  const int n = C->n;
+  const double *restrict x = C->x, *restrict c = C->c, *restrict v = C->v, *restrict X = C->X, *restrict rho = C->rho;
+  double *restrict xo = C->xo, *restrict wb = C->wb, *restrict g = C->g, *restrict dg = C->dg, *restrict of = C->of,
+                   *restrict sv = C->sv, *restrict M = C->M, *restrict dxe = C->dxe;
+  const __m256d DT = _mm256_set1_pd(C->dt), KAP = _mm256_set1_pd(C->kap), R0 = _mm256_set1_pd(C->r0),
+                IR0 = _mm256_set1_pd(C->ir0), DTD = _mm256_set1_pd(C->dtD), ETA = _mm256_set1_pd(C->eta),
+                GAM6 = _mm256_set1_pd(C->gam6), EE = _mm256_set1_pd(C->E), ONE = _mm256_set1_pd(1.0),
+                TWO = _mm256_set1_pd(2.0), HALF = _mm256_set1_pd(0.5), zero = _mm256_setzero_pd(),
+                inf = _mm256_set1_pd(INFINITY);
+  __m256d okv = _mm256_castsi256_pd(_mm256_set1_epi32(-1));
+  __m256d skip0 = C->dir ? _mm256_castsi256_pd(_mm256_set_epi64x(0, 0, 0, -1)) : zero;
+  const int mul = C->ir0 != 0.0;
+  int k = 0;
+  __m256d XOp = zero; /* xo[k-4..k-1] */
+  for (; k + 4 <= n - 1; k += 4) {
+    const __m256d XO0 = _mm256_add_pd(_mm256_loadu_pd(x + k), _mm256_mul_pd(DT, _mm256_loadu_pd(v + k)));
+    const __m256d XO1 = _mm256_add_pd(_mm256_loadu_pd(x + k + 1), _mm256_mul_pd(DT, _mm256_loadu_pd(v + k + 1)));
+    _mm256_storeu_pd(xo + k, XO0);
+    const __m256d CC = _mm256_loadu_pd(c + k), RR = _mm256_loadu_pd(rho + k);
+    const __m256d Q = mul ? _mm256_mul_pd(RR, IR0) : _mm256_div_pd(RR, R0);
+    const __m256d WB =
+        _mm256_add_pd(CC, _mm256_mul_pd(DT, _mm256_mul_pd(_mm256_mul_pd(KAP, CC), _mm256_sub_pd(ONE, Q))));
+    _mm256_storeu_pd(wb + k, WB);
+    const __m256d H = _mm256_sub_pd(XO1, XO0);
+    _mm256_storeu_pd(dxe + k, H);
+    _mm256_storeu_pd(g + k, _mm256_div_pd(DTD, H));
+    const __m256d INV = _mm256_div_pd(ONE, H), A = _mm256_mul_pd(ETA, INV), MM = _mm256_mul_pd(GAM6, H);
+    _mm256_storeu_pd(dg + k, _mm256_add_pd(A, _mm256_mul_pd(TWO, MM)));
+    _mm256_storeu_pd(of + k, _mm256_sub_pd(MM, A));
+    const __m256d DX = _mm256_sub_pd(_mm256_loadu_pd(X + k + 1), _mm256_loadu_pd(X + k));
+    _mm256_storeu_pd(sv + k, _mm256_sub_pd(EE, _mm256_mul_pd(_mm256_mul_pd(EE, DX), INV)));
+    /* xo[k-1..k+2]: [XOp3, XO0_0, XO0_1, XO0_2]; M[0] (an end) is set by the tail */
+    const __m256d XOm = _mm256_shuffle_pd(_mm256_permute2f128_pd(XOp, XO0, 0x21), XO0, 5);
+    _mm256_storeu_pd(M + k, _mm256_mul_pd(HALF, _mm256_sub_pd(XO1, XOm)));
+    XOp = XO0;
+    const __m256d okw =
+        _mm256_or_pd(_mm256_and_pd(_mm256_cmp_pd(WB, zero, _CMP_GE_OQ), _mm256_cmp_pd(WB, inf, _CMP_LT_OQ)), skip0);
+    okv = _mm256_and_pd(
+        okv, _mm256_and_pd(okw, _mm256_and_pd(_mm256_cmp_pd(H, zero, _CMP_GT_OQ), _mm256_cmp_pd(H, inf, _CMP_LT_OQ))));
+    skip0 = zero;
+  }
+  return (_mm256_movemask_pd(okv) != 15) | pa_pass1_tail(C, k);
+}
+
+/* The fused pass 3 (diffusion back substitution) and 4 of pa_step_body four nodes at a time (lane 0
+ * node i - 3 .. lane 3 node i), from node i < hi down while i - 3 >= lo, as its two-node SSE2 loop
+ * does with two: the four chain links scalar, the rest in AVX2 lanes.  Returns the next i; wn,
+ * fnext, dxmax, ok carried as there. */
+__attribute__((target("avx2"))) static int pa_back4_avx2(const pa_ctx *C, int i, double *wn_io, double *fnext_io,
+                                                         double *dxmax_io, int *ok_io) {
+  const int lo = C->lo;
+  const double *restrict M = C->M, *restrict lf = C->lf;
+  double *restrict wb = C->wb, *restrict co = C->co, *restrict rho = C->rho, *restrict sv = C->sv, *restrict fe = C->fn;
+  const __m256d RH = _mm256_set1_pd(C->rho_hat), RS2 = _mm256_set1_pd(C->rs2), ZH = _mm256_set1_pd(C->zh),
+                zero = _mm256_setzero_pd(), inf = _mm256_set1_pd(INFINITY), big = _mm256_set1_pd(1e150);
+  __m256d okv = _mm256_castsi256_pd(_mm256_set1_epi32(-1)), vdx = _mm256_set1_pd(*dxmax_io);
+  double wn = *wn_io, fnext = *fnext_io;
+  for (; i - 3 >= lo; i -= 4) {
+    const int k = i - lo;
+    const double w3 = wb[k] - lf[k + 1] * wn;
+    wb[k] = w3;
+    const double w2 = wb[k - 1] - lf[k] * w3;
+    wb[k - 1] = w2;
+    const double w1 = wb[k - 2] - lf[k - 1] * w2;
+    wb[k - 2] = w1;
+    const double w0 = wb[k - 3] - lf[k - 2] * w1;
+    wb[k - 3] = w0;
+    wn = w0;
+    const __m256d Mv = _mm256_loadu_pd(M + i - 3);
+    const __m256d CI = _mm256_mul_pd(Mv, _mm256_set_pd(w3, w2, w1, w0));
+    _mm256_storeu_pd(co + i - 3, CI);
+    const __m256d R = _mm256_div_pd(CI, Mv);
+    _mm256_storeu_pd(rho + i - 3, R);
+    const __m256d F = _mm256_div_pd(_mm256_mul_pd(R, _mm256_sub_pd(RH, R)), _mm256_add_pd(_mm256_mul_pd(R, R), RS2));
+    vdx = _mm256_max_pd(_mm256_loadu_pd(fe + i - 3), vdx); /* the lengths (all > 0, finite): any order */
+    _mm256_storeu_pd(fe + i - 3, F);
+    /* [f_{i-2}, f_{i-1}, f_i, f_{i+1}] */
+    const __m256d FN = _mm256_blend_pd(_mm256_permute4x64_pd(F, 0xF9), _mm256_set1_pd(fnext), 8);
+    _mm256_storeu_pd(sv + i - 3, _mm256_sub_pd(_mm256_loadu_pd(sv + i - 3), _mm256_mul_pd(ZH, _mm256_add_pd(F, FN))));
+    fnext = _mm256_cvtsd_f64(F);
+    okv = _mm256_and_pd(
+        okv, _mm256_and_pd(_mm256_and_pd(_mm256_cmp_pd(CI, zero, _CMP_GE_OQ), _mm256_cmp_pd(CI, inf, _CMP_LT_OQ)),
+                           _mm256_and_pd(_mm256_cmp_pd(R, zero, _CMP_GE_OQ), _mm256_cmp_pd(R, big, _CMP_LT_OQ))));
+  }
+  double dd[4];
+  _mm256_storeu_pd(dd, vdx);
+  double mx = dd[0];
+  for (int j = 1; j < 4; j++)
+    mx = dd[j] > mx ? dd[j] : mx;
+  *dxmax_io = mx;
+  *wn_io = wn;
+  *fnext_io = fnext;
+  *ok_io &= _mm256_movemask_pd(okv) == 15;
+  return i;
+}
+
+/* 1 if the CPU has AVX2 (libgcc's CPU model, set by its constructor: a load, no state of ours, so
+ * safe from the sweep's threads) */
+static int pa_avx2(void) { return __builtin_cpu_supports("avx2") != 0; }
+#define PA_HAVE_AVX2 1
+#endif
 
 /* Passes 1-6 of gp_stp_paper_active_step: 0 and the largest element in *dxmax, or 1. */
 static int pa_step_body(const pa_ctx *C, double *dxmax_out) {
   const int n = C->n, dir = C->dir;
-  if (pa_pass1_body(C)) /* reads rho (the current state's) */
+#if defined(PA_HAVE_AVX2)
+  if (pa_avx2() ? pa_pass1_avx2(C) : pa_pass1_sse(C)) /* reads rho (the current state's) */
+#elif defined(__SSE2__)
+  if (pa_pass1_sse(C)) /* reads rho (the current state's) */
+#else
+  if (pa_pass1_body(C))
+#endif
     return 1;
   { /* (2) forward */
     const int lo = C->lo, hi = C->hi, m = C->m;
@@ -1028,28 +1199,97 @@ static int pa_step_body(const pa_ctx *C, double *dxmax_out) {
       return 1;
   }
   double dxmax = 0.0;
-  { /* (3) backward */
+  { /* (3) backward, with (4) in its shadow: the diffusion's back substitution, the new contents, their
+     * check, the new nodal density and f (as nodal_density), the velocity system's loads: the same
+     * operations on each value as when (4) was a vectorised pass of its own, in the chain's idle
+     * slots; only the checks' order differs, and they only raise a flag */
     const int lo = C->lo, hi = C->hi, m = C->m;
-    const double *restrict M = C->M, *restrict lf = C->lf, *restrict dxe = C->dxe;
-    double *restrict wb = C->wb, *restrict co = C->co;
-    double wn = 0.0;
-    for (int i = n - 1; i >= 0; i--) {
-      if (i < n - 1)
-        dxmax = dxe[i] > dxmax ? dxe[i] : dxmax;
-      if (i >= lo && i <= hi) {
+    const double *restrict M = C->M, *restrict lf = C->lf;
+    double *restrict wb = C->wb, *restrict co = C->co, *restrict rho = C->rho, *restrict sv = C->sv;
+    double *fe = C->fn; /* = C->dxe: element i's length, read before node i's new f overwrites it */
+    const double rho_hat = C->rho_hat, rs2 = C->rs2, zh = C->zh, rbc = C->rbc;
+    const double fbc = rbc * (rho_hat - rbc) / (rbc * rbc + rs2);
+    int ok = 1;
+    double wn = 0.0, fnext = 0.0;
+    /* one node, as below two at a time */
+#define PA_BACK_ROW(i)                                                                                                 \
+  do {                                                                                                                 \
+    double f;                                                                                                          \
+    if ((i) < n - 1)                                                                                                   \
+      dxmax = fe[(i)] > dxmax ? fe[(i)] : dxmax;                                                                       \
+    if ((i) >= lo && (i) <= hi) {                                                                                      \
+      const int k = (i)-lo;                                                                                            \
+      double w = wb[k];                                                                                                \
+      if (k < m - 1)                                                                                                   \
+        w -= lf[k + 1] * wn;                                                                                           \
+      wb[k] = w;                                                                                                       \
+      wn = w;                                                                                                          \
+      const double ci = M[(i)] * w;                                                                                    \
+      co[(i)] = ci;                                                                                                    \
+      const double r = ci / M[(i)];                                                                                    \
+      rho[(i)] = r;                                                                                                    \
+      f = r * (rho_hat - r) / (r * r + rs2);                                                                           \
+      ok &= (ci >= 0) & (ci < INFINITY) & (r >= 0) & (r < 1e150);                                                      \
+    } else {                                                                                                           \
+      const double ci = rbc * M[(i)];                                                                                  \
+      co[(i)] = ci;                                                                                                    \
+      rho[(i)] = rbc;                                                                                                  \
+      f = fbc;                                                                                                         \
+      ok &= (ci >= 0) & (ci < INFINITY) & (rbc >= 0) & (rbc < 1e150);                                                  \
+    }                                                                                                                  \
+    fe[(i)] = f;                                                                                                       \
+    if ((i) < n - 1)                                                                                                   \
+      sv[(i)] -= zh * (f + fnext);                                                                                     \
+    fnext = f;                                                                                                         \
+  } while (0)
+    int i = n - 1;
+#if defined(__SSE2__)
+    /* the rows above the last with a subtraction (k < m - 1) by themselves; then nodes i and i - 1
+     * together while both are interior rows below the top one: their two chain links scalar, the
+     * rest of them in the lanes of SSE2 vectors (lane 0 node i - 1, lane 1 node i) */
+    for (; i >= 0 && !(i >= lo && i < hi); i--)
+      PA_BACK_ROW(i);
+#if defined(PA_HAVE_AVX2)
+    if (i >= lo + 3 && i < hi && pa_avx2())
+      i = pa_back4_avx2(C, i, &wn, &fnext, &dxmax, &ok);
+#endif
+    if (i >= lo + 1 && i < hi) {
+      const __m128d RH = _mm_set1_pd(rho_hat), RS2 = _mm_set1_pd(rs2), ZH = _mm_set1_pd(zh), zero = _mm_setzero_pd(),
+                    inf = _mm_set1_pd(INFINITY), big = _mm_set1_pd(1e150);
+      __m128d okv = _mm_castsi128_pd(_mm_set1_epi32(-1)), vdx = _mm_set1_pd(dxmax);
+      for (; i - 1 >= lo; i -= 2) {
         const int k = i - lo;
-        double w = wb[k];
-        if (k < m - 1)
-          w -= lf[k + 1] * wn;
-        wb[k] = w;
-        wn = w;
-        co[i] = M[i] * w;
-      } else
-        co[i] = C->rbc * M[i];
+        const double w1 = wb[k] - lf[k + 1] * wn;
+        wb[k] = w1;
+        const double w0 = wb[k - 1] - lf[k] * w1;
+        wb[k - 1] = w0;
+        wn = w0;
+        const __m128d Mv = _mm_loadu_pd(M + i - 1);
+        const __m128d CI = _mm_mul_pd(Mv, _mm_set_pd(w1, w0));
+        _mm_storeu_pd(co + i - 1, CI);
+        const __m128d R = _mm_div_pd(CI, Mv);
+        _mm_storeu_pd(rho + i - 1, R);
+        const __m128d F = _mm_div_pd(_mm_mul_pd(R, _mm_sub_pd(RH, R)), _mm_add_pd(_mm_mul_pd(R, R), RS2));
+        vdx = _mm_max_pd(_mm_loadu_pd(fe + i - 1), vdx); /* the lengths (all > 0, finite): any order */
+        _mm_storeu_pd(fe + i - 1, F);
+        const __m128d FN = _mm_shuffle_pd(F, _mm_set_sd(fnext), 1); /* [f_i, f_{i+1}] */
+        _mm_storeu_pd(sv + i - 1, _mm_sub_pd(_mm_loadu_pd(sv + i - 1), _mm_mul_pd(ZH, _mm_add_pd(F, FN))));
+        fnext = _mm_cvtsd_f64(F);
+        okv = _mm_and_pd(okv, _mm_and_pd(_mm_and_pd(_mm_cmpge_pd(CI, zero), _mm_cmplt_pd(CI, inf)),
+                                         _mm_and_pd(_mm_cmpge_pd(R, zero), _mm_cmplt_pd(R, big))));
+      }
+      double dd[2];
+      _mm_storeu_pd(dd, vdx);
+      dxmax = dd[0] > dd[1] ? dd[0] : dd[1];
+      ok &= _mm_movemask_pd(okv) == 3;
     }
+#endif
+    for (; i >= 0; i--)
+      PA_BACK_ROW(i);
+#undef PA_BACK_ROW
+    if (!ok)
+      return 1;
   }
-  if (pa_pass4_body(C))
-    return 1;
   { /* (5) the velocity's right side through its L (1/D_k in zf from pass 2), (6) the back substitution */
     const double *restrict sv = C->sv, *restrict vl = C->of;
     double *restrict zf = C->vi, *restrict vn = C->vn;
@@ -1074,23 +1314,26 @@ static int pa_step_body(const pa_ctx *C, double *dxmax_out) {
 }
 
 /* One step of the paper scheme on an active one-part model with backward-Euler diffusion (D > 0),
- * from a state whose velocity v, nodal density rho and f fn are current, in six passes instead of
- * sixteen: (1) the passes without a recurrence before the solves, vectorised (pa_pass1_body); (2)
- * forward: the diffusion system's rows and their elimination and the velocity system's pivots,
- * the two pivot recurrences as the lanes of one SSE2 vector (one division for both); (3) backward: the diffusion's back substitution and
- * the new contents c = M rho; (4) vectorised: their check, the new nodal density and f, the
- * velocity system's loads (pa_pass4_body); (5) the velocity's right side through its L; (6) its
- * back substitution into w2.  Every number is formed by the very operations, in the same order, of
- * gp_stp_density_rate, gp_stp_check_state, gp_stp_implicit_diffusion (spd_tridiag_solve) and
- * gp_stp_solve_velocity (nodal_density, element_entries, the elimination; rho/r0 as rho*(1/r0)
- * only where r0 is a power of two, where the two are the same bits), so the new state, its
- * velocity, density and dxmax are the same bits.  Returns 0 with the new state in xo, co, its
- * velocity in w2 and M, rho, fn, dxmax of it (the caller swaps); 1 on anything else (a check that
- * fails, a density outside regulation's one-division form, a pivot out of order, too few nodes),
- * with M, rho and fn of the current state restored and x, c, v untouched: the caller then takes
- * the step by the passes, which report any fault in order as they always have.  (Compiling the
- * passes for AVX2 or AVX-512 as well, chosen at run time, measured no faster on this Zen 5: S2
- * 51.3-54.0 ms CPU under SSE2 against 51.9-54.7 ms with AVX-512, 7 alternated runs; not kept.) */
+ * from a state whose velocity v, nodal density rho and f fn are current, in five passes instead of
+ * sixteen: (1) the work without a recurrence before the solves, one loop two nodes at a time in
+ * SSE2, four under AVX2 (pa_pass1_sse, pa_pass1_avx2); (2) forward: the diffusion system's rows and
+ * their elimination and the velocity system's pivots, the two pivot recurrences as the lanes of one
+ * SSE2 vector (one division for both); (3) backward: the diffusion's back substitution, and in its
+ * chain's idle slots the new contents c = M rho, their check, the new nodal density and f and the
+ * velocity system's loads, two nodes at a time in SSE2 (four under AVX2); (4) the velocity's right
+ * side through its L; (5) its back substitution into w2.  Every number is formed by the very
+ * operations, in the same order, of gp_stp_density_rate, gp_stp_check_state,
+ * gp_stp_implicit_diffusion (spd_tridiag_solve) and gp_stp_solve_velocity (nodal_density,
+ * element_entries, the elimination; rho/r0 as rho*(1/r0) only where r0 is a power of two, where
+ * the two are the same bits; no FMA), so the new state, its velocity, density and dxmax are the
+ * same bits.  Returns 0 with the new state in xo, co, its velocity in w2 and M, rho, fn, dxmax of
+ * it (the caller swaps); 1 on anything else (a check that fails, a density outside regulation's
+ * one-division form, a pivot out of order, too few nodes), with M, rho and fn of the current state
+ * restored and x, c, v untouched: the caller then takes the step by the passes, which report any
+ * fault in order as they always have.  (AVX2 and AVX-512 copies of the six separate passes
+ * measured no faster on this Zen 5, S2 51.3-54.0 ms CPU under SSE2 against 51.9-54.7 ms with
+ * AVX-512; the fused pass 1 is bound by its instructions, not its loads, and AVX2 took S2 from
+ * 46.6 to 43.4 ms.) */
 int gp_stp_paper_active_step(gp_stepper *s, double dt) {
   const int n = s->n;
   if (!s->active || s->tst.lapack || s->tst.explicit_diffusion || s->m.nparts != 1 || s->nel_l != n - 1 || n < 8 ||
