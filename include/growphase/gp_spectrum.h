@@ -452,8 +452,10 @@ typedef struct gp_track_result {
   int band_reach;      /* Galerkin, active one part (neumann): the largest mode bound of the rho0 mode systems
                        * on the grid (a predictor of how far unstable or complex modes reach), else 0 */
   int basis_reach;     /* Galerkin: the modes the counts resolve (n <= N/2) */
-  double pairs_min_im; /* GP_METHOD_DISPERSION (neumann, count.c): `pairs` counts only the complex pairs with
-                        * re > 0 and im > pairs_min_im (no bound is proven for the stable complex roots); else 0 */
+  double pairs_min_im; /* GP_METHOD_DISPERSION (neumann, count.c): `pairs` counts every complex pair with
+                        * im > pairs_min_im (all lie in the proven disc |mu| <= gp_neu_complex_bound) except in
+                        * the box |re - mu*| < 0.2 |mu*|, im < 0.05 |mu*| about the real roots' accumulation
+                        * point mu* = -E/(lambda* eta) (track.c); else 0 */
 } gp_track_result;
 /* Track along parameter `id` over values[0..n-1] (monotone), the other
  * parameters from p.  The result owns its arrays (gp_track_result_free).

@@ -156,11 +156,13 @@ int cmd_track(int argc, char **argv) {
       others[q] = 0;
     u += e->to_complex ? d : -d;
   }
-  char method[80];
+  char method[240];
   if (r.method == GP_METHOD_CLOSED_FORM)
     snprintf(method, sizeof method, "closed_form (every mode's 2x2 system, n <= %d counted)", r.modes_counted);
   else if (r.method == GP_METHOD_DISPERSION)
-    snprintf(method, sizeof method, "dispersion (argument principle over re > 0; pairs with im > %.1e)",
+    snprintf(method, sizeof method,
+             "dispersion (argument principle; pairs: every complex pair with im > %.1e, except in "
+             "|re - mu*| < 0.2 |mu*|, im < 0.05 |mu*| about the real roots' accumulation point mu*)",
              r.pairs_min_im);
   else
     snprintf(method, sizeof method, "galerkin %s N = %d", gp_spectrum_basis_name(o.basis), o.nbasis);

@@ -163,6 +163,7 @@ static double complex log_cosh(double complex w) {
 /* a sample of log D on a contour, with w_j = z_j ell (the phases of the cosh factors) */
 typedef struct neu_sample {
   double complex mu, l, w1, w2;
+  double dl; /* strict: |d log D/d mu| (else 0) */
 } neu_sample;
 
 static neu_sample neu_logD(const gp_neu_rel *p, double complex mu, int *bad) {
@@ -173,12 +174,27 @@ static neu_sample neu_logD(const gp_neu_rel *p, double complex mu, int *bad) {
   double T;
   double complex num = neu_num(p, &e, &T), dl = e.nu1 - e.nu2;
   neu_sample s = {mu, flog(num) - flog(dl) + log_cosh(e.z1 * p->ell) + log_cosh(e.z2 * p->ell), e.z1 * p->ell,
-                  e.z2 * p->ell};
+                  e.z2 * p->ell, 0};
   if (!(cabs(num) > 1e3 * DBL_EPSILON * T) || !(cabs(dl) > 1e-8 * (cabs(e.nu1) + cabs(e.nu2))) ||
       !isfinite(creal(s.l)) || !isfinite(cimag(s.l)))
     *bad = 1;
+  s.dl = 0;
+  if (p->strict && !*bad) {
+    double h = 1e-7 * fmax(cabs(mu), 1e-3);
+    neu_eval f;
+    neu_nus(p, mu + h, &f);
+    double complex n2 = neu_num(p, &f, NULL),
+                   l2 = flog(n2) - flog(f.nu1 - f.nu2) + log_cosh(f.z1 * p->ell) + log_cosh(f.z2 * p->ell);
+    double dr = creal(l2) - creal(s.l), di = cimag(l2) - cimag(s.l);
+    di -= 2 * M_PI * nearbyint(di / (2 * M_PI));
+    s.dl = hypot(dr, di) / h;
+    if (!isfinite(s.dl))
+      *bad = 1;
+  }
   return s;
 }
+
+double complex gp_neu_logd(const gp_neu_rel *p, double complex mu, int *bad) { return neu_logD(p, mu, bad).l; }
 
 static double wrap_pi(double d) { return d - 2 * M_PI * nearbyint(d / (2 * M_PI)); }
 
@@ -192,13 +208,21 @@ static double w_change(const neu_sample *a, const neu_sample *b) {
   return fmin(d[0], d[1]);
 }
 
+double gp_neu_phase_rate(const gp_neu_rel *p, double complex mu) {
+  int bad = 0;
+  double h = 1e-7 * fmax(cabs(mu), 1e-3);
+  neu_sample a = neu_logD(p, mu, &bad), b = neu_logD(p, mu + h, &bad);
+  return w_change(&a, &b) / h;
+}
+
 /* Change of arg D from a to b, subdividing until each piece turns by less than pi/4, |D| changes by less
  * than a factor 4 and the cosh factors' arguments z_j ell move by less than 1/2 together (their phase turns
  * at the rate |d(z ell)/d mu|, ~ 300 per unit of mu near c -> 1: sampled more coarsely, a whole turn of
  * the wrapped difference is invisible) */
 static double arg_change(const gp_neu_rel *p, const neu_sample *a, const neu_sample *b, int depth, int *bad) {
   double dphi = wrap_pi(cimag(b->l) - cimag(a->l)), lr = fabs(creal(b->l) - creal(a->l));
-  if (fabs(dphi) < M_PI / 4 && lr < 1.4 && w_change(a, b) < 0.5)
+  if (fabs(dphi) < M_PI / 4 && lr < 1.4 && w_change(a, b) < 0.5 &&
+      (!p->strict || cabs(b->mu - a->mu) * fmax(a->dl, b->dl) < 1))
     return dphi;
   if (depth > 44) {
     *bad = 1;
@@ -210,14 +234,22 @@ static double arg_change(const gp_neu_rel *p, const neu_sample *a, const neu_sam
   return arg_change(p, a, &m, depth + 1, bad) + arg_change(p, &m, b, depth + 1, bad);
 }
 
-static int winding(const gp_neu_rel *p, double x0, double x1, double y0, double y1, int M, double *wind) {
-  double complex c[5] = {x0 + I * y0, x1 + I * y0, x1 + I * y1, x0 + I * y1, x0 + I * y0};
-  double total = 0;
+/* winding number of D along the closed polygon c[0..nv-1] (c[nv] = c[0] implied), M samples per edge */
+static int winding_poly(const gp_neu_rel *p0, const double complex *c, int nv, int M, double *wind) {
+  double total = 0, ymin = INFINITY;
   int bad = 0;
-  for (int k = 0; k < 4 && !bad; k++) {
-    neu_sample a = neu_logD(p, c[k], &bad);
+  for (int k = 0; k < nv; k++)
+    ymin = fmin(ymin, cimag(c[k]));
+  for (int k = 0; k < nv && !bad; k++) {
+    double complex c0 = c[k], c1 = c[(k + 1) % nv];
+    /* strict: only the bottom edges that pass close above the real axis (where real roots can hide a turn) */
+    gp_neu_rel pe = *p0;
+    pe.strict = p0->strict && cimag(c0) == ymin && cimag(c1) == ymin &&
+                fabs(ymin) < 0.02 * fmax(fmax(cabs(c0), cabs(c1)), 1e-3);
+    const gp_neu_rel *p = &pe;
+    neu_sample a = neu_logD(p, c0, &bad);
     for (int i = 0; i < M && !bad; i++) {
-      neu_sample b = neu_logD(p, i + 1 == M ? c[k + 1] : c[k] + (c[k + 1] - c[k]) * (i + 1) / M, &bad);
+      neu_sample b = neu_logD(p, i + 1 == M ? c1 : c0 + (c1 - c0) * (i + 1) / M, &bad);
       if (bad)
         break;
       total += arg_change(p, &a, &b, 0, &bad);
@@ -228,10 +260,10 @@ static int winding(const gp_neu_rel *p, double x0, double x1, double y0, double 
   return bad;
 }
 
-int gp_neu_count(const gp_neu_rel *p, double x0, double x1, double y0, double y1, int *count) {
+static int count_poly(const gp_neu_rel *p, const double complex *c, int nv, int *count) {
   double w1 = NAN, w2;
   for (int M = 16; M <= 1024; M *= 2) {
-    if (winding(p, x0, x1, y0, y1, M, &w2))
+    if (winding_poly(p, c, nv, M, &w2))
       return 1;
     if (isfinite(w1) && fabs(w1 - w2) < 0.25 && fabs(w2 - nearbyint(w2)) < 0.1) {
       *count = (int)lround(w2);
@@ -242,10 +274,27 @@ int gp_neu_count(const gp_neu_rel *p, double x0, double x1, double y0, double y1
   return 1;
 }
 
+int gp_neu_count(const gp_neu_rel *p, double x0, double x1, double y0, double y1, int *count) {
+  double complex c[4] = {x0 + I * y0, x1 + I * y0, x1 + I * y1, x0 + I * y1};
+  return count_poly(p, c, 4, count);
+}
+
+int gp_neu_count_upper(const gp_neu_rel *p, double R, double eps, double d, double hi, int *count) {
+  double ms = -p->P0 / p->Ge;
+  if (!(ms - d > -R && ms + d < R && hi > eps && hi < R))
+    return 1;
+  double complex c[8] = {-R + I * eps,     ms - d + I * eps, ms - d + I * hi, ms + d + I * hi,
+                         ms + d + I * eps, R + I * eps,      R + I * R,       -R + I * R};
+  return count_poly(p, c, 8, count);
+}
+
 /* Newton on D itself (entire: no poles, unlike H, whose poles near c -> 1 crowd the roots so that Newton on
  * H left a root's basin after a parameter step of 2.5e-4), scaled by |D(x)| at each iterate: the step
  * D/D' does not depend on the scale. */
-int gp_neu_newton(const gp_neu_rel *p, double complex mu0, double maxmove, double complex *mu) {
+int gp_neu_newton(const gp_neu_rel *p0, double complex mu0, double maxmove, double complex *mu) {
+  gp_neu_rel pn = *p0;
+  pn.strict = 0;
+  const gp_neu_rel *p = &pn;
   double complex x = mu0;
   double last = INFINITY;
   for (int it = 0; it < 80; it++) {

@@ -14,6 +14,8 @@ typedef struct gp_neu_rel {
   int cls;
   long *work;  /* when set, incremented at each evaluation of the relation (the caller's work budget) */
   long budget; /* with work: past it every contour is unusable (the counts return 1) */
+  int strict;  /* 1: the contours also resolve the log-derivative (|d mu| |D'/D| < 1 on each piece): for edges
+                * that pass close above real roots, where two of them under one piece hide a turn of 2 pi */
 } gp_neu_rel;
 
 /* GP_EDOM unless m is the active one-part model with rho_bc = neumann, D > 0 and kappa > 0. */
@@ -28,6 +30,16 @@ double complex gp_neu_h(const gp_neu_rel *r, double complex mu);
 /* Roots in the rectangle [x0, x1] x [y0, y1] by the argument principle on log D (no poles); GP_OK, or 1 when
  * the contour cannot be used (a sample at the noise floor, or the winding did not settle). */
 int gp_neu_count(const gp_neu_rel *r, double x0, double x1, double y0, double y1, int *count);
+/* Roots in the box [-R, R] x [eps, R] outside the indentation [mu* - d, mu* + d] x [eps, hi] about the
+ * accumulation point of real roots mu* = -P0/Ge (G = 0): the contour keeps away from it (at height eps above it
+ * the cost grows like 1/eps).  GP_OK, or 1 (unusable contour, or the indentation does not fit). */
+int gp_neu_count_upper(const gp_neu_rel *r, double R, double eps, double d, double hi, int *count);
+/* log D of the class at mu (the entire relation D = c1 c2 H, modulus in logarithms); *bad set where the sample
+ * is at the relation's noise floor */
+double complex gp_neu_logd(const gp_neu_rel *r, double complex mu, int *bad);
+/* |d(z_j ell)/d mu| (the larger): the rate at which the relation's oscillating factors turn at mu (real roots
+ * near the accumulation point mu* lie about pi over this apart) */
+double gp_neu_phase_rate(const gp_neu_rel *r, double complex mu);
 /* Newton on H from mu0; GP_OK when converged (|step| <= 1e-13 |mu|) within `maxmove` of mu0, else 1. */
 int gp_neu_newton(const gp_neu_rel *r, double complex mu0, double maxmove, double complex *mu);
 /* The roots in a rectangle: argument-principle bisection and Newton.  *n the number found (at most cap);

@@ -548,6 +548,9 @@ typedef struct neu_state {
   double p;
   int N[2], pairs[2], ns[2];
   double Rp[2], w[2], eps[2];
+  int ntb[2]; /* the complex roots near the real axis (neu_thin; -1: not yet found) */
+  double complex tb[2][NEU_ROOTS];
+  double Rc[2], peps[2], pd[2], mstar[2]; /* the pair count's box: [-Rc, Rc] x [peps, Rc], indented by pd about mu* */
   double complex s[2][NEU_ROOTS];
 } neu_state;
 
@@ -575,9 +578,38 @@ static int neu_over_budget(int id, double a, double b) {
                   gp_param_info_of(id)->name, a, b, (double)NEU_BUDGET);
 }
 
+/* The complex pairs of class c: every non-real eigenvalue has |mu| <= Rc (proven, count.c), so the pairs are
+ * the roots in the upper half of the box [-Rc', Rc'] x [eps, Rc'] (Rc' = 1.05 Rc + 0.01, eps = 1e-10 Rc'),
+ * counted by the argument principle, the bottom edge resolving the log-derivative (strict: two real roots
+ * under one piece of it hide a turn of 2 pi).  The real roots accumulate at mu* = -P0/Ge (G = 0), inside the
+ * disc (|mu*| = P0/Ge < Rc): at height eps above it the contour's cost grows like 1/eps, so the box is indented
+ * by [mu* - d, mu* + d] x [eps, d/4], d = 0.2 |mu*|.  Not counted: pairs with im < eps (within ~1e-20 of a merge
+ * in the parameter) and complex roots inside the indentation (observed only near its edges, e.g. -0.2000 +
+ * 0.0114i at zeta 3, kappa 0.66, mu* = -0.25: a root crossing an edge of the indentation changes the count
+ * with no merge, and track says it cannot tell).  The edges are moved where one cannot be used. */
+static int neu_pair_count(const gp_neu_rel *rel0, neu_state *S, int c) {
+  gp_neu_rel r1 = *rel0, *rel = &r1;
+  r1.strict = 1;
+  double Rc = gp_neu_complex_bound(rel), ms = -rel->P0 / rel->Ge;
+  S->pairs[c] = 0, S->Rc[c] = S->peps[c] = S->pd[c] = 0, S->mstar[c] = ms, S->ntb[c] = -1;
+  if (!(Rc > 0))
+    return GP_OK; /* zeta f'(rho0) >= 0: every eigenvalue is real */
+  static const double fr[4] = {1.05, 1.13, 1.21, 1.08}, fe[4] = {1e-10, 3.7e-10, 1.3e-9, 2.1e-10},
+                      fd[4] = {0.2, 0.17, 0.23, 0.19};
+  for (int t = 0; t < 4; t++) {
+    double R = fr[t] * Rc + 0.01, eps = fe[t] * R, d = fd[t] * fabs(ms);
+    int cnt;
+    if (gp_neu_count_upper(rel, R, eps, d, 0.25 * d, &cnt))
+      continue;
+    S->pairs[c] = cnt, S->Rc[c] = R, S->peps[c] = eps, S->pd[c] = d;
+    return GP_OK;
+  }
+  return 1;
+}
+
 /* prev (may be NULL): a state nearby whose strip roots, continued by Newton, are tried first (the strip's
- * count decides; argument-principle bisection only where they do not make it up); pairs: count the complex
- * pairs with re > 0 (grid values only) */
+ * count decides; argument-principle bisection only where they do not make it up); the complex pairs are
+ * counted at every state (neu_pair_count; `pairs` is unused) */
 static int neu_census(const gp_params *p0, int id, double v, neu_state *S, const neu_state *prev, int pairs) {
   S->p = v;
   const char *pn = gp_param_info_of(id)->name;
@@ -614,7 +646,7 @@ static int neu_census(const gp_params *p0, int id, double v, neu_state *S, const
     if (prev) /* the same strip as the state it continues (one contour along a piece) */
       w = prev->w[c], eps = prev->eps[c];
     for (int t = 0; t < 6 && !ok; t++, w *= 1.13, eps *= 1.7) {
-      int cs, cp = 0, nc = 0;
+      int cs, nc = 0;
       if (gp_neu_count(&rel, -w, w, eps, Rp, &cs) || cs > NEU_ROOTS)
         continue;
       for (int k = 0; prev && k < prev->ns[c] && nc <= cs; k++) {
@@ -637,9 +669,7 @@ static int neu_census(const gp_params *p0, int id, double v, neu_state *S, const
           continue;
         memcpy(S->s[c], tmp, (size_t)S->ns[c] * sizeof *tmp);
       }
-      if (pairs && gp_neu_count(&rel, 0, Rp, eps, Rp, &cp))
-        continue;
-      S->w[c] = w, S->eps[c] = eps, S->pairs[c] = cp;
+      S->w[c] = w, S->eps[c] = eps;
       ok = 1;
     }
     if (!ok)
@@ -647,7 +677,16 @@ static int neu_census(const gp_params *p0, int id, double v, neu_state *S, const
                       "track: cannot tell the roots near the imaginary axis at %s = %.17g (%s class): the "
                       "argument-principle bisection of six strips about re = 0 did not isolate them",
                       pn, v, c ? "odd" : "even");
+    if ((st = neu_pair_count(&rel, S, c))) {
+      if (st == 1)
+        st = gp_error(GP_ENOCONV,
+                      "track: cannot tell the complex pairs at %s = %.17g (%s class): no contour about the disc "
+                      "|mu| <= %g that holds them could be used",
+                      pn, v, c ? "odd" : "even", gp_neu_complex_bound(&rel));
+      return st;
+    }
   }
+  (void)pairs;
   return GP_OK;
 }
 
@@ -726,6 +765,7 @@ typedef struct neu_out {
   gp_track_event *ev;
   int n, cap;
   double complex *mub; /* the event's root at the right end of its interval */
+  double *pmb;         /* merges: the parameter of mub (a column joins from there, not from the double root) */
   int *cls;
 } neu_out;
 
@@ -741,11 +781,14 @@ static int neu_push(neu_out *q, const gp_track_event *e, double complex mub, int
     int *c = realloc(q->cls, (size_t)nc * sizeof *c);
     if (c)
       q->cls = c;
-    if (!a || !b || !c)
+    double *d = realloc(q->pmb, (size_t)nc * sizeof *d);
+    if (d)
+      q->pmb = d;
+    if (!a || !b || !c || !d)
       return gp_error(GP_ENOMEM, "track: no memory for %d events", nc);
     q->cap = nc;
   }
-  q->ev[q->n] = *e, q->mub[q->n] = mub, q->cls[q->n] = cls, q->n++;
+  q->ev[q->n] = *e, q->mub[q->n] = mub, q->cls[q->n] = cls, q->pmb[q->n] = NAN, q->n++;
   return GP_OK;
 }
 
@@ -897,13 +940,305 @@ static int neu_interval(const gp_params *p0, int id, const gp_track_opts *o, gsl
   return GP_OK;
 }
 
+/* ---- merges: two real roots of a class meeting and leaving as a complex pair, or a pair splitting.  D of a
+ * class is real on the real axis; where two real roots are about to meet (or a pair has just left them) D has
+ * a critical point x_c between them, and q = D(x_c)/D''(x_c) is a smooth function of the parameter: q < 0 two
+ * real roots x_c +- sqrt(-2 q), q > 0 a pair x_c +- i sqrt(2 q) (to leading order), q = 0 the double root.  So
+ * a merge is a sign change of q(p) along the path, located by Brent to xtol, and every change of a class's
+ * pair count must be made up by them (else the interval is halved, then "cannot tell"). */
+
+/* D/exp(sc) at real x (D is real there) */
+static double neu_dre(const gp_neu_rel *rel, double x, double sc) {
+  int bad = 0;
+  return creal(cexp(gp_neu_logd(rel, x, &bad) - sc));
+}
+
+/* the critical point of D on the real axis by Newton on D' = 0 (central differences) from x0, within maxmove;
+ * q = D/D'' there.  GP_OK or 1. */
+static int neu_crit(const gp_neu_rel *rel, double x0, double maxmove, double *xc, double *q) {
+  double x = x0, last = INFINITY;
+  for (int it = 0; it < 60; it++) {
+    double h = 1e-6 * fmax(fabs(x), 1e-2);
+    int bad = 0;
+    double l0 = creal(gp_neu_logd(rel, x - h, &bad)), l1 = creal(gp_neu_logd(rel, x + h, &bad));
+    double sc = isfinite(l0) && (!isfinite(l1) || l0 > l1) ? l0 : l1;
+    if (!isfinite(sc))
+      return 1;
+    double dm = neu_dre(rel, x - h, sc), d0 = neu_dre(rel, x, sc), dp = neu_dre(rel, x + h, sc);
+    double d1 = (dp - dm) / (2 * h), d2 = (dp - 2 * d0 + dm) / (h * h);
+    if (!(isfinite(d1) && isfinite(d2) && d2 != 0))
+      return 1;
+    double dx = d1 / d2;
+    if (fabs(dx) > 0.5 * maxmove)
+      dx = copysign(0.5 * maxmove, dx);
+    x -= dx;
+    if (fabs(x - x0) > maxmove)
+      return 1;
+    double rel_ = fabs(dx) / fmax(fabs(x), 1e-2);
+    /* converged, or stalled at the differences' rounding (D' = 0 to ~1e-7 relative where the relation's terms
+     * cancel most: q's error is then of order dx^2 / 2, below 1e-14 |x|^2) */
+    if (rel_ <= 1e-13 || (rel_ >= 0.5 * last && last < 1e-6) || (it == 59 && rel_ < 1e-6)) {
+      *xc = x;
+      *q = neu_dre(rel, x, sc) / d2;
+      return isfinite(*q) ? GP_OK : 1;
+    }
+    last = rel_;
+  }
+  return 1;
+}
+
+/* the critical point continued from (pa, xa) to pb by substeps with a secant predictor (as neu_follow) */
+typedef struct neu_brk {
+  double p0, x0, p1, x1; /* a substep over which q changes sign: (p0, x0) -> (p1, x1) */
+  int pos0;              /* q > 0 at p0 */
+} neu_brk;
+
+/* the critical point continued from (pa, xa) to pb by substeps (at most 1/hcap of the interval) with a secant
+ * predictor (as neu_follow); with brk, the substeps over which q changes sign are recorded (at most nbmax) */
+static int neu_crit_follow(const gp_params *p0, int id, int c, double pa, double xa, double pb, double maxmove,
+                           double *xb, double *qb, int hcap, neu_brk *brk, int *nbrk, int nbmax) {
+  double x = pa, hmax = fabs(pb - pa) / hcap, h = (pb - pa) / hcap, hmin = fabs(pb - pa) / 65536, xc = xa, v = 0;
+  double q = NAN, qprev = NAN;
+  int first = 1;
+  if (nbrk)
+    *nbrk = 0;
+  if (fabs(pb - pa) <= 1e-14 * fmax(fabs(pa), 1.0)) { /* (substeps below rounding would not move) */
+    gp_neu_rel rel;
+    int st = neu_rel_at(p0, id, pb, c, &rel);
+    if (st)
+      return st;
+    if (neu_crit(&rel, xa, maxmove, xb, qb))
+      return 1;
+    return GP_OK;
+  }
+  for (int it = 0; it < 4096; it++) {
+    if (fabs(h) > fabs(pb - x))
+      h = pb - x;
+    gp_neu_rel rel;
+    double guess = xc + v * h, z;
+    int st = neu_rel_at(p0, id, x + h, c, &rel);
+    if (st)
+      return st;
+    if (first && isnan(qprev)) { /* q at the start */
+      gp_neu_rel ra;
+      double xs;
+      if ((st = neu_rel_at(p0, id, pa, c, &ra)))
+        return st;
+      if (neu_crit(&ra, xa, maxmove, &xs, &qprev))
+        return 1;
+    }
+    /* accepted where the secant prediction holds to a fifth of the move, or to the critical point's own
+     * rounding (1e-9..1e-8 relative where the relation's terms cancel: D' from differences of D; q's error
+     * is second order in it) */
+    if (!neu_crit(&rel, guess, maxmove, &z, &q) &&
+        (first || fabs(z - guess) <= 0.2 * fabs(z - xc) + 1e-7 * fmax(fabs(z), 1e-2))) {
+      first = 0;
+      if (brk && (q > 0) != (qprev > 0)) {
+        if (*nbrk >= nbmax)
+          return 1;
+        brk[(*nbrk)++] = (neu_brk){x, xc, x + h, z, qprev > 0};
+      }
+      v = (z - xc) / h, xc = z, x += h, qprev = q;
+      if (x == pb) {
+        *xb = xc, *qb = q;
+        return GP_OK;
+      }
+      h = fabs(2 * h) > hmax ? copysign(hmax, h) : 2 * h;
+    } else if (fabs(h *= 0.25) < hmin)
+      return 1;
+  }
+  return 1;
+}
+
+typedef struct neu_mctx {
+  const gp_params *p0;
+  int id, cls, failed;
+  double pa, xa, pb, xb, lastp, lastx, move, lastq;
+  int have;
+} neu_mctx;
+
+static double neu_q_at(double x, void *vp) {
+  neu_mctx *c = vp;
+  double ps = c->pa, xs = c->xa, xc, q;
+  if (fabs(c->pb - x) < fabs(ps - x))
+    ps = c->pb, xs = c->xb;
+  if (c->have && fabs(c->lastp - x) < fabs(ps - x))
+    ps = c->lastp, xs = c->lastx;
+  if (neu_crit_follow(c->p0, c->id, c->cls, ps, xs, x, c->move, &xc, &q, 16, NULL, NULL, 0)) {
+    c->failed = 1;
+    return NAN;
+  }
+  c->lastp = x, c->lastx = xc, c->lastq = q, c->have = 1;
+  return q;
+}
+
+/* the merges of class c between A and B appended to q; 1: the interval must be halved (*why says why) */
+/* The critical points of D (class c) on the real axis at S (cached in S: x in the real part, q in the imaginary
+ * part) with |q| < Qmax = (0.3 Rc')^2/2 (two real roots closer than 0.6 Rc', or a pair with im < 0.3 Rc'):
+ * sign changes of the differences of D on a grid over [-Rc', mu* - d] and [mu* + d, Rc'] (spacing Rc'/512, finer
+ * where the oscillating factors turn fast: towards mu*), each refined by Newton on D'. */
+static double Qmax_of(const neu_state *S, int c) { return 0.045 * S->Rc[c] * S->Rc[c]; }
+
+static int neu_scan(const gp_neu_rel *rel, neu_state *S, int c) {
+  if (S->ntb[c] >= 0)
+    return GP_OK;
+  double R = S->Rc[c], ms = S->mstar[c], d = S->pd[c], h0 = R / 512, Qmax = Qmax_of(S, c);
+  double xs[2][2] = {{-R, ms - d}, {ms + d, R}};
+  int tot = 0;
+  for (int b = 0; b < 2; b++) {
+    int bad = 0, sprev = 0;
+    double lp = NAN, sp = 0, x = xs[b][0], xprev = x;
+    for (int it = 0; it < 200000 && x <= xs[b][1]; it++) {
+      double complex l = gp_neu_logd(rel, x, &bad);
+      double lr = creal(l), sg = cos(cimag(l)) >= 0 ? 1 : -1;
+      /* the step: at most Rc'/512 and a twentieth of the local spacing of the oscillating factors' zeros */
+      double h = fmin(h0, 0.15 / fmax(gp_neu_phase_rate(rel, x), 1e-300));
+      if (!isfinite(lr)) { /* D = 0 exactly at a grid point: no difference to take there */
+        sprev = 0, lp = NAN;
+      } else {
+        if (isfinite(lp)) {
+          double m = fmax(lr, lp), dd = sg * exp(lr - m) - sp * exp(lp - m);
+          int sd = dd > 0 ? 1 : dd < 0 ? -1 : 0;
+          if (sprev && sd && sd != sprev) { /* D' changes sign near xprev */
+            double xc, q;
+            if (!neu_crit(rel, xprev, 2 * (x - xprev), &xc, &q) && fabs(q) < Qmax) {
+              int dup = 0;
+              for (int k = 0; k < tot && !dup; k++)
+                dup = fabs(creal(S->tb[c][k]) - xc) <= 1e-9 * fmax(fabs(xc), 1e-2);
+              if (!dup) {
+                if (tot >= NEU_ROOTS)
+                  return 1;
+                S->tb[c][tot++] = xc + I * q;
+              }
+            }
+          }
+          if (sd)
+            sprev = sd;
+        }
+        lp = lr, sp = sg;
+      }
+      if (x == xs[b][1])
+        break;
+      xprev = x, x = fmin(x + h, xs[b][1]);
+    }
+  }
+  S->ntb[c] = tot;
+  return GP_OK;
+}
+
+static int neu_merges(const gp_params *p0, int id, const gp_track_opts *o, gsl_root_fsolver *sv, neu_state *A,
+                      neu_state *B, int c, neu_out *q, char *why, size_t nwhy) {
+  int dP = B->pairs[c] - A->pairs[c];
+  if (!(A->Rc[c] > 0 && B->Rc[c] > 0))
+    return GP_OK; /* every eigenvalue real at both ends (zeta f'(rho0) >= 0): dP = 0, nothing to follow */
+  int n0 = q->n, net = 0, st;
+  neu_state *side[2] = {A, B};
+  for (int sd = 0; sd < 2; sd++) {
+    neu_state *S = side[sd], *O = side[1 - sd];
+    gp_neu_rel rel;
+    if ((st = neu_rel_at(p0, id, S->p, c, &rel)))
+      return st;
+    if (neu_scan(&rel, S, c)) {
+      snprintf(why, nwhy, "more than %d critical points of the %s class's relation on the real axis at %.17g",
+               NEU_ROOTS, c ? "odd" : "even", S->p);
+      q->n = n0;
+      return 1;
+    }
+    for (int k = 0; k < S->ntb[c]; k++) {
+      double xs = creal(S->tb[c][k]), qs = cimag(S->tb[c][k]), xo, qo;
+      double move = 0.5 * S->Rc[c] / 512 + 2 * sqrt(fabs(qs));
+      neu_brk br[8];
+      int nb = 0;
+      if ((st = neu_crit_follow(p0, id, c, S->p, xs, O->p, move, &xo, &qo, 16, br, &nb, 8)) > 1)
+        return st;
+      if (st)
+        continue; /* a critical point that does not continue (an inflection: no merge there) */
+      for (int j = 0; j < nb; j++) {
+        /* q changes sign over this substep: Brent */
+        neu_mctx mc = {p0, id, c, 0, br[j].p0, br[j].x0, br[j].p1, br[j].x1, br[j].p0, br[j].x0, move, NAN, 0};
+        gsl_function F = {neu_q_at, &mc};
+        double lo = fmin(br[j].p0, br[j].p1), hi = fmax(br[j].p0, br[j].p1);
+        int ok = 0;
+        if (gsl_root_fsolver_set(sv, &F, lo, hi) == GSL_SUCCESS && !mc.failed)
+          for (int it = 0; it < 300 && !ok && !mc.failed; it++) {
+            if (gsl_root_fsolver_iterate(sv) != GSL_SUCCESS)
+              break;
+            lo = gsl_root_fsolver_x_lower(sv), hi = gsl_root_fsolver_x_upper(sv);
+            ok = hi - lo <= o->xtol * fmax(fabs(lo), 1.0);
+          }
+        double root = gsl_root_fsolver_root(sv);
+        if (ok && !mc.failed)
+          neu_q_at(root, &mc);
+        /* q also changes sign through a pole, where D'' = 0 (a maximum and a minimum of D meeting): no merge there
+         * (Brent closes on the pole, or the critical point does not continue); the count check decides */
+        if (!ok || mc.failed || !(fabs(mc.lastq) <= 1e-6 * Qmax_of(A, c)))
+          continue;
+        int dup = 0;
+        for (int e = n0; e < q->n && !dup; e++)
+          dup = q->cls[e] == c && q->ev[e].type == GP_TRACK_MERGE &&
+                fabs(q->ev[e].param - root) <= 1e3 * o->xtol * fmax(fabs(root), 1.0) &&
+                fabs(q->ev[e].re - mc.lastx) <= 1e-6 * fmax(fabs(mc.lastx), 1e-3);
+        if (dup)
+          continue;
+        gp_neu_rel rr;
+        if ((st = neu_rel_at(p0, id, root, c, &rr)))
+          return st;
+        /* q > 0 (a pair) after the event along the path (A -> B): two real roots met */
+        int to_complex = S == A ? !br[j].pos0 : br[j].pos0;
+        gp_track_event e = {.type = GP_TRACK_MERGE,
+                            .param = root,
+                            .bracket = hi - lo,
+                            .re = mc.lastx,
+                            .im = 0,
+                            .mode = -1,
+                            .to_complex = to_complex,
+                            .mode_index = gp_neu_mode_index(&rr, mc.lastx),
+                            .freq = 0,
+                            .counted = 1,
+                            .located = 1};
+        /* the root that joins the tracked columns, at B: the pair or one of the two real roots */
+        double complex mb = NAN;
+        double xb, qb;
+        gp_neu_rel rb;
+        if ((st = neu_rel_at(p0, id, B->p, c, &rb)))
+          return st;
+        if (!neu_crit_follow(p0, id, c, root, mc.lastx, B->p, move, &xb, &qb, 16, NULL, NULL, 0)) {
+          double hs = sqrt(2 * fabs(qb));
+          if (qb > 0 && !gp_neu_newton(&rb, xb + I * hs, 0.5 * hs + 1e-12, &mb))
+            mb = creal(mb) + I * fabs(cimag(mb));
+          else if (!(qb > 0) && !gp_neu_newton(&rb, xb + hs, 0.5 * hs + 1e-12, &mb))
+            mb = creal(mb);
+          else
+            mb = NAN;
+        }
+        if ((st = neu_push(q, &e, mb, c)))
+          return st;
+        q->pmb[q->n - 1] = B->p;
+        net += to_complex ? 1 : -1;
+      }
+    }
+  }
+  if (net != dP) {
+    snprintf(why, nwhy,
+             "the %s class's complex pairs go %d -> %d but the merges found add up to %+d (a pair leaving the real "
+             "axis faster than the critical points were followed, or a complex root crossing the edge of the "
+             "indentation about mu* = %.6g)",
+             c ? "odd" : "even", A->pairs[c], B->pairs[c], net, A->mstar[c]);
+    q->n = n0;
+    return 1;
+  }
+  return GP_OK;
+}
+
 /* (A, B] by NEU_SUB pieces, each halved while neu_interval asks (to NEU_DEPTH) */
-static int neu_span(const gp_params *p0, int id, const gp_track_opts *o, gsl_root_fsolver *sv, const neu_state *A,
-                    const neu_state *B, int depth, neu_out *q, neu_state *scratch) {
+static int neu_span(const gp_params *p0, int id, const gp_track_opts *o, gsl_root_fsolver *sv, neu_state *A,
+                    neu_state *B, int depth, neu_out *q, neu_state *scratch) {
   char why[300] = "";
   int n0 = q->n, st = GP_OK;
   for (int c = 0; c < 2 && !st; c++)
     st = neu_interval(p0, id, o, sv, A, B, c, q, why, sizeof why);
+  for (int c = 0; c < 2 && !st; c++)
+    st = neu_merges(p0, id, o, sv, A, B, c, q, why, sizeof why);
   if (st != 1)
     return st;
   q->n = n0;
@@ -999,8 +1334,10 @@ static int neu_track(const gp_params *p, int id, const double *values, int n, co
             /* followed from the event to the piece's end v (an event of a halved piece has mub at the half's end) */
             const gp_track_event *x = &q.ev[e];
             double complex mv;
-            if (neu_follow(p, id, q.cls[e], x->param, x->re + I * copysign(x->im, cimag(q.mub[e])), v, P->w[q.cls[e]],
-                           &mv))
+            if (x->type == GP_TRACK_MERGE
+                    ? neu_follow(p, id, q.cls[e], q.pmb[e], q.mub[e], v, P->w[q.cls[e]], &mv)
+                    : neu_follow(p, id, q.cls[e], x->param, x->re + I * copysign(x->im, cimag(q.mub[e])), v,
+                                 P->w[q.cls[e]], &mv))
               continue;
             q.ev[e].mode = Kc;
             col[Kc] = mv, ccls[Kc] = q.cls[e], alive[Kc] = 1;
@@ -1015,7 +1352,7 @@ static int neu_track(const gp_params *p, int id, const double *values, int n, co
     r->param[i] = values[i];
     r->unstable[i] = B->N[0] + B->N[1];
     r->pairs[i] = B->pairs[0] + B->pairs[1];
-    r->pairs_min_im = fmax(r->pairs_min_im, fmax(B->eps[0], B->eps[1]));
+    r->pairs_min_im = fmax(r->pairs_min_im, fmax(B->peps[0], B->peps[1]));
     for (int j = 0; j < Kc; j++) {
       gp_neu_rel rel;
       size_t a = (size_t)i * KC + j;
@@ -1052,7 +1389,7 @@ out:
   neu_work = NULL;
   if (st)
     gp_track_result_free(r);
-  free(S), free(col), free(ccls), free(alive), free(q.ev), free(q.mub), free(q.cls);
+  free(S), free(col), free(ccls), free(alive), free(q.ev), free(q.mub), free(q.cls), free(q.pmb);
   gsl_root_fsolver_free(sv);
   return st;
 }

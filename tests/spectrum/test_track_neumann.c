@@ -94,6 +94,8 @@ static void path(const char *name, const char *fixed, const char *vary, double a
   int wrong = 0;
   for (int q = 0; q < r.nevents; q++) {
     const gp_track_event *e = &r.ev[q];
+    if (e->type == GP_TRACK_MERGE) /* merges: spectrum.track_neumann_pairs */
+      continue;
     double d = 1e-8 * fmax(1, fabs(e->param));
     double complex z = I * e->freq;
     gp_model m0 = model_with(&p, vary, e->param - d), m1 = model_with(&p, vary, e->param + d);
@@ -106,8 +108,11 @@ static void path(const char *name, const char *fixed, const char *vary, double a
           "FAIL detail: %s: event n = %d at %.15g, freq %.12g: pencil %.3e%+.12fi .. %.3e%+.12fi, at it %.3e%+.12fi\n",
           name, e->mode_index, e->param, e->freq, creal(w0), cimag(w0), creal(w1), cimag(w1), creal(wm), cimag(wm));
   }
+  int ncross = 0;
+  for (int q = 0; q < r.nevents; q++)
+    ncross += r.ev[q].type == GP_TRACK_CROSSING;
   snprintf(what, sizeof what, "%s: every one of %d crossings is where the pencil's eigenvalue crosses (+-1e-8)", name,
-           r.nevents);
+           ncross);
   check_true(what, wrong == 0);
   for (int i = 0; i < 8; i++) {
     gp_model m = model_with(&p, vary, v[i]);
@@ -132,7 +137,7 @@ static void path(const char *name, const char *fixed, const char *vary, double a
     if (i > 0) {
       int du = 0;
       for (int q = 0; q < r.nevents; q++)
-        if (r.ev[q].param > fmin(xp, x) && r.ev[q].param <= fmax(xp, x))
+        if (r.ev[q].type == GP_TRACK_CROSSING && r.ev[q].param > fmin(xp, x) && r.ev[q].param <= fmax(xp, x))
           du += r.ev[q].to_complex ? 2 : -2;
       changes += c != c0;
       if (du != c - c0 && missed++ < 5)
@@ -170,6 +175,8 @@ static void columns(void) {
     return;
   for (int q = 0; q < r.nevents; q++) {
     const gp_track_event *e = &r.ev[q];
+    if (e->type != GP_TRACK_CROSSING)
+      continue;
     int i = 0;
     while (i < 8 && v[i] <= e->param)
       i++;
