@@ -456,6 +456,9 @@ typedef struct gp_track_result {
                         * im > pairs_min_im (all lie in the proven disc |mu| <= gp_neu_complex_bound) except in
                         * the box |re - mu*| < 0.2 |mu*|, im < 0.05 |mu*| about the real roots' accumulation
                         * point mu* = -E/(lambda* eta) (track.c); else 0 */
+  double pairs_stop;   /* GP_METHOD_DISPERSION: the pairs are not followed from this value on (pairs[i] = -1,
+                        * unknown; too costly near c -> 1); NAN where followed throughout, else 0 */
+  char pairs_why[320]; /* with pairs_stop: why */
 } gp_track_result;
 /* Track along parameter `id` over values[0..n-1] (monotone), the other
  * parameters from p.  The result owns its arrays (gp_track_result_free).

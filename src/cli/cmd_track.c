@@ -176,8 +176,14 @@ int cmd_track(int argc, char **argv) {
                             r.method == GP_METHOD_CLOSED_FORM  ? "closed_form"
                             : r.method == GP_METHOD_DISPERSION ? "dispersion"
                                                                : "galerkin");
-    if (r.method == GP_METHOD_DISPERSION)
+    if (r.method == GP_METHOD_DISPERSION) {
       cJSON_AddNumberToObject(root, "pairs_min_im", r.pairs_min_im);
+      cJSON_AddBoolToObject(root, "pairs_complete", isnan(r.pairs_stop));
+      if (!isnan(r.pairs_stop)) {
+        cJSON_AddNumberToObject(root, "pairs_stop", r.pairs_stop);
+        cJSON_AddStringToObject(root, "pairs_stop_reason", r.pairs_why);
+      }
+    }
     cJSON_AddStringToObject(root, "method_detail", method);
     cJSON_AddNumberToObject(root, "events_dropped", r.events_dropped);
     if (r.method == GP_METHOD_GALERKIN) {
@@ -205,7 +211,10 @@ int cmd_track(int argc, char **argv) {
         cJSON_AddItemToArray(ev, x);
       }
       cJSON_AddNumberToObject(s, "unstable", r.unstable[i]);
-      cJSON_AddNumberToObject(s, "complex_pairs", r.pairs[i]);
+      if (r.pairs[i] >= 0)
+        cJSON_AddNumberToObject(s, "complex_pairs", r.pairs[i]);
+      else /* not followed here (near c -> 1, too costly): unknown */
+        cJSON_AddNullToObject(s, "complex_pairs");
       cJSON_AddBoolToObject(s, "stable", r.unstable[i] == 0);
       cJSON_AddItemToArray(steps, s);
     }
@@ -269,7 +278,10 @@ int cmd_track(int argc, char **argv) {
         if (!isnan(r.overlap[(size_t)i * K + j]))
           mo = fmin(mo, r.overlap[(size_t)i * K + j]);
       }
-      printf("  %.4f       %-8d  %d\n", mo, r.unstable[i], r.pairs[i]);
+      char pb[16] = "?"; /* not followed there (the note below says why) */
+      if (r.pairs[i] >= 0)
+        snprintf(pb, sizeof pb, "%d", r.pairs[i]);
+      printf("  %.4f       %-8d  %s\n", mo, r.unstable[i], pb);
     }
     printf("\nmethod %s\nevents (%d):\n", method, r.nevents);
     for (int q = 0; q < r.nevents; q++) {
@@ -287,6 +299,11 @@ int cmd_track(int argc, char **argv) {
         printf("    Hopf: l1 %s\n", why);
     }
   }
+  if (r.method == GP_METHOD_DISPERSION && !isnan(r.pairs_stop))
+    fprintf(stderr,
+            "growphase: note: the complex pairs (and merges) are not followed from %s = %.17g on (shown ?, null "
+            "in JSON): %s; the unstable count and the crossings are complete\n",
+            pname, r.pairs_stop, r.pairs_why);
   int nunres = 0;
   for (int q = 0; q < r.nevents; q++)
     nunres += !r.ev[q].located;

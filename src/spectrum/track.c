@@ -559,6 +559,18 @@ typedef struct neu_state {
  * where a grid interval would cost more than the budget, track says it cannot tell instead of running for hours. */
 #define NEU_BUDGET 50000000L
 static _Thread_local long *neu_work;
+/* The complex pairs are followed while that stays affordable: where the merges of an interval cannot be made to
+ * add up within NEU_PAIR_DEPTH halvings or 1/25 of the work budget (2e6 evaluations, ~1 s) (near c -> 1: hundreds of real critical
+ * points), the pairs stop being followed (reported unknown from there on, with the reason) and the crossings
+ * (the unstable count) go on as before. */
+enum { NEU_PAIR_DEPTH = 8 };
+typedef struct neu_pairs_ctl {
+  int off;
+  double at;
+  long work;
+  char why[320];
+} neu_pairs_ctl;
+static _Thread_local neu_pairs_ctl neu_pc;
 
 static int neu_rel_at(const gp_params *p0, int id, double v, int cls, gp_neu_rel *rel) {
   gp_model m;
@@ -677,7 +689,9 @@ static int neu_census(const gp_params *p0, int id, double v, neu_state *S, const
                       "track: cannot tell the roots near the imaginary axis at %s = %.17g (%s class): the "
                       "argument-principle bisection of six strips about re = 0 did not isolate them",
                       pn, v, c ? "odd" : "even");
-    if ((st = neu_pair_count(&rel, S, c))) {
+    if (neu_pc.off) { /* pairs no longer followed */
+      S->pairs[c] = 0, S->Rc[c] = S->peps[c] = S->pd[c] = 0, S->mstar[c] = 0, S->ntb[c] = -1;
+    } else if ((st = neu_pair_count(&rel, S, c))) {
       if (st == 1)
         st = gp_error(GP_ENOCONV,
                       "track: cannot tell the complex pairs at %s = %.17g (%s class): no contour about the disc "
@@ -1142,7 +1156,7 @@ static int neu_merges(const gp_params *p0, int id, const gp_track_opts *o, gsl_r
       snprintf(why, nwhy, "more than %d critical points of the %s class's relation on the real axis at %.17g",
                NEU_ROOTS, c ? "odd" : "even", S->p);
       q->n = n0;
-      return 1;
+      return 3;
     }
     for (int k = 0; k < S->ntb[c]; k++) {
       double xs = creal(S->tb[c][k]), qs = cimag(S->tb[c][k]), xo, qo;
@@ -1237,8 +1251,17 @@ static int neu_span(const gp_params *p0, int id, const gp_track_opts *o, gsl_roo
   int n0 = q->n, st = GP_OK;
   for (int c = 0; c < 2 && !st; c++)
     st = neu_interval(p0, id, o, sv, A, B, c, q, why, sizeof why);
-  for (int c = 0; c < 2 && !st; c++)
-    st = neu_merges(p0, id, o, sv, A, B, c, q, why, sizeof why);
+  int n1 = q->n;
+  if (!st && !neu_pc.off) {
+    long w0 = neu_work ? *neu_work : 0;
+    for (int c = 0; c < 2 && !st; c++)
+      st = neu_merges(p0, id, o, sv, A, B, c, q, why, sizeof why);
+    neu_pc.work += (neu_work ? *neu_work : 0) - w0;
+    if (st == 3 || (st == 1 && (depth >= NEU_PAIR_DEPTH || neu_pc.work > NEU_BUDGET / 25))) {
+      neu_pc.off = 1, neu_pc.at = A->p, q->n = n1, st = GP_OK;
+      snprintf(neu_pc.why, sizeof neu_pc.why, "%s (between %.17g and %.17g)", why, A->p, B->p);
+    }
+  }
   if (st != 1)
     return st;
   q->n = n0;
@@ -1290,9 +1313,11 @@ static int neu_track(const gp_params *p, int id, const double *values, int n, co
   gp_gsl_init();
   int Kc = 0;
   neu_work = &work;
+  memset(&neu_pc, 0, sizeof neu_pc);
+  r->pairs_stop = NAN;
   for (int i = 0; i < n && !st; i++) {
     neu_state *B = &S[1];
-    work = 0; /* the budget is per grid interval */
+    work = 0, neu_pc.work = 0; /* the budget is per grid interval */
     nb0 = values[i > 0 ? i - 1 : 0], nb1 = values[i];
     if (i == 0 && (st = neu_census(p, id, values[i], B, NULL, 1)))
       break;
@@ -1351,7 +1376,7 @@ static int neu_track(const gp_params *p, int id, const double *values, int n, co
     S[0] = *B;
     r->param[i] = values[i];
     r->unstable[i] = B->N[0] + B->N[1];
-    r->pairs[i] = B->pairs[0] + B->pairs[1];
+    r->pairs[i] = neu_pc.off ? -1 : B->pairs[0] + B->pairs[1];
     r->pairs_min_im = fmax(r->pairs_min_im, fmax(B->peps[0], B->peps[1]));
     for (int j = 0; j < Kc; j++) {
       gp_neu_rel rel;
@@ -1386,6 +1411,10 @@ static int neu_track(const gp_params *p, int id, const double *values, int n, co
 out:
   if (st && work > NEU_BUDGET) /* a count or a continuation that stopped at the budget: say so */
     st = neu_over_budget(id, nb0, nb1);
+  if (neu_pc.off) {
+    r->pairs_stop = neu_pc.at;
+    snprintf(r->pairs_why, sizeof r->pairs_why, "%s", neu_pc.why);
+  }
   neu_work = NULL;
   if (st)
     gp_track_result_free(r);
