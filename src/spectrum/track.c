@@ -1143,8 +1143,15 @@ static int neu_scan(const gp_neu_rel *rel, neu_state *S, int c) {
 static int neu_merges(const gp_params *p0, int id, const gp_track_opts *o, gsl_root_fsolver *sv, neu_state *A,
                       neu_state *B, int c, neu_out *q, char *why, size_t nwhy) {
   int dP = B->pairs[c] - A->pairs[c];
-  if (!(A->Rc[c] > 0 && B->Rc[c] > 0))
+  if (!(A->Rc[c] > 0) && !(B->Rc[c] > 0))
     return GP_OK; /* every eigenvalue real at both ends (zeta f'(rho0) >= 0): dP = 0, nothing to follow */
+  if (!(A->Rc[c] > 0 && B->Rc[c] > 0)) {
+    if (dP == 0)
+      return GP_OK;
+    snprintf(why, nwhy, "zeta f'(rho0) changes sign between %.17g and %.17g (every eigenvalue real on one side)", A->p,
+             B->p);
+    return 1;
+  }
   int n0 = q->n, net = 0, st;
   neu_state *side[2] = {A, B};
   for (int sd = 0; sd < 2; sd++) {
