@@ -156,11 +156,13 @@ int cmd_track(int argc, char **argv) {
       others[q] = 0;
     u += e->to_complex ? d : -d;
   }
-  char method[80];
+  char method[240];
   if (r.method == GP_METHOD_CLOSED_FORM)
     snprintf(method, sizeof method, "closed_form (every mode's 2x2 system, n <= %d counted)", r.modes_counted);
   else if (r.method == GP_METHOD_DISPERSION)
-    snprintf(method, sizeof method, "dispersion (argument principle over re > 0; pairs with im > %.1e)",
+    snprintf(method, sizeof method,
+             "dispersion (argument principle; pairs: every complex pair with im > %.1e, except in "
+             "|re - mu*| < 0.2 |mu*|, im < 0.05 |mu*| about the real roots' accumulation point mu*)",
              r.pairs_min_im);
   else
     snprintf(method, sizeof method, "galerkin %s N = %d", gp_spectrum_basis_name(o.basis), o.nbasis);
@@ -174,8 +176,14 @@ int cmd_track(int argc, char **argv) {
                             r.method == GP_METHOD_CLOSED_FORM  ? "closed_form"
                             : r.method == GP_METHOD_DISPERSION ? "dispersion"
                                                                : "galerkin");
-    if (r.method == GP_METHOD_DISPERSION)
+    if (r.method == GP_METHOD_DISPERSION) {
       cJSON_AddNumberToObject(root, "pairs_min_im", r.pairs_min_im);
+      cJSON_AddBoolToObject(root, "pairs_complete", isnan(r.pairs_stop));
+      if (!isnan(r.pairs_stop)) {
+        cJSON_AddNumberToObject(root, "pairs_stop", r.pairs_stop);
+        cJSON_AddStringToObject(root, "pairs_stop_reason", r.pairs_why);
+      }
+    }
     cJSON_AddStringToObject(root, "method_detail", method);
     cJSON_AddNumberToObject(root, "events_dropped", r.events_dropped);
     if (r.method == GP_METHOD_GALERKIN) {
@@ -203,7 +211,10 @@ int cmd_track(int argc, char **argv) {
         cJSON_AddItemToArray(ev, x);
       }
       cJSON_AddNumberToObject(s, "unstable", r.unstable[i]);
-      cJSON_AddNumberToObject(s, "complex_pairs", r.pairs[i]);
+      if (r.pairs[i] >= 0)
+        cJSON_AddNumberToObject(s, "complex_pairs", r.pairs[i]);
+      else /* not followed here (near c -> 1, too costly): unknown */
+        cJSON_AddNullToObject(s, "complex_pairs");
       cJSON_AddBoolToObject(s, "stable", r.unstable[i] == 0);
       cJSON_AddItemToArray(steps, s);
     }
@@ -267,7 +278,10 @@ int cmd_track(int argc, char **argv) {
         if (!isnan(r.overlap[(size_t)i * K + j]))
           mo = fmin(mo, r.overlap[(size_t)i * K + j]);
       }
-      printf("  %.4f       %-8d  %d\n", mo, r.unstable[i], r.pairs[i]);
+      char pb[16] = "?"; /* not followed there (the note below says why) */
+      if (r.pairs[i] >= 0)
+        snprintf(pb, sizeof pb, "%d", r.pairs[i]);
+      printf("  %.4f       %-8d  %s\n", mo, r.unstable[i], pb);
     }
     printf("\nmethod %s\nevents (%d):\n", method, r.nevents);
     for (int q = 0; q < r.nevents; q++) {
@@ -285,6 +299,11 @@ int cmd_track(int argc, char **argv) {
         printf("    Hopf: l1 %s\n", why);
     }
   }
+  if (r.method == GP_METHOD_DISPERSION && !isnan(r.pairs_stop))
+    fprintf(stderr,
+            "growphase: note: the complex pairs (and merges) are not followed from %s = %.17g on (shown ?, null "
+            "in JSON): %s; the unstable count and the crossings are complete\n",
+            pname, r.pairs_stop, r.pairs_why);
   int nunres = 0;
   for (int q = 0; q < r.nevents; q++)
     nunres += !r.ev[q].located;
