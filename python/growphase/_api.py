@@ -811,8 +811,10 @@ def track(params=None, *, vary, modes=None, basis=None, family="cosine", xtol=No
         where K' >= K: the K modes asked for plus the columns the library's events added;
         mode_index (int array nsteps x K': the mode index n of each tracked eigenvalue's eigenfunction, 0
         where not determined; the CLI's JSON has null there); over the whole resolved spectrum at each step
-        unstable (int array: eigenvalues with re > 0), complex_pairs (int array) and stable (bool array,
-        unstable == 0); events (list of dicts: type "merge"/"crossing", the parameter's name: its located
+        unstable (int array: eigenvalues with re > 0), complex_pairs (int masked array: masked where the
+        pairs were not followed, the JSON's null) and stable (bool array, unstable == 0); with the neumann
+        dispersion relation also pairs_complete (bool) and, when False, pairs_stop (the value from which the
+        pairs are not followed) and pairs_stop_reason; events (list of dicts: type "merge"/"crossing", the parameter's name: its located
         value, bracket, mode (1-based column), mu, to_complex, mode_index (None if not determined),
         frequency (|im| there), found_by ("whole-spectrum count" or "tracked mode"), located (False: the
         count changed because an eigenvalue's resolution changed at this basis, not a change of stability;
@@ -868,10 +870,18 @@ def track(params=None, *, vary, modes=None, basis=None, family="cosine", xtol=No
                        "frequency": e.freq, "found_by": "whole-spectrum count" if e.counted else "tracked mode",
                        "located": bool(e.located)})
         unstable = _iarr(r.unstable, ns)
-        return {"parameter": name, "values": _arr(r.param, ns), "eigenvalues": re + 1j * im,
-                "overlap": _arr(r.overlap, ns * K).reshape(ns, K),
-                "mode_index": _iarr(r.mode_index, ns * K).reshape(ns, K), "unstable": unstable,
-                "complex_pairs": _iarr(r.pairs, ns), "stable": unstable == 0, "events": ev}
+        pairs = _iarr(r.pairs, ns)
+        out = {"parameter": name, "values": _arr(r.param, ns), "eigenvalues": re + 1j * im,
+               "overlap": _arr(r.overlap, ns * K).reshape(ns, K),
+               "mode_index": _iarr(r.mode_index, ns * K).reshape(ns, K), "unstable": unstable,
+               # masked where the pairs were not followed (the JSON's null): never a count of -1
+               "complex_pairs": np.ma.masked_array(pairs, mask=pairs < 0), "stable": unstable == 0, "events": ev}
+        if r.method == lib.GP_METHOD_DISPERSION:
+            out["pairs_complete"] = math.isnan(r.pairs_stop)
+            if not out["pairs_complete"]:
+                out["pairs_stop"] = r.pairs_stop
+                out["pairs_stop_reason"] = ffi.string(r.pairs_why).decode()
+        return out
     finally:
         lib.gp_track_result_free(r)
 

@@ -70,3 +70,21 @@ def test_events_equal_cli(both):
         assert e["frequency"] == w["frequency"]
         assert e["found_by"] == w["found_by"]
         assert e["located"] is w["located"]
+
+
+def test_neumann_pairs_unknown_are_masked(gp):
+    """rho_bc = neumann: where track stops following the complex pairs (the JSON's null and pairs_complete
+    false), the package masks them - never a count of -1 - and gives the same stop and reason."""
+    args = ("zeta=3", "kappa=0.1", "rho_bc=neumann")
+    want = cli_json("track", *args, "--vary", "kappa=0.02:1:8", "--hopf", "none")
+    got = gp.track(vary={"kappa": (0.02, 1, 8)}, zeta=3, kappa=0.1, rho_bc="neumann")
+    assert want["method"] == "dispersion" and want["pairs_complete"] is False
+    assert any(s["complex_pairs"] is None for s in want["steps"])
+    assert any(s["complex_pairs"] is not None for s in want["steps"])
+    assert got["pairs_complete"] is False
+    assert got["pairs_stop"] == want["pairs_stop"] and got["pairs_stop_reason"] == want["pairs_stop_reason"]
+    for i, s in enumerate(want["steps"]):
+        if s["complex_pairs"] is None:
+            assert got["complex_pairs"].mask[i], i
+        else:
+            assert not got["complex_pairs"].mask[i] and int(got["complex_pairs"][i]) == s["complex_pairs"], i
