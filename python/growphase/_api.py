@@ -815,7 +815,7 @@ def track(params=None, *, vary, modes=None, basis=None, family="cosine", xtol=No
         pairs were not followed, the JSON's null) and stable (bool array, unstable == 0); with the neumann
         dispersion relation also pairs_complete (bool) and, when False, pairs_stop (the value from which the
         pairs are not followed) and pairs_stop_reason; events (list of dicts: type "merge"/"crossing", the parameter's name: its located
-        value, bracket, mode (1-based column), mu, to_complex, mode_index (None if not determined),
+        value, bracket, mode (1-based column; None where the event's root joined no column), mu, to_complex, mode_index (None if not determined),
         frequency (|im| there), found_by ("whole-spectrum count" or "tracked mode"), located (False: the
         count changed because an eigenvalue's resolution changed at this basis, not a change of stability;
         raise basis)) - the members of ``growphase track --json``.
@@ -865,7 +865,7 @@ def track(params=None, *, vary, modes=None, basis=None, family="cosine", xtol=No
         for q in range(r.nevents):
             e = r.ev[q]
             ev.append({"type": "merge" if e.type == lib.GP_TRACK_MERGE else "crossing", name: e.param,
-                       "bracket": e.bracket, "mode": e.mode + 1, "mu": complex(e.re, e.im),
+                       "bracket": e.bracket, "mode": e.mode + 1 if e.mode >= 0 else None, "mu": complex(e.re, e.im),
                        "to_complex": bool(e.to_complex), "mode_index": e.mode_index if e.mode_index > 0 else None,
                        "frequency": e.freq, "found_by": "whole-spectrum count" if e.counted else "tracked mode",
                        "located": bool(e.located)})

@@ -226,7 +226,10 @@ int cmd_track(int argc, char **argv) {
       cJSON_AddStringToObject(x, "what", event_text(e));
       cJSON_AddNumberToObject(x, pname, e->param);
       cJSON_AddNumberToObject(x, "bracket", e->bracket);
-      cJSON_AddNumberToObject(x, "mode", e->mode + 1);
+      if (e->mode >= 0)
+        cJSON_AddNumberToObject(x, "mode", e->mode + 1);
+      else /* the event's root joined no column (not continued past its interval) */
+        cJSON_AddNullToObject(x, "mode");
       cJSON_AddNumberToObject(x, "re", e->re);
       cJSON_AddNumberToObject(x, "im", e->im);
       if (e->mode_index > 0)
@@ -286,10 +289,14 @@ int cmd_track(int argc, char **argv) {
     printf("\nmethod %s\nevents (%d):\n", method, r.nevents);
     for (int q = 0; q < r.nevents; q++) {
       const gp_track_event *e = &r.ev[q];
-      char b[40];
+      char b[40], col[16];
       cli_num(b, sizeof b, e->param);
-      printf("  %s = %-22s col %-2d n = %-3d %-46s mu = %+.10e %+.10ei (bracket %.1e)\n", pname, b, e->mode + 1,
-             e->mode_index, event_text(e), e->re, e->im, e->bracket);
+      if (e->mode >= 0)
+        snprintf(col, sizeof col, "%d", e->mode + 1);
+      else /* the event's root joined no column */
+        snprintf(col, sizeof col, "-");
+      printf("  %s = %-22s col %-2s n = %-3d %-46s mu = %+.10e %+.10ei (bracket %.1e)\n", pname, b, col, e->mode_index,
+             event_text(e), e->re, e->im, e->bracket);
       gp_bif_criticality cr;
       char why[256];
       if (track_criticality(&p, id, e, others[q], hopf, &cr, why, sizeof why))

@@ -88,3 +88,14 @@ def test_neumann_pairs_unknown_are_masked(gp):
             assert got["complex_pairs"].mask[i], i
         else:
             assert not got["complex_pairs"].mask[i] and int(got["complex_pairs"][i]) == s["complex_pairs"], i
+
+
+def test_neumann_event_columns(gp):
+    """Every event names its 1-based column, or none (null / None) where its root joined no column - never
+    column 0 (the JSON printed 0 for those before)."""
+    args = ("zeta=2", "kappa=0.1", "rho_bc=neumann")
+    want = cli_json("track", *args, "--vary", "zeta=0.4:2.3:8", "--hopf", "none")
+    got = gp.track(vary={"zeta": (0.4, 2.3, 8)}, zeta=2, kappa=0.1, rho_bc="neumann")
+    assert all(e["mode"] is None or 1 <= e["mode"] for e in want["events"])
+    assert any(e["mode"] is None for e in want["events"])
+    assert [e["mode"] for e in got["events"]] == [e["mode"] for e in want["events"]]
