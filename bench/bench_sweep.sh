@@ -104,8 +104,8 @@ line() { # label n args...
   printf '  same bytes as serial: %s\n' "$same"
 }
 # full: each about 2-2.5 s of serial work on a quiet machine (the spectrum line had 2000 points, 0.62 s, until
-# start-up was most of its -np 2 run)
-if [ "${SIZE:-full}" = small ]; then nc=(1000 300) ns=200 nz=4; else nc=(2000 1500) ns=8000 nz=8; fi
+# start-up was most of its -np 2 run; the simulation line 8 x 8 points, 1.4 s once the accurate scheme got faster)
+if [ "${SIZE:-full}" = small ]; then nc=(1000 300) ns=200 nz=4; else nc=(2000 1500) ns=8000 nz=11; fi
 echo "bench_sweep: $rounds rounds, output in $base ($(df -T "$base" | awk 'NR==2{print $2}')), $(nproc) cores," \
   "load average at the start: $(cut -d' ' -f1-3 /proc/loadavg)"
 capacity
