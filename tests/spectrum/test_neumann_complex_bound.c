@@ -23,23 +23,11 @@
 #include <stdlib.h>
 
 #include "check.h"
+#include "pencil.h"
 #include "growphase/gp_params.h"
 #include "growphase/gp_spectrum.h"
 #include "growphase/gp_status.h"
 #include "spectrum/count.h"
-
-static int pencil(const gp_model *m, int N, gp_spectrum_eig **out) {
-  int dim, n = 0;
-  if (gp_spectrum_system_dim(m, GP_BASIS_POLY, N, &dim))
-    return -1;
-  gp_spectrum_system *s = gp_spectrum_system_alloc(dim);
-  *out = malloc((size_t)dim * sizeof **out);
-  int st = gp_spectrum_assemble(m, GP_BASIS_POLY, N, s);
-  if (!st)
-    st = gp_spectrum_solve_dense(s, dim - 2, *out, &n);
-  gp_spectrum_system_free(s);
-  return st ? -1 : n;
-}
 
 static unsigned long long rng = 88172645463325252ULL;
 static double uniform(double a, double b) { /* xorshift64: the same points on every machine */

@@ -34,6 +34,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "pencil.h"
 #include "growphase/gp_params.h"
 #include "growphase/gp_spectrum.h"
 #include "growphase/gp_status.h"
@@ -47,19 +48,6 @@ static gp_model model_with(const gp_params *p, const char *vary, double x) {
   gp_model m;
   gp_model_from_params(&q, &m, 1, 0);
   return m;
-}
-
-static int pencil(const gp_model *m, int N, gp_spectrum_eig **out) {
-  int dim, n = 0;
-  if (gp_spectrum_system_dim(m, GP_BASIS_POLY, N, &dim))
-    return -1;
-  gp_spectrum_system *s = gp_spectrum_system_alloc(dim);
-  *out = malloc((size_t)dim * sizeof **out);
-  int st = gp_spectrum_assemble(m, GP_BASIS_POLY, N, s);
-  if (!st)
-    st = gp_spectrum_solve_dense(s, dim - 2, *out, &n);
-  gp_spectrum_system_free(s);
-  return st ? -1 : n;
 }
 
 /* the reference pair count (-1: unresolved) */
