@@ -432,6 +432,9 @@ typedef struct gp_track_opts {
   int fixed;               /* 1: the Galerkin pencil of basis/nbasis as given (the CLI's --basis, --family);
                             * 0 (default): the exact mode systems where they exist (active, rho_bc = rho0,
                             * one part), else that pencil */
+  int keep_partial;        /* 1: where the neumann relation's path refuses (GP_ENOCONV) after two or more grid
+                            * values, return GP_OK with the path up to the last value reached and `partial`
+                            * set (the CLI's text table); 0 (default): the error only */
 } gp_track_opts;
 void gp_track_opts_defaults(gp_track_opts *o);
 typedef struct gp_track_result {
@@ -459,6 +462,11 @@ typedef struct gp_track_result {
   double pairs_stop;   /* GP_METHOD_DISPERSION: the pairs are not followed from this value on (pairs[i] = -1,
                         * unknown; too costly near c -> 1); NAN where followed throughout, else 0 */
   char pairs_why[320]; /* with pairs_stop: why */
+  int partial;         /* keep_partial: the path stopped early; its nsteps values and their events are complete,
+                        * values[nsteps] (partial_stop) was not reached, for the reason partial_why */
+  int partial_status;  /* with partial: the status the path stopped with */
+  double partial_stop; /* with partial: the first grid value not reached */
+  char partial_why[480];
 } gp_track_result;
 /* Track along parameter `id` over values[0..n-1] (monotone), the other
  * parameters from p.  The result owns its arrays (gp_track_result_free).

@@ -129,6 +129,8 @@ int cmd_track(int argc, char **argv) {
     return rc == CLI_EXIT_HELP ? 0 : rc;
   o.fixed = cli_find(&c, "basis")->given > 0 || cli_find(&c, "family")->given > 0;
   o.basis = (gp_spectrum_basis)family;
+  o.keep_partial =
+      !json; /* the text table shows the path up to a refusal; --json keeps its contract (the error only) */
   int id = vary[0].id, count = (int)vary[0].g.count;
   double *v = malloc((size_t)count * sizeof *v);
   if (!v)
@@ -330,6 +332,17 @@ int cmd_track(int argc, char **argv) {
     fprintf(stderr, "growphase: note: %d more events were found than the %d stored; split the range\n",
             r.events_dropped, GP_TRACK_EVENTS_MAX);
   free(others);
+  int ret = 0;
+  if (r.partial) {
+    /* the table above ends early: said on standard output too, so that a saved table cannot pass as whole */
+    char b[40];
+    cli_num(b, sizeof b, r.partial_stop);
+    printf("\nSTOPPED EARLY: the path above ends at %s = %.17g; %s = %s and beyond were not reached (see the "
+           "error)\n",
+           pname, r.param[r.nsteps - 1], pname, b);
+    ret = cli_fail(gp_error(r.partial_status, "%s (the rows and events printed are complete up to %s = %.17g)",
+                            r.partial_why, pname, r.param[r.nsteps - 1]));
+  }
   gp_track_result_free(&r);
-  return 0;
+  return ret;
 }

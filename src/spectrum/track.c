@@ -25,6 +25,7 @@ void gp_track_opts_defaults(gp_track_opts *o) {
   o->basis = GP_BASIS_COSINE;
   o->xtol = 1e-12;
   o->fixed = 0;
+  o->keep_partial = 0;
 }
 
 void gp_track_result_free(gp_track_result *r) {
@@ -1293,7 +1294,7 @@ static int cmp_event(const void *a, const void *b) {
 
 static int neu_track(const gp_params *p, int id, const double *values, int n, const gp_track_opts *o,
                      gp_track_result *r) {
-  int K = o->nmodes, KC = K + 32, st = GP_OK;
+  int K = o->nmodes, KC = K + 32, st = GP_OK, Kc = 0;
   long work = 0;
   double nb0 = values[0], nb1 = values[0]; /* the interval the budget is spent on */
   size_t nk = (size_t)n * KC;
@@ -1318,7 +1319,6 @@ static int neu_track(const gp_params *p, int id, const double *values, int n, co
     r->re[k] = r->im[k] = r->overlap[k] = NAN, r->mode_index[k] = 0;
   r->method = GP_METHOD_DISPERSION;
   gp_gsl_init();
-  int Kc = 0;
   neu_work = &work;
   memset(&neu_pc, 0, sizeof neu_pc);
   r->pairs_stop = NAN;
@@ -1395,7 +1395,16 @@ static int neu_track(const gp_params *p, int id, const double *values, int n, co
     }
     r->nsteps = i + 1;
   }
-  if (!st) {
+  if (st && work > NEU_BUDGET) /* a count or a continuation that stopped at the budget: say so */
+    st = neu_over_budget(id, nb0, nb1);
+  /* keep_partial: the path up to the last grid value reached, its events only (those of the interval that
+   * failed, found in its finished pieces, lie past it and are dropped) */
+  int keep = st == GP_ENOCONV && o->keep_partial && r->nsteps >= 2 && r->nsteps < n;
+  if (keep) {
+    snprintf(r->partial_why, sizeof r->partial_why, "%s", gp_last_error());
+    r->partial = 1, r->partial_status = st, r->partial_stop = values[r->nsteps];
+  }
+  if (!st || keep) {
     /* the columns compacted to stride Kc; events in parameter order */
     if (Kc == 0)
       Kc = 1;
@@ -1407,17 +1416,20 @@ static int neu_track(const gp_params *p, int id, const double *values, int n, co
     r->K = Kc;
     int desc = values[1] < values[0];
     qsort(q.ev, (size_t)q.n, sizeof *q.ev, cmp_event);
+    double last = values[r->nsteps - 1];
     for (int e = 0; e < q.n; e++) {
       const gp_track_event *x = &q.ev[desc ? q.n - 1 - e : e];
+      if (keep && (desc ? x->param < last : x->param > last))
+        continue;
       if (r->nevents < GP_TRACK_EVENTS_MAX)
         r->ev[r->nevents++] = *x;
       else
         r->events_dropped++;
     }
+    if (keep)
+      st = GP_OK;
   }
 out:
-  if (st && work > NEU_BUDGET) /* a count or a continuation that stopped at the budget: say so */
-    st = neu_over_budget(id, nb0, nb1);
   if (neu_pc.off) {
     r->pairs_stop = neu_pc.at;
     snprintf(r->pairs_why, sizeof r->pairs_why, "%s", neu_pc.why);

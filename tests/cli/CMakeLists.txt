@@ -23,3 +23,6 @@ add_test(NAME cli.readme_usage COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_D
 # The progress line: on a terminal's stderr only (util-linux script for the terminal; skipped without it).
 add_test(NAME cli.progress COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_progress.sh $<TARGET_FILE:growphase_cli>)
 set_tests_properties(cli.progress PROPERTIES SKIP_RETURN_CODE 77)
+# track (neumann) that refuses in a later interval prints the path it completed, marked, and exits 3.
+add_test(NAME cli.track_partial COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_track_partial.py
+  $<TARGET_FILE:growphase_cli>)
