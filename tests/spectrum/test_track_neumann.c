@@ -25,6 +25,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "track_grid.h"
 #include "pencil.h"
 #include "growphase/gp_params.h"
 #include "growphase/gp_spectrum.h"
@@ -62,18 +63,11 @@ static double complex nearest(const gp_model *m, int N, double complex z) {
 
 static void path(const char *name, const char *fixed, const char *vary, double a, double b, int N, int NF) {
   gp_params p;
-  gp_params_init(&p);
-  gp_params_assign(&p, fixed);
-  gp_params_assign(&p, "rho_bc=neumann");
-  int id = gp_param_lookup(vary);
-  double v[8];
-  for (int i = 0; i < 8; i++)
-    v[i] = a + (b - a) * i / 7.0;
-  gp_track_opts o;
-  gp_track_opts_defaults(&o);
   gp_track_result r;
+  double v[8];
+  int id;
   char what[400];
-  int st = gp_spectrum_track(&p, id, v, 8, &o, &r);
+  int st = track_grid8(&p, fixed, "rho_bc=neumann", vary, a, b, 0, &id, v, &r);
   snprintf(what, sizeof what, "%s: track ran by the relation (%s)", name, st ? gp_last_error() : "ok");
   check_true(what, st == GP_OK && r.method == GP_METHOD_DISPERSION);
   if (st)

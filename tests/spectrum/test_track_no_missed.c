@@ -34,6 +34,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "track_grid.h"
 #include "growphase/gp_params.h"
 #include "growphase/gp_status.h"
 #include "growphase/gp_spectrum.h"
@@ -66,21 +67,13 @@ static int count_neumann(const gp_model *m) {
 
 static void path(const char *name, const char *fixed, const char *rho_bc, const char *vary, double a, double b) {
   gp_params p;
-  gp_params_init(&p);
-  gp_params_assign(&p, fixed);
-  gp_params_assign(&p, rho_bc);
-  int id = gp_param_lookup(vary);
+  gp_track_result r;
   double v[8];
-  for (int i = 0; i < 8; i++)
-    v[i] = a + (b - a) * i / 7.0;
-  gp_track_opts o;
-  gp_track_opts_defaults(&o);
+  int id;
+  char what[300];
   /* neumann: the pencil path (--basis 48), whose continuation this scan checks; the default (the dispersion
    * relation, count.c) is checked against the poly pencil in spectrum.track_neumann */
-  o.fixed = strstr(rho_bc, "neumann") != NULL;
-  gp_track_result r;
-  char what[300];
-  int st = gp_spectrum_track(&p, id, v, 8, &o, &r);
+  int st = track_grid8(&p, fixed, rho_bc, vary, a, b, strstr(rho_bc, "neumann") != NULL, &id, v, &r);
   snprintf(what, sizeof what, "%s: track ran", name);
   check_true(what, st == GP_OK);
   if (st)
@@ -155,19 +148,11 @@ static gp_model model_with(const gp_params *p, const char *vary, double x) {
 
 static void exact_path(const char *name, const char *fixed, const char *fixed2, const char *vary, double a, double b) {
   gp_params p;
-  gp_params_init(&p);
-  gp_params_assign(&p, fixed);
-  if (fixed2)
-    gp_params_assign(&p, fixed2);
-  int id = gp_param_lookup(vary);
-  double v[8];
-  for (int i = 0; i < 8; i++)
-    v[i] = a + (b - a) * i / 7.0;
-  gp_track_opts o;
-  gp_track_opts_defaults(&o);
   gp_track_result r;
+  double v[8];
+  int id;
   char what[400];
-  int st = gp_spectrum_track(&p, id, v, 8, &o, &r);
+  int st = track_grid8(&p, fixed, fixed2, vary, a, b, 0, &id, v, &r);
   snprintf(what, sizeof what, "%s: track ran (%s)", name, st ? gp_last_error() : "ok");
   check_true(what, st == GP_OK);
   if (st)
