@@ -444,7 +444,8 @@ typedef struct gp_track_result {
   double *overlap; /* nsteps x K: overlap of the match (1 at step 0; NAN before a column joins) */
   int *mode_index; /* nsteps x K: mode index n of the tracked eigenvalue (0: not determined) */
   int *unstable;   /* nsteps: eigenvalues with re > 0 over the whole resolved spectrum */
-  int *pairs;      /* nsteps: complex pairs over the whole resolved spectrum */
+  int *pairs;      /* nsteps: complex pairs over the whole resolved spectrum (GP_METHOD_DISPERSION: but those of
+                    * pairs_near) */
   int nevents;
   gp_track_event ev[GP_TRACK_EVENTS_MAX];
   int method;          /* GP_METHOD_CLOSED_FORM (every mode's 2x2 system), GP_METHOD_DISPERSION (rho_bc = neumann:
@@ -455,10 +456,13 @@ typedef struct gp_track_result {
   int band_reach;      /* Galerkin, active one part (neumann): the largest mode bound of the rho0 mode systems
                        * on the grid (a predictor of how far unstable or complex modes reach), else 0 */
   int basis_reach;     /* Galerkin: the modes the counts resolve (n <= N/2) */
+  int *pairs_near;     /* GP_METHOD_DISPERSION (else NULL): nsteps: the complex pairs inside the box about mu* that
+                        * `pairs` leaves out (see pairs_min_im), counted at each value (a disc about mu* proven to
+                        * hold only real roots, track.c), their merges not located; -1: unknown there */
   double pairs_min_im; /* GP_METHOD_DISPERSION (neumann, count.c): `pairs` counts every complex pair with
                         * im > pairs_min_im (all lie in the proven disc |mu| <= gp_neu_complex_bound) except in
                         * the box |re - mu*| < 0.2 |mu*|, im < 0.05 |mu*| about the real roots' accumulation
-                        * point mu* = -E/(lambda* eta) (track.c); else 0 */
+                        * point mu* = -E/(lambda* eta) (track.c); those are pairs_near; else 0 */
   double pairs_stop;   /* GP_METHOD_DISPERSION: the pairs are not followed from this value on (pairs[i] = -1,
                         * unknown; too costly near c -> 1); NAN where followed throughout, else 0 */
   char pairs_why[320]; /* with pairs_stop: why */

@@ -813,8 +813,10 @@ def track(params=None, *, vary, modes=None, basis=None, family="cosine", xtol=No
         where not determined; the CLI's JSON has null there); over the whole resolved spectrum at each step
         unstable (int array: eigenvalues with re > 0), complex_pairs (int masked array: masked where the
         pairs were not followed, the JSON's null) and stable (bool array, unstable == 0); with the neumann
-        dispersion relation also pairs_complete (bool) and, when False, pairs_stop (the value from which the
-        pairs are not followed) and pairs_stop_reason; events (list of dicts: type "merge"/"crossing", the parameter's name: its located
+        dispersion relation also complex_pairs_near (int masked array: the pairs in the box about the real
+        roots' accumulation point mu* that complex_pairs leaves out, counted at each value, their merges not
+        located; masked where unknown), pairs_complete (bool) and, when False, pairs_stop (the value from which
+        the pairs are not followed) and pairs_stop_reason; events (list of dicts: type "merge"/"crossing", the parameter's name: its located
         value, bracket, mode (1-based column; None where the event's root joined no column), mu, to_complex, mode_index (None if not determined),
         frequency (|im| there), found_by ("whole-spectrum count" or "tracked mode"), located (False: the
         count changed because an eigenvalue's resolution changed at this basis, not a change of stability;
@@ -877,6 +879,8 @@ def track(params=None, *, vary, modes=None, basis=None, family="cosine", xtol=No
                # masked where the pairs were not followed (the JSON's null): never a count of -1
                "complex_pairs": np.ma.masked_array(pairs, mask=pairs < 0), "stable": unstable == 0, "events": ev}
         if r.method == lib.GP_METHOD_DISPERSION:
+            near = _iarr(r.pairs_near, ns)
+            out["complex_pairs_near"] = np.ma.masked_array(near, mask=near < 0)
             out["pairs_complete"] = math.isnan(r.pairs_stop)
             if not out["pairs_complete"]:
                 out["pairs_stop"] = r.pairs_stop

@@ -158,13 +158,14 @@ int cmd_track(int argc, char **argv) {
       others[q] = 0;
     u += e->to_complex ? d : -d;
   }
-  char method[240];
+  char method[400];
   if (r.method == GP_METHOD_CLOSED_FORM)
     snprintf(method, sizeof method, "closed_form (every mode's 2x2 system, n <= %d counted)", r.modes_counted);
   else if (r.method == GP_METHOD_DISPERSION)
     snprintf(method, sizeof method,
-             "dispersion (argument principle; pairs: every complex pair with im > %.1e, except in "
-             "|re - mu*| < 0.2 |mu*|, im < 0.05 |mu*| about the real roots' accumulation point mu*)",
+             "dispersion (argument principle; pairs: every complex pair with im > %.1e but those in the box "
+             "|re - mu*| < 0.2 |mu*|, im < 0.05 |mu*| about the real roots' accumulation point mu*, their merges "
+             "located; near: the pairs in that box, counted at each value, their merges not located)",
              r.pairs_min_im);
   else
     snprintf(method, sizeof method, "galerkin %s N = %d", gp_spectrum_basis_name(o.basis), o.nbasis);
@@ -217,6 +218,10 @@ int cmd_track(int argc, char **argv) {
         cJSON_AddNumberToObject(s, "complex_pairs", r.pairs[i]);
       else /* not followed here (near c -> 1, too costly): unknown */
         cJSON_AddNullToObject(s, "complex_pairs");
+      if (r.pairs_near && r.pairs_near[i] >= 0)
+        cJSON_AddNumberToObject(s, "complex_pairs_near", r.pairs_near[i]);
+      else if (r.pairs_near) /* no disc about mu* proven to hold only real roots, or no contour usable */
+        cJSON_AddNullToObject(s, "complex_pairs_near");
       cJSON_AddBoolToObject(s, "stable", r.unstable[i] == 0);
       cJSON_AddItemToArray(steps, s);
     }
@@ -271,7 +276,7 @@ int cmd_track(int argc, char **argv) {
         snprintf(nb, sizeof nb, "%d", n0);
       printf("  col %-2d n = %-3s (re, im)%6s", j + 1, nb, "");
     }
-    printf("  min overlap  unstable  pairs\n");
+    printf("  min overlap  unstable  pairs%s\n", r.pairs_near ? "  near" : "");
     for (int i = 0; i < r.nsteps; i++) {
       double mo = 1;
       printf("%-14.8g", r.param[i]);
@@ -286,7 +291,12 @@ int cmd_track(int argc, char **argv) {
       char pb[16] = "?"; /* not followed there (the note below says why) */
       if (r.pairs[i] >= 0)
         snprintf(pb, sizeof pb, "%d", r.pairs[i]);
-      printf("  %.4f       %-8d  %s\n", mo, r.unstable[i], pb);
+      char nr[24] = ""; /* the near pairs (dispersion): ? where unknown */
+      if (r.pairs_near && r.pairs_near[i] >= 0)
+        snprintf(nr, sizeof nr, "  %d", r.pairs_near[i]);
+      else if (r.pairs_near)
+        snprintf(nr, sizeof nr, "  ?");
+      printf("  %.4f       %-8d  %-5s%s\n", mo, r.unstable[i], pb, nr);
     }
     printf("\nmethod %s\nevents (%d):\n", method, r.nevents);
     for (int q = 0; q < r.nevents; q++) {

@@ -58,6 +58,46 @@
  * `spectrum.neumann_complex_bound` checks it against the pencil's converged
  * non-real eigenvalues on 108 points: largest |mu|/bound 0.974).
  *
+ * Real roots about mu* (proven; gp_neu_real_disc).  As G -> 0 one root of
+ * M, nu_b, grows like c/G (G nu_b -> c = mu* (gl + lambda* rho0 Cz/D)) and the
+ * other, nu_s, stays finite; the real roots accumulate at mu* = -P0/Ge.  With
+ * w = z_b ell, A_s = nu_s - m11, B_b = nu_b - m11, the relation of each class
+ * reads (where B_b, tanh(z_s ell) and cosh(z_s ell) are finite and non-zero)
+ *   even: tanh w = Q/w, Q = ell A_s z_s tanh(z_s ell)/B_b,
+ *   odd:  coth w = Q/w, Q = ell A_s/(B_b tanh(z_s ell)/z_s),
+ * and D = 0 exactly there (the factor cosh w, resp. sinh w, of D does not
+ * vanish at a root).  h = (Q/w)^2 = Q^2/(ell^2 nu_b) is single-valued (even in
+ * z_s and w).  On the disc U = {|mu - mu*| < d}: if
+ *  (i)   G^2 delta^2 (a polynomial), G nu_b, G B_b, cosh(z_s ell) and
+ *        sinh(z_s ell)/z_s (entire in nu_s) have winding number 0 on the
+ *        circle (so no zero in U: delta, nu_b, 1/nu_b, B_b and h are analytic
+ *        on the closed disc),
+ *  (ii)  psi = 1/nu_b (= G/(G nu_b), 0 at mu*) maps the circle onto a curve
+ *        star-shaped about 0 (its argument strictly increasing, one turn), so
+ *        psi is one-to-one on the closed disc (Darboux),
+ *  (iii) |h| <= 0.15 < tanh(1/2)^2 on the circle, hence in U (maximum
+ *        modulus), and
+ *  (iv)  min |w| on the circle of radius d/2 exceeds 1 + max |w| on the
+ *        circle of radius d,
+ * then every root in U' = {|mu - mu*| < d/2} is real.  Proof: |tanh w| and
+ * |coth w| are >= tanh(1/2) = 0.462 outside the discs of radius 1/2 about
+ * their zeros w_n (i pi n, resp. i pi (n + 1/2)), so by (iii) a root in U'
+ * has w in such a disc Delta_n.  By (iv) and (ii), Delta_n's image in the
+ * psi-plane lies in psi(U) (psi(U') is in |psi| <= ell^2/min_{d/2} |w|^2, Delta_n
+ * is then in |w| > min_{d/2} |w| - 1 >= max_d |w|, and psi(U) holds the disc
+ * |psi| < ell^2/max_d |w|^2), so its preimage V is a Jordan domain in U, mapped
+ * onto the conjugation-symmetric region (psi real on the real axis).  On the
+ * boundary of V, |Q/w| < 0.462 <= |tanh w| (|coth w|), so by Rouche the
+ * relation has as many roots in V as tanh w (coth w), one (psi one-to-one).
+ * V is symmetric under mu -> conj mu, as is the relation (real coefficients),
+ * so that one root is real.  The circles are sampled at 256 and 512 points
+ * (each step turning each function by less than pi/4; the largest |h| must
+ * agree between the two), and d is halved until the checks hold
+ * (`spectrum.neumann_real_disc` checks the claim against the pencil's
+ * eigenvalues refined on the relation).  The complex pairs near mu* (e.g.
+ * -0.50411 + 5.5e-5i at zeta 2, kappa 0.593, 0.0041 from mu*) then lie
+ * outside a known disc, and track counts them.
+ *
  * Counting.  The number of roots of a class with re > 0 is the winding
  * number of log D_class = log H + log c1 + log c2 (no poles; the modulus in
  * logarithms) along the rectangle [0, R'] x [-R', R'], R' > R, sampled
@@ -274,6 +314,10 @@ static int count_poly(const gp_neu_rel *p, const double complex *c, int nv, int 
   return 1;
 }
 
+int gp_neu_count_polygon(const gp_neu_rel *p, const double complex *c, int nv, int *count) {
+  return count_poly(p, c, nv, count);
+}
+
 int gp_neu_count(const gp_neu_rel *p, double x0, double x1, double y0, double y1, int *count) {
   double complex c[4] = {x0 + I * y0, x1 + I * y0, x1 + I * y1, x0 + I * y1};
   return count_poly(p, c, 4, count);
@@ -430,4 +474,119 @@ int gp_neu_mode_index(const gp_neu_rel *p, double complex mu) {
       bv = v, best = n;
   }
   return best;
+}
+
+/* One sample of the disc proof (gp_neu_real_disc) at mu: the G-scaled quantities, analytic about mu*. */
+typedef struct disc_sample {
+  double complex g2d2; /* G^2 delta^2 (a polynomial in mu) */
+  double complex gd;   /* G delta, continued along the circle */
+  double complex gnb;  /* G nu_b (nu_b the big root, -> c/G at mu*) */
+  double complex gbb;  /* G (nu_b - m11) */
+  double complex psi;  /* 1/nu_b */
+  double complex cs;   /* cosh(z_s ell) (entire in nu_s: its zeros are poles of tanh(z_s ell)) */
+  double complex sc;   /* sinh(z_s ell)/z_s (entire in nu_s: its zeros are the zeros of tanh(z_s ell)/z_s) */
+  double h;            /* |h|: |Q/w|^2 */
+  double w;            /* |w| = ell |nu_b|^(1/2) */
+} disc_sample;
+
+/* prev_gd: G delta at the previous sample (NAN: the first, where the big root is chosen as the larger) */
+static disc_sample disc_at(const gp_neu_rel *p, double complex mu, double complex prev_gd, int first) {
+  disc_sample s;
+  double complex G = p->P0 + mu * p->Ge;
+  double complex gm0 = p->gl * mu;
+  double complex gm3 = (p->lam / p->D) * ((mu + p->kappa) * p->lam * G + p->rho0 * mu * p->Cz);
+  double complex ghalf = 0.5 * (gm0 - gm3), gmid = 0.5 * (gm0 + gm3);
+  s.g2d2 = ghalf * ghalf + gm0 * p->Cz * p->lam * p->rho0 * mu / p->D;
+  double complex gd = csqrt(s.g2d2);
+  if (first) {
+    if (cabs(gmid - gd) > cabs(gmid + gd))
+      gd = -gd;
+  } else if (cabs(gd + prev_gd) < cabs(gd - prev_gd))
+    gd = -gd;
+  s.gd = gd;
+  s.gnb = gmid + gd;
+  double complex gdet = p->gl * mu * p->lam * p->lam * (mu + p->kappa) / p->D; /* G nu_b nu_s */
+  double complex nb = s.gnb / G, ns = gdet / s.gnb, gns = G * ns;
+  s.gbb = s.gnb - gm0;
+  s.psi = G / s.gnb;
+  s.w = p->ell * sqrt(cabs(nb));
+  double complex ratio = (gns - gm0) / s.gbb; /* A_s/B_b = (nu_s - m11)/(nu_b - m11) */
+  double complex zs = csqrt(ns), th = ctanh(zs * p->ell);
+  s.cs = ccosh(zs * p->ell);
+  s.sc = cabs(zs * p->ell) < 1e-5 ? p->ell * (1 + ns * p->ell * p->ell / 6) : csinh(zs * p->ell) / zs;
+  double complex h;
+  if (p->cls == 0) /* tanh w = Q/w, (Q/w)^2 = (A_s/B_b)^2 nu_s tanh^2(z_s ell)/nu_b */
+    h = ratio * ratio * ns * th * th * s.psi;
+  else { /* coth w = Q/w, (Q/w)^2 = (A_s/B_b)^2/(nu_b tanc_s^2), tanc_s = tanh(z_s ell)/z_s */
+    double complex tc = tanc(zs, p->ell);
+    h = ratio * ratio * s.psi / (tc * tc);
+  }
+  s.h = cabs(h);
+  return s;
+}
+
+/* the change of arg f between samples, -1e9 when a step is not resolved (|change| >= pi/4) */
+static double disc_darg(double complex a, double complex b) {
+  double d = carg(b / a);
+  return fabs(d) < M_PI / 4 ? d : -1e9;
+}
+
+/* The checks on the circle |mu - mu*| = rho with M samples: outer (rho = d) or inner (d/2).  Returns 1 when a
+ * check fails; sets *hmax, *wmin, *wmax. */
+static int disc_circle(const gp_neu_rel *p, double rho, int M, int outer, double *hmax, double *wmin, double *wmax) {
+  double ms = -p->P0 / p->Ge;
+  double wind[6] = {0, 0, 0, 0, 0, 0};
+  disc_sample a = {0}, first = {0};
+  *hmax = 0, *wmin = INFINITY, *wmax = 0;
+  for (int k = 0; k <= M; k++) {
+    double th = 2 * M_PI * k / M;
+    disc_sample b = k == M ? first : disc_at(p, ms + rho * cexp(I * th), a.gd, k == 0);
+    if (k == M && cabs(a.gd + first.gd) < cabs(a.gd - first.gd))
+      return 1; /* G delta does not come back to itself: a branch point inside */
+    if (k == 0)
+      first = b;
+    if (!(isfinite(b.h) && isfinite(b.w)) || !(cabs(b.gnb) >= 4 * cabs(b.gnb - 2 * b.gd)))
+      return 1; /* the big root not well apart from the small one (|G nu_s| = |G nu_b - 2 G delta|) */
+    *hmax = fmax(*hmax, b.h), *wmin = fmin(*wmin, b.w), *wmax = fmax(*wmax, b.w);
+    if (k > 0) {
+      double dg[6] = {disc_darg(a.psi, b.psi), disc_darg(a.g2d2, b.g2d2), disc_darg(a.gnb, b.gnb),
+                      disc_darg(a.gbb, b.gbb), disc_darg(a.cs, b.cs),     disc_darg(a.sc, b.sc)};
+      for (int j = 0; j < 6; j++) {
+        if (dg[j] < -10)
+          return 1;
+        wind[j] += dg[j];
+      }
+      if (outer && !(dg[0] > 0))
+        return 1; /* psi(circle) not star-shaped about 0 */
+    }
+    a = b;
+  }
+  if (!outer)
+    return 0;
+  for (int j = 1; j < 6; j++)
+    if (fabs(wind[j]) > M_PI)
+      return 1;                           /* a zero inside: G^2 delta^2 (branch point), G nu_b or G (nu_b - m11) */
+  return fabs(wind[0] - 2 * M_PI) > M_PI; /* psi winds once */
+}
+
+int gp_neu_real_disc(const gp_neu_rel *p, double d) {
+  if (!(d > 0) || !(p->Ge > 0))
+    return 1;
+  double h1, h2, wi, wo, dummy;
+  /* (i)-(iii) on the circle of radius d at 256 and 512 samples, (iv) against the circle of radius d/2 */
+  if (disc_circle(p, d, 256, 1, &h1, &dummy, &dummy) || disc_circle(p, d, 512, 1, &h2, &dummy, &wo))
+    return 1;
+  if (!(h2 <= 0.15) || h2 > 1.05 * h1 + 1e-3)
+    return 1; /* |h| not below 0.15 (< tanh(1/2)^2 = 0.2135), or its maximum not resolved */
+  if (disc_circle(p, 0.5 * d, 512, 0, &dummy, &wi, &dummy))
+    return 1;
+  return wi - 1 >= 1.02 * wo ? 0 : 1;
+}
+
+double gp_neu_real_radius(const gp_neu_rel *p, double rmax) {
+  double d = 2 * rmax;
+  for (int k = 0; k < 24; k++, d *= 0.5)
+    if (!gp_neu_real_disc(p, d))
+      return 0.5 * d;
+  return 0;
 }

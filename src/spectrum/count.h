@@ -30,6 +30,8 @@ double complex gp_neu_h(const gp_neu_rel *r, double complex mu);
 /* Roots in the rectangle [x0, x1] x [y0, y1] by the argument principle on log D (no poles); GP_OK, or 1 when
  * the contour cannot be used (a sample at the noise floor, or the winding did not settle). */
 int gp_neu_count(const gp_neu_rel *r, double x0, double x1, double y0, double y1, int *count);
+/* Roots inside the closed polygon c[0..nv-1] (counter-clockwise, no root on it), as gp_neu_count. */
+int gp_neu_count_polygon(const gp_neu_rel *r, const double complex *c, int nv, int *count);
 /* Roots in the box [-R, R] x [eps, R] outside the indentation [mu* - d, mu* + d] x [eps, hi] about the
  * accumulation point of real roots mu* = -P0/Ge (G = 0): the contour keeps away from it (at height eps above it
  * the cost grows like 1/eps).  GP_OK, or 1 (unusable contour, or the indentation does not fit). */
@@ -50,6 +52,12 @@ int gp_neu_roots_in(const gp_neu_rel *r, double x0, double x1, double y0, double
  * of known roots inside it is not subdivided (those are its roots), so the bisection only isolates the others. */
 int gp_neu_roots_known(const gp_neu_rel *r, double x0, double x1, double y0, double y1, int count,
                        const double complex *known, int nk, double complex *out, int cap, int *n);
+/* 0 when every root of the class in the disc |mu - mu*| < d/2 about mu* = -P0/Ge is real (proof in count.c,
+ * by samples of analytic functions on the circles of radius d and d/2), 1 when that could not be shown. */
+int gp_neu_real_disc(const gp_neu_rel *r, double d);
+/* The largest radius rmax/2^k (k < 24) of a disc about mu* proven (gp_neu_real_disc) to hold only real roots of
+ * the class; 0 when none is found. */
+double gp_neu_real_radius(const gp_neu_rel *r, double rmax);
 /* Mode index of root mu (gp_spectrum_mode_index's definition, the dominant cosine of q, in closed form). */
 int gp_neu_mode_index(const gp_neu_rel *r, double complex mu);
 

@@ -32,8 +32,9 @@ void gp_track_result_free(gp_track_result *r) {
   if (!r)
     return;
   free(r->param), free(r->re), free(r->im), free(r->overlap), free(r->mode_index), free(r->unstable), free(r->pairs);
+  free(r->pairs_near);
   r->param = r->re = r->im = r->overlap = NULL;
-  r->mode_index = r->unstable = r->pairs = NULL;
+  r->mode_index = r->unstable = r->pairs = r->pairs_near = NULL;
 }
 
 /* Whole-spectrum counts: eigenvalues with re > 0 and complex pairs (im > 0). */
@@ -552,6 +553,7 @@ typedef struct neu_state {
   int ntb[2]; /* the complex roots near the real axis (neu_thin; -1: not yet found) */
   double complex tb[2][NEU_ROOTS];
   double Rc[2], peps[2], pd[2], mstar[2]; /* the pair count's box: [-Rc, Rc] x [peps, Rc], indented by pd about mu* */
+  int near[2]; /* the complex pairs in the indentation (neu_near_count, at grid values; -1: unknown or not counted) */
   double complex s[2][NEU_ROOTS];
 } neu_state;
 
@@ -596,17 +598,20 @@ static int neu_over_budget(int id, double a, double b) {
  * counted by the argument principle, the bottom edge resolving the log-derivative (strict: two real roots
  * under one piece of it hide a turn of 2 pi).  The real roots accumulate at mu* = -P0/Ge (G = 0), inside the
  * disc (|mu*| = P0/Ge < Rc): at height eps above it the contour's cost grows like 1/eps, so the box is indented
- * by [mu* - d, mu* + d] x [eps, d/4], d = 0.2 |mu*|.  Not counted: pairs with im < eps (within ~1e-20 of a merge
- * in the parameter) and complex roots inside the indentation (observed only near its edges, e.g. -0.2000 +
- * 0.0114i at zeta 3, kappa 0.66, mu* = -0.25: a root crossing an edge of the indentation changes the count
- * with no merge, and track says it cannot tell).  The edges are moved where one cannot be used. */
+ * by [mu* - d, mu* + d] x [eps, d/4], d = 0.2 |mu*|.  The pairs inside the indentation (the "near" pairs) are
+ * counted apart, at the grid values only (neu_near_count): there a pair can wander through the accumulating
+ * real roots, splitting and merging again every ~1e-5 of the parameter (zeta 2, kappa 0.525 .. 0.534: about 150
+ * such events), so their merges are not followed.  Not counted: pairs with im < eps (within ~1e-20 of a merge in
+ * the parameter).  A root crossing an edge of the indentation changes the count with no merge, and track says
+ * it cannot tell.  The edges are moved where one cannot be used. */
 static int neu_pair_count(const gp_neu_rel *rel0, neu_state *S, int c) {
   gp_neu_rel r1 = *rel0, *rel = &r1;
   r1.strict = 1;
   double Rc = gp_neu_complex_bound(rel), ms = -rel->P0 / rel->Ge;
-  S->pairs[c] = 0, S->Rc[c] = S->peps[c] = S->pd[c] = 0, S->mstar[c] = ms, S->ntb[c] = -1;
+  S->pairs[c] = 0, S->Rc[c] = S->peps[c] = S->pd[c] = 0, S->mstar[c] = ms, S->ntb[c] = -1, S->near[c] = 0;
   if (!(Rc > 0))
     return GP_OK; /* zeta f'(rho0) >= 0: every eigenvalue is real */
+  S->near[c] = -1;
   static const double fr[4] = {1.05, 1.13, 1.21, 1.08}, fe[4] = {1e-10, 3.7e-10, 1.3e-9, 2.1e-10},
                       fd[4] = {0.2, 0.17, 0.23, 0.19};
   for (int t = 0; t < 4; t++) {
@@ -620,9 +625,32 @@ static int neu_pair_count(const gp_neu_rel *rel0, neu_state *S, int c) {
   return 1;
 }
 
+/* The near pairs of class c (in the indentation [mu* - d, mu* + d] x [eps, d/4] of neu_pair_count): about mu* a
+ * disc of radius r holds only real roots (gp_neu_real_disc, proven in count.c; the largest r = d/2^k, k < 24),
+ * so they are the roots in the indentation less a smaller one, [mu* - a, mu* + a] x [eps, a/4] (a < 0.97 r: inside
+ * the disc), by the argument principle.  S->near[c] stays -1 where no disc is found or no contour can be used. */
+static void neu_near_count(const gp_neu_rel *rel0, neu_state *S, int c) {
+  if (!(S->Rc[c] > 0))
+    return;
+  gp_neu_rel r1 = *rel0, *rel = &r1;
+  r1.strict = 1;
+  double ms = S->mstar[c], d = S->pd[c], eps = S->peps[c], rin = gp_neu_real_radius(rel, d);
+  static const double fp[4] = {0.97, 0.85, 0.91, 0.79};
+  for (int t = 0; t < 4 && rin > 0; t++) {
+    double a = fp[t] * rin;
+    double complex poly[8] = {ms - d + I * eps, ms - a + I * eps, ms - a + I * 0.25 * a, ms + a + I * 0.25 * a,
+                              ms + a + I * eps, ms + d + I * eps, ms + d + I * 0.25 * d, ms - d + I * 0.25 * d};
+    int cnt;
+    if (!gp_neu_count_polygon(rel, poly, 8, &cnt)) {
+      S->near[c] = cnt;
+      return;
+    }
+  }
+}
+
 /* prev (may be NULL): a state nearby whose strip roots, continued by Newton, are tried first (the strip's
  * count decides; argument-principle bisection only where they do not make it up); the complex pairs are
- * counted at every state (neu_pair_count; `pairs` is unused) */
+ * counted at every state (neu_pair_count), the near pairs where `pairs` is set (a grid value) */
 static int neu_census(const gp_params *p0, int id, double v, neu_state *S, const neu_state *prev, int pairs) {
   S->p = v;
   const char *pn = gp_param_info_of(id)->name;
@@ -691,7 +719,7 @@ static int neu_census(const gp_params *p0, int id, double v, neu_state *S, const
                       "argument-principle bisection of six strips about re = 0 did not isolate them",
                       pn, v, c ? "odd" : "even");
     if (neu_pc.off) { /* pairs no longer followed */
-      S->pairs[c] = 0, S->Rc[c] = S->peps[c] = S->pd[c] = 0, S->mstar[c] = 0, S->ntb[c] = -1;
+      S->pairs[c] = 0, S->Rc[c] = S->peps[c] = S->pd[c] = 0, S->mstar[c] = 0, S->ntb[c] = -1, S->near[c] = -1;
     } else if ((st = neu_pair_count(&rel, S, c))) {
       if (st == 1)
         st = gp_error(GP_ENOCONV,
@@ -699,9 +727,9 @@ static int neu_census(const gp_params *p0, int id, double v, neu_state *S, const
                       "|mu| <= %g that holds them could be used",
                       pn, v, c ? "odd" : "even", gp_neu_complex_bound(&rel));
       return st;
-    }
+    } else if (pairs)
+      neu_near_count(&rel, S, c);
   }
-  (void)pairs;
   return GP_OK;
 }
 
@@ -1310,8 +1338,9 @@ static int neu_track(const gp_params *p, int id, const double *values, int n, co
   r->mode_index = malloc(nk * sizeof *r->mode_index);
   r->unstable = malloc((size_t)n * sizeof *r->unstable);
   r->pairs = malloc((size_t)n * sizeof *r->pairs);
+  r->pairs_near = malloc((size_t)n * sizeof *r->pairs_near);
   if (!S || !col || !ccls || !alive || !sv || !r->param || !r->re || !r->im || !r->overlap || !r->mode_index ||
-      !r->unstable || !r->pairs) {
+      !r->unstable || !r->pairs || !r->pairs_near) {
     st = gp_error(GP_ENOMEM, "track: no memory for %d steps", n);
     goto out;
   }
@@ -1385,6 +1414,7 @@ static int neu_track(const gp_params *p, int id, const double *values, int n, co
     r->unstable[i] = B->N[0] + B->N[1];
     r->pairs[i] = neu_pc.off ? -1 : B->pairs[0] + B->pairs[1];
     r->pairs_min_im = fmax(r->pairs_min_im, fmax(B->peps[0], B->peps[1]));
+    r->pairs_near[i] = B->near[0] < 0 || B->near[1] < 0 ? -1 : B->near[0] + B->near[1];
     for (int j = 0; j < Kc; j++) {
       gp_neu_rel rel;
       size_t a = (size_t)i * KC + j;

@@ -90,6 +90,21 @@ def test_neumann_pairs_unknown_are_masked(gp):
             assert not got["complex_pairs"].mask[i] and int(got["complex_pairs"][i]) == s["complex_pairs"], i
 
 
+def test_neumann_near_pairs(gp):
+    """rho_bc = neumann: the pairs near the real roots' accumulation point mu* (complex_pairs_near, counted
+    apart at each value) are the JSON's, masked where the JSON has null, and some are non-zero on this path
+    (their values are checked against the refined pencil by spectrum.track_neumann_pairs)."""
+    want = cli_json("track", "zeta=2", "rho_bc=neumann", "--vary", "kappa=0.05:1:8", "--hopf", "none")
+    got = gp.track(vary={"kappa": (0.05, 1, 8)}, zeta=2, rho_bc="neumann")
+    assert any(s["complex_pairs_near"] for s in want["steps"])
+    for i, s in enumerate(want["steps"]):
+        if s["complex_pairs_near"] is None:
+            assert got["complex_pairs_near"].mask[i], i
+        else:
+            assert not got["complex_pairs_near"].mask[i], i
+            assert int(got["complex_pairs_near"][i]) == s["complex_pairs_near"], i
+
+
 def test_neumann_event_columns(gp):
     """Every event names its 1-based column, or none (null / None) where its root joined no column - never
     column 0 (the JSON printed 0 for those before)."""

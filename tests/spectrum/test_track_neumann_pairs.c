@@ -26,6 +26,19 @@
  * the other, the way the event says, within 1e-3 of mu (the split there is
  * sqrt(2 |dq/dp| delta) ~ 1e-5, the pencil's error near the double root
  * ~sqrt(1e-16) = 1e-8), with a mode index and frequency 0.
+ *
+ * The near pairs (those in the indentation, which track counts apart at each
+ * grid value, outside a disc about mu* proven to hold only real roots): at the
+ * 8 grid values of the three paths and of two more through the region where
+ * a pair wanders among the real roots near mu* (zeta 2, kappa 0.52 .. 0.66;
+ * kappa 0.6, zeta 1.6 .. 2.4), track's count must equal the refined pencil's
+ * (ref_near: the pencil's near-double real roots of the two classes come out
+ * of QZ as complex pairs with im up to 5e-4, and genuine pairs there are
+ * accurate to only ~1e-5, so each candidate is refined by Newton on the
+ * relation; the count itself, which is under test, is the argument principle
+ * and the disc's proof).  At least 8 of those values must have near pairs.
+ * It can fail: with the inner indentation 16 times the proven disc, 11 values
+ * disagree.
  */
 #include <complex.h>
 #include <math.h>
@@ -81,6 +94,43 @@ static int ref_pairs(const gp_model *m, int N, int *inside) {
   return bad ? -1 : c;
 }
 
+/* The reference near count (the complex pairs in the box |re - mu*| < 0.2 |mu*|, im < 0.05 |mu*| that track counts
+ * apart): the pencil's eigenvalues at N = 192 with im > 1e-9 in a box 10% larger, each refined by Newton on each
+ * class's relation (within a quarter of its distance to mu*); the distinct roots that stay non-real
+ * (im > 1e-12 |mu|) and lie in the box.  -1 when the pencil could not be solved. */
+static int ref_near(const gp_model *m) {
+  gp_neu_rel rel[2];
+  if (gp_neu_rel_of(m, 0, &rel[0]) || gp_neu_rel_of(m, 1, &rel[1]))
+    return -1;
+  double ms = -rel[0].P0 / rel[0].Ge, a = fabs(ms);
+  gp_spectrum_eig *e = NULL;
+  int n = pencil(m, 192, &e), c = 0;
+  if (n < 0)
+    return -1;
+  double complex found[2][64];
+  int nf[2] = {0, 0};
+  for (int j = 0; j < n; j++) {
+    double complex z = e[j].re + I * e[j].im;
+    if (!(e[j].im > 1e-9) || fabs(e[j].re - ms) > 0.22 * a || e[j].im > 0.055 * a)
+      continue;
+    for (int k = 0; k < 2; k++) {
+      double complex mu;
+      if (gp_neu_newton(&rel[k], z, 0.25 * cabs(z - ms), &mu) || !(fabs(cimag(mu)) > 1e-12 * cabs(mu)))
+        continue;
+      mu = creal(mu) + I * fabs(cimag(mu));
+      if (!(fabs(creal(mu) - ms) < 0.2 * a && cimag(mu) < 0.05 * a))
+        continue;
+      int dup = 0;
+      for (int q = 0; q < nf[k] && !dup; q++)
+        dup = cabs(found[k][q] - mu) <= 1e-9 * cabs(mu);
+      if (!dup && nf[k] < 64)
+        found[k][nf[k]++] = mu, c++;
+    }
+  }
+  free(e);
+  return c;
+}
+
 /* 1 when the pencil's two eigenvalues nearest x are real (want_real) or a conjugate pair, within 1e-3 of x */
 static int near_kind(const gp_model *m, int N, double x, int want_real) {
   gp_spectrum_eig *e = NULL;
@@ -98,6 +148,8 @@ static int near_kind(const gp_model *m, int N, double x, int want_real) {
   free(e);
   return ok;
 }
+
+static int total_near; /* grid values with near pairs, over the paths */
 
 static void path(const char *name, const char *fixed, const char *vary, double a, double b, int N, int NF) {
   gp_params p;
@@ -137,6 +189,21 @@ static void path(const char *name, const char *fixed, const char *vary, double a
   }
   snprintf(what, sizeof what, "%s: track's complex pair counts at the 8 grid values are the pencil's", name);
   check_true(what, wrong == 0);
+  int nwrong = 0, nnear = 0;
+  for (int i = 0; i < 8; i++) {
+    gp_model m = model_with(&p, vary, v[i]);
+    int c = ref_near(&m);
+    nnear += c > 0;
+    if (c != r.pairs_near[i] && nwrong++ < 10)
+      printf("FAIL detail: %s: at %s = %.17g track counts %d near pairs, the refined pencil %d\n", name, vary, v[i],
+             r.pairs_near[i], c);
+  }
+  snprintf(what, sizeof what,
+           "%s: track's near pairs (the box about mu*) at the 8 grid values are the refined pencil's (%d values with "
+           "some)",
+           name, nnear);
+  check_true(what, nwrong == 0);
+  total_near += nnear;
   int missed = 0, changes = 0, unres = 0, c0 = 0;
   double h = (b - a) / (NF - 1);
   for (int i = 0; i < NF; i++) {
@@ -165,9 +232,39 @@ static void path(const char *name, const char *fixed, const char *vary, double a
   gp_track_result_free(&r);
 }
 
+/* the near pairs alone, at the 8 grid values of a path where a pair wanders among the real roots near mu* */
+static void near_path(const char *name, const char *fixed, const char *vary, double a, double b) {
+  gp_params p;
+  gp_track_result r;
+  double v[8];
+  int id, wrong = 0, nnear = 0;
+  char what[400];
+  int st = track_grid8(&p, fixed, "rho_bc=neumann", vary, a, b, 0, &id, v, &r);
+  snprintf(what, sizeof what, "%s: track ran by the relation (%s)", name, st ? gp_last_error() : "ok");
+  check_true(what, st == GP_OK && r.method == GP_METHOD_DISPERSION);
+  if (st)
+    return;
+  for (int i = 0; i < 8; i++) {
+    gp_model m = model_with(&p, vary, v[i]);
+    int c = ref_near(&m);
+    nnear += c > 0;
+    if (c != r.pairs_near[i] && wrong++ < 10)
+      printf("FAIL detail: %s: at %s = %.17g track counts %d near pairs, the refined pencil %d\n", name, vary, v[i],
+             r.pairs_near[i], c);
+  }
+  snprintf(what, sizeof what, "%s: track's near pairs at the 8 grid values are the refined pencil's (%d with some)",
+           name, nnear);
+  check_true(what, wrong == 0);
+  total_near += nnear;
+  gp_track_result_free(&r);
+}
+
 int main(void) {
   path("neumann pairs, zeta 0.4..2.3 at kappa 0.1", "kappa=0.1", "zeta", 0.4, 2.3, 128, 48);
   path("neumann pairs, kappa 0.05..1 at zeta 2", "zeta=2", "kappa", 0.05, 1, 128, 48);
   path("neumann pairs, zeta 2.9..2.3 at kappa 0.1 (descending)", "kappa=0.1", "zeta", 2.9, 2.3, 128, 40);
+  near_path("neumann near pairs, kappa 0.52..0.66 at zeta 2", "zeta=2", "kappa", 0.52, 0.66);
+  near_path("neumann near pairs, zeta 1.6..2.4 at kappa 0.6", "kappa=0.6", "zeta", 1.6, 2.4);
+  check_true("near pairs at 8 grid values at least (the near counts are tested)", total_near >= 8);
   return check_summary();
 }
