@@ -119,7 +119,10 @@ int cmd_track(int argc, char **argv) {
   };
   cli_cmd c = {.name = "track",
                .summary = "Follow the least-stable eigenvalues along a parameter (matched by eigenvector overlap) and "
-                          "locate where a real pair merges and where a real part crosses zero.",
+                          "locate where a real pair merges and where a real part crosses zero. Each row also "
+                          "counts, over the whole spectrum, the eigenvalues with re > 0 (unstable) and the complex "
+                          "pairs (pairs; with rho_bc = neumann, near: the pairs in a small box about the real roots' "
+                          "accumulation point, counted apart, their merges not located).",
                .params = 1,
                .example = "growphase track zeta=2 --vary kappa=0.05:0.5:10 --modes 4",
                .opts = opts,

@@ -85,8 +85,8 @@ static void point(char b[6][64], int nb) {
       if (ratio < 1) {
         inside++;
         printf("FAIL: %s %s %s %s %s %s (class %d): non-real root %.12g %+.6ei at %.4g r from mu* = %.6g (r = %.4g)\n",
-               b[0], b[1], nb > 2 ? b[2] : "", nb > 3 ? b[3] : "", nb > 4 ? b[4] : "", nb > 5 ? b[5] : "", c,
-               creal(mu), cimag(mu), ratio, ms, r[c]);
+               b[0], b[1], nb > 2 ? b[2] : "", nb > 3 ? b[3] : "", nb > 4 ? b[4] : "", nb > 5 ? b[5] : "", c, creal(mu),
+               cimag(mu), ratio, ms, r[c]);
       }
     }
   }
@@ -109,7 +109,8 @@ int main(void) {
     snprintf(b[1], sizeof b[1], "kappa=%.17g", 0.52 + 0.005 * t);
     point(b, 2);
   }
-  printf("%d points (%d classes with no disc proven), %d non-real roots within 16 r of mu* (%d within 4 r), smallest |mu - mu*|/r "
+  printf("%d points (%d classes with no disc proven), %d non-real roots within 16 r of mu* (%d within 4 r), smallest "
+         "|mu - mu*|/r "
          "%.3f\n",
          points, unproven, near_found, near4, margin);
   check_true("no non-real root inside a proven disc", inside == 0);
