@@ -463,6 +463,8 @@ typedef struct gp_track_result {
                         * im > pairs_min_im (all lie in the proven disc |mu| <= gp_neu_complex_bound) except in
                         * the box |re - mu*| < 0.2 |mu*|, im < 0.05 |mu*| about the real roots' accumulation
                         * point mu* = -E/(lambda* eta) (track.c); those are pairs_near; else 0 */
+  int pairs_edge;      /* GP_METHOD_DISPERSION: pieces of the path where a complex root crossed the edge of that box
+                        * (`pairs` and pairs_near change with no merge; their sum does not) */
   double pairs_stop;   /* GP_METHOD_DISPERSION: the pairs are not followed from this value on (pairs[i] = -1,
                         * unknown; too costly near c -> 1); NAN where followed throughout, else 0 */
   char pairs_why[320]; /* with pairs_stop: why */

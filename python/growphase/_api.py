@@ -815,7 +815,8 @@ def track(params=None, *, vary, modes=None, basis=None, family="cosine", xtol=No
         pairs were not followed, the JSON's null) and stable (bool array, unstable == 0); with the neumann
         dispersion relation also complex_pairs_near (int masked array: the pairs in the box about the real
         roots' accumulation point mu* that complex_pairs leaves out, counted at each value, their merges not
-        located; masked where unknown), pairs_complete (bool) and, when False, pairs_stop (the value from which
+        located; masked where unknown), pairs_edge_crossings (pieces where a complex root crossed that box's
+        edge, moving a pair between the two counts with no merge), pairs_complete (bool) and, when False, pairs_stop (the value from which
         the pairs are not followed) and pairs_stop_reason; events (list of dicts: type "merge"/"crossing", the parameter's name: its located
         value, bracket, mode (1-based column; None where the event's root joined no column), mu, to_complex, mode_index (None if not determined),
         frequency (|im| there), found_by ("whole-spectrum count" or "tracked mode"), located (False: the
@@ -881,6 +882,7 @@ def track(params=None, *, vary, modes=None, basis=None, family="cosine", xtol=No
         if r.method == lib.GP_METHOD_DISPERSION:
             near = _iarr(r.pairs_near, ns)
             out["complex_pairs_near"] = np.ma.masked_array(near, mask=near < 0)
+            out["pairs_edge_crossings"] = r.pairs_edge
             out["pairs_complete"] = math.isnan(r.pairs_stop)
             if not out["pairs_complete"]:
                 out["pairs_stop"] = r.pairs_stop

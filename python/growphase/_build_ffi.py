@@ -120,7 +120,7 @@ typedef struct gp_track_opts { int nmodes; int nbasis; gp_spectrum_basis basis; 
   gp_track_opts;
 void gp_track_opts_defaults(gp_track_opts *o);
 typedef struct gp_track_result { int nsteps, K; double *param; double *re, *im; double *overlap; int nevents;
-  gp_track_event ev[...]; int *mode_index; int *unstable; int *pairs; int *pairs_near; int method; double pairs_stop;
+  gp_track_event ev[...]; int *mode_index; int *unstable; int *pairs; int *pairs_near; int method; int pairs_edge; double pairs_stop;
   char pairs_why[...]; ...; } gp_track_result;
 int gp_spectrum_track(const gp_params *p, int id, const double *values, int n, const gp_track_opts *o,
                       gp_track_result *r);

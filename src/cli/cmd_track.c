@@ -168,8 +168,9 @@ int cmd_track(int argc, char **argv) {
     snprintf(method, sizeof method,
              "dispersion (argument principle; pairs: every complex pair with im > %.1e but those in the box "
              "|re - mu*| < 0.2 |mu*|, im < 0.05 |mu*| about the real roots' accumulation point mu*, their merges "
-             "located; near: the pairs in that box, counted at each value, their merges not located)",
-             r.pairs_min_im);
+             "located; near: the pairs in that box, counted at each value, their merges not located; %d pieces "
+             "where a complex root crossed the box's edge)",
+             r.pairs_min_im, r.pairs_edge);
   else
     snprintf(method, sizeof method, "galerkin %s N = %d", gp_spectrum_basis_name(o.basis), o.nbasis);
   if (json) {
@@ -184,6 +185,7 @@ int cmd_track(int argc, char **argv) {
                                                                : "galerkin");
     if (r.method == GP_METHOD_DISPERSION) {
       cJSON_AddNumberToObject(root, "pairs_min_im", r.pairs_min_im);
+      cJSON_AddNumberToObject(root, "pairs_edge_crossings", r.pairs_edge);
       cJSON_AddBoolToObject(root, "pairs_complete", isnan(r.pairs_stop));
       if (!isnan(r.pairs_stop)) {
         cJSON_AddNumberToObject(root, "pairs_stop", r.pairs_stop);

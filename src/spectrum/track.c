@@ -554,6 +554,7 @@ typedef struct neu_state {
   double complex tb[2][NEU_ROOTS];
   double Rc[2], peps[2], pd[2], mstar[2]; /* the pair count's box: [-Rc, Rc] x [peps, Rc], indented by pd about mu* */
   int near[2]; /* the complex pairs in the indentation (neu_near_count, at grid values; -1: unknown or not counted) */
+  int near_done[2]; /* 1: neu_near_count ran for this state */
   double complex s[2][NEU_ROOTS];
 } neu_state;
 
@@ -569,6 +570,7 @@ static _Thread_local long *neu_work;
 enum { NEU_PAIR_DEPTH = 8 };
 typedef struct neu_pairs_ctl {
   int off;
+  int edge; /* pieces where a complex root crossed the indentation's edge (neu_merges, edge_ok) */
   double at;
   long work;
   char why[320];
@@ -609,6 +611,7 @@ static int neu_pair_count(const gp_neu_rel *rel0, neu_state *S, int c) {
   r1.strict = 1;
   double Rc = gp_neu_complex_bound(rel), ms = -rel->P0 / rel->Ge;
   S->pairs[c] = 0, S->Rc[c] = S->peps[c] = S->pd[c] = 0, S->mstar[c] = ms, S->ntb[c] = -1, S->near[c] = 0;
+  S->near_done[c] = 0;
   if (!(Rc > 0))
     return GP_OK; /* zeta f'(rho0) >= 0: every eigenvalue is real */
   S->near[c] = -1;
@@ -630,8 +633,9 @@ static int neu_pair_count(const gp_neu_rel *rel0, neu_state *S, int c) {
  * so they are the roots in the indentation less a smaller one, [mu* - a, mu* + a] x [eps, a/4] (a < 0.97 r: inside
  * the disc), by the argument principle.  S->near[c] stays -1 where no disc is found or no contour can be used. */
 static void neu_near_count(const gp_neu_rel *rel0, neu_state *S, int c) {
-  if (!(S->Rc[c] > 0))
+  if (S->near_done[c] || !(S->Rc[c] > 0))
     return;
+  S->near_done[c] = 1;
   gp_neu_rel r1 = *rel0, *rel = &r1;
   r1.strict = 1;
   double ms = S->mstar[c], d = S->pd[c], eps = S->peps[c], rin = gp_neu_real_radius(rel, d);
@@ -720,6 +724,7 @@ static int neu_census(const gp_params *p0, int id, double v, neu_state *S, const
                       pn, v, c ? "odd" : "even");
     if (neu_pc.off) { /* pairs no longer followed */
       S->pairs[c] = 0, S->Rc[c] = S->peps[c] = S->pd[c] = 0, S->mstar[c] = 0, S->ntb[c] = -1, S->near[c] = -1;
+      S->near_done[c] = 1;
     } else if ((st = neu_pair_count(&rel, S, c))) {
       if (st == 1)
         st = gp_error(GP_ENOCONV,
@@ -1170,7 +1175,7 @@ static int neu_scan(const gp_neu_rel *rel, neu_state *S, int c) {
 }
 
 static int neu_merges(const gp_params *p0, int id, const gp_track_opts *o, gsl_root_fsolver *sv, neu_state *A,
-                      neu_state *B, int c, neu_out *q, char *why, size_t nwhy) {
+                      neu_state *B, int c, int edge_ok, neu_out *q, char *why, size_t nwhy) {
   int dP = B->pairs[c] - A->pairs[c];
   if (!(A->Rc[c] > 0) && !(B->Rc[c] > 0))
     return GP_OK; /* every eigenvalue real at both ends (zeta f'(rho0) >= 0): dP = 0, nothing to follow */
@@ -1268,6 +1273,21 @@ static int neu_merges(const gp_params *p0, int id, const gp_track_opts *o, gsl_r
       }
     }
   }
+  if (net != dP && edge_ok) {
+    /* A complex root crossing the indentation's edge moves a pair between `pairs` and the near pairs with no
+     * merge: accepted (the merges found kept) where the near counts at both ends make the change of the total
+     * equal to the merges found.  Only on a piece already halved NEU_PAIR_DEPTH times, so that a missed merge
+     * outside would have to coincide with an opposite one inside within it. */
+    gp_neu_rel ra, rb;
+    if ((st = neu_rel_at(p0, id, A->p, c, &ra)) || (st = neu_rel_at(p0, id, B->p, c, &rb)))
+      return st;
+    neu_near_count(&ra, A, c);
+    neu_near_count(&rb, B, c);
+    if (A->near[c] >= 0 && B->near[c] >= 0 && dP + B->near[c] - A->near[c] == net) {
+      neu_pc.edge++;
+      return GP_OK;
+    }
+  }
   if (net != dP) {
     snprintf(why, nwhy,
              "the %s class's complex pairs go %d -> %d but the merges found add up to %+d (a pair leaving the real "
@@ -1291,7 +1311,7 @@ static int neu_span(const gp_params *p0, int id, const gp_track_opts *o, gsl_roo
   if (!st && !neu_pc.off) {
     long w0 = neu_work ? *neu_work : 0;
     for (int c = 0; c < 2 && !st; c++)
-      st = neu_merges(p0, id, o, sv, A, B, c, q, why, sizeof why);
+      st = neu_merges(p0, id, o, sv, A, B, c, depth >= NEU_PAIR_DEPTH, q, why, sizeof why);
     neu_pc.work += (neu_work ? *neu_work : 0) - w0;
     if (st == 3 || (st == 1 && (depth >= NEU_PAIR_DEPTH || neu_pc.work > NEU_BUDGET / 25))) {
       neu_pc.off = 1, neu_pc.at = A->p, q->n = n1, st = GP_OK;
@@ -1460,6 +1480,7 @@ static int neu_track(const gp_params *p, int id, const double *values, int n, co
       st = GP_OK;
   }
 out:
+  r->pairs_edge = neu_pc.edge;
   if (neu_pc.off) {
     r->pairs_stop = neu_pc.at;
     snprintf(r->pairs_why, sizeof r->pairs_why, "%s", neu_pc.why);

@@ -97,6 +97,7 @@ def test_neumann_near_pairs(gp):
     want = cli_json("track", "zeta=2", "rho_bc=neumann", "--vary", "kappa=0.05:1:8", "--hopf", "none")
     got = gp.track(vary={"kappa": (0.05, 1, 8)}, zeta=2, rho_bc="neumann")
     assert any(s["complex_pairs_near"] for s in want["steps"])
+    assert got["pairs_edge_crossings"] == want["pairs_edge_crossings"]
     for i, s in enumerate(want["steps"]):
         if s["complex_pairs_near"] is None:
             assert got["complex_pairs_near"].mask[i], i

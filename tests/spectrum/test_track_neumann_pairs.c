@@ -39,6 +39,12 @@
  * and the disc's proof).  At least 8 of those values must have near pairs.
  * It can fail: with the inner indentation 16 times the proven disc, 11 values
  * disagree.
+ *
+ * Edge crossings: on kappa 0.05..1 at zeta 2 with eta = 5 and with D = 5 a
+ * complex root crosses the indentation's edge (`pairs` changes with no
+ * merge); track must accept it by the near counts (pairs_edge > 0), follow the
+ * pairs to the end (the code before stopped at kappa 0.183 and 0.380), and
+ * give the pencil's `pairs` and near pairs at the 8 grid values.
  */
 #include <complex.h>
 #include <math.h>
@@ -232,29 +238,48 @@ static void path(const char *name, const char *fixed, const char *vary, double a
   gp_track_result_free(&r);
 }
 
-/* the near pairs alone, at the 8 grid values of a path where a pair wanders among the real roots near mu* */
-static void near_path(const char *name, const char *fixed, const char *vary, double a, double b) {
+/* the near pairs alone, at the 8 grid values of a path where a pair wanders among the real roots near mu*;
+ * edge: a path where complex roots cross the indentation's edge (pairs_edge > 0), followed to the end, where
+ * `pairs` at the grid values must also be the pencil's */
+static void near_path(const char *name, const char *fixed, const char *extra, const char *vary, double a, double b,
+                      int edge) {
   gp_params p;
   gp_track_result r;
   double v[8];
-  int id, wrong = 0, nnear = 0;
-  char what[400];
-  int st = track_grid8(&p, fixed, "rho_bc=neumann", vary, a, b, 0, &id, v, &r);
+  int id = gp_param_lookup(vary), wrong = 0, nnear = 0, inside = 0;
+  char what[800];
+  gp_params_init(&p);
+  gp_params_assign(&p, fixed);
+  gp_params_assign(&p, "rho_bc=neumann");
+  if (extra)
+    gp_params_assign(&p, extra);
+  for (int i = 0; i < 8; i++)
+    v[i] = a + (b - a) * i / 7.0;
+  gp_track_opts o;
+  gp_track_opts_defaults(&o);
+  int st = gp_spectrum_track(&p, id, v, 8, &o, &r);
   snprintf(what, sizeof what, "%s: track ran by the relation (%s)", name, st ? gp_last_error() : "ok");
   check_true(what, st == GP_OK && r.method == GP_METHOD_DISPERSION);
   if (st)
     return;
   for (int i = 0; i < 8; i++) {
     gp_model m = model_with(&p, vary, v[i]);
-    int c = ref_near(&m);
+    int c = ref_near(&m), cp = edge ? ref_pairs(&m, 128, &inside) : r.pairs[i];
     nnear += c > 0;
-    if (c != r.pairs_near[i] && wrong++ < 10)
-      printf("FAIL detail: %s: at %s = %.17g track counts %d near pairs, the refined pencil %d\n", name, vary, v[i],
-             r.pairs_near[i], c);
+    if ((c != r.pairs_near[i] || cp != r.pairs[i]) && wrong++ < 10)
+      printf("FAIL detail: %s: at %s = %.17g track counts %d pairs + %d near, the pencil %d + %d (refined)\n", name,
+             vary, v[i], r.pairs[i], r.pairs_near[i], cp, c);
   }
-  snprintf(what, sizeof what, "%s: track's near pairs at the 8 grid values are the refined pencil's (%d with some)",
-           name, nnear);
+  snprintf(what, sizeof what, "%s: track's %s at the 8 grid values are the pencil's (%d with near pairs)", name,
+           edge ? "pairs and near pairs" : "near pairs", nnear);
   check_true(what, wrong == 0);
+  if (edge) {
+    snprintf(what, sizeof what,
+             "%s: complex roots cross the indentation's edge (%d pieces) and the pairs are followed "
+             "to the end (%s)",
+             name, r.pairs_edge, isnan(r.pairs_stop) ? "yes" : r.pairs_why);
+    check_true(what, r.pairs_edge > 0 && isnan(r.pairs_stop));
+  }
   total_near += nnear;
   gp_track_result_free(&r);
 }
@@ -263,8 +288,10 @@ int main(void) {
   path("neumann pairs, zeta 0.4..2.3 at kappa 0.1", "kappa=0.1", "zeta", 0.4, 2.3, 128, 48);
   path("neumann pairs, kappa 0.05..1 at zeta 2", "zeta=2", "kappa", 0.05, 1, 128, 48);
   path("neumann pairs, zeta 2.9..2.3 at kappa 0.1 (descending)", "kappa=0.1", "zeta", 2.9, 2.3, 128, 40);
-  near_path("neumann near pairs, kappa 0.52..0.66 at zeta 2", "zeta=2", "kappa", 0.52, 0.66);
-  near_path("neumann near pairs, zeta 1.6..2.4 at kappa 0.6", "kappa=0.6", "zeta", 1.6, 2.4);
+  near_path("neumann near pairs, kappa 0.52..0.66 at zeta 2", "zeta=2", NULL, "kappa", 0.52, 0.66, 0);
+  near_path("neumann near pairs, zeta 1.6..2.4 at kappa 0.6", "kappa=0.6", NULL, "zeta", 1.6, 2.4, 0);
+  near_path("neumann edge crossings, kappa 0.05..1 at zeta 2, eta 5", "zeta=2", "eta=5", "kappa", 0.05, 1, 1);
+  near_path("neumann edge crossings, kappa 0.05..1 at zeta 2, D 5", "zeta=2", "D=5", "kappa", 0.05, 1, 1);
   check_true("near pairs at 8 grid values at least (the near counts are tested)", total_near >= 8);
   return check_summary();
 }
