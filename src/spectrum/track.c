@@ -567,7 +567,7 @@ static _Thread_local long *neu_work;
  * add up within NEU_PAIR_DEPTH halvings or 1/25 of the work budget (2e6 evaluations, ~1 s) (near c -> 1: hundreds of real critical
  * points), the pairs stop being followed (reported unknown from there on, with the reason) and the crossings
  * (the unstable count) go on as before. */
-enum { NEU_PAIR_DEPTH = 8 };
+enum { NEU_PAIR_DEPTH = 12 };
 typedef struct neu_pairs_ctl {
   int off;
   int edge; /* pieces where a complex root crossed the indentation's edge (neu_merges, edge_ok) */
