@@ -604,8 +604,9 @@ static int neu_over_budget(int id, double a, double b) {
  * counted apart, at the grid values only (neu_near_count): there a pair can wander through the accumulating
  * real roots, splitting and merging again every ~1e-5 of the parameter (zeta 2, kappa 0.525 .. 0.534: about 150
  * such events), so their merges are not followed.  Not counted: pairs with im < eps (within ~1e-20 of a merge in
- * the parameter).  A root crossing an edge of the indentation changes the count with no merge, and track says
- * it cannot tell.  The edges are moved where one cannot be used. */
+ * the parameter).  A root crossing an edge of the indentation changes the count with no merge: accepted by
+ * neu_merges where the near counts account for it, else track stops following the pairs.  The edges are moved
+ * where one cannot be used. */
 static int neu_pair_count(const gp_neu_rel *rel0, neu_state *S, int c) {
   gp_neu_rel r1 = *rel0, *rel = &r1;
   r1.strict = 1;
