@@ -35,6 +35,7 @@ void gp_stepper_traj_init(gp_stepper_traj *tr) {
   tr->dt_limit[0] = tr->dt_limit[1] = NAN;
   tr->observed_order = NAN;
   tr->time_err = NAN;
+  tr->est_div = NAN;
   tr->dt_limit_by[0] = tr->dt_limit_by[1] = "";
   tr->dt_limit_term[0] = tr->dt_limit_term[1] = GP_DT_VISCOUS;
 }
@@ -183,6 +184,37 @@ static double order_of(double R, double a, double b) {
   return 0.5 * (lo + hi);
 }
 
+/* The order for the Richardson estimate on ends meshes, or NAN for the level difference itself.  The
+ * ends mesh's L depends on its remeshing instants, so one observed order is not trusted (plain
+ * Richardson with it was 1.26x below the error of imposed-determinate at tol 1e-6); it is used when
+ * (i) two successive triples of levels show P1's order, praw (these levels h, 2h..) and pprev (the
+ * levels before), both in [1.5, 2.5] and within 0.5 of each other, and (ii) every row whose difference
+ * |L_h - L_2h| is at least half the largest has its own order (from its own two differences) too: the
+ * largest difference is divided by 2^p - 1 with p the least of praw, pprev, those rows' orders and 2,
+ * less the spread |praw - pprev|, and that is the estimate at every row (the orders are those of the
+ * largest differences, so the estimate is one of the largest error, not of each row's: on
+ * imposed-indeterminate the largest difference is at t = 100 and the largest error at t = 20, where the
+ * row's order is 1.8 against the 2.2 of the largest differences).  NAN when p < 1. */
+static double ends_order(const gp_stepper_traj *tr, const gp_stepper_traj *prev, const gp_stepper_traj *prev2,
+                         size_t nr, double praw, double pprev, double a, double b) {
+  if (!(praw >= 1.5 && praw <= 2.5 && pprev >= 1.5 && pprev <= 2.5 && fabs(praw - pprev) <= 0.5))
+    return NAN;
+  if (prev2->n < nr)
+    nr = prev2->n;
+  double d1 = 0;
+  for (size_t i = 0; i < nr; i++)
+    d1 = fmax(d1, fabs(tr->L[i] - prev->L[i]));
+  double p = fmin(2.0, fmin(praw, pprev));
+  for (size_t i = 0; i < nr; i++) {
+    double e1 = fabs(tr->L[i] - prev->L[i]), e0 = fabs(prev->L[i] - prev2->L[i]);
+    if (e1 < 0.5 * d1)
+      continue;
+    p = fmin(p, a == 2.0 && b == 2.0 ? log2(e0 / e1) : order_of(e0 / e1, a, b));
+  }
+  p -= fabs(praw - pprev);
+  return p >= 1.0 ? p : NAN;
+}
+
 int gp_stepper_run(const gp_model *m, const gp_stepper_opts *o, gp_stepper_traj *tr, gp_stepper_snapshot_fn snap,
                    void *ud) {
   return gp_stepper_run_test(m, o, NULL, tr, snap, ud);
@@ -224,7 +256,7 @@ int gp_stepper_run_test(const gp_model *m, const gp_stepper_opts *o, const gp_st
   /* a, b: the ratios of dx between the finest level and the one before, and that one and the one
    * before it (2 but after a skip, below); jumped: the level was reached by a skip (it cannot be the
    * last: the estimate comes from a plain halving) */
-  double next = 0.5, a = 2.0, b = 2.0;
+  double next = 0.5, a = 2.0, b = 2.0, pprev = NAN;
   int jumped = 0;
   for (int level = 1; !st && level < 12; level++) {
     b = a;
@@ -265,6 +297,11 @@ int gp_stepper_run_test(const gp_model *m, const gp_stepper_opts *o, const gp_st
     const int adaptive = tr->mesh == GP_MESH_ADAPTIVE || tr->mesh == GP_MESH_ENDS, split = tr->mesh == GP_MESH_SPLIT;
     if (adaptive)
       div = 1.0;
+    /* Ends meshes, once the order is seen twice: the Richardson estimate of the largest difference,
+     * |L_h - L_2h| / (2^p - 1) over all rows (see ends_order). */
+    double pe = tr->mesh == GP_MESH_ENDS ? ends_order(tr, &prev, &prev2, nr, praw, pprev, a, b) : NAN;
+    if (isfinite(pe))
+      div = pow(a, pe) - 1.0;
     /* Split meshes: the Richardson estimate, but its running maximum over the rows: their L
      * depends slightly on the split instants (where the steps end), and the plain estimate was 2.5%
      * below the error at one of three reference times of imposed-determinate at tol 1e-6
@@ -275,7 +312,10 @@ int gp_stepper_run_test(const gp_model *m, const gp_stepper_opts *o, const gp_st
         tr->L_err[i] = tr->L_err[i - 1];
       emax = fmax(emax, tr->L_err[i]);
     }
+    for (size_t i = 0; isfinite(pe) && i < nr; i++)
+      tr->L_err[i] = emax;
     tr->observed_order = praw;
+    tr->est_div = div;
     if (st)
       break;
     if (level >= 2 && emax <= lo.tol && !jumped)
@@ -296,7 +336,11 @@ int gp_stepper_run_test(const gp_model *m, const gp_stepper_opts *o, const gp_st
      * dx = 0.5, 0.25, 0.125) went on to dx = 0.00195 with an estimate of 5e-5; with 2 it stops at
      * 0.0039 with 1.9e-4 (error 5e-5 against the uniform reference at tol 2e-6), 0.22 -> 0.11 CPU s. */
     if (level >= 2 && !jumped && a == 2.0 && b == 2.0 && praw >= 1.5 && praw <= 2.5 && emax > lo.tol) {
-      int k = (int)ceil(log2(emax / (0.7 * lo.tol)) / fmax(praw, GP_SKIP_ORDER));
+      /* ends meshes: the target level's estimate will be the Richardson one (ends_order) when its orders
+       * agree, the difference over 2^GP_SKIP_ORDER - 1 = 3 (the order the prediction assumes); where they
+       * do not, the prediction falls short and one more plain halving follows */
+      double ep = tr->mesh == GP_MESH_ENDS && !isfinite(pe) ? emax / (exp2(GP_SKIP_ORDER) - 1.0) : emax;
+      int k = (int)ceil(log2(ep / (0.7 * lo.tol)) / fmax(praw, GP_SKIP_ORDER));
       if (k >= 3)
         next = exp2(-(double)(k - 1));
     }
@@ -307,6 +351,7 @@ int gp_stepper_run_test(const gp_model *m, const gp_stepper_opts *o, const gp_st
       break;
     }
     d0 = d1;
+    pprev = praw;
     gp_stepper_traj tmp = prev2;
     prev2 = prev;
     prev = *tr;
@@ -404,6 +449,7 @@ int gp_stepper_run_test(const gp_model *m, const gp_stepper_opts *o, const gp_st
         }
         fine.levels = tr->levels;
         fine.observed_order = tr->observed_order;
+        fine.est_div = tr->est_div;
         fine.time_err = et;
         gp_stepper_traj tmp = *tr;
         *tr = fine;

@@ -2,7 +2,7 @@
 add_executable(test_stepper test_stepper.c)
 target_link_libraries(test_stepper PRIVATE growphase_static)
 target_include_directories(test_stepper PRIVATE ${CMAKE_SOURCE_DIR}/src) # the private test knobs (stepper_test.h)
-foreach(g reference relaxation growth two_part mixed active order properties stability moduli paths ark arkode adaptive split ends timeerr timebound)
+foreach(g reference relaxation growth two_part mixed active order properties stability moduli paths ark arkode adaptive split ends timeerr timebound richardson)
   add_test(NAME stepper.${g} COMMAND test_stepper ${g})
   set_tests_properties(stepper.${g} PROPERTIES TIMEOUT 600 LABELS stepper)
 endforeach()

@@ -1416,16 +1416,101 @@ static void t_timebound(void) {
   }
 }
 
+/* The Richardson estimate on ends meshes (run.c, ends_order; issue 15): once two successive triples of
+ * levels show P1's order (and every row with a large difference has it too), the spatial estimate is the
+ * largest level difference over 2^p - 1, at every row, instead of the difference itself.  It must still
+ * bound the error.  Independent references: uniform meshes at a 10x-100x tighter tol (another mesh,
+ * another ladder, their own estimates, which are the slack: |L - ref| <= L_err + ref's L_err at every row,
+ * a row of 1000 per run).  The cases: S3 to t = 40 at tol 8.4e-5 (bench_stepper_scenes.py's tol_g, the
+ * paper scheme's error / 10: where the estimate lets the ladder stop at dx = 0.0078 instead of 0.0039),
+ * imposed-determinate to t = 300 at its tol_g 3.7e-6, and imposed-indeterminate to t = 100 at tol
+ * 5.5e-4, where its largest difference (t = 100) and its largest error (t = 20, the row's own order 1.8)
+ * are apart: the Richardson estimate from the largest differences' order 2.2 alone was equal to the
+ * error to 3 digits (2.88e-4) at dx = 0.0156; the rows' orders send it to the next level.  Also: the
+ * estimate is the Richardson one where it is expected (S3 and imposed-determinate: est_div > 1) and the
+ * level difference on the adaptive mesh (est_div = 1). */
+static void t_richardson(void) {
+  static const char *const S3P[] = {"zeta=2", "kappa=0.1", NULL};
+  struct {
+    const char *name;
+    const char *const *par;
+    double T, tol, ref_tol;
+    int richardson;
+  } cs[] = {{"S3", S3P, 40, 8.4e-5, 1e-6, 1},
+            {"imposed-determinate", DET, 300, 3.7e-6, 3e-8, 1},
+            {"imposed-indeterminate", IND, 100, 5.5e-4, 3e-6, 0}};
+  for (int c = 0; c < 3; c++) {
+    gp_model m = model(cs[c].par);
+    gp_stepper_traj tr[2];
+    for (int k = 0; k < 2; k++) {
+      gp_stepper_opts o;
+      gp_stepper_opts_init(&o);
+      o.scheme = GP_SCHEME_ACCURATE;
+      o.mesh = k ? GP_MESH_UNIFORM : GP_MESH_ENDS;
+      o.tol = k ? cs[c].ref_tol : cs[c].tol;
+      o.t_end = cs[c].T;
+      char what[160];
+      snprintf(what, sizeof what, "%s: %s run (tol %g) completes", cs[c].name, k ? "uniform" : "ends", o.tol);
+      check_true(what, run(&m, &o, &tr[k]) == GP_OK);
+    }
+    double worst = 0, emax = 0;
+    size_t wi = 0;
+    int same = tr[0].n == tr[1].n;
+    for (size_t i = 1; same && i < tr[0].n; i++) {
+      double e = fabs(tr[0].L[i] - tr[1].L[i]), r = (e - tr[1].L_err[i]) / tr[0].L_err[i];
+      emax = fmax(emax, e);
+      if (r > worst) {
+        worst = r;
+        wi = i;
+      }
+    }
+    printf("note: %s ends at tol %g: dx %.4g, %d nodes, %d levels, est_div %.3g, estimate %.3g (time %.3g); "
+           "largest error %.3g; worst row t = %g: (error - reference estimate)/estimate %.3f\n",
+           cs[c].name, cs[c].tol, tr[0].dx_used, tr[0].nodes_final, tr[0].levels, tr[0].est_div,
+           tr[0].L_err[tr[0].n - 1], tr[0].time_err, emax, tr[0].t[wi], worst);
+    char what[200];
+    snprintf(what, sizeof what, "%s: the same rows as the reference", cs[c].name);
+    check_true(what, same && tr[0].n > 100);
+    snprintf(what, sizeof what, "%s: |L - uniform| <= L_err + uniform's L_err at every row", cs[c].name);
+    check_true(what, same && worst <= 1.0);
+    snprintf(what, sizeof what, "%s: L(%g) within tol of the uniform reference", cs[c].name, cs[c].T);
+    check(what, tr[0].L[tr[0].n - 1], tr[1].L[tr[1].n - 1], cs[c].tol);
+    if (cs[c].richardson) {
+      snprintf(what, sizeof what, "%s: the estimate is the Richardson one (est_div > 1)", cs[c].name);
+      check_true(what, tr[0].est_div > 1.0);
+    }
+    gp_stepper_traj_free(&tr[0]);
+    gp_stepper_traj_free(&tr[1]);
+  }
+  {
+    gp_model m = model(S1);
+    gp_stepper_opts o;
+    gp_stepper_opts_init(&o);
+    o.scheme = GP_SCHEME_ACCURATE;
+    o.mesh = GP_MESH_ADAPTIVE;
+    o.tol = 1e-4;
+    o.t_end = 20;
+    gp_stepper_traj tr;
+    check_true("S1 adaptive run completes", run(&m, &o, &tr) == GP_OK);
+    check_true("adaptive mesh: the estimate is the level difference itself (est_div = 1)", tr.est_div == 1.0);
+    gp_stepper_traj_free(&tr);
+  }
+}
+
 int main(int argc, char **argv) {
   static const struct {
     const char *name;
     void (*fn)(void);
-  } groups[] = {{"reference", t_reference}, {"relaxation", t_relaxation}, {"growth", t_growth},
-                {"two_part", t_two_part},   {"mixed", t_mixed},           {"active", t_active},
-                {"order", t_order},         {"properties", t_properties}, {"stability", t_stability},
-                {"moduli", t_moduli},       {"paths", t_paths},           {"ark", t_ark},
-                {"arkode", t_arkode},       {"adaptive", t_adaptive},     {"split", t_split},
-                {"ends", t_ends},           {"timeerr", t_timeerr},       {"timebound", t_timebound}};
+  } groups[] = {{"reference", t_reference},  {"relaxation", t_relaxation},
+                {"growth", t_growth},        {"two_part", t_two_part},
+                {"mixed", t_mixed},          {"active", t_active},
+                {"order", t_order},          {"properties", t_properties},
+                {"stability", t_stability},  {"moduli", t_moduli},
+                {"paths", t_paths},          {"ark", t_ark},
+                {"arkode", t_arkode},        {"adaptive", t_adaptive},
+                {"split", t_split},          {"ends", t_ends},
+                {"timeerr", t_timeerr},      {"timebound", t_timebound},
+                {"richardson", t_richardson}};
   int ran = 0;
   for (size_t g = 0; g < sizeof groups / sizeof groups[0]; g++)
     if (argc < 2 || strcmp(argv[1], groups[g].name) == 0) {
