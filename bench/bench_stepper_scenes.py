@@ -7,7 +7,7 @@ scheme's time at 10x smaller error or better): the ends mesh at tol_g = the pape
 significant digits, rounded down; the estimate, <= tol_g, then guarantees 10x; until 0.2.0 one digit), its error,
 CPU s and ratio to the paper scheme's.  With --base BASE, a second binary's ends mesh at tol_g too, in the same
 rounds (alternated with the others), its error (estimate), CPU s, ratio to the paper scheme's, and this binary's
-CPU over BASE's.  A benchmark: nothing is asserted.
+CPU over BASE's; and BASE's ends mesh at tol (CPU s, this binary's over it).  A benchmark: nothing is asserted.
 
 usage: bench_stepper_scenes.py GROWPHASE [REPEATS] [SCENE,SCENE,...] [--base BASE]
 """
@@ -32,8 +32,8 @@ def sim(args, g=None):
     r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
     return json.loads(r.stdout)["outputs"], r1.ru_utime - r0.ru_utime + r1.ru_stime - r0.ru_stime
 print("| scene | T | tol | ref L (est) | paper: err, CPU s | uniform: err (est), CPU s | ends: err (est), nodes, CPU s | uniform/paper | ends/paper | paper err / ends err | tol_g | ends at tol_g: err (est), CPU s | /paper |"
-      + (" base at tol_g: err (est), CPU s | base/paper | this/base |" if B else ""))
-print("|---|---|---|---|---|---|---|---|---|---|---|---|---|" + ("---|---|---|" if B else ""))
+      + (" base at tol_g: err (est), CPU s | base/paper | this/base | base ends at tol: CPU s | this/base |" if B else ""))
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|" + ("---|---|---|---|---|" if B else ""))
 for name, T, tol in SC:
     if only and name not in only: continue
     base = [name, "--t-end", str(T)]
@@ -48,18 +48,22 @@ for name, T, tol in SC:
     tg = math.floor(ep / d * (1 + 1e-12)) * d
     cpu = {"p": [], "u": [], "e": [], "g": []}
     if B:
-        cpu["b"] = []
+        cpu["b"], cpu["be"] = [], []
     last = {}
     gex = ["--scheme", "accurate", "--tol", "%.1e" % tg, "--mesh", "ends"]
+    eex = ["--scheme", "accurate", "--tol", str(tol), "--mesh", "ends"]
     for _ in range(reps):
         for k, ex in (("p", []), ("u", ["--scheme", "accurate", "--tol", str(tol), "--mesh", "uniform"]),
-                      ("e", ["--scheme", "accurate", "--tol", str(tol), "--mesh", "ends"]), ("g", gex)) + ((("b", gex),) if B else ()):
-            o, c = sim(base + ex, B if k == "b" else None)
+                      ("e", eex), ("g", gex)) + ((("b", gex), ("be", eex)) if B else ()):
+            o, c = sim(base + ex, B if k in ("b", "be") else None)
             cpu[k].append(c); last[k] = o
     m = {k: statistics.median(v) for k, v in cpu.items()}
     er = {k: abs(last[k]["L_final"] - ref) for k in last}
+    if B:
+        cpu_be = m.pop("be")
     print("| %s | %g | %g | %.10g (%.2g) | %.2g, %.3g | %.2g (%.2g), %.3g | %.2g (%.2g), %d, %.3g | %.2f | %.2f | %.0f | %.1e | %.2g (%.2g), %.3g | %.2f |" % (
         name, T, tol, ref, rest, er["p"], m["p"], er["u"], last["u"]["L_err_max"], m["u"], er["e"], last["e"]["L_err_max"],
         last["e"]["nodes_final"], m["e"], m["u"] / m["p"], m["e"] / m["p"], er["p"] / max(er["e"], 1e-300), tg, er["g"],
         last["g"]["L_err_max"], m["g"], m["g"] / m["p"]) + (" %.2g (%.2g), %.3g | %.2f | %.2f |" % (
-        er["b"], last["b"]["L_err_max"], m["b"], m["b"] / m["p"], m["g"] / m["b"]) if B else ""), flush=True)
+        er["b"], last["b"]["L_err_max"], m["b"], m["b"] / m["p"], m["g"] / m["b"]) + " %.3g | %.2f |" % (cpu_be, m["e"] / cpu_be)
+        if B else ""), flush=True)

@@ -195,23 +195,26 @@ static double order_of(double R, double a, double b) {
  * largest differences, so the estimate is one of the largest error, not of each row's: on
  * imposed-indeterminate the largest difference is at t = 100 and the largest error at t = 20, where the
  * row's order is 1.8 against the 2.2 of the largest differences).  NAN when p < 1. */
-static double ends_order(const gp_stepper_traj *tr, const gp_stepper_traj *prev, const gp_stepper_traj *prev2,
-                         size_t nr, double praw, double pprev, double a, double b) {
-  if (!(praw >= 1.5 && praw <= 2.5 && pprev >= 1.5 && pprev <= 2.5 && fabs(praw - pprev) <= 0.5))
-    return NAN;
+static double rows_order(const gp_stepper_traj *tr, const gp_stepper_traj *prev, const gp_stepper_traj *prev2,
+                         size_t nr, double a, double b) {
   if (prev2->n < nr)
     nr = prev2->n;
-  double d1 = 0;
+  double d1 = 0, p = INFINITY;
   for (size_t i = 0; i < nr; i++)
     d1 = fmax(d1, fabs(tr->L[i] - prev->L[i]));
-  double p = fmin(2.0, fmin(praw, pprev));
-  for (size_t i = 0; i < nr; i++) {
+  for (size_t i = 0; i < nr && d1 > 0; i++) {
     double e1 = fabs(tr->L[i] - prev->L[i]), e0 = fabs(prev->L[i] - prev2->L[i]);
     if (e1 < 0.5 * d1)
       continue;
     p = fmin(p, a == 2.0 && b == 2.0 ? log2(e0 / e1) : order_of(e0 / e1, a, b));
   }
-  p -= fabs(praw - pprev);
+  return isfinite(p) ? p : NAN;
+}
+static double ends_order(const gp_stepper_traj *tr, const gp_stepper_traj *prev, const gp_stepper_traj *prev2,
+                         size_t nr, double praw, double pprev, double a, double b) {
+  if (!(praw >= 1.5 && praw <= 2.5 && pprev >= 1.5 && pprev <= 2.5 && fabs(praw - pprev) <= 0.5))
+    return NAN;
+  double p = fmin(fmin(2.0, fmin(praw, pprev)), rows_order(tr, prev, prev2, nr, a, b)) - fabs(praw - pprev);
   return p >= 1.0 ? p : NAN;
 }
 
@@ -256,7 +259,7 @@ int gp_stepper_run_test(const gp_model *m, const gp_stepper_opts *o, const gp_st
   /* a, b: the ratios of dx between the finest level and the one before, and that one and the one
    * before it (2 but after a skip, below); jumped: the level was reached by a skip (it cannot be the
    * last: the estimate comes from a plain halving) */
-  double next = 0.5, a = 2.0, b = 2.0, pprev = NAN;
+  double next = 0.5, a = 2.0, b = 2.0, pprev = NAN, et_c = NAN; /* et_c: the time error seen by the skip */
   int jumped = 0;
   for (int level = 1; !st && level < 12; level++) {
     b = a;
@@ -338,9 +341,53 @@ int gp_stepper_run_test(const gp_model *m, const gp_stepper_opts *o, const gp_st
     if (level >= 2 && !jumped && a == 2.0 && b == 2.0 && praw >= 1.5 && praw <= 2.5 && emax > lo.tol) {
       /* ends meshes: the target level's estimate will be the Richardson one (ends_order) when its orders
        * agree, the difference over 2^GP_SKIP_ORDER - 1 = 3 (the order the prediction assumes); where they
-       * do not, the prediction falls short and one more plain halving follows */
-      double ep = tr->mesh == GP_MESH_ENDS && !isfinite(pe) ? emax / (exp2(GP_SKIP_ORDER) - 1.0) : emax;
-      int k = (int)ceil(log2(ep / (0.7 * lo.tol)) / fmax(praw, GP_SKIP_ORDER));
+       * do not, the prediction falls short and one more plain halving follows (a quarter of the last
+       * level's nodes).  Only when this level's rows of large difference show P1's order already (their
+       * least order >= 1.5): two-part-mixed at tol 2e-4 (rows' order 1.2 at dx = 0.125, the levels' order
+       * 1.6-1.7 below) fell short with it. */
+      const int ant = tr->mesh == GP_MESH_ENDS && !isfinite(pe) && rows_order(tr, &prev, &prev2, nr, a, b) >= 1.5;
+      int k = (int)ceil(log2(emax / (0.7 * lo.tol)) / fmax(praw, GP_SKIP_ORDER));
+      int ka = (int)ceil(log2(emax / (exp2(GP_SKIP_ORDER) - 1.0) / (0.7 * lo.tol)) / fmax(praw, GP_SKIP_ORDER));
+      /* ... and only where the time error leaves the room: the last level's looser pass adds it, and a
+       * sum above tol runs a 10x tighter pass (1.8-2.4x the level's steps), likelier when the spatial
+       * estimate lands near 0.7 tol, as the anticipated one does.  So the looser pass is run on this
+       * (coarse) level, once, and the anticipation kept where its time error is at most 0.1 tol (S3 to
+       * t = 40 at tol 8.4e-5: 3.7e-2 tol; S1 to t = 200 at tol 1e-5: 0.21 tol, where anticipating had the
+       * last level at 7.7e-6 and the tighter pass run, 1.2x the time; imposed-indeterminate at tol 5.5e-4:
+       * 0.36 tol).  It only chooses the levels; the estimate is the same either way. */
+      if (ant && ka < k && k >= 3 && !(to && to->h_fixed > 0)) {
+        if (isnan(et_c)) {
+          gp_stepper_test_opts tt;
+          if (to)
+            tt = *to;
+          else
+            gp_stepper_test_opts_init(&tt);
+          tt.atol_scale = 10.0 * (tt.atol_scale > 0 ? tt.atol_scale : 1.0);
+          gp_stepper_opts lt = lo;
+          lt.progress = NULL;
+          gp_stepper_traj loose;
+          gp_stepper_traj_init(&loose);
+          int sl = run_once(m, &lt, &tt, &loose, NULL, NULL);
+          if (sl == GP_EINTR)
+            st = sl;
+          steps += loose.steps;
+          rej += loose.rejected;
+          ret += loose.retaken;
+          rem += loose.remeshes;
+          rhs += loose.rhs_evals;
+          et_c = INFINITY;
+          if (!sl && loose.n == tr->n) {
+            et_c = 0;
+            for (size_t i = 0; i < tr->n; i++)
+              et_c = fmax(et_c, fabs(loose.L[i] - tr->L[i]));
+          }
+          gp_stepper_traj_free(&loose);
+          if (st)
+            break;
+        }
+        if (et_c <= 0.1 * lo.tol)
+          k = ka;
+      }
       if (k >= 3)
         next = exp2(-(double)(k - 1));
     }
