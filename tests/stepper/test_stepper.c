@@ -1424,22 +1424,29 @@ static void t_timebound(void) {
  * a row of 1000 per run).  The cases: S3 to t = 40 at tol 8.4e-5 (bench_stepper_scenes.py's tol_g, the
  * paper scheme's error / 10: where the estimate lets the ladder stop at dx = 0.0078 instead of 0.0039),
  * imposed-determinate to t = 300 at its tol_g 3.7e-6, and imposed-indeterminate to t = 100 at tol
- * 5.5e-4, where its largest difference (t = 100) and its largest error (t = 20, the row's own order 1.8)
- * are apart: the Richardson estimate from the largest differences' order 2.2 alone was equal to the
- * error to 3 digits (2.88e-4) at dx = 0.0156; the rows' orders send it to the next level.  Also: the
+ * 5.5e-4 from dx = 0.125 (so that dx = 0.0156 is reached by plain halvings, with both orders seen there),
+ * where its largest difference (t = 100) and its largest error (t = 20, the row's own order 1.4) are
+ * apart: the Richardson estimate from the largest differences' order 2.2 alone was 2.84e-4 against an
+ * error of 2.89e-4 at dx = 0.0156; with the rows' orders it is 5.2e-4 (tol 5.5e-4); and sigma_b=3
+ * eta=4 to t = 100 at tol 1e-3 (issue 15's large-eta case: estimate 2.6e-4, error 2.4e-4, the closest
+ * of these; the level difference's estimate was 1.9e-4 at dx = 0.0039, the Richardson one stops at
+ * 0.0078).  With the estimate from the levels' orders alone (no rows' orders, no spread) this group
+ * fails on imposed-indeterminate; with plain Richardson (p = 2) group ends fails too.  Also: the
  * estimate is the Richardson one where it is expected (S3 and imposed-determinate: est_div > 1) and the
  * level difference on the adaptive mesh (est_div = 1). */
 static void t_richardson(void) {
   static const char *const S3P[] = {"zeta=2", "kappa=0.1", NULL};
+  static const char *const ETA[] = {"sigma_b=3", "eta=4", NULL};
   struct {
     const char *name;
     const char *const *par;
-    double T, tol, ref_tol;
+    double T, tol, ref_tol, dx0;
     int richardson;
-  } cs[] = {{"S3", S3P, 40, 8.4e-5, 1e-6, 1},
-            {"imposed-determinate", DET, 300, 3.7e-6, 3e-8, 1},
-            {"imposed-indeterminate", IND, 100, 5.5e-4, 3e-6, 0}};
-  for (int c = 0; c < 3; c++) {
+  } cs[] = {{"S3", S3P, 40, 8.4e-5, 1e-6, NAN, 1},
+            {"imposed-determinate", DET, 300, 3.7e-6, 3e-8, NAN, 1},
+            {"imposed-indeterminate", IND, 100, 5.5e-4, 3e-6, 0.125, 1},
+            {"sigma_b=3 eta=4", ETA, 100, 1e-3, 1e-5, NAN, 1}};
+  for (int c = 0; c < 4; c++) {
     gp_model m = model(cs[c].par);
     gp_stepper_traj tr[2];
     for (int k = 0; k < 2; k++) {
@@ -1449,6 +1456,8 @@ static void t_richardson(void) {
       o.mesh = k ? GP_MESH_UNIFORM : GP_MESH_ENDS;
       o.tol = k ? cs[c].ref_tol : cs[c].tol;
       o.t_end = cs[c].T;
+      if (!k)
+        o.dx = cs[c].dx0;
       char what[160];
       snprintf(what, sizeof what, "%s: %s run (tol %g) completes", cs[c].name, k ? "uniform" : "ends", o.tol);
       check_true(what, run(&m, &o, &tr[k]) == GP_OK);
