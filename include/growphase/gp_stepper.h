@@ -171,7 +171,8 @@ typedef struct gp_stepper_traj {
                       (|L(10 atol) - L(atol)| on the last level, or, when the sum was above tol,
                       |L(atol) - L(atol/10)| or between the two tightest passes; included in L_err), NAN if none */
   double est_div;  /* accurate: the spatial estimate is |L_h - L_2h| / est_div (1: the level difference itself;
-                      2^p - 1: Richardson with the order p, on ends meshes over all rows, run.c), NAN if none */
+                      2^p - 1: Richardson with the order p, row by row on uniform and split meshes, of the
+                      largest difference at every row on ends meshes; run.c), NAN if none */
 } gp_stepper_traj;
 void gp_stepper_traj_init(gp_stepper_traj *tr);
 void gp_stepper_traj_free(gp_stepper_traj *tr);
