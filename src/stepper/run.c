@@ -199,15 +199,18 @@ static double rows_order(const gp_stepper_traj *tr, const gp_stepper_traj *prev,
                          size_t nr, double a, double b) {
   if (prev2->n < nr)
     nr = prev2->n;
-  double d1 = 0, p = INFINITY;
+  double d1 = 0, r = INFINITY;
   for (size_t i = 0; i < nr; i++)
     d1 = fmax(d1, fabs(tr->L[i] - prev->L[i]));
+  /* the least order is that of the least ratio of the two differences (order_of grows with it) */
   for (size_t i = 0; i < nr && d1 > 0; i++) {
     double e1 = fabs(tr->L[i] - prev->L[i]), e0 = fabs(prev->L[i] - prev2->L[i]);
-    if (e1 < 0.5 * d1)
-      continue;
-    p = fmin(p, a == 2.0 && b == 2.0 ? log2(e0 / e1) : order_of(e0 / e1, a, b));
+    if (e1 >= 0.5 * d1)
+      r = fmin(r, e0 / e1);
   }
+  if (!isfinite(r))
+    return NAN;
+  double p = a == 2.0 && b == 2.0 ? log2(r) : order_of(r, a, b);
   return isfinite(p) ? p : NAN;
 }
 static double ends_order(const gp_stepper_traj *tr, const gp_stepper_traj *prev, const gp_stepper_traj *prev2,
