@@ -41,6 +41,9 @@
 #endif
 #ifdef GP_HAVE_MPI
 #include <mpi.h>
+#include <netinet/in.h>
+#include <netinet/tcp.h>
+#include <sys/socket.h>
 #endif
 
 #include "cli.h"
@@ -360,7 +363,8 @@ enum { MODE_LOCAL, MODE_PWRITE, MODE_GATHER };
 typedef struct slot {
   int stage;
   long q, c0, c1, bs, nb, mine;
-  sbuf *blk; /* this rank's blocks: buffers kept from chunk to chunk */
+  int ranges; /* the blocks dealt as one range per rank (block_owner) */
+  sbuf *blk;  /* this rank's blocks: buffers kept from chunk to chunk */
   long *bfail;
   int *bflag;
   long cap;                           /* entries of blk, bfail, bflag */
@@ -410,16 +414,43 @@ static long block_size(long len, int jobs, int nranks) {
   long bs = len / (256L * jobs * nranks); /* ~1 ms of closed forms in a full chunk: short tails at a region's end */
   return bs < 1 ? 1 : bs;
 }
-/* Block k's rank: rounds of nranks blocks, every other round in reverse. */
-static int block_owner(long k, int nranks) {
-  int pos = (int)(k % nranks);
-  return (k / nranks) % 2 ? nranks - 1 - pos : pos;
+/* How a chunk's nb blocks go to the ranks.  Costly points (blocks of fewer than RANGE_BS points): in
+ * rounds of nranks blocks, every other round in reverse.  Cheap points: each rank one range of
+ * consecutive blocks, the ranges' order reversed every other chunk (a cost that grows along the grid
+ * evens out over two chunks), so that a rank writes its part of a chunk in one pwritev.  Dealt in
+ * rounds, a rank wrote two blocks (~50 KB of closed-form rows) per pwritev, each run starting and
+ * ending in a page the other rank also wrote: 0.084-0.100 CPU s against 0.061-0.075 for the same
+ * 320 MB as one range per chunk (into /dev/shm), about 0.02 s of a rank's 1.28 s on two ranks. */
+enum { RANGE_BS = 8 };
+static int rank_pos(long q, int r, int n) { return q % 2 ? n - 1 - r : r; } /* an involution: also pos -> rank */
+/* Block k's rank, and which of that rank's blocks it is (*idx). */
+static int block_owner(long q, long nb, int ranges, long k, int n, long *idx) {
+  if (ranges) {
+    int pos = n - 1;
+    while (pos > 0 && nb * pos / n > k)
+      pos--;
+    if (idx)
+      *idx = k - nb * pos / n;
+    return rank_pos(q, pos, n);
+  }
+  if (idx)
+    *idx = k / n;
+  int pos = (int)(k % n);
+  return (k / n) % 2 ? n - 1 - pos : pos;
 }
-/* Rank r's j-th block (it has one per round), and how many of nb it has. */
-static long block_of(long j, int r, int nranks) { return j * nranks + (j % 2 ? nranks - 1 - r : r); }
-static long block_count(long nb, int r, int nranks) {
-  long f = nb / nranks, rem = nb % nranks;
-  return f + ((f % 2 ? nranks - 1 - r : r) < rem);
+/* Rank r's j-th block, and how many of nb it has. */
+static long block_of(long q, long nb, int ranges, long j, int r, int n) {
+  if (ranges)
+    return nb * rank_pos(q, r, n) / n + j;
+  return j * n + (j % 2 ? n - 1 - r : r);
+}
+static long block_count(long q, long nb, int ranges, int r, int n) {
+  if (ranges) {
+    int pos = rank_pos(q, r, n);
+    return nb * (pos + 1) / n - nb * pos / n;
+  }
+  long f = nb / n, rem = nb % n;
+  return f + ((f % 2 ? n - 1 - r : r) < rem);
 }
 
 static int grow(void **p, long *cap, long need, size_t size) {
@@ -441,7 +472,8 @@ static int slot_setup(runner *R, slot *s, long q, long c0, long c1) {
   s->q = q, s->c0 = c0, s->c1 = c1;
   s->bs = block_size(c1 - c0, R->jobs, R->nranks);
   s->nb = (c1 - c0 + s->bs - 1) / s->bs;
-  s->mine = block_count(s->nb, R->rank, R->nranks);
+  s->ranges = R->nranks > 1 && s->bs >= RANGE_BS;
+  s->mine = block_count(q, s->nb, s->ranges, R->rank, R->nranks);
   s->nfail = 0, s->flags = 0, s->secs = 0, s->allfail = 0, s->allflags = 0, s->maxsecs = 0, s->bytes = 0;
   if (s->mine > s->cap) { /* more blocks: new buffers start empty */
     long cap = s->cap ? s->cap : 16;
@@ -520,7 +552,7 @@ static int write_slot(runner *R, slot *s) {
     /* this rank's blocks at their offsets, runs of adjacent ones in one pwritev */
     off_t off = s->off0, run = 0;
     for (long k = 0, j = 0; k < s->nb && !rc; k++) {
-      if (block_owner(k, R->nranks) == R->rank) {
+      if (block_owner(s->q, s->nb, s->ranges, k, R->nranks, NULL) == R->rank) {
         if (n == 0)
           run = off;
         if (s->blk[j].n)
@@ -539,7 +571,7 @@ static int write_slot(runner *R, slot *s) {
   else if (R->rank == 0) { /* MODE_GATHER: rank r's j-th block follows its blocks before it */
     memset(R->cur, 0, (size_t)R->nranks * sizeof *R->cur);
     for (long k = 0; k < s->nb; k++) {
-      int r = block_owner(k, R->nranks);
+      int r = block_owner(s->q, s->nb, s->ranges, k, R->nranks, NULL);
       if (s->len[k])
         R->iov[n++] = (struct iovec){s->all + s->bd[r] + R->cur[r], (size_t)s->len[k]};
       R->cur[r] += s->len[k];
@@ -581,6 +613,27 @@ static void mpi_poke(runner *R) {
       MPI_Test(&R->s[i].breq, &done, MPI_STATUS_IGNORE);
   }
 }
+/* Before MPI_Finalize: TCP_NODELAY on every TCP socket of the process.  Open MPI 4.1's PMIx client
+ * (PMIx 4.2) talks to its server in mpirun over loopback TCP without TCP_NODELAY, and MPI_Finalize's
+ * fence sends a few small messages in a row: Nagle's algorithm held them until the server's delayed
+ * acknowledgement of the one before (~40 ms), 0.042 s of a 0.05 s MPI_Finalize (strace, one rank or
+ * two alike).  The option changes when bytes leave, never which bytes; Open MPI's own TCP transport
+ * sets it already, and a descriptor that is not a TCP socket refuses it harmlessly. */
+static void mpi_sockets_nodelay(void) {
+  long maxfd = sysconf(_SC_OPEN_MAX);
+  if (maxfd < 0 || maxfd > 4096)
+    maxfd = 4096;
+  for (int fd = 3; fd < maxfd; fd++) {
+    int type = 0, dom = 0, one = 1;
+    socklen_t l = sizeof type;
+    if (getsockopt(fd, SOL_SOCKET, SO_TYPE, &type, &l) != 0 || type != SOCK_STREAM)
+      continue;
+    l = sizeof dom;
+    if (getsockopt(fd, SOL_SOCKET, SO_DOMAIN, &dom, &l) != 0 || (dom != AF_INET && dom != AF_INET6))
+      continue;
+    (void)setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+  }
+}
 static void mpi_oom(void) {
   fprintf(stderr, "growphase: error: sweep: out of memory for the ranks' control data\n");
   MPI_Abort(MPI_COMM_WORLD, 5);
@@ -617,7 +670,8 @@ static void region(runner *R, slot *w, slot *s, int *werr) {
     for (long j = 0; j < mine; j++) {
       if (tid == 0 && j >= at)
         do_write(R, w, &wdone, werr);
-      long k = block_of(j, R->rank, R->nranks), i0 = s->c0 + k * s->bs, i1 = i0 + s->bs < s->c1 ? i0 + s->bs : s->c1;
+      long k = block_of(s->q, s->nb, s->ranges, j, R->rank, R->nranks), i0 = s->c0 + k * s->bs,
+           i1 = i0 + s->bs < s->c1 ? i0 + s->bs : s->c1;
       /* The block's buffer, failures and flags in locals, stored once at its end: adjacent blocks' sbufs
        * and counters share cache lines, and the threads updating them row by row (two evaluating
        * adjacent blocks at once) took 1.7x the serial CPU time per closed-form point with --jobs 2. */
@@ -685,7 +739,7 @@ static void exchange_post(runner *R, slot *s) {
   s->meta[s->mine + 1] = s->flags;
   s->meta[s->mine + 2] = (long)(1e6 * s->secs);
   for (int r = 0, d = 0; r < n; r++) {
-    s->mc[r] = (int)block_count(s->nb, r, n) + 3;
+    s->mc[r] = (int)block_count(s->q, s->nb, s->ranges, r, n) + 3;
     s->md[r] = d;
     d += s->mc[r];
   }
@@ -709,8 +763,9 @@ static void exchange_finish(runner *R, slot *s, long stop_at, long iter) {
       s->maxsecs = 1e-6 * (double)m[c + 2];
   }
   for (long k = 0; k < s->nb; k++) {
-    int r = block_owner(k, n);
-    s->bytes += s->len[k] = s->allmeta[s->md[r] + k / n];
+    long idx;
+    int r = block_owner(s->q, s->nb, s->ranges, k, n, &idx);
+    s->bytes += s->len[k] = s->allmeta[s->md[r] + idx];
   }
   if (R->mode == MODE_PWRITE) {
     s->off0 = R->next_off;
@@ -759,6 +814,13 @@ static void run_sweep(runner *R, long start, cli_progress *prog, run_result *res
   const sweep *sw = R->sw;
   long stop_at = LONG_MAX, next_write = 0, nq = 0, c_next = start, iter = 0;
   long chunk = 8L * R->jobs * R->nranks;
+  /* The most points in a chunk: 2^16 for one rank (below).  A rank of several holds three chunks at
+   * once (one computed, one whose control data are in flight, one written) where one process holds two,
+   * so with 2^16 each of two ranks held 3/4 of the serial run's rows in its buffers rather than half,
+   * and first touching them costs: ~8.6 us per page here (a VM; 6,300 page faults per rank of two
+   * against 8,100 for one, 3,000,000 two_part points).  Several ranks: 2/3 of 2^17, the ranks' rows
+   * in flight together as many as one process's. */
+  long cap = R->nranks > 1 ? (1L << 17) / 3 : 1L << 16;
   double last_secs = 1.0; /* the latest chunk's maxsecs that every rank knows */
   memset(res, 0, sizeof *res);
   for (;; iter++) {
@@ -777,8 +839,8 @@ static void run_sweep(runner *R, long start, cli_progress *prog, run_result *res
        * but 4x the regions, and at each region's end libgomp's idle thread spins (~9 ms here) before it
        * sleeps: on a loaded machine that took the session's own CPU share (3.71 against 2.45 CPU s for
        * 3,000,000 points with --jobs 2, load 17).  The chunk size does not change the file. */
-      if (c_next > start && last_secs < 0.1 && chunk < (1L << 16))
-        chunk *= 2;
+      if (c_next > start && last_secs < 0.1 && chunk < cap)
+        chunk = R->nranks > 1 && 2 * chunk > cap ? cap : 2 * chunk;
       for (int i = 0; i < NSLOTS && !s; i++)
         if (R->s[i].stage == ST_FREE)
           s = &R->s[i];
@@ -913,6 +975,7 @@ static const char *const scheme_words[] = {"paper", "accurate", NULL};
 static const char *const integrator_words[] = {"auto", "rk8pd", "ark4", "arkode", NULL};
 
 int cmd_sweep(int argc, char **argv) {
+  double t_start = sweep_now(), t_init = 0; /* GROWPHASE_SWEEP_STATS: the phases' wall seconds */
   const char *out = "-";
   int resume = 0, jobs = 1, qi = -1;
   int solver = GP_SOLVER_AUTO, nbasis = 64, family = GP_BASIS_COSINE, nmodes = 6, scheme = GP_SCHEME_PAPER,
@@ -1123,11 +1186,13 @@ int cmd_sweep(int argc, char **argv) {
      * well, so default to it; a pml the user chose (OMPI_MCA_pml set, e.g. =ucx) is kept. Other MPIs
      * ignore the variable. */
     setenv("OMPI_MCA_pml", "ob1", 0);
+    t_init = sweep_now();
     MPI_Init_thread(NULL, NULL, MPI_THREAD_FUNNELED, &provided); /* MPI from the main (master) thread only */
   } else
     MPI_Query_thread(&provided);
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &nranks);
+  t_init = t_init > 0 ? sweep_now() - t_init : 0;
   if (nranks > 1 && rank != 0)
     out = NULL; /* only rank 0 writes */
 #endif
@@ -1177,6 +1242,7 @@ int cmd_sweep(int argc, char **argv) {
 #endif
   if (sst) {
 #ifdef GP_HAVE_MPI
+    mpi_sockets_nodelay();
     MPI_Finalize();
 #endif
     return rank == 0 ? cli_fail(sst) : gp_status_exit_code(sst);
@@ -1233,20 +1299,22 @@ int cmd_sweep(int argc, char **argv) {
   double loop_t0 = sweep_now();
   run_result res;
   run_sweep(&R, start, &prog, &res);
+  double t_loop1 = sweep_now();
   cli_progress_end(&prog);
+  char stats[1536] = "";                 /* printed after MPI_Finalize, whose time it includes */
   if (getenv("GROWPHASE_SWEEP_STATS")) { /* bench/bench_sweep.sh: each thread's busy CPU time, per rank */
     char busy[1024] = "";
     size_t bo = 0;
     for (int t = 0; t < jobs && bo + 24 < sizeof busy; t++)
       bo += (size_t)snprintf(busy + bo, sizeof busy - bo, "%s%.4f", t ? "," : "", R.busy[t]);
-    fprintf(stderr,
-            "growphase: sweep stats: rank=%d nranks=%d jobs=%d mode=%s loop_wall=%.4f wait_wall=%.4f "
-            "write_cpu=%.4f crit_cpu=%.4f busy_cpu=%s\n",
-            rank, nranks, jobs,
-            R.mode == MODE_LOCAL    ? "local"
-            : R.mode == MODE_PWRITE ? "pwrite"
-                                    : "gather",
-            sweep_now() - loop_t0, R.wait_wall, R.write_cpu, R.crit, busy);
+    snprintf(stats, sizeof stats,
+             "growphase: sweep stats: rank=%d nranks=%d jobs=%d mode=%s loop_wall=%.4f wait_wall=%.4f "
+             "write_cpu=%.4f crit_cpu=%.4f busy_cpu=%s init_wall=%.4f setup_wall=%.4f",
+             rank, nranks, jobs,
+             R.mode == MODE_LOCAL    ? "local"
+             : R.mode == MODE_PWRITE ? "pwrite"
+                                     : "gather",
+             t_loop1 - loop_t0, R.wait_wall, R.write_cpu, R.crit, busy, t_init, loop_t0 - t_start - t_init);
   }
   for (int i = 0; i < NSLOTS; i++)
     slot_free(&R.s[i]);
@@ -1258,8 +1326,11 @@ int cmd_sweep(int argc, char **argv) {
 #ifdef GP_HAVE_MPI
   if (rank != 0 && R.fd >= 0)
     close(R.fd);
+  mpi_sockets_nodelay();
   MPI_Finalize();
 #endif
+  if (stats[0]) /* finalize_wall: from the loop's end, MPI_Finalize included */
+    fprintf(stderr, "%s finalize_wall=%.4f\n", stats, sweep_now() - t_loop1);
   if (rank != 0)
     return stop_signal ? 128 + (int)stop_signal : 0;
   if (out && close(fd) != 0 && !io_error) {

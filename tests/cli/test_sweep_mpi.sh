@@ -42,6 +42,18 @@ ok "40000 points, -np 2 --jobs 2: the serial CSV" 'cmp -s "$tmp/m.csv" "$tmp/pj.
 { head -n 20001 "$tmp/m.csv"; head -c 4096 /dev/zero; sed -n 21000,21100p "$tmp/m.csv"; } > "$tmp/hole.csv"
 "${mpi[@]}" "$gp" sweep "${many[@]}" --out "$tmp/hole.csv" --resume 2>/dev/null
 ok "-np 2 resume after a hole (a killed rank's unwritten block) gives the serial CSV" 'cmp -s "$tmp/m.csv" "$tmp/hole.csv"'
+# chunks at the several-rank cap (2/3 of 2^17 points, 85 points a block): each rank one range of
+# blocks per chunk, the ranges' order reversed every other chunk (the first, smaller chunks dealt in rounds)
+big=(two-part-moduli --vary L_l=0.01:100:500 --vary L_r=0.01:100:401 --quantity two_part)
+"$gp" sweep "${big[@]}" --out "$tmp/m.csv" 2>/dev/null
+for np in 2 3; do
+  mpirun --allow-run-as-root --oversubscribe -np $np "$gp" sweep "${big[@]}" --out "$tmp/p$np.csv" 2>/dev/null
+  ok "200500 points, -np $np into a file (ranges of blocks): the serial CSV" 'cmp -s "$tmp/m.csv" "$tmp/p$np.csv"'
+done
+mpirun --allow-run-as-root --oversubscribe -np 2 "$gp" sweep "${big[@]}" 2>/dev/null | cat > "$tmp/g2.csv"
+ok "200500 points, -np 2 to stdout (ranges of blocks, gathered): the serial CSV" 'cmp -s "$tmp/m.csv" "$tmp/g2.csv"'
+"${mpi[@]}" "$gp" sweep "${big[@]}" --jobs 2 --out "$tmp/pj.csv" 2>/dev/null
+ok "200500 points, -np 2 --jobs 2 (ranges of blocks): the serial CSV" 'cmp -s "$tmp/m.csv" "$tmp/pj.csv"'
 rm -f "$tmp"/[pgm]*.csv "$tmp/hole.csv"
 # SIGTERM to mpirun in the middle of a long sweep (time-stepper points, minutes of work): the file holds
 # whole rows in grid order with no hole, and --resume under mpirun continues it
