@@ -32,7 +32,8 @@ mpi=(mpirun --allow-run-as-root --oversubscribe --bind-to none)
 median() { # (nan if any is: a binary without GROWPHASE_SWEEP_STATS has no busy times)
   printf '%s\n' "$@" | sort -g | awk '$1 == "nan" {n = 1} {a[NR] = $1}
     END {if (n) print "nan"; else if (NR % 2) print a[(NR + 1) / 2]; else print (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
-# run TAG OUT cmd...: one run; appends "wall cpu busy_sum critical_path" to $tmp/TAG.t
+# run TAG OUT cmd...: one run; appends "wall cpu busy_sum critical_path init finalize" to $tmp/TAG.t (init:
+# MPI_Init's wall time, finalize: from the loop's end to MPI_Finalize's, the most of any rank; 0 without MPI)
 run() {
   local tag=$1 o=$2; shift 2
   local t0 t1; t0=$(date +%s.%N)
@@ -41,13 +42,15 @@ run() {
   awk -v a="$t0" -v b="$t1" -v tf="$tmp/time" '
     /sweep stats:/ { for (i = 1; i <= NF; i++) {
                        if ($i ~ /^busy_cpu=/) { split(substr($i, 10), v, ","); for (k in v) s += v[k] }
-                       if ($i ~ /^crit_cpu=/ && substr($i, 10) + 0 > m) m = substr($i, 10) + 0 } }
-    END { getline l < tf; split(l, c, " "); printf "%.4f %.4f %.4f %.4f\n", b - a, c[1] + c[2], s, m }' \
+                       if ($i ~ /^crit_cpu=/ && substr($i, 10) + 0 > m) m = substr($i, 10) + 0
+                       if ($i ~ /^init_wall=/ && substr($i, 11) + 0 > iw) iw = substr($i, 11) + 0
+                       if ($i ~ /^finalize_wall=/ && substr($i, 15) + 0 > fw) fw = substr($i, 15) + 0 } }
+    END { getline l < tf; split(l, c, " "); printf "%.4f %.4f %.4f %.4f %.4f %.4f\n", b - a, c[1] + c[2], s, m, iw + 0, fw + 0 }' \
     "$tmp/err" >> "$tmp/$tag.t"
 }
 col() { awk -v c="$2" '{print $c}' "$tmp/$1.t"; }            # col TAG N: column N of every round
 ratios() { # ratios A B CA CB: per round, A's column CA over B's column CB (CB defaults to CA)
-  paste "$tmp/$1.t" "$tmp/$2.t" | awk -v c="$3" -v d="${4:-$3}" '{print ($(d + 4) > 0 ? $c / $(d + 4) : "nan")}'; }
+  paste "$tmp/$1.t" "$tmp/$2.t" | awk -v c="$3" -v d="${4:-$3}" '{print ($(d + 6) > 0 ? $c / $(d + 6) : "nan")}'; }
 startup() { # medians of mpirun -np 1 / -np 2 growphase sweep of one point, alternated
   local a=() c=() t0 t1 one=(sweep two-part-moduli --vary L_l=1:1:1 --vary L_r=1:1:1 --quantity two_part --out "$tmp/one.csv")
   for _ in $(seq "$rounds"); do
@@ -94,12 +97,14 @@ line() { # label n args...
   if [ $mpi_ok = 1 ]; then
     local w1 w2 x2 xn c1 c2 b1 b2 i2
     w1=$(median $(col m1 1)); w2=$(median $(col m2 1)); x2=$(median $(ratios m1 m2 1))
-    xn=$(median $(paste "$tmp/m1.t" "$tmp/m2.t" | awk -v a="$s1" -v b="$s2" '{print ($1 - a) / ($5 - b)}'))
+    xn=$(median $(paste "$tmp/m1.t" "$tmp/m2.t" | awk -v a="$s1" -v b="$s2" '{print ($1 - a) / ($7 - b)}'))
     c1=$(median $(col m1 2)); c2=$(median $(col m2 2))
     b1=$(median $(col m1 3)); b2=$(median $(col m2 3)); i2=$(median $(ratios m1 m2 3 4))
     printf '  %-14s %8.3f %8s %9.3f %9.3f %9s\n' "mpirun -np 1" "$w1" "" "$c1" "$b1" ""
     printf '  %-14s %8.3f %8.2f %9.3f %9.3f %9.2f   (over -np 1; wall net of start-up: %.2f)\n' \
       "mpirun -np 2" "$w2" "$x2" "$c2" "$b2" "$i2" "$xn"
+    printf '  %-14s MPI_Init %.3f / %.3f s, the loop'"'"'s end to MPI_Finalize'"'"'s %.3f / %.3f s (-np 1 / -np 2, medians)\n' \
+      "" "$(median $(col m1 5))" "$(median $(col m2 5))" "$(median $(col m1 6))" "$(median $(col m2 6))"
   fi
   printf '  same bytes as serial: %s\n' "$same"
 }

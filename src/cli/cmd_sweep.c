@@ -40,6 +40,7 @@
 #include <omp.h>
 #endif
 #ifdef GP_HAVE_MPI
+#include <dirent.h>
 #include <mpi.h>
 #include <netinet/in.h>
 #include <netinet/tcp.h>
@@ -620,19 +621,24 @@ static void mpi_poke(runner *R) {
  * two alike).  The option changes when bytes leave, never which bytes; Open MPI's own TCP transport
  * sets it already, and a descriptor that is not a TCP socket refuses it harmlessly. */
 static void mpi_sockets_nodelay(void) {
-  long maxfd = sysconf(_SC_OPEN_MAX);
-  if (maxfd < 0 || maxfd > 4096)
-    maxfd = 4096;
-  for (int fd = 3; fd < maxfd; fd++) {
+  DIR *d = opendir("/proc/self/fd"); /* the open descriptors (a getsockopt on each of 4096 took 4 ms) */
+  if (!d)
+    return;
+  struct dirent *e;
+  while ((e = readdir(d))) {
+    char *end;
+    long fd = strtol(e->d_name, &end, 10);
     int type = 0, dom = 0, one = 1;
     socklen_t l = sizeof type;
-    if (getsockopt(fd, SOL_SOCKET, SO_TYPE, &type, &l) != 0 || type != SOCK_STREAM)
+    if (*end || end == e->d_name || fd < 0 || fd > INT_MAX || fd == dirfd(d) ||
+        getsockopt((int)fd, SOL_SOCKET, SO_TYPE, &type, &l) != 0 || type != SOCK_STREAM)
       continue;
     l = sizeof dom;
-    if (getsockopt(fd, SOL_SOCKET, SO_DOMAIN, &dom, &l) != 0 || (dom != AF_INET && dom != AF_INET6))
+    if (getsockopt((int)fd, SOL_SOCKET, SO_DOMAIN, &dom, &l) != 0 || (dom != AF_INET && dom != AF_INET6))
       continue;
-    (void)setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+    (void)setsockopt((int)fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
   }
+  closedir(d);
 }
 static void mpi_oom(void) {
   fprintf(stderr, "growphase: error: sweep: out of memory for the ranks' control data\n");
