@@ -1192,6 +1192,11 @@ int cmd_sweep(int argc, char **argv) {
      * well, so default to it; a pml the user chose (OMPI_MCA_pml set, e.g. =ucx) is kept. Other MPIs
      * ignore the variable. */
     setenv("OMPI_MCA_pml", "ob1", 0);
+    /* PMIx (the client in this process): its job data in a hash table here rather than the shared-memory
+     * store, which mpirun's PMIx server built for the first client by touching two 4 MB segments
+     * (~10 ms each, at ~8.6 us a page fault in this VM) while MPI_Init waited for the reply.  A sweep's
+     * few ranks read little job data; a user's PMIX_MCA_gds is kept. */
+    setenv("PMIX_MCA_gds", "hash", 0);
     t_init = sweep_now();
     MPI_Init_thread(NULL, NULL, MPI_THREAD_FUNNELED, &provided); /* MPI from the main (master) thread only */
   } else
