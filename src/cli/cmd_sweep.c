@@ -421,7 +421,8 @@ static long block_size(long len, int jobs, int nranks) {
  * evens out over two chunks), so that a rank writes its part of a chunk in one pwritev.  Dealt in
  * rounds, a rank wrote two blocks (~50 KB of closed-form rows) per pwritev, each run starting and
  * ending in a page the other rank also wrote: 0.084-0.100 CPU s against 0.061-0.075 for the same
- * 320 MB as one range per chunk (into /dev/shm), about 0.02 s of a rank's 1.28 s on two ranks. */
+ * 320 MB as one range per chunk (a test program, into /dev/shm); in the sweep of 3,000,000 two_part
+ * points on two ranks, 6,842 -> 593 pwritev calls and 0.124-0.139 -> 0.095-0.119 s of write CPU per rank. */
 enum { RANGE_BS = 8 };
 static int rank_pos(long q, int r, int n) { return q % 2 ? n - 1 - r : r; } /* an involution: also pos -> rank */
 /* Block k's rank, and which of that rank's blocks it is (*idx). */
