@@ -12,6 +12,8 @@
 # sum over its parallel regions of the busiest thread's CPU time, the most of any rank (what the run
 # would take with a free core per thread: the serial fraction and the load imbalance at every
 # region's end count, the machine's load does not).
+# For the MPI runs also the medians of MPI_Init's wall time and of the loop's end to MPI_Finalize's
+# (init_wall, finalize_wall of GROWPHASE_SWEEP_STATS, the most of any rank): start-up that is not mpirun's.
 # Also checks that every CSV is the serial one, byte for byte.  A benchmark: prints, asserts nothing.
 # The capacity lines (start and end) say what the machine gives this session: with other sessions busy
 # and the kernel's autogroup scheduling, two threads get no more CPU than one, and no wall ratio can
