@@ -169,6 +169,26 @@ static int run_once(const gp_model *m, const gp_stepper_opts *o, const gp_steppe
   return st;
 }
 
+/* The work of every run of a ladder (levels, time-error passes), summed: the trajectory reports the total. */
+typedef struct ladder_work {
+  long steps, rejected, retaken, remeshes, rhs_evals;
+} ladder_work;
+
+static void work_add(ladder_work *w, const gp_stepper_traj *t) {
+  w->steps += t->steps, w->rejected += t->rejected, w->retaken += t->retaken;
+  w->remeshes += t->remeshes, w->rhs_evals += t->rhs_evals;
+}
+
+/* A looser time pass (lt, tt set by the caller) into *loose (the caller frees it), its work added to w; the
+ * status of run_once (GP_EINTR is the caller's to pass on). */
+static int loose_pass(const gp_model *m, const gp_stepper_opts *lt, const gp_stepper_test_opts *tt,
+                      gp_stepper_traj *loose, ladder_work *w) {
+  gp_stepper_traj_init(loose);
+  int sl = run_once(m, lt, tt, loose, NULL, NULL);
+  work_add(w, loose);
+  return sl;
+}
+
 /* The order p of L_h = L + C h^p from three levels h1 = b h2, h2 = a h3, h3 and the ratio R of their
  * differences, R = |L_1 - L_2|/|L_2 - L_3| = a^p (b^p - 1)/(a^p - 1) (2^p for a = b = 2), by
  * bisection on [0.25, 8] (the right side grows with p); the ends when R is outside. */
@@ -257,7 +277,8 @@ int gp_stepper_run_test(const gp_model *m, const gp_stepper_opts *o, const gp_st
   gp_stepper_traj_init(&prev2);
   st = run_once(m, &lo, to, &prev, NULL, NULL);
   tr->levels = 1;
-  long steps = prev.steps, rem = prev.remeshes, rhs = prev.rhs_evals, rej = prev.rejected, ret = prev.retaken;
+  ladder_work w = {0};
+  work_add(&w, &prev);
   double d0 = NAN;
   /* a, b: the ratios of dx between the finest level and the one before, and that one and the one
    * before it (2 but after a skip, below); jumped: the level was reached by a skip (it cannot be the
@@ -277,11 +298,7 @@ int gp_stepper_run_test(const gp_model *m, const gp_stepper_opts *o, const gp_st
     gp_stepper_traj_free(tr);
     st = run_once(m, &lo, to, tr, snap, ud);
     tr->levels = level + 1;
-    steps += tr->steps;
-    rej += tr->rejected;
-    ret += tr->retaken;
-    rem += tr->remeshes;
-    rhs += tr->rhs_evals;
+    work_add(&w, tr);
     if (st && st != GP_EUNSTABLE)
       break;
     size_t nr = tr->n < prev.n ? tr->n : prev.n;
@@ -369,15 +386,9 @@ int gp_stepper_run_test(const gp_model *m, const gp_stepper_opts *o, const gp_st
           gp_stepper_opts lt = lo;
           lt.progress = NULL;
           gp_stepper_traj loose;
-          gp_stepper_traj_init(&loose);
-          int sl = run_once(m, &lt, &tt, &loose, NULL, NULL);
+          int sl = loose_pass(m, &lt, &tt, &loose, &w);
           if (sl == GP_EINTR)
             st = sl;
-          steps += loose.steps;
-          rej += loose.rejected;
-          ret += loose.retaken;
-          rem += loose.remeshes;
-          rhs += loose.rhs_evals;
           et_c = INFINITY;
           if (!sl && loose.n == tr->n) {
             et_c = 0;
@@ -445,16 +456,10 @@ int gp_stepper_run_test(const gp_model *m, const gp_stepper_opts *o, const gp_st
     if (!st) {
       /* the looser run: no snapshots (the returned rows and fields are the level's own) */
       gp_stepper_traj loose;
-      gp_stepper_traj_init(&loose);
       tt.atol_scale = 10.0 * scale;
-      int sl = run_once(m, &lt, &tt, &loose, NULL, NULL);
+      int sl = loose_pass(m, &lt, &tt, &loose, &w);
       if (sl == GP_EINTR)
         st = sl;
-      steps += loose.steps;
-      rej += loose.rejected;
-      ret += loose.retaken;
-      rem += loose.remeshes;
-      rhs += loose.rhs_evals;
       if (!sl && loose.n == tr->n) {
         double et = 0, total = 0;
         for (size_t i = 0; i < tr->n; i++) {
@@ -486,11 +491,7 @@ int gp_stepper_run_test(const gp_model *m, const gp_stepper_opts *o, const gp_st
         st = gp_error(GP_EINVAL, "the time-error pass gave %zu rows against %zu", fine.n, tr->n);
       double total = 0;
       if (!st) {
-        steps += fine.steps;
-        rej += fine.rejected;
-        ret += fine.retaken;
-        rem += fine.remeshes;
-        rhs += fine.rhs_evals;
+        work_add(&w, &fine);
         double et = 0;
         for (size_t i = 0; i < fine.n; i++) {
           et = fmax(et, fabs(fine.L[i] - tr->L[i]));
@@ -513,11 +514,11 @@ int gp_stepper_run_test(const gp_model *m, const gp_stepper_opts *o, const gp_st
   }
   gp_stepper_traj_free(&prev2);
   gp_stepper_traj_free(&prev);
-  tr->steps = steps;
-  tr->rejected = rej;
-  tr->retaken = ret;
-  tr->remeshes = rem;
-  tr->rhs_evals = rhs;
+  tr->steps = w.steps;
+  tr->rejected = w.rejected;
+  tr->retaken = w.retaken;
+  tr->remeshes = w.remeshes;
+  tr->rhs_evals = w.rhs_evals;
   tr->seconds = now() - t0;
   return st;
 }
