@@ -24,29 +24,20 @@
 
 #include "check.h"
 #include "pencil.h"
+#include "plane_random.h"
 #include "growphase/gp_params.h"
 #include "growphase/gp_spectrum.h"
 #include "growphase/gp_status.h"
 #include "spectrum/count.h"
 
 static unsigned long long rng = 88172645463325252ULL;
-static double uniform(double a, double b) { /* xorshift64: the same points on every machine */
-  rng ^= rng << 13, rng ^= rng >> 7, rng ^= rng << 17;
-  return a + (b - a) * (double)(rng >> 11) / 9007199254740992.0;
-}
-static double loguniform(double a, double b) { return exp(uniform(log(a), log(b))); }
 
 int main(void) {
   double worst = 0;
   int checked = 0, points = 0;
   for (int t = 0; t < 120; t++) {
     char b[6][64];
-    snprintf(b[0], sizeof b[0], "zeta=%.17g", uniform(0.2, 3.9));
-    snprintf(b[1], sizeof b[1], "kappa=%.17g", loguniform(1e-3, 100));
-    snprintf(b[2], sizeof b[2], "D=%.17g", loguniform(0.01, 10));
-    snprintf(b[3], sizeof b[3], "L0=%.17g", uniform(2, 32));
-    snprintf(b[4], sizeof b[4], "eta=%.17g", loguniform(0.1, 10));
-    snprintf(b[5], sizeof b[5], "rho0=%.17g", uniform(0.5, 2));
+    plane_point(&rng, b);
     gp_params p;
     gp_params_init(&p);
     int bad = gp_params_assign(&p, "rho_bc=neumann") != GP_OK;

@@ -30,17 +30,13 @@
 
 #include "check.h"
 #include "pencil.h"
+#include "plane_random.h"
 #include "growphase/gp_params.h"
 #include "growphase/gp_spectrum.h"
 #include "growphase/gp_status.h"
 #include "spectrum/count.h"
 
 static unsigned long long rng = 0x9E3779B97F4A7C15ULL;
-static double uniform(double a, double b) { /* xorshift64: the same points on every machine */
-  rng ^= rng << 13, rng ^= rng >> 7, rng ^= rng << 17;
-  return a + (b - a) * (double)(rng >> 11) / 9007199254740992.0;
-}
-static double loguniform(double a, double b) { return exp(uniform(log(a), log(b))); }
 
 static int points, unproven, near_found, near4, inside;
 static double margin = INFINITY;
@@ -96,12 +92,7 @@ static void point(char b[6][64], int nb) {
 int main(void) {
   char b[6][64];
   for (int t = 0; t < 100; t++) {
-    snprintf(b[0], sizeof b[0], "zeta=%.17g", uniform(0.2, 3.9));
-    snprintf(b[1], sizeof b[1], "kappa=%.17g", loguniform(1e-3, 100));
-    snprintf(b[2], sizeof b[2], "D=%.17g", loguniform(0.01, 10));
-    snprintf(b[3], sizeof b[3], "L0=%.17g", uniform(2, 32));
-    snprintf(b[4], sizeof b[4], "eta=%.17g", loguniform(0.1, 10));
-    snprintf(b[5], sizeof b[5], "rho0=%.17g", uniform(0.5, 2));
+    plane_point(&rng, b);
     point(b, 6);
   }
   for (int t = 0; t < 24; t++) {
