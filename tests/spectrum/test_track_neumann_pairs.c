@@ -157,6 +157,27 @@ static int near_kind(const gp_model *m, int N, double x, int want_real) {
 
 static int total_near; /* grid values with near pairs, over the paths */
 
+/* At the 8 grid values: track's near pairs against the refined pencil's (ref_near), and with pairs also
+ * `pairs` against the pencil's converged pairs outside the box (ref_pairs, N = 128); counts the values with
+ * near pairs into total_near. */
+static void grid_near(const char *name, const gp_params *p, const char *vary, const double v[8],
+                      const gp_track_result *r, int pairs) {
+  int wrong = 0, nnear = 0, inside = 0;
+  char what[400];
+  for (int i = 0; i < 8; i++) {
+    gp_model m = model_with(p, vary, v[i]);
+    int c = ref_near(&m), cp = pairs ? ref_pairs(&m, 128, &inside) : r->pairs[i];
+    nnear += c > 0;
+    if ((c != r->pairs_near[i] || cp != r->pairs[i]) && wrong++ < 10)
+      printf("FAIL detail: %s: at %s = %.17g track counts %d pairs + %d near, the pencil %d + %d (refined)\n", name,
+             vary, v[i], r->pairs[i], r->pairs_near[i], cp, c);
+  }
+  snprintf(what, sizeof what, "%s: track's %s at the 8 grid values are the pencil's (%d with near pairs)", name,
+           pairs ? "pairs and near pairs" : "near pairs", nnear);
+  check_true(what, wrong == 0);
+  total_near += nnear;
+}
+
 static void path(const char *name, const char *fixed, const char *vary, double a, double b, int N, int NF) {
   gp_params p;
   gp_track_result r;
@@ -195,21 +216,7 @@ static void path(const char *name, const char *fixed, const char *vary, double a
   }
   snprintf(what, sizeof what, "%s: track's complex pair counts at the 8 grid values are the pencil's", name);
   check_true(what, wrong == 0);
-  int nwrong = 0, nnear = 0;
-  for (int i = 0; i < 8; i++) {
-    gp_model m = model_with(&p, vary, v[i]);
-    int c = ref_near(&m);
-    nnear += c > 0;
-    if (c != r.pairs_near[i] && nwrong++ < 10)
-      printf("FAIL detail: %s: at %s = %.17g track counts %d near pairs, the refined pencil %d\n", name, vary, v[i],
-             r.pairs_near[i], c);
-  }
-  snprintf(what, sizeof what,
-           "%s: track's near pairs (the box about mu*) at the 8 grid values are the refined pencil's (%d values with "
-           "some)",
-           name, nnear);
-  check_true(what, nwrong == 0);
-  total_near += nnear;
+  grid_near(name, &p, vary, v, &r, 0);
   int missed = 0, changes = 0, unres = 0, c0 = 0;
   double h = (b - a) / (NF - 1);
   for (int i = 0; i < NF; i++) {
@@ -246,7 +253,7 @@ static void near_path(const char *name, const char *fixed, const char *extra, co
   gp_params p;
   gp_track_result r;
   double v[8];
-  int id = gp_param_lookup(vary), wrong = 0, nnear = 0, inside = 0;
+  int id = gp_param_lookup(vary);
   char what[800];
   gp_params_init(&p);
   gp_params_assign(&p, fixed);
@@ -262,17 +269,7 @@ static void near_path(const char *name, const char *fixed, const char *extra, co
   check_true(what, st == GP_OK && r.method == GP_METHOD_DISPERSION);
   if (st)
     return;
-  for (int i = 0; i < 8; i++) {
-    gp_model m = model_with(&p, vary, v[i]);
-    int c = ref_near(&m), cp = edge ? ref_pairs(&m, 128, &inside) : r.pairs[i];
-    nnear += c > 0;
-    if ((c != r.pairs_near[i] || cp != r.pairs[i]) && wrong++ < 10)
-      printf("FAIL detail: %s: at %s = %.17g track counts %d pairs + %d near, the pencil %d + %d (refined)\n", name,
-             vary, v[i], r.pairs[i], r.pairs_near[i], cp, c);
-  }
-  snprintf(what, sizeof what, "%s: track's %s at the 8 grid values are the pencil's (%d with near pairs)", name,
-           edge ? "pairs and near pairs" : "near pairs", nnear);
-  check_true(what, wrong == 0);
+  grid_near(name, &p, vary, v, &r, edge);
   if (edge) {
     snprintf(what, sizeof what,
              "%s: complex roots cross the indentation's edge (%d pieces) and the pairs are followed "
@@ -280,7 +277,6 @@ static void near_path(const char *name, const char *fixed, const char *extra, co
              name, r.pairs_edge, isnan(r.pairs_stop) ? "yes" : r.pairs_why);
     check_true(what, r.pairs_edge > 0 && isnan(r.pairs_stop));
   }
-  total_near += nnear;
   gp_track_result_free(&r);
 }
 
